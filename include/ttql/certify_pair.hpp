@@ -1,0 +1,43 @@
+// The main job: certify Q* of an MDP pair and of the auxiliary MDPs of Proposition 1's
+// proof, and decide every qstar, delta, prop1, prop1.chain and prop1.step instance.
+#pragma once
+#include <gmpxx.h>
+
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ttql/certificate.hpp"
+#include "ttql/mdp.hpp"
+#include "ttql/qstar.hpp"
+
+namespace ttql {
+
+struct CertifyOptions {
+  SolveMode mode = SolveMode::automatic;
+  unsigned vi_precision = 128;           // bits of the MPFR reference value iteration
+  mpq_class vi_width{1, 1000000};        // its certified enclosure width target
+  int vi_max_iterations = 1000000;
+};
+
+// Two independent methods disagreed (e.g. MPFR value iteration outside the exact Q*).
+// Always a bug in this tool, never a finding about the paper.
+struct ConsistencyError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct PairResult {
+  std::vector<Instance> instances;
+  Json summary;
+  std::vector<std::pair<std::string, std::string>> files;  // name -> content, summary.json included
+};
+
+// Decides every instance of the pair. `progress`, if not null, receives one line per
+// solved MDP. Throws ConsistencyError when the reference value iteration disagrees with
+// the certified Q*. Postcondition: every verdict follows from the printed enclosures.
+PairResult certify_pair(const MdpPair& pair, const std::string& input_sha256, const CertifyOptions& options,
+                        std::ostream* progress);
+
+}  // namespace ttql

@@ -1,0 +1,31 @@
+// Enclosures with exact rational endpoints, and three-valued verdicts derived from them.
+#pragma once
+#include <gmpxx.h>
+
+#include <string>
+
+namespace ttql {
+
+// The closed interval [lo, hi]. Invariant: lo <= hi.
+struct RatInterval {
+  mpq_class lo, hi;
+  static RatInterval point(const mpq_class& x) { return {x, x}; }
+  bool contains(const mpq_class& x) const { return lo <= x && x <= hi; }
+  bool intersects(const RatInterval& o) const { return lo <= o.hi && o.lo <= hi; }
+  bool is_point() const { return lo == hi; }
+};
+
+// Enclosure of |x - y| for x in a, y in b.
+RatInterval abs_difference(const RatInterval& a, const RatInterval& b);
+// Enclosure of max(x, y) for x in a, y in b.
+RatInterval max_of(const RatInterval& a, const RatInterval& b);
+
+// A statement about enclosed reals: proved, refuted, or not decided by the enclosures.
+enum class Verdict { holds, violated, undecided };
+const char* verdict_name(Verdict v);
+
+// Decides "lhs <= rhs" for some reals enclosed in `lhs` and `rhs`:
+// holds iff hi(lhs) <= lo(rhs); violated iff lo(lhs) > hi(rhs); undecided otherwise.
+Verdict decide_less_equal(const RatInterval& lhs, const RatInterval& rhs);
+
+}  // namespace ttql

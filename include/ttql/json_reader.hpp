@@ -1,0 +1,38 @@
+// Strict JSON reading that keeps every number's text, so that numbers can be parsed as
+// exact rationals, and that rejects duplicate keys (nlohmann's DOM would silently keep
+// the last one and turn numbers into doubles; DESIGN.md, traps).
+#pragma once
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "ttql/input_error.hpp"
+
+namespace ttql {
+
+struct JsonValue {
+  enum class Kind { null, boolean, number, string, array, object };
+  Kind kind = Kind::null;
+  std::string text;  // a number's source text, a string's contents, "true"/"false"
+  std::vector<std::pair<std::string, JsonValue>> members;  // objects, in document order
+  std::vector<JsonValue> items;                            // arrays
+
+  // The member named `key`, or nullptr. Precondition: kind == object.
+  const JsonValue* find(std::string_view key) const;
+};
+
+const char* kind_name(JsonValue::Kind kind);
+
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
+// Parses a whole document. Throws InputError naming the JSON pointer of the enclosing
+// value and the reason on malformed or truncated text, trailing garbage, duplicate keys,
+// or nesting deeper than kMaxJsonDepth.
+JsonValue read_json_strict(std::string_view text);
+
+// Reads a file of at most `max_bytes` bytes. Throws InputError("", reason) if the file is
+// missing, unreadable, or larger.
+std::string read_file_limited(const std::string& path, std::size_t max_bytes);
+
+}  // namespace ttql

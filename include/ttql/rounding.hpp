@@ -1,0 +1,43 @@
+// The one place where floating-point rounding direction is chosen. Everything that
+// needs a rigorous double bound goes through these functions; each says its direction.
+// Requires compilation with -frounding-math -ffp-contract=off (CMakeLists.txt).
+#pragma once
+#include <gmpxx.h>
+
+namespace ttql {
+
+// Largest double <= x, and smallest double >= x (overflow gives -inf / +inf).
+double to_double_down(const mpq_class& x);
+double to_double_up(const mpq_class& x);
+
+// While alive, the FPU rounds toward +inf; the previous mode is restored on exit.
+// The *_up helpers below are correct only inside such a scope; *_down ones are
+// derived from them by negation, so both work under the same upward mode.
+class UpwardRoundingScope {
+ public:
+  UpwardRoundingScope();
+  ~UpwardRoundingScope();
+  UpwardRoundingScope(const UpwardRoundingScope&) = delete;
+  UpwardRoundingScope& operator=(const UpwardRoundingScope&) = delete;
+
+ private:
+  int saved_;
+};
+
+inline double add_up(double a, double b) { return a + b; }
+inline double add_down(double a, double b) { return -((-a) + (-b)); }
+inline double sub_up(double a, double b) { return a - b; }
+inline double sub_down(double a, double b) { return -(b - a); }
+inline double mul_up(double a, double b) { return a * b; }
+inline double mul_down(double a, double b) { return -((-a) * b); }
+inline double div_up(double a, double b) { return a / b; }
+
+// Bounds on p * v for p in [p_lo, p_hi] with 0 <= p_lo, and v in [v_lo, v_hi].
+inline double mul_nonneg_lower(double p_lo, double p_hi, double v_lo) {
+  return v_lo >= 0 ? mul_down(p_lo, v_lo) : mul_down(p_hi, v_lo);
+}
+inline double mul_nonneg_upper(double p_lo, double p_hi, double v_hi) {
+  return v_hi >= 0 ? mul_up(p_hi, v_hi) : mul_up(p_lo, v_hi);
+}
+
+}  // namespace ttql

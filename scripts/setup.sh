@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's own archive, every package ttql-certify needs to build and test.
+# Idempotent: packages already present are not touched, and apt is not called at all then.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libmpfi-dev
+  nlohmann-json3-dev libcli11-dev catch2 libssl-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+else
+  echo "setup: all packages present" >&2
+fi

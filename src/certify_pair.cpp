@@ -1,0 +1,315 @@
+#include "ttql/certify_pair.hpp"
+
+#include <chrono>
+
+#include "ttql/prop1.hpp"
+#include "ttql/rational.hpp"
+#include "ttql/value_iteration.hpp"
+
+namespace ttql {
+namespace {
+
+// One distinct MDP of the cube, solved once and shared by all corners equal to it.
+struct Solved {
+  Mdp mdp;
+  std::vector<Corner> corners;  // every corner whose MDP equals this one
+  QStarCertificate cert;
+  std::string file;
+};
+
+const std::array<Corner, 8> kCorners = [] {
+  std::array<Corner, 8> c{};
+  int k = 0;
+  for (Side p : {Side::source, Side::target})
+    for (Side r : {Side::source, Side::target})
+      for (Side g : {Side::source, Side::target}) c[k++] = Corner{p, r, g};
+  return c;
+}();
+constexpr Corner kSourceCorner{Side::source, Side::source, Side::source};
+constexpr Corner kTargetCorner{Side::target, Side::target, Side::target};
+
+std::string file_token(const std::string& label) {
+  std::string out = label;
+  for (char& c : out)
+    if (c == ',') c = '-';
+  return out;
+}
+
+Json q_grid(const Mdp& m, const std::vector<RatInterval>& q) {
+  Json grid = Json::array();
+  for (std::size_t s = 0; s < m.states; ++s) {
+    Json row = Json::array();
+    for (std::size_t a = 0; a < m.actions; ++a) row.push_back(interval_json(q[s * m.actions + a]));
+    grid.push_back(row);
+  }
+  return grid;
+}
+
+Json value_grid(const Mdp& m, const std::vector<mpq_class>& q) {
+  Json grid = Json::array();
+  for (std::size_t s = 0; s < m.states; ++s) {
+    Json row = Json::array();
+    for (std::size_t a = 0; a < m.actions; ++a) row.push_back(rational_json(q[s * m.actions + a]));
+    grid.push_back(row);
+  }
+  return grid;
+}
+
+// Enclosure of ||Q*_a - Q*_b||_inf and the (s,a) where its upper end is attained.
+std::pair<RatInterval, std::size_t> sup_distance(const Solved& a, const Solved& b) {
+  if (&a == &b) return {RatInterval::point(0), 0};  // the same MDP: exactly zero
+  RatInterval d = RatInterval::point(0);
+  std::size_t arg = 0;
+  for (std::size_t i = 0; i < a.cert.q.size(); ++i) {
+    RatInterval e = abs_difference(a.cert.q[i], b.cert.q[i]);
+    if (e.hi > d.hi) arg = i;
+    d = max_of(d, e);
+  }
+  return {d, arg};
+}
+
+// Runs the MPFR reference on one MDP and checks it against the certified Q*.
+Json reference_check(const Solved& s, const CertifyOptions& o, const std::string& role) {
+  ValueIterationResult vi = value_iteration_mpfr(s.mdp, o.vi_precision, o.vi_width, o.vi_max_iterations);
+  for (std::size_t i = 0; i < vi.q.size(); ++i) {
+    const bool agrees = s.cert.exact_q ? vi.q[i].contains((*s.cert.exact_q)[i]) : vi.q[i].intersects(s.cert.q[i]);
+    if (!agrees)
+      throw ConsistencyError("MPFR value iteration disagrees with the certified Q* of the " + role + " at (s,a) = (" +
+                             std::to_string(i / s.mdp.actions) + "," + std::to_string(i % s.mdp.actions) + ")");
+  }
+  return Json{{"method", "mpfr-value-iteration"},
+              {"precision_bits", o.vi_precision},
+              {"iterations", vi.iterations},
+              {"radius", rational_json(vi.radius)},
+              {"width_reached", vi.width_reached},
+              {"agrees", true}};
+}
+
+Json corner_json(Corner c) {
+  return Json{{"P", side_name(c.p)}, {"r", side_name(c.r)}, {"gamma", side_name(c.gamma)}};
+}
+
+}  // namespace
+
+PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const CertifyOptions& options,
+                        std::ostream* progress) {
+  using clock = std::chrono::steady_clock;
+  // 1. The distinct MDPs among the 8 corners (P_i, r_j, gamma_k).
+  std::vector<Solved> solved;
+  solved.reserve(8);
+  std::array<std::size_t, 8> rep{};
+  for (std::size_t k = 0; k < 8; ++k) {
+    Mdp m = make_corner(pair, kCorners[k]);
+    std::size_t found = solved.size();
+    for (std::size_t j = 0; j < solved.size(); ++j)
+      if (solved[j].mdp == m) found = j;
+    if (found == solved.size()) solved.push_back(Solved{std::move(m), {}, {}, {}});
+    solved[found].corners.push_back(kCorners[k]);
+    rep[k] = found;
+  }
+  auto index_of = [&](Corner c) {
+    for (std::size_t k = 0; k < 8; ++k)
+      if (kCorners[k] == c) return rep[k];
+    return std::size_t{0};
+  };
+  const std::size_t src = index_of(kSourceCorner), tgt = index_of(kTargetCorner);
+
+  // 2. Certify Q* of each distinct MDP.
+  for (std::size_t j = 0; j < solved.size(); ++j) {
+    Solved& s = solved[j];
+    auto t0 = clock::now();
+    s.cert = certify_qstar(s.mdp, options.mode);
+    s.file = j == src ? "qstar-source.json" : j == tgt ? "qstar-target.json" : "qstar-" + file_token(s.corners[0].label()) + ".json";
+    if (progress) {
+      double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+      *progress << "ttql-certify: Q* of " << s.corners[0].label() << " (" << s.mdp.states << "x" << s.mdp.actions
+                << ", " << s.cert.method << ") certified in " << static_cast<long>(ms) << " ms\n";
+    }
+  }
+
+  // 3. Reference value iteration on the pair's own two MDPs.
+  std::vector<Json> references(solved.size());
+  for (std::size_t j : {src, tgt}) {
+    if (!references[j].is_null()) continue;
+    auto t0 = clock::now();
+    references[j] = reference_check(solved[j], options, j == src ? "source" : "target");
+    if (progress)
+      *progress << "ttql-certify: MPFR value iteration agrees for " << (j == src ? "source" : "target") << " ("
+                << references[j]["iterations"] << " iterations, "
+                << static_cast<long>(std::chrono::duration<double, std::milli>(clock::now() - t0).count()) << " ms)\n";
+  }
+
+  std::vector<Instance> instances;
+  // 4. qstar: source, target, then the auxiliary MDPs that are neither.
+  auto qstar_instance = [&](std::size_t j, const std::string& role) {
+    const Solved& s = solved[j];
+    Instance in;
+    in.theorem = "qstar";
+    in.params = Json{{"mdp", role}, {"corner", s.corners[0].label()}};
+    in.statement = "||T q_hat - q_hat||_inf <= residual_bound for the Bellman optimality operator T of this MDP, "
+                   "hence |Q*(s,a) - q_hat(s,a)| <= residual_bound / (1 - gamma) for every (s,a)";
+    in.lhs = RatInterval{0, s.cert.residual_bound};
+    in.rhs = RatInterval::point(s.cert.residual_bound);
+    in.verdict = decide_less_equal(in.lhs, in.rhs);
+    Json corners = Json::array();
+    for (Corner c : s.corners) corners.push_back(c.label());
+    Json witness{{"kind", s.cert.exact_witness() ? "exact" : "residual"}};
+    if (!s.cert.exact_witness()) {
+      witness["q_hat"] = value_grid(s.mdp, s.cert.q_hat);
+      witness["residual_bound"] = rational_json(s.cert.residual_bound);
+      witness["radius"] = rational_json(s.cert.radius);
+    }
+    in.details = Json{{"mdp", corner_json(s.corners[0])},
+                      {"same_mdp_as", corners},
+                      {"states", s.mdp.states},
+                      {"actions", s.mdp.actions},
+                      {"gamma", rational_json(s.mdp.gamma)},
+                      {"method", s.cert.method},
+                      {"policy", s.cert.policy},
+                      {"q", q_grid(s.mdp, s.cert.q)},
+                      {"witness", witness}};
+    if (!references[j].is_null()) in.details["reference"] = references[j];
+    in.file = role == "source" ? "qstar-source.json" : role == "target" ? "qstar-target.json" : s.file;
+    instances.push_back(std::move(in));
+  };
+  qstar_instance(src, "source");
+  qstar_instance(tgt, "target");
+  for (std::size_t j = 0; j < solved.size(); ++j)
+    if (j != src && j != tgt) qstar_instance(j, "auxiliary");
+  auto cert_file = [&](std::size_t j) { return j == src ? std::string("qstar-source.json") : j == tgt ? std::string("qstar-target.json") : solved[j].file; };
+
+  // 5. delta.
+  auto [delta, delta_arg] = sup_distance(solved[src], solved[tgt]);
+  {
+    Instance in;
+    in.theorem = "delta";
+    in.params = Json::object();
+    in.statement = "Delta(M1,M2) = ||Q1* - Q2*||_inf lies in lhs (rhs repeats it)";
+    in.lhs = delta;
+    in.rhs = delta;
+    in.verdict = Verdict::holds;
+    in.details = Json{{"from", Json{{"source", cert_file(src)}, {"target", cert_file(tgt)}}},
+                      {"argmax", {delta_arg / pair.source.actions, delta_arg % pair.source.actions}},
+                      {"exact", delta.is_point()}};
+    in.file = "delta.json";
+    instances.push_back(std::move(in));
+  }
+
+  // 6. prop1 over Omega x both norms.
+  const Side sides[2] = {Side::source, Side::target};
+  auto idx = [](Side s) { return s == Side::source ? "1" : "2"; };
+  for (PNorm norm : {PNorm::induced, PNorm::entrywise})
+    for (Side gp : sides)
+      for (Side gpp : sides)
+        for (Side rp : sides)
+          for (Side rpp : sides) {
+            Prop1Bound b = prop1_rhs(pair, gp, gpp, rp, rpp, norm);
+            Instance in;
+            in.theorem = "prop1";
+            in.params = Json{{"gamma_p", side_name(gp)}, {"gamma_pp", side_name(gpp)}, {"r_p", side_name(rp)},
+                             {"r_pp", side_name(rpp)}, {"norm", pnorm_name(norm)}};
+            in.statement = std::string("Delta(M1,M2) <= ||r1-r2||/(1-gamma_") + idx(gp) + ") + gamma_" + idx(gpp) +
+                           " ||r_" + idx(rp) + "|| / (1-gamma_" + idx(gpp) + ")^2 ||P1-P2||_" + pnorm_name(norm) +
+                           " + |gamma1-gamma2| / ((1-gamma1)(1-gamma2)) ||r_" + idx(rpp) + "||";
+            in.lhs = delta;
+            in.rhs = RatInterval::point(b.total);
+            in.verdict = decide_less_equal(in.lhs, in.rhs);
+            in.details = Json{
+                {"terms", Json{{"reward_distance", rational_json(reward_distance(pair.source, pair.target))},
+                               {"transition_distance", rational_json(transition_distance(pair.source, pair.target, norm))},
+                               {"reward_term", rational_json(b.reward_term)},
+                               {"transition_term", rational_json(b.transition_term)},
+                               {"gamma_term", rational_json(b.gamma_term)}}},
+                {"lhs_from", "delta.json"}};
+            in.file = std::string("prop1-g") + idx(gp) + "-g" + idx(gpp) + "-r" + idx(rp) + "-r" + idx(rpp) + "-" +
+                      pnorm_name(norm) + ".json";
+            instances.push_back(std::move(in));
+          }
+
+  // 7. prop1.chain: the proof's triangle inequality along each order, both norms.
+  for (PNorm norm : {PNorm::induced, PNorm::entrywise})
+    for (const auto& order : all_orders()) {
+      Corner at = kSourceCorner;
+      mpq_class total = 0;
+      Json steps = Json::array();
+      for (Component c : order) {
+        Corner next = flip(at, c);
+        mpq_class bound = step_bound(pair, at, c, norm);
+        total += bound;
+        steps.push_back(Json{{"component", component_name(c)}, {"from", at.label()}, {"to", next.label()},
+                             {"bound", rational_json(bound)}});
+        at = next;
+      }
+      Instance in;
+      in.theorem = "prop1.chain";
+      in.params = Json{{"order", order_name(order)}, {"norm", pnorm_name(norm)}};
+      in.statement = "Delta(M1,M2) <= sum of the three one-component bounds along the order " + order_name(order) +
+                     " (||P1-P2|| read as " + pnorm_name(norm) + ")";
+      in.lhs = delta;
+      in.rhs = RatInterval::point(total);
+      in.verdict = decide_less_equal(in.lhs, in.rhs);
+      in.details = Json{{"steps", steps}, {"lhs_from", "delta.json"}};
+      std::string token = order_name(order);
+      for (char& ch : token)
+        if (ch == ',') ch = '-';
+      in.file = "prop1.chain-" + token + "-" + pnorm_name(norm) + ".json";
+      instances.push_back(std::move(in));
+    }
+
+  // 8. prop1.step: each edge of the cube, i.e. each pair of MDPs differing in one component.
+  for (Component c : {Component::r, Component::P, Component::gamma})
+    for (Corner from : kCorners) {
+      const bool starts_at_source = (c == Component::r && from.r == Side::source) ||
+                                    (c == Component::P && from.p == Side::source) ||
+                                    (c == Component::gamma && from.gamma == Side::source);
+      if (!starts_at_source) continue;
+      const Corner to = flip(from, c);
+      const std::size_t a = index_of(from), b = index_of(to);
+      auto [dist, arg] = sup_distance(solved[a], solved[b]);
+      Json orders = Json::array();
+      for (const auto& order : all_orders()) {
+        Corner at = kSourceCorner;
+        for (Component k : order) {
+          if (k == c && at == from) orders.push_back(order_name(order));
+          at = flip(at, k);
+        }
+      }
+      std::vector<PNorm> norms = c == Component::P ? std::vector<PNorm>{PNorm::induced, PNorm::entrywise}
+                                                   : std::vector<PNorm>{PNorm::induced};
+      for (PNorm norm : norms) {
+        Instance in;
+        in.theorem = "prop1.step";
+        in.params = Json{{"component", component_name(c)}, {"from", from.label()}, {"to", to.label()}};
+        if (c == Component::P) in.params["norm"] = pnorm_name(norm);
+        in.statement = std::string("||Q*(") + from.label() + ") - Q*(" + to.label() + ")||_inf <= the " +
+                       component_name(c) + "-step bound cited from Csaji (2008)";
+        in.lhs = dist;
+        in.rhs = RatInterval::point(step_bound(pair, from, c, norm));
+        in.verdict = decide_less_equal(in.lhs, in.rhs);
+        in.details = Json{{"lhs_from", Json{{"from", cert_file(a)}, {"to", cert_file(b)}}},
+                          {"argmax", {arg / pair.source.actions, arg % pair.source.actions}},
+                          {"orders", orders}};
+        in.file = std::string("prop1.step-") + component_name(c) + "-" + file_token(from.label()) +
+                  (c == Component::P ? std::string("-") + pnorm_name(norm) : std::string()) + ".json";
+        instances.push_back(std::move(in));
+      }
+    }
+
+  // 9. Documents.
+  CertHeader header{sha256, pair.name, pair.normalized};
+  const bool unit_rewards = rewards_in_unit_interval(pair.source) && rewards_in_unit_interval(pair.target);
+  Json assumptions{{"rewards_in_unit_interval", Json{{"source", rewards_in_unit_interval(pair.source)},
+                                                     {"target", rewards_in_unit_interval(pair.target)}}},
+                   {"affects", unit_rewards ? Json::array()
+                                            : Json::array({"thm1: the paper's Hoeffding step assumes rewards in [0,1]; "
+                                                           "its bound is not covered for this pair"})},
+                   {"unaffected", Json::array({"qstar", "delta", "prop1", "prop1.chain", "prop1.step"})}};
+  PairResult result;
+  for (const auto& in : instances) result.files.emplace_back(in.file, dump_document(certificate_json(header, in)));
+  result.summary = summary_json(header, instances, Json{{"assumptions", assumptions}});
+  result.files.emplace_back("summary.json", dump_document(result.summary));
+  result.instances = std::move(instances);
+  return result;
+}
+
+}  // namespace ttql

@@ -1,0 +1,113 @@
+#include "ttql/cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+
+#include "ttql/atomic_output.hpp"
+#include "ttql/certify_pair.hpp"
+#include "ttql/json_reader.hpp"
+#include "ttql/rational.hpp"
+#include "ttql/report.hpp"
+#include "ttql/sha256.hpp"
+
+namespace ttql {
+
+namespace {
+constexpr const char* kDescription =
+    "ttql-certify: certified checks of the bounds in 'Target Transfer Q-Learning and Its\n"
+    "Convergence Analysis' (AAAI 2019) on a concrete pair of finite discounted MDPs.\n\n"
+    "Reads PAIR.json (format ttql-mdp-pair/1, docs/input-format.md), computes the optimal\n"
+    "Q-functions of both MDPs and of the auxiliary MDPs of Proposition 1's proof exactly in\n"
+    "rationals or as rigorous enclosures, cross-checks them with MPFR value iteration, and\n"
+    "decides every instance of qstar, delta, prop1, prop1.chain and prop1.step as holds,\n"
+    "violated or undecided. One certificate per instance (docs/certificate-spec.md) and\n"
+    "summary.json are written to DIR, atomically.\n";
+constexpr const char* kFooter =
+    "\nExit codes:\n"
+    "  0  every instance decided (a violation is a finding, not an error)\n"
+    "  2  usage error or rejected input; nothing is written\n"
+    "  3  some instance undecided\n"
+    "  5  internal inconsistency (two methods disagreed): a bug, please report\n";
+}  // namespace
+
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{kDescription, "ttql-certify"};
+  app.footer(kFooter);
+  std::string input, out_dir, mode = "auto", vi_width_text = "1/1000000";
+  bool json = false, normalize = false, quiet = false;
+  unsigned precision = 128;
+  std::size_t max_mib = 256;
+  app.add_option("PAIR.json", input, "the MDP pair to certify")->required();
+  app.add_option("--out", out_dir, "output directory (default: certs/<name>/)");
+  app.add_option("--mode", mode, "auto: exact for <= 100 states, else enclose; exact; enclose")
+      ->check(CLI::IsMember({"auto", "exact", "enclose"}));
+  app.add_option("--precision", precision, "bits of the MPFR reference value iteration (default 128)")
+      ->check(CLI::Range(32u, 100000u));
+  app.add_option("--vi-width", vi_width_text,
+                 "certified width at which the reference value iteration stops, an exact rational "
+                 "(default 1/1000000)");
+  app.add_flag("--normalize", normalize, "rescale each transition row exactly to sum 1 (recorded in certificates)");
+  app.add_flag("--json", json, "print summary.json on stdout instead of the table");
+  app.add_flag("-q,--quiet", quiet, "no progress lines on stderr");
+  app.add_option("--max-input-mib", max_mib, "reject input files larger than this (default 256)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{65536}));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {  // --help
+      out << app.help();
+      return kExitDecided;
+    }
+    err << "ttql-certify: " << e.what() << "\n(run ttql-certify --help)\n";
+    return kExitBadInput;
+  }
+
+  CertifyOptions options;
+  options.mode = mode == "exact" ? SolveMode::exact : mode == "enclose" ? SolveMode::enclose : SolveMode::automatic;
+  options.vi_precision = precision;
+  std::string why;
+  auto width = parse_rational(vi_width_text, why);
+  if (!width || *width <= 0) {
+    err << "ttql-certify: --vi-width must be a positive exact rational" << (why.empty() ? "" : ": " + why) << "\n";
+    return kExitBadInput;
+  }
+  options.vi_width = *width;
+
+  MdpPair pair;
+  std::string sha;
+  try {
+    const std::string bytes = read_file_limited(input, max_mib << 20);
+    sha = sha256_hex(bytes);
+    ParseOptions po;
+    po.normalize = normalize;
+    po.default_name = std::filesystem::path(input).stem().string();
+    pair = parse_mdp_pair(read_json_strict(bytes), po);
+  } catch (const InputError& e) {
+    err << "ttql-certify: " << input << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    PairResult result = certify_pair(pair, sha, options, quiet ? nullptr : &err);
+    const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path("certs") / pair.name : std::filesystem::path(out_dir);
+    write_directory_atomically(dir, result.files);
+    if (json) out << dump_document(result.summary);
+    else {
+      print_table(out, result.instances);
+      out << "certificates: " << dir.string() << "/\n";
+    }
+    for (const auto& in : result.instances)
+      if (in.verdict == Verdict::undecided) return kExitUndecided;
+    return kExitDecided;
+  } catch (const ConsistencyError& e) {
+    err << "ttql-certify: INTERNAL INCONSISTENCY: " << e.what() << "\n";
+    return kExitInternal;
+  } catch (const std::invalid_argument& e) {
+    err << "ttql-certify: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "ttql-certify: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}
+
+}  // namespace ttql

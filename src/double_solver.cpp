@@ -1,0 +1,102 @@
+#include "ttql/double_solver.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseLU>
+#include <cmath>
+#include <stdexcept>
+
+namespace ttql {
+
+DoubleModel to_double_model(const Mdp& m) {
+  DoubleModel d;
+  d.states = m.states;
+  d.actions = m.actions;
+  d.gamma = m.gamma.get_d();
+  d.reward.resize(static_cast<Eigen::Index>(m.pairs()));
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(m.nonzeros());
+  for (std::size_t i = 0; i < m.pairs(); ++i) {
+    d.reward[static_cast<Eigen::Index>(i)] = m.reward[i].get_d();
+    for (const auto& t : m.rows[i])
+      triplets.emplace_back(static_cast<int>(i), static_cast<int>(t.next), t.probability.get_d());
+  }
+  d.P.resize(static_cast<Eigen::Index>(m.pairs()), static_cast<Eigen::Index>(m.states));
+  d.P.setFromTriplets(triplets.begin(), triplets.end());
+  return d;
+}
+
+namespace {
+
+Eigen::VectorXd state_values(const DoubleModel& d, const Eigen::VectorXd& q) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(d.states));
+  for (std::size_t s = 0; s < d.states; ++s)
+    v[static_cast<Eigen::Index>(s)] = q.segment(static_cast<Eigen::Index>(s * d.actions), static_cast<Eigen::Index>(d.actions)).maxCoeff();
+  return v;
+}
+
+// Solves (I - gamma P_pi) v = r_pi.
+Eigen::VectorXd evaluate_policy(const DoubleModel& d, const std::vector<std::size_t>& policy, const Eigen::VectorXd& guess) {
+  const auto S = static_cast<Eigen::Index>(d.states);
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::VectorXd rhs(S);
+  for (Eigen::Index s = 0; s < S; ++s) {
+    const Eigen::Index row = s * static_cast<Eigen::Index>(d.actions) + static_cast<Eigen::Index>(policy[static_cast<std::size_t>(s)]);
+    rhs[s] = d.reward[row];
+    triplets.emplace_back(s, s, 1.0);
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(d.P, row); it; ++it)
+      triplets.emplace_back(s, it.col(), -d.gamma * it.value());
+  }
+  Eigen::SparseMatrix<double> A(S, S);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  if (S <= 4000) {
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+    lu.compute(A);
+    if (lu.info() != Eigen::Success) throw std::runtime_error("policy evaluation: sparse LU failed");
+    return lu.solve(rhs);
+  }
+  Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::DiagonalPreconditioner<double>> solver;
+  solver.setTolerance(1e-15);
+  solver.setMaxIterations(10000);
+  solver.compute(A);
+  Eigen::VectorXd v = solver.solveWithGuess(rhs, guess);
+  return v;
+}
+
+}  // namespace
+
+Eigen::VectorXd bellman_backup_double(const DoubleModel& d, const Eigen::VectorXd& q) {
+  Eigen::VectorXd v = state_values(d, q);
+  return d.reward + d.gamma * (d.P * v);
+}
+
+DoubleSolution policy_iteration_double(const DoubleModel& d, int max_iterations) {
+  DoubleSolution sol;
+  sol.policy.assign(d.states, 0);
+  Eigen::VectorXd q = d.reward;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(d.states));
+  for (std::size_t s = 0; s < d.states; ++s) {
+    Eigen::Index best = 0;
+    q.segment(static_cast<Eigen::Index>(s * d.actions), static_cast<Eigen::Index>(d.actions)).maxCoeff(&best);
+    sol.policy[s] = static_cast<std::size_t>(best);
+  }
+  for (sol.iterations = 1; sol.iterations <= max_iterations; ++sol.iterations) {
+    v = evaluate_policy(d, sol.policy, v);
+    q = d.reward + d.gamma * (d.P * v);
+    bool changed = false;
+    for (std::size_t s = 0; s < d.states; ++s) {
+      const Eigen::Index base = static_cast<Eigen::Index>(s * d.actions);
+      Eigen::Index best = 0;
+      double best_value = q.segment(base, static_cast<Eigen::Index>(d.actions)).maxCoeff(&best);
+      double current = q[base + static_cast<Eigen::Index>(sol.policy[s])];
+      if (best_value > current + 1e-13 * (1.0 + std::abs(current))) {
+        sol.policy[s] = static_cast<std::size_t>(best);
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  sol.q = q;
+  return sol;
+}
+
+}  // namespace ttql

@@ -1,0 +1,161 @@
+#include "ttql/json_reader.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <unordered_set>
+
+namespace ttql {
+
+std::string pointer_append(const std::string& base, const std::string& token) {
+  std::string out = base + "/";
+  for (char c : token) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+std::string pointer_append(const std::string& base, std::size_t index) {
+  return base + "/" + std::to_string(index);
+}
+
+const JsonValue* JsonValue::find(std::string_view key) const {
+  for (const auto& [k, v] : members)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+const char* kind_name(JsonValue::Kind kind) {
+  switch (kind) {
+    case JsonValue::Kind::null: return "null";
+    case JsonValue::Kind::boolean: return "a boolean";
+    case JsonValue::Kind::number: return "a number";
+    case JsonValue::Kind::string: return "a string";
+    case JsonValue::Kind::array: return "an array";
+    case JsonValue::Kind::object: return "an object";
+  }
+  return "?";
+}
+
+namespace {
+
+// Builds a JsonValue tree from nlohmann's SAX events, tracking the JSON pointer of
+// every open container so that each error can name its place.
+class TreeBuilder {
+ public:
+  using json = nlohmann::json;
+  JsonValue root;
+
+  bool null() { return put(JsonValue{JsonValue::Kind::null, "null", {}, {}}); }
+  bool boolean(bool b) { return put(JsonValue{JsonValue::Kind::boolean, b ? "true" : "false", {}, {}}); }
+  bool number_integer(json::number_integer_t v) { return put(number(std::to_string(v))); }
+  bool number_unsigned(json::number_unsigned_t v) { return put(number(std::to_string(v))); }
+  bool number_float(json::number_float_t, const std::string& s) { return put(number(s)); }
+  bool string(std::string& s) { return put(JsonValue{JsonValue::Kind::string, s, {}, {}}); }
+  bool binary(json::binary_t&) { throw InputError(current_pointer(), "binary values are not JSON"); }
+
+  bool start_object(std::size_t) { return open(JsonValue::Kind::object); }
+  bool key(std::string& k) {
+    Frame& f = stack_.back();
+    if (!f.keys.insert(k).second)
+      throw InputError(pointer_append(f.pointer, k), "duplicate key \"" + k + "\"");
+    pending_key_ = k;
+    return true;
+  }
+  bool end_object() { return close(); }
+  bool start_array(std::size_t) { return open(JsonValue::Kind::array); }
+  bool end_array() { return close(); }
+
+  bool parse_error(std::size_t position, const std::string& last_token,
+                   const nlohmann::detail::exception& ex) {
+    std::string what = ex.what();
+    // nlohmann's message starts with "[json.exception.parse_error.101] parse error at ...".
+    if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw InputError(current_pointer(), "malformed JSON at byte " + std::to_string(position) +
+                                            " near '" + last_token.substr(0, 40) + "': " + what);
+  }
+
+ private:
+  struct Frame {
+    JsonValue* value;
+    std::string pointer;
+    std::unordered_set<std::string> keys;
+  };
+  std::vector<Frame> stack_;
+  std::string pending_key_;
+  bool have_root_ = false;
+
+  static JsonValue number(std::string text) { return JsonValue{JsonValue::Kind::number, std::move(text), {}, {}}; }
+
+  std::string current_pointer() const {
+    if (stack_.empty()) return "";
+    const Frame& f = stack_.back();
+    if (f.value->kind == JsonValue::Kind::object && !pending_key_.empty())
+      return pointer_append(f.pointer, pending_key_);
+    if (f.value->kind == JsonValue::Kind::array) return pointer_append(f.pointer, f.value->items.size());
+    return f.pointer;
+  }
+
+  // Places v in the current container; returns the stored value's address via last_.
+  bool put(JsonValue v) {
+    place(std::move(v));
+    return true;
+  }
+  JsonValue* place(JsonValue v) {
+    if (stack_.empty()) {
+      root = std::move(v);
+      have_root_ = true;
+      return &root;
+    }
+    JsonValue* parent = stack_.back().value;
+    if (parent->kind == JsonValue::Kind::object) {
+      parent->members.emplace_back(pending_key_, std::move(v));
+      pending_key_.clear();
+      return &parent->members.back().second;
+    }
+    parent->items.push_back(std::move(v));
+    return &parent->items.back();
+  }
+  bool open(JsonValue::Kind kind) {
+    if (stack_.size() >= kMaxJsonDepth)
+      throw InputError(current_pointer(), "nesting deeper than " + std::to_string(kMaxJsonDepth));
+    std::string ptr = current_pointer();
+    JsonValue* v = place(JsonValue{kind, {}, {}, {}});
+    stack_.push_back(Frame{v, ptr, {}});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return true;
+  }
+};
+
+}  // namespace
+
+JsonValue read_json_strict(std::string_view text) {
+  TreeBuilder builder;
+  // Pointers into parent containers stay valid: a container is only appended to while it
+  // is the innermost open one, and children are complete before the next append.
+  nlohmann::json::sax_parse(text.begin(), text.end(), &builder, nlohmann::json::input_format_t::json, true);
+  return std::move(builder.root);
+}
+
+std::string read_file_limited(const std::string& path, std::size_t max_bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("", "cannot open file '" + path + "'");
+  in.seekg(0, std::ios::end);
+  auto size = in.tellg();
+  if (size < 0) throw InputError("", "cannot read file '" + path + "'");
+  if (static_cast<std::size_t>(size) > max_bytes)
+    throw InputError("", "file '" + path + "' is " + std::to_string(static_cast<long long>(size)) +
+                             " bytes, more than the limit of " + std::to_string(max_bytes));
+  in.seekg(0);
+  std::string data(static_cast<std::size_t>(size), '\0');
+  in.read(data.data(), size);
+  if (!in) throw InputError("", "cannot read file '" + path + "'");
+  return data;
+}
+
+}  // namespace ttql

@@ -1,0 +1,76 @@
+#include "ttql/qstar.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "ttql/double_solver.hpp"
+#include "ttql/exact_solver.hpp"
+#include "ttql/rational.hpp"
+#include "ttql/residual.hpp"
+
+namespace ttql {
+namespace {
+
+std::size_t text_size(const std::vector<mpq_class>& q) {
+  std::size_t n = 0;
+  for (const auto& x : q) n += mpz_sizeinbase(x.get_num_mpz_t(), 10) + mpz_sizeinbase(x.get_den_mpz_t(), 10) + 2;
+  return n;
+}
+
+void set_enclosure(QStarCertificate& c, const mpq_class& gamma) {
+  c.radius = c.residual_bound / (1 - gamma);
+  c.q.clear();
+  c.q.reserve(c.q_hat.size());
+  for (const auto& x : c.q_hat) c.q.push_back(RatInterval{x - c.radius, x + c.radius});
+}
+
+std::vector<std::size_t> greedy_policy(const Mdp& m, const std::vector<mpq_class>& q) {
+  std::vector<std::size_t> policy(m.states, 0);
+  for (std::size_t s = 0; s < m.states; ++s)
+    for (std::size_t a = 1; a < m.actions; ++a)
+      if (q[s * m.actions + a] > q[s * m.actions + policy[s]]) policy[s] = a;
+  return policy;
+}
+
+}  // namespace
+
+QStarCertificate certify_qstar(const Mdp& m, SolveMode mode) {
+  const bool exact = mode == SolveMode::exact || (mode == SolveMode::automatic && m.states <= kAutoExactMaxStates);
+  if (exact && m.states > kExactMaxStates)
+    throw std::invalid_argument("exact mode supports at most " + std::to_string(kExactMaxStates) +
+                                " states; use --mode enclose");
+  const DoubleModel dm = to_double_model(m);
+  DoubleSolution proposal = policy_iteration_double(dm);
+  QStarCertificate c;
+  c.double_iterations = proposal.iterations;
+  if (exact) {
+    ExactSolution sol = solve_exact(m, proposal.policy);
+    c.method = "exact";
+    c.exact_evaluations = sol.evaluations;
+    c.policy = sol.policy;
+    if (text_size(sol.q) <= kExactWitnessMaxChars) {
+      c.q_hat = sol.q;
+      c.residual_bound = 0;
+    } else {
+      // Round Q* to 20 significant digits; its exact residual is ~1e-20 |Q*|.
+      c.q_hat.reserve(sol.q.size());
+      for (const auto& x : sol.q) c.q_hat.push_back(round_to_decimal(x, 20, Rounding::nearest));
+      const mpq_class residual = bellman_residual_exact(m, scale_rows(m), c.q_hat);
+      c.residual_bound = residual == 0 ? mpq_class(0) : round_to_decimal(residual, 3, Rounding::up);
+    }
+    c.exact_q = std::move(sol.q);
+  } else {
+    c.method = "enclose";
+    std::vector<double> q(proposal.q.data(), proposal.q.data() + proposal.q.size());
+    const double bound = residual_upper_bound(to_outward_model(m), q);
+    if (!std::isfinite(bound)) throw std::runtime_error("enclosure mode: the residual bound overflowed");
+    c.residual_bound = mpq_class(bound);
+    c.q_hat.reserve(q.size());
+    for (double x : q) c.q_hat.emplace_back(x);  // exact: a double is a dyadic rational
+    c.policy = greedy_policy(m, c.q_hat);
+  }
+  set_enclosure(c, m.gamma);
+  return c;
+}
+
+}  // namespace ttql
