@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "ttql/parallel.hpp"
 #include "ttql/prop1.hpp"
 #include "ttql/rational.hpp"
 #include "ttql/value_iteration.hpp"
@@ -40,16 +41,6 @@ Json q_grid(const Mdp& m, const std::vector<RatInterval>& q) {
   for (std::size_t s = 0; s < m.states; ++s) {
     Json row = Json::array();
     for (std::size_t a = 0; a < m.actions; ++a) row.push_back(interval_json(q[s * m.actions + a]));
-    grid.push_back(row);
-  }
-  return grid;
-}
-
-Json value_grid(const Mdp& m, const std::vector<mpq_class>& q) {
-  Json grid = Json::array();
-  for (std::size_t s = 0; s < m.states; ++s) {
-    Json row = Json::array();
-    for (std::size_t a = 0; a < m.actions; ++a) row.push_back(rational_json(q[s * m.actions + a]));
     grid.push_back(row);
   }
   return grid;
@@ -114,32 +105,39 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
   };
   const std::size_t src = index_of(kSourceCorner), tgt = index_of(kTargetCorner);
 
-  // 2. Certify Q* of each distinct MDP.
+  // 2. Certify Q* of each distinct MDP, spread over the cores.
+  std::vector<double> solve_ms(solved.size());
+  parallel_for(solved.size(), default_workers(), [&](std::size_t j) {
+    auto t0 = clock::now();
+    solved[j].cert = certify_qstar(solved[j].mdp, options.mode);
+    solve_ms[j] = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+  });
   for (std::size_t j = 0; j < solved.size(); ++j) {
     Solved& s = solved[j];
-    auto t0 = clock::now();
-    s.cert = certify_qstar(s.mdp, options.mode);
     s.file = j == src ? "qstar-source.json" : j == tgt ? "qstar-target.json" : "qstar-" + file_token(s.corners[0].label()) + ".json";
-    if (progress) {
-      double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+    if (progress)
       *progress << "ttql-certify: Q* of " << s.corners[0].label() << " (" << s.mdp.states << "x" << s.mdp.actions
-                << ", " << s.cert.method << ") certified in " << static_cast<long>(ms) << " ms\n";
-    }
+                << ", " << s.cert.method << ") certified in " << static_cast<long>(solve_ms[j]) << " ms\n";
   }
 
-  // 3. Reference value iteration on the pair's own two MDPs.
+  // 3. Reference value iteration on the pair's own two MDPs, one per core.
   std::vector<Json> references(solved.size());
-  for (std::size_t j : {src, tgt}) {
-    if (!references[j].is_null()) continue;
+  std::vector<std::size_t> reference_targets = src == tgt ? std::vector<std::size_t>{src} : std::vector<std::size_t>{src, tgt};
+  std::vector<double> vi_ms(reference_targets.size());
+  parallel_for(reference_targets.size(), default_workers(), [&](std::size_t k) {
+    const std::size_t j = reference_targets[k];
     auto t0 = clock::now();
     references[j] = reference_check(solved[j], options, j == src ? "source" : "target");
-    if (progress)
-      *progress << "ttql-certify: MPFR value iteration agrees for " << (j == src ? "source" : "target") << " ("
-                << references[j]["iterations"] << " iterations, "
-                << static_cast<long>(std::chrono::duration<double, std::milli>(clock::now() - t0).count()) << " ms)\n";
-  }
+    vi_ms[k] = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+  });
+  if (progress)
+    for (std::size_t k = 0; k < reference_targets.size(); ++k)
+      *progress << "ttql-certify: MPFR value iteration agrees for " << (reference_targets[k] == src ? "source" : "target")
+                << " (" << references[reference_targets[k]]["iterations"] << " iterations, " << static_cast<long>(vi_ms[k])
+                << " ms)\n";
 
   std::vector<Instance> instances;
+  const PairDistances distances = measure_distances(pair);
   // 4. qstar: source, target, then the auxiliary MDPs that are neither.
   auto qstar_instance = [&](std::size_t j, const std::string& role) {
     const Solved& s = solved[j];
@@ -155,7 +153,7 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
     for (Corner c : s.corners) corners.push_back(c.label());
     Json witness{{"kind", s.cert.exact_witness() ? "exact" : "residual"}};
     if (!s.cert.exact_witness()) {
-      witness["q_hat"] = value_grid(s.mdp, s.cert.q_hat);
+      witness["q_hat"] = "midpoint of q";  // q = q_hat -+ radius, so q_hat is not repeated
       witness["residual_bound"] = rational_json(s.cert.residual_bound);
       witness["radius"] = rational_json(s.cert.radius);
     }
@@ -203,7 +201,7 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
       for (Side gpp : sides)
         for (Side rp : sides)
           for (Side rpp : sides) {
-            Prop1Bound b = prop1_rhs(pair, gp, gpp, rp, rpp, norm);
+            Prop1Bound b = prop1_rhs(pair, distances, gp, gpp, rp, rpp, norm);
             Instance in;
             in.theorem = "prop1";
             in.params = Json{{"gamma_p", side_name(gp)}, {"gamma_pp", side_name(gpp)}, {"r_p", side_name(rp)},
@@ -215,8 +213,8 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
             in.rhs = RatInterval::point(b.total);
             in.verdict = decide_less_equal(in.lhs, in.rhs);
             in.details = Json{
-                {"terms", Json{{"reward_distance", rational_json(reward_distance(pair.source, pair.target))},
-                               {"transition_distance", rational_json(transition_distance(pair.source, pair.target, norm))},
+                {"terms", Json{{"reward_distance", rational_json(distances.reward)},
+                               {"transition_distance", rational_json(distances.transition(norm))},
                                {"reward_term", rational_json(b.reward_term)},
                                {"transition_term", rational_json(b.transition_term)},
                                {"gamma_term", rational_json(b.gamma_term)}}},
@@ -234,7 +232,7 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
       Json steps = Json::array();
       for (Component c : order) {
         Corner next = flip(at, c);
-        mpq_class bound = step_bound(pair, at, c, norm);
+        mpq_class bound = step_bound(pair, distances, at, c, norm);
         total += bound;
         steps.push_back(Json{{"component", component_name(c)}, {"from", at.label()}, {"to", next.label()},
                              {"bound", rational_json(bound)}});
@@ -284,7 +282,7 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
         in.statement = std::string("||Q*(") + from.label() + ") - Q*(" + to.label() + ")||_inf <= the " +
                        component_name(c) + "-step bound cited from Csaji (2008)";
         in.lhs = dist;
-        in.rhs = RatInterval::point(step_bound(pair, from, c, norm));
+        in.rhs = RatInterval::point(step_bound(pair, distances, from, c, norm));
         in.verdict = decide_less_equal(in.lhs, in.rhs);
         in.details = Json{{"lhs_from", Json{{"from", cert_file(a)}, {"to", cert_file(b)}}},
                           {"argmax", {arg / pair.source.actions, arg % pair.source.actions}},

@@ -1,7 +1,6 @@
 #include "ttql/prop1.hpp"
 
 #include <algorithm>
-#include <map>
 
 #include "ttql/rational.hpp"
 
@@ -25,19 +24,31 @@ mpq_class reward_distance(const Mdp& a, const Mdp& b) {
 }
 
 mpq_class transition_distance(const Mdp& a, const Mdp& b, PNorm norm) {
-  mpq_class best = 0;
+  mpq_class best = 0, row, d;
+  auto accumulate = [&](const mpq_class& x) {
+    d = abs_q(x);
+    if (norm == PNorm::induced) row += d;
+    else if (d > row) row = d;
+  };
   for (std::size_t i = 0; i < a.pairs(); ++i) {
-    std::map<std::size_t, mpq_class> diff;
-    for (const auto& t : a.rows[i]) diff[t.next] += t.probability;
-    for (const auto& t : b.rows[i]) diff[t.next] -= t.probability;
-    mpq_class row = 0;
-    for (const auto& [s, d] : diff) {
-      if (norm == PNorm::induced) row += abs_q(d);
-      else row = std::max(row, abs_q(d));
+    // Rows are sorted by next state: merge them.
+    const auto &ra = a.rows[i], &rb = b.rows[i];
+    std::size_t j = 0, k = 0;
+    row = 0;
+    while (j < ra.size() || k < rb.size()) {
+      if (k == rb.size() || (j < ra.size() && ra[j].next < rb[k].next)) accumulate(ra[j++].probability);
+      else if (j == ra.size() || rb[k].next < ra[j].next) accumulate(rb[k++].probability);
+      else accumulate(ra[j++].probability - rb[k++].probability);
     }
-    best = std::max(best, row);
+    if (row > best) best = row;
   }
   return best;
+}
+
+PairDistances measure_distances(const MdpPair& pair) {
+  return PairDistances{reward_distance(pair.source, pair.target),
+                       transition_distance(pair.source, pair.target, PNorm::induced),
+                       transition_distance(pair.source, pair.target, PNorm::entrywise)};
 }
 
 namespace {
@@ -56,25 +67,23 @@ Mdp make_corner(const MdpPair& pair, Corner c) {
   return m;
 }
 
-Prop1Bound prop1_rhs(const MdpPair& pair, Side gamma_p, Side gamma_pp, Side r_p, Side r_pp, PNorm norm) {
+Prop1Bound prop1_rhs(const MdpPair& pair, const PairDistances& d, Side gamma_p, Side gamma_pp, Side r_p, Side r_pp, PNorm norm) {
   const mpq_class g1 = pair.source.gamma, g2 = pair.target.gamma;
   const mpq_class gp = side(pair, gamma_p).gamma, gpp = side(pair, gamma_pp).gamma;
   Prop1Bound b;
-  b.reward_term = reward_distance(pair.source, pair.target) / (1 - gp);
-  b.transition_term = gpp * reward_sup_norm(side(pair, r_p)) / ((1 - gpp) * (1 - gpp)) *
-                      transition_distance(pair.source, pair.target, norm);
+  b.reward_term = d.reward / (1 - gp);
+  b.transition_term = gpp * reward_sup_norm(side(pair, r_p)) / ((1 - gpp) * (1 - gpp)) * d.transition(norm);
   b.gamma_term = abs_q(g1 - g2) / ((1 - g1) * (1 - g2)) * reward_sup_norm(side(pair, r_pp));
   b.total = b.reward_term + b.transition_term + b.gamma_term;
   return b;
 }
 
-mpq_class step_bound(const MdpPair& pair, Corner from, Component changed, PNorm norm) {
+mpq_class step_bound(const MdpPair& pair, const PairDistances& d, Corner from, Component changed, PNorm norm) {
   const mpq_class g = side(pair, from.gamma).gamma;
   switch (changed) {
-    case Component::r: return reward_distance(pair.source, pair.target) / (1 - g);
+    case Component::r: return d.reward / (1 - g);
     case Component::P:
-      return g * reward_sup_norm(side(pair, from.r)) / ((1 - g) * (1 - g)) *
-             transition_distance(pair.source, pair.target, norm);
+      return g * reward_sup_norm(side(pair, from.r)) / ((1 - g) * (1 - g)) * d.transition(norm);
     case Component::gamma: {
       const mpq_class g1 = pair.source.gamma, g2 = pair.target.gamma;
       return abs_q(g1 - g2) / ((1 - g1) * (1 - g2)) * reward_sup_norm(side(pair, from.r));

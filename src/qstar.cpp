@@ -34,7 +34,7 @@ std::vector<std::size_t> greedy_policy(const Mdp& m, const std::vector<mpq_class
 
 }  // namespace
 
-QStarCertificate certify_qstar(const Mdp& m, SolveMode mode) {
+QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_witness_max_chars) {
   const bool exact = mode == SolveMode::exact || (mode == SolveMode::automatic && m.states <= kAutoExactMaxStates);
   if (exact && m.states > kExactMaxStates)
     throw std::invalid_argument("exact mode supports at most " + std::to_string(kExactMaxStates) +
@@ -48,7 +48,7 @@ QStarCertificate certify_qstar(const Mdp& m, SolveMode mode) {
     c.method = "exact";
     c.exact_evaluations = sol.evaluations;
     c.policy = sol.policy;
-    if (text_size(sol.q) <= kExactWitnessMaxChars) {
+    if (text_size(sol.q) <= exact_witness_max_chars) {
       c.q_hat = sol.q;
       c.residual_bound = 0;
     } else {

@@ -129,10 +129,15 @@ mpq_class abs_q(const mpq_class& x) { return x < 0 ? mpq_class(-x) : x; }
 
 mpq_class round_to_decimal(const mpq_class& x, int significant_digits, Rounding direction) {
   if (x == 0) return x;
-  // k = number of decimal digits before the point of |x|, possibly <= 0.
-  mpq_class a = abs_q(x);
+  // k with 10^(k-1) <= |x| < 10^k: start from the digit counts, then correct exactly.
+  const mpq_class a = abs_q(x);
   long k = static_cast<long>(mpz_sizeinbase(a.get_num().get_mpz_t(), 10)) -
            static_cast<long>(mpz_sizeinbase(a.get_den().get_mpz_t(), 10));
+  auto power = [](long e) {
+    return e >= 0 ? mpq_class(pow10(static_cast<unsigned long>(e))) : mpq_class(1, pow10(static_cast<unsigned long>(-e)));
+  };
+  while (a >= power(k)) ++k;
+  while (a < power(k - 1)) --k;
   long shift = significant_digits - k;  // scale x by 10^shift to get ~sig digits
   mpq_class scaled = x;
   if (shift >= 0)

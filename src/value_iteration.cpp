@@ -37,7 +37,7 @@ ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, cons
                                           int max_iterations) {
   const std::size_t n = m.pairs();
   MpfrVector p(m.nonzeros(), precision), r(n, precision), q(n, precision), q_next(n, precision),
-      v(m.states, precision), scratch(2, precision);
+      v(m.states, precision), scratch(3, precision);
   std::size_t k = 0;
   for (std::size_t i = 0; i < n; ++i) {
     mpfr_set_q(r[i], m.reward[i].get_mpq_t(), MPFR_RNDN);
@@ -45,6 +45,7 @@ ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, cons
   }
   mpfr_ptr gamma = scratch[0];
   mpfr_ptr acc = scratch[1];
+  mpfr_ptr product = scratch[2];
   mpfr_set_q(gamma, m.gamma.get_mpq_t(), MPFR_RNDN);
   const double g = m.gamma.get_d();
   const double target = max_width.get_d();
@@ -63,7 +64,10 @@ ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, cons
     k = 0;
     for (std::size_t i = 0; i < n; ++i) {
       mpfr_set_zero(acc, 1);
-      for (const auto& t : m.rows[i]) mpfr_fma(acc, p[k++], v[t.next], acc, MPFR_RNDN);
+      for (const auto& t : m.rows[i]) {
+        mpfr_mul(product, p[k++], v[t.next], MPFR_RNDN);  // mul + add beats mpfr_fma here
+        mpfr_add(acc, acc, product, MPFR_RNDN);
+      }
       mpfr_fma(q_next[i], gamma, acc, r[i], MPFR_RNDN);
       change = std::max(change, std::abs(mpfr_get_d(q_next[i], MPFR_RNDN) - mpfr_get_d(q[i], MPFR_RNDN)));
     }

@@ -1,1 +1,26 @@
-# tests added below
+find_package(Catch2 2.13 REQUIRED)
+
+add_executable(ttql-tests
+  test_main.cpp
+  test_rational.cpp
+  test_json_reader.cpp
+  test_mdp_parse.cpp
+  test_interval.cpp
+  test_rounding.cpp
+  test_solvers.cpp
+  test_prop1.cpp
+  test_cli.cpp
+)
+target_link_libraries(ttql-tests PRIVATE ttql_core Catch2::Catch2)
+target_compile_definitions(ttql-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+include(Catch)
+catch_discover_tests(ttql-tests)
+
+# The committed certificates must be exactly what the current code writes.
+add_test(NAME committed_certificates_regenerate
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_certs.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR} --check)
+
+# The generated example pairs must be what the seeded generator writes.
+add_test(NAME generated_examples_regenerate
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_examples.sh $<TARGET_FILE:ttql-gen-pair> ${PROJECT_SOURCE_DIR})

@@ -21,6 +21,13 @@ const char* pnorm_name(PNorm n);
 mpq_class reward_distance(const Mdp& a, const Mdp& b);  // ||r_a - r_b||_inf
 mpq_class transition_distance(const Mdp& a, const Mdp& b, PNorm norm);
 
+// The pair's component distances, computed once and shared by every bound below.
+struct PairDistances {
+  mpq_class reward, transition_induced, transition_entrywise;
+  const mpq_class& transition(PNorm n) const { return n == PNorm::induced ? transition_induced : transition_entrywise; }
+};
+PairDistances measure_distances(const MdpPair& pair);
+
 // Which MDP of the pair a component is taken from.
 enum class Side { source = 0, target = 1 };
 const char* side_name(Side s);
@@ -37,7 +44,7 @@ Mdp make_corner(const MdpPair& pair, Corner c);
 struct Prop1Bound {
   mpq_class reward_term, transition_term, gamma_term, total;
 };
-Prop1Bound prop1_rhs(const MdpPair& pair, Side gamma_p, Side gamma_pp, Side r_p, Side r_pp, PNorm norm);
+Prop1Bound prop1_rhs(const MdpPair& pair, const PairDistances& d, Side gamma_p, Side gamma_pp, Side r_p, Side r_pp, PNorm norm);
 
 enum class Component { r, P, gamma };
 const char* component_name(Component c);
@@ -47,7 +54,7 @@ const char* component_name(Component c);
 //   r:     ||r1 - r2|| / (1 - gamma)
 //   P:     gamma ||r|| / (1 - gamma)^2 * ||P1 - P2||   (norm as given)
 //   gamma: |gamma1 - gamma2| / ((1 - gamma1)(1 - gamma2)) * ||r||
-mpq_class step_bound(const MdpPair& pair, Corner from, Component changed, PNorm norm);
+mpq_class step_bound(const MdpPair& pair, const PairDistances& d, Corner from, Component changed, PNorm norm);
 
 // Flips one component of a corner from source to target.
 Corner flip(Corner c, Component changed);

@@ -37,6 +37,7 @@ struct QStarCertificate {
 // double policy iteration proposes a policy, solve_exact verifies optimality exactly.
 // Enclosure mode: q_hat = the double solution, residual_bound from one outward-rounded
 // backup. Postcondition: Q*(s,a) lies in q[s*A+a] for every (s,a).
-QStarCertificate certify_qstar(const Mdp& m, SolveMode mode);
+// `exact_witness_max_chars` bounds the text of an exact witness (tests lower it).
+QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_witness_max_chars = kExactWitnessMaxChars);
 
 }  // namespace ttql

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The main job on a bundled example: certify the hand-checkable pair and print its verdicts.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh >/dev/null
+rc=0
+build/ttql-certify examples/hand-pair.json --out build/example-certs/hand-pair || rc=$?
+exit $rc

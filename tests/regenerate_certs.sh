@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Regenerates the certificates of every bundled example (examples/*.json) and, with
+# --check, fails on any byte of difference from the committed certs/<name>/.
+# Usage: regenerate_certs.sh TTQL_CERTIFY SOURCE_DIR [--check]
+set -euo pipefail
+tool=$1 src=$2 mode=${3:-write}
+status=0
+for pair in "$src"/examples/*.json; do
+  name=$(basename "$pair" .json)
+  if [[ $mode == --check ]]; then
+    out=$(mktemp -d)
+    rc=0
+    "$tool" "$pair" --out "$out/$name" -q >/dev/null || rc=$?
+    if ((rc != 0 && rc != 3)); then echo "FAIL: $name: ttql-certify exited $rc"; status=1; continue; fi
+    if ! diff -r -q "$src/certs/$name" "$out/$name"; then
+      echo "FAIL: certs/$name differs from what the code writes now (run: bash tests/regenerate_certs.sh build/ttql-certify . )"
+      status=1
+    else
+      echo "ok: certs/$name reproduced byte for byte"
+    fi
+    rm -rf "$out"
+  else
+    rc=0
+    "$tool" "$pair" --out "$src/certs/$name" -q >/dev/null || rc=$?
+    if ((rc != 0 && rc != 3)); then echo "FAIL: $name: exit $rc"; status=1; fi
+  fi
+done
+exit $status

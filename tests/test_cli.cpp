@@ -1,0 +1,198 @@
+// The command line end to end: bad input leaves nothing behind, results match hand oracles.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <gmpxx.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ttql/cli.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kExamples = std::string(TTQL_SOURCE_DIR) + "/examples/";
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+Run run(std::vector<std::string> args) {
+  args.insert(args.begin(), "ttql-certify");
+  std::vector<const char*> argv;
+  for (auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  int code = ttql::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("ttql-cli-test-" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+const std::string kValid = R"({"source": {"gamma": 0.5, "reward": [[1]], "transition": [[[1]]]},
+                               "target": {"gamma": 0.5, "reward": [[0]], "transition": [[[1]]]}})";
+
+// Runs on bad `text`: exit 2, the pointer in the message, and the output untouched.
+void rejects(const std::string& text, const std::string& message_part, const std::string& label) {
+  fs::path dir = fresh_dir("reject-" + label);
+  write(dir / "in.json", text);
+  fs::create_directories(dir / "out");
+  write(dir / "out" / "sentinel", "keep");
+  Run r = run({(dir / "in.json").string(), "--out", (dir / "out").string(), "-q"});
+  INFO(r.err);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains(message_part));
+  CHECK(r.out.empty());
+  std::size_t entries = 0;
+  for (auto& e : fs::directory_iterator(dir)) (void)e, ++entries;
+  CHECK(entries == 2);  // in.json and out/, no temporary left behind
+  CHECK(slurp(dir / "out" / "sentinel") == "keep");
+  CHECK(std::distance(fs::directory_iterator(dir / "out"), fs::directory_iterator()) == 1);
+}
+
+}  // namespace
+
+TEST_CASE("help explains the tool and its exit codes") {
+  Run r = run({"--help"});
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("Exit codes"));
+  CHECK_THAT(r.out, Catch::Contains("--mode"));
+}
+
+TEST_CASE("usage errors exit 2") {
+  CHECK(run({}).code == 2);
+  CHECK(run({"x.json", "--mode", "fast"}).code == 2);
+  CHECK(run({"x.json", "--vi-width", "0"}).code == 2);
+}
+
+TEST_CASE("bad input exits 2 with the place and the reason and writes nothing") {
+  rejects(R"({"source": {"gamma": 0.5, "reward": [[1]], "transition": [[[1]]]}, "target": )", "malformed JSON", "truncated");
+  rejects(kValid + "garbage", "malformed JSON", "trailing");
+  rejects(R"({"source": {"gamma": 0.5, "reward": [[1]], "transition": [[[0.9]]]},
+              "target": {"gamma": 0.5, "reward": [[0]], "transition": [[[1]]]}})",
+          "/source/transition/0/0: probabilities sum to 9/10", "sum");
+  rejects(R"({"source": {"gamma": 1, "reward": [[1]], "transition": [[[1]]]},
+              "target": {"gamma": 0.5, "reward": [[0]], "transition": [[[1]]]}})",
+          "/source/gamma: gamma = 1 is outside [0, 1)", "gamma");
+  rejects(R"({"source": {"gamma": "NaN", "reward": [[1]], "transition": [[[1]]]},
+              "target": {"gamma": 0.5, "reward": [[0]], "transition": [[[1]]]}})",
+          "/source/gamma", "nan");
+  rejects(R"({"source": {"gamma": 0.5, "reward": [[1]], "transition": [[[1]]]},
+              "target": {"gamma": 0.5, "reward": [[0, 1]], "transition": [[[1]]]}})",
+          "/target/reward/0: expected 1 rewards", "shape");
+  rejects(R"({"source": {"gamma": 0.5, "gamma": 0.5, "reward": [[1]], "transition": [[[1]]]},
+              "target": {"gamma": 0.5, "reward": [[0]], "transition": [[[1]]]}})",
+          "/source/gamma: duplicate key", "duplicate");
+}
+
+TEST_CASE("huge and missing files are refused") {
+  fs::path dir = fresh_dir("huge");
+  write(dir / "big.json", std::string(2 << 20, ' ') + kValid);
+  Run r = run({(dir / "big.json").string(), "--max-input-mib", "1", "--out", (dir / "out").string()});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("more than the limit"));
+  CHECK_FALSE(fs::exists(dir / "out"));
+  Run m = run({(dir / "missing.json").string(), "--out", (dir / "out").string()});
+  CHECK(m.code == 2);
+  CHECK_THAT(m.err, Catch::Contains("cannot open"));
+}
+
+TEST_CASE("the hand pair gives the exact Delta 89/228 and is reproducible") {
+  fs::path dir = fresh_dir("hand");
+  Run r = run({kExamples + "hand-pair.json", "--out", (dir / "a").string(), "-q"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("69 instances: 69 hold, 0 violated, 0 undecided"));
+  json summary = json::parse(slurp(dir / "a" / "summary.json"));
+  CHECK(summary["format"] == "ttql-cert/1");
+  json delta = json::parse(slurp(dir / "a" / "delta.json"));
+  CHECK(delta["lhs"]["lo"] == "89/228");  // |131/76 - 4/3|, hand-computed
+  CHECK(delta["lhs"]["hi"] == "89/228");
+  json q = json::parse(slurp(dir / "a" / "qstar-target.json"));
+  CHECK(q["q"][1][1]["lo"] == "131/76");
+  CHECK(q["policy"] == json::array({0, 1}));
+  CHECK(q["witness"]["kind"] == "exact");
+  std::size_t prop1 = 0;
+  for (const auto& row : summary["instances"]) prop1 += row["theorem"] == "prop1";
+  CHECK(prop1 == 32);
+  // byte-for-byte reproducible
+  REQUIRE(run({kExamples + "hand-pair.json", "--out", (dir / "b").string(), "-q"}).code == 0);
+  for (auto& e : fs::directory_iterator(dir / "a")) CHECK(slurp(e.path()) == slurp(dir / "b" / e.path().filename()));
+  // --json prints the summary itself
+  Run j = run({kExamples + "hand-pair.json", "--out", (dir / "c").string(), "-q", "--json"});
+  CHECK(json::parse(j.out) == summary);
+}
+
+TEST_CASE("enclosure mode contains the exact values and leaves tight steps undecided with exit 3") {
+  fs::path dir = fresh_dir("enclose");
+  Run r = run({kExamples + "hand-pair.json", "--out", dir.string(), "--mode", "enclose", "-q"});
+  CHECK(r.code == 3);
+  json q = json::parse(slurp(dir / "qstar-source.json"));
+  CHECK(q["method"] == "enclose");
+  CHECK(q["witness"]["kind"] == "residual");
+  const mpq_class exact[2][2] = {{2, mpq_class(2, 3)}, {mpq_class(2, 3), mpq_class(4, 3)}};
+  for (int s = 0; s < 2; ++s)
+    for (int a = 0; a < 2; ++a) {
+      mpq_class lo(q["q"][s][a]["lo"].get<std::string>()), hi(q["q"][s][a]["hi"].get<std::string>());
+      lo.canonicalize();
+      hi.canonicalize();
+      CHECK(lo <= exact[s][a]);
+      CHECK(exact[s][a] <= hi);
+      CHECK(lo < hi);
+    }
+  // the r step from P1,r1,g1 is tight (0.2 = 0.2): not decidable from enclosures of width > 0
+  json step = json::parse(slurp(dir / "prop1.step-r-P1-r1-g1.json"));
+  CHECK(step["verdict"] == "undecided");
+}
+
+TEST_CASE("the entrywise reading of the P distance is refuted by a hand-built pair") {
+  // From state 0 the source moves uniformly to 4 rewarding absorbing states, the target
+  // to 4 non-rewarding ones: Delta = gamma/(1-gamma) = 1 while the entrywise bound is 2/4.
+  fs::path dir = fresh_dir("entrywise");
+  Run r = run({kExamples + "entrywise-counterexample.json", "--out", dir.string(), "-q"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  json delta = json::parse(slurp(dir / "delta.json"));
+  CHECK(delta["lhs"]["lo"] == "1");
+  json step = json::parse(slurp(dir / "prop1.step-P-P1-r1-g1-entrywise.json"));
+  CHECK(step["rhs"]["lo"] == "1/2");
+  CHECK(step["verdict"] == "violated");
+  CHECK(json::parse(slurp(dir / "prop1.step-P-P1-r1-g1-induced.json"))["verdict"] == "holds");
+  json summary = json::parse(slurp(dir / "summary.json"));
+  for (const auto& row : summary["instances"])
+    if (row["theorem"] == "prop1") CHECK(row["verdict"] == (row["params"]["norm"] == "entrywise" ? "violated" : "holds"));
+}
+
+TEST_CASE("Proposition 1 fails for some choices in Omega even under the induced norm") {
+  // One state, one action: Q1* = 0/(1-0) = 0 and Q2* = 1/(1-0.9) = 10, so Delta = 10.
+  // With gamma' = gamma_1 = 0 and r'' = r_1 = 0 the right-hand side is 1/(1-0) + 0 + 0 = 1.
+  fs::path dir = fresh_dir("omega");
+  Run r = run({kExamples + "omega-counterexample.json", "--out", dir.string(), "-q"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(json::parse(slurp(dir / "delta.json"))["lhs"]["lo"] == "10");
+  json bad = json::parse(slurp(dir / "prop1-g1-g1-r1-r1-induced.json"));
+  CHECK(bad["rhs"]["lo"] == "1");
+  CHECK(bad["verdict"] == "violated");
+  json good = json::parse(slurp(dir / "prop1-g2-g2-r2-r2-induced.json"));
+  CHECK(good["rhs"]["lo"] == "19");  // 1/(1-0.9) + 0 + 0.9/(1*0.1)*1
+  CHECK(good["verdict"] == "holds");
+  // The proof's chains, each step at its own corner, all hold.
+  json summary = json::parse(slurp(dir / "summary.json"));
+  for (const auto& row : summary["instances"])
+    if (row["theorem"] == "prop1.chain" || row["theorem"] == "prop1.step") CHECK(row["verdict"] == "holds");
+}

@@ -1,0 +1,101 @@
+// Q* solvers against exact oracles: hand-solved MDPs and the naive exact Bellman operator.
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "test_support.hpp"
+#include "ttql/double_solver.hpp"
+#include "ttql/exact_solver.hpp"
+#include "ttql/qstar.hpp"
+#include "ttql/value_iteration.hpp"
+
+using namespace ttql;
+using test::Q;
+
+namespace {
+Mdp hand_source() {  // solved by hand in docs/input-format.md: Q* = [[2, 2/3], [2/3, 4/3]]
+  return test::make_mdp(2, 2, Q("1/2"), {1, 0, 0, Q("1/2")},
+                        {{{0, 1}}, {{1, 1}}, {{1, 1}}, {{0, Q("1/2")}, {1, Q("1/2")}}});
+}
+Mdp hand_target() {  // Q* = [[9/4, 393/380], [393/380, 131/76]]
+  return test::make_mdp(2, 2, Q("3/5"), {Q("9/10"), 0, 0, Q("1/2")},
+                        {{{0, 1}}, {{1, 1}}, {{1, 1}}, {{0, Q("3/5")}, {1, Q("2/5")}}});
+}
+}  // namespace
+
+TEST_CASE("one state has Q*(a) = r(a) + gamma max r / (1 - gamma)") {
+  Mdp m = test::make_mdp(1, 3, Q("9/10"), {Q("1/3"), 1, Q("-2")}, {{{0, 1}}, {{0, 1}}, {{0, 1}}});
+  ExactSolution sol = solve_exact(m, {0});
+  const mpq_class v = mpq_class(1) / (1 - Q("9/10"));  // max r = 1
+  CHECK(sol.q[0] == Q("1/3") + Q("9/10") * v);
+  CHECK(sol.q[1] == v);
+  CHECK(sol.q[2] == Q("-2") + Q("9/10") * v);
+  CHECK(sol.policy == std::vector<std::size_t>{1});
+  CHECK(sol.evaluations == 2);  // one improvement from the bad start policy
+}
+
+TEST_CASE("the hand-solved pair has the hand-computed Q*") {
+  ExactSolution s = solve_exact(hand_source(), {1, 0});  // deliberately non-optimal start
+  CHECK(s.q == std::vector<mpq_class>{2, Q("2/3"), Q("2/3"), Q("4/3")});
+  CHECK(s.policy == std::vector<std::size_t>{0, 1});
+  ExactSolution t = solve_exact(hand_target(), {0, 0});
+  CHECK(t.q == std::vector<mpq_class>{Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")});
+}
+
+TEST_CASE("ties resolve to the smallest optimal action") {
+  Mdp m = test::make_mdp(1, 2, Q("1/2"), {1, 1}, {{{0, 1}}, {{0, 1}}});
+  CHECK(solve_exact(m, {1}).policy == std::vector<std::size_t>{0});
+}
+
+TEST_CASE("exact mode solves random MDPs so that T q = q exactly by an independent oracle") {
+  std::mt19937_64 rng(2024);
+  for (int trial = 0; trial < 60; ++trial) {
+    Mdp m = test::random_mdp(rng, 1 + rng() % 8, 1 + rng() % 4, trial % 2 == 0);
+    DoubleSolution d = policy_iteration_double(to_double_model(m));
+    ExactSolution e = solve_exact(m, d.policy);
+    REQUIRE(test::naive_bellman(m, e.q) == e.q);
+    // from the worst start too
+    REQUIRE(solve_exact(m, std::vector<std::size_t>(m.states, 0)).q == e.q);
+  }
+}
+
+TEST_CASE("every certification route encloses the exact Q*") {
+  std::mt19937_64 rng(99);
+  for (int trial = 0; trial < 40; ++trial) {
+    Mdp m = test::random_mdp(rng, 1 + rng() % 7, 1 + rng() % 3, true);
+    const std::vector<mpq_class> exact = solve_exact(m, std::vector<std::size_t>(m.states, 0)).q;
+    QStarCertificate enclose = certify_qstar(m, SolveMode::enclose);
+    QStarCertificate rounded = certify_qstar(m, SolveMode::exact, 0);  // forces the residual witness
+    QStarCertificate full = certify_qstar(m, SolveMode::exact);
+    ValueIterationResult vi = value_iteration_mpfr(m, 96, mpq_class(1, 1000000), 100000);
+    REQUIRE(vi.width_reached);
+    REQUIRE(full.exact_witness());
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+      REQUIRE(enclose.q[i].contains(exact[i]));
+      REQUIRE(rounded.q[i].contains(exact[i]));
+      REQUIRE(full.q[i].is_point());
+      REQUIRE(full.q[i].lo == exact[i]);
+      REQUIRE(vi.q[i].contains(exact[i]));
+      REQUIRE(vi.q[i].hi - vi.q[i].lo <= mpq_class(1, 1000000));
+    }
+    // the enclosure's radius is its residual bound over 1 - gamma, and is tight
+    REQUIRE(enclose.radius == enclose.residual_bound / (1 - m.gamma));
+    REQUIRE(enclose.radius < mpq_class(1, 1000000000));
+    REQUIRE(rounded.radius < mpq_class("1/100000000000000"));
+  }
+}
+
+TEST_CASE("MPFR value iteration that runs out of iterations is still rigorous") {
+  Mdp m = hand_target();
+  ValueIterationResult vi = value_iteration_mpfr(m, 64, mpq_class(1, 1000000000), 3);
+  CHECK_FALSE(vi.width_reached);
+  const std::vector<mpq_class> exact{Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")};
+  for (std::size_t i = 0; i < 4; ++i) CHECK(vi.q[i].contains(exact[i]));
+}
+
+TEST_CASE("gamma 0 makes Q* the reward") {
+  Mdp m = test::make_mdp(2, 1, 0, {Q("1/7"), Q("-3")}, {{{1, 1}}, {{0, 1}}});
+  QStarCertificate c = certify_qstar(m, SolveMode::enclose);
+  CHECK(c.q[0].contains(Q("1/7")));
+  CHECK(c.q[1].contains(Q("-3")));
+  CHECK(certify_qstar(m, SolveMode::exact).q[0].lo == Q("1/7"));
+}
