@@ -1,1 +1,113 @@
-int main() { return 0; }
+// Side-by-side timings of the Q* solvers on the two benchmark MDPs:
+// dense |S| = |A| = 50 (every row has 50 successors) and sparse |S| = 10^5, |A| = 4 with
+// 8 successors per row. Prints a Markdown table; docs/benchmarks.md records the results.
+// Usage: bench-solvers [--quick]   (--quick: sparse |S| = 10^4, for a smoke run)
+#include <chrono>
+#include <cstring>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <random>
+
+#include "ttql/double_solver.hpp"
+#include "ttql/exact_solver.hpp"
+#include "ttql/qstar.hpp"
+#include "ttql/value_iteration.hpp"
+
+using namespace ttql;
+
+namespace {
+
+// Random MDP with probabilities that are multiples of 1/1000 (decimal input, as users write).
+Mdp random_mdp(std::uint64_t seed, std::size_t S, std::size_t A, std::size_t successors, const mpq_class& gamma) {
+  std::mt19937_64 rng(seed);
+  Mdp m;
+  m.states = S;
+  m.actions = A;
+  m.gamma = gamma;
+  for (std::size_t i = 0; i < S * A; ++i) {
+    m.reward.emplace_back(static_cast<long>(rng() % 1001), 1000);
+    m.reward.back().canonicalize();
+    std::vector<std::size_t> next;
+    if (successors >= S) {
+      for (std::size_t s = 0; s < S; ++s) next.push_back(s);
+    } else {
+      while (next.size() < successors) {
+        std::size_t s = rng() % S;
+        if (std::find(next.begin(), next.end(), s) == next.end()) next.push_back(s);
+      }
+      std::sort(next.begin(), next.end());
+    }
+    std::vector<long> units(next.size(), 1);  // each successor gets >= 1/1000
+    for (long left = 1000 - static_cast<long>(next.size()); left > 0; --left) ++units[rng() % next.size()];
+    std::vector<Transition> row;
+    for (std::size_t k = 0; k < next.size(); ++k) {
+      mpq_class p(units[k], 1000);
+      p.canonicalize();
+      row.push_back(Transition{next[k], p});
+    }
+    m.rows.push_back(std::move(row));
+  }
+  return m;
+}
+
+std::string scientific(double x) {
+  std::ostringstream o;
+  o << std::scientific << std::setprecision(2) << x;
+  return o.str();
+}
+
+double seconds(const std::function<void()>& f, int repeats) {
+  double best = 1e300;
+  for (int r = 0; r < repeats; ++r) {
+    auto t0 = std::chrono::steady_clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+void row(const std::string& mdp, const std::string& method, double s, double baseline, const std::string& note) {
+  std::cout << "| " << mdp << " | " << method << " | " << s << " | " << (baseline > 0 ? s / baseline : 0) << " | "
+            << note << " |\n";
+}
+
+void bench(const std::string& label, const Mdp& m, bool exact, int repeats) {
+  std::cerr << "bench: " << label << "\n";
+  const DoubleModel prebuilt = to_double_model(m);
+  const double solve_only = seconds([&] { policy_iteration_double(prebuilt); }, repeats);
+  row(label, "double policy iteration, model prebuilt (solve only)", solve_only, 0, "no bound");
+  const double plain = seconds([&] { policy_iteration_double(to_double_model(m)); }, repeats);
+  row(label, "double policy iteration incl. reading the rationals (baseline)", plain, plain, "no bound");
+  const OutwardModel outward = to_outward_model(m);
+  DoubleSolution sol = policy_iteration_double(prebuilt);
+  std::vector<double> q(sol.q.data(), sol.q.data() + sol.q.size());
+  const double backup = seconds([&] { residual_upper_bound(outward, q); }, repeats);
+  row(label, "one outward-rounded backup alone", backup, plain, "the certification step");
+  if (exact) {
+    double e = seconds([&] { certify_qstar(m, SolveMode::exact); }, repeats);
+    row(label, "exact mode (double PI + Bareiss + exact check)", e, plain, "Q* exactly");
+  } else {
+    row(label, "exact mode", 0, 0, "not run: dense exact elimination is infeasible at this size");
+  }
+  QStarCertificate c;
+  double enc = seconds([&] { c = certify_qstar(m, SolveMode::enclose); }, repeats);
+  row(label, "enclosure mode (double PI + outward-rounded backup)", enc, plain,
+      "radius " + scientific(c.radius.get_d()));
+  ValueIterationResult vi;
+  double v = seconds([&] { vi = value_iteration_mpfr(m, 113, mpq_class(1, 1000000), 1000000); }, 1);
+  row(label, "MPFR value iteration, 113 bits, width 1e-6", v, plain, std::to_string(vi.iterations) + " iterations");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  std::cout << "| MDP | method | seconds | x double PI | note |\n|---|---|---|---|---|\n";
+  bench("dense 50x50, 50 successors, gamma 0.9", random_mdp(1, 50, 50, 50, mpq_class(9, 10)), true, 3);
+  const std::size_t S = quick ? 10000 : 100000;
+  bench("sparse " + std::to_string(S) + "x4, 8 successors, gamma 0.9", random_mdp(2, S, 4, 8, mpq_class(9, 10)), false,
+        quick ? 1 : 3);
+  return 0;
+}

@@ -36,11 +36,11 @@ std::string file_token(const std::string& label) {
   return out;
 }
 
-Json q_grid(const Mdp& m, const std::vector<RatInterval>& q) {
+Json q_grid(const Mdp& m, const QStarCertificate& c) {
   Json grid = Json::array();
   for (std::size_t s = 0; s < m.states; ++s) {
     Json row = Json::array();
-    for (std::size_t a = 0; a < m.actions; ++a) row.push_back(interval_json(q[s * m.actions + a]));
+    for (std::size_t a = 0; a < m.actions; ++a) row.push_back(interval_json(c.enclosure(s * m.actions + a)));
     grid.push_back(row);
   }
   return grid;
@@ -51,8 +51,8 @@ std::pair<RatInterval, std::size_t> sup_distance(const Solved& a, const Solved& 
   if (&a == &b) return {RatInterval::point(0), 0};  // the same MDP: exactly zero
   RatInterval d = RatInterval::point(0);
   std::size_t arg = 0;
-  for (std::size_t i = 0; i < a.cert.q.size(); ++i) {
-    RatInterval e = abs_difference(a.cert.q[i], b.cert.q[i]);
+  for (std::size_t i = 0; i < a.cert.size(); ++i) {
+    RatInterval e = abs_difference(a.cert.enclosure(i), b.cert.enclosure(i));
     if (e.hi > d.hi) arg = i;
     d = max_of(d, e);
   }
@@ -63,7 +63,7 @@ std::pair<RatInterval, std::size_t> sup_distance(const Solved& a, const Solved& 
 Json reference_check(const Solved& s, const CertifyOptions& o, const std::string& role) {
   ValueIterationResult vi = value_iteration_mpfr(s.mdp, o.vi_precision, o.vi_width, o.vi_max_iterations);
   for (std::size_t i = 0; i < vi.q.size(); ++i) {
-    const bool agrees = s.cert.exact_q ? vi.q[i].contains((*s.cert.exact_q)[i]) : vi.q[i].intersects(s.cert.q[i]);
+    const bool agrees = s.cert.exact_q ? vi.q[i].contains((*s.cert.exact_q)[i]) : vi.q[i].intersects(s.cert.enclosure(i));
     if (!agrees)
       throw ConsistencyError("MPFR value iteration disagrees with the certified Q* of the " + role + " at (s,a) = (" +
                              std::to_string(i / s.mdp.actions) + "," + std::to_string(i % s.mdp.actions) + ")");
@@ -153,7 +153,6 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
     for (Corner c : s.corners) corners.push_back(c.label());
     Json witness{{"kind", s.cert.exact_witness() ? "exact" : "residual"}};
     if (!s.cert.exact_witness()) {
-      witness["q_hat"] = "midpoint of q";  // q = q_hat -+ radius, so q_hat is not repeated
       witness["residual_bound"] = rational_json(s.cert.residual_bound);
       witness["radius"] = rational_json(s.cert.radius);
     }
@@ -164,7 +163,7 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
                       {"gamma", rational_json(s.mdp.gamma)},
                       {"method", s.cert.method},
                       {"policy", s.cert.policy},
-                      {"q", q_grid(s.mdp, s.cert.q)},
+                      {"q", q_grid(s.mdp, s.cert)},
                       {"witness", witness}};
     if (!references[j].is_null()) in.details["reference"] = references[j];
     in.file = role == "source" ? "qstar-source.json" : role == "target" ? "qstar-target.json" : s.file;
@@ -186,7 +185,8 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
     in.lhs = delta;
     in.rhs = delta;
     in.verdict = Verdict::holds;
-    in.details = Json{{"from", Json{{"source", cert_file(src)}, {"target", cert_file(tgt)}}},
+    in.details = Json{{"lhs_from", Json{{"source", cert_file(src)}, {"target", cert_file(tgt)}}},
+                      {"same_mdp", src == tgt},
                       {"argmax", {delta_arg / pair.source.actions, delta_arg % pair.source.actions}},
                       {"exact", delta.is_point()}};
     in.file = "delta.json";
@@ -285,6 +285,7 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
         in.rhs = RatInterval::point(step_bound(pair, distances, from, c, norm));
         in.verdict = decide_less_equal(in.lhs, in.rhs);
         in.details = Json{{"lhs_from", Json{{"from", cert_file(a)}, {"to", cert_file(b)}}},
+                          {"same_mdp", a == b},
                           {"argmax", {arg / pair.source.actions, arg % pair.source.actions}},
                           {"orders", orders}};
         in.file = std::string("prop1.step-") + component_name(c) + "-" + file_token(from.label()) +

@@ -1,6 +1,7 @@
 #include "ttql/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <filesystem>
 
 #include "ttql/atomic_output.hpp"
@@ -35,13 +36,13 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   app.footer(kFooter);
   std::string input, out_dir, mode = "auto", vi_width_text = "1/1000000";
   bool json = false, normalize = false, quiet = false;
-  unsigned precision = 128;
+  unsigned precision = 113;
   std::size_t max_mib = 256;
   app.add_option("PAIR.json", input, "the MDP pair to certify")->required();
   app.add_option("--out", out_dir, "output directory (default: certs/<name>/)");
   app.add_option("--mode", mode, "auto: exact for <= 100 states, else enclose; exact; enclose")
       ->check(CLI::IsMember({"auto", "exact", "enclose"}));
-  app.add_option("--precision", precision, "bits of the MPFR reference value iteration (default 128)")
+  app.add_option("--precision", precision, "bits of the MPFR reference value iteration (default 113, IEEE quad precision, on MPFR's two-limb fast path)")
       ->check(CLI::Range(32u, 100000u));
   app.add_option("--vi-width", vi_width_text,
                  "certified width at which the reference value iteration stops, an exact rational "
@@ -75,6 +76,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
 
   MdpPair pair;
   std::string sha;
+  const auto started = std::chrono::steady_clock::now();
+  auto elapsed_ms = [&] {
+    return static_cast<long>(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
+  };
   try {
     const std::string bytes = read_file_limited(input, max_mib << 20);
     sha = sha256_hex(bytes);
@@ -82,6 +87,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     po.normalize = normalize;
     po.default_name = std::filesystem::path(input).stem().string();
     pair = parse_mdp_pair(read_json_strict(bytes), po);
+    if (!quiet)
+      err << "ttql-certify: read " << pair.source.states << " states x " << pair.source.actions << " actions in "
+          << elapsed_ms() << " ms\n";
   } catch (const InputError& e) {
     err << "ttql-certify: " << input << ": " << e.what() << "\n";
     return kExitBadInput;
@@ -90,6 +98,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     PairResult result = certify_pair(pair, sha, options, quiet ? nullptr : &err);
     const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path("certs") / pair.name : std::filesystem::path(out_dir);
     write_directory_atomically(dir, result.files);
+    if (!quiet) err << "ttql-certify: wrote " << result.files.size() << " files; " << elapsed_ms() << " ms in all\n";
     if (json) out << dump_document(result.summary);
     else {
       print_table(out, result.instances);

@@ -5,23 +5,44 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ttql/rounding.hpp"
+
 namespace ttql {
 
 DoubleModel to_double_model(const Mdp& m) {
   DoubleModel d;
   d.states = m.states;
   d.actions = m.actions;
-  d.gamma = m.gamma.get_d();
+  d.gamma = to_double_nearest(m.gamma);
   d.reward.resize(static_cast<Eigen::Index>(m.pairs()));
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(m.nonzeros());
-  for (std::size_t i = 0; i < m.pairs(); ++i) {
-    d.reward[static_cast<Eigen::Index>(i)] = m.reward[i].get_d();
-    for (const auto& t : m.rows[i])
-      triplets.emplace_back(static_cast<int>(i), static_cast<int>(t.next), t.probability.get_d());
-  }
+  // Rows are sorted by next state, so the row-major matrix is filled in order.
   d.P.resize(static_cast<Eigen::Index>(m.pairs()), static_cast<Eigen::Index>(m.states));
-  d.P.setFromTriplets(triplets.begin(), triplets.end());
+  d.P.reserve(static_cast<Eigen::Index>(m.nonzeros()));
+  for (std::size_t i = 0; i < m.pairs(); ++i) {
+    d.reward[static_cast<Eigen::Index>(i)] = to_double_nearest(m.reward[i]);
+    d.P.startVec(static_cast<Eigen::Index>(i));
+    for (const auto& t : m.rows[i])
+      d.P.insertBack(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(t.next)) = to_double_nearest(t.probability);
+  }
+  d.P.finalize();
+  return d;
+}
+
+DoubleModel to_double_model(const OutwardModel& o) {
+  DoubleModel d;
+  d.states = o.states;
+  d.actions = o.actions;
+  d.gamma = o.gamma_hi;
+  d.reward = Eigen::Map<const Eigen::VectorXd>(o.reward_hi.data(), static_cast<Eigen::Index>(o.reward_hi.size()));
+  const std::size_t pairs = o.states * o.actions;
+  d.P.resize(static_cast<Eigen::Index>(pairs), static_cast<Eigen::Index>(o.states));
+  d.P.reserve(static_cast<Eigen::Index>(o.next.size()));
+  for (std::size_t i = 0; i < pairs; ++i) {
+    d.P.startVec(static_cast<Eigen::Index>(i));
+    for (std::size_t k = o.row_start[i]; k < o.row_start[i + 1]; ++k)
+      d.P.insertBack(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(o.next[k])) = o.p_hi[k];
+  }
+  d.P.finalize();
   return d;
 }
 

@@ -17,14 +17,8 @@ std::size_t text_size(const std::vector<mpq_class>& q) {
   return n;
 }
 
-void set_enclosure(QStarCertificate& c, const mpq_class& gamma) {
-  c.radius = c.residual_bound / (1 - gamma);
-  c.q.clear();
-  c.q.reserve(c.q_hat.size());
-  for (const auto& x : c.q_hat) c.q.push_back(RatInterval{x - c.radius, x + c.radius});
-}
-
-std::vector<std::size_t> greedy_policy(const Mdp& m, const std::vector<mpq_class>& q) {
+template <class Number>
+std::vector<std::size_t> greedy_policy(const Mdp& m, const std::vector<Number>& q) {
   std::vector<std::size_t> policy(m.states, 0);
   for (std::size_t s = 0; s < m.states; ++s)
     for (std::size_t a = 1; a < m.actions; ++a)
@@ -39,37 +33,38 @@ QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_w
   if (exact && m.states > kExactMaxStates)
     throw std::invalid_argument("exact mode supports at most " + std::to_string(kExactMaxStates) +
                                 " states; use --mode enclose");
-  const DoubleModel dm = to_double_model(m);
-  DoubleSolution proposal = policy_iteration_double(dm);
+  // Enclosure mode reads the rationals once, into the outward-rounded model, and derives
+  // the proposer's doubles from it.
+  std::optional<OutwardModel> outward;
+  if (!exact) outward = to_outward_model(m);
+  DoubleSolution proposal = policy_iteration_double(exact ? to_double_model(m) : to_double_model(*outward));
   QStarCertificate c;
   c.double_iterations = proposal.iterations;
   if (exact) {
     ExactSolution sol = solve_exact(m, proposal.policy);
     c.method = "exact";
     c.exact_evaluations = sol.evaluations;
-    c.policy = sol.policy;
     if (text_size(sol.q) <= exact_witness_max_chars) {
-      c.q_hat = sol.q;
+      c.q_hat_rational = sol.q;
       c.residual_bound = 0;
     } else {
       // Round Q* to 20 significant digits; its exact residual is ~1e-20 |Q*|.
-      c.q_hat.reserve(sol.q.size());
-      for (const auto& x : sol.q) c.q_hat.push_back(round_to_decimal(x, 20, Rounding::nearest));
-      const mpq_class residual = bellman_residual_exact(m, scale_rows(m), c.q_hat);
+      c.q_hat_rational.reserve(sol.q.size());
+      for (const auto& x : sol.q) c.q_hat_rational.push_back(round_to_decimal(x, 20, Rounding::nearest));
+      const mpq_class residual = bellman_residual_exact(m, scale_rows(m), c.q_hat_rational);
       c.residual_bound = residual == 0 ? mpq_class(0) : round_to_decimal(residual, 3, Rounding::up);
     }
+    c.policy = greedy_policy(m, c.q_hat_rational);
     c.exact_q = std::move(sol.q);
   } else {
     c.method = "enclose";
-    std::vector<double> q(proposal.q.data(), proposal.q.data() + proposal.q.size());
-    const double bound = residual_upper_bound(to_outward_model(m), q);
+    c.q_hat_dyadic.assign(proposal.q.data(), proposal.q.data() + proposal.q.size());
+    const double bound = residual_upper_bound(*outward, c.q_hat_dyadic);
     if (!std::isfinite(bound)) throw std::runtime_error("enclosure mode: the residual bound overflowed");
-    c.residual_bound = mpq_class(bound);
-    c.q_hat.reserve(q.size());
-    for (double x : q) c.q_hat.emplace_back(x);  // exact: a double is a dyadic rational
-    c.policy = greedy_policy(m, c.q_hat);
+    c.residual_bound = mpq_class(bound);  // exact: a double is a dyadic rational
+    c.policy = greedy_policy(m, c.q_hat_dyadic);
   }
-  set_enclosure(c, m.gamma);
+  c.radius = c.residual_bound / (1 - m.gamma);
   return c;
 }
 

@@ -12,25 +12,51 @@ OutwardModel to_outward_model(const Mdp& m) {
   OutwardModel o;
   o.states = m.states;
   o.actions = m.actions;
-  o.gamma_lo = to_double_down(m.gamma);
-  o.gamma_hi = to_double_up(m.gamma);
-  o.reward_lo.reserve(m.pairs());
-  o.reward_hi.reserve(m.pairs());
+  o.reward_lo.resize(m.pairs());
+  o.reward_hi.resize(m.pairs());
   o.row_start.reserve(m.pairs() + 1);
   o.next.reserve(m.nonzeros());
-  o.p_lo.reserve(m.nonzeros());
-  o.p_hi.reserve(m.nonzeros());
-  for (std::size_t i = 0; i < m.pairs(); ++i) {
-    o.reward_lo.push_back(to_double_down(m.reward[i]));
-    o.reward_hi.push_back(to_double_up(m.reward[i]));
-    o.row_start.push_back(o.next.size());
-    for (const auto& t : m.rows[i]) {
-      o.next.push_back(t.next);
-      o.p_lo.push_back(to_double_down(t.probability));
-      o.p_hi.push_back(to_double_up(t.probability));
+  o.p_lo.resize(m.nonzeros());
+  o.p_hi.resize(m.nonzeros());
+  std::vector<std::size_t> slow_rewards;                                    // left for the MPFR path
+  std::vector<std::pair<std::size_t, const mpq_class*>> slow_probabilities;  // (slot, value)
+  {
+    // One rounding-mode switch for the whole pass; entries whose numerator or denominator
+    // exceed 53 bits are converted afterwards by MPFR, outside this scope.
+    UpwardRoundingScope upward;
+    double n, d;
+    auto power_of_two = [](const mpz_class& z) {
+      return mpz_scan1(z.get_mpz_t(), 0) + 1 == mpz_sizeinbase(z.get_mpz_t(), 2);
+    };
+    for (std::size_t i = 0; i < m.pairs(); ++i) {
+      if (exact_double_parts(m.reward[i], n, d)) {
+        outward_from_parts(n, d, power_of_two(m.reward[i].get_den()), o.reward_lo[i], o.reward_hi[i]);
+      } else {
+        slow_rewards.push_back(i);
+      }
+      o.row_start.push_back(o.next.size());
+      for (const auto& t : m.rows[i]) {
+        const std::size_t k = o.next.size();
+        o.next.push_back(t.next);
+        if (exact_double_parts(t.probability, n, d)) {
+          outward_from_parts(n, d, power_of_two(t.probability.get_den()), o.p_lo[k], o.p_hi[k]);
+        } else {
+          slow_probabilities.emplace_back(k, &t.probability);
+        }
+      }
     }
   }
   o.row_start.push_back(o.next.size());
+  for (std::size_t i : slow_rewards) {
+    o.reward_lo[i] = to_double_down(m.reward[i]);
+    o.reward_hi[i] = to_double_up(m.reward[i]);
+  }
+  for (const auto& [k, x] : slow_probabilities) {
+    o.p_lo[k] = to_double_down(*x);
+    o.p_hi[k] = to_double_up(*x);
+  }
+  o.gamma_lo = to_double_down(m.gamma);
+  o.gamma_hi = to_double_up(m.gamma);
   return o;
 }
 

@@ -55,12 +55,18 @@ ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, cons
   ValueIterationResult result;
   int last_check = -1000;
   std::vector<mpq_class> q_hat(n);
+  std::vector<double> v_previous(m.states, 0.0);
   for (result.iterations = 1; result.iterations <= max_iterations; ++result.iterations) {
+    // The heuristic convergence test watches v = max_a q: ||Q_{k+1} - Q_k|| <= gamma ||v_k - v_{k-1}||.
+    double change = 0;
     for (std::size_t s = 0; s < m.states; ++s) {
       mpfr_set(v[s], q[s * m.actions], MPFR_RNDN);
       for (std::size_t a = 1; a < m.actions; ++a) mpfr_max(v[s], v[s], q[s * m.actions + a], MPFR_RNDN);
+      const double vs = mpfr_get_d(v[s], MPFR_RNDN);
+      change = std::max(change, std::abs(vs - v_previous[s]));
+      v_previous[s] = vs;
     }
-    double change = 0;
+    change *= g;
     k = 0;
     for (std::size_t i = 0; i < n; ++i) {
       mpfr_set_zero(acc, 1);
@@ -69,7 +75,6 @@ ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, cons
         mpfr_add(acc, acc, product, MPFR_RNDN);
       }
       mpfr_fma(q_next[i], gamma, acc, r[i], MPFR_RNDN);
-      change = std::max(change, std::abs(mpfr_get_d(q_next[i], MPFR_RNDN) - mpfr_get_d(q[i], MPFR_RNDN)));
     }
     q.swap(q_next);
     const bool looks_done = g * change <= 0.25 * target * (1 - g) || result.iterations == max_iterations;

@@ -51,3 +51,23 @@ TEST_CASE("the outward-rounded residual bounds the exact residual of a double Q"
     REQUIRE(bellman_residual_exact(m, scale_rows(m), q_exact) == exact);
   }
 }
+
+TEST_CASE("outward_from_parts gives adjacent bounds that bracket the rational") {
+  std::mt19937_64 rng(5);
+  UpwardRoundingScope up;
+  for (int i = 0; i < 20000; ++i) {
+    const long num = static_cast<long>(rng() % 2000001) - 1000000;
+    const long den = static_cast<long>(rng() % 1000000) + 1;
+    mpq_class x(num, den);
+    x.canonicalize();
+    if (x == 0) continue;
+    double n, d, lo, hi;
+    REQUIRE(exact_double_parts(x, n, d));
+    const bool pow2 = mpz_scan1(x.get_den_mpz_t(), 0) + 1 == mpz_sizeinbase(x.get_den_mpz_t(), 2);
+    outward_from_parts(n, d, pow2, lo, hi);
+    REQUIRE(mpq_class(lo) <= x);
+    REQUIRE(mpq_class(hi) >= x);
+    REQUIRE(lo == to_double_down(x));
+    REQUIRE(hi == to_double_up(x));
+  }
+}

@@ -70,10 +70,10 @@ TEST_CASE("every certification route encloses the exact Q*") {
     REQUIRE(vi.width_reached);
     REQUIRE(full.exact_witness());
     for (std::size_t i = 0; i < exact.size(); ++i) {
-      REQUIRE(enclose.q[i].contains(exact[i]));
-      REQUIRE(rounded.q[i].contains(exact[i]));
-      REQUIRE(full.q[i].is_point());
-      REQUIRE(full.q[i].lo == exact[i]);
+      REQUIRE(enclose.enclosure(i).contains(exact[i]));
+      REQUIRE(rounded.enclosure(i).contains(exact[i]));
+      REQUIRE(full.enclosure(i).is_point());
+      REQUIRE(full.enclosure(i).lo == exact[i]);
       REQUIRE(vi.q[i].contains(exact[i]));
       REQUIRE(vi.q[i].hi - vi.q[i].lo <= mpq_class(1, 1000000));
     }
@@ -95,7 +95,7 @@ TEST_CASE("MPFR value iteration that runs out of iterations is still rigorous") 
 TEST_CASE("gamma 0 makes Q* the reward") {
   Mdp m = test::make_mdp(2, 1, 0, {Q("1/7"), Q("-3")}, {{{1, 1}}, {{0, 1}}});
   QStarCertificate c = certify_qstar(m, SolveMode::enclose);
-  CHECK(c.q[0].contains(Q("1/7")));
-  CHECK(c.q[1].contains(Q("-3")));
-  CHECK(certify_qstar(m, SolveMode::exact).q[0].lo == Q("1/7"));
+  CHECK(c.enclosure(0).contains(Q("1/7")));
+  CHECK(c.enclosure(1).contains(Q("-3")));
+  CHECK(certify_qstar(m, SolveMode::exact).enclosure(0).lo == Q("1/7"));
 }

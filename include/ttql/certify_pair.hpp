@@ -17,7 +17,7 @@ namespace ttql {
 
 struct CertifyOptions {
   SolveMode mode = SolveMode::automatic;
-  unsigned vi_precision = 128;           // bits of the MPFR reference value iteration
+  unsigned vi_precision = 113;           // bits of the MPFR reference value iteration
   mpq_class vi_width{1, 1000000};        // its certified enclosure width target
   int vi_max_iterations = 1000000;
 };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ttql/mdp.hpp"
+#include "ttql/residual.hpp"
 
 namespace ttql {
 
@@ -17,6 +18,9 @@ struct DoubleModel {
   Eigen::SparseMatrix<double, Eigen::RowMajor> P;    // (S*A) x S
 };
 DoubleModel to_double_model(const Mdp& m);
+// The same from an outward-rounded model, taking the upper bounds: any values near the
+// exact data serve the proposer, and this avoids a second pass over the rationals.
+DoubleModel to_double_model(const OutwardModel& o);
 
 struct DoubleSolution {
   std::vector<std::size_t> policy;  // size S

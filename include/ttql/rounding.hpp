@@ -4,11 +4,35 @@
 #pragma once
 #include <gmpxx.h>
 
+#include <bit>
+#include <cstdint>
+
 namespace ttql {
 
 // Largest double <= x, and smallest double >= x (overflow gives -inf / +inf).
 double to_double_down(const mpq_class& x);
 double to_double_up(const mpq_class& x);
+// The double nearest to x (ties to even).
+double to_double_nearest(const mpq_class& x);
+
+// Sets num, den to x's numerator and denominator as exact doubles and returns true if both
+// are below 2^53 in magnitude; then num / den under a rounding mode is x rounded that way.
+bool exact_double_parts(const mpq_class& x, double& num, double& den);
+
+// The largest double below x. Precondition: x finite and nonzero, |x| above the
+// smallest normal number (so its neighbour is one unit in the last place away).
+inline double next_down(double x) {
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  return std::bit_cast<double>(x > 0 ? bits - 1 : bits + 1);
+}
+
+// Outward bounds lo <= x <= hi from exact parts (see exact_double_parts). Must run inside
+// an UpwardRoundingScope: hi = n/d rounded up; the quotient is exact iff the reduced
+// denominator is a power of two, and otherwise lo is hi's lower neighbour (|x| >= 2^-53).
+inline void outward_from_parts(double n, double d, bool den_is_power_of_two, double& lo, double& hi) {
+  hi = n / d;
+  lo = den_is_power_of_two ? hi : next_down(hi);
+}
 
 // While alive, the FPU rounds toward +inf; the previous mode is restored on exit.
 // The *_up helpers below are correct only inside such a scope; *_down ones are
