@@ -11,6 +11,8 @@ endif()
 # Directed rounding (src/rounding.cpp) is only honoured when the compiler may not
 # assume round-to-nearest and may not fuse a*b+c into one FMA (DESIGN.md, traps).
 add_compile_options(-frounding-math -ffp-contract=off -Wall -Wextra)
+# GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC PR 105329).
+add_compile_options(-Wno-restrict)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -52,6 +54,8 @@ target_link_libraries(ttql-gen-pair PRIVATE ttql_core)
 
 add_executable(bench-solvers bench/bench_solvers.cpp)
 target_link_libraries(bench-solvers PRIVATE ttql_core)
+
+add_subdirectory(checker)
 
 enable_testing()
 add_subdirectory(tests)

@@ -24,3 +24,13 @@ add_test(NAME committed_certificates_regenerate
 # The generated example pairs must be what the seeded generator writes.
 add_test(NAME generated_examples_regenerate
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_examples.sh $<TARGET_FILE:ttql-gen-pair> ${PROJECT_SOURCE_DIR})
+
+# Every committed certificate verifies with the independent checker.
+add_test(NAME committed_certificates_check
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_certs.sh $<TARGET_FILE:ttql-check> ${PROJECT_SOURCE_DIR})
+
+# The checker includes nothing from the producer.
+add_test(NAME checker_is_independent
+  COMMAND bash -c "! grep -rnE '#include [<\"](ttql/|\\.\\./|.*src/)' ${PROJECT_SOURCE_DIR}/checker/src")
+
+target_compile_definitions(ttql-tests PRIVATE TTQL_CHECK_BINARY="$<TARGET_FILE:ttql-check>")

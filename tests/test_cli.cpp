@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <sys/wait.h>
 
 #include "ttql/cli.hpp"
 
@@ -27,6 +28,13 @@ Run run(std::vector<std::string> args) {
   std::ostringstream out, err;
   int code = ttql::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
   return {code, out.str(), err.str()};
+}
+
+// The producer's certificates are checked by the independent checker in the same run.
+int checker_exit(const fs::path& dir, const std::string& pair) {
+  const std::string cmd = std::string(TTQL_CHECK_BINARY) + " '" + dir.string() + "' --mdp '" + pair + "' > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 fs::path fresh_dir(const std::string& name) {
@@ -117,6 +125,7 @@ TEST_CASE("the hand pair gives the exact Delta 89/228 and is reproducible") {
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("69 instances: 69 hold, 0 violated, 0 undecided"));
+  CHECK(checker_exit(dir / "a", kExamples + "hand-pair.json") == 0);
   json summary = json::parse(slurp(dir / "a" / "summary.json"));
   CHECK(summary["format"] == "ttql-cert/1");
   json delta = json::parse(slurp(dir / "a" / "delta.json"));
@@ -141,6 +150,7 @@ TEST_CASE("enclosure mode contains the exact values and leaves tight steps undec
   fs::path dir = fresh_dir("enclose");
   Run r = run({kExamples + "hand-pair.json", "--out", dir.string(), "--mode", "enclose", "-q"});
   CHECK(r.code == 3);
+  CHECK(checker_exit(dir, kExamples + "hand-pair.json") == 0);
   json q = json::parse(slurp(dir / "qstar-source.json"));
   CHECK(q["method"] == "enclose");
   CHECK(q["witness"]["kind"] == "residual");
@@ -166,6 +176,7 @@ TEST_CASE("the entrywise reading of the P distance is refuted by a hand-built pa
   Run r = run({kExamples + "entrywise-counterexample.json", "--out", dir.string(), "-q"});
   INFO(r.err);
   REQUIRE(r.code == 0);
+  CHECK(checker_exit(dir, kExamples + "entrywise-counterexample.json") == 0);
   json delta = json::parse(slurp(dir / "delta.json"));
   CHECK(delta["lhs"]["lo"] == "1");
   json step = json::parse(slurp(dir / "prop1.step-P-P1-r1-g1-entrywise.json"));
@@ -184,6 +195,7 @@ TEST_CASE("Proposition 1 fails for some choices in Omega even under the induced 
   Run r = run({kExamples + "omega-counterexample.json", "--out", dir.string(), "-q"});
   INFO(r.err);
   REQUIRE(r.code == 0);
+  CHECK(checker_exit(dir, kExamples + "omega-counterexample.json") == 0);
   CHECK(json::parse(slurp(dir / "delta.json"))["lhs"]["lo"] == "10");
   json bad = json::parse(slurp(dir / "prop1-g1-g1-r1-r1-induced.json"));
   CHECK(bad["rhs"]["lo"] == "1");

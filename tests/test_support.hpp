@@ -11,7 +11,7 @@
 
 namespace ttql::test {
 
-inline mpq_class Q(const char* text) { return mpq_class(text); }  // "p/q" or integer
+inline mpq_class Q(const char* text) { return mpq_class(text, 10); }  // "p/q" or integer, base 10
 
 // rows[s*A+a] lists (next, probability) pairs; probabilities must sum to 1.
 inline Mdp make_mdp(std::size_t S, std::size_t A, mpq_class gamma, std::vector<mpq_class> reward,

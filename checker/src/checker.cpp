@@ -1,0 +1,207 @@
+#include "checker.hpp"
+
+#include <algorithm>
+
+namespace chk {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::size_t kMaxCertificateBytes = std::size_t{1} << 30;
+
+// Keys each theorem's certificate must have beyond the common ones.
+void check_layout(const Node& doc, const std::string& theorem) {
+  std::initializer_list<const char*> common = {"format", "tool", "input", "theorem", "params", "statement",
+                                                "lhs", "rhs", "verdict"};
+  std::vector<const char*> required(common), optional;
+  if (theorem == "qstar") {
+    required.insert(required.end(), {"mdp", "same_mdp_as", "states", "actions", "gamma", "method", "policy", "q", "witness"});
+    optional.push_back("reference");
+  } else if (theorem == "delta") {
+    required.insert(required.end(), {"lhs_from", "same_mdp", "argmax", "exact"});
+  } else if (theorem == "prop1") {
+    required.insert(required.end(), {"terms", "lhs_from"});
+  } else if (theorem == "prop1.chain") {
+    required.insert(required.end(), {"steps", "lhs_from"});
+  } else if (theorem == "prop1.step") {
+    required.insert(required.end(), {"lhs_from", "same_mdp", "argmax", "orders"});
+  } else {
+    reject("/theorem", "unknown theorem '" + theorem + "'");
+  }
+  for (const auto& [k, v] : doc.members)
+    if (std::find_if(required.begin(), required.end(), [&](const char* r) { return k == r; }) == required.end() &&
+        std::find_if(optional.begin(), optional.end(), [&](const char* o) { return k == o; }) == optional.end())
+      reject(child("", k), "unknown field");
+  for (const char* r : required)
+    if (!find(doc, r)) reject(child("", r), "missing field");
+}
+
+bool same_tree(const Node& x, const Node& y) {
+  if (x.kind != y.kind || x.text != y.text || x.items.size() != y.items.size() || x.members.size() != y.members.size())
+    return false;
+  for (std::size_t j = 0; j < x.items.size(); ++j)
+    if (!same_tree(x.items[j], y.items[j])) return false;
+  for (std::size_t j = 0; j < x.members.size(); ++j)
+    if (x.members[j].first != y.members[j].first || !same_tree(x.members[j].second, y.members[j].second)) return false;
+  return true;
+}
+
+}  // namespace
+
+const PairFile& Checker::pair(bool normalized) {
+  if (!mdp_path_) malformed("", "this certificate needs the MDP pair: pass --mdp PAIR.json");
+  auto it = pairs_.find(normalized);
+  if (it == pairs_.end()) it = pairs_.emplace(normalized, load_pair(*mdp_path_, normalized)).first;
+  return it->second;
+}
+
+const Checker::Loaded& Checker::verified(const fs::path& file) {
+  const std::string key = fs::weakly_canonical(file).string();
+  if (auto it = loaded_.find(key); it != loaded_.end()) return it->second;
+  if (auto r = results_.find(key); r != results_.end())
+    reject("", "depends on " + file.filename().string() + ", rejected: " + r->second.reason);
+  if (std::count(in_progress_.begin(), in_progress_.end(), key)) reject("", "certificates refer to each other in a cycle");
+  in_progress_.push_back(key);
+  struct Pop {
+    std::vector<std::string>& v;
+    ~Pop() { v.pop_back(); }
+  } pop{in_progress_};
+
+  Loaded l;
+  l.doc = parse_json(read_file(file.string(), kMaxCertificateBytes));
+  const Node& doc = l.doc;
+  if (doc.kind != Node::object) malformed("", "a certificate is a JSON object");
+  const Node* format = find(doc, "format");
+  if (!format || format->kind != Node::string || format->text != "ttql-cert/1")
+    malformed("/format", "unsupported certificate format (this checker reads ttql-cert/1)");
+  const std::string& theorem = str(at(doc, "", "theorem"), "/theorem");
+  check_layout(doc, theorem);
+  const std::string& tool = str(at(doc, "", "tool"), "/tool");
+  if (tool.rfind("ttql-certify ", 0) != 0) reject("/tool", "expected 'ttql-certify VERSION'");
+  str(at(doc, "", "statement"), "/statement");
+  const Node& input = at(doc, "", "input");
+  expect_keys(input, "/input", {"sha256", "name", "normalized"});
+  const PairFile& p = pair(boolean(at(input, "/input", "normalized"), "/input/normalized"));
+  if (str(at(input, "/input", "sha256"), "/input/sha256") != p.sha256)
+    reject("/input/sha256", "not the SHA-256 of the MDP file given (" + p.sha256 + ")");
+  if (str(at(input, "/input", "name"), "/input/name") != p.name) reject("/input/name", "not the pair's name");
+  l.lhs = check_sides_and_verdict(doc);
+
+  const fs::path dir = file.parent_path();
+  Context ctx{p,
+              [&](const std::string& name, const std::string& ptr) -> const QStar& {
+                const Loaded& dep = dependency(dir, name, ptr);
+                if (!dep.qstar) reject(ptr, name + " is not a qstar certificate");
+                return *dep.qstar;
+              },
+              [&](const std::string& ptr) {
+                const Loaded& dep = dependency(dir, "delta.json", ptr);
+                if (str(at(dep.doc, "", "theorem"), "/theorem") != "delta") reject(ptr, "delta.json is not a delta certificate");
+                return *dep.lhs;
+              }};
+  if (theorem == "qstar") l.qstar = verify_qstar(doc, p);
+  else if (theorem == "delta") verify_delta(doc, ctx);
+  else if (theorem == "prop1") verify_prop1(doc, ctx);
+  else if (theorem == "prop1.chain") verify_chain(doc, ctx);
+  else verify_step(doc, ctx);
+  return loaded_.emplace(key, std::move(l)).first->second;
+}
+
+const Checker::Loaded& Checker::dependency(const fs::path& dir, const std::string& name, const std::string& ptr) {
+  if (name.empty() || name.find('/') != std::string::npos) reject(ptr, "must name a file in the same directory");
+  try {
+    return verified(dir / name);
+  } catch (const Failure& f) {
+    throw Failure{f.code, ptr, "depends on " + name + ", which fails: " + (f.pointer.empty() ? "" : f.pointer + ": ") + f.reason};
+  }
+}
+
+Result Checker::check(const fs::path& file) {
+  const std::string key = fs::weakly_canonical(file).string();
+  if (auto r = results_.find(key); r != results_.end()) return r->second;
+  Result result;  // starts as "not verified"
+  try {
+    verified(file);
+    result.verified = true;  // the one place where a certificate becomes verified
+    result.code = 0;
+  } catch (const Failure& f) {
+    result = Result{false, f.code, f.pointer, f.reason};
+  } catch (const std::exception& e) {
+    result = Result{false, 2, "", std::string("unreadable: ") + e.what()};
+  }
+  if (!result.verified) results_[key] = result;
+  return result;
+}
+
+void Checker::verify_summary(const fs::path& dir) {
+  const Node doc = parse_json(read_file((dir / "summary.json").string(), kMaxCertificateBytes));
+  if (doc.kind != Node::object) malformed("", "summary.json is a JSON object");
+  const Node* format = find(doc, "format");
+  if (!format || format->kind != Node::string || format->text != "ttql-cert/1") malformed("/format", "unsupported format");
+  expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances"});
+  const Node& input = at(doc, "", "input");
+  expect_keys(input, "/input", {"sha256", "name", "normalized"});
+  const PairFile& p = pair(boolean(at(input, "/input", "normalized"), "/input/normalized"));
+  if (str(at(input, "/input", "sha256"), "/input/sha256") != p.sha256) reject("/input/sha256", "not this MDP file's hash");
+  const Node& as = at(doc, "", "assumptions");
+  expect_keys(as, "/assumptions", {"rewards_in_unit_interval", "affects", "unaffected"});
+  const Node& unit = at(as, "/assumptions", "rewards_in_unit_interval");
+  expect_keys(unit, "/assumptions/rewards_in_unit_interval", {"source", "target"});
+  auto in_unit = [](const Mdp& m) { return std::all_of(m.r.begin(), m.r.end(), [](auto& x) { return x >= 0 && x <= 1; }); };
+  if (boolean(at(unit, "", "source"), "/assumptions/rewards_in_unit_interval/source") != in_unit(p.source) ||
+      boolean(at(unit, "", "target"), "/assumptions/rewards_in_unit_interval/target") != in_unit(p.target))
+    reject("/assumptions/rewards_in_unit_interval", "wrong");
+  const Node& rows = at(doc, "", "instances");
+  if (rows.kind != Node::array) reject("/instances", "expected an array");
+  std::vector<std::string> listed;
+  std::map<std::string, int> counts{{"holds", 0}, {"violated", 0}, {"undecided", 0}};
+  for (std::size_t i = 0; i < rows.items.size(); ++i) {
+    const std::string rp = child("/instances", i);
+    const Node& row = rows.items[i];
+    expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"});
+    const std::string& file = str(at(row, rp, "file"), child(rp, "file"));
+    if (file.find('/') != std::string::npos || file == "summary.json") reject(child(rp, "file"), "not a certificate file name");
+    listed.push_back(file);
+    const Node cert = parse_json(read_file((dir / file).string(), kMaxCertificateBytes));
+    for (const char* k : {"theorem", "params", "verdict", "lhs", "rhs"})
+      if (!find(cert, k) || !same_tree(at(row, rp, k), *find(cert, k))) reject(child(rp, k), "differs from " + file);
+    const std::string& v = str(at(row, rp, "verdict"), child(rp, "verdict"));
+    if (!counts.count(v)) reject(child(rp, "verdict"), "unknown verdict");
+    ++counts[v];
+  }
+  std::vector<std::string> present;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".json" && e.path().filename() != "summary.json") present.push_back(e.path().filename().string());
+  std::sort(present.begin(), present.end());
+  std::vector<std::string> sorted = listed;
+  std::sort(sorted.begin(), sorted.end());
+  if (sorted != present) reject("/instances", "does not list exactly the certificates in the directory");
+  const Node& c = at(doc, "", "counts");
+  expect_keys(c, "/counts", {"holds", "violated", "undecided"});
+  for (const auto& [k, n] : counts)
+    if (index(at(c, "/counts", k.c_str()), child("/counts", k), 1u << 30) != static_cast<std::size_t>(n))
+      reject(child("/counts", k), "wrong count");
+}
+
+std::vector<std::pair<std::string, Result>> Checker::check_directory(const fs::path& dir) {
+  std::vector<std::pair<std::string, Result>> out;
+  Result summary;
+  try {
+    verify_summary(dir);
+    summary.verified = true;
+    summary.code = 0;
+  } catch (const Failure& f) {
+    summary = Result{false, f.code, f.pointer, f.reason};
+  } catch (const std::exception& e) {
+    summary = Result{false, 2, "", std::string("unreadable: ") + e.what()};
+  }
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".json" && e.path().filename() != "summary.json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) out.emplace_back(f.string(), check(f));
+  out.emplace_back((dir / "summary.json").string(), summary);
+  return out;
+}
+
+}  // namespace chk

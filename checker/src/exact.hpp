@@ -1,0 +1,28 @@
+// Exact numbers of the MDP input (decimals and fractions) and exact Bellman arithmetic.
+#pragma once
+#include <gmpxx.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chk {
+
+// An input number's text ("0.1", "-2.5e-3", "1/3") as an exact rational; nullopt if it is
+// not one (NaN, Inf, 1/0, exponent beyond +-10000, anything else).
+std::optional<mpq_class> parse_number(const std::string& text);
+
+struct Mdp {
+  std::size_t S = 0, A = 0;
+  mpq_class gamma;
+  std::vector<mpq_class> r;                                      // S*A
+  std::vector<std::vector<std::pair<std::size_t, mpq_class>>> P;  // S*A rows, sorted, no zeros
+  bool operator==(const Mdp&) const = default;
+};
+
+// (T q)(s,a) = r(s,a) + gamma sum_s' P(s,a,s') max_a' q(s',a'), exactly.
+std::vector<mpq_class> bellman(const Mdp& m, const std::vector<mpq_class>& q);
+
+mpq_class abs_of(const mpq_class& x);
+
+}  // namespace chk
