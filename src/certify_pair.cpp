@@ -109,7 +109,7 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
   std::vector<double> solve_ms(solved.size());
   parallel_for(solved.size(), default_workers(), [&](std::size_t j) {
     auto t0 = clock::now();
-    solved[j].cert = certify_qstar(solved[j].mdp, options.mode);
+    solved[j].cert = certify_qstar(solved[j].mdp, options.mode, options.exact_witness_max_chars);
     solve_ms[j] = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
   });
   for (std::size_t j = 0; j < solved.size(); ++j) {

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <limits>
 #include <filesystem>
 
 #include "ttql/atomic_output.hpp"
@@ -34,7 +35,7 @@ constexpr const char* kFooter =
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{kDescription, "ttql-certify"};
   app.footer(kFooter);
-  std::string input, out_dir, mode = "auto", vi_width_text = "1/1000000";
+  std::string input, out_dir, mode = "auto", witness = "auto", vi_width_text = "1/1000000";
   bool json = false, normalize = false, quiet = false;
   unsigned precision = 113;
   std::size_t max_mib = 256;
@@ -42,6 +43,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   app.add_option("--out", out_dir, "output directory (default: certs/<name>/)");
   app.add_option("--mode", mode, "auto: exact for <= 100 states, else enclose; exact; enclose")
       ->check(CLI::IsMember({"auto", "exact", "enclose"}));
+  app.add_option("--witness", witness,
+                 "exact mode's witness: auto (exact Q* while its text is under 64 KiB, else rounded); "
+                 "exact; rounded (20-digit Q* with an exact residual bound: small certificates)")
+      ->check(CLI::IsMember({"auto", "exact", "rounded"}));
   app.add_option("--precision", precision, "bits of the MPFR reference value iteration (default 113, IEEE quad precision, on MPFR's two-limb fast path)")
       ->check(CLI::Range(32u, 100000u));
   app.add_option("--vi-width", vi_width_text,
@@ -66,6 +71,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   CertifyOptions options;
   options.mode = mode == "exact" ? SolveMode::exact : mode == "enclose" ? SolveMode::enclose : SolveMode::automatic;
   options.vi_precision = precision;
+  options.exact_witness_max_chars = witness == "exact"     ? std::numeric_limits<std::size_t>::max()
+                                    : witness == "rounded" ? 0
+                                                           : kExactWitnessMaxChars;
   std::string why;
   auto width = parse_rational(vi_width_text, why);
   if (!width || *width <= 0) {

@@ -34,3 +34,13 @@ add_test(NAME checker_is_independent
   COMMAND bash -c "! grep -rnE '#include [<\"](ttql/|\\.\\./|.*src/)' ${PROJECT_SOURCE_DIR}/checker/src")
 
 target_compile_definitions(ttql-tests PRIVATE TTQL_CHECK_BINARY="$<TARGET_FILE:ttql-check>")
+
+# The must-reject corpus: one certificate per rule of the spec.
+add_test(NAME checker_rejects_corpus
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_reject_corpus.sh $<TARGET_FILE:ttql-check> ${PROJECT_SOURCE_DIR})
+
+# At least 1000 seeded mutations of valid certificates, each rejected by the checker.
+add_executable(checker-mutation-tests test_checker_mutations.cpp)
+target_link_libraries(checker-mutation-tests PRIVATE ttql_check_core Catch2::Catch2)
+target_compile_definitions(checker-mutation-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME checker_rejects_mutations COMMAND checker-mutation-tests)
