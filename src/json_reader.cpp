@@ -111,9 +111,9 @@ class TreeBuilder {
     }
     JsonValue* parent = stack_.back().value;
     if (parent->kind == JsonValue::Kind::object) {
-      parent->members.emplace_back(pending_key_, std::move(v));
+      parent->members.push_back(JsonMember{pending_key_, std::move(v)});
       pending_key_.clear();
-      return &parent->members.back().second;
+      return &parent->members.back().value;
     }
     parent->items.push_back(std::move(v));
     return &parent->items.back();

@@ -44,3 +44,10 @@ add_executable(checker-mutation-tests test_checker_mutations.cpp)
 target_link_libraries(checker-mutation-tests PRIVATE ttql_check_core Catch2::Catch2)
 target_compile_definitions(checker-mutation-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME checker_rejects_mutations COMMAND checker-mutation-tests)
+
+# Optional: a bounded libFuzzer run of the checker (cmake -DTTQL_FUZZ=ON; ctest -L fuzz).
+option(TTQL_FUZZ "register the libFuzzer run of ttql-check (label fuzz; needs clang)" OFF)
+if(TTQL_FUZZ)
+  add_test(NAME checker_fuzz COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz-checker.sh 60)
+  set_tests_properties(checker_fuzz PROPERTIES LABELS fuzz TIMEOUT 900)
+endif()

@@ -28,10 +28,12 @@ void check_layout(const Node& doc, const std::string& theorem) {
   } else {
     reject("/theorem", "unknown theorem '" + theorem + "'");
   }
-  for (const auto& [k, v] : doc.members)
-    if (std::find_if(required.begin(), required.end(), [&](const char* r) { return k == r; }) == required.end() &&
-        std::find_if(optional.begin(), optional.end(), [&](const char* o) { return k == o; }) == optional.end())
+  for (const auto& member : doc.members) {
+    const std::string& k = member.key;  // not a structured binding: clang 14 cannot capture those
+    auto named = [&](const char* x) { return k == x; };
+    if (std::none_of(required.begin(), required.end(), named) && std::none_of(optional.begin(), optional.end(), named))
       reject(child("", k), "unknown field");
+  }
   for (const char* r : required)
     if (!find(doc, r)) reject(child("", r), "missing field");
 }
@@ -42,7 +44,7 @@ bool same_tree(const Node& x, const Node& y) {
   for (std::size_t j = 0; j < x.items.size(); ++j)
     if (!same_tree(x.items[j], y.items[j])) return false;
   for (std::size_t j = 0; j < x.members.size(); ++j)
-    if (x.members[j].first != y.members[j].first || !same_tree(x.members[j].second, y.members[j].second)) return false;
+    if (x.members[j].key != y.members[j].key || !same_tree(x.members[j].value, y.members[j].value)) return false;
   return true;
 }
 

@@ -60,8 +60,8 @@ class Builder {
     if (stack_.empty()) return &(root = std::move(n));
     Node* p = stack_.back().node;
     if (p->kind == Node::object) {
-      p->members.emplace_back(key_, std::move(n));
-      return &p->members.back().second;
+      p->members.push_back(Member{key_, std::move(n)});
+      return &p->members.back().value;
     }
     p->items.push_back(std::move(n));
     return &p->items.back();

@@ -20,11 +20,16 @@ struct Failure {
 [[noreturn]] void reject(const std::string& pointer, const std::string& reason);
 [[noreturn]] void malformed(const std::string& pointer, const std::string& reason);
 
+struct Member;
 struct Node {
   enum Kind { null, boolean, number, string, array, object } kind = null;
   std::string text;  // number text, string contents, "true"/"false"
-  std::vector<std::pair<std::string, Node>> members;
-  std::vector<Node> items;
+  std::vector<Member> members;  // objects, in document order
+  std::vector<Node> items;      // arrays
+};
+struct Member {  // not std::pair: pair<string, Node> may not be instantiated while Node is incomplete
+  std::string key;
+  Node value;
 };
 
 // Parses text; malformed() on bad JSON, trailing text, duplicate keys, depth > 64.

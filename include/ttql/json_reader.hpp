@@ -11,15 +11,21 @@
 
 namespace ttql {
 
+struct JsonMember;
 struct JsonValue {
   enum class Kind { null, boolean, number, string, array, object };
   Kind kind = Kind::null;
   std::string text;  // a number's source text, a string's contents, "true"/"false"
-  std::vector<std::pair<std::string, JsonValue>> members;  // objects, in document order
-  std::vector<JsonValue> items;                            // arrays
+  std::vector<JsonMember> members;  // objects, in document order
+  std::vector<JsonValue> items;     // arrays
 
   // The member named `key`, or nullptr. Precondition: kind == object.
   const JsonValue* find(std::string_view key) const;
+};
+// Not std::pair: pair<string, JsonValue> may not be instantiated while JsonValue is incomplete.
+struct JsonMember {
+  std::string key;
+  JsonValue value;
 };
 
 const char* kind_name(JsonValue::Kind kind);
