@@ -34,6 +34,10 @@ add_library(ttql_core STATIC
   src/value_iteration.cpp
   src/qstar.cpp
   src/prop1.cpp
+  src/real_interval.cpp
+  src/rates.cpp
+  src/rates_instances.cpp
+  src/rates_cli.cpp
   src/certificate.cpp
   src/sha256.cpp
   src/atomic_output.cpp
@@ -59,3 +63,6 @@ add_subdirectory(checker)
 
 enable_testing()
 add_subdirectory(tests)
+
+add_executable(bench-rates bench/bench_rates.cpp)
+target_link_libraries(bench-rates PRIVATE ttql_core)

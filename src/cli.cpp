@@ -9,6 +9,7 @@
 #include "ttql/certify_pair.hpp"
 #include "ttql/json_reader.hpp"
 #include "ttql/rational.hpp"
+#include "ttql/rates_cli.hpp"
 #include "ttql/report.hpp"
 #include "ttql/sha256.hpp"
 
@@ -23,7 +24,8 @@ constexpr const char* kDescription =
     "rationals or as rigorous enclosures, cross-checks them with MPFR value iteration, and\n"
     "decides every instance of qstar, delta, prop1, prop1.chain and prop1.step as holds,\n"
     "violated or undecided. One certificate per instance (docs/certificate-spec.md) and\n"
-    "summary.json are written to DIR, atomically.\n";
+    "summary.json are written to DIR, atomically.\n\n"
+    "The convergence-rate results: ttql-certify rates --help\n";
 constexpr const char* kFooter =
     "\nExit codes:\n"
     "  0  every instance decided (a violation is a finding, not an error)\n"
@@ -33,6 +35,7 @@ constexpr const char* kFooter =
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  if (argc > 1 && std::string(argv[1]) == "rates") return run_rates_cli(argc - 1, argv + 1, out, err);
   CLI::App app{kDescription, "ttql-certify"};
   app.footer(kFooter);
   std::string input, out_dir, mode = "auto", witness = "auto", vi_width_text = "1/1000000";

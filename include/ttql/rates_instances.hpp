@@ -1,0 +1,66 @@
+// Instances of Theorems 1-3, the harmonic-sum lemma and the Corollary's constants,
+// decided on concrete (gamma*beta, n), and their sweep certificates.
+#pragma once
+#include <gmpxx.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ttql/certificate.hpp"
+#include "ttql/rates.hpp"
+
+namespace ttql {
+
+struct RateRow {
+  std::uint64_t n = 0;
+  RatInterval lhs, rhs;
+  Verdict verdict = Verdict::undecided;
+  std::vector<std::pair<const char*, RatInterval>> terms;  // enclosures of the factors, for a checker
+};
+
+// One theorem, one printed form, one ratio (constant c or a sequence): rows for every n
+// in the formula's domain.
+struct RateSeries {
+  std::string theorem;  // thm3, thm2, thm1, corollary
+  std::string form;     // thm3: middle|final; thm2: printed|intermediate; thm1: rhs; corollary: constant
+  std::string ratio;    // gamma_beta as "P/Q", or "sequence"
+  std::string statement, definitions;
+  std::vector<RateRow> rows;
+  std::vector<std::uint64_t> outside_domain;  // n where the printed formula is undefined
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> lemma_pairs;  // lemma2: (a, b) of rows 2j, 2j+1
+};
+
+struct RatesOptions {
+  unsigned precision = 128;
+  mpq_class delta{1, 20};  // Theorem 1's confidence parameter
+  mpq_class e1{1};         // Theorem 1's E_1
+  std::uint64_t exact_lhs_max_n = 64;  // exact rational alpha_n, S_n up to this n
+};
+
+// Decides every theorem and form for the ratios and the (ascending) n grid.
+std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns,
+                                     const RatesOptions& options);
+
+// The harmonic-sum lemma for (a, b): two series rows, the hypothesis a < b and the
+// conclusion sum_{i=a}^{b} 1/i <= 1/a + ln b - ln a, decided separately.
+RateSeries decide_lemma2(const std::vector<std::pair<std::uint64_t, std::uint64_t>>& ab, unsigned precision);
+
+// Parses "1..100", "7", "logspace:a..b:k" (k values, geometric, rounded to integers)
+// and comma lists of these into an ascending, duplicate-free list of n >= 1.
+// Throws std::invalid_argument with a reason.
+std::vector<std::uint64_t> parse_n_range(const std::string& text);
+
+// Maximal runs of consecutive grid points with the same verdict.
+struct VerdictRun {
+  std::uint64_t first, last;
+  Verdict verdict;
+};
+std::vector<VerdictRun> merge_runs(const RateSeries& s);
+
+// The certificate document of a series, and its rows for summary.json (merged runs).
+Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::string& file);
+Json rate_summary_rows(const RateSeries& s, const std::string& file);
+
+}  // namespace ttql

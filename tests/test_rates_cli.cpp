@@ -1,0 +1,81 @@
+// `ttql-certify rates` end to end: bad input writes nothing, findings are reported.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ttql/cli.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+struct Run {
+  int code;
+  std::string out, err;
+};
+Run rates(std::vector<std::string> args) {
+  args.insert(args.begin(), {"ttql-certify", "rates", "-q"});
+  std::vector<const char*> argv;
+  for (auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = ttql::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+fs::path fresh(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("ttql-rates-test-" + name);
+  fs::remove_all(p);
+  return p;
+}
+}  // namespace
+
+TEST_CASE("rates: bad input exits 2 with a reason and writes nothing") {
+  const fs::path out = fresh("bad");
+  const fs::path beta = fs::temp_directory_path() / "ttql-rates-test-beta.json";
+  std::ofstream(beta) << R"({"gamma": 1, "beta": [0.5]})";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--gamma-beta", "-1/2"}, "rational >= 0"},
+      {{"--gamma-beta", "1/2", "--n", "0"}, "n must be >= 1"},
+      {{"--gamma-beta", "1/2", "--delta", "1"}, "--delta"},
+      {{"--gamma-beta", "1/2", "--n", "1..200000"}, "at most 100000"},
+      {{"--beta-file", beta.string()}, "/gamma"},
+      {{}, "give --gamma-beta"},
+  };
+  for (const auto& [args, message] : cases) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"--out", out.string()});
+    Run r = rates(a);
+    INFO(r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains(message));
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("rates: a small grid reports the printed bounds' violations and merges runs") {
+  const fs::path out = fresh("grid");
+  Run r = rates({"--gamma-beta", "1/2,9/10", "--n", "1..5,100", "--lemma2", "1:1,2:10", "--out", out.string()});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  json summary = json::parse(std::ifstream(out / "summary.json"));
+  bool middle_found = false;
+  for (const auto& v : summary["violations"])
+    if (v["theorem"] == "thm3" && v["form"] == "middle" && v["gamma_beta"] == "1/2") {
+      middle_found = true;
+      CHECK(v["smallest_violating_n"] == 1);
+      CHECK(v["violated_n"] == json::array({"1..2"}));
+    }
+  CHECK(middle_found);
+  bool merged = false;
+  for (const auto& row : summary["instances"])
+    if (row["theorem"] == "thm3" && row["params"]["form"] == "middle" && row["params"]["gamma_beta"] == "9/10")
+      merged = merged || row["params"]["n"] == "3..100";
+  CHECK(merged);
+  json cert = json::parse(std::ifstream(out / "thm2-printed-c1_2.json"));
+  CHECK(cert["outside_domain"] == json::array({1}));
+  CHECK(cert["rows"].size() == 5);  // n = 2..5 and 100
+  CHECK(cert["precision_bits"] == 128);
+  json lemma = json::parse(std::ifstream(out / "lemma2-hypothesis+conclusion.json"));
+  CHECK(lemma["rows"][0]["verdict"] == "violated");  // 1 < 1 is false
+}

@@ -1,0 +1,96 @@
+// Verdicts of the rates results at boundary cases, against hand computation.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "ttql/rates_instances.hpp"
+
+using namespace ttql;
+
+namespace {
+const RateSeries& find(const std::vector<RateSeries>& all, const std::string& theorem, const std::string& form) {
+  for (const auto& s : all)
+    if (s.theorem == theorem && s.form == form) return s;
+  throw std::logic_error("no series " + theorem + "/" + form);
+}
+Verdict at(const RateSeries& s, std::uint64_t n) {
+  for (const auto& r : s.rows)
+    if (r.n == n) return r.verdict;
+  throw std::logic_error("no row n = " + std::to_string(n));
+}
+}  // namespace
+
+TEST_CASE("n ranges parse and reject bad text") {
+  CHECK(parse_n_range("1..3,7,logspace:10..1000:3") == std::vector<std::uint64_t>{1, 2, 3, 7, 10, 100, 1000});
+  CHECK(parse_n_range("5,5,2") == std::vector<std::uint64_t>{2, 5});
+  for (const char* bad : {"0", "5..2", "x", "logspace:1..2", "1..", "", "-3"}) CHECK_THROWS_AS(parse_n_range(bad), std::invalid_argument);
+}
+
+TEST_CASE("c = 1/2: the printed Theorem 2 fails at n = 2, 3 and holds from 4") {
+  auto all = decide_rates(DiscountedRatios{mpq_class(1, 2), {}}, {1, 2, 3, 4, 50}, RatesOptions{});
+  const RateSeries& printed = find(all, "thm2", "printed");
+  CHECK(printed.outside_domain == std::vector<std::uint64_t>{1});  // (n-2)^(2c) at n = 1
+  CHECK(at(printed, 2) == Verdict::violated);  // bound 0 < S_2
+  CHECK(at(printed, 3) == Verdict::violated);  // e/9 (1 + ln 3) = 0.634 < S_3 = 0.675
+  CHECK(at(printed, 4) == Verdict::holds);
+  CHECK(at(printed, 50) == Verdict::holds);
+  const RateSeries& middle = find(all, "thm3", "middle");
+  CHECK(at(middle, 1) == Verdict::violated);  // alpha_1 = 1 > 0^c ...= 0
+  CHECK(at(middle, 2) == Verdict::violated);  // (1+c)/2 > (1+c)/2 e^((0.5 - ln 2) c)
+  CHECK(at(middle, 3) == Verdict::holds);
+  CHECK(at(find(all, "thm3", "final"), 1) == Verdict::holds);
+  CHECK(at(find(all, "thm2", "intermediate"), 3) == Verdict::violated);
+  CHECK(at(find(all, "thm2", "intermediate"), 4) == Verdict::holds);
+}
+
+TEST_CASE("c = 0: every bound is tight and holds exactly") {
+  auto all = decide_rates(DiscountedRatios{mpq_class(0), {}}, {1, 2, 3, 1000}, RatesOptions{});
+  for (const auto& s : all) {
+    if (s.theorem == "thm1") continue;
+    for (const auto& r : s.rows) {
+      INFO(s.theorem << " " << s.form << " n = " << r.n);
+      CHECK(r.verdict == Verdict::holds);
+      if (s.theorem != "corollary") CHECK(r.lhs.hi == r.rhs.lo);  // alpha_n = S_n = bound = 1/n
+    }
+  }
+}
+
+TEST_CASE("Theorem 1's right-hand side encloses alpha_n E_1 + sqrt(ln(1/delta) S_n / 2)") {
+  RatesOptions o;
+  o.e1 = mpq_class(3, 2);
+  o.delta = mpq_class(1, 10);
+  auto all = decide_rates(DiscountedRatios{mpq_class(0), {}}, {4}, o);
+  const RateRow& r = find(all, "thm1", "rhs").rows.at(0);
+  const double expected = 1.5 / 4 + std::sqrt(std::log(10.0) * 0.25 / 2);
+  CHECK(r.rhs.lo.get_d() <= expected + 1e-12);
+  CHECK(r.rhs.hi.get_d() >= expected - 1e-12);
+  CHECK(mpq_class(r.rhs.hi - r.rhs.lo) < mpq_class("1/100000000000000000000", 10));
+}
+
+TEST_CASE("explicit beta sequences give Theorem 1 only, within the sequence") {
+  DiscountedRatios seq{0, {mpq_class(1, 2), mpq_class(1, 4), mpq_class(1, 8)}};
+  auto all = decide_rates(seq, {1, 2, 3, 4}, RatesOptions{});
+  REQUIRE(all.size() == 1);
+  CHECK(all[0].rows.size() == 4);
+  CHECK_THROWS_AS(decide_rates(seq, {5}, RatesOptions{}), std::invalid_argument);
+}
+
+TEST_CASE("the harmonic-sum lemma: hypothesis and conclusion are decided separately") {
+  RateSeries s = decide_lemma2({{1, 1}, {2, 10}, {1, 1000000}}, 128);
+  REQUIRE(s.rows.size() == 6);
+  CHECK(s.rows[0].verdict == Verdict::violated);  // a < b fails for a = b = 1
+  CHECK(s.rows[1].verdict == Verdict::holds);     // 1 <= 1 + 0
+  CHECK(s.rows[2].verdict == Verdict::holds);
+  CHECK(s.rows[3].verdict == Verdict::holds);
+  CHECK(s.rows[5].verdict == Verdict::holds);  // Euler-Maclaurin route
+}
+
+TEST_CASE("consecutive n with one verdict merge into one run") {
+  auto all = decide_rates(DiscountedRatios{mpq_class(9, 10), {}}, {1, 2, 3, 4, 5}, RatesOptions{});
+  auto runs = merge_runs(find(all, "thm3", "middle"));
+  REQUIRE(runs.size() == 2);
+  CHECK(runs[0].first == 1);
+  CHECK(runs[0].last == 2);
+  CHECK(runs[0].verdict == Verdict::violated);
+  CHECK(runs[1].first == 3);
+  CHECK(runs[1].last == 5);
+}
