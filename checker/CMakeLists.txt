@@ -8,9 +8,10 @@ add_library(ttql_check_core STATIC
   src/verify_qstar.cpp
   src/verify_pair.cpp
   src/checker.cpp
+  src/verify_rates.cpp
 )
 target_include_directories(ttql_check_core PUBLIC src)
-target_link_libraries(ttql_check_core PUBLIC nlohmann_json::nlohmann_json PkgConfig::GMPXX OpenSSL::Crypto)
+target_link_libraries(ttql_check_core PUBLIC nlohmann_json::nlohmann_json PkgConfig::GMPXX OpenSSL::Crypto ${MPFR_LIB})
 
 add_executable(ttql-check src/main.cpp)
 target_link_libraries(ttql-check PRIVATE ttql_check_core)

@@ -1,9 +1,11 @@
 #include "ttql/certify_pair.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "ttql/parallel.hpp"
 #include "ttql/prop1.hpp"
+#include "ttql/rates_instances.hpp"
 #include "ttql/rational.hpp"
 #include "ttql/value_iteration.hpp"
 
@@ -294,7 +296,32 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
       }
     }
 
-  // 9. Documents.
+  // 9. The rates results for this pair: c = gamma_target * beta*.
+  std::vector<std::pair<RateSeries, std::string>> rate_series;  // with the beta* it came from
+  if (options.rates) {
+    std::vector<std::pair<mpq_class, std::string>> betas{{1, "1"}};
+    // MNE(Q_0 = 0) = max |Q2*|; beta* = Delta / MNE, rounded up (a larger beta* is a weaker hypothesis).
+    mpq_class mne_lo = 0;
+    for (std::size_t i = 0; i < solved[tgt].cert.size(); ++i) {
+      const RatInterval e = solved[tgt].cert.enclosure(i);
+      mne_lo = std::max(mne_lo, e.lo > 0 ? e.lo : e.hi < 0 ? mpq_class(-e.hi) : mpq_class(0));
+    }
+    if (mne_lo > 0) betas.emplace_back(round_to_decimal(delta.hi / mne_lo, 3, Rounding::up), "delta/mne(0)");
+    for (const auto& b : options.extra_betas) betas.emplace_back(b, "given");
+    const std::vector<std::uint64_t> ns = parse_n_range(options.rates_n);
+    RatesOptions ro;
+    ro.precision = options.rates_precision;
+    std::vector<mpq_class> seen;
+    for (const auto& [beta, origin] : betas) {
+      const mpq_class c = pair.target.gamma * beta;
+      if (std::find(seen.begin(), seen.end(), c) != seen.end()) continue;  // same c, same instances
+      seen.push_back(c);
+      for (auto& series : decide_rates(DiscountedRatios{c, {}}, ns, ro)) rate_series.emplace_back(std::move(series), origin);
+    }
+    if (progress) *progress << "ttql-certify: rates results decided for " << betas.size() << " values of beta*\n";
+  }
+
+  // 10. Documents.
   CertHeader header{sha256, pair.name, pair.normalized};
   const bool unit_rewards = rewards_in_unit_interval(pair.source) && rewards_in_unit_interval(pair.target);
   Json assumptions{{"rewards_in_unit_interval", Json{{"source", rewards_in_unit_interval(pair.source)},
@@ -305,7 +332,21 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
                    {"unaffected", Json::array({"qstar", "delta", "prop1", "prop1.chain", "prop1.step"})}};
   PairResult result;
   for (const auto& in : instances) result.files.emplace_back(in.file, dump_document(certificate_json(header, in)));
+  Json rate_rows = Json::array();
+  for (const auto& [series, origin] : rate_series) {
+    const std::string file = rate_file_name(series);
+    Json cert = rate_certificate_json(series, options.rates_precision, file, false);  // keep certs/ small
+    cert["params"]["beta_star"] = origin;
+    result.files.emplace_back(file, dump_document(cert));
+    for (auto row : rate_summary_rows(series, file)) {
+      row["params"]["beta_star"] = origin;
+      rate_rows.push_back(row);
+    }
+    result.rate_runs.push_back(merge_runs(series));
+    result.rate_labels.push_back(series.theorem + " " + series.form + " c=" + series.ratio + " (beta* " + origin + ")");
+  }
   result.summary = summary_json(header, instances, Json{{"assumptions", assumptions}});
+  result.summary["rates"] = rate_rows;
   result.files.emplace_back("summary.json", dump_document(result.summary));
   result.instances = std::move(instances);
   return result;

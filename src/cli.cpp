@@ -10,6 +10,7 @@
 #include "ttql/json_reader.hpp"
 #include "ttql/rational.hpp"
 #include "ttql/rates_cli.hpp"
+#include "ttql/rates_instances.hpp"
 #include "ttql/report.hpp"
 #include "ttql/sha256.hpp"
 
@@ -42,6 +43,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   bool json = false, normalize = false, quiet = false;
   unsigned precision = 113;
   std::size_t max_mib = 256;
+  std::string betas_text, rates_n = "1..100,1000,10000,100000,1000000";
+  bool no_rates = false;
   app.add_option("PAIR.json", input, "the MDP pair to certify")->required();
   app.add_option("--out", out_dir, "output directory (default: certs/<name>/)");
   app.add_option("--mode", mode, "auto: exact for <= 100 states, else enclose; exact; enclose")
@@ -55,6 +58,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   app.add_option("--vi-width", vi_width_text,
                  "certified width at which the reference value iteration stops, an exact rational "
                  "(default 1/1000000)");
+  app.add_option("--beta", betas_text, "extra beta* values (comma list of rationals) for the rates results");
+  app.add_option("--rates-n", rates_n, "n grid of the rates results (default 1..100 and powers of ten to 10^6)");
+  app.add_flag("--no-rates", no_rates, "skip the rates results (Theorems 1-3, Corollary)");
   app.add_flag("--normalize", normalize, "rescale each transition row exactly to sum 1 (recorded in certificates)");
   app.add_flag("--json", json, "print summary.json on stdout instead of the table");
   app.add_flag("-q,--quiet", quiet, "no progress lines on stderr");
@@ -84,6 +90,24 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     return kExitBadInput;
   }
   options.vi_width = *width;
+  options.rates = !no_rates;
+  options.rates_n = rates_n;
+  try {
+    parse_n_range(rates_n);
+    std::size_t start = 0;
+    while (!betas_text.empty() && start <= betas_text.size()) {
+      const std::size_t comma = std::min(betas_text.find(','), betas_text.size());
+      const std::string part = betas_text.substr(start, comma - start);
+      auto b = parse_rational(part, why);
+      if (!b || *b < 0) throw std::invalid_argument("--beta: '" + part + "' is not a rational >= 0");
+      options.extra_betas.push_back(*b);
+      if (comma == betas_text.size()) break;
+      betas_text = betas_text.substr(comma + 1);
+    }
+  } catch (const std::invalid_argument& e) {
+    err << "ttql-certify: " << e.what() << "\n";
+    return kExitBadInput;
+  }
 
   MdpPair pair;
   std::string sha;
@@ -113,10 +137,14 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (json) out << dump_document(result.summary);
     else {
       print_table(out, result.instances);
+      print_rate_runs(out, result.rate_labels, result.rate_runs);
       out << "certificates: " << dir.string() << "/\n";
     }
     for (const auto& in : result.instances)
       if (in.verdict == Verdict::undecided) return kExitUndecided;
+    for (const auto& runs : result.rate_runs)
+      for (const auto& run : runs)
+        if (run.verdict == Verdict::undecided) return kExitUndecided;
     return kExitDecided;
   } catch (const ConsistencyError& e) {
     err << "ttql-certify: INTERNAL INCONSISTENCY: " << e.what() << "\n";

@@ -61,13 +61,6 @@ DiscountedRatios read_beta_file(const std::string& path) {
   return d;
 }
 
-std::string token(const std::string& ratio) {
-  std::string t = ratio;
-  for (char& ch : t)
-    if (ch == '/') ch = '_';
-  return t;
-}
-
 }  // namespace
 
 int run_rates_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -167,7 +160,7 @@ int run_rates_cli(int argc, const char* const* argv, std::ostream& out, std::ost
   std::vector<std::pair<std::string, std::string>> files;
   bool undecided = false;
   for (const auto& s : all) {
-    const std::string file = s.theorem + "-" + token(s.form) + (s.ratio == "-" ? "" : "-c" + token(s.ratio)) + ".json";
+    const std::string file = rate_file_name(s);
     files.emplace_back(file, dump_document(rate_certificate_json(s, precision, file)));
     for (const auto& r : rate_summary_rows(s, file)) rows.push_back(r);
     Json violated = Json::array();

@@ -11,6 +11,8 @@ namespace {
 
 // Beyond this n the O(n) sweep is replaced by the O(1) closed forms (constant c only).
 constexpr std::uint64_t kSweepMaxN = 10000000;
+// Terms summed exactly before the tail bounds take over in the closed forms.
+constexpr std::uint64_t kClosedFormHead = 10000;
 // Printed endpoints: rounded outward to this many bits (still enclosures; ~24 digits).
 constexpr mpfr_prec_t kPrintedBits = 80;
 // Rows carry their factor enclosures ("terms") up to this many rows; larger sweeps carry
@@ -119,17 +121,28 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   RateSeries t2i = series("thm2", "intermediate", "S_n <= (n-2)^(2c) / n^2 * e^(2c) * sum_{t=1}^{n} t^(-2c)");
   RateSeries t1 = series("thm1", "rhs", "enclosure of alpha_n E_1 + sqrt(ln(1/delta) S_n / 2), E_1 = " +
                                             to_rational_string(o.e1) + ", delta = " + to_rational_string(o.delta));
+  t1.extra_params = Json{{"e1", to_rational_string(o.e1)}, {"delta", to_rational_string(o.delta)}};
+  if (!constant) {  // the sequence itself, so that a checker can recompute every row
+    Json cs = Json::array();
+    for (const auto& x : ratios.sequence) cs.push_back(to_rational_string(x));
+    t1.extra_params["c_sequence"] = cs;
+  }
   RateSeries cor = series("corollary", "constant",
                           c < mpq_class(1, 2)   ? "n S_n <= e^(2c)/(1-2c)   [from Theorem 2, c < 0.5]"
                           : c == mpq_class(1, 2) ? "n S_n / (1 + ln n) <= e   [from Theorem 2, c = 0.5]"
                                                  : "n^(2-2c) S_n <= e^(2c) 2c/(2c-1)   [from Theorem 2, 0.5 < c]");
 
+  // Dense low n: one O(max n) sweep. Sparse high n (constant 0 <= c <= 1): O(1)-ish closed
+  // forms per point (lnGamma; exact head of 10^4 terms plus a tail bound). Otherwise sweep.
+  const std::uint64_t sweep_limit = std::max<std::uint64_t>(1000, 10 * ns_all.size());
+  const bool closed_forms = constant && c <= 1;
   std::vector<std::uint64_t> swept, big;
   for (std::uint64_t n : ns_all) {
     if (n > ratios.max_n()) throw std::invalid_argument("n = " + std::to_string(n) + " needs more beta values than given");
-    (n <= kSweepMaxN ? swept : big).push_back(n);
+    if (n > kSweepMaxN && !closed_forms)
+      throw std::invalid_argument("n above 10^7 needs a constant 0 <= gamma*beta <= 1 (the O(1) tail bound)");
+    (n <= sweep_limit || !closed_forms ? swept : big).push_back(n);
   }
-  if (!big.empty() && !constant) throw std::invalid_argument("n above 10^7 needs a constant gamma*beta");
   const Real C1 = theorem3_constant(k, c);
   const Real cc = k.q(c);
   const Real log_inv_delta = log(k.q(1 / o.delta));
@@ -203,11 +216,9 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   sweep_rates(ratios, swept, o.precision, need_psum, [&](std::uint64_t n, const RateValues& v) {
     decide_n(n, v.alpha, v.s, v.power_sum);
   });
-  for (std::uint64_t n : big) {
-    if (c > 1) throw std::invalid_argument("n above 10^7 is supported for 0 <= gamma*beta <= 1 (the O(1) tail bound)");
-    decide_n(n, alpha_closed_form(n, c, o.precision), s_with_tail_bound(n, c, o.precision),
-             power_sum(n, 2 * c, o.precision));
-  }
+  for (std::uint64_t n : big)
+    decide_n(n, alpha_closed_form(n, c, o.precision), s_with_tail_bound(n, c, o.precision, kClosedFormHead),
+             power_sum(n, 2 * c, o.precision, kClosedFormHead));
   std::vector<RateSeries> out;
   if (constant) out = {t3m, t3f, t2p, t2i, cor, t1};
   else out = {t1};
@@ -249,24 +260,35 @@ std::vector<VerdictRun> merge_runs(const RateSeries& s) {
   return runs;
 }
 
-Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::string& file) {
+std::string rate_file_name(const RateSeries& s) {
+  auto token = [](std::string t) {
+    for (char& ch : t)
+      if (ch == '/') ch = '_';
+    return t;
+  };
+  return s.theorem + "-" + token(s.form) + (s.ratio == "-" ? "" : "-c" + token(s.ratio)) + ".json";
+}
+
+Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::string& file, bool with_terms) {
   Json rows = Json::array();
   for (const auto& r : s.rows) {
     Json j = s.theorem == "lemma2" ? lemma_key(s, r.n) : Json{{"n", r.n}};
     j["lhs"] = interval_json(r.lhs);
     j["rhs"] = interval_json(r.rhs);
     j["verdict"] = verdict_name(r.verdict);
-    if (s.theorem != "lemma2" && s.rows.size() <= kTermsMaxRows) {
+    if (s.theorem != "lemma2" && s.rows.size() <= kTermsMaxRows && with_terms) {
       Json terms = Json::object();
       for (const auto& [name, value] : r.terms) terms[name] = interval_json(value);
       j["terms"] = terms;
     }
     rows.push_back(j);
   }
+  Json params{{"gamma_beta", s.ratio}, {"form", s.form}};
+  for (const auto& [key, value] : s.extra_params.items()) params[key] = value;
   return Json{{"format", kCertFormat},
               {"tool", std::string("ttql-certify ") + TTQL_VERSION},
               {"theorem", s.theorem},
-              {"params", Json{{"gamma_beta", s.ratio}, {"form", s.form}}},
+              {"params", params},
               {"statement", s.statement},
               {"definitions", s.definitions},
               {"precision_bits", precision},

@@ -56,4 +56,16 @@ void print_table(std::ostream& out, const std::vector<Instance>& instances) {
       << " undecided\n";
 }
 
+void print_rate_runs(std::ostream& out, const std::vector<std::string>& labels,
+                     const std::vector<std::vector<VerdictRun>>& runs) {
+  if (labels.empty()) return;
+  out << "\nrates (gamma = the target's gamma; n runs by verdict):\n";
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    out << "  " << std::left << std::setw(44) << labels[i];
+    for (const auto& r : runs[i])
+      out << " " << verdict_name(r.verdict) << ":" << r.first << (r.first == r.last ? "" : ".." + std::to_string(r.last));
+    out << "\n";
+  }
+}
+
 }  // namespace ttql

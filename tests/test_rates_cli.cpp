@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <sys/wait.h>
 
 #include "ttql/cli.hpp"
 
@@ -58,6 +59,9 @@ TEST_CASE("rates: a small grid reports the printed bounds' violations and merges
   Run r = rates({"--gamma-beta", "1/2,9/10", "--n", "1..5,100", "--lemma2", "1:1,2:10", "--out", out.string()});
   INFO(r.err);
   REQUIRE(r.code == 0);
+  // the independent checker verifies what was written
+  const int status = std::system((std::string(TTQL_CHECK_BINARY) + " '" + out.string() + "' > /dev/null 2>&1").c_str());
+  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
   json summary = json::parse(std::ifstream(out / "summary.json"));
   bool middle_found = false;
   for (const auto& v : summary["violations"])

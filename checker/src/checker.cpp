@@ -48,6 +48,52 @@ bool same_tree(const Node& x, const Node& y) {
   return true;
 }
 
+// Summary rows of rates series: each names a verified certificate and a run of n (an integer
+// or "a..b") whose rows there all carry the row's verdict; every certificate row is covered.
+std::vector<std::string> check_rate_rows(const fs::path& dir, const Node& rows, const std::string& ptr) {
+  if (rows.kind != Node::array) reject(ptr, "expected an array");
+  std::map<std::string, std::vector<std::pair<std::uint64_t, std::string>>> covered;  // file -> (n, verdict)
+  for (std::size_t i = 0; i < rows.items.size(); ++i) {
+    const std::string rp = child(ptr, i);
+    const Node& row = rows.items[i];
+    expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"});
+    const std::string& file = str(at(row, rp, "file"), child(rp, "file"));
+    if (file.find('/') != std::string::npos || file == "summary.json") reject(child(rp, "file"), "not a certificate file name");
+    const Node& params = at(row, rp, "params");
+    std::uint64_t first = 0, last = 0;
+    if (const Node* n = find(params, "n")) {
+      if (n->kind == Node::string) {
+        const auto dots = n->text.find("..");
+        if (dots == std::string::npos) reject(child(rp, "params/n"), "expected a..b");
+        first = index(Node{Node::number, n->text.substr(0, dots), {}, {}}, child(rp, "params/n"), 1ull << 40);
+        last = index(Node{Node::number, n->text.substr(dots + 2), {}, {}}, child(rp, "params/n"), 1ull << 40);
+      } else {
+        first = last = index(*n, child(rp, "params/n"), 1ull << 40);
+      }
+    }
+    const std::string& verdict = str(at(row, rp, "verdict"), child(rp, "verdict"));
+    covered[file].emplace_back(first, verdict);
+    covered[file].emplace_back(last, verdict);
+  }
+  std::vector<std::string> files;
+  for (const auto& [file, runs] : covered) {
+    files.push_back(file);
+    const Node cert = parse_json(read_file((dir / file).string(), kMaxCertificateBytes));
+    const Node* crow = find(cert, "rows");
+    if (!crow || crow->kind != Node::array) reject(ptr, file + " has no rows");
+    for (const Node& r : crow->items) {
+      const Node* n = find(r, "n");
+      if (!n) continue;  // lemma2 rows are keyed by (a, b)
+      const std::uint64_t v = index(*n, ptr, 1ull << 40);
+      bool ok = false;
+      for (std::size_t k = 0; k + 1 < runs.size(); k += 2)
+        ok = ok || (runs[k].first <= v && v <= runs[k + 1].first && find(r, "verdict") && find(r, "verdict")->text == runs[k].second);
+      if (!ok) reject(ptr, file + ": row n = " + std::to_string(v) + " is not covered by a summary row with its verdict");
+    }
+  }
+  return files;
+}
+
 }  // namespace
 
 const PairFile& Checker::pair(bool normalized) {
@@ -77,6 +123,14 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
   if (!format || format->kind != Node::string || format->text != "ttql-cert/1")
     malformed("/format", "unsupported certificate format (this checker reads ttql-cert/1)");
   const std::string& theorem = str(at(doc, "", "theorem"), "/theorem");
+  if (is_rates_theorem(theorem)) {
+    expect_keys(doc, "", {"format", "tool", "theorem", "params", "statement", "definitions", "precision_bits",
+                          "outside_domain", "rows", "file"});
+    if (str(at(doc, "", "tool"), "/tool").rfind("ttql-certify ", 0) != 0) reject("/tool", "expected 'ttql-certify VERSION'");
+    if (str(at(doc, "", "file"), "/file") != file.filename().string()) reject("/file", "not this file's name");
+    verify_rates(doc, find(at(doc, "", "params"), "beta_star") ? &pair(false) : nullptr);
+    return loaded_.emplace(key, std::move(l)).first->second;
+  }
   check_layout(doc, theorem);
   const std::string& tool = str(at(doc, "", "tool"), "/tool");
   if (tool.rfind("ttql-certify ", 0) != 0) reject("/tool", "expected 'ttql-certify VERSION'");
@@ -140,7 +194,20 @@ void Checker::verify_summary(const fs::path& dir) {
   if (doc.kind != Node::object) malformed("", "summary.json is a JSON object");
   const Node* format = find(doc, "format");
   if (!format || format->kind != Node::string || format->text != "ttql-cert/1") malformed("/format", "unsupported format");
-  expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances"});
+  std::vector<std::string> rate_files;
+  if (!find(doc, "input")) {  // a summary of ttql-certify rates
+    expect_keys(doc, "", {"format", "tool", "precision_bits", "violations", "instances"});
+    rate_files = check_rate_rows(dir, at(doc, "", "instances"), "/instances");
+    std::sort(rate_files.begin(), rate_files.end());
+    std::vector<std::string> present;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().extension() == ".json" && e.path().filename() != "summary.json") present.push_back(e.path().filename().string());
+    std::sort(present.begin(), present.end());
+    if (rate_files != present) reject("/instances", "does not list exactly the certificates in the directory");
+    return;
+  }
+  expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances"}, {"rates"});
+  if (const Node* rates = find(doc, "rates")) rate_files = check_rate_rows(dir, *rates, "/rates");
   const Node& input = at(doc, "", "input");
   expect_keys(input, "/input", {"sha256", "name", "normalized"});
   const PairFile& p = pair(boolean(at(input, "/input", "normalized"), "/input/normalized"));
@@ -176,6 +243,7 @@ void Checker::verify_summary(const fs::path& dir) {
     if (e.path().extension() == ".json" && e.path().filename() != "summary.json") present.push_back(e.path().filename().string());
   std::sort(present.begin(), present.end());
   std::vector<std::string> sorted = listed;
+  sorted.insert(sorted.end(), rate_files.begin(), rate_files.end());
   std::sort(sorted.begin(), sorted.end());
   if (sorted != present) reject("/instances", "does not list exactly the certificates in the directory");
   const Node& c = at(doc, "", "counts");

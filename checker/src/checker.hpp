@@ -41,6 +41,9 @@ void verify_delta(const Node& doc, Context& ctx);
 void verify_prop1(const Node& doc, Context& ctx);
 void verify_chain(const Node& doc, Context& ctx);
 void verify_step(const Node& doc, Context& ctx);
+// Rates certificates; `pair` is needed only for those written by ttql-certify PAIR.json.
+void verify_rates(const Node& doc, const PairFile* pair);
+bool is_rates_theorem(const std::string& theorem);
 
 // Rule 5: verdict from lhs and rhs; returns lhs.
 Interval check_sides_and_verdict(const Node& doc);

@@ -12,6 +12,7 @@
 #include "ttql/certificate.hpp"
 #include "ttql/mdp.hpp"
 #include "ttql/qstar.hpp"
+#include "ttql/rates_instances.hpp"
 
 namespace ttql {
 
@@ -23,6 +24,12 @@ struct CertifyOptions {
   // Exact mode's witness: the exact Q* up to this many characters of text, else its
   // 20-digit rounding with an exact residual bound (0: always rounded).
   std::size_t exact_witness_max_chars = kExactWitnessMaxChars;
+  // The rates results (Theorems 1-3, Corollary) with gamma = the target's gamma and
+  // beta* in {1, Delta / MNE(Q_0 = 0)} plus these, on the grid `rates_n`.
+  bool rates = true;
+  std::vector<mpq_class> extra_betas;
+  std::string rates_n = "1..100,1000,10000,100000,1000000";
+  unsigned rates_precision = 128;
 };
 
 // Two independent methods disagreed (e.g. MPFR value iteration outside the exact Q*).
@@ -33,6 +40,8 @@ struct ConsistencyError : std::runtime_error {
 
 struct PairResult {
   std::vector<Instance> instances;
+  std::vector<std::vector<VerdictRun>> rate_runs;  // per rates series, its merged verdict runs
+  std::vector<std::string> rate_labels;
   Json summary;
   std::vector<std::pair<std::string, std::string>> files;  // name -> content, summary.json included
 };

@@ -30,13 +30,14 @@ struct RateSeries {
   std::vector<RateRow> rows;
   std::vector<std::uint64_t> outside_domain;  // n where the printed formula is undefined
   std::vector<std::pair<std::uint64_t, std::uint64_t>> lemma_pairs;  // lemma2: (a, b) of rows 2j, 2j+1
+  Json extra_params = Json::object();  // thm1: e1 and delta
 };
 
 struct RatesOptions {
   unsigned precision = 128;
   mpq_class delta{1, 20};  // Theorem 1's confidence parameter
   mpq_class e1{1};         // Theorem 1's E_1
-  std::uint64_t exact_lhs_max_n = 64;  // exact rational alpha_n, S_n up to this n
+  std::uint64_t exact_lhs_max_n = 8;  // exact rational alpha_n, S_n up to this n (their size grows with n)
 };
 
 // Decides every theorem and form for the ratios and the (ascending) n grid.
@@ -60,7 +61,11 @@ struct VerdictRun {
 std::vector<VerdictRun> merge_runs(const RateSeries& s);
 
 // The certificate document of a series, and its rows for summary.json (merged runs).
-Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::string& file);
+// "thm3-middle-c9_20.json": theorem, form and ratio, filesystem-safe.
+std::string rate_file_name(const RateSeries& s);
+// with_terms: each row also lists its factors' enclosures (informational; a checker
+// recomputes them), for sweeps of at most 10^4 rows.
+Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::string& file, bool with_terms = true);
 Json rate_summary_rows(const RateSeries& s, const std::string& file);
 
 }  // namespace ttql

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "ttql/certificate.hpp"
+#include "ttql/rates_instances.hpp"
 
 namespace ttql {
 
@@ -13,5 +14,9 @@ std::string display_interval(const RatInterval& x, int digits = 6);
 
 // One row per instance (theorem, parameters, lhs, rhs, verdict) and a count line.
 void print_table(std::ostream& out, const std::vector<Instance>& instances);
+
+// One line per rates series: its label and the n runs of each verdict.
+void print_rate_runs(std::ostream& out, const std::vector<std::string>& labels,
+                     const std::vector<std::vector<VerdictRun>>& runs);
 
 }  // namespace ttql

@@ -107,6 +107,19 @@ add("r12-summary-row-differs", HAND, "summary.json", 4, "differs from", target="
 add("r12-summary-missing-file", HAND, "summary.json", 4, "does not list exactly", target=".",
     doc=edit(HAND, "summary.json", lambda d: d["instances"].pop()))
 
+# rule 13: rates certificates (thm1-3, corollary): each side must contain the checker's value
+R = "thm2-printed-c3_5.json"
+add("r13-rates-verdict-wrong", HAND, R, 4, "the enclosures give", edit(HAND, R, lambda d: d["rows"][0].update(verdict="violated")))
+add("r13-rates-exact-lhs-wrong", HAND, "thm3-middle-c3_5.json", 4, "does not contain the exact value",
+    edit(HAND, "thm3-middle-c3_5.json", lambda d: d["rows"][1]["lhs"].update(lo="3/5", hi="3/5")))
+add("r13-rates-rhs-wrong", HAND, R, 4, "does not contain the checker's enclosure",
+    edit(HAND, R, lambda d: d["rows"][20]["rhs"].update(lo=d["rows"][20]["rhs"]["hi"])))
+add("r13-rates-outside-domain-wrong", HAND, "thm2-intermediate-c3_5.json", 4, "defined at this n",
+    edit(HAND, "thm2-intermediate-c3_5.json", lambda d: d.update(outside_domain=[1, 2])))
+add("r13-rates-beta-star-wrong", HAND, R, 4, "beta* = 1", edit(HAND, R, lambda d: d["params"].update(gamma_beta="1/2")))
+add("r13-rates-summary-run-wrong", HAND, "summary.json", 4, "not covered by a summary row", target=".",
+    doc=edit(HAND, "summary.json", lambda d: d["rates"][0].update(verdict="holds")))
+
 with open("tests/reject/MANIFEST", "w") as m:
     m.write("# id base replaces checked exit-code message-part (tab-separated); made by make_corpus.py\n")
     for cid, base, replaces, target, code, part, text in corpus:

@@ -1,0 +1,379 @@
+// Rates certificates (thm1, thm2, thm3, corollary, lemma2): every row recomputed with this
+// file's own interval code (MPFR, directed rounding) or exactly, and required to lie inside
+// the certificate's enclosures, whose verdict must then follow.
+#include <mpfr.h>
+
+#include <algorithm>
+#include <optional>
+
+#include "checker.hpp"
+
+namespace chk {
+namespace {
+
+class Iv {  // [lo, hi] with lo rounded down and hi up
+ public:
+  explicit Iv(mpfr_prec_t p) {  // [0, 0]
+    init(p);
+    mpfr_set_zero(lo, 1);
+    mpfr_set_zero(hi, 1);
+  }
+  Iv(const mpq_class& x, mpfr_prec_t p) {
+    init(p);
+    mpfr_set_q(lo, x.get_mpq_t(), MPFR_RNDD);
+    mpfr_set_q(hi, x.get_mpq_t(), MPFR_RNDU);
+  }
+  Iv(const Iv& o) { init(mpfr_get_prec(o.lo)), mpfr_set(lo, o.lo, MPFR_RNDD), mpfr_set(hi, o.hi, MPFR_RNDU); }
+  Iv& operator=(const Iv& o) {
+    mpfr_set(lo, o.lo, MPFR_RNDD);
+    mpfr_set(hi, o.hi, MPFR_RNDU);
+    return *this;
+  }
+  ~Iv() { mpfr_clears(lo, hi, nullptr); }
+  mpfr_t lo, hi;
+  mpfr_prec_t prec() const { return mpfr_get_prec(lo); }
+
+ private:
+  void init(mpfr_prec_t p) { mpfr_inits2(p, lo, hi, nullptr); }
+};
+
+using Op = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t);
+Iv corners(const Iv& a, const Iv& b, Op op) {  // min and max over the four endpoint pairs
+  Iv r(a.prec());
+  mpfr_t t;
+  mpfr_init2(t, a.prec());
+  bool first = true;
+  for (mpfr_srcptr x : {a.lo, a.hi})
+    for (mpfr_srcptr y : {b.lo, b.hi}) {
+      op(t, x, y, MPFR_RNDD);
+      if (first || mpfr_less_p(t, r.lo)) mpfr_set(r.lo, t, MPFR_RNDD);
+      op(t, x, y, MPFR_RNDU);
+      if (first || mpfr_greater_p(t, r.hi)) mpfr_set(r.hi, t, MPFR_RNDU);
+      first = false;
+    }
+  mpfr_clear(t);
+  return r;
+}
+Iv operator+(const Iv& a, const Iv& b) {
+  Iv r(a.prec());
+  mpfr_add(r.lo, a.lo, b.lo, MPFR_RNDD);
+  mpfr_add(r.hi, a.hi, b.hi, MPFR_RNDU);
+  return r;
+}
+Iv operator-(const Iv& a, const Iv& b) {
+  Iv r(a.prec());
+  mpfr_sub(r.lo, a.lo, b.hi, MPFR_RNDD);
+  mpfr_sub(r.hi, a.hi, b.lo, MPFR_RNDU);
+  return r;
+}
+Iv operator*(const Iv& a, const Iv& b) { return corners(a, b, mpfr_mul); }
+Iv operator/(const Iv& a, const Iv& b) {
+  if (mpfr_sgn(b.lo) <= 0 && mpfr_sgn(b.hi) >= 0) reject("", "checker: division by an interval containing 0");
+  return corners(a, b, mpfr_div);
+}
+using Fn = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t);
+Iv up(const Iv& x, Fn f) {  // increasing functions
+  Iv r(x.prec());
+  f(r.lo, x.lo, MPFR_RNDD);
+  f(r.hi, x.hi, MPFR_RNDU);
+  return r;
+}
+Iv ln(const Iv& x) { return up(x, mpfr_log); }
+Iv ex(const Iv& x) { return up(x, mpfr_exp); }
+Iv lgam(const Iv& x) {  // increasing for x >= 2
+  Iv r(x.prec());
+  int sign;
+  mpfr_lgamma(r.lo, &sign, x.lo, MPFR_RNDD);
+  mpfr_lgamma(r.hi, &sign, x.hi, MPFR_RNDU);
+  return r;
+}
+// x^y for x > 0, with 0^y = 0 (y > 0) and 0^0 = 1.
+Iv pw(const Iv& x, const mpq_class& y, mpfr_prec_t p) {
+  if (mpfr_zero_p(x.hi)) return Iv(y == 0 ? mpq_class(1) : mpq_class(0), p);
+  return y == 0 ? Iv(mpq_class(1), p) : ex(Iv(y, p) * ln(x));
+}
+mpq_class Q(std::uint64_t n) { return mpq_class(mpz_class(std::to_string(n), 10)); }
+
+// alpha_n, S_n, sum_{t<=n} t^(-2c) for the rows' n, own recurrences and closed forms.
+struct Quantities {
+  Iv alpha, s, psum;
+  bool exact = false;
+  mpq_class alpha_q, s_q;
+};
+
+// integral_a^b x^(-e) dx for 1 <= a <= b.
+Iv integral(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p) {
+  const mpq_class t = 1 - e;
+  const Iv A(Q(a), p), B(Q(b), p);
+  if (t == 0) return ln(B) - ln(A);
+  return (pw(B, t, p) - pw(A, t, p)) / Iv(t, p);
+}
+
+class Rates {
+ public:
+  // Mirrors the producer's split: the recurrence up to sweep_limit, closed forms above it
+  // (constant 0 <= c <= 1), with a longer exact head so that this enclosure is the tighter.
+  Rates(const std::vector<mpq_class>& c, bool constant, mpfr_prec_t p, std::uint64_t sweep_limit, bool need_psum)
+      : c_(c), constant_(constant), p_(p), sweep_limit_(sweep_limit), need_psum_(need_psum) {}
+  const mpq_class& c(std::uint64_t i) const { return constant_ ? c_[0] : c_.at(i - 1); }
+
+  Quantities at(std::uint64_t n) {
+    if (!constant_ && n > c_.size() + 1) reject("", "row n = " + std::to_string(n) + " needs more c values");
+    Quantities q{Iv(p_), Iv(p_), Iv(p_)};
+    if (n <= 8 || (constant_ && c_[0] == 0)) {
+      q.exact = true;
+      q.alpha_q = 1;
+      mpq_class w = 1 / Q(n);
+      q.s_q = w * w;
+      for (std::uint64_t i = 1; i < n && !(constant_ && c_[0] == 0); ++i) q.alpha_q *= (Q(i) + c(i)) / (Q(i) + 1);
+      for (std::uint64_t k = 1; k < n && !(constant_ && c_[0] == 0); ++k) {
+        w *= (Q(n - k) + c(n - k)) / Q(n - k);
+        q.s_q += w * w;
+      }
+      if (constant_ && c_[0] == 0) q.alpha_q = q.s_q = 1 / Q(n);
+    }
+    if (n > std::max(sweep_limit_, kHead) && constant_ && c_[0] <= 1) return closed(n, q);
+    advance_to(n);
+    q.alpha = a_, q.s = u_ / Iv(Q(n) * Q(n), p_), q.psum = ps_;
+    return q;
+  }
+
+ private:
+  std::vector<mpq_class> c_;
+  bool constant_;
+  mpfr_prec_t p_;
+  std::uint64_t sweep_limit_;
+  bool need_psum_;
+  static constexpr std::uint64_t kHead = 20000;  // twice the producer's: this enclosure is the tighter
+  std::optional<std::pair<Iv, Iv>> head_sums_;   // sum_{m<=kHead} R(m)^-2 and m^-2c, computed once
+  std::uint64_t n_ = 1;
+  Iv a_{mpq_class(1), p_}, u_{mpq_class(1), p_}, ps_{mpq_class(1), p_};
+
+  void advance_to(std::uint64_t n) {
+    if (n < n_) reject("/rows", "rows must be in increasing n");
+    if (n > 10000000) reject("", "checker: no method for n = " + std::to_string(n) + " with this gamma*beta");
+    // In place on the endpoints: every factor is positive, so lower ends round down, upper up.
+    mpfr_t f;
+    mpfr_init2(f, p_);
+    const Iv minus_2c(-2 * c_[0], p_);
+    for (; n_ < n; ++n_) {
+      const mpq_class step = (Q(n_) + c(n_)) / (Q(n_) + 1), ratio = (Q(n_) + c(n_)) / Q(n_);
+      mpfr_set_q(f, step.get_mpq_t(), MPFR_RNDD);
+      mpfr_mul(a_.lo, a_.lo, f, MPFR_RNDD);
+      mpfr_set_q(f, step.get_mpq_t(), MPFR_RNDU);
+      mpfr_mul(a_.hi, a_.hi, f, MPFR_RNDU);
+      mpfr_set_q(f, ratio.get_mpq_t(), MPFR_RNDD);
+      mpfr_mul(u_.lo, u_.lo, f, MPFR_RNDD);
+      mpfr_mul(u_.lo, u_.lo, f, MPFR_RNDD);
+      mpfr_add_ui(u_.lo, u_.lo, 1, MPFR_RNDD);
+      mpfr_set_q(f, ratio.get_mpq_t(), MPFR_RNDU);
+      mpfr_mul(u_.hi, u_.hi, f, MPFR_RNDU);
+      mpfr_mul(u_.hi, u_.hi, f, MPFR_RNDU);
+      mpfr_add_ui(u_.hi, u_.hi, 1, MPFR_RNDU);
+      if (constant_ && need_psum_) ps_ = ps_ + pw(Iv(Q(n_ + 1), p_), -2 * c_[0], p_);
+    }
+    mpfr_clear(f);
+  }
+  // Gamma-function forms: lnGamma(1+c) = lnGamma(2+c) - ln(1+c) keeps lgamma on [2, inf).
+  Quantities closed(std::uint64_t n, Quantities q) {
+    const mpq_class& c = c_[0];
+    const std::uint64_t head = kHead;
+    const Iv N(Q(n), p_), C(c, p_), one(mpq_class(1), p_);
+    const Iv lg1c = lgam(Iv(2 + c, p_)) - ln(Iv(1 + c, p_));
+    q.alpha = ex(lgam(N + C + one) - ln(N + C) - lg1c - lgam(N + one));  // lnGamma(n+c) via n+c+1
+    // S_n = R(n)^2/n^2 sum_m R(m)^-2, R(m) = Gamma(m+c)/Gamma(m), R(1) = Gamma(1+c).
+    if (!head_sums_) {  // in place: r, 1/r^2 and the sums are positive
+      Iv r = ex(lg1c), sum = one / (r * r), ps(mpq_class(1), p_);
+      mpfr_t f, t;
+      mpfr_inits2(p_, f, t, nullptr);
+      for (std::uint64_t m = 1; m < head; ++m) {
+        const mpq_class ratio = (Q(m) + c) / Q(m);
+        mpfr_set_q(f, ratio.get_mpq_t(), MPFR_RNDD);
+        mpfr_mul(r.lo, r.lo, f, MPFR_RNDD);
+        mpfr_set_q(f, ratio.get_mpq_t(), MPFR_RNDU);
+        mpfr_mul(r.hi, r.hi, f, MPFR_RNDU);
+        mpfr_sqr(t, r.hi, MPFR_RNDU);  // lower end of 1/r^2 from the upper end of r
+        mpfr_ui_div(t, 1, t, MPFR_RNDD);
+        mpfr_add(sum.lo, sum.lo, t, MPFR_RNDD);
+        mpfr_sqr(t, r.lo, MPFR_RNDD);
+        mpfr_ui_div(t, 1, t, MPFR_RNDU);
+        mpfr_add(sum.hi, sum.hi, t, MPFR_RNDU);
+        if (need_psum_) ps = ps + pw(Iv(Q(m + 1), p_), -2 * c, p_);
+      }
+      mpfr_clears(f, t, nullptr);
+      head_sums_.emplace(sum, ps);
+    }
+    const Iv &sum = head_sums_->first, &ps = head_sums_->second;
+    Iv tail(p_), ptail(p_);
+    {
+      const Iv lower = integral(head + 1, n + 1, 2 * c, p_), upper = integral(head, n, 2 * c, p_);
+      const Iv upper_w = upper * pw(Iv(1 + c / Q(head + 1), p_), 2 - 2 * c, p_);
+      mpfr_set(tail.lo, lower.lo, MPFR_RNDD);
+      mpfr_set(tail.hi, upper_w.hi, MPFR_RNDU);
+      mpfr_set(ptail.lo, lower.lo, MPFR_RNDD);
+      mpfr_set(ptail.hi, upper.hi, MPFR_RNDU);
+    }
+    const Iv lgn_c = lgam(N + C + one) - ln(N + C);
+    const Iv rn = ex(lgn_c - (lgam(N + one) - ln(N)));
+    q.s = rn * rn * (sum + tail) / (N * N);
+    q.psum = ps + ptail;
+    return q;
+  }
+};
+
+// Rule: the checker's enclosure (or exact value) lies inside the certificate's.
+void inside(const Interval& cert, const Iv& own, const std::string& ptr) {
+  mpq_class lo, hi;
+  mpfr_get_q(lo.get_mpq_t(), own.lo);
+  mpfr_get_q(hi.get_mpq_t(), own.hi);
+  if (!mpfr_number_p(own.lo) || !mpfr_number_p(own.hi) || cert.lo > lo || hi > cert.hi)
+    reject(ptr, "does not contain the checker's enclosure [" + show(lo) + ", " + show(hi) + "]");
+}
+void inside(const Interval& cert, const mpq_class& exact, const std::string& ptr) {
+  if (cert.lo > exact || exact > cert.hi) reject(ptr, "does not contain the exact value " + show(exact));
+}
+
+void check_verdict(const Node& row, const std::string& rp, const Interval& l, const Interval& r) {
+  const std::string expected = l.hi <= r.lo ? "holds" : l.lo > r.hi ? "violated" : "undecided";
+  if (str(at(row, rp, "verdict"), child(rp, "verdict")) != expected) reject(child(rp, "verdict"), "the enclosures give " + expected);
+}
+
+void verify_lemma2(const Node& doc, mpfr_prec_t p) {
+  const auto& rows = at(doc, "", "rows").items;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string rp = child("/rows", i);
+    expect_keys(rows[i], rp, {"a", "b", "part", "lhs", "rhs", "verdict"});
+    const std::uint64_t a = index(at(rows[i], rp, "a"), child(rp, "a"), 1ull << 40);
+    const std::uint64_t b = index(at(rows[i], rp, "b"), child(rp, "b"), 1ull << 40);
+    if (a < 1 || b < a) reject(rp, "needs 1 <= a <= b");
+    const Interval l = interval(at(rows[i], rp, "lhs"), child(rp, "lhs")), r = interval(at(rows[i], rp, "rhs"), child(rp, "rhs"));
+    const std::string& part = str(at(rows[i], rp, "part"), child(rp, "part"));
+    if (part == "hypothesis") {
+      if (!(l == Interval{Q(a), Q(a)}) || !(r == Interval{Q(b) - 1, Q(b) - 1})) reject(rp, "the hypothesis a < b is a <= b - 1");
+    } else if (part == "conclusion") {
+      if (b - a <= 100000) {
+        Iv sum(mpq_class(0), p);
+        mpq_class exact = 0;
+        for (std::uint64_t k = a; k <= b; ++k) (b - a <= 200 ? (void)(exact += 1 / Q(k)) : (void)(sum = sum + Iv(1 / Q(k), p)));
+        if (b - a <= 200) inside(l, exact, child(rp, "lhs"));
+        else inside(l, sum, child(rp, "lhs"));
+      } else {  // H_b - H_{a-1}, H_m in ln m + gamma + 1/(2m) - 1/(12m^2) + (0, 1/(120 m^4))
+        auto H = [&](std::uint64_t m) {
+          Iv g(p);
+          mpfr_const_euler(g.lo, MPFR_RNDD);
+          mpfr_const_euler(g.hi, MPFR_RNDU);
+          const mpq_class M = Q(m);
+          Iv rem(p);
+          mpfr_set_q(rem.hi, mpq_class(1 / (120 * M * M * M * M)).get_mpq_t(), MPFR_RNDU);
+          return ln(Iv(M, p)) + g + Iv(1 / (2 * M) - 1 / (12 * M * M), p) + rem;
+        };
+        inside(l, a == 1 ? H(b) : H(b) - H(a - 1), child(rp, "lhs"));
+      }
+      if (a == b) inside(r, mpq_class(1 / Q(a)), child(rp, "rhs"));
+      else inside(r, Iv(1 / Q(a), p) + ln(Iv(Q(b), p)) - ln(Iv(Q(a), p)), child(rp, "rhs"));
+    } else {
+      reject(child(rp, "part"), "expected hypothesis or conclusion");
+    }
+    check_verdict(rows[i], rp, l, r);
+  }
+}
+
+}  // namespace
+
+bool is_rates_theorem(const std::string& t) {
+  return t == "thm1" || t == "thm2" || t == "thm3" || t == "corollary" || t == "lemma2";
+}
+
+void verify_rates(const Node& doc, const PairFile* pair) {
+  const std::string& theorem = str(at(doc, "", "theorem"), "/theorem");
+  const Node& params = at(doc, "", "params");
+  const std::string& form = str(at(params, "/params", "form"), "/params/form");
+  const mpfr_prec_t p = static_cast<mpfr_prec_t>(index(at(doc, "", "precision_bits"), "/precision_bits", 100001)) + 64;
+  if (theorem == "lemma2") return verify_lemma2(doc, p);
+  const std::string& ratio = str(at(params, "/params", "gamma_beta"), "/params/gamma_beta");
+  std::vector<mpq_class> cs;
+  const bool constant = ratio != "sequence";
+  if (constant) cs.push_back(rational(at(params, "/params", "gamma_beta"), "/params/gamma_beta"));
+  else
+    for (std::size_t i = 0; i < at(params, "/params", "c_sequence").items.size(); ++i)
+      cs.push_back(rational(at(params, "/params", "c_sequence").items[i], child("/params/c_sequence", i)));
+  for (const auto& x : cs)
+    if (x < 0) reject("/params/gamma_beta", "gamma*beta must be >= 0");
+  if (const Node* b = find(params, "beta_star")) {  // written by ttql-certify PAIR.json
+    if (!pair) malformed("", "this certificate needs the MDP pair: pass --mdp PAIR.json");
+    const std::string& origin = str(*b, "/params/beta_star");
+    if (origin == "1" && cs[0] != pair->target.gamma) reject("/params/gamma_beta", "beta* = 1 means c = the target's gamma");
+    if (origin != "1" && origin != "delta/mne(0)" && origin != "given") reject("/params/beta_star", "unknown origin");
+  }
+  const mpq_class& c = cs[0];
+  const auto& rows = at(doc, "", "rows").items;
+  const auto& outside = at(doc, "", "outside_domain").items;
+  Rates rates(cs, constant, p, std::max<std::uint64_t>(1000, 10 * (rows.size() + outside.size())), form == "intermediate");
+  for (std::size_t i = 0; i < outside.size(); ++i) {
+    const std::uint64_t n = index(outside[i], child("/outside_domain", i), 1ull << 40);
+    const bool undefined = n == 1 && (form == "intermediate" || (form == "printed" && c == mpq_class(1, 2)));
+    if (!undefined) reject(child("/outside_domain", i), "the formula is defined at this n");
+  }
+  const Iv C(c, p), one(mpq_class(1), p), e2c = ex(Iv(2 * c, p));
+  const Iv C1 = Iv(1 + c, p) * ex((Iv(mpq_class(1, 2), p) - ln(Iv(mpq_class(2), p))) * C);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string rp = child("/rows", i);
+    const Node& row = rows[i];
+    expect_keys(row, rp, {"n", "lhs", "rhs", "verdict"}, {"terms"});
+    const std::uint64_t n = index(at(row, rp, "n"), child(rp, "n"), 1ull << 40);
+    if (n < 1) reject(child(rp, "n"), "n >= 1");
+    const Interval l = interval(at(row, rp, "lhs"), child(rp, "lhs")), r = interval(at(row, rp, "rhs"), child(rp, "rhs"));
+    const Quantities q = rates.at(n);
+    const Iv N(Q(n), p);
+    auto lhs_is = [&](const Iv& own, const mpq_class& exact) {
+      if (q.exact) inside(l, exact, child(rp, "lhs"));
+      else inside(l, own, child(rp, "lhs"));
+    };
+    auto rhs_is = [&](const Iv& own) {
+      if (c == 0 && constant) inside(r, mpq_class(1 / Q(n)), child(rp, "rhs"));
+      else inside(r, own, child(rp, "rhs"));
+    };
+    const Iv S = q.exact ? Iv(q.s_q, p) : q.s;
+    if (theorem == "thm3" && form == "middle") {
+      lhs_is(q.alpha, q.alpha_q);
+      rhs_is(pw(Iv(Q(n - 1), p), c, p) / N * C1);
+    } else if (theorem == "thm3" && form == "final") {
+      lhs_is(q.alpha, q.alpha_q);
+      rhs_is(C1 / pw(N, 1 - c, p));
+    } else if (theorem == "thm2" && (form == "printed" || form == "intermediate")) {
+      if (n == 1 && (form == "intermediate" || c == mpq_class(1, 2))) reject(child(rp, "n"), "outside the formula's domain");
+      lhs_is(q.s, q.s_q);
+      if (form == "intermediate") rhs_is(pw(Iv(Q(n - 2), p), 2 * c, p) / (N * N) * e2c * q.psum);
+      else if (c == mpq_class(1, 2)) rhs_is(Iv(Q(n - 2), p) / (N * N) * e2c * (one + ln(N)));
+      else rhs_is(e2c / pw(N, 2 - 2 * c, p) * ((pw(N, 1 - 2 * c, p) - one) / Iv(1 - 2 * c, p) + one));
+    } else if (theorem == "corollary" && form == "constant") {
+      if (c < mpq_class(1, 2)) {
+        if (q.exact) inside(l, mpq_class(Q(n) * q.s_q), child(rp, "lhs"));
+        else inside(l, N * S, child(rp, "lhs"));
+        if (c == 0) inside(r, mpq_class(1), child(rp, "rhs"));
+        else inside(r, e2c / Iv(1 - 2 * c, p), child(rp, "rhs"));
+      } else if (c == mpq_class(1, 2)) {
+        inside(l, N * S / (one + ln(N)), child(rp, "lhs"));
+        inside(r, ex(one), child(rp, "rhs"));
+      } else {
+        inside(l, pw(N, 2 - 2 * c, p) * S, child(rp, "lhs"));
+        inside(r, e2c * Iv(2 * c / (2 * c - 1), p), child(rp, "rhs"));
+      }
+    } else if (theorem == "thm1" && form == "rhs") {
+      const mpq_class e1 = rational(at(params, "/params", "e1"), "/params/e1");
+      const mpq_class delta = rational(at(params, "/params", "delta"), "/params/delta");
+      if (e1 < 0 || delta <= 0 || delta >= 1) reject("/params", "needs e1 >= 0 and 0 < delta < 1");
+      const Iv A = q.exact ? Iv(q.alpha_q, p) : q.alpha;
+      const Iv own = A * Iv(e1, p) + up(ln(Iv(1 / delta, p)) * S / Iv(mpq_class(2), p), mpfr_sqrt);
+      inside(l, own, child(rp, "lhs"));
+      if (!(l == r)) reject(child(rp, "rhs"), "an enclosure row has rhs = lhs");
+      if (str(at(row, rp, "verdict"), child(rp, "verdict")) != "holds") reject(child(rp, "verdict"), "an enclosure holds");
+      continue;
+    } else {
+      reject("/params/form", "unknown theorem/form " + theorem + "/" + form);
+    }
+    check_verdict(row, rp, l, r);
+  }
+}
+
+}  // namespace chk
