@@ -79,7 +79,9 @@ Real operator-(const Real& a, const Real& b) {
   mpfr_sub(RealOps::hi(r), a.hi(), b.lo(), MPFR_RNDU);
   return r;
 }
-Real operator*(const Real& a, const Real& b) {
+namespace {
+// min and max of op over the four endpoint pairs, each rounded in its direction.
+Real corners(const Real& a, const Real& b, int (*op)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t)) {
   Real r(common(a, b));
   mpfr_t t;
   mpfr_init2(t, r.precision());
@@ -87,32 +89,21 @@ Real operator*(const Real& a, const Real& b) {
   bool first = true;
   for (mpfr_srcptr x : xs)
     for (mpfr_srcptr y : ys) {
-      mpfr_mul(t, x, y, MPFR_RNDD);
+      op(t, x, y, MPFR_RNDD);
       if (first || mpfr_less_p(t, r.lo())) mpfr_set(RealOps::lo(r), t, MPFR_RNDD);
-      mpfr_mul(t, x, y, MPFR_RNDU);
+      op(t, x, y, MPFR_RNDU);
       if (first || mpfr_greater_p(t, r.hi())) mpfr_set(RealOps::hi(r), t, MPFR_RNDU);
       first = false;
     }
   mpfr_clear(t);
   return r;
 }
+}  // namespace
+
+Real operator*(const Real& a, const Real& b) { return corners(a, b, mpfr_mul); }
 Real operator/(const Real& a, const Real& b) {
   if (mpfr_sgn(b.lo()) <= 0 && mpfr_sgn(b.hi()) >= 0) throw std::domain_error("interval division by an interval containing 0");
-  Real r(common(a, b));
-  mpfr_t t;
-  mpfr_init2(t, r.precision());
-  mpfr_srcptr xs[2] = {a.lo(), a.hi()}, ys[2] = {b.lo(), b.hi()};
-  bool first = true;
-  for (mpfr_srcptr x : xs)
-    for (mpfr_srcptr y : ys) {
-      mpfr_div(t, x, y, MPFR_RNDD);
-      if (first || mpfr_less_p(t, r.lo())) mpfr_set(RealOps::lo(r), t, MPFR_RNDD);
-      mpfr_div(t, x, y, MPFR_RNDU);
-      if (first || mpfr_greater_p(t, r.hi())) mpfr_set(RealOps::hi(r), t, MPFR_RNDU);
-      first = false;
-    }
-  mpfr_clear(t);
-  return r;
+  return corners(a, b, mpfr_div);
 }
 
 Real exp(const Real& x) { return increasing(x, mpfr_exp); }
