@@ -94,6 +94,16 @@ Iv pw(const Iv& x, const mpq_class& y, mpfr_prec_t p) {
 }
 mpq_class Q(std::uint64_t n) { return mpq_class(mpz_class(std::to_string(n), 10)); }
 
+// sum += t^e for an integer t >= 1 and e = [e.lo, e.hi]: t^e is increasing in e, and
+// mpfr_pow is correctly rounded in each direction.
+void add_power(Iv& sum, std::uint64_t t, const Iv& e, mpfr_ptr scratch_t, mpfr_ptr scratch) {
+  mpfr_set_ui(scratch_t, static_cast<unsigned long>(t), MPFR_RNDN);  // exact: t < 2^64 fits the precision
+  mpfr_pow(scratch, scratch_t, e.lo, MPFR_RNDD);
+  mpfr_add(sum.lo, sum.lo, scratch, MPFR_RNDD);
+  mpfr_pow(scratch, scratch_t, e.hi, MPFR_RNDU);
+  mpfr_add(sum.hi, sum.hi, scratch, MPFR_RNDU);
+}
+
 // alpha_n, S_n, sum_{t<=n} t^(-2c) for the rows' n, own recurrences and closed forms.
 struct Quantities {
   Iv alpha, s, psum;
@@ -119,7 +129,7 @@ class Rates {
 
   Quantities at(std::uint64_t n) {
     if (!constant_ && n > c_.size() + 1) reject("", "row n = " + std::to_string(n) + " needs more c values");
-    Quantities q{Iv(p_), Iv(p_), Iv(p_)};
+    Quantities q{Iv(p_), Iv(p_), Iv(p_), false, 0, 0};
     if (n <= 8 || (constant_ && c_[0] == 0)) {
       q.exact = true;
       q.alpha_q = 1;
@@ -153,8 +163,8 @@ class Rates {
     if (n < n_) reject("/rows", "rows must be in increasing n");
     if (n > 10000000) reject("", "checker: no method for n = " + std::to_string(n) + " with this gamma*beta");
     // In place on the endpoints: every factor is positive, so lower ends round down, upper up.
-    mpfr_t f;
-    mpfr_init2(f, p_);
+    mpfr_t f, tt, tp;
+    mpfr_inits2(p_, f, tt, tp, nullptr);
     const Iv minus_2c(-2 * c_[0], p_);
     for (; n_ < n; ++n_) {
       const mpq_class step = (Q(n_) + c(n_)) / (Q(n_) + 1), ratio = (Q(n_) + c(n_)) / Q(n_);
@@ -170,9 +180,9 @@ class Rates {
       mpfr_mul(u_.hi, u_.hi, f, MPFR_RNDU);
       mpfr_mul(u_.hi, u_.hi, f, MPFR_RNDU);
       mpfr_add_ui(u_.hi, u_.hi, 1, MPFR_RNDU);
-      if (constant_ && need_psum_) ps_ = ps_ + pw(Iv(Q(n_ + 1), p_), -2 * c_[0], p_);
+      if (constant_ && need_psum_) add_power(ps_, n_ + 1, minus_2c, tt, tp);
     }
-    mpfr_clear(f);
+    mpfr_clears(f, tt, tp, nullptr);
   }
   // Gamma-function forms: lnGamma(1+c) = lnGamma(2+c) - ln(1+c) keeps lgamma on [2, inf).
   Quantities closed(std::uint64_t n, Quantities q) {
@@ -184,8 +194,9 @@ class Rates {
     // S_n = R(n)^2/n^2 sum_m R(m)^-2, R(m) = Gamma(m+c)/Gamma(m), R(1) = Gamma(1+c).
     if (!head_sums_) {  // in place: r, 1/r^2 and the sums are positive
       Iv r = ex(lg1c), sum = one / (r * r), ps(mpq_class(1), p_);
-      mpfr_t f, t;
-      mpfr_inits2(p_, f, t, nullptr);
+      mpfr_t f, t, tt;
+      mpfr_inits2(p_, f, t, tt, nullptr);
+      const Iv minus_2c(-2 * c, p_);
       for (std::uint64_t m = 1; m < head; ++m) {
         const mpq_class ratio = (Q(m) + c) / Q(m);
         mpfr_set_q(f, ratio.get_mpq_t(), MPFR_RNDD);
@@ -198,9 +209,9 @@ class Rates {
         mpfr_sqr(t, r.lo, MPFR_RNDD);
         mpfr_ui_div(t, 1, t, MPFR_RNDU);
         mpfr_add(sum.hi, sum.hi, t, MPFR_RNDU);
-        if (need_psum_) ps = ps + pw(Iv(Q(m + 1), p_), -2 * c, p_);
+        if (need_psum_) add_power(ps, m + 1, minus_2c, tt, t);
       }
-      mpfr_clears(f, t, nullptr);
+      mpfr_clears(f, t, tt, nullptr);
       head_sums_.emplace(sum, ps);
     }
     const Iv &sum = head_sums_->first, &ps = head_sums_->second;
@@ -288,7 +299,7 @@ void verify_rates(const Node& doc, const PairFile* pair) {
   const std::string& theorem = str(at(doc, "", "theorem"), "/theorem");
   const Node& params = at(doc, "", "params");
   const std::string& form = str(at(params, "/params", "form"), "/params/form");
-  const mpfr_prec_t p = static_cast<mpfr_prec_t>(index(at(doc, "", "precision_bits"), "/precision_bits", 100001)) + 64;
+  const mpfr_prec_t p = static_cast<mpfr_prec_t>(index(at(doc, "", "precision_bits"), "/precision_bits", 100001)) + 32;
   if (theorem == "lemma2") return verify_lemma2(doc, p);
   const std::string& ratio = str(at(params, "/params", "gamma_beta"), "/params/gamma_beta");
   std::vector<mpq_class> cs;
