@@ -48,13 +48,6 @@ DoubleModel to_double_model(const OutwardModel& o) {
 
 namespace {
 
-Eigen::VectorXd state_values(const DoubleModel& d, const Eigen::VectorXd& q) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(d.states));
-  for (std::size_t s = 0; s < d.states; ++s)
-    v[static_cast<Eigen::Index>(s)] = q.segment(static_cast<Eigen::Index>(s * d.actions), static_cast<Eigen::Index>(d.actions)).maxCoeff();
-  return v;
-}
-
 // Solves (I - gamma P_pi) v = r_pi.
 Eigen::VectorXd evaluate_policy(const DoubleModel& d, const std::vector<std::size_t>& policy, const Eigen::VectorXd& guess) {
   const auto S = static_cast<Eigen::Index>(d.states);
@@ -84,11 +77,6 @@ Eigen::VectorXd evaluate_policy(const DoubleModel& d, const std::vector<std::siz
 }
 
 }  // namespace
-
-Eigen::VectorXd bellman_backup_double(const DoubleModel& d, const Eigen::VectorXd& q) {
-  Eigen::VectorXd v = state_values(d, q);
-  return d.reward + d.gamma * (d.P * v);
-}
 
 DoubleSolution policy_iteration_double(const DoubleModel& d, int max_iterations) {
   DoubleSolution sol;

@@ -159,17 +159,4 @@ Real euler_gamma(unsigned precision) {
   mpfr_const_euler(RealOps::hi(r), MPFR_RNDU);
   return r;
 }
-Real min_of(const Real& a, const Real& b) {
-  Real r(common(a, b));
-  mpfr_min(RealOps::lo(r), a.lo(), b.lo(), MPFR_RNDD);
-  mpfr_min(RealOps::hi(r), a.hi(), b.hi(), MPFR_RNDU);
-  return r;
-}
-Real max_of(const Real& a, const Real& b) {
-  Real r(common(a, b));
-  mpfr_max(RealOps::lo(r), a.lo(), b.lo(), MPFR_RNDD);
-  mpfr_max(RealOps::hi(r), a.hi(), b.hi(), MPFR_RNDU);
-  return r;
-}
-
 }  // namespace ttql

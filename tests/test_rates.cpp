@@ -19,7 +19,7 @@ std::vector<RateValues> swept(const DiscountedRatios& d, const std::vector<std::
 }  // namespace
 
 TEST_CASE("hand-computed alpha_2, alpha_3, S_1, S_2, S_3 for rational c") {
-  for (const mpq_class c : {mpq_class(0), mpq_class(9, 20), mpq_class(1, 2), mpq_class(7, 8), mpq_class(3, 2)}) {
+  for (const mpq_class& c : {mpq_class(0), mpq_class(9, 20), mpq_class(1, 2), mpq_class(7, 8), mpq_class(3, 2)}) {
     const DiscountedRatios d = constant(c);
     CHECK(alpha_exact(1, d) == 1);
     CHECK(alpha_exact(2, d) == (1 + c) / 2);
@@ -65,7 +65,7 @@ TEST_CASE("every enclosure contains the exact value on random rational c and seq
 }
 
 TEST_CASE("the O(1) methods agree with the O(n) sweep at large n") {
-  for (const mpq_class c : {mpq_class(0), mpq_class(1, 3), mpq_class(1, 2), mpq_class(9, 10), mpq_class(1)}) {
+  for (const mpq_class& c : {mpq_class(0), mpq_class(1, 3), mpq_class(1, 2), mpq_class(9, 10), mpq_class(1)}) {
     auto v = swept(constant(c), {1000, 200000});
     const RatInterval a = alpha_closed_form(200000, c, 128).to_rational(), b = v[1].alpha.to_rational();
     CHECK(a.intersects(b));

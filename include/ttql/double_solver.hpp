@@ -34,7 +34,4 @@ struct DoubleSolution {
 // max_iterations. Postcondition: policy is greedy for q up to that tolerance.
 DoubleSolution policy_iteration_double(const DoubleModel& model, int max_iterations = 200);
 
-// Q = r + gamma * P * max_a Q, in doubles (no rounding control): the plain backup.
-Eigen::VectorXd bellman_backup_double(const DoubleModel& model, const Eigen::VectorXd& q);
-
 }  // namespace ttql

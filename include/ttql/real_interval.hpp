@@ -50,7 +50,5 @@ Real sqrt(const Real& x);                 // precondition: x >= 0
 Real pow(const Real& base, const Real& e);  // base > 0, or base = [0,0] with e >= 0 (0^0 = 1)
 Real lngamma(const Real& x);              // precondition: x >= 1
 Real euler_gamma(unsigned precision);     // the Euler-Mascheroni constant
-Real min_of(const Real& a, const Real& b);
-Real max_of(const Real& a, const Real& b);
 
 }  // namespace ttql
