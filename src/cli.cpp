@@ -94,16 +94,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   options.rates_n = rates_n;
   try {
     parse_n_range(rates_n);
-    std::size_t start = 0;
-    while (!betas_text.empty() && start <= betas_text.size()) {
-      const std::size_t comma = std::min(betas_text.find(','), betas_text.size());
-      const std::string part = betas_text.substr(start, comma - start);
-      auto b = parse_rational(part, why);
-      if (!b || *b < 0) throw std::invalid_argument("--beta: '" + part + "' is not a rational >= 0");
-      options.extra_betas.push_back(*b);
-      if (comma == betas_text.size()) break;
-      betas_text = betas_text.substr(comma + 1);
-    }
+    if (!betas_text.empty()) options.extra_betas = parse_nonnegative_rationals(betas_text, "--beta");
   } catch (const std::invalid_argument& e) {
     err << "ttql-certify: " << e.what() << "\n";
     return kExitBadInput;

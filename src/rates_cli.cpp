@@ -25,21 +25,6 @@ constexpr const char* kDescription =
     "RANGE is a comma list of n, a..b and logspace:a..b:k. Each theorem and form gets one certificate\n"
     "per gamma*beta with one row per n; summary.json merges consecutive n with the same verdict.\n";
 
-std::vector<mpq_class> parse_ratios(const std::string& text) {
-  std::vector<mpq_class> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    std::string why;
-    auto q = parse_rational(text.substr(start, comma - start), why);
-    if (!q || *q < 0) throw std::invalid_argument("--gamma-beta: '" + text.substr(start, comma - start) + "' is not a rational >= 0" + (why.empty() ? "" : ": " + why));
-    out.push_back(*q);
-    if (comma == text.size()) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 // {"gamma": g, "beta": [b_1, ...]} -> c_i = g * b_i.
 DiscountedRatios read_beta_file(const std::string& path) {
   const JsonValue doc = read_json_strict(read_file_limited(path, std::size_t{1} << 30));
@@ -115,7 +100,7 @@ int run_rates_cli(int argc, const char* const* argv, std::ostream& out, std::ost
       for (std::uint64_t a = 1; a <= 30; ++a)
         for (std::uint64_t b = a; b <= 30; ++b) lemma.emplace_back(a, b);
     } else {
-      if (!ratios_text.empty()) ratios = parse_ratios(ratios_text);
+      if (!ratios_text.empty()) ratios = parse_nonnegative_rationals(ratios_text, "--gamma-beta");
       if (!lemma_text.empty()) {
         std::size_t start = 0;
         while (start <= lemma_text.size()) {

@@ -96,6 +96,22 @@ std::vector<std::uint64_t> parse_n_range(const std::string& text) {
   return out;
 }
 
+std::vector<mpq_class> parse_nonnegative_rationals(const std::string& text, const std::string& option) {
+  std::vector<mpq_class> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    std::string why;
+    auto q = parse_rational(item, why);
+    if (!q || *q < 0)
+      throw std::invalid_argument(option + ": '" + item + "' is not a rational >= 0" + (why.empty() ? "" : ": " + why));
+    out.push_back(*q);
+    start = comma + 1;
+  }
+  return out;
+}
+
 std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns_all,
                                      const RatesOptions& o) {
   const Ctx k{o.precision};

@@ -53,6 +53,10 @@ RateSeries decide_lemma2(const std::vector<std::pair<std::uint64_t, std::uint64_
 // Throws std::invalid_argument with a reason.
 std::vector<std::uint64_t> parse_n_range(const std::string& text);
 
+// A comma list of exact rationals >= 0 ("1/2,0.45"). Throws std::invalid_argument naming
+// `option` and the offending item.
+std::vector<mpq_class> parse_nonnegative_rationals(const std::string& text, const std::string& option);
+
 // Maximal runs of consecutive grid points with the same verdict.
 struct VerdictRun {
   std::uint64_t first, last;
