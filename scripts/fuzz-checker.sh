@@ -13,6 +13,6 @@ out=build-fuzz
 mkdir -p "$out/corpus"
 cp certs/hand-pair/*.json tests/reject/*.json "$out/corpus/"
 clang++ -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -DTTQL_SOURCE_DIR="\"$PWD\"" \
-  -Ichecker/src checker/fuzz/fuzz_check.cpp checker/src/{json_doc,exact,mdp_file,verify_qstar,verify_pair,checker}.cpp \
-  -lgmpxx -lgmp -lcrypto -o "$out/fuzz_check"
+  -Ichecker/src checker/fuzz/fuzz_check.cpp $(ls checker/src/*.cpp | grep -v '/main.cpp$') \
+  -lgmpxx -lgmp -lmpfr -lcrypto -o "$out/fuzz_check"
 "$out/fuzz_check" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 "$out/corpus" 2>&1 | tail -5
