@@ -24,6 +24,7 @@ find_library(MPFR_LIB mpfr REQUIRED)
 
 add_library(ttql_core STATIC
   src/rational.cpp
+  src/coq_export.cpp
   src/json_reader.cpp
   src/mdp_parse.cpp
   src/rounding.cpp

@@ -7,6 +7,7 @@
 
 #include "ttql/atomic_output.hpp"
 #include "ttql/certify_pair.hpp"
+#include "ttql/coq_export.hpp"
 #include "ttql/json_reader.hpp"
 #include "ttql/rational.hpp"
 #include "ttql/rates_cli.hpp"
@@ -44,7 +45,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   unsigned precision = 113;
   std::size_t max_mib = 256;
   std::string betas_text, rates_n = "1..100,1000,10000,100000,1000000";
-  bool no_rates = false;
+  bool no_rates = false, coq = false;
   app.add_option("PAIR.json", input, "the MDP pair to certify")->required();
   app.add_option("--out", out_dir, "output directory (default: certs/<name>/)");
   app.add_option("--mode", mode, "auto: exact for <= 100 states, else enclose; exact; enclose")
@@ -62,6 +63,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   app.add_option("--rates-n", rates_n, "n grid of the rates results (default 1..100 and powers of ten to 10^6)");
   app.add_flag("--no-rates", no_rates, "skip the rates results (Theorems 1-3, Corollary)");
   app.add_flag("--normalize", normalize, "rescale each transition row exactly to sum 1 (recorded in certificates)");
+  app.add_flag("--coq", coq, "also write a Coq proof script (.v) beside each certificate that has one, and "
+                           "coq-report.txt listing what has none (docs/coq.md)");
   app.add_flag("--json", json, "print summary.json on stdout instead of the table");
   app.add_flag("-q,--quiet", quiet, "no progress lines on stderr");
   app.add_option("--max-input-mib", max_mib, "reject input files larger than this (default 256)")
@@ -92,6 +95,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   options.vi_width = *width;
   options.rates = !no_rates;
   options.rates_n = rates_n;
+  options.coq = coq;
   try {
     parse_n_range(rates_n);
     if (!betas_text.empty()) options.extra_betas = parse_nonnegative_rationals(betas_text, "--beta");
@@ -122,6 +126,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   }
   try {
     PairResult result = certify_pair(pair, sha, options, quiet ? nullptr : &err);
+    const std::string coq_line = coq ? add_coq_report(result.files, result.coq_notes) : std::string();
     const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path("certs") / pair.name : std::filesystem::path(out_dir);
     write_directory_atomically(dir, result.files);
     if (!quiet) err << "ttql-certify: wrote " << result.files.size() << " files; " << elapsed_ms() << " ms in all\n";
@@ -129,7 +134,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     else {
       print_table(out, result.instances);
       print_rate_runs(out, result.rate_labels, result.rate_runs);
-      out << "certificates: " << dir.string() << "/\n";
+      out << "certificates: " << dir.string() << "/\n" << coq_line;
     }
     for (const auto& in : result.instances)
       if (in.verdict == Verdict::undecided) return kExitUndecided;

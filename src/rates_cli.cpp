@@ -6,6 +6,7 @@
 
 #include "ttql/atomic_output.hpp"
 #include "ttql/cli.hpp"
+#include "ttql/coq_export.hpp"
 #include "ttql/json_reader.hpp"
 #include "ttql/mdp.hpp"
 #include "ttql/rational.hpp"
@@ -53,7 +54,7 @@ int run_rates_cli(int argc, const char* const* argv, std::ostream& out, std::ost
   app.footer("\nExit codes: 0 every instance decided; 2 usage or bad input (nothing written); 3 some undecided.");
   std::string ratios_text, n_text = "1..100,1000,10000,100000,1000000", delta_text = "1/20", e1_text = "1", beta_file,
                            lemma_text, out_dir = "certs/rates";
-  bool search = false, json = false, quiet = false;
+  bool search = false, json = false, quiet = false, coq = false;
   unsigned precision = 128;
   app.add_option("--gamma-beta", ratios_text, "comma list of exact rationals c = gamma*beta* >= 0");
   app.add_option("--n", n_text, "the n grid (default 1..100,1000,10000,100000,1000000)");
@@ -64,6 +65,7 @@ int run_rates_cli(int argc, const char* const* argv, std::ostream& out, std::ost
   app.add_flag("--search", search, "counterexample search over the documented grid (docs/rates.md)");
   app.add_option("--precision", precision, "MPFR bits (default 128)")->check(CLI::Range(53u, 100000u));
   app.add_option("--out", out_dir, "output directory (default certs/rates)");
+  app.add_flag("--coq", coq, "also write a Coq proof script beside each certificate that has one (docs/coq.md)");
   app.add_flag("--json", json, "print summary.json instead of the table");
   app.add_flag("-q,--quiet", quiet, "no progress lines on stderr");
   try {
@@ -143,10 +145,19 @@ int run_rates_cli(int argc, const char* const* argv, std::ostream& out, std::ost
 
   Json rows = Json::array(), findings = Json::array();
   std::vector<std::pair<std::string, std::string>> files;
+  std::vector<std::string> coq_notes;
   bool undecided = false;
   for (const auto& s : all) {
     const std::string file = rate_file_name(s);
     files.emplace_back(file, dump_document(rate_certificate_json(s, precision, file)));
+    if (coq) {
+      if (auto script = coq_rates(s, file)) {
+        for (const auto& n : script->not_covered) coq_notes.push_back(file + ": " + n);
+        files.emplace_back(script->file, std::move(script->text));
+      } else {
+        coq_notes.push_back(file + ": no Coq script (no row has a Coq proof)");
+      }
+    }
     for (const auto& r : rate_summary_rows(s, file)) rows.push_back(r);
     Json violated = Json::array();
     std::optional<std::uint64_t> smallest;
@@ -163,6 +174,7 @@ int run_rates_cli(int argc, const char* const* argv, std::ostream& out, std::ost
   Json summary{{"format", kCertFormat}, {"tool", std::string("ttql-certify ") + TTQL_VERSION}, {"precision_bits", precision},
                {"violations", findings}, {"instances", rows}};
   files.emplace_back("summary.json", dump_document(summary));
+  const std::string coq_line = coq ? add_coq_report(files, coq_notes) : std::string();
   try {
     write_directory_atomically(out_dir, files);
   } catch (const std::exception& e) {
@@ -182,7 +194,7 @@ int run_rates_cli(int argc, const char* const* argv, std::ostream& out, std::ost
           << std::setw(10) << (p.contains("gamma_beta") ? p["gamma_beta"].get<std::string>() : "-") << std::setw(16) << n
           << r["verdict"].get<std::string>() << "\n";
     }
-    out << "violations found: " << findings.size() << " series; certificates: " << out_dir << "/\n";
+    out << "violations found: " << findings.size() << " series; certificates: " << out_dir << "/\n" << coq_line;
   }
   return undecided ? kExitUndecided : kExitDecided;
 }

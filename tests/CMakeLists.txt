@@ -9,6 +9,7 @@ add_executable(ttql-tests
   test_rounding.cpp
   test_solvers.cpp
   test_prop1.cpp
+  test_coq_export.cpp
   test_cli.cpp
   test_rates.cpp
   test_rates_instances.cpp
@@ -54,3 +55,11 @@ if(TTQL_FUZZ)
   add_test(NAME checker_fuzz COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz-checker.sh 60)
   set_tests_properties(checker_fuzz PROPERTIES LABELS fuzz TIMEOUT 900)
 endif()
+
+# The Coq library builds with no Admitted and no axiom outside its allowlist, and every
+# committed per-instance script (certs/**/*.v) compiles against it.
+add_test(NAME coq_proofs_and_certificates COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-coq.sh ${PROJECT_SOURCE_DIR}/certs)
+# Editing a number in a generated script makes coqc fail.
+add_test(NAME coq_scripts_fail_when_edited
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_mutations.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
+set_tests_properties(coq_proofs_and_certificates coq_scripts_fail_when_edited PROPERTIES LABELS coq TIMEOUT 1200)

@@ -10,7 +10,7 @@ for pair in "$src"/examples/*.json; do
   if [[ $mode == --check ]]; then
     out=$(mktemp -d)
     rc=0
-    "$tool" "$pair" --out "$out/$name" -q >/dev/null || rc=$?
+    "$tool" "$pair" --out "$out/$name" --coq -q >/dev/null || rc=$?
     if ((rc != 0 && rc != 3)); then echo "FAIL: $name: ttql-certify exited $rc"; status=1; continue; fi
     if ! diff -r -q "$src/certs/$name" "$out/$name"; then
       echo "FAIL: certs/$name differs from what the code writes now (run: bash tests/regenerate_certs.sh build/ttql-certify . )"
@@ -21,7 +21,7 @@ for pair in "$src"/examples/*.json; do
     rm -rf "$out"
   else
     rc=0
-    "$tool" "$pair" --out "$src/certs/$name" -q >/dev/null || rc=$?
+    "$tool" "$pair" --out "$src/certs/$name" --coq -q >/dev/null || rc=$?
     if ((rc != 0 && rc != 3)); then echo "FAIL: $name: exit $rc"; status=1; fi
   fi
 done

@@ -138,7 +138,7 @@ TEST_CASE("seeded mutations of valid certificates are all rejected") {
     for (const auto& e : fs::directory_iterator(work)) {
       const std::string stem = e.path().filename().string();
       const bool rates = stem.rfind("thm", 0) == 0 || stem.rfind("corollary", 0) == 0 || stem.rfind("lemma2", 0) == 0;
-      if (!rates) files.push_back(e.path());
+      if (!rates && e.path().extension() == ".json") files.push_back(e.path());  // not the Coq scripts
     }
     std::sort(files.begin(), files.end());
     int done = 0;

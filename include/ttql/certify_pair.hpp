@@ -30,6 +30,8 @@ struct CertifyOptions {
   std::vector<mpq_class> extra_betas;
   std::string rates_n = "1..100,1000,10000,100000,1000000";
   unsigned rates_precision = 128;
+  // Also write a Coq proof script beside each certificate that has one (docs/coq.md).
+  bool coq = false;
 };
 
 // Two independent methods disagreed (e.g. MPFR value iteration outside the exact Q*).
@@ -44,6 +46,7 @@ struct PairResult {
   std::vector<std::string> rate_labels;
   Json summary;
   std::vector<std::pair<std::string, std::string>> files;  // name -> content, summary.json included
+  std::vector<std::string> coq_notes;  // with options.coq: certificates or rows that got no Coq proof, and why
 };
 
 // Decides every instance of the pair. `progress`, if not null, receives one line per

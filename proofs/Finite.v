@@ -1,0 +1,108 @@
+(* Finite sums, maxima and sup norms over R, the vocabulary of every other file. *)
+From Coq Require Import Reals Lra List.
+Open Scope R_scope.
+
+(* ssum n f = f 0 + ... + f (n-1). *)
+Fixpoint ssum (n : nat) (f : nat -> R) : R :=
+  match n with O => 0 | S k => ssum k f + f k end.
+
+(* amax k f = max (f 0, ..., f k): a maximum over k+1 >= 1 values. *)
+Fixpoint amax (k : nat) (f : nat -> R) : R :=
+  match k with O => f O | S j => Rmax (amax j f) (f (S j)) end.
+
+(* supl l v = max over the finite index list l of |v i| (0 for the empty list). *)
+Fixpoint supl {I : Type} (l : list I) (v : I -> R) : R :=
+  match l with nil => 0 | i :: t => Rmax (Rabs (v i)) (supl t v) end.
+
+Lemma abs_le_iff : forall x d, Rabs x <= d <-> - d <= x <= d.
+Proof. intros x d; unfold Rabs; destruct (Rcase_abs x); split; intros; lra. Qed.
+
+Lemma supl_nonneg : forall {I} (l : list I) v, 0 <= supl l v.
+Proof.
+  induction l as [|i t IH]; intros v; simpl; [lra|].
+  apply Rle_trans with (supl t v); [apply IH | apply Rmax_r].
+Qed.
+
+Lemma supl_ge : forall {I} (l : list I) v i, In i l -> Rabs (v i) <= supl l v.
+Proof.
+  induction l as [|j t IH]; intros v i Hi; simpl in *; [contradiction|].
+  destruct Hi as [<-|Hi]; [apply Rmax_l|].
+  apply Rle_trans with (supl t v); [apply IH; exact Hi | apply Rmax_r].
+Qed.
+
+Lemma supl_le : forall {I} (l : list I) v d,
+  0 <= d -> (forall i, In i l -> Rabs (v i) <= d) -> supl l v <= d.
+Proof.
+  induction l as [|j t IH]; intros v d Hd H; simpl; [lra|].
+  apply Rmax_lub; [apply H; left; reflexivity|].
+  apply IH; [exact Hd|]. intros i Hi; apply H; right; exact Hi.
+Qed.
+
+Lemma supl_zero : forall {I} (l : list I) v, supl l v <= 0 -> forall i, In i l -> v i = 0.
+Proof.
+  intros I l v H i Hi. pose proof (supl_ge l v i Hi). pose proof (Rabs_pos (v i)).
+  destruct (Req_dec (v i) 0) as [E|E]; [exact E|].
+  pose proof (Rabs_pos_lt (v i) E). lra.
+Qed.
+
+Lemma ssum_minus : forall n f g, ssum n f - ssum n g = ssum n (fun j => f j - g j).
+Proof. induction n as [|n IH]; intros f g; simpl; [lra|]. rewrite <- IH; ring. Qed.
+
+Lemma ssum_scale : forall n f c, c * ssum n f = ssum n (fun j => c * f j).
+Proof. induction n as [|n IH]; intros f c; simpl; [ring|]. rewrite <- IH; ring. Qed.
+
+Lemma ssum_ext : forall n f g, (forall j, (j < n)%nat -> f j = g j) -> ssum n f = ssum n g.
+Proof.
+  induction n as [|n IH]; intros f g H; simpl; [reflexivity|].
+  rewrite (IH f g); [rewrite (H n); [reflexivity | auto]|]. intros j Hj; apply H; auto.
+Qed.
+
+(* A convex combination of values bounded by d is bounded by d times the total weight. *)
+Lemma ssum_weighted_bound : forall n p x d,
+  (forall j, (j < n)%nat -> 0 <= p j) -> (forall j, (j < n)%nat -> Rabs (x j) <= d) ->
+  Rabs (ssum n (fun j => p j * x j)) <= d * ssum n p.
+Proof.
+  induction n as [|n IH]; intros p x d Hp Hx; simpl.
+  - rewrite Rabs_R0; lra.
+  - eapply Rle_trans; [apply Rabs_triang|].
+    rewrite Rabs_mult, (Rabs_pos_eq (p n)) by (apply Hp; auto).
+    assert (Rabs (ssum n (fun j => p j * x j)) <= d * ssum n p) by
+      (apply IH; intros; [apply Hp | apply Hx]; auto).
+    assert (p n * Rabs (x n) <= p n * d) by
+      (apply Rmult_le_compat_l; [apply Hp; auto | apply Hx; auto]).
+    lra.
+Qed.
+
+Lemma Rmax_diff_le : forall a b c e d,
+  Rabs (a - c) <= d -> Rabs (b - e) <= d -> Rabs (Rmax a b - Rmax c e) <= d.
+Proof.
+  intros a b c e d H1 H2. apply abs_le_iff in H1, H2. apply abs_le_iff.
+  unfold Rmax; destruct (Rle_dec a b), (Rle_dec c e); lra.
+Qed.
+
+Lemma amax_diff_le : forall k f g d,
+  (forall j, (j <= k)%nat -> Rabs (f j - g j) <= d) -> Rabs (amax k f - amax k g) <= d.
+Proof.
+  induction k as [|k IH]; intros f g d H; simpl; [apply H; auto|].
+  apply Rmax_diff_le; [apply IH; intros; apply H; auto | apply H; auto].
+Qed.
+
+(* Non-strict monotonicity of ln and exp, which the standard library states only strictly. *)
+Lemma ln_le : forall x y, 0 < x -> x <= y -> ln x <= ln y.
+Proof. intros x y Hx [H|H]; [left; apply ln_increasing; auto | subst; lra]. Qed.
+
+Lemma exp_le : forall x y, x <= y -> exp x <= exp y.
+Proof. intros x y [H|H]; [left; apply exp_increasing; auto | subst; lra]. Qed.
+
+Lemma div_nonneg : forall a b, 0 <= a -> 0 < b -> 0 <= a / b.
+Proof. intros a b Ha Hb. unfold Rdiv. apply Rmult_le_pos; [exact Ha | left; apply Rinv_0_lt_compat; exact Hb]. Qed.
+
+(* 1/2 < ln 2 <= 1, from e <= 3 < 4 and 2 <= e, without floating-point tactics. *)
+Lemma ln2_bounds : / 2 < ln 2 <= 1.
+Proof.
+  split.
+  - rewrite <- (ln_exp (/ 2)). apply ln_increasing; [apply exp_pos|].
+    assert (Hsq : exp (/ 2) * exp (/ 2) = exp 1) by (rewrite <- exp_plus; f_equal; field).
+    pose proof exp_le_3. pose proof (exp_pos (/ 2)). nra.
+  - rewrite <- (ln_exp 1). apply ln_le; [lra|]. pose proof (exp_ineq1_le 1). lra.
+Qed.
