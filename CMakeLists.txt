@@ -24,6 +24,15 @@ find_library(MPFR_LIB mpfr REQUIRED)
 
 add_library(ttql_core STATIC
   src/rational.cpp
+  src/simulation.cpp
+  src/run.cpp
+  src/runs_cli.cpp
+  src/audit.cpp
+  src/binomial.cpp
+  src/experiment.cpp
+  src/experiment_output.cpp
+  src/safe_condition.cpp
+  src/random_mdp.cpp
   src/coq_export.cpp
   src/json_reader.cpp
   src/mdp_parse.cpp

@@ -9,6 +9,7 @@ add_library(ttql_check_core STATIC
   src/verify_pair.cpp
   src/checker.cpp
   src/verify_rates.cpp
+  src/verify_audit.cpp
 )
 target_include_directories(ttql_check_core PUBLIC src)
 target_link_libraries(ttql_check_core PUBLIC nlohmann_json::nlohmann_json PkgConfig::GMPXX OpenSSL::Crypto ${MPFR_LIB})

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libmpfi-dev
   nlohmann-json3-dev libcli11-dev catch2 libssl-dev
-  coq libcoq-interval
+  coq libcoq-interval gnuplot-nox
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -11,6 +11,7 @@
 #include "ttql/json_reader.hpp"
 #include "ttql/rational.hpp"
 #include "ttql/rates_cli.hpp"
+#include "ttql/runs_cli.hpp"
 #include "ttql/rates_instances.hpp"
 #include "ttql/report.hpp"
 #include "ttql/sha256.hpp"
@@ -27,7 +28,9 @@ constexpr const char* kDescription =
     "decides every instance of qstar, delta, prop1, prop1.chain and prop1.step as holds,\n"
     "violated or undecided. One certificate per instance (docs/certificate-spec.md) and\n"
     "summary.json are written to DIR, atomically.\n\n"
-    "The convergence-rate results: ttql-certify rates --help\n";
+    "The convergence-rate results: ttql-certify rates --help\n"
+    "TTQL runs, the paper's Figure 1: ttql-certify experiment --help\n"
+    "The Theorem 1 audit by simulation: ttql-certify audit --help\n";
 constexpr const char* kFooter =
     "\nExit codes:\n"
     "  0  every instance decided (a violation is a finding, not an error)\n"
@@ -38,6 +41,8 @@ constexpr const char* kFooter =
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   if (argc > 1 && std::string(argv[1]) == "rates") return run_rates_cli(argc - 1, argv + 1, out, err);
+  if (argc > 1 && std::string(argv[1]) == "experiment") return run_experiment_cli(argc - 1, argv + 1, out, err);
+  if (argc > 1 && std::string(argv[1]) == "audit") return run_audit_cli(argc - 1, argv + 1, out, err);
   CLI::App app{kDescription, "ttql-certify"};
   app.footer(kFooter);
   std::string input, out_dir, mode = "auto", witness = "auto", vi_width_text = "1/1000000";

@@ -1,5 +1,6 @@
 #include "ttql/json_reader.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -156,6 +157,22 @@ std::string read_file_limited(const std::string& path, std::size_t max_bytes) {
   in.read(data.data(), size);
   if (!in) throw InputError("", "cannot read file '" + path + "'");
   return data;
+}
+
+void require_kind(const JsonValue& v, JsonValue::Kind kind, const std::string& ptr) {
+  if (v.kind != kind)
+    throw InputError(ptr, std::string("expected ") + kind_name(kind) + ", found " + kind_name(v.kind));
+}
+
+void check_keys(const JsonValue& obj, const std::string& ptr, std::initializer_list<const char*> allowed,
+                std::initializer_list<const char*> required) {
+  require_kind(obj, JsonValue::Kind::object, ptr);
+  for (const auto& [k, v] : obj.members) {
+    bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; });
+    if (!known) throw InputError(pointer_append(ptr, k), "unknown key \"" + k + "\"");
+  }
+  for (const char* r : required)
+    if (!obj.find(r)) throw InputError(pointer_append(ptr, r), std::string("missing required key \"") + r + "\"");
 }
 
 }  // namespace ttql

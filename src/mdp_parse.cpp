@@ -45,23 +45,6 @@ mpq_class read_rational(const JsonValue& v, const std::string& ptr) {
 
 namespace {
 
-void require_kind(const JsonValue& v, JsonValue::Kind kind, const std::string& ptr) {
-  if (v.kind != kind)
-    throw InputError(ptr, std::string("expected ") + kind_name(kind) + ", found " + kind_name(v.kind));
-}
-
-// Rejects keys outside `allowed` and returns the member for each required key.
-void check_keys(const JsonValue& obj, const std::string& ptr, std::initializer_list<const char*> allowed,
-                std::initializer_list<const char*> required) {
-  require_kind(obj, JsonValue::Kind::object, ptr);
-  for (const auto& [k, v] : obj.members) {
-    bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; });
-    if (!known) throw InputError(pointer_append(ptr, k), "unknown key \"" + k + "\"");
-  }
-  for (const char* r : required)
-    if (!obj.find(r)) throw InputError(pointer_append(ptr, r), std::string("missing required key \"") + r + "\"");
-}
-
 const JsonValue& array_of_size(const JsonValue& v, const std::string& ptr, std::size_t expected, const char* what) {
   require_kind(v, JsonValue::Kind::array, ptr);
   if (v.items.size() != expected)

@@ -6,6 +6,7 @@
 
 #include "ttql/atomic_output.hpp"
 #include "ttql/cli.hpp"
+#include "ttql/cli_parse.hpp"
 #include "ttql/coq_export.hpp"
 #include "ttql/json_reader.hpp"
 #include "ttql/mdp.hpp"
@@ -68,16 +69,7 @@ int run_rates_cli(int argc, const char* const* argv, std::ostream& out, std::ost
   app.add_flag("--coq", coq, "also write a Coq proof script beside each certificate that has one (docs/coq.md)");
   app.add_flag("--json", json, "print summary.json instead of the table");
   app.add_flag("-q,--quiet", quiet, "no progress lines on stderr");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) {
-      out << app.help();
-      return kExitDecided;
-    }
-    err << "ttql-certify rates: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  if (int rc = parse_subcommand(app, argc, argv, out, err, "rates"); rc >= 0) return rc;
   std::vector<RateSeries> all;
   try {
     std::string why;

@@ -10,6 +10,8 @@ add_executable(ttql-tests
   test_solvers.cpp
   test_prop1.cpp
   test_coq_export.cpp
+  test_runs.cpp
+  test_runs_cli.cpp
   test_cli.cpp
   test_rates.cpp
   test_rates_instances.cpp

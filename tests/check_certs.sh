@@ -9,10 +9,13 @@ for dir in "$src"/certs/*/; do
   # certificates of a bundled pair need its MDP file; those of `ttql-certify rates` need none
   args=()
   [[ -f $src/examples/$name.json ]] && args=(--mdp "$src/examples/$name.json")
-  if "$check" "$dir" "${args[@]}" > /dev/null; then
+  target=("$dir")
+  # Theorem 1 audits have no summary.json: their certificates are checked one by one.
+  [[ -f $dir/summary.json ]] || mapfile -t target < <(ls "$dir"thm1-audit*.json)
+  if "$check" "${target[@]}" "${args[@]}" > /dev/null; then
     echo "ok: certs/$name verified by ttql-check"
   else
-    echo "FAIL: certs/$name does not verify:"; "$check" "$dir" "${args[@]}" | grep -v ': verified$' || true
+    echo "FAIL: certs/$name does not verify:"; "$check" "${target[@]}" "${args[@]}" | grep -v ': verified$' || true
     status=1
   fi
 done

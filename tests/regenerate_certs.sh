@@ -25,4 +25,14 @@ for pair in "$src"/examples/*.json; do
     if ((rc != 0 && rc != 3)); then echo "FAIL: $name: exit $rc"; status=1; fi
   fi
 done
+# The Theorem 1 audit search (seeded): the same counts on every machine.
+out=$(mktemp -d)
+if [[ $mode == --check ]]; then
+  if ! "$tool" audit --search --out "$out/thm1-audit" -q >/dev/null; then echo "FAIL: audit --search"; status=1
+  elif ! diff -r -q "$src/certs/thm1-audit" "$out/thm1-audit"; then echo "FAIL: certs/thm1-audit differs"; status=1
+  else echo "ok: certs/thm1-audit reproduced byte for byte"; fi
+else
+  "$tool" audit --search --out "$src/certs/thm1-audit" -q >/dev/null || status=1
+fi
+rm -rf "$out"
 exit $status

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
-#include "ttql/cli.hpp"
+#include "cli_support.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -16,19 +16,8 @@ namespace {
 
 const std::string kExamples = std::string(TTQL_SOURCE_DIR) + "/examples/";
 
-struct Run {
-  int code;
-  std::string out, err;
-};
-
-Run run(std::vector<std::string> args) {
-  args.insert(args.begin(), "ttql-certify");
-  std::vector<const char*> argv;
-  for (auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  int code = ttql::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using test::Run;
+using test::run;
 
 // The producer's certificates are checked by the independent checker in the same run.
 int checker_exit(const fs::path& dir, const std::string& pair) {

@@ -123,6 +123,10 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
   if (!format || format->kind != Node::string || format->text != "ttql-cert/1")
     malformed("/format", "unsupported certificate format (this checker reads ttql-cert/1)");
   const std::string& theorem = str(at(doc, "", "theorem"), "/theorem");
+  if (theorem == "thm1.audit") {
+    verify_audit(doc);
+    return loaded_.emplace(key, std::move(l)).first->second;
+  }
   if (is_rates_theorem(theorem)) {
     expect_keys(doc, "", {"format", "tool", "theorem", "params", "statement", "definitions", "precision_bits",
                           "outside_domain", "rows", "file"});

@@ -44,6 +44,8 @@ void verify_step(const Node& doc, Context& ctx);
 // Rates certificates; `pair` is needed only for those written by ttql-certify PAIR.json.
 void verify_rates(const Node& doc, const PairFile* pair);
 bool is_rates_theorem(const std::string& theorem);
+// Theorem 1 audit certificates: counts, verdicts and Clopper-Pearson bounds (rule 14).
+void verify_audit(const Node& doc);
 
 // Rule 5: verdict from lhs and rhs; returns lhs.
 Interval check_sides_and_verdict(const Node& doc);

@@ -2,6 +2,7 @@
 // exact rationals, and that rejects duplicate keys (nlohmann's DOM would silently keep
 // the last one and turn numbers into doubles; DESIGN.md, traps).
 #pragma once
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -40,5 +41,12 @@ JsonValue read_json_strict(std::string_view text);
 // Reads a file of at most `max_bytes` bytes. Throws InputError("", reason) if the file is
 // missing, unreadable, or larger.
 std::string read_file_limited(const std::string& path, std::size_t max_bytes);
+
+// Throws InputError(ptr, ...) unless v is of `kind`.
+void require_kind(const JsonValue& v, JsonValue::Kind kind, const std::string& ptr);
+// Throws InputError naming the key unless obj is an object whose keys are all in `allowed`
+// and include every key in `required`.
+void check_keys(const JsonValue& obj, const std::string& ptr, std::initializer_list<const char*> allowed,
+                std::initializer_list<const char*> required);
 
 }  // namespace ttql

@@ -119,6 +119,13 @@ add("r13-rates-outside-domain-wrong", HAND, "thm2-intermediate-c3_5.json", 4, "d
 add("r13-rates-beta-star-wrong", HAND, R, 4, "beta* = 1", edit(HAND, R, lambda d: d["params"].update(gamma_beta="1/2")))
 add("r13-rates-summary-run-wrong", HAND, "summary.json", 4, "not covered by a summary row", target=".",
     doc=edit(HAND, "summary.json", lambda d: d["rates"][0].update(verdict="holds")))
+# rule 14: Theorem 1 audit certificates: verdict and Clopper-Pearson bounds follow from the counts
+AUDIT, A = "certs/thm1-audit", "thm1-audit-9_10-zero-ttql.json"
+add("r14-audit-verdict-wrong", AUDIT, A, 4, "the counts give", edit(AUDIT, A, lambda d: d["rows"][0].update(verdict="consistent")))
+add("r14-audit-rate-too-narrow", AUDIT, A, 4, "lower end above", edit(AUDIT, A, lambda d: d["rows"][1]["rate"].update(lo="1")))
+add("r14-audit-counts-inconsistent", AUDIT, A, 4, "more violations than runs",
+    edit(AUDIT, A, lambda d: d["rows"][2].update(hypothesis_holds=d["rows"][2]["violations"] - 1)))
+add("r14-audit-row-missing", AUDIT, A, 4, "one row per n", edit(AUDIT, A, lambda d: d["rows"].pop()))
 
 with open("tests/reject/MANIFEST", "w") as m:
     m.write("# id base replaces checked exit-code message-part (tab-separated); made by make_corpus.py\n")
