@@ -76,3 +76,10 @@ add_subdirectory(tests)
 
 add_executable(bench-rates bench/bench_rates.cpp)
 target_link_libraries(bench-rates PRIVATE ttql_core)
+
+# The Coq library proofs/ (not part of `all`: it needs coqc; CI builds it through the
+# coq_proofs_and_certificates test). `cmake --build build --target proofs`.
+add_custom_target(proofs
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-coq.sh --library-only
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "Coq: building and checking proofs/")

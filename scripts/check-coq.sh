@@ -4,13 +4,14 @@
 # directories (default certs/), in parallel. Fails on any error.
 # The first script of each kind also goes through Print Assumptions (seconds per call);
 # every script is checked for forbidden words.
-# Usage: check-coq.sh [--separate] [DIR...]      Times per kind go to stdout (docs/benchmarks.md).
+# Usage: check-coq.sh [--separate | --library-only] [DIR...]      Times per kind go to stdout (docs/benchmarks.md).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 proofs=$root/proofs
 allow=$proofs/assumptions-allowlist.txt
-separate=0
+separate=0 library_only=0
 [[ ${1:-} == --separate ]] && { separate=1; shift; }
+[[ ${1:-} == --library-only ]] && { library_only=1; shift; }
 dirs=("$@")
 ((${#dirs[@]})) || dirs=("$root/certs")
 command -v coqc >/dev/null || { echo "check-coq: coqc not found (run scripts/setup.sh)" >&2; exit 1; }
@@ -45,6 +46,7 @@ trap 'rm -rf "$out" "${work:-}"' EXIT
 (cd "$proofs" && coqc -R . TTQL MainTheorems.v) >"$out"
 check_assumptions "$out" "proofs/"
 printf 'proofs/: built and checked in %.1f s\n' "$(elapsed "$start")"
+((library_only)) && exit 0
 
 # 2. Per-instance scripts, compiled in a scratch directory so that certs/ stays clean.
 # Default: one batch file per directory and set of imports, each script's body inside its
