@@ -40,7 +40,8 @@ elapsed() { awk -v a="$1" -v b="$(date +%s.%N)" 'BEGIN { print b - a }'; }
 # 1. The library.
 check_words "$proofs"/*.v
 start=$(date +%s.%N)
-(cd "$proofs" && coq_makefile -f _CoqProject -o CoqMakefile >/dev/null && make -s -f CoqMakefile -j "$(nproc)" >/dev/null)
+# flock: two checks started at once (ctest -j) must not build the library together.
+(cd "$proofs" && flock .build-lock sh -c 'coq_makefile -f _CoqProject -o CoqMakefile >/dev/null && make -s -f CoqMakefile -j "$(nproc)" >/dev/null')
 out=$(mktemp)
 trap 'rm -rf "$out" "${work:-}"' EXIT
 (cd "$proofs" && coqc -R . TTQL MainTheorems.v) >"$out"

@@ -110,7 +110,7 @@ std::vector<std::pair<std::string, std::string>> render(const ExperimentResult& 
   out.emplace_back("figure1.gp", script.str());
   fs::remove_all(dir);
   if (rc != 0 || out.size() != svgs.size() + 1)
-    throw std::runtime_error("gnuplot failed or is missing (install gnuplot-nox, or pass --no-plots)");
+    throw PlotterError("gnuplot failed or is missing (install gnuplot-nox, or pass --no-plots)");
   return out;
 }
 

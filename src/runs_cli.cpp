@@ -117,6 +117,9 @@ int run_experiment_cli(int argc, const char* const* argv, std::ostream& out, std
     write_directory_atomically(out_dir, experiment_files(result, !no_plots));
     out << experiment_table(result) << "written: " << out_dir << "/\n";
     return kExitDecided;
+  } catch (const PlotterError& e) {
+    err << "ttql-certify experiment: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     err << "ttql-certify experiment: " << e.what() << "\n";
     return kExitInternal;

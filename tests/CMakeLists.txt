@@ -64,6 +64,4 @@ add_test(NAME coq_proofs_and_certificates COMMAND bash ${PROJECT_SOURCE_DIR}/scr
 # Editing a number in a generated script makes coqc fail.
 add_test(NAME coq_scripts_fail_when_edited
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_mutations.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
-# Both build proofs/ in place: never at the same time.
-set_tests_properties(coq_proofs_and_certificates coq_scripts_fail_when_edited PROPERTIES LABELS coq TIMEOUT 1200
-                     RESOURCE_LOCK coq_library)
+set_tests_properties(coq_proofs_and_certificates coq_scripts_fail_when_edited PROPERTIES LABELS coq TIMEOUT 1200)

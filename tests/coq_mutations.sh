@@ -4,7 +4,7 @@
 # Usage: coq_mutations.sh TTQL_CERTIFY SOURCE_DIR
 set -euo pipefail
 tool=$1 src=$(cd "$2" && pwd)
-bash "$src/scripts/check-coq.sh" --library-only >/dev/null  # the scripts compile against proofs/
+bash "$src/scripts/check-coq.sh" --library-only >/dev/null  # the scripts compile against proofs/ (built under a lock)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$tool" "$src/examples/hand-pair.json" --out "$work/hand" --coq -q >/dev/null

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -56,9 +57,14 @@ struct ExperimentResult {
 // cores. `progress` (may be null) gets a line per finished run.
 ExperimentResult run_experiment(const ExperimentConfig& config, std::ostream* progress);
 
+// gnuplot is needed for the figures and is missing or failed (not a bug: exit 2).
+struct PlotterError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Output files: one CSV per curve (every step), table.txt (final errors), results.json,
 // and, unless plots is false, fig1<id>.svg per panel drawn by gnuplot. Throws
-// std::runtime_error if gnuplot is needed and fails or is missing.
+// PlotterError if gnuplot is needed and fails or is missing.
 std::vector<std::pair<std::string, std::string>> experiment_files(const ExperimentResult& r, bool plots);
 std::string experiment_table(const ExperimentResult& r);
 
