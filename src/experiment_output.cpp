@@ -1,6 +1,6 @@
 // Files of an experiment: CSVs, the table of final errors, results.json and gnuplot figures.
 #include <cmath>
-#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
