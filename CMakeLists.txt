@@ -47,6 +47,7 @@ add_library(ttql_core STATIC
   src/real_interval.cpp
   src/rates.cpp
   src/rates_instances.cpp
+  src/rates_endpoints.cpp
   src/rates_cli.cpp
   src/certificate.cpp
   src/sha256.cpp

@@ -146,6 +146,14 @@ std::optional<CoqScript> coq_rates(const RateSeries& s, const std::string& json_
       note(row.n, "undecided");
       continue;
     }
+    if (row.scale != 0) {
+      note(row.n, "the row is scaled by a power of two (values beyond 2^1024)");
+      continue;
+    }
+    if (thm2 && c == half && row.n == 1) {  // Coq's Rpower of the negative base n - 2 is not the integer power
+      note(row.n, "(n-2)^(2c) at n = 1 is an integer power of -1, which rpow does not model");
+      continue;
+    }
     const bool holds = row.verdict == Verdict::holds;
     const std::string n = std::to_string(row.n);
     const std::string N = "(N.to_nat " + n + "%N)";

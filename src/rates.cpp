@@ -31,21 +31,26 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
   if (!std::is_sorted(ns.begin(), ns.end()) || (!ns.empty() && (ns.front() < 1 || ns.back() > ratios.max_n())))
     throw std::invalid_argument("sweep_rates: n values must be ascending, >= 1 and <= max_n");
   if (with_power_sum && !ratios.is_constant()) throw std::invalid_argument("sweep_rates: power sum needs constant c");
-  // Every quantity is positive (c_n >= 0), so lower ends round down and upper ends up.
-  mpfr_t a_lo, a_hi, u_lo, u_hi, s_lo, s_hi, f_lo, f_hi, t;
-  mpfr_ptr all[] = {a_lo, a_hi, u_lo, u_hi, s_lo, s_hi, f_lo, f_hi, t};
+  // Every quantity is positive (c_n >= 0), so lower ends round down and upper ends up. Each
+  // step works from outward roundings [c_lo, c_hi] of c_n: no rational arithmetic per step.
+  mpfr_t a_lo, a_hi, u_lo, u_hi, s_lo, s_hi, f_lo, f_hi, t, c_lo, c_hi, nf;
+  mpfr_ptr all[] = {a_lo, a_hi, u_lo, u_hi, s_lo, s_hi, f_lo, f_hi, t, c_lo, c_hi, nf};
   for (mpfr_ptr x : all) {
     mpfr_init2(x, precision);
     mpfr_set_ui(x, 1, MPFR_RNDN);  // alpha_1 = u_1 = (power sum)_1 = 1
   }
+  auto load_c = [&](const mpq_class& c) {
+    mpfr_set_q(c_lo, c.get_mpq_t(), MPFR_RNDD);
+    mpfr_set_q(c_hi, c.get_mpq_t(), MPFR_RNDU);
+  };
+  if (ratios.is_constant()) load_c(ratios.constant);
   const Real minus_two_c = Real(mpq_class(-2 * ratios.constant), precision);
   std::size_t next = 0;
   for (std::uint64_t n = 1; next < ns.size(); ++n) {
+    mpfr_set_ui(nf, n, MPFR_RNDN);  // exact: n < 2^53 <= 2^precision
     if (ns[next] == n) {
-      const mpz_class nz(std::to_string(n), 10);
-      mpfr_set_z(t, nz.get_mpz_t(), MPFR_RNDN);
-      mpfr_sqr(f_lo, t, MPFR_RNDU);  // n^2 rounded up, for the lower end of u / n^2
-      mpfr_sqr(f_hi, t, MPFR_RNDD);
+      mpfr_sqr(f_lo, nf, MPFR_RNDU);  // n^2 rounded up, for the lower end of u / n^2
+      mpfr_sqr(f_hi, nf, MPFR_RNDD);
       mpfr_div(f_lo, u_lo, f_lo, MPFR_RNDD);
       mpfr_div(f_hi, u_hi, f_hi, MPFR_RNDU);
       RateValues v{Real::from_endpoints(a_lo, a_hi, precision), Real::from_endpoints(f_lo, f_hi, precision),
@@ -55,23 +60,23 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
       if (next == ns.size()) break;
     }
     // alpha_{n+1} = alpha_n (n + c_n)/(n + 1);  u_{n+1} = 1 + ((n + c_n)/n)^2 u_n
-    const mpq_class n_q(mpz_class(std::to_string(n), 10));
-    const mpq_class ratio = (n_q + ratios.at(n)) / n_q;
-    const mpq_class alpha_step = (n_q + ratios.at(n)) / (n_q + 1);
-    mpfr_set_q(t, alpha_step.get_mpq_t(), MPFR_RNDD);
-    mpfr_mul(a_lo, a_lo, t, MPFR_RNDD);
-    mpfr_set_q(t, alpha_step.get_mpq_t(), MPFR_RNDU);
-    mpfr_mul(a_hi, a_hi, t, MPFR_RNDU);
-    mpfr_set_q(f_lo, ratio.get_mpq_t(), MPFR_RNDD);
+    if (!ratios.is_constant()) load_c(ratios.at(n));
+    mpfr_add(t, nf, c_lo, MPFR_RNDD);  // n + c_n, lower
+    mpfr_div_ui(f_lo, t, n + 1, MPFR_RNDD);
+    mpfr_mul(a_lo, a_lo, f_lo, MPFR_RNDD);
+    mpfr_div_ui(f_lo, t, n, MPFR_RNDD);
     mpfr_sqr(f_lo, f_lo, MPFR_RNDD);
     mpfr_mul(u_lo, u_lo, f_lo, MPFR_RNDD);
     mpfr_add_ui(u_lo, u_lo, 1, MPFR_RNDD);
-    mpfr_set_q(f_hi, ratio.get_mpq_t(), MPFR_RNDU);
+    mpfr_add(t, nf, c_hi, MPFR_RNDU);  // n + c_n, upper
+    mpfr_div_ui(f_hi, t, n + 1, MPFR_RNDU);
+    mpfr_mul(a_hi, a_hi, f_hi, MPFR_RNDU);
+    mpfr_div_ui(f_hi, t, n, MPFR_RNDU);
     mpfr_sqr(f_hi, f_hi, MPFR_RNDU);
     mpfr_mul(u_hi, u_hi, f_hi, MPFR_RNDU);
     mpfr_add_ui(u_hi, u_hi, 1, MPFR_RNDU);
     if (with_power_sum && ratios.constant != 0) {  // += (n+1)^(-2c)
-      const Real term = exp(minus_two_c * log(Real(n_q + 1, precision)));
+      const Real term = exp(minus_two_c * log(Real(mpq_class(static_cast<unsigned long>(n + 1)), precision)));
       mpfr_add(s_lo, s_lo, term.lo(), MPFR_RNDD);
       mpfr_add(s_hi, s_hi, term.hi(), MPFR_RNDU);
     } else if (with_power_sum) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ttql/rates_endpoints.hpp"
 #include "ttql/rational.hpp"
 
 namespace ttql {
@@ -13,31 +14,17 @@ namespace {
 constexpr std::uint64_t kSweepMaxN = 10000000;
 // Terms summed exactly before the tail bounds take over in the closed forms.
 constexpr std::uint64_t kClosedFormHead = 10000;
-// Printed endpoints: rounded outward to this many bits (still enclosures; ~24 digits).
-constexpr mpfr_prec_t kPrintedBits = 80;
 // Rows carry their factor enclosures ("terms") up to this many rows; larger sweeps carry
 // lhs and rhs only (a checker recomputes each side from the definitions anyway).
 constexpr std::size_t kTermsMaxRows = 10000;
 
 mpq_class nq(std::uint64_t n) { return mpq_class(mpz_class(std::to_string(n), 10)); }
 
-RatInterval enclose(const Real& r) {
-  mpfr_t lo, hi;
-  mpfr_init2(lo, kPrintedBits);
-  mpfr_init2(hi, kPrintedBits);
-  mpfr_set(lo, r.lo(), MPFR_RNDD);
-  mpfr_set(hi, r.hi(), MPFR_RNDU);
-  const RatInterval out = Real::from_endpoints(lo, hi, kPrintedBits).to_rational();
-  mpfr_clear(lo);
-  mpfr_clear(hi);
-  return out;
-}
-
 struct Ctx {
   unsigned p;
   Real q(const mpq_class& x) const { return Real(x, p); }
   Real n(std::uint64_t v) const { return Real(nq(v), p); }
-  Real r(const RatInterval& x) const { return Real::from_endpoints(Real(x.lo, p).lo(), Real(x.hi, p).hi(), p); }
+  Quantity point(const mpq_class& x) const { return Quantity::point(x, p); }
 };
 
 // C^1 = (1 + c) e^((0.5 - ln 2) c)
@@ -45,15 +32,38 @@ Real theorem3_constant(const Ctx& k, const mpq_class& c) {
   return k.q(1 + c) * exp((k.q(mpq_class(1, 2)) - log(k.q(2))) * k.q(c));
 }
 
-using Terms = std::vector<std::pair<const char*, RatInterval>>;
-RateRow row(std::uint64_t n, const RatInterval& lhs, const RatInterval& rhs, Terms terms) {
-  return RateRow{n, lhs, rhs, decide_less_equal(lhs, rhs), std::move(terms)};
+using Terms = std::vector<std::pair<const char*, Quantity>>;
+
+// A row's sides and terms, scaled and rounded to the endpoint bound; the verdict follows
+// from the written enclosures (a positive scale does not change it).
+RateRow row(std::uint64_t n, const Quantity& lhs, const Quantity& rhs, const Terms& terms) {
+  RateRow r;
+  r.n = n;
+  r.scale = row_scale({&lhs, &rhs});
+  r.lhs = bounded_enclosure(lhs, r.scale);
+  r.rhs = bounded_enclosure(rhs, r.scale);
+  r.verdict = decide_less_equal(r.lhs, r.rhs);
+  for (const auto& [name, q] : terms) {
+    const std::uint64_t scale = row_scale({&q});
+    r.terms.emplace_back(name, ScaledInterval{bounded_enclosure(q, scale), scale});
+  }
+  return r;
+}
+
+bool small_rational(const mpq_class& x) {
+  return mpz_sizeinbase(x.get_num_mpz_t(), 2) <= kExactRatioBits && mpz_sizeinbase(x.get_den_mpz_t(), 2) <= kExactRatioBits;
 }
 
 // Row 2j is pair j's hypothesis, row 2j+1 its conclusion.
 Json lemma_key(const RateSeries& s, std::uint64_t row_id) {
   const auto& [a, b] = s.lemma_pairs.at(row_id / 2);
   return Json{{"a", a}, {"b", b}, {"part", row_id % 2 ? "conclusion" : "hypothesis"}};
+}
+
+Json scaled_json(const RatInterval& e, std::uint64_t scale) {
+  Json j = interval_json(e);
+  if (scale != 0) j["scale"] = scale;
+  return j;
 }
 
 }  // namespace
@@ -114,6 +124,11 @@ std::vector<mpq_class> parse_nonnegative_rationals(const std::string& text, cons
 
 std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns_all,
                                      const RatesOptions& o) {
+  const mpq_class c_max(mpz_class(std::to_string(kMaxRatesC), 10));
+  auto too_large = [&](const mpq_class& x) { return x > c_max; };
+  if (too_large(ratios.constant) || std::any_of(ratios.sequence.begin(), ratios.sequence.end(), too_large))
+    throw std::invalid_argument("gamma*beta above 10^15: beyond the range of the rates certificates (docs/rates.md)");
+  const WideExponentRange wide;  // (n-1)^c and e^(2c) for large c; before every Real below
   const Ctx k{o.precision};
   const bool constant = ratios.is_constant();
   const mpq_class c = ratios.constant;
@@ -163,74 +178,81 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   const Real cc = k.q(c);
   const Real log_inv_delta = log(k.q(1 / o.delta));
 
+  // Exact alpha_n and S_n while they stay small: n <= exact_lhs_max_n and small c_i.
+  bool small_ratios = std::all_of(ratios.sequence.begin(), ratios.sequence.end(), small_rational) && small_rational(c);
   auto decide_n = [&](std::uint64_t n, const Real& alpha, const Real& s, const std::optional<Real>& psum) {
-    RatInterval alpha_r = enclose(alpha), s_r = enclose(s);
-    if (c == 0 && constant) alpha_r = s_r = RatInterval::point(1 / nq(n));  // exactly 1/n
-    else if (n <= o.exact_lhs_max_n) {
-      alpha_r = RatInterval::point(alpha_exact(n, ratios));
-      s_r = RatInterval::point(s_exact(n, ratios));
+    Quantity A = Quantity::of(alpha), S = Quantity::of(s);
+    if (c == 0 && constant) A = S = k.point(1 / nq(n));  // exactly 1/n
+    else if (n <= o.exact_lhs_max_n && small_ratios) {
+      A = k.point(alpha_exact(n, ratios));
+      S = k.point(s_exact(n, ratios));
     }
     const Real nn = k.n(n);
     if (constant) {
+      const Quantity one_over_n = k.point(1 / nq(n));
       // Theorem 3, middle: (n-1)^c / n * C1 (0^0 = 1).
       const Real power = pow(k.n(n - 1), cc);  // n = 1: 0^c
-      RatInterval mid = c == 0 ? RatInterval::point(1 / nq(n)) : enclose(power / nn * C1);
-      t3m.rows.push_back(row(n, alpha_r, mid, Terms{{"alpha", alpha_r}, {"power", enclose(power)}, {"C1", enclose(C1)}}));
-      RatInterval fin = c == 0 ? RatInterval::point(1 / nq(n)) : enclose(C1 / pow(nn, k.q(1 - c)));
-      t3f.rows.push_back(row(n, alpha_r, fin, Terms{{"alpha", alpha_r}, {"C1", enclose(C1)}}));
-      // Theorem 2 as printed.
+      t3m.rows.push_back(row(n, A, c == 0 ? one_over_n : Quantity::of(power / nn * C1),
+                             Terms{{"alpha", A}, {"power", Quantity::of(power)}, {"C1", Quantity::of(C1)}}));
+      t3f.rows.push_back(row(n, A, c == 0 ? one_over_n : Quantity::of(C1 / pow(nn, k.q(1 - c))),
+                             Terms{{"alpha", A}, {"C1", Quantity::of(C1)}}));
+      // Theorem 2 as printed. At c = 1/2 its (n-2)^(2c) = n - 2 is an integer power, defined
+      // at n = 1 too (-1, so the bound is -e there).
       const Real e2c = exp(k.q(2 * c));
+      Quantity printed = one_over_n;
       if (c == mpq_class(1, 2)) {
-        if (n >= 2) {
-          const Real b = k.n(n - 2) / (nn * nn) * e2c * (k.q(1) + log(nn));
-          t2p.rows.push_back(row(n, s_r, enclose(b), Terms{{"S", s_r}}));
-        } else {
-          t2p.outside_domain.push_back(n);
-        }
-      } else {
-        RatInterval b;
-        if (c == 0) b = RatInterval::point(1 / nq(n));
-        else {
-          const Real t = k.q(1 - 2 * c);
-          b = enclose(e2c / pow(nn, k.q(2 - 2 * c)) * ((pow(nn, t) - k.q(1)) / t + k.q(1)));
-        }
-        t2p.rows.push_back(row(n, s_r, b, Terms{{"S", s_r}}));
+        printed = Quantity::of(k.q(nq(n) - 2) / (nn * nn) * e2c * (k.q(1) + log(nn)));
+      } else if (c != 0) {
+        const Real t = k.q(1 - 2 * c);
+        printed = Quantity::of(e2c / pow(nn, k.q(2 - 2 * c)) * ((pow(nn, t) - k.q(1)) / t + k.q(1)));
       }
-      // Theorem 2's intermediate bound (proof, eq. sumw2): needs n >= 2 for (n-2)^(2c).
-      if (n >= 2) {
-        RatInterval b;
-        if (c == 0) b = RatInterval::point(1 / nq(n));
-        else {
-          const Real base = n == 2 ? Real(k.p) : k.n(n - 2);
-          b = enclose(pow(base, k.q(2 * c)) / (nn * nn) * e2c * *psum);
+      t2p.rows.push_back(row(n, S, printed, Terms{{"S", S}}));
+      // Theorem 2's intermediate bound (proof, eq. sumw2). At n = 1 its (n-2)^(2c) = (-1)^(2c)
+      // is defined only when 2c is an integer.
+      const mpq_class two_c = 2 * c;
+      const bool integer_power = two_c.get_den() == 1;
+      if (n >= 2 || integer_power) {
+        Quantity b = one_over_n;
+        if (c != 0) {
+          const Real base_power = n >= 2 ? pow(n == 2 ? Real(k.p) : k.n(n - 2), k.q(two_c))
+                                         : k.q(mpz_even_p(two_c.get_num_mpz_t()) ? 1 : -1);
+          b = Quantity::of(base_power / (nn * nn) * e2c * *psum);
         }
-        t2i.rows.push_back(row(n, s_r, b, Terms{{"S", s_r}, {"power_sum", enclose(*psum)}}));
+        t2i.rows.push_back(row(n, S, b, Terms{{"S", S}, {"power_sum", Quantity::of(*psum)}}));
       } else {
         t2i.outside_domain.push_back(n);
       }
       // Corollary's constants.
-      RatInterval scaled, K;
+      Quantity scaled = Quantity::of(nn * S.real), K = k.point(1);
       if (c < mpq_class(1, 2)) {
-        scaled = RatInterval{s_r.lo * nq(n), s_r.hi * nq(n)};
-        K = c == 0 ? RatInterval::point(1) : enclose(e2c / k.q(1 - 2 * c));
+        if (S.exact) scaled = k.point(*S.exact * nq(n));
+        if (c != 0) K = Quantity::of(e2c / k.q(1 - 2 * c));
       } else if (c == mpq_class(1, 2)) {
-        scaled = enclose(nn * k.r(s_r) / (k.q(1) + log(nn)));
-        K = enclose(exp(k.q(1)));
+        scaled = Quantity::of(nn * S.real / (k.q(1) + log(nn)));
+        K = Quantity::of(exp(k.q(1)));
       } else {
-        scaled = enclose(pow(nn, k.q(2 - 2 * c)) * k.r(s_r));
-        K = enclose(e2c * k.q(2 * c / (2 * c - 1)));
+        scaled = Quantity::of(pow(nn, k.q(2 - 2 * c)) * S.real);
+        K = Quantity::of(e2c * k.q(2 * c / (2 * c - 1)));
       }
-      cor.rows.push_back(row(n, scaled, K, Terms{{"S", s_r}}));
+      cor.rows.push_back(row(n, scaled, K, Terms{{"S", S}}));
     }
     // Theorem 1's right-hand side (an enclosure; the audit against runs compares E_n with it).
-    const RatInterval rhs = enclose(k.r(alpha_r) * k.q(o.e1) + sqrt(log_inv_delta * k.r(s_r) / k.q(2)));
-    RateRow r1{n, rhs, rhs, Verdict::holds, Terms{{"alpha", alpha_r}, {"S", s_r}}};
+    const Quantity rhs = Quantity::of(A.real * k.q(o.e1) + sqrt(log_inv_delta * S.real / k.q(2)));
+    RateRow r1 = row(n, rhs, rhs, Terms{{"alpha", A}, {"S", S}});
+    r1.verdict = Verdict::holds;
     t1.rows.push_back(r1);
   };
 
+  // The sweep carries the power sum (an exp and a log per step) only up to sweep_limit; swept
+  // points beyond it (c > 1) take it from power_sum's exact head and integral tail.
   const bool need_psum = constant;
-  sweep_rates(ratios, swept, o.precision, need_psum, [&](std::uint64_t n, const RateValues& v) {
+  std::vector<std::uint64_t> dense, sparse;
+  for (std::uint64_t n : swept) (n <= sweep_limit ? dense : sparse).push_back(n);
+  sweep_rates(ratios, dense, o.precision, need_psum, [&](std::uint64_t n, const RateValues& v) {
     decide_n(n, v.alpha, v.s, v.power_sum);
+  });
+  sweep_rates(ratios, sparse, o.precision, false, [&](std::uint64_t n, const RateValues& v) {
+    decide_n(n, v.alpha, v.s, need_psum ? std::optional<Real>(power_sum(n, 2 * c, o.precision, kClosedFormHead)) : std::nullopt);
   });
   for (std::uint64_t n : big)
     decide_n(n, alpha_closed_form(n, c, o.precision), s_with_tail_bound(n, c, o.precision, kClosedFormHead),
@@ -251,16 +273,16 @@ RateSeries decide_lemma2(const std::vector<std::pair<std::uint64_t, std::uint64_
   std::uint64_t j = 0;
   for (const auto& [a, b] : ab) {
     if (a < 1 || b < a) throw std::invalid_argument("lemma2 needs 1 <= a <= b");
-    s.rows.push_back(row(2 * j, RatInterval::point(nq(a)), RatInterval::point(nq(b) - 1), {}));
+    s.rows.push_back(row(2 * j, Quantity::point(nq(a), precision), Quantity::point(nq(b) - 1, precision), {}));
     s.lemma_pairs.emplace_back(a, b);
-    const Real lhs = harmonic_range(a, b, precision);
-    const Real rhs = Real(1 / nq(a), precision) + log(Real(nq(b), precision)) - log(Real(nq(a), precision));
-    RatInterval l = enclose(lhs), r = a == b ? RatInterval::point(1 / nq(a)) : enclose(rhs);
-    if (b - a <= 200) {  // exact sum: small ranges are decided exactly
+    Quantity l = Quantity::of(harmonic_range(a, b, precision));
+    if (b - a <= 200) {  // exact sum: small ranges are decided exactly (while the sum stays small)
       mpq_class exact = 0;
       for (std::uint64_t i = a; i <= b; ++i) exact += 1 / nq(i);
-      l = RatInterval::point(exact);
+      l.exact = exact;
     }
+    const Real rhs = Real(1 / nq(a), precision) + log(Real(nq(b), precision)) - log(Real(nq(a), precision));
+    const Quantity r = a == b ? Quantity::point(1 / nq(a), precision) : Quantity::of(rhs);
     s.rows.push_back(row(2 * j + 1, l, r, {}));
     ++j;
   }
@@ -289,12 +311,13 @@ Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::s
   Json rows = Json::array();
   for (const auto& r : s.rows) {
     Json j = s.theorem == "lemma2" ? lemma_key(s, r.n) : Json{{"n", r.n}};
+    if (r.scale != 0) j["scale"] = r.scale;
     j["lhs"] = interval_json(r.lhs);
     j["rhs"] = interval_json(r.rhs);
     j["verdict"] = verdict_name(r.verdict);
     if (s.theorem != "lemma2" && s.rows.size() <= kTermsMaxRows && with_terms) {
       Json terms = Json::object();
-      for (const auto& [name, value] : r.terms) terms[name] = interval_json(value);
+      for (const auto& [name, value] : r.terms) terms[name] = scaled_json(value.value, value.scale);
       j["terms"] = terms;
     }
     rows.push_back(j);
@@ -317,16 +340,26 @@ Json rate_summary_rows(const RateSeries& s, const std::string& file) {
   Json out = Json::array();
   std::size_t i = 0;
   for (const auto& run : merge_runs(s)) {
-    RatInterval lhs = s.rows[i].lhs, rhs = s.rows[i].rhs;
+    // The hull of the run's rows, each brought to the run's largest scale.
+    std::uint64_t scale = 0;
+    for (std::size_t j = i; j < s.rows.size() && s.rows[j].n <= run.last; ++j) scale = std::max(scale, s.rows[j].scale);
+    std::optional<RatInterval> lhs, rhs;
+    auto hull = [](std::optional<RatInterval>& h, const RatInterval& e) {
+      h = h ? RatInterval{std::min(h->lo, e.lo), std::max(h->hi, e.hi)} : e;
+    };
     for (; i < s.rows.size() && s.rows[i].n <= run.last; ++i) {
-      lhs = RatInterval{std::min(lhs.lo, s.rows[i].lhs.lo), std::max(lhs.hi, s.rows[i].lhs.hi)};
-      rhs = RatInterval{std::min(rhs.lo, s.rows[i].rhs.lo), std::max(rhs.hi, s.rows[i].rhs.hi)};
+      hull(lhs, rescale_bounded(s.rows[i].lhs, scale - s.rows[i].scale));
+      hull(rhs, rescale_bounded(s.rows[i].rhs, scale - s.rows[i].scale));
     }
     Json n = run.first == run.last ? Json(run.first) : Json(std::to_string(run.first) + ".." + std::to_string(run.last));
     Json params{{"gamma_beta", s.ratio}, {"n", n}, {"form", s.form}};
     if (s.theorem == "lemma2") params = lemma_key(s, s.rows[i - 1].n);
-    out.push_back(Json{{"theorem", s.theorem}, {"params", params}, {"verdict", verdict_name(run.verdict)},
-                       {"lhs", interval_json(lhs)}, {"rhs", interval_json(rhs)}, {"file", file}});
+    Json row{{"theorem", s.theorem}, {"params", params}, {"verdict", verdict_name(run.verdict)}};
+    if (scale != 0) row["scale"] = scale;
+    row["lhs"] = interval_json(*lhs);
+    row["rhs"] = interval_json(*rhs);
+    row["file"] = file;
+    out.push_back(row);
   }
   return out;
 }

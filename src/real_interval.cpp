@@ -153,6 +153,15 @@ Real lngamma(const Real& x) {
   }
   return r;
 }
+WideExponentRange::WideExponentRange() : emin_(mpfr_get_emin()), emax_(mpfr_get_emax()) {
+  mpfr_set_emin(mpfr_get_emin_min());
+  mpfr_set_emax(mpfr_get_emax_max());
+}
+WideExponentRange::~WideExponentRange() {
+  mpfr_set_emin(emin_);
+  mpfr_set_emax(emax_);
+}
+
 Real euler_gamma(unsigned precision) {
   Real r(precision);
   mpfr_const_euler(RealOps::lo(r), MPFR_RNDD);

@@ -16,6 +16,7 @@ add_executable(ttql-tests
   test_rates.cpp
   test_rates_instances.cpp
   test_rates_cli.cpp
+  test_valid_input.cpp
 )
 target_link_libraries(ttql-tests PRIVATE ttql_core Catch2::Catch2)
 target_compile_definitions(ttql-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

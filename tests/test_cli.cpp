@@ -20,11 +20,7 @@ using test::Run;
 using test::run;
 
 // The producer's certificates are checked by the independent checker in the same run.
-int checker_exit(const fs::path& dir, const std::string& pair) {
-  const std::string cmd = std::string(TTQL_CHECK_BINARY) + " '" + dir.string() + "' --mdp '" + pair + "' > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::checker_exit;
 
 fs::path fresh_dir(const std::string& name) {
   fs::path p = fs::temp_directory_path() / ("ttql-cli-test-" + name);

@@ -77,8 +77,9 @@ TEST_CASE("rates: a small grid reports the printed bounds' violations and merges
       merged = merged || row["params"]["n"] == "3..100";
   CHECK(merged);
   json cert = json::parse(std::ifstream(out / "thm2-printed-c1_2.json"));
-  CHECK(cert["outside_domain"] == json::array({1}));
-  CHECK(cert["rows"].size() == 5);  // n = 2..5 and 100
+  CHECK(cert["outside_domain"] == json::array());  // (n-2)^(2c) = (n-2)^1 is defined at n = 1
+  CHECK(cert["rows"].size() == 6);                  // n = 1..5 and 100
+  CHECK(cert["rows"][0]["verdict"] == "violated");  // -e < S_1 = 1
   CHECK(cert["precision_bits"] == 128);
   json lemma = json::parse(std::ifstream(out / "lemma2-hypothesis+conclusion.json"));
   CHECK(lemma["rows"][0]["verdict"] == "violated");  // 1 < 1 is false

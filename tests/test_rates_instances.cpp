@@ -2,7 +2,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "ttql/rates_endpoints.hpp"
 #include "ttql/rates_instances.hpp"
+#include "ttql/rational.hpp"
 
 using namespace ttql;
 
@@ -28,7 +30,8 @@ TEST_CASE("n ranges parse and reject bad text") {
 TEST_CASE("c = 1/2: the printed Theorem 2 fails at n = 2, 3 and holds from 4") {
   auto all = decide_rates(DiscountedRatios{mpq_class(1, 2), {}}, {1, 2, 3, 4, 50}, RatesOptions{});
   const RateSeries& printed = find(all, "thm2", "printed");
-  CHECK(printed.outside_domain == std::vector<std::uint64_t>{1});  // (n-2)^(2c) at n = 1
+  CHECK(printed.outside_domain.empty());       // (n-2)^(2c) = (n-2)^1 is defined at n = 1
+  CHECK(at(printed, 1) == Verdict::violated);  // bound (-1)/1 e (1 + ln 1) = -e < S_1 = 1
   CHECK(at(printed, 2) == Verdict::violated);  // bound 0 < S_2
   CHECK(at(printed, 3) == Verdict::violated);  // e/9 (1 + ln 3) = 0.634 < S_3 = 0.675
   CHECK(at(printed, 4) == Verdict::holds);
@@ -93,4 +96,81 @@ TEST_CASE("consecutive n with one verdict merge into one run") {
   CHECK(runs[0].verdict == Verdict::violated);
   CHECK(runs[1].first == 3);
   CHECK(runs[1].last == 5);
+}
+
+TEST_CASE("n = 1 of the intermediate bound: (-1)^(2c) is defined exactly when 2c is an integer") {
+  auto rows_at_1 = [](const mpq_class& c) {
+    auto all = decide_rates(DiscountedRatios{c, {}}, {1, 2}, RatesOptions{});
+    return find(all, "thm2", "intermediate");
+  };
+  const RateSeries half = rows_at_1(mpq_class(1, 2));
+  CHECK(half.outside_domain.empty());
+  CHECK(at(half, 1) == Verdict::violated);  // (-1)^1 e^1 * 1 = -e < S_1 = 1
+  CHECK(half.rows.at(0).rhs.hi < -2);
+  const RateSeries one = rows_at_1(mpq_class(1));
+  CHECK(at(one, 1) == Verdict::holds);  // (-1)^2 e^2 * 1 = e^2 >= 1
+  CHECK(one.rows.at(0).rhs.lo > 7);
+  const RateSeries three_halves = rows_at_1(mpq_class(3, 2));
+  CHECK(at(three_halves, 1) == Verdict::violated);  // -e^3
+  const RateSeries zero = rows_at_1(mpq_class(0));
+  CHECK(at(zero, 1) == Verdict::holds);  // (-1)^0 * 1 * 1 = 1 = S_1
+  CHECK((zero.rows.at(0).rhs.lo == 1 && zero.rows.at(0).rhs.hi == 1));
+  const RateSeries third = rows_at_1(mpq_class(1, 3));
+  CHECK(third.outside_domain == std::vector<std::uint64_t>{1});  // (-1)^(2/3): a real power of a negative base
+  CHECK(third.rows.size() == 1);
+}
+
+namespace {
+// Every endpoint of every row within the bound; returns the largest row scale seen.
+std::uint64_t check_bounded(const std::vector<RateSeries>& all) {
+  std::uint64_t largest = 0;
+  for (const auto& s : all)
+    for (const auto& r : s.rows) {
+      INFO(s.theorem << " " << s.form << " n = " << r.n);
+      for (const mpq_class* x : {&r.lhs.lo, &r.lhs.hi, &r.rhs.lo, &r.rhs.hi}) CHECK(fits_endpoint_bound(*x));
+      for (const auto& [name, t] : r.terms) CHECK((fits_endpoint_bound(t.value.lo) && fits_endpoint_bound(t.value.hi)));
+      largest = std::max(largest, r.scale);
+    }
+  return largest;
+}
+}  // namespace
+
+TEST_CASE("large c (tiny target rewards): rows are scaled, endpoints stay bounded, verdicts as by hand") {
+  // c = 5e8 is what R = 1e-9 gives; e^(2c) alone is beyond MPFR's default exponent range.
+  auto all = decide_rates(DiscountedRatios{mpq_class(500000000), {}}, {1, 2, 3, 100, 100000}, RatesOptions{});
+  CHECK(check_bounded(all) > 1000000);  // (n-1)^c at n = 10^5 is about 2^(8.3e9)
+  const RateSeries& final_form = find(all, "thm3", "final");
+  CHECK(at(final_form, 1) == Verdict::violated);  // alpha_1 = 1 > C1 = (1+c) e^(-0.19 c)
+  CHECK(at(final_form, 2) == Verdict::holds);     // (1+c)/2 <= (1+c)/2 e^((ln 2 - 0.19) c)
+  CHECK(at(find(all, "thm3", "middle"), 2) == Verdict::violated);
+  for (const auto& s : all)
+    for (const auto& r : s.rows) CHECK(r.verdict != Verdict::undecided);
+}
+
+TEST_CASE("tiny c: no exact rational blow-up, endpoints bounded") {
+  const mpq_class c(mpz_class(1), mpz_class("1" + std::string(300, '0')));  // 1e-300
+  auto all = decide_rates(DiscountedRatios{c, {}}, {1, 2, 3, 8, 100, 1000000}, RatesOptions{});
+  CHECK(check_bounded(all) == 0);
+  CHECK(at(find(all, "thm3", "middle"), 1) == Verdict::violated);  // 0^c = 0 < alpha_1 = 1
+}
+
+TEST_CASE("c above 10^15 is refused with a reason, and 10^15 itself works") {
+  const mpq_class limit(mpz_class(std::to_string(kMaxRatesC), 10));
+  CHECK_THROWS_WITH(decide_rates(DiscountedRatios{limit + mpq_class(1, 2), {}}, {1}, RatesOptions{}),
+                    Catch::Contains("above 10^15"));
+  auto all = decide_rates(DiscountedRatios{limit, {}}, {1, 2, 50}, RatesOptions{});
+  check_bounded(all);
+}
+
+TEST_CASE("summary rows of scaled runs bring every row to the run's largest scale") {
+  auto all = decide_rates(DiscountedRatios{mpq_class(100000), {}}, {2, 3, 4, 5}, RatesOptions{});
+  const RateSeries& final_form = find(all, "thm3", "final");
+  const Json rows = rate_summary_rows(final_form, "f.json");
+  REQUIRE(rows.size() == 1);  // one run of 'holds'
+  std::uint64_t largest = 0;
+  for (const auto& r : final_form.rows) largest = std::max(largest, r.scale);
+  REQUIRE(largest > 0);
+  CHECK(rows[0]["scale"] == largest);
+  // the hull's upper end is the last row's (the largest), brought to the same scale
+  CHECK(rows[0]["rhs"]["hi"] == to_rational_string(final_form.rows.back().rhs.hi));
 }

@@ -56,7 +56,7 @@ std::vector<std::string> check_rate_rows(const fs::path& dir, const Node& rows, 
   for (std::size_t i = 0; i < rows.items.size(); ++i) {
     const std::string rp = child(ptr, i);
     const Node& row = rows.items[i];
-    expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"});
+    expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"}, {"scale"});
     const std::string& file = str(at(row, rp, "file"), child(rp, "file"));
     if (file.find('/') != std::string::npos || file == "summary.json") reject(child(rp, "file"), "not a certificate file name");
     const Node& params = at(row, rp, "params");

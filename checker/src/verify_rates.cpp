@@ -144,7 +144,7 @@ class Rates {
     }
     if (n > std::max(sweep_limit_, kHead) && constant_ && c_[0] <= 1) return closed(n, q);
     advance_to(n);
-    q.alpha = a_, q.s = u_ / Iv(Q(n) * Q(n), p_), q.psum = ps_;
+    q.alpha = a_, q.s = u_ / Iv(Q(n) * Q(n), p_), q.psum = power_sum_to(n);
     return q;
   }
 
@@ -156,33 +156,65 @@ class Rates {
   bool need_psum_;
   static constexpr std::uint64_t kHead = 20000;  // twice the producer's: this enclosure is the tighter
   std::optional<std::pair<Iv, Iv>> head_sums_;   // sum_{m<=kHead} R(m)^-2 and m^-2c, computed once
+  static constexpr unsigned long kMaxSweepN = 10000000;
   std::uint64_t n_ = 1;
   Iv a_{mpq_class(1), p_}, u_{mpq_class(1), p_}, ps_{mpq_class(1), p_};
+  std::optional<std::uint64_t> ps_stop_;  // the power sum's terms stopped after this t
 
   void advance_to(std::uint64_t n) {
     if (n < n_) reject("/rows", "rows must be in increasing n");
-    if (n > 10000000) reject("", "checker: no method for n = " + std::to_string(n) + " with this gamma*beta");
+    if (n > kMaxSweepN) reject("", "checker: no method for n = " + std::to_string(n) + " with this gamma*beta");
     // In place on the endpoints: every factor is positive, so lower ends round down, upper up.
-    mpfr_t f, tt, tp;
-    mpfr_inits2(p_, f, tt, tp, nullptr);
+    // Each step uses outward roundings [c_lo, c_hi] of c_n: no rational arithmetic per step.
+    mpfr_t f, t, c_lo, c_hi, nf, tt, tp;
+    mpfr_inits2(p_, f, t, c_lo, c_hi, nf, tt, tp, nullptr);
+    auto load = [&](const mpq_class& x) {
+      mpfr_set_q(c_lo, x.get_mpq_t(), MPFR_RNDD);
+      mpfr_set_q(c_hi, x.get_mpq_t(), MPFR_RNDU);
+    };
+    if (constant_) load(c_[0]);
     const Iv minus_2c(-2 * c_[0], p_);
     for (; n_ < n; ++n_) {
-      const mpq_class step = (Q(n_) + c(n_)) / (Q(n_) + 1), ratio = (Q(n_) + c(n_)) / Q(n_);
-      mpfr_set_q(f, step.get_mpq_t(), MPFR_RNDD);
+      if (!constant_) load(c(n_));
+      mpfr_set_ui(nf, n_, MPFR_RNDN);  // exact
+      mpfr_add(t, nf, c_lo, MPFR_RNDD);
+      mpfr_div_ui(f, t, n_ + 1, MPFR_RNDD);
       mpfr_mul(a_.lo, a_.lo, f, MPFR_RNDD);
-      mpfr_set_q(f, step.get_mpq_t(), MPFR_RNDU);
-      mpfr_mul(a_.hi, a_.hi, f, MPFR_RNDU);
-      mpfr_set_q(f, ratio.get_mpq_t(), MPFR_RNDD);
-      mpfr_mul(u_.lo, u_.lo, f, MPFR_RNDD);
+      mpfr_div_ui(f, t, n_, MPFR_RNDD);
+      mpfr_sqr(f, f, MPFR_RNDD);
       mpfr_mul(u_.lo, u_.lo, f, MPFR_RNDD);
       mpfr_add_ui(u_.lo, u_.lo, 1, MPFR_RNDD);
-      mpfr_set_q(f, ratio.get_mpq_t(), MPFR_RNDU);
-      mpfr_mul(u_.hi, u_.hi, f, MPFR_RNDU);
+      mpfr_add(t, nf, c_hi, MPFR_RNDU);
+      mpfr_div_ui(f, t, n_ + 1, MPFR_RNDU);
+      mpfr_mul(a_.hi, a_.hi, f, MPFR_RNDU);
+      mpfr_div_ui(f, t, n_, MPFR_RNDU);
+      mpfr_sqr(f, f, MPFR_RNDU);
       mpfr_mul(u_.hi, u_.hi, f, MPFR_RNDU);
       mpfr_add_ui(u_.hi, u_.hi, 1, MPFR_RNDU);
-      if (constant_ && need_psum_) add_power(ps_, n_ + 1, minus_2c, tt, tp);
+      if (constant_ && need_psum_ && !ps_stop_) {
+        // Terms decrease: once kMaxSweepN (n_+1)^-2c < 2^-(p+16), the rest is bounded at query time.
+        mpfr_set_ui(tt, static_cast<unsigned long>(n_ + 1), MPFR_RNDN);
+        mpfr_pow(tp, tt, minus_2c.hi, MPFR_RNDU);
+        mpfr_mul_ui(tp, tp, kMaxSweepN, MPFR_RNDU);
+        if (mpfr_cmp_ui_2exp(tp, 1, -static_cast<mpfr_exp_t>(p_) - 16) < 0) ps_stop_ = n_;  // summed 1..n_
+        else add_power(ps_, n_ + 1, minus_2c, tt, tp);
+      }
     }
-    mpfr_clears(f, tt, tp, nullptr);
+    mpfr_clears(f, t, c_lo, c_hi, nf, tt, tp, nullptr);
+  }
+  // sum_{t<=n} t^-2c: the terms summed, plus [0, (n - m) (m+1)^-2c] for those after a stop at m.
+  Iv power_sum_to(std::uint64_t n) const {
+    if (!ps_stop_ || n <= *ps_stop_) return ps_;
+    Iv sum = ps_;
+    mpfr_t t;
+    mpfr_init2(t, p_);
+    mpfr_set_ui(t, static_cast<unsigned long>(*ps_stop_ + 1), MPFR_RNDN);
+    const Iv minus_2c(-2 * c_[0], p_);
+    mpfr_pow(t, t, minus_2c.hi, MPFR_RNDU);
+    mpfr_mul_ui(t, t, static_cast<unsigned long>(n - *ps_stop_), MPFR_RNDU);
+    mpfr_add(sum.hi, sum.hi, t, MPFR_RNDU);
+    mpfr_clear(t);
+    return sum;
   }
   // Gamma-function forms: lnGamma(1+c) = lnGamma(2+c) - ln(1+c) keeps lgamma on [2, inf).
   Quantities closed(std::uint64_t n, Quantities q) {
@@ -232,16 +264,56 @@ class Rates {
   }
 };
 
-// Rule: the checker's enclosure (or exact value) lies inside the certificate's.
-void inside(const Interval& cert, const Iv& own, const std::string& ptr) {
-  mpq_class lo, hi;
-  mpfr_get_q(lo.get_mpq_t(), own.lo);
-  mpfr_get_q(hi.get_mpq_t(), own.hi);
-  if (!mpfr_number_p(own.lo) || !mpfr_number_p(own.hi) || cert.lo > lo || hi > cert.hi)
-    reject(ptr, "does not contain the checker's enclosure [" + show(lo) + ", " + show(hi) + "]");
+// While alive, MPFR's widest exponent range: (n-1)^c and e^(2c) for large c stay finite.
+struct WideExponents {
+  mpfr_exp_t emin = mpfr_get_emin(), emax = mpfr_get_emax();
+  WideExponents() { mpfr_set_emin(mpfr_get_emin_min()), mpfr_set_emax(mpfr_get_emax_max()); }
+  ~WideExponents() { mpfr_set_emin(emin), mpfr_set_emax(emax); }
+};
+
+// Rule: endpoints are rationals P/Q with |P| and Q below 2^1104 (spec, "Endpoint size").
+constexpr std::size_t kEndpointBits = 1104;
+Interval bounded_interval(const Node& n, const std::string& ptr) {
+  const Interval i = interval(n, ptr);
+  for (const mpq_class* x : {&i.lo, &i.hi})
+    if (mpz_sizeinbase(x->get_num_mpz_t(), 2) > kEndpointBits || mpz_sizeinbase(x->get_den_mpz_t(), 2) > kEndpointBits)
+      reject(ptr, "an endpoint's numerator or denominator is not below 2^1104");
+  return i;
 }
-void inside(const Interval& cert, const mpq_class& exact, const std::string& ptr) {
-  if (cert.lo > exact || exact > cert.hi) reject(ptr, "does not contain the exact value " + show(exact));
+
+// The sign of x * 2^-scale - y, exactly: by magnitudes first, so that no huge power of two
+// is formed (y is within the endpoint bound).
+int compare_scaled(const mpq_class& x, std::uint64_t scale, const mpq_class& y) {
+  const int sx = sgn(x), sy = sgn(y);
+  if (sx != sy || sx == 0) return sx > sy ? 1 : sx < sy ? -1 : 0;
+  auto log2_about = [](const mpq_class& q) {  // log2 |q| lies within 1 of this
+    return static_cast<long long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) - static_cast<long long>(mpz_sizeinbase(q.get_den_mpz_t(), 2));
+  };
+  const long long gap = log2_about(x) - static_cast<long long>(scale) - log2_about(y);
+  if (gap >= 2) return sx;   // |x 2^-scale| > |y|
+  if (gap <= -2) return -sx;  // |x 2^-scale| < |y|
+  mpq_class t;
+  mpq_div_2exp(t.get_mpq_t(), x.get_mpq_t(), static_cast<mp_bitcnt_t>(scale));  // scale <= bits of x + 2212
+  return cmp(t, y);
+}
+
+// Rule: the checker's enclosure (or exact value), times 2^-scale, lies inside the certificate's.
+void inside(const Interval& cert, const Iv& own, std::uint64_t scale, const std::string& ptr) {
+  Iv t(own.prec());
+  mpfr_div_2ui(t.lo, own.lo, scale, MPFR_RNDD);
+  mpfr_div_2ui(t.hi, own.hi, scale, MPFR_RNDU);
+  if (!mpfr_number_p(t.lo) || !mpfr_number_p(t.hi) || mpfr_cmp_q(t.lo, cert.lo.get_mpq_t()) < 0 ||
+      mpfr_cmp_q(t.hi, cert.hi.get_mpq_t()) > 0) {
+    char* text = nullptr;
+    mpfr_asprintf(&text, "[%.30Rg, %.30Rg]", t.lo, t.hi);
+    const std::string shown = text ? text : "?";
+    mpfr_free_str(text);
+    reject(ptr, "does not contain the checker's enclosure " + shown + (scale ? " (scaled)" : ""));
+  }
+}
+void inside(const Interval& cert, const mpq_class& exact, std::uint64_t scale, const std::string& ptr) {
+  if (compare_scaled(exact, scale, cert.lo) < 0 || compare_scaled(exact, scale, cert.hi) > 0)
+    reject(ptr, "does not contain the exact value " + show(exact).substr(0, 200) + (scale ? " times 2^-scale" : ""));
 }
 
 void check_verdict(const Node& row, const std::string& rp, const Interval& l, const Interval& r) {
@@ -257,7 +329,7 @@ void verify_lemma2(const Node& doc, mpfr_prec_t p) {
     const std::uint64_t a = index(at(rows[i], rp, "a"), child(rp, "a"), 1ull << 40);
     const std::uint64_t b = index(at(rows[i], rp, "b"), child(rp, "b"), 1ull << 40);
     if (a < 1 || b < a) reject(rp, "needs 1 <= a <= b");
-    const Interval l = interval(at(rows[i], rp, "lhs"), child(rp, "lhs")), r = interval(at(rows[i], rp, "rhs"), child(rp, "rhs"));
+    const Interval l = bounded_interval(at(rows[i], rp, "lhs"), child(rp, "lhs")), r = bounded_interval(at(rows[i], rp, "rhs"), child(rp, "rhs"));
     const std::string& part = str(at(rows[i], rp, "part"), child(rp, "part"));
     if (part == "hypothesis") {
       if (!(l == Interval{Q(a), Q(a)}) || !(r == Interval{Q(b) - 1, Q(b) - 1})) reject(rp, "the hypothesis a < b is a <= b - 1");
@@ -266,8 +338,8 @@ void verify_lemma2(const Node& doc, mpfr_prec_t p) {
         Iv sum(mpq_class(0), p);
         mpq_class exact = 0;
         for (std::uint64_t k = a; k <= b; ++k) (b - a <= 200 ? (void)(exact += 1 / Q(k)) : (void)(sum = sum + Iv(1 / Q(k), p)));
-        if (b - a <= 200) inside(l, exact, child(rp, "lhs"));
-        else inside(l, sum, child(rp, "lhs"));
+        if (b - a <= 200) inside(l, exact, 0, child(rp, "lhs"));
+        else inside(l, sum, 0, child(rp, "lhs"));
       } else {  // H_b - H_{a-1}, H_m in ln m + gamma + 1/(2m) - 1/(12m^2) + (0, 1/(120 m^4))
         auto H = [&](std::uint64_t m) {
           Iv g(p);
@@ -278,10 +350,10 @@ void verify_lemma2(const Node& doc, mpfr_prec_t p) {
           mpfr_set_q(rem.hi, mpq_class(1 / (120 * M * M * M * M)).get_mpq_t(), MPFR_RNDU);
           return ln(Iv(M, p)) + g + Iv(1 / (2 * M) - 1 / (12 * M * M), p) + rem;
         };
-        inside(l, a == 1 ? H(b) : H(b) - H(a - 1), child(rp, "lhs"));
+        inside(l, a == 1 ? H(b) : H(b) - H(a - 1), 0, child(rp, "lhs"));
       }
-      if (a == b) inside(r, mpq_class(1 / Q(a)), child(rp, "rhs"));
-      else inside(r, Iv(1 / Q(a), p) + ln(Iv(Q(b), p)) - ln(Iv(Q(a), p)), child(rp, "rhs"));
+      if (a == b) inside(r, mpq_class(1 / Q(a)), 0, child(rp, "rhs"));
+      else inside(r, Iv(1 / Q(a), p) + ln(Iv(Q(b), p)) - ln(Iv(Q(a), p)), 0, child(rp, "rhs"));
     } else {
       reject(child(rp, "part"), "expected hypothesis or conclusion");
     }
@@ -296,6 +368,7 @@ bool is_rates_theorem(const std::string& t) {
 }
 
 void verify_rates(const Node& doc, const PairFile* pair) {
+  const WideExponents wide;
   const std::string& theorem = str(at(doc, "", "theorem"), "/theorem");
   const Node& params = at(doc, "", "params");
   const std::string& form = str(at(params, "/params", "form"), "/params/form");
@@ -319,10 +392,11 @@ void verify_rates(const Node& doc, const PairFile* pair) {
   const mpq_class& c = cs[0];
   const auto& rows = at(doc, "", "rows").items;
   const auto& outside = at(doc, "", "outside_domain").items;
+  const bool integer_2c = mpq_class(2 * c).get_den() == 1;  // (n-2)^(2c) is then defined at n = 1
   Rates rates(cs, constant, p, std::max<std::uint64_t>(1000, 10 * (rows.size() + outside.size())), form == "intermediate");
   for (std::size_t i = 0; i < outside.size(); ++i) {
     const std::uint64_t n = index(outside[i], child("/outside_domain", i), 1ull << 40);
-    const bool undefined = n == 1 && (form == "intermediate" || (form == "printed" && c == mpq_class(1, 2)));
+    const bool undefined = n == 1 && form == "intermediate" && !integer_2c;  // (-1)^(2c): a real power
     if (!undefined) reject(child("/outside_domain", i), "the formula is defined at this n");
   }
   const Iv C(c, p), one(mpq_class(1), p), e2c = ex(Iv(2 * c, p));
@@ -330,19 +404,25 @@ void verify_rates(const Node& doc, const PairFile* pair) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string rp = child("/rows", i);
     const Node& row = rows[i];
-    expect_keys(row, rp, {"n", "lhs", "rhs", "verdict"}, {"terms"});
+    expect_keys(row, rp, {"n", "lhs", "rhs", "verdict"}, {"scale", "terms"});
     const std::uint64_t n = index(at(row, rp, "n"), child(rp, "n"), 1ull << 40);
     if (n < 1) reject(child(rp, "n"), "n >= 1");
-    const Interval l = interval(at(row, rp, "lhs"), child(rp, "lhs")), r = interval(at(row, rp, "rhs"), child(rp, "rhs"));
+    // lhs and rhs enclose the two sides times 2^-scale (a positive factor: the verdict is the same).
+    const std::uint64_t scale = find(row, "scale") ? index(at(row, rp, "scale"), child(rp, "scale"), 1ull << 62) : 0;
+    const Interval l = bounded_interval(at(row, rp, "lhs"), child(rp, "lhs")), r = bounded_interval(at(row, rp, "rhs"), child(rp, "rhs"));
     const Quantities q = rates.at(n);
     const Iv N(Q(n), p);
     auto lhs_is = [&](const Iv& own, const mpq_class& exact) {
-      if (q.exact) inside(l, exact, child(rp, "lhs"));
-      else inside(l, own, child(rp, "lhs"));
+      if (q.exact) inside(l, exact, scale, child(rp, "lhs"));
+      else inside(l, own, scale, child(rp, "lhs"));
     };
     auto rhs_is = [&](const Iv& own) {
-      if (c == 0 && constant) inside(r, mpq_class(1 / Q(n)), child(rp, "rhs"));
-      else inside(r, own, child(rp, "rhs"));
+      if (c == 0 && constant) inside(r, mpq_class(1 / Q(n)), scale, child(rp, "rhs"));
+      else inside(r, own, scale, child(rp, "rhs"));
+    };
+    // (n-2)^e, at n = 1 the integer power (-1)^e (e = 2c, an integer there).
+    auto base_power = [&](const mpq_class& e) {
+      return n >= 2 ? pw(Iv(Q(n - 2), p), e, p) : Iv(mpq_class(mpz_even_p(e.get_num_mpz_t()) ? 1 : -1), p);
     };
     const Iv S = q.exact ? Iv(q.s_q, p) : q.s;
     if (theorem == "thm3" && form == "middle") {
@@ -352,23 +432,23 @@ void verify_rates(const Node& doc, const PairFile* pair) {
       lhs_is(q.alpha, q.alpha_q);
       rhs_is(C1 / pw(N, 1 - c, p));
     } else if (theorem == "thm2" && (form == "printed" || form == "intermediate")) {
-      if (n == 1 && (form == "intermediate" || c == mpq_class(1, 2))) reject(child(rp, "n"), "outside the formula's domain");
+      if (n == 1 && form == "intermediate" && !integer_2c) reject(child(rp, "n"), "outside the formula's domain");
       lhs_is(q.s, q.s_q);
-      if (form == "intermediate") rhs_is(pw(Iv(Q(n - 2), p), 2 * c, p) / (N * N) * e2c * q.psum);
-      else if (c == mpq_class(1, 2)) rhs_is(Iv(Q(n - 2), p) / (N * N) * e2c * (one + ln(N)));
+      if (form == "intermediate") rhs_is(base_power(2 * c) / (N * N) * e2c * q.psum);
+      else if (c == mpq_class(1, 2)) rhs_is(Iv(Q(n) - 2, p) / (N * N) * e2c * (one + ln(N)));
       else rhs_is(e2c / pw(N, 2 - 2 * c, p) * ((pw(N, 1 - 2 * c, p) - one) / Iv(1 - 2 * c, p) + one));
     } else if (theorem == "corollary" && form == "constant") {
       if (c < mpq_class(1, 2)) {
-        if (q.exact) inside(l, mpq_class(Q(n) * q.s_q), child(rp, "lhs"));
-        else inside(l, N * S, child(rp, "lhs"));
-        if (c == 0) inside(r, mpq_class(1), child(rp, "rhs"));
-        else inside(r, e2c / Iv(1 - 2 * c, p), child(rp, "rhs"));
+        if (q.exact) inside(l, mpq_class(Q(n) * q.s_q), scale, child(rp, "lhs"));
+        else inside(l, N * S, scale, child(rp, "lhs"));
+        if (c == 0) inside(r, mpq_class(1), scale, child(rp, "rhs"));
+        else inside(r, e2c / Iv(1 - 2 * c, p), scale, child(rp, "rhs"));
       } else if (c == mpq_class(1, 2)) {
-        inside(l, N * S / (one + ln(N)), child(rp, "lhs"));
-        inside(r, ex(one), child(rp, "rhs"));
+        inside(l, N * S / (one + ln(N)), scale, child(rp, "lhs"));
+        inside(r, ex(one), scale, child(rp, "rhs"));
       } else {
-        inside(l, pw(N, 2 - 2 * c, p) * S, child(rp, "lhs"));
-        inside(r, e2c * Iv(2 * c / (2 * c - 1), p), child(rp, "rhs"));
+        inside(l, pw(N, 2 - 2 * c, p) * S, scale, child(rp, "lhs"));
+        inside(r, e2c * Iv(2 * c / (2 * c - 1), p), scale, child(rp, "rhs"));
       }
     } else if (theorem == "thm1" && form == "rhs") {
       const mpq_class e1 = rational(at(params, "/params", "e1"), "/params/e1");
@@ -376,7 +456,7 @@ void verify_rates(const Node& doc, const PairFile* pair) {
       if (e1 < 0 || delta <= 0 || delta >= 1) reject("/params", "needs e1 >= 0 and 0 < delta < 1");
       const Iv A = q.exact ? Iv(q.alpha_q, p) : q.alpha;
       const Iv own = A * Iv(e1, p) + up(ln(Iv(1 / delta, p)) * S / Iv(mpq_class(2), p), mpfr_sqrt);
-      inside(l, own, child(rp, "lhs"));
+      inside(l, own, scale, child(rp, "lhs"));
       if (!(l == r)) reject(child(rp, "rhs"), "an enclosure row has rhs = lhs");
       if (str(at(row, rp, "verdict"), child(rp, "verdict")) != "holds") reject(child(rp, "verdict"), "an enclosure holds");
       continue;

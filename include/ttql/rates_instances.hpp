@@ -13,11 +13,18 @@
 
 namespace ttql {
 
+// An enclosure of value * 2^-scale (scale 0: of the value itself), within the endpoint bound.
+struct ScaledInterval {
+  RatInterval value;
+  std::uint64_t scale = 0;
+};
+
 struct RateRow {
   std::uint64_t n = 0;
-  RatInterval lhs, rhs;
+  RatInterval lhs, rhs;  // enclosures of the two sides times 2^-scale (rates_endpoints.hpp)
   Verdict verdict = Verdict::undecided;
-  std::vector<std::pair<const char*, RatInterval>> terms;  // enclosures of the factors, for a checker
+  std::vector<std::pair<const char*, ScaledInterval>> terms;  // enclosures of the factors, informational
+  std::uint64_t scale = 0;
 };
 
 // One theorem, one printed form, one ratio (constant c or a sequence): rows for every n
@@ -28,19 +35,27 @@ struct RateSeries {
   std::string ratio;    // gamma_beta as "P/Q", or "sequence"
   std::string statement, definitions;
   std::vector<RateRow> rows;
-  std::vector<std::uint64_t> outside_domain;  // n where the printed formula is undefined
+  std::vector<std::uint64_t> outside_domain;  // n where the printed formula is undefined (a real power of n-2 < 0)
   std::vector<std::pair<std::uint64_t, std::uint64_t>> lemma_pairs;  // lemma2: (a, b) of rows 2j, 2j+1
   Json extra_params = Json::object();  // thm1: e1 and delta
 };
+
+// Largest c = gamma*beta* the rates results take: up to it, (n-1)^c, e^(2c) and the rows'
+// scales stay inside MPFR's widest exponent range for every n the tool evaluates.
+inline constexpr std::uint64_t kMaxRatesC = 1000000000000000;  // 10^15
 
 struct RatesOptions {
   unsigned precision = 128;
   mpq_class delta{1, 20};  // Theorem 1's confidence parameter
   mpq_class e1{1};         // Theorem 1's E_1
-  std::uint64_t exact_lhs_max_n = 8;  // exact rational alpha_n, S_n up to this n (their size grows with n)
+  // Exact rational alpha_n, S_n up to this n, when every c_i has at most kExactRatioBits bits
+  // in numerator and denominator (their size grows with n and with c's).
+  std::uint64_t exact_lhs_max_n = 8;
 };
+inline constexpr std::size_t kExactRatioBits = 128;
 
-// Decides every theorem and form for the ratios and the (ascending) n grid.
+// Decides every theorem and form for the ratios and the (ascending) n grid. Throws
+// std::invalid_argument if some c_i exceeds kMaxRatesC or n is out of reach.
 std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns,
                                      const RatesOptions& options);
 

@@ -51,4 +51,19 @@ Real pow(const Real& base, const Real& e);  // base > 0, or base = [0,0] with e 
 Real lngamma(const Real& x);              // precondition: x >= 1
 Real euler_gamma(unsigned precision);     // the Euler-Mascheroni constant
 
+// While alive, this thread's MPFR exponent range is the widest MPFR supports (binary
+// exponents up to about +-2^62), so that quantities like (n-1)^c or e^(2c) for large c
+// neither overflow to infinity nor underflow; the previous range is restored on exit.
+// Numbers created inside must not be used after it ends (they may lie outside the range).
+class WideExponentRange {
+ public:
+  WideExponentRange();
+  ~WideExponentRange();
+  WideExponentRange(const WideExponentRange&) = delete;
+  WideExponentRange& operator=(const WideExponentRange&) = delete;
+
+ private:
+  mpfr_exp_t emin_, emax_;
+};
+
 }  // namespace ttql

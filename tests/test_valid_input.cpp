@@ -1,0 +1,60 @@
+// Issue 17: ordinary valid inputs that once ended in exit 5, runaway memory or certificates
+// the checker rejected. Each is decided (exit 0 or 3) and verified by ttql-check.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// A 1x1 pair: source gamma, reward; target gamma, reward (JSON values, strings quoted).
+std::string one_state_pair(const std::string& g1, const std::string& r1, const std::string& g2, const std::string& r2) {
+  return R"({"source": {"gamma": )" + g1 + R"(, "reward": [[)" + r1 + R"(]], "transition": [[[1]]]},
+             "target": {"gamma": )" + g2 + R"(, "reward": [[)" + r2 + R"(]], "transition": [[[1]]]}})";
+}
+
+fs::path write_pair(const fs::path& dir, const std::string& text) {
+  const fs::path p = dir / "pair.json";
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+std::uintmax_t directory_bytes(const fs::path& dir) {
+  std::uintmax_t total = 0;
+  for (const auto& e : fs::directory_iterator(dir)) total += fs::file_size(e.path());
+  return total;
+}
+
+// Runs the default command (plus `extra`) on the pair and requires a decision and a verified
+// output directory; returns the run.
+test::Run decided_and_verified(const fs::path& dir, const fs::path& pair, std::vector<std::string> extra) {
+  std::vector<std::string> args{pair.string(), "--out", (dir / "out").string(), "-q"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  test::Run r = test::run(args);
+  INFO(r.err);
+  CHECK((r.code == 0 || r.code == 3));
+  if (r.code == 0 || r.code == 3) CHECK(test::checker_exit(dir / "out", pair.string()) == 0);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("tiny target rewards (large c = gamma beta*): rates certificates stay small and verify") {
+  // R = 1e-9 once exited 5 ("interval endpoint is not finite"), 1e-6 wrote 38 MB on this grid
+  // (gigabytes on the default one), 1e-5 wrote endpoints the checker refused.
+  for (const char* reward : {"\"1e-9\"", "\"1e-6\"", "\"1e-5\""}) {
+    INFO("target reward " << reward);
+    const fs::path dir = test::unique_dir("tiny-reward");
+    const fs::path pair = write_pair(dir, one_state_pair("\"1/2\"", "1", "\"1/2\"", reward));
+    decided_and_verified(dir, pair, {"--rates-n", "1,2,3,100"});
+    CHECK(directory_bytes(dir / "out") < 400000);
+    json cert = json::parse(std::ifstream(dir / "out" / "thm3-middle-c1_2.json"));  // beta* = 1
+    CHECK(cert["rows"].size() == 4);
+    fs::remove_all(dir);
+  }
+}
