@@ -2,6 +2,7 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,17 +10,21 @@
 
 namespace ttql {
 
-DoubleModel to_double_model(const Mdp& m) {
+namespace {
+constexpr double kLargestBelowOne = 1.0 - 0x1p-53;
+}  // namespace
+
+DoubleModel to_double_model(const Mdp& m, long reward_scale) {
   DoubleModel d;
   d.states = m.states;
   d.actions = m.actions;
-  d.gamma = to_double_nearest(m.gamma);
+  d.gamma = std::min(to_double_nearest(m.gamma), kLargestBelowOne);
   d.reward.resize(static_cast<Eigen::Index>(m.pairs()));
   // Rows are sorted by next state, so the row-major matrix is filled in order.
   d.P.resize(static_cast<Eigen::Index>(m.pairs()), static_cast<Eigen::Index>(m.states));
   d.P.reserve(static_cast<Eigen::Index>(m.nonzeros()));
   for (std::size_t i = 0; i < m.pairs(); ++i) {
-    d.reward[static_cast<Eigen::Index>(i)] = to_double_nearest(m.reward[i]);
+    d.reward[static_cast<Eigen::Index>(i)] = to_double_nearest(m.reward[i], reward_scale);
     d.P.startVec(static_cast<Eigen::Index>(i));
     for (const auto& t : m.rows[i])
       d.P.insertBack(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(t.next)) = to_double_nearest(t.probability);
@@ -32,7 +37,7 @@ DoubleModel to_double_model(const OutwardModel& o) {
   DoubleModel d;
   d.states = o.states;
   d.actions = o.actions;
-  d.gamma = o.gamma_hi;
+  d.gamma = o.gamma_hi < 1 ? o.gamma_hi : o.gamma_lo;  // gamma_lo < 1: the exact gamma is
   d.reward = Eigen::Map<const Eigen::VectorXd>(o.reward_hi.data(), static_cast<Eigen::Index>(o.reward_hi.size()));
   const std::size_t pairs = o.states * o.actions;
   d.P.resize(static_cast<Eigen::Index>(pairs), static_cast<Eigen::Index>(o.states));

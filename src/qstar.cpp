@@ -1,6 +1,9 @@
 #include "ttql/qstar.hpp"
 
+#include <mpfr.h>
+
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "ttql/double_solver.hpp"
@@ -26,6 +29,30 @@ std::vector<std::size_t> greedy_policy(const Mdp& m, const std::vector<Number>& 
   return policy;
 }
 
+// The power of two that brings the largest |r| into [1/2, 1) when the rewards are far from
+// 1 (|r| beyond 2^+-900), else 0. With it the proposer's Q, at most |r| / (1 - gamma) <=
+// |r| 2^53 for its gamma, and every double of the residual bound stay finite and normal.
+long reward_scale(const Mdp& m) {
+  const mpq_class r = reward_sup_norm(m);
+  if (r == 0) return 0;
+  mpfr_t f;
+  mpfr_init2(f, 53);
+  mpfr_set_q(f, r.get_mpq_t(), MPFR_RNDN);
+  const long e = mpfr_get_exp(f);  // r in [2^(e-1), 2^e), about
+  mpfr_clear(f);
+  return e > 900 || e < -900 ? e : 0;
+}
+
+// The double proposer, or nothing if it fails (throws or leaves a non-finite value).
+std::optional<DoubleSolution> propose(const DoubleModel& model) {
+  try {
+    DoubleSolution p = policy_iteration_double(model);
+    if (p.q.allFinite()) return p;
+  } catch (const std::runtime_error&) {
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_witness_max_chars) {
@@ -35,13 +62,14 @@ QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_w
                                 " states; use --mode enclose");
   // Enclosure mode reads the rationals once, into the outward-rounded model, and derives
   // the proposer's doubles from it.
+  const long scale = reward_scale(m);
   std::optional<OutwardModel> outward;
-  if (!exact) outward = to_outward_model(m);
-  DoubleSolution proposal = policy_iteration_double(exact ? to_double_model(m) : to_double_model(*outward));
+  if (!exact) outward = to_outward_model(m, scale);
+  const std::optional<DoubleSolution> proposal = propose(exact ? to_double_model(m, scale) : to_double_model(*outward));
   QStarCertificate c;
-  c.double_iterations = proposal.iterations;
+  c.double_iterations = proposal ? proposal->iterations : 0;
   if (exact) {
-    ExactSolution sol = solve_exact(m, proposal.policy);
+    ExactSolution sol = solve_exact(m, proposal ? proposal->policy : greedy_policy(m, m.reward));
     c.method = "exact";
     c.exact_evaluations = sol.evaluations;
     if (text_size(sol.q) <= exact_witness_max_chars) {
@@ -58,11 +86,19 @@ QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_w
     c.exact_q = std::move(sol.q);
   } else {
     c.method = "enclose";
-    c.q_hat_dyadic.assign(proposal.q.data(), proposal.q.data() + proposal.q.size());
-    const double bound = residual_upper_bound(*outward, c.q_hat_dyadic);
-    if (!std::isfinite(bound)) throw std::runtime_error("enclosure mode: the residual bound overflowed");
+    c.q_hat_scale = scale;
+    if (proposal) c.q_hat_dyadic.assign(proposal->q.data(), proposal->q.data() + proposal->q.size());
+    else c.q_hat_dyadic.assign(m.pairs(), 0.0);
+    double bound = residual_upper_bound(*outward, c.q_hat_dyadic);
+    if (!std::isfinite(bound)) {  // a wild proposal: q_hat = 0 has residual max |r| 2^-scale
+      c.q_hat_dyadic.assign(m.pairs(), 0.0);
+      bound = residual_upper_bound(*outward, c.q_hat_dyadic);
+    }
+    if (!std::isfinite(bound)) throw std::logic_error("enclosure mode: the residual bound of q_hat = 0 overflowed");
     c.residual_bound = mpq_class(bound);  // exact: a double is a dyadic rational
-    c.policy = greedy_policy(m, c.q_hat_dyadic);
+    if (scale > 0) mpq_mul_2exp(c.residual_bound.get_mpq_t(), c.residual_bound.get_mpq_t(), static_cast<mp_bitcnt_t>(scale));
+    if (scale < 0) mpq_div_2exp(c.residual_bound.get_mpq_t(), c.residual_bound.get_mpq_t(), static_cast<mp_bitcnt_t>(-scale));
+    c.policy = greedy_policy(m, c.q_hat_dyadic);  // a positive scale keeps the order
   }
   c.radius = c.residual_bound / (1 - m.gamma);
   return c;

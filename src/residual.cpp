@@ -8,8 +8,9 @@
 
 namespace ttql {
 
-OutwardModel to_outward_model(const Mdp& m) {
+OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
   OutwardModel o;
+  o.reward_scale = reward_scale;
   o.states = m.states;
   o.actions = m.actions;
   o.reward_lo.resize(m.pairs());
@@ -29,7 +30,7 @@ OutwardModel to_outward_model(const Mdp& m) {
       return mpz_scan1(z.get_mpz_t(), 0) + 1 == mpz_sizeinbase(z.get_mpz_t(), 2);
     };
     for (std::size_t i = 0; i < m.pairs(); ++i) {
-      if (exact_double_parts(m.reward[i], n, d)) {
+      if (reward_scale == 0 && exact_double_parts(m.reward[i], n, d)) {
         outward_from_parts(n, d, power_of_two(m.reward[i].get_den()), o.reward_lo[i], o.reward_hi[i]);
       } else {
         slow_rewards.push_back(i);
@@ -48,8 +49,8 @@ OutwardModel to_outward_model(const Mdp& m) {
   }
   o.row_start.push_back(o.next.size());
   for (std::size_t i : slow_rewards) {
-    o.reward_lo[i] = to_double_down(m.reward[i]);
-    o.reward_hi[i] = to_double_up(m.reward[i]);
+    o.reward_lo[i] = to_double_down(m.reward[i], reward_scale);
+    o.reward_hi[i] = to_double_up(m.reward[i], reward_scale);
   }
   for (const auto& [k, x] : slow_probabilities) {
     o.p_lo[k] = to_double_down(*x);

@@ -5,10 +5,11 @@
 
 namespace ttql {
 namespace {
-double to_double(const mpq_class& x, mpfr_rnd_t direction) {
+double to_double(const mpq_class& x, long scale, mpfr_rnd_t direction) {
   mpfr_t f;
   mpfr_init2(f, 53);
   mpfr_set_q(f, x.get_mpq_t(), direction);
+  mpfr_div_2si(f, f, scale, direction);  // exact within MPFR's exponent range
   // get_d rounds again only in the subnormal range; the same direction keeps the bound.
   double d = mpfr_get_d(f, direction);
   mpfr_clear(f);
@@ -25,21 +26,21 @@ bool exact_double_parts(const mpq_class& x, double& num, double& den) {
 
 // Fast path: IEEE division is correctly rounded in the current direction, so one
 // directed division of the exact parts is the directed rounding of x.
-double to_double_down(const mpq_class& x) {
+double to_double_down(const mpq_class& x, long scale) {
   double n, d;
-  if (!exact_double_parts(x, n, d)) return to_double(x, MPFR_RNDD);
+  if (scale != 0 || !exact_double_parts(x, n, d)) return to_double(x, scale, MPFR_RNDD);
   UpwardRoundingScope up;
   return -((-n) / d);
 }
-double to_double_up(const mpq_class& x) {
+double to_double_up(const mpq_class& x, long scale) {
   double n, d;
-  if (!exact_double_parts(x, n, d)) return to_double(x, MPFR_RNDU);
+  if (scale != 0 || !exact_double_parts(x, n, d)) return to_double(x, scale, MPFR_RNDU);
   UpwardRoundingScope up;
   return n / d;
 }
-double to_double_nearest(const mpq_class& x) {
+double to_double_nearest(const mpq_class& x, long scale) {
   double n, d;
-  if (!exact_double_parts(x, n, d)) return to_double(x, MPFR_RNDN);
+  if (scale != 0 || !exact_double_parts(x, n, d)) return to_double(x, scale, MPFR_RNDN);
   const int saved = std::fegetround();
   if (saved == FE_TONEAREST) return n / d;
   std::fesetround(FE_TONEAREST);

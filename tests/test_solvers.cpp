@@ -99,3 +99,39 @@ TEST_CASE("gamma 0 makes Q* the reward") {
   CHECK(c.enclosure(1).contains(Q("-3")));
   CHECK(certify_qstar(m, SolveMode::exact).enclosure(0).lo == Q("1/7"));
 }
+
+TEST_CASE("rewards far outside double range: enclosure mode scales them exactly and contains Q*") {
+  std::mt19937_64 rng(17);
+  for (const char* factor : {"1e400", "1e-400", "9e307", "1e-320"}) {
+    for (int trial = 0; trial < 10; ++trial) {
+      Mdp m = test::random_mdp(rng, 1 + rng() % 6, 1 + rng() % 3, trial % 2 == 0);
+      std::string why;
+      for (auto& r : m.reward) r *= mpq_class(factor == std::string("9e307") ? "9" + std::string(307, '0')
+                                             : factor == std::string("1e400") ? "1" + std::string(400, '0')
+                                             : factor == std::string("1e-400") ? "1/1" + std::string(400, '0')
+                                                                               : "1/1" + std::string(320, '0'), 10);
+      const std::vector<mpq_class> exact = solve_exact(m, std::vector<std::size_t>(m.states, 0)).q;
+      const QStarCertificate c = certify_qstar(m, SolveMode::enclose);
+      INFO(factor << " trial " << trial);
+      for (std::size_t i = 0; i < exact.size(); ++i) REQUIRE(c.enclosure(i).contains(exact[i]));
+      // not merely rigorous but tight: radius a tiny fraction of max |Q*| (or 0)
+      mpq_class largest = 0;
+      for (const auto& x : exact) largest = std::max(largest, mpq_class(abs(x)));
+      CHECK(c.radius <= largest / 1000000000);
+    }
+  }
+}
+
+TEST_CASE("gamma whose nearest double is 1: every mode certifies Q* = r / (1 - gamma)") {
+  // 0.99999999999999995 and 0.9999999999999999
+  for (const char* g : {"19999999999999999/20000000000000000", "9999999999999999/10000000000000000"}) {
+    Mdp m = test::make_mdp(1, 1, Q(g), {1}, {{{0, 1}}});
+    const mpq_class exact = 1 / (1 - m.gamma);
+    for (SolveMode mode : {SolveMode::exact, SolveMode::enclose, SolveMode::automatic}) {
+      INFO(g << " mode " << static_cast<int>(mode));
+      const QStarCertificate c = certify_qstar(m, mode);  // once: "sparse LU failed"
+      CHECK(c.enclosure(0).contains(exact));
+      if (mode != SolveMode::enclose) CHECK(c.enclosure(0).is_point());
+    }
+  }
+}

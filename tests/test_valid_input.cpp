@@ -58,3 +58,23 @@ TEST_CASE("tiny target rewards (large c = gamma beta*): rates certificates stay 
     fs::remove_all(dir);
   }
 }
+
+TEST_CASE("gamma whose nearest double is 1, and Q* at the edge of double range: every mode decides") {
+  struct Case {
+    std::string gamma, reward;
+    std::vector<std::string> modes;
+  };
+  const std::vector<Case> cases = {
+      {"\"0.99999999999999995\"", "1", {"auto", "exact", "enclose"}},  // once "sparse LU failed" (exit 5)
+      {"\"0.9999999999999999\"", "1", {"enclose"}},                    // gamma rounded up to 1.0
+      {"\"1/2\"", "\"9e307\"", {"auto", "exact", "enclose"}},          // Q* = 1.8e308 > DBL_MAX
+  };
+  for (const auto& c : cases)
+    for (const auto& mode : c.modes) {
+      INFO("gamma " << c.gamma << " reward " << c.reward << " mode " << mode);
+      const fs::path dir = test::unique_dir("double-edge");
+      const fs::path pair = write_pair(dir, one_state_pair(c.gamma, c.reward, "\"1/2\"", "1"));
+      decided_and_verified(dir, pair, {"--mode", mode, "--no-rates"});
+      fs::remove_all(dir);
+    }
+}

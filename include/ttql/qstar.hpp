@@ -24,10 +24,11 @@ struct QStarCertificate {
   std::vector<std::size_t> policy;   // for each s the smallest a maximising q_hat(s, a)
   // The witness: q_hat with residual_bound >= ||T q_hat - q_hat||_inf and
   // radius = residual_bound / (1 - gamma). An exact witness has residual_bound = 0 and
-  // q_hat = Q*. q_hat is held as rationals (exact mode) or as doubles, each of which is
-  // exactly a dyadic rational (enclosure mode): exactly one of the two vectors is filled.
+  // q_hat = Q*. q_hat is held as rationals (exact mode) or as doubles times 2^q_hat_scale,
+  // each exactly a dyadic rational (enclosure mode): exactly one of the two vectors is filled.
   std::vector<mpq_class> q_hat_rational;
   std::vector<double> q_hat_dyadic;
+  long q_hat_scale = 0;
   mpq_class residual_bound, radius;
   std::optional<std::vector<mpq_class>> exact_q;  // Q* when solved exactly (not written)
   int double_iterations = 0, exact_evaluations = 0;
@@ -35,7 +36,11 @@ struct QStarCertificate {
   bool exact_witness() const { return residual_bound == 0; }
   std::size_t size() const { return q_hat_rational.empty() ? q_hat_dyadic.size() : q_hat_rational.size(); }
   mpq_class q_hat(std::size_t i) const {
-    return q_hat_rational.empty() ? mpq_class(q_hat_dyadic[i]) : q_hat_rational[i];
+    if (!q_hat_rational.empty()) return q_hat_rational[i];
+    mpq_class x(q_hat_dyadic[i]);
+    if (q_hat_scale > 0) mpq_mul_2exp(x.get_mpq_t(), x.get_mpq_t(), static_cast<mp_bitcnt_t>(q_hat_scale));
+    if (q_hat_scale < 0) mpq_div_2exp(x.get_mpq_t(), x.get_mpq_t(), static_cast<mp_bitcnt_t>(-q_hat_scale));
+    return x;
   }
   // The certified enclosure [q_hat - radius, q_hat + radius] of Q*(s, a), i = s*A + a.
   RatInterval enclosure(std::size_t i) const {
@@ -47,7 +52,10 @@ struct QStarCertificate {
 // Certifies Q* of m. Exact mode (automatic for m.states <= kAutoExactMaxStates):
 // double policy iteration proposes a policy, solve_exact verifies optimality exactly.
 // Enclosure mode: q_hat = the double solution, residual_bound from one outward-rounded
-// backup. Postcondition: Q*(s,a) lies in enclosure(s*A+a) for every (s,a).
+// backup. Rewards far outside double range are scaled by a power of two for both (exact),
+// and a proposer that fails (a singular solve, an overflow) is replaced by the greedy policy
+// of r (exact mode) or q_hat = 0 (enclosure mode): slower or wider, never wrong.
+// Postcondition: Q*(s,a) lies in enclosure(s*A+a) for every (s,a).
 // `exact_witness_max_chars` bounds the text of an exact witness (tests lower it).
 QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_witness_max_chars = kExactWitnessMaxChars);
 

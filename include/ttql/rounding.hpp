@@ -9,11 +9,12 @@
 
 namespace ttql {
 
-// Largest double <= x, and smallest double >= x (overflow gives -inf / +inf).
-double to_double_down(const mpq_class& x);
-double to_double_up(const mpq_class& x);
-// The double nearest to x (ties to even).
-double to_double_nearest(const mpq_class& x);
+// Largest double <= x 2^-scale, and smallest double >= x 2^-scale (overflow gives -inf /
+// +inf). A scale of 0 is x itself; a power-of-two scale keeps huge or tiny data in range.
+double to_double_down(const mpq_class& x, long scale = 0);
+double to_double_up(const mpq_class& x, long scale = 0);
+// The double nearest to x 2^-scale (ties to even).
+double to_double_nearest(const mpq_class& x, long scale = 0);
 
 // Sets num, den to x's numerator and denominator as exact doubles and returns true if both
 // are below 2^53 in magnitude; then num / den under a rounding mode is x rounded that way.
