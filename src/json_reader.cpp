@@ -1,6 +1,8 @@
 #include "ttql/json_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -42,12 +44,70 @@ const char* kind_name(JsonValue::Kind kind) {
 
 namespace {
 
+// JSON's number grammar: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
+bool is_json_number(std::string_view t) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t start = i;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+    return i > start;
+  };
+  if (i < t.size() && t[i] == '-') ++i;
+  if (i < t.size() && t[i] == '0') ++i;
+  else if (!digits()) return false;
+  if (i < t.size() && t[i] == '.' && (++i, !digits())) return false;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == t.size();
+}
+
+// nlohmann's lexer converts every number with strtod and refuses one beyond double range
+// ("number overflow"), although only its text is used here. Such tokens are replaced, in a
+// copy of the text, by "0" and spaces (same length: byte offsets in messages stay right), and
+// their texts are handed back by their index among the document's number tokens. A token is
+// a maximal run of number characters that starts, outside strings, at '-' or a digit: in
+// valid JSON exactly the number tokens, in order. Only tokens that are well-formed numbers
+// are replaced, so no malformed text becomes valid.
+struct WideNumbers {
+  std::string patched;                                     // empty: nothing to replace
+  std::vector<std::pair<std::size_t, std::string>> texts;  // (number index, original text)
+};
+WideNumbers find_wide_numbers(std::string_view text) {
+  WideNumbers out;
+  auto number_char = [](char c) { return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E'; };
+  std::size_t index = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') {  // skip the string, escapes included
+      for (++i; i < text.size() && text[i] != '"'; ++i)
+        if (text[i] == '\\') ++i;
+      continue;
+    }
+    if (c != '-' && (c < '0' || c > '9')) continue;
+    std::size_t end = i;
+    while (end < text.size() && number_char(text[end])) ++end;
+    const std::string token(text.substr(i, end - i));
+    if (is_json_number(token) && !std::isfinite(std::strtod(token.c_str(), nullptr))) {
+      if (out.patched.empty()) out.patched.assign(text);
+      out.patched.replace(i, token.size(), "0" + std::string(token.size() - 1, ' '));
+      out.texts.emplace_back(index, token);
+    }
+    ++index;
+    i = end - 1;
+  }
+  return out;
+}
+
 // Builds a JsonValue tree from nlohmann's SAX events, tracking the JSON pointer of
 // every open container so that each error can name its place.
 class TreeBuilder {
  public:
   using json = nlohmann::json;
   JsonValue root;
+  TreeBuilder(std::string_view original, const WideNumbers& wide) : original_(original), wide_(wide) {}
 
   bool null() { return put(JsonValue{JsonValue::Kind::null, "null", {}, {}}); }
   bool boolean(bool b) { return put(JsonValue{JsonValue::Kind::boolean, b ? "true" : "false", {}, {}}); }
@@ -74,8 +134,13 @@ class TreeBuilder {
     std::string what = ex.what();
     // nlohmann's message starts with "[json.exception.parse_error.101] parse error at ...".
     if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    std::string near = last_token;
+    if (!wide_.texts.empty() && position >= last_token.size() && position <= original_.size()) {
+      near = std::string(original_.substr(position - last_token.size(), last_token.size()));  // not the stand-ins
+      if (auto p = what.find(last_token); p != std::string::npos) what.replace(p, last_token.size(), near);
+    }
     throw InputError(current_pointer(), "malformed JSON at byte " + std::to_string(position) +
-                                            " near '" + last_token.substr(0, 40) + "': " + what);
+                                            " near '" + near.substr(0, 40) + "': " + what);
   }
 
  private:
@@ -87,8 +152,16 @@ class TreeBuilder {
   std::vector<Frame> stack_;
   std::string pending_key_;
   bool have_root_ = false;
+  std::string_view original_;
+  const WideNumbers& wide_;
+  std::size_t numbers_ = 0, next_wide_ = 0;
 
-  static JsonValue number(std::string text) { return JsonValue{JsonValue::Kind::number, std::move(text), {}, {}}; }
+  // The next number token's value; its own text where the lexer saw a stand-in.
+  JsonValue number(std::string text) {
+    if (next_wide_ < wide_.texts.size() && wide_.texts[next_wide_].first == numbers_) text = wide_.texts[next_wide_++].second;
+    ++numbers_;
+    return JsonValue{JsonValue::Kind::number, std::move(text), {}, {}};
+  }
 
   std::string current_pointer() const {
     if (stack_.empty()) return "";
@@ -136,10 +209,12 @@ class TreeBuilder {
 }  // namespace
 
 JsonValue read_json_strict(std::string_view text) {
-  TreeBuilder builder;
+  const WideNumbers wide = find_wide_numbers(text);
+  const std::string_view lexed = wide.patched.empty() ? text : std::string_view(wide.patched);
+  TreeBuilder builder(text, wide);
   // Pointers into parent containers stay valid: a container is only appended to while it
   // is the innermost open one, and children are complete before the next append.
-  nlohmann::json::sax_parse(text.begin(), text.end(), &builder, nlohmann::json::input_format_t::json, true);
+  nlohmann::json::sax_parse(lexed.begin(), lexed.end(), &builder, nlohmann::json::input_format_t::json, true);
   return std::move(builder.root);
 }
 

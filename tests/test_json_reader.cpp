@@ -67,3 +67,33 @@ TEST_CASE("files larger than the limit are refused before parsing") {
   CHECK(ttql::read_file_limited(path, 100).size() == 22);
   std::remove(path.c_str());
 }
+
+TEST_CASE("numbers beyond double range are read from their text, like strings") {
+  const std::string big_integer = "1" + std::string(400, '0');
+  auto v = read_json_strict(R"({"a": [1e400, -1.5E+400, 1e-400, )" + big_integer + R"(, "1e400", 2], "b": 1e10000})");
+  const auto& items = v.find("a")->items;
+  REQUIRE(items.size() == 6);
+  CHECK(items[0].text == "1e400");  // nlohmann's lexer alone says "number overflow"
+  CHECK(items[0].kind == ttql::JsonValue::Kind::number);
+  CHECK(items[1].text == "-1.5E+400");
+  CHECK(items[2].text == "1e-400");
+  CHECK(items[3].text == big_integer);
+  CHECK(items[4].kind == ttql::JsonValue::Kind::string);
+  CHECK(items[5].text == "2");  // numbers after a restored one keep their own text
+  CHECK(v.find("b")->text == "1e10000");
+  // a string holding an escaped quote and number-like text is left alone
+  auto s = read_json_strict(R"(["x\"1e400", 1e400])");
+  CHECK(s.items[0].text == "x\"1e400");
+  CHECK(s.items[1].text == "1e400");
+}
+
+TEST_CASE("large-exponent tokens that are not JSON numbers stay malformed") {
+  for (const char* bad : {"[01e400]", "[1e400e5]", "[1e400,]", "[1e400 1]", "[+1e400]", "[1.e400]", "[-e400]", "{\"a\": 1e400"}) {
+    INFO(bad);
+    CHECK(error_of(bad).reason.find("malformed") != std::string::npos);
+  }
+  // byte offsets and quoted text in messages are those of the original text
+  const std::string reason = error_of("[1e400, x]").reason;
+  CHECK(reason.find("byte 9 near '1e400, x'") != std::string::npos);
+  CHECK(reason.find("last read: '1e400, x'") != std::string::npos);
+}

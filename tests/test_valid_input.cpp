@@ -78,3 +78,19 @@ TEST_CASE("gamma whose nearest double is 1, and Q* at the edge of double range: 
       fs::remove_all(dir);
     }
 }
+
+TEST_CASE("JSON numbers beyond double range are read from their text by both tools") {
+  const fs::path dir = test::unique_dir("json-1e400");
+  // once "number overflow" (exit 2), although "1e400" as a string was accepted
+  const fs::path pair = write_pair(dir, one_state_pair("0.5", "1e400", "0.5", "-2.5E+400"));
+  decided_and_verified(dir, pair, {"--no-rates"});
+  json q = json::parse(std::ifstream(dir / "out" / "qstar-source.json"));
+  CHECK(q["q"][0][0]["lo"] == "2" + std::string(400, '0'));  // 1e400 / (1 - 1/2), exactly
+  // beyond the documented exponent limit: refused with the place and the reason
+  const fs::path far = write_pair(dir, one_state_pair("0.5", "1e10001", "0.5", "1"));
+  test::Run r = test::run({far.string(), "--out", (dir / "far").string(), "-q"});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("/source/reward/0/0") && Catch::Contains("exponent"));
+  CHECK_FALSE(fs::exists(dir / "far"));
+  fs::remove_all(dir);
+}

@@ -2,7 +2,12 @@
 
 #include <openssl/evp.h>
 
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -19,15 +24,59 @@ std::string child(const std::string& p, const std::string& key) {
 std::string child(const std::string& p, std::size_t i) { return p + "/" + std::to_string(i); }
 
 namespace {
+// nlohmann's lexer refuses numbers beyond double range ("number overflow") although only their
+// text is used. Each well-formed number token whose strtod is infinite is replaced, in a copy,
+// by "0" and spaces (same length); the builder restores its text by its index among the
+// number tokens (maximal runs of [-+.0-9eE] starting at '-' or a digit outside strings).
+struct Overflowing {
+  std::string lexed;                                   // empty: the text as it is
+  std::map<std::size_t, std::string> text_of_number;   // number index -> original text
+};
+bool json_number(const std::string& t) {
+  std::size_t i = t.size() && t[0] == '-' ? 1 : 0;
+  auto digits = [&] { std::size_t s = i; while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i; return i > s; };
+  if (i < t.size() && t[i] == '0') ++i;
+  else if (!digits()) return false;
+  if (i < t.size() && t[i] == '.' && (++i, !digits())) return false;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    if (++i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == t.size();
+}
+Overflowing find_overflowing(std::string_view text) {
+  Overflowing o;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '"') {
+      for (++i; i < text.size() && text[i] != '"'; ++i) i += text[i] == '\\';
+      continue;
+    }
+    if (text[i] != '-' && !std::isdigit(static_cast<unsigned char>(text[i]))) continue;
+    std::size_t end = i;
+    while (end < text.size() && std::strchr("0123456789+-.eE", text[end]) && text[end]) ++end;
+    const std::string token(text.substr(i, end - i));
+    if (json_number(token) && !std::isfinite(std::strtod(token.c_str(), nullptr))) {
+      if (o.lexed.empty()) o.lexed.assign(text);
+      o.lexed.replace(i, token.size(), "0" + std::string(token.size() - 1, ' '));
+      o.text_of_number[count] = token;
+    }
+    ++count;
+    i = end - 1;
+  }
+  return o;
+}
+
 class Builder {
  public:
   using json = nlohmann::json;
   Node root;
+  explicit Builder(const Overflowing& o) : overflowing_(o) {}
   bool null() { return put({Node::null, "null", {}, {}}); }
   bool boolean(bool b) { return put({Node::boolean, b ? "true" : "false", {}, {}}); }
-  bool number_integer(json::number_integer_t v) { return put({Node::number, std::to_string(v), {}, {}}); }
-  bool number_unsigned(json::number_unsigned_t v) { return put({Node::number, std::to_string(v), {}, {}}); }
-  bool number_float(json::number_float_t, const std::string& s) { return put({Node::number, s, {}, {}}); }
+  bool number_integer(json::number_integer_t v) { return number(std::to_string(v)); }
+  bool number_unsigned(json::number_unsigned_t v) { return number(std::to_string(v)); }
+  bool number_float(json::number_float_t, const std::string& s) { return number(s); }
   bool string(std::string& s) { return put({Node::string, s, {}, {}}); }
   bool binary(json::binary_t&) { malformed(here(), "binary value"); }
   bool start_object(std::size_t) { return open(Node::object); }
@@ -51,6 +100,12 @@ class Builder {
   };
   std::vector<Frame> stack_;
   std::string key_;
+  const Overflowing& overflowing_;
+  std::size_t numbers_ = 0;
+  bool number(const std::string& text) {
+    auto it = overflowing_.text_of_number.find(numbers_++);
+    return put({Node::number, it == overflowing_.text_of_number.end() ? text : it->second, {}, {}});
+  }
   std::string here() const {
     if (stack_.empty()) return "";
     const Frame& f = stack_.back();
@@ -84,8 +139,10 @@ class Builder {
 }  // namespace
 
 Node parse_json(std::string_view text) {
-  Builder b;
-  nlohmann::json::sax_parse(text.begin(), text.end(), &b, nlohmann::json::input_format_t::json, true);
+  const Overflowing o = find_overflowing(text);
+  const std::string_view lexed = o.lexed.empty() ? text : std::string_view(o.lexed);
+  Builder b(o);
+  nlohmann::json::sax_parse(lexed.begin(), lexed.end(), &b, nlohmann::json::input_format_t::json, true);
   return std::move(b.root);
 }
 
