@@ -93,9 +93,10 @@ std::pair<RatInterval, std::size_t> sup_distance(const Solved& a, const Solved& 
   return {d, arg};
 }
 
-// Runs the MPFR reference on one MDP and checks it against the certified Q*.
-Json reference_check(const Solved& s, const CertifyOptions& o, const std::string& role) {
-  ValueIterationResult vi = value_iteration_mpfr(s.mdp, o.vi_precision, o.vi_width, o.vi_max_iterations);
+// Runs the MPFR reference on one MDP for at most max_iterations and checks it against the
+// certified Q*.
+Json reference_check(const Solved& s, const CertifyOptions& o, const std::string& role, int max_iterations) {
+  ValueIterationResult vi = value_iteration_mpfr(s.mdp, o.vi_precision, o.vi_width, max_iterations);
   for (std::size_t i = 0; i < vi.q.size(); ++i) {
     const bool agrees = s.cert.exact_q ? vi.q[i].contains((*s.cert.exact_q)[i]) : vi.q[i].intersects(s.cert.enclosure(i));
     if (!agrees)
@@ -154,14 +155,34 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
                 << ", " << s.cert.method << ") certified in " << static_cast<long>(solve_ms[j]) << " ms\n";
   }
 
-  // 3. Reference value iteration on the pair's own two MDPs, one per core.
+  // 3. Reference value iteration on the pair's own two MDPs, one per core, where the
+  // iterations its stopping rule needs (predicted from gamma, ||r|| and the width) fit the budget.
   std::vector<Json> references(solved.size());
-  std::vector<std::size_t> reference_targets = src == tgt ? std::vector<std::size_t>{src} : std::vector<std::size_t>{src, tgt};
+  Json skipped = Json::array();  // checks not made, and why (summary.json)
+  std::vector<std::size_t> reference_targets;
+  std::vector<int> vi_cap;
+  for (std::size_t j : src == tgt ? std::vector<std::size_t>{src} : std::vector<std::size_t>{src, tgt}) {
+    const std::string role = j == src ? "source" : "target";
+    const std::uint64_t needed = value_iteration_iterations_needed(solved[j].mdp, options.vi_precision, options.vi_width);
+    if (progress)
+      *progress << "ttql-certify: MPFR value iteration for " << role << " needs about " << needed
+                << " iterations (budget " << options.vi_budget << ")\n";
+    if (needed > options.vi_budget) {
+      skipped.push_back(Json{{"check", "mpfr-value-iteration reference of the " + role},
+                             {"reason", "its stopping rule needs about " + std::to_string(needed) +
+                                            " iterations (gamma, ||r|| and --vi-width), above --vi-budget " +
+                                            std::to_string(options.vi_budget)}});
+      continue;
+    }
+    reference_targets.push_back(j);
+    // a margin past the prediction for the checks every 10 iterations and rounding
+    vi_cap.push_back(static_cast<int>(std::min<std::uint64_t>({options.vi_budget, needed + needed / 10 + 20, 1u << 30})));
+  }
   std::vector<double> vi_ms(reference_targets.size());
   parallel_for(reference_targets.size(), default_workers(), [&](std::size_t k) {
     const std::size_t j = reference_targets[k];
     auto t0 = clock::now();
-    references[j] = reference_check(solved[j], options, j == src ? "source" : "target");
+    references[j] = reference_check(solved[j], options, j == src ? "source" : "target", vi_cap[k]);
     vi_ms[k] = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
   });
   if (progress)
@@ -353,10 +374,17 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
     RatesOptions ro;
     ro.precision = options.rates_precision;
     std::vector<mpq_class> seen;
+    const mpq_class c_max(mpz_class(std::to_string(kMaxRatesC), 10));
     for (const auto& [beta, origin] : betas) {
       const mpq_class c = pair.target.gamma * beta;
       if (std::find(seen.begin(), seen.end(), c) != seen.end()) continue;  // same c, same instances
       seen.push_back(c);
+      if (c > c_max) {  // the rates certificates' range (docs/rates.md)
+        skipped.push_back(Json{{"check", "rates results for beta* " + origin},
+                               {"reason", "c = gamma * beta* is above 10^15, the largest the rates certificates take"}});
+        if (progress) *progress << "ttql-certify: rates results for beta* " << origin << " skipped: c above 10^15\n";
+        continue;
+      }
       for (auto& series : decide_rates(DiscountedRatios{c, {}}, ns, ro)) rate_series.emplace_back(std::move(series), origin);
     }
     if (progress) *progress << "ttql-certify: rates results decided for " << betas.size() << " values of beta*\n";
@@ -389,6 +417,7 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
   if (options.coq) add_coq_scripts(result, qstar_coq, prop1_coq, rate_series);
   result.summary = summary_json(header, instances, Json{{"assumptions", assumptions}});
   result.summary["rates"] = rate_rows;
+  if (!skipped.empty()) result.summary["skipped"] = skipped;
   result.files.emplace_back("summary.json", dump_document(result.summary));
   result.instances = std::move(instances);
   return result;

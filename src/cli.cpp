@@ -48,6 +48,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   std::string input, out_dir, mode = "auto", witness = "auto", vi_width_text = "1/1000000";
   bool json = false, normalize = false, quiet = false;
   unsigned precision = 113;
+  std::uint64_t vi_budget = CertifyOptions{}.vi_budget;
   std::size_t max_mib = 256;
   std::string betas_text, rates_n = "1..100,1000,10000,100000,1000000";
   bool no_rates = false, coq = false;
@@ -64,6 +65,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   app.add_option("--vi-width", vi_width_text,
                  "certified width at which the reference value iteration stops, an exact rational "
                  "(default 1/1000000)");
+  app.add_option("--vi-budget", vi_budget,
+                 "iterations the reference value iteration may take (default 100000); an MDP whose stopping "
+                 "rule needs more is not compared, and summary.json lists it under skipped")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000000}));
   app.add_option("--beta", betas_text, "extra beta* values (comma list of rationals) for the rates results");
   app.add_option("--rates-n", rates_n, "n grid of the rates results (default 1..100 and powers of ten to 10^6)");
   app.add_flag("--no-rates", no_rates, "skip the rates results (Theorems 1-3, Corollary)");
@@ -88,6 +93,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   CertifyOptions options;
   options.mode = mode == "exact" ? SolveMode::exact : mode == "enclose" ? SolveMode::enclose : SolveMode::automatic;
   options.vi_precision = precision;
+  options.vi_budget = vi_budget;
   options.exact_witness_max_chars = witness == "exact"     ? std::numeric_limits<std::size_t>::max()
                                     : witness == "rounded" ? 0
                                                            : kExactWitnessMaxChars;

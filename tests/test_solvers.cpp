@@ -1,5 +1,6 @@
 // Q* solvers against exact oracles: hand-solved MDPs and the naive exact Bellman operator.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <random>
 
 #include "test_support.hpp"
@@ -133,5 +134,30 @@ TEST_CASE("gamma whose nearest double is 1: every mode certifies Q* = r / (1 - g
       CHECK(c.enclosure(0).contains(exact));
       if (mode != SolveMode::enclose) CHECK(c.enclosure(0).is_point());
     }
+  }
+}
+
+TEST_CASE("the predicted value-iteration count is ln(width (1-gamma) / (2 ||r||)) / ln gamma, and suffices") {
+  // 1 state, r = 1: the formula by hand, in doubles
+  for (const char* g : {"1/2", "9/10", "999/1000", "999999/1000000"}) {
+    Mdp m = test::make_mdp(1, 1, Q(g), {1}, {{{0, 1}}});
+    const double gamma = Q(g).get_d();
+    const double by_hand = std::ceil(std::log(1e-6 * (1 - gamma) / 2) / std::log1p(-(1 - gamma)));
+    INFO(g);
+    CHECK(std::abs(double(value_iteration_iterations_needed(m, 113, mpq_class(1, 1000000))) - by_hand) <= 1);
+  }
+  CHECK(value_iteration_iterations_needed(test::make_mdp(1, 1, Q("9/10"), {0}, {{{0, 1}}}), 113, mpq_class(1, 1000000)) == 1);
+  CHECK(value_iteration_iterations_needed(test::make_mdp(1, 1, 0, {5}, {{{0, 1}}}), 113, mpq_class(1, 1000000)) == 1);
+  // a width below the rounding floor: the count that reaches the floor, not infinity
+  Mdp huge = test::make_mdp(1, 1, Q("1/2"), {mpq_class("9" + std::string(307, '0'), 10)}, {{{0, 1}}});
+  CHECK(value_iteration_iterations_needed(huge, 113, mpq_class(1, 1000000)) < 200);
+  // on random MDPs the run meets the width within the prediction plus its margin
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 30; ++trial) {
+    Mdp m = test::random_mdp(rng, 1 + rng() % 7, 1 + rng() % 3, true);
+    const std::uint64_t needed = value_iteration_iterations_needed(m, 113, mpq_class(1, 1000000));
+    ValueIterationResult vi = value_iteration_mpfr(m, 113, mpq_class(1, 1000000), static_cast<int>(needed + needed / 10 + 20));
+    INFO("trial " << trial << " needed " << needed << " ran " << vi.iterations);
+    CHECK(vi.width_reached);
   }
 }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "ttql/random_mdp.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -92,5 +93,37 @@ TEST_CASE("JSON numbers beyond double range are read from their text by both too
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("/source/reward/0/0") && Catch::Contains("exponent"));
   CHECK_FALSE(fs::exists(dir / "far"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("gamma within 1e-6 of 1: the reference value iteration is skipped, and summary.json says why") {
+  // a 60x4 pair once ran the reference to its 10^6-iteration cap (195 s)
+  ttql::RandomPairSpec spec;
+  spec.states = 60;
+  spec.actions = 4;
+  spec.gamma = mpq_class(999999, 1000000);
+  spec.differ = "r";
+  spec.name = "near-one";
+  const fs::path dir = test::unique_dir("vi-budget");
+  const fs::path pair = write_pair(dir, ttql::random_pair_document(spec));
+  test::Run r = decided_and_verified(dir, pair, {"--no-rates"});
+  json summary = json::parse(std::ifstream(dir / "out" / "summary.json"));
+  REQUIRE(summary["skipped"].size() == 2);
+  CHECK_THAT(summary["skipped"][0]["reason"].get<std::string>(), Catch::Contains("above --vi-budget 100000"));
+  CHECK_FALSE(json::parse(std::ifstream(dir / "out" / "qstar-source.json")).contains("reference"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a budget below the predicted value-iteration count skips the comparison, not fails it") {
+  const fs::path dir = test::unique_dir("vi-budget-small");
+  const std::string hand = std::string(TTQL_SOURCE_DIR) + "/examples/hand-pair.json";
+  test::Run low = test::run({hand, "--out", (dir / "low").string(), "--vi-budget", "25", "--no-rates", "--json"});
+  REQUIRE(low.code == 0);  // the source needs 22 iterations, the target 30
+  json summary = json::parse(low.out);
+  REQUIRE(summary["skipped"].size() == 1);
+  CHECK_THAT(summary["skipped"][0]["check"].get<std::string>(), Catch::Contains("target"));
+  CHECK(json::parse(std::ifstream(dir / "low" / "qstar-source.json")).contains("reference"));
+  CHECK(test::checker_exit(dir / "low", hand) == 0);
+  CHECK(test::run({hand, "--out", (dir / "zero").string(), "--vi-budget", "0"}).code == 2);
   fs::remove_all(dir);
 }

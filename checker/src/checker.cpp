@@ -210,7 +210,15 @@ void Checker::verify_summary(const fs::path& dir) {
     if (rate_files != present) reject("/instances", "does not list exactly the certificates in the directory");
     return;
   }
-  expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances"}, {"rates"});
+  expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances"}, {"rates", "skipped"});
+  if (const Node* skipped = find(doc, "skipped")) {  // informational: checks the producer did not make
+    if (skipped->kind != Node::array) reject("/skipped", "expected an array");
+    for (std::size_t i = 0; i < skipped->items.size(); ++i) {
+      expect_keys(skipped->items[i], child("/skipped", i), {"check", "reason"});
+      str(at(skipped->items[i], child("/skipped", i), "check"), child(child("/skipped", i), "check"));
+      str(at(skipped->items[i], child("/skipped", i), "reason"), child(child("/skipped", i), "reason"));
+    }
+  }
   if (const Node* rates = find(doc, "rates")) rate_files = check_rate_rows(dir, *rates, "/rates");
   const Node& input = at(doc, "", "input");
   expect_keys(input, "/input", {"sha256", "name", "normalized"});

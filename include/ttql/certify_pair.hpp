@@ -20,7 +20,9 @@ struct CertifyOptions {
   SolveMode mode = SolveMode::automatic;
   unsigned vi_precision = 113;           // bits of the MPFR reference value iteration
   mpq_class vi_width{1, 1000000};        // its certified enclosure width target
-  int vi_max_iterations = 1000000;
+  // Its iteration budget: an MDP whose stopping rule needs more (value_iteration_iterations_needed)
+  // is not compared, and summary.json says so under "skipped".
+  std::uint64_t vi_budget = 100000;
   // Exact mode's witness: the exact Q* up to this many characters of text, else its
   // 20-digit rounding with an exact residual bound (0: always rounded).
   std::size_t exact_witness_max_chars = kExactWitnessMaxChars;

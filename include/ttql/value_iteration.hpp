@@ -25,4 +25,13 @@ struct ValueIterationResult {
 ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision_bits, const mpq_class& max_width,
                                           int max_iterations);
 
+// The iteration count k after which that stopping rule is met, from gamma, the reward range
+// and the width, before running: from Q_0 = 0, ||T Q_k - Q_k|| <= gamma^k ||T 0 - 0|| =
+// gamma^k ||r||, so 2 radius_k <= 2 gamma^k ||r|| / (1 - gamma) <= max_width once
+//   k >= ln(max_width (1 - gamma) / (2 ||r||)) / ln gamma.
+// Rounding leaves a residual of about (L + 2) 2^-precision ||r|| / (1 - gamma) (L the longest
+// row); a width below that cannot be met, and k is then the count that reaches that floor.
+// 1 if ||r|| = 0 or gamma = 0 (Q_1 = r exactly); saturates at 2^62.
+std::uint64_t value_iteration_iterations_needed(const Mdp& m, unsigned precision_bits, const mpq_class& max_width);
+
 }  // namespace ttql
