@@ -127,3 +127,14 @@ TEST_CASE("a budget below the predicted value-iteration count skips the comparis
   CHECK(test::run({hand, "--out", (dir / "zero").string(), "--vi-budget", "0"}).code == 2);
   fs::remove_all(dir);
 }
+
+TEST_CASE("beta* giving c above 10^15: those rates results are skipped with a reason, the rest decided") {
+  const fs::path dir = test::unique_dir("huge-c");
+  const fs::path pair = write_pair(dir, one_state_pair("\"1/2\"", "1", "\"1/2\"", "\"1e-300\""));  // c ~ 5e299
+  decided_and_verified(dir, pair, {"--rates-n", "1..3"});
+  json summary = json::parse(std::ifstream(dir / "out" / "summary.json"));
+  REQUIRE(summary["skipped"].size() == 1);
+  CHECK_THAT(summary["skipped"][0]["check"].get<std::string>(), Catch::Contains("delta/mne(0)"));
+  CHECK(fs::exists(dir / "out" / "thm3-final-c1_2.json"));  // beta* = 1 is still decided
+  fs::remove_all(dir);
+}
