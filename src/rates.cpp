@@ -97,11 +97,15 @@ Real power_sum(std::uint64_t n, const mpq_class& s, unsigned precision, std::uin
   Real sum = rational(0, precision);
   const std::uint64_t direct = std::min(n, head);
   for (std::uint64_t t = 1; t <= direct; ++t) sum = sum + inverse_power(t, s, precision);
-  if (n <= head) return sum;
+  return n <= head ? sum : sum + power_sum_tail(head, n, s, precision);
+}
+
+Real power_sum_tail(std::uint64_t head, std::uint64_t n, const mpq_class& s, unsigned precision) {
+  if (n <= head) throw std::invalid_argument("power_sum_tail: needs n > head");
   // x^-s is non-increasing: int_{head+1}^{n+1} <= sum_{t=head+1}^{n} <= int_{head}^{n}.
   const Real lower = integral_of_power(integer(head + 1, precision), integer(n + 1, precision), s, precision);
   const Real upper = integral_of_power(integer(head, precision), integer(n, precision), s, precision);
-  return sum + Real::from_endpoints(lower.lo(), upper.hi(), precision);
+  return Real::from_endpoints(lower.lo(), upper.hi(), precision);
 }
 
 Real s_with_tail_bound(std::uint64_t n, const mpq_class& c, unsigned precision, std::uint64_t head) {

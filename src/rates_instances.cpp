@@ -246,17 +246,24 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   // The sweep carries the power sum (an exp and a log per step) only up to sweep_limit; swept
   // points beyond it (c > 1) take it from power_sum's exact head and integral tail.
   const bool need_psum = constant;
+  // sum_{t<=n} t^-2c for sparse n: beyond the head, the head summed once plus the integral tail.
+  std::optional<Real> psum_head;
+  auto sparse_psum = [&](std::uint64_t n) {
+    if (n <= kClosedFormHead) return power_sum(n, 2 * c, o.precision, kClosedFormHead);
+    if (!psum_head) psum_head = power_sum(kClosedFormHead, 2 * c, o.precision, kClosedFormHead);
+    return *psum_head + power_sum_tail(kClosedFormHead, n, 2 * c, o.precision);
+  };
   std::vector<std::uint64_t> dense, sparse;
   for (std::uint64_t n : swept) (n <= sweep_limit ? dense : sparse).push_back(n);
   sweep_rates(ratios, dense, o.precision, need_psum, [&](std::uint64_t n, const RateValues& v) {
     decide_n(n, v.alpha, v.s, v.power_sum);
   });
   sweep_rates(ratios, sparse, o.precision, false, [&](std::uint64_t n, const RateValues& v) {
-    decide_n(n, v.alpha, v.s, need_psum ? std::optional<Real>(power_sum(n, 2 * c, o.precision, kClosedFormHead)) : std::nullopt);
+    decide_n(n, v.alpha, v.s, need_psum ? std::optional<Real>(sparse_psum(n)) : std::nullopt);
   });
   for (std::uint64_t n : big)
     decide_n(n, alpha_closed_form(n, c, o.precision), s_with_tail_bound(n, c, o.precision, kClosedFormHead),
-             power_sum(n, 2 * c, o.precision, kClosedFormHead));
+             sparse_psum(n));
   std::vector<RateSeries> out;
   if (constant) out = {t3m, t3f, t2p, t2i, cor, t1};
   else out = {t1};

@@ -66,3 +66,11 @@ add_test(NAME coq_proofs_and_certificates COMMAND bash ${PROJECT_SOURCE_DIR}/scr
 add_test(NAME coq_scripts_fail_when_edited
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_mutations.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
 set_tests_properties(coq_proofs_and_certificates coq_scripts_fail_when_edited PROPERTIES LABELS coq TIMEOUT 1200)
+
+# The standing fuzz campaign on valid input: 200 seeded random pairs through the default
+# command, each under a memory and time bound, exit 0 or 3 and verified (docs/testing.md).
+add_executable(ttql-fuzz-pair fuzz_valid_pair.cpp)
+add_test(NAME fuzz_valid_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_valid_input.sh $<TARGET_FILE:ttql-fuzz-pair>
+          $<TARGET_FILE:ttql-certify> $<TARGET_FILE:ttql-check> 1 200 2)
+set_tests_properties(fuzz_valid_input PROPERTIES LABELS slow TIMEOUT 3600)

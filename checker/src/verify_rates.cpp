@@ -4,6 +4,8 @@
 #include <mpfr.h>
 
 #include <algorithm>
+#include <map>
+#include <memory>
 #include <optional>
 
 #include "checker.hpp"
@@ -119,6 +121,10 @@ Iv integral(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p)
   return (pw(B, t, p) - pw(A, t, p)) / Iv(t, p);
 }
 
+class Rates;
+// One Rates per (c, precision, grid size, power sum): a pair's six series of one c share it.
+Rates& shared_rates(const std::vector<mpq_class>& c, bool constant, mpfr_prec_t p, std::uint64_t sweep_limit, bool need_psum);
+
 class Rates {
  public:
   // Mirrors the producer's split: the recurrence up to sweep_limit, closed forms above it
@@ -127,7 +133,15 @@ class Rates {
       : c_(c), constant_(constant), p_(p), sweep_limit_(sweep_limit), need_psum_(need_psum) {}
   const mpq_class& c(std::uint64_t i) const { return constant_ ? c_[0] : c_.at(i - 1); }
 
-  Quantities at(std::uint64_t n) {
+  Quantities at(std::uint64_t n) {  // memoized: certificates with the same c share one Rates
+    if (auto it = memo_.find(n); it != memo_.end()) return it->second;
+    Quantities q = compute(n);
+    memo_.emplace(n, q);
+    return q;
+  }
+
+ private:
+  Quantities compute(std::uint64_t n) {
     if (!constant_ && n > c_.size() + 1) reject("", "row n = " + std::to_string(n) + " needs more c values");
     Quantities q{Iv(p_), Iv(p_), Iv(p_), false, 0, 0};
     if (n <= 8 || (constant_ && c_[0] == 0)) {
@@ -143,12 +157,12 @@ class Rates {
       if (constant_ && c_[0] == 0) q.alpha_q = q.s_q = 1 / Q(n);
     }
     if (n > std::max(sweep_limit_, kHead) && constant_ && c_[0] <= 1) return closed(n, q);
+    if (n < n_) return Rates(c_, constant_, p_, sweep_limit_, need_psum_).compute(n);  // another certificate went further
     advance_to(n);
     q.alpha = a_, q.s = u_ / Iv(Q(n) * Q(n), p_), q.psum = power_sum_to(n);
     return q;
   }
 
- private:
   std::vector<mpq_class> c_;
   bool constant_;
   mpfr_prec_t p_;
@@ -160,9 +174,9 @@ class Rates {
   std::uint64_t n_ = 1;
   Iv a_{mpq_class(1), p_}, u_{mpq_class(1), p_}, ps_{mpq_class(1), p_};
   std::optional<std::uint64_t> ps_stop_;  // the power sum's terms stopped after this t
+  std::map<std::uint64_t, Quantities> memo_;
 
   void advance_to(std::uint64_t n) {
-    if (n < n_) reject("/rows", "rows must be in increasing n");
     if (n > kMaxSweepN) reject("", "checker: no method for n = " + std::to_string(n) + " with this gamma*beta");
     // In place on the endpoints: every factor is positive, so lower ends round down, upper up.
     // Each step uses outward roundings [c_lo, c_hi] of c_n: no rational arithmetic per step.
@@ -270,6 +284,18 @@ struct WideExponents {
   WideExponents() { mpfr_set_emin(mpfr_get_emin_min()), mpfr_set_emax(mpfr_get_emax_max()); }
   ~WideExponents() { mpfr_set_emin(emin), mpfr_set_emax(emax); }
 };
+
+Rates& shared_rates(const std::vector<mpq_class>& c, bool constant, mpfr_prec_t p, std::uint64_t sweep_limit, bool need_psum) {
+  static std::map<std::string, std::unique_ptr<Rates>> cache;
+  std::string key = std::to_string(constant) + " " + std::to_string(p) + " " + std::to_string(sweep_limit) + " " + std::to_string(need_psum);
+  for (const auto& x : c) key += " " + x.get_str();
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    if (cache.size() >= 16) cache.clear();  // bounded memory over many directories
+    it = cache.emplace(key, std::make_unique<Rates>(c, constant, p, sweep_limit, need_psum)).first;
+  }
+  return *it->second;
+}
 
 // Rule: endpoints are rationals P/Q with |P| and Q below 2^1104 (spec, "Endpoint size").
 constexpr std::size_t kEndpointBits = 1104;
@@ -393,7 +419,8 @@ void verify_rates(const Node& doc, const PairFile* pair) {
   const auto& rows = at(doc, "", "rows").items;
   const auto& outside = at(doc, "", "outside_domain").items;
   const bool integer_2c = mpq_class(2 * c).get_den() == 1;  // (n-2)^(2c) is then defined at n = 1
-  Rates rates(cs, constant, p, std::max<std::uint64_t>(1000, 10 * (rows.size() + outside.size())), form == "intermediate");
+  Rates& rates = shared_rates(cs, constant, p, std::max<std::uint64_t>(1000, 10 * (rows.size() + outside.size())), form == "intermediate");
+  std::uint64_t previous_n = 0;
   for (std::size_t i = 0; i < outside.size(); ++i) {
     const std::uint64_t n = index(outside[i], child("/outside_domain", i), 1ull << 40);
     const bool undefined = n == 1 && form == "intermediate" && !integer_2c;  // (-1)^(2c): a real power
@@ -407,6 +434,8 @@ void verify_rates(const Node& doc, const PairFile* pair) {
     expect_keys(row, rp, {"n", "lhs", "rhs", "verdict"}, {"scale", "terms"});
     const std::uint64_t n = index(at(row, rp, "n"), child(rp, "n"), 1ull << 40);
     if (n < 1) reject(child(rp, "n"), "n >= 1");
+    if (n < previous_n) reject("/rows", "rows must be in increasing n");
+    previous_n = n;
     // lhs and rhs enclose the two sides times 2^-scale (a positive factor: the verdict is the same).
     const std::uint64_t scale = find(row, "scale") ? index(at(row, rp, "scale"), child(rp, "scale"), 1ull << 62) : 0;
     const Interval l = bounded_interval(at(row, rp, "lhs"), child(rp, "lhs")), r = bounded_interval(at(row, rp, "rhs"), child(rp, "rhs"));

@@ -46,6 +46,8 @@ Real alpha_closed_form(std::uint64_t n, const mpq_class& c, unsigned precision);
 Real s_with_tail_bound(std::uint64_t n, const mpq_class& c, unsigned precision, std::uint64_t head = 100000);
 // sum_{t=1}^{n} t^(-s) for rational s >= 0: summed up to `head`, integral bounds beyond.
 Real power_sum(std::uint64_t n, const mpq_class& s, unsigned precision, std::uint64_t head = 100000);
+// sum_{t=head+1}^{n} t^(-s) for n > head >= 1, from the integrals on either side.
+Real power_sum_tail(std::uint64_t head, std::uint64_t n, const mpq_class& s, unsigned precision);
 // sum_{i=a}^{b} 1/i for 1 <= a <= b: summed when b - a < 10^5, else Euler-Maclaurin bounds
 // H_m = ln m + gamma_E + 1/(2m) - 1/(12 m^2) + e, 0 < e < 1/(120 m^4).
 Real harmonic_range(std::uint64_t a, std::uint64_t b, unsigned precision);
