@@ -205,7 +205,7 @@ class Rates {
       mpfr_sqr(f, f, MPFR_RNDU);
       mpfr_mul(u_.hi, u_.hi, f, MPFR_RNDU);
       mpfr_add_ui(u_.hi, u_.hi, 1, MPFR_RNDU);
-      if (constant_ && need_psum_ && !ps_stop_) {
+      if (constant_ && need_psum_ && !ps_stop_ && n_ + 1 <= exact_psum_limit()) {
         // Terms decrease: once kMaxSweepN (n_+1)^-2c < 2^-(p+16), the rest is bounded at query time.
         mpfr_set_ui(tt, static_cast<unsigned long>(n_ + 1), MPFR_RNDN);
         mpfr_pow(tp, tt, minus_2c.hi, MPFR_RNDU);
@@ -217,7 +217,18 @@ class Rates {
     mpfr_clears(f, t, c_lo, c_hi, nf, tt, tp, nullptr);
   }
   // sum_{t<=n} t^-2c: the terms summed, plus [0, (n - m) (m+1)^-2c] for those after a stop at m.
+  // The power sum is summed term by term up to this t; beyond, the producer's sparse points use
+  // its shorter head plus integral bounds, and so does this, from here (the tighter enclosure).
+  std::uint64_t exact_psum_limit() const { return std::max(sweep_limit_, kHead); }
   Iv power_sum_to(std::uint64_t n) const {
+    if (!ps_stop_ && n > exact_psum_limit()) {  // 1..B summed; x^-2c decreases, so the tail lies
+      const std::uint64_t b = exact_psum_limit();  // between the integrals from B+1 and from B
+      const Iv lower = integral(b + 1, n + 1, 2 * c_[0], p_), upper = integral(b, n, 2 * c_[0], p_);
+      Iv sum = ps_;
+      mpfr_add(sum.lo, sum.lo, lower.lo, MPFR_RNDD);
+      mpfr_add(sum.hi, sum.hi, upper.hi, MPFR_RNDU);
+      return sum;
+    }
     if (!ps_stop_ || n <= *ps_stop_) return ps_;
     Iv sum = ps_;
     mpfr_t t;
