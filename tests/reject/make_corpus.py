@@ -117,6 +117,19 @@ add("r13-rates-rhs-wrong", HAND, R, 4, "does not contain the checker's enclosure
 add("r13-rates-outside-domain-wrong", HAND, "thm2-intermediate-c3_5.json", 4, "defined at this n",
     edit(HAND, "thm2-intermediate-c3_5.json", lambda d: d.update(outside_domain=[1, 2])))
 add("r13-rates-beta-star-wrong", HAND, R, 4, "beta* = 1", edit(HAND, R, lambda d: d["params"].update(gamma_beta="1/2")))
+# the endpoint bound: a valid but wider enclosure whose lower end has a 1200-bit denominator
+add("r13-rates-endpoint-beyond-bound", HAND, R, 4, "not below 2^1104",
+    edit(HAND, R, lambda d: d["rows"][20]["lhs"].update(lo=rat(Fraction(d["rows"][20]["lhs"]["lo"]) - Fraction(1, 2**1200)))))
+# a row scale the sides were not divided by
+add("r13-rates-scale-wrong", HAND, R, 4, "does not contain the checker's enclosure", edit(HAND, R, lambda d: d["rows"][20].update(scale=1)))
+# (n-2)^(2c) = (n-2)^1 at c = 1/2 is an integer power, defined at n = 1: not outside the domain
+HALF = "thm2-printed-c1_2.json"
+def half_n1_outside(d):
+    d["params"].pop("beta_star")  # a plain rates certificate, c = 1/2
+    d["rows"] = [r for r in d["rows"] if r["n"] != 1]
+    d["outside_domain"] = [1]
+add("r13-rates-integer-power-outside-domain", HAND, HALF, 4, "defined at this n",
+    edit("certs/entrywise-counterexample", HALF, half_n1_outside))
 add("r13-rates-summary-run-wrong", HAND, "summary.json", 4, "not covered by a summary row", target=".",
     doc=edit(HAND, "summary.json", lambda d: d["rates"][0].update(verdict="holds")))
 # rule 14: Theorem 1 audit certificates: verdict and Clopper-Pearson bounds follow from the counts
