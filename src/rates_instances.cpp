@@ -6,6 +6,7 @@
 
 #include "ttql/rates_endpoints.hpp"
 #include "ttql/rational.hpp"
+#include "ttql/sha256.hpp"
 
 namespace ttql {
 namespace {
@@ -311,7 +312,11 @@ std::string rate_file_name(const RateSeries& s) {
       if (ch == '/') ch = '_';
     return t;
   };
-  return s.theorem + "-" + token(s.form) + (s.ratio == "-" ? "" : "-c" + token(s.ratio)) + ".json";
+  // A c with a long text (gamma read from a long decimal) would exceed the file system's
+  // 255-byte names: its first 40 characters and a digest of the whole keep names short and distinct.
+  std::string ratio = token(s.ratio);
+  if (ratio.size() > 64) ratio = ratio.substr(0, 40) + "-" + sha256_hex(s.ratio).substr(0, 16);
+  return s.theorem + "-" + token(s.form) + (s.ratio == "-" ? "" : "-c" + ratio) + ".json";
 }
 
 Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::string& file, bool with_terms) {

@@ -138,3 +138,13 @@ TEST_CASE("beta* giving c above 10^15: those rates results are skipped with a re
   CHECK(fs::exists(dir / "out" / "thm3-final-c1_2.json"));  // beta* = 1 is still decided
   fs::remove_all(dir);
 }
+
+TEST_CASE("a gamma written with 300 digits: rates file names stay short, the run decides and verifies") {
+  // c = gamma * beta* has the same long text; it once named a file beyond the 255-byte limit (exit 5)
+  const fs::path dir = test::unique_dir("long-gamma");
+  const std::string gamma = "\"0." + std::string(299, '3') + "1\"";
+  const fs::path pair = write_pair(dir, one_state_pair("\"1/2\"", "1", gamma, "\"1/2\""));
+  decided_and_verified(dir, pair, {"--rates-n", "1..3"});
+  for (const auto& e : fs::directory_iterator(dir / "out")) CHECK(e.path().filename().string().size() < 120);
+  fs::remove_all(dir);
+}
