@@ -1,8 +1,8 @@
 // ttql-fuzz-pair SEED: a seeded random *valid* ttql-mdp-pair/1 document on stdout, for the
 // fuzz campaign on valid input (tests/fuzz_valid_input.sh, docs/testing.md). 1-8 states,
 // 1-4 actions; rewards mostly in [0, 1], in some pairs extreme (1e-300, 1e300, 1e400, huge
-// integers and fractions); gamma from 0 to 1 - 10^-12; dense and sparse rows; decimals and
-// fractions, as JSON numbers and as strings. Same seed, same text, on every machine: only
+// integers and fractions); gamma from 0 to 1 - 10^-12, some with hundreds of digits; dense
+// and sparse rows; decimals and fractions, as JSON numbers and as strings. Same seed, same text, on every machine: only
 // the mt19937_64 engine is used, never the standard library's distributions.
 #include <cstdint>
 #include <iostream>
@@ -32,7 +32,8 @@ std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 std::string either(Draw& d, const std::string& text) { return d.percent(50) ? text : quoted(text); }
 
 std::string gamma_text(Draw& d) {
-  switch (d.below(6)) {
+  switch (d.below(7)) {
+    case 6: return either(d, "0." + d.digits(20 + d.below(380), false));  // a long decimal: c's text is long too
     case 0: return either(d, "0");
     case 1: return either(d, "0." + d.digits(1 + d.below(4), false));
     case 2: {  // p/q in [0, 1)
