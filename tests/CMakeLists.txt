@@ -20,6 +20,7 @@ add_executable(ttql-tests
   test_rates_cli.cpp
   test_output_safety.cpp
   test_prism_import.cpp
+  test_valid_input.cpp
 )
 target_link_libraries(ttql-tests PRIVATE ttql Catch2::Catch2)
 target_compile_definitions(ttql-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -88,3 +89,11 @@ set_tests_properties(python_pip_install PROPERTIES LABELS slow)
 
 # The tests run these binaries.
 add_dependencies(ttql-tests ttql-gen-pair ttql-check)
+
+# The standing fuzz campaign on valid input: 200 seeded random pairs through the default
+# command, each under a memory and time bound, exit 0 or 3 and verified (docs/testing.md).
+add_executable(ttql-fuzz-pair fuzz_valid_pair.cpp)
+add_test(NAME fuzz_valid_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_valid_input.sh $<TARGET_FILE:ttql-fuzz-pair>
+          $<TARGET_FILE:ttql-certify> $<TARGET_FILE:ttql-check> 1 200 2)
+set_tests_properties(fuzz_valid_input PROPERTIES LABELS slow TIMEOUT 3600)

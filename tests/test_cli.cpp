@@ -23,11 +23,7 @@ using test::slurp;
 using test::write_file;
 
 // The producer's certificates are checked by the independent checker in the same run.
-int checker_exit(const fs::path& dir, const std::string& pair) {
-  const std::string cmd = std::string(TTQL_CHECK_BINARY) + " '" + dir.string() + "' --mdp '" + pair + "' > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::checker_exit;
 
 const std::string kValid = R"({"source": {"gamma": 0.5, "reward": [[1]], "transition": [[[1]]]},
                                "target": {"gamma": 0.5, "reward": [[0]], "transition": [[[1]]]}})";

@@ -1,5 +1,6 @@
 // Q* solvers against exact oracles: hand-solved MDPs and the naive exact Bellman operator.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <random>
 
 #include "test_support.hpp"
@@ -98,4 +99,65 @@ TEST_CASE("gamma 0 makes Q* the reward") {
   CHECK(c.enclosure(0).contains(Q("1/7")));
   CHECK(c.enclosure(1).contains(Q("-3")));
   CHECK(certify_qstar(m, SolveMode::exact).enclosure(0).lo == Q("1/7"));
+}
+
+TEST_CASE("rewards far outside double range: enclosure mode scales them exactly and contains Q*") {
+  std::mt19937_64 rng(17);
+  for (const char* factor : {"1e400", "1e-400", "9e307", "1e-320"}) {
+    for (int trial = 0; trial < 10; ++trial) {
+      Mdp m = test::random_mdp(rng, 1 + rng() % 6, 1 + rng() % 3, trial % 2 == 0);
+      std::string why;
+      for (auto& r : m.reward) r *= mpq_class(factor == std::string("9e307") ? "9" + std::string(307, '0')
+                                             : factor == std::string("1e400") ? "1" + std::string(400, '0')
+                                             : factor == std::string("1e-400") ? "1/1" + std::string(400, '0')
+                                                                               : "1/1" + std::string(320, '0'), 10);
+      const std::vector<mpq_class> exact = solve_exact(m, std::vector<std::size_t>(m.states, 0)).q;
+      const QStarCertificate c = certify_qstar(m, SolveMode::enclose);
+      INFO(factor << " trial " << trial);
+      for (std::size_t i = 0; i < exact.size(); ++i) REQUIRE(c.enclosure(i).contains(exact[i]));
+      // not merely rigorous but tight: radius a tiny fraction of max |Q*| (or 0)
+      mpq_class largest = 0;
+      for (const auto& x : exact) largest = std::max(largest, mpq_class(abs(x)));
+      CHECK(c.radius <= largest / 1000000000);
+    }
+  }
+}
+
+TEST_CASE("gamma whose nearest double is 1: every mode certifies Q* = r / (1 - gamma)") {
+  // 0.99999999999999995 and 0.9999999999999999
+  for (const char* g : {"19999999999999999/20000000000000000", "9999999999999999/10000000000000000"}) {
+    Mdp m = test::make_mdp(1, 1, Q(g), {1}, {{{0, 1}}});
+    const mpq_class exact = 1 / (1 - m.gamma);
+    for (SolveMode mode : {SolveMode::exact, SolveMode::enclose, SolveMode::automatic}) {
+      INFO(g << " mode " << static_cast<int>(mode));
+      const QStarCertificate c = certify_qstar(m, mode);  // once: "sparse LU failed"
+      CHECK(c.enclosure(0).contains(exact));
+      if (mode != SolveMode::enclose) CHECK(c.enclosure(0).is_point());
+    }
+  }
+}
+
+TEST_CASE("the predicted value-iteration count is ln(width (1-gamma) / (2 ||r||)) / ln gamma, and suffices") {
+  // 1 state, r = 1: the formula by hand, in doubles
+  for (const char* g : {"1/2", "9/10", "999/1000", "999999/1000000"}) {
+    Mdp m = test::make_mdp(1, 1, Q(g), {1}, {{{0, 1}}});
+    const double gamma = Q(g).get_d();
+    const double by_hand = std::ceil(std::log(1e-6 * (1 - gamma) / 2) / std::log1p(-(1 - gamma)));
+    INFO(g);
+    CHECK(std::abs(double(value_iteration_iterations_needed(m, 113, mpq_class(1, 1000000))) - by_hand) <= 1);
+  }
+  CHECK(value_iteration_iterations_needed(test::make_mdp(1, 1, Q("9/10"), {0}, {{{0, 1}}}), 113, mpq_class(1, 1000000)) == 1);
+  CHECK(value_iteration_iterations_needed(test::make_mdp(1, 1, 0, {5}, {{{0, 1}}}), 113, mpq_class(1, 1000000)) == 1);
+  // a width below the rounding floor: the count that reaches the floor, not infinity
+  Mdp huge = test::make_mdp(1, 1, Q("1/2"), {mpq_class("9" + std::string(307, '0'), 10)}, {{{0, 1}}});
+  CHECK(value_iteration_iterations_needed(huge, 113, mpq_class(1, 1000000)) < 200);
+  // on random MDPs the run meets the width within the prediction plus its margin
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 30; ++trial) {
+    Mdp m = test::random_mdp(rng, 1 + rng() % 7, 1 + rng() % 3, true);
+    const std::uint64_t needed = value_iteration_iterations_needed(m, 113, mpq_class(1, 1000000));
+    ValueIterationResult vi = value_iteration_mpfr(m, 113, mpq_class(1, 1000000), static_cast<int>(needed + needed / 10 + 20));
+    INFO("trial " << trial << " needed " << needed << " ran " << vi.iterations);
+    CHECK(vi.width_reached);
+  }
 }

@@ -85,7 +85,7 @@ std::vector<std::string> check_rate_rows(const fs::path& dir, const Node& rows, 
   for (std::size_t i = 0; i < rows.items.size(); ++i) {
     const std::string rp = child(ptr, i);
     const Node& row = rows.items[i];
-    expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"});
+    expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"}, {"scale"});
     const std::string& file = str(at(row, rp, "file"), child(rp, "file"));
     if (file.find('/') != std::string::npos || !is_certificate_file(file)) reject(child(rp, "file"), "not a certificate file name");
     const Node& params = at(row, rp, "params");
@@ -263,7 +263,15 @@ void Checker::verify_summary(const fs::path& dir) {
     if (rate_files != present) reject("/instances", "does not list exactly the certificates in the directory");
     return;
   }
-  expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances"}, {"rates_n_evaluated", "rates"});
+  expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances"}, {"rates_n_evaluated", "rates", "skipped"});
+  if (const Node* skipped = find(doc, "skipped")) {  // informational: checks the producer did not make
+    if (skipped->kind != Node::array) reject("/skipped", "expected an array");
+    for (std::size_t i = 0; i < skipped->items.size(); ++i) {
+      expect_keys(skipped->items[i], child("/skipped", i), {"check", "reason"});
+      str(at(skipped->items[i], child("/skipped", i), "check"), child(child("/skipped", i), "check"));
+      str(at(skipped->items[i], child("/skipped", i), "reason"), child(child("/skipped", i), "reason"));
+    }
+  }
   std::map<std::string, std::size_t> counts{{"holds", 0}, {"violated", 0}, {"undecided", 0}};
   std::vector<std::uint64_t> grid;
   if (const Node* g = find(doc, "rates_n_evaluated")) grid = listed_points(*g, "/rates_n_evaluated");

@@ -74,6 +74,7 @@ struct CertifyArgs {
   bool json = false, normalize = false, quiet = false, force = false, fail_on_violation = false;
   unsigned precision = 113, rates_precision = 128;
   std::size_t max_mib = kDefaultMaxInputMiB;
+  std::uint64_t vi_budget = CertifyOptions{}.vi_budget;
   std::string betas, rates_n = "1..100,1000,10000,100000,1000000";
   bool no_rates = false, coq = false;
 };
@@ -82,6 +83,7 @@ CertifyOptions certify_options(const CertifyArgs& a) {
   CertifyOptions options;
   options.mode = a.mode == "exact" ? SolveMode::exact : a.mode == "enclose" ? SolveMode::enclose : SolveMode::automatic;
   options.vi_precision = a.precision;
+  options.vi_budget = a.vi_budget;
   options.exact_witness_max_chars = a.witness == "exact"     ? std::numeric_limits<std::size_t>::max()
                                     : a.witness == "rounded" ? 0
                                                              : kExactWitnessMaxChars;
@@ -167,6 +169,10 @@ Command add_certify_command(CLI::App& app, std::ostream& out, std::ostream& err)
       ->check(CLI::Range(32u, 100000u));
   app.add_option("--vi-width", a->vi_width,
                  "certified width at which the reference value iteration stops, an exact rational (default 1/1000000)");
+  app.add_option("--vi-budget", a->vi_budget,
+                 "iterations the reference value iteration may take (default 100000); an MDP whose stopping "
+                 "rule needs more is not compared, and summary.json lists it under skipped")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000000}));
   app.add_option("--beta", a->betas, "extra beta* values (comma list of rationals) for the rates results");
   app.add_option("--rates-n", a->rates_n, "n grid of the rates results (default 1..100 and powers of ten to 10^6)");
   app.add_option("--rates-precision", a->rates_precision, "MPFR bits of the rates results (default 128)")

@@ -5,6 +5,7 @@ add_library(ttql_results STATIC
   paper_results.cpp
   prop1.cpp
   rates.cpp
+  rates_endpoints.cpp
   rates_instances.cpp
   safe_condition.cpp
 )
