@@ -1,5 +1,6 @@
 (* Finite sums, maxima and sup norms over R, the vocabulary of every other file. *)
-From Coq Require Import Reals Lra List.
+From Coq Require Import Reals Lra Lia List.
+Import ListNotations.
 Open Scope R_scope.
 
 (* ssum n f = f 0 + ... + f (n-1). *)
@@ -105,4 +106,78 @@ Proof.
     assert (Hsq : exp (/ 2) * exp (/ 2) = exp 1) by (rewrite <- exp_plus; f_equal; field).
     pose proof exp_le_3. pose proof (exp_pos (/ 2)). nra.
   - rewrite <- (ln_exp 1). apply ln_le; [lra|]. pose proof (exp_ineq1_le 1). lra.
+Qed.
+
+Lemma supl_ext : forall {I} (l : list I) u v, (forall i, In i l -> u i = v i) -> supl l u = supl l v.
+Proof.
+  induction l as [|i t IH]; intros u v H; simpl; [reflexivity|].
+  rewrite (H i) by (left; reflexivity). rewrite (IH u v); [reflexivity|]. intros j Hj; apply H; right; exact Hj.
+Qed.
+
+(* max (c f 0, ..., c f k) = c max (f 0, ..., f k) for c >= 0. *)
+Lemma amax_scale : forall k f c, 0 <= c -> amax k (fun j => c * f j) = c * amax k f.
+Proof. induction k as [|k IH]; intros f c Hc; simpl; [reflexivity|]. rewrite IH by exact Hc. apply RmaxRmult; exact Hc. Qed.
+
+Lemma amax_ext : forall k f g, (forall j, (j <= k)%nat -> f j = g j) -> amax k f = amax k g.
+Proof.
+  induction k as [|k IH]; intros f g H; simpl; [apply H; auto|].
+  rewrite (IH f g) by (intros; apply H; auto). rewrite (H (S k)) by auto. reflexivity.
+Qed.
+
+Lemma supl_app_one : forall {I} (l : list I) x v, supl (l ++ [x]) v = Rmax (supl l v) (Rabs (v x)).
+Proof.
+  induction l as [|i t IH]; intros x v; simpl.
+  - rewrite Rmax_left, Rmax_right by (apply Rabs_pos || (pose proof (Rabs_pos (v x)); lra)). reflexivity.
+  - rewrite IH. apply Rmax_assoc.
+Qed.
+
+(* The sup over 0 .. k is the maximum of the k+1 absolute values. *)
+Lemma supl_seq : forall k v, supl (seq 0 (S k)) v = amax k (fun j => Rabs (v j)).
+Proof.
+  induction k as [|k IH]; intros v.
+  - simpl. rewrite Rmax_left by apply Rabs_pos. reflexivity.
+  - rewrite seq_S, supl_app_one, IH. reflexivity.
+Qed.
+
+Lemma supl_map : forall {I J} (g : I -> J) l v, supl (map g l) v = supl l (fun i => v (g i)).
+Proof. intros I J g; induction l as [|i t IH]; intros v; simpl; [reflexivity | rewrite IH; reflexivity]. Qed.
+
+Lemma supl_app : forall {I} (l1 l2 : list I) v, supl (l1 ++ l2) v = Rmax (supl l1 v) (supl l2 v).
+Proof.
+  induction l1 as [|i t IH]; intros l2 v; simpl.
+  - rewrite Rmax_right by apply supl_nonneg. reflexivity.
+  - rewrite IH. apply Rmax_assoc.
+Qed.
+
+(* A sup over a product of index lists is a sup of sups. *)
+Lemma supl_prod : forall {I J} (l1 : list I) (l2 : list J) v,
+  supl (list_prod l1 l2) v = supl l1 (fun i => supl l2 (fun j => v (i, j))).
+Proof.
+  induction l1 as [|i t IH]; intros l2 v; simpl; [reflexivity|].
+  rewrite supl_app, supl_map, IH, (Rabs_pos_eq (supl l2 _)) by apply supl_nonneg. reflexivity.
+Qed.
+
+Lemma supl_abs : forall {I} (l : list I) v, supl l (fun i => Rabs (v i)) = supl l v.
+Proof. intros I l v. induction l as [|i t IH]; simpl; [reflexivity|]. rewrite Rabs_Rabsolu, IH. reflexivity. Qed.
+
+Lemma ssum_le : forall n f g, (forall j, (j < n)%nat -> f j <= g j) -> ssum n f <= ssum n g.
+Proof.
+  induction n as [|n IH]; intros f g H; simpl; [lra|].
+  apply Rplus_le_compat; [apply IH; intros; apply H; auto | apply H; auto].
+Qed.
+
+(* Summing in the other order. *)
+Lemma ssum_first : forall n f, ssum (S n) f = f O + ssum n (fun j => f (S j)).
+Proof.
+  induction n as [|n IH]; intros f; [simpl; ring|].
+  change (ssum (S (S n)) f) with (ssum (S n) f + f (S n)). rewrite IH. simpl. ring.
+Qed.
+
+Lemma ssum_rev : forall n f, ssum n (fun k => f (n - 1 - k)%nat) = ssum n f.
+Proof.
+  induction n as [|n IH]; intros f; [reflexivity|].
+  change (ssum (S n) (fun k => f (S n - 1 - k)%nat)) with (ssum n (fun k => f (S n - 1 - k)%nat) + f (S n - 1 - n)%nat).
+  rewrite ssum_first. replace (S n - 1 - n)%nat with O by lia.
+  rewrite <- (IH (fun j => f (S j))). rewrite (ssum_ext _ _ (fun k => f (S (n - 1 - k)))) by (intros; f_equal; lia).
+  ring.
 Qed.
