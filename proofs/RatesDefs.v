@@ -86,6 +86,12 @@ Definition thm2_printed_rhs_half (c : R) (n : nat) : R :=
 Definition thm1_rhs (c : nat -> R) (e1 delta : R) (n : nat) : R :=
   alpha c n * e1 + sqrt (ln (/ delta) * sum_w2 c n / 2).
 
+Lemma alpha_1 : forall cs, alpha cs 1 = 1.
+Proof. intros cs. unfold alpha. simpl. field. Qed.
+
+Lemma alpha_2 : forall cs, alpha cs 2 = (1 + cs 1%nat) / 2.
+Proof. intros cs. unfold alpha. simpl. field. Qed.
+
 Lemma rpow_pos_base : forall x y, 0 < x -> rpow x y = Rpower x y.
 Proof. intros x y H. unfold rpow. destruct (Req_EM_T x 0); [lra | reflexivity]. Qed.
 

@@ -11,12 +11,6 @@ Definition thm3_constant (c : R) : R := (1 + c) * exp ((/ 2 - ln 2) * c).
 Definition thm3_middle_rhs (c : R) (n : nat) : R := rpow (INR n - 1) c / INR n * thm3_constant c.
 Definition thm3_final_rhs (c : R) (n : nat) : R := thm3_constant c / Rpower (INR n) (1 - c).
 
-Lemma alpha_1 : forall cs, alpha cs 1 = 1.
-Proof. intros cs. unfold alpha. simpl. field. Qed.
-
-Lemma alpha_2 : forall cs, alpha cs 2 = (1 + cs 1%nat) / 2.
-Proof. intros cs. unfold alpha. simpl. field. Qed.
-
 Lemma Rpower_base_1 : forall y, Rpower 1 y = 1.
 Proof. intros y. unfold Rpower. rewrite ln_1, Rmult_0_r, exp_0. reflexivity. Qed.
 
