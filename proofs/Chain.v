@@ -243,6 +243,10 @@ Lemma pair_enclosure_delta : forall A B lo hi N, pair_enclosure A B lo hi N ->
   Q2R lo <= Delta (mdp_ofZ A) (mdp_ofZ B) <= Q2R hi.
 Proof. intros A B lo hi N (_ & _ & _ & _ & H). exact H. Qed.
 
+(* The enclosure is never empty: Delta lies in it. *)
+Lemma pair_enclosure_lo_le_hi : forall A B lo hi N, pair_enclosure A B lo hi N -> (lo <= hi)%Q.
+Proof. intros A B lo hi N H. apply pair_enclosure_delta in H. apply Rle_Qle. lra. Qed.
+
 (* Two corners that are the same data: Delta = 0, no Q* needed. *)
 Theorem pair_enclosure_same : forall A N, check_wfZ A = true -> pair_normsZ A A = N ->
   pair_enclosure A A 0 0 N.

@@ -247,3 +247,12 @@ Proof.
   pose proof (supl_zero (pairs (mdp_ofZ D)) (fun i => qfunZ t i - Qstar (mdp_ofZ D) i) Hd (s, a)) as E.
   simpl in E. symmetry. apply Rminus_diag_uniq, E. apply in_pairs; auto.
 Qed.
+
+(* --- The same MDP as QBellman's rational lists: what a test compares against the JSON. --- *)
+
+Definition agrees_with (A : mdpZ) (B : mdpQ) : bool :=
+  Nat.eqb (z_states A) (q_states B) && Nat.eqb (z_actions A) (q_actions B) &&
+  Qeq_bool (z_discount A) (q_discount B) &&
+  forall_lt (z_states A) (fun s => forall_lt (z_actions A) (fun a =>
+    Qeq_bool (reward_atZ A s a) (get2 (q_reward B) s a) &&
+    forall_lt (z_states A) (fun s' => Qeq_bool (trans_atZ A s a s') (trans_at B s a s')))).

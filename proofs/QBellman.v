@@ -28,13 +28,25 @@ Definition bellmanQ (m : mdpQ) (q : list (list Q)) (s a : nat) : Q :=
 
 Definition forall_lt (n : nat) (f : nat -> bool) : bool := forallb f (seq 0 n).
 
-Definition check_well_formed (m : mdpQ) : bool :=
+Definition has_length {A} (n : nat) (l : list A) : bool := Nat.eqb (length l) n.
+
+(* Every list has the length its index set says: |S| rows of |A| rows of |S| entries for P,
+   |S| rows of |A| entries for r.  Without it an extra column would be silently ignored. *)
+Definition check_shapes (m : mdpQ) : bool :=
+  has_length (q_states m) (q_trans m) &&
+  forallb (fun rows => has_length (q_actions m) rows && forallb (has_length (q_states m)) rows) (q_trans m) &&
+  has_length (q_states m) (q_reward m) && forallb (has_length (q_actions m)) (q_reward m).
+
+Definition check_values (m : mdpQ) : bool :=
   Nat.leb 1 (q_actions m) && Qle_bool 0 (q_discount m) && negb (Qle_bool 1 (q_discount m)) &&
   forall_lt (q_states m) (fun s => forall_lt (q_actions m) (fun a =>
     forall_lt (q_states m) (fun s' => Qle_bool 0 (trans_at m s a s')) &&
     Qeq_bool (ssumQ (q_states m) (trans_at m s a)) 1)).
 
+Definition check_well_formed (m : mdpQ) : bool := check_values m && check_shapes m.
+
 Definition check_bellman_fixed (m : mdpQ) (q : list (list Q)) : bool :=
+  has_length (q_states m) q && forallb (has_length (q_actions m)) q &&
   forall_lt (q_states m) (fun s => forall_lt (q_actions m) (fun a =>
     Qeq_bool (bellmanQ m q s a) (get2 q s a))).
 
@@ -81,7 +93,7 @@ Qed.
 
 Theorem check_well_formed_sound : forall m, check_well_formed m = true -> well_formed (mdp_of m).
 Proof.
-  intros m H. unfold check_well_formed in H.
+  intros m H. unfold check_well_formed, check_values in H. apply andb_prop in H as [H _].
   apply andb_prop in H as [H Hrows]. apply andb_prop in H as [H Hlt1].
   apply andb_prop in H as [HA H0].
   unfold well_formed; simpl. repeat split.
@@ -105,6 +117,7 @@ Theorem check_bellman_fixed_sound : forall m q, check_bellman_fixed m q = true -
   is_fixed_point _ (pairs (mdp_of m)) (bellman (mdp_of m)) (qfun q).
 Proof.
   intros m q H [s a] Hin. apply in_pairs in Hin as [Hs Ha]. simpl in Hs, Ha.
+  unfold check_bellman_fixed in H. apply andb_prop in H as [_ H].
   pose proof (forall_lt_spec _ _ (forall_lt_spec _ _ H s Hs) a Ha) as E.
   apply Qeq_bool_iff, Qeq_eqR in E. rewrite Q2R_bellman in E. exact E.
 Qed.

@@ -61,6 +61,10 @@ endif()
 # The Coq library builds with no Admitted and no axiom outside its allowlist, and every
 # committed per-instance script (certs/**/*.v) compiles against it.
 add_test(NAME coq_proofs_and_certificates COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-coq.sh ${PROJECT_SOURCE_DIR}/certs)
+# The script check accepts tests/coq/accept/ (shape checks that fail on an extra column) and
+# rejects each cheat of tests/coq/reject/ (a Hypothesis, a Section Variable, an imported axiom, ...).
+add_test(NAME coq_script_check_rejects_cheats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_scripts.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(coq_script_check_rejects_cheats PROPERTIES LABELS "coq;slow" TIMEOUT 1200)
 # Editing a number in a generated script makes coqc fail.
 add_test(NAME coq_scripts_fail_when_edited
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_mutations.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})

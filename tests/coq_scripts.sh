@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# scripts/check-coq.sh accepts the scripts of tests/coq/accept/ and rejects each script of
+# tests/coq/reject/ for the reason given below (each one passed the check before issue 12).
+# Usage: coq_scripts.sh SOURCE_DIR
+set -euo pipefail
+src=$(cd "$1" && pwd)
+check=$src/scripts/check-coq.sh
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+bash "$check" --library-only >/dev/null
+
+status=0
+if bash "$check" --scripts-only "$src/tests/coq/accept" >"$work/accept.log" 2>&1; then
+  echo "ok: tests/coq/accept is accepted"
+else
+  echo "FAIL: tests/coq/accept is rejected"; sed 's/^/  /' "$work/accept.log"; status=1
+fi
+
+# rejected CASE REASON [CLEAN]: CASE.v (under a prop1 script's name, after the clean script
+# CLEAN of the same kind when given) makes the check fail with REASON on stderr.
+rejected() {
+  local case=$1 reason=$2 clean=${3:-} d
+  d=$work/$case; mkdir -p "$d"
+  [[ -n $clean ]] && cp "$src/$clean" "$d/prop1_g1_g1_r1_r1_induced.v"
+  cp "$src/tests/coq/reject/$case.v" "$d/prop1_g2_g2_r2_r2_induced.v"
+  if bash "$check" --scripts-only "$d" >"$d/log" 2>&1; then
+    echo "FAIL: $case was accepted"; status=1
+  elif ! grep -qF "$reason" "$d/log"; then
+    echo "FAIL: $case was rejected, but not for: $reason"; sed 's/^/  /' "$d/log" | head -20; status=1
+  else
+    echo "ok: $case rejected ($reason)"
+  fi
+}
+clean=certs/hand-pair/prop1_g1_g1_r1_r1_induced.v
+rejected hypothesis_cheat "forbidden word" "$clean"
+rejected section_variable "forbidden word" "$clean"
+rejected context_cheat "forbidden word" "$clean"
+rejected module_escape "forbidden word"
+rejected string_hides_declaration "string literal"
+rejected imported_axiom "rests on an axiom outside the allowlist: proof_irrelevance" "$clean"
+rejected hidden_from_all_rows "rests on an axiom outside the allowlist: proof_irrelevance"
+exit $status
