@@ -59,13 +59,21 @@ if(TTQL_FUZZ)
 endif()
 
 # The Coq library builds with no Admitted and no axiom outside its allowlist, and every
-# committed per-instance script (certs/**/*.v) compiles against it.
-add_test(NAME coq_proofs_and_certificates COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-coq.sh ${PROJECT_SOURCE_DIR}/certs)
+# committed per-instance script (certs/**/*.v) and example development (proofs/examples/)
+# compiles against it, with Print Assumptions over every declaration.
+add_test(NAME coq_proofs_and_certificates
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-coq.sh ${PROJECT_SOURCE_DIR}/certs ${PROJECT_SOURCE_DIR}/proofs/examples)
 # The script check accepts tests/coq/accept/ (shape checks that fail on an extra column) and
 # rejects each cheat of tests/coq/reject/ (a Hypothesis, a Section Variable, an imported axiom, ...).
 add_test(NAME coq_script_check_rejects_cheats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_scripts.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(coq_script_check_rejects_cheats PROPERTIES LABELS "coq;slow" TIMEOUT 1200)
+# proofs/Paper.v defines exactly the theorems of issue 12, each on allowlisted axioms only.
+add_test(NAME coq_paper_names COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_paper_names.sh ${PROJECT_SOURCE_DIR})
+# The data of the hand-written per-pair development are those of examples/hand-pair.json.
+add_test(NAME coq_hand_pair_data_matches_json
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_hand_pair_data.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
 # Editing a number in a generated script makes coqc fail.
 add_test(NAME coq_scripts_fail_when_edited
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_mutations.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
-set_tests_properties(coq_proofs_and_certificates coq_scripts_fail_when_edited PROPERTIES LABELS coq TIMEOUT 1200)
+set_tests_properties(coq_proofs_and_certificates coq_scripts_fail_when_edited coq_paper_names
+  coq_hand_pair_data_matches_json PROPERTIES LABELS coq TIMEOUT 1200)
+set_tests_properties(coq_script_check_rejects_cheats PROPERTIES LABELS "coq;slow" TIMEOUT 1200)
