@@ -74,6 +74,7 @@ add_test(NAME coq_hand_pair_data_matches_json
 # Editing a number in a generated script makes coqc fail.
 add_test(NAME coq_scripts_fail_when_edited
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_mutations.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
-set_tests_properties(coq_proofs_and_certificates coq_scripts_fail_when_edited coq_paper_names
-  coq_hand_pair_data_matches_json PROPERTIES LABELS coq TIMEOUT 1200)
-set_tests_properties(coq_script_check_rejects_cheats PROPERTIES LABELS "coq;slow" TIMEOUT 1200)
+set_tests_properties(coq_proofs_and_certificates coq_scripts_fail_when_edited PROPERTIES LABELS coq TIMEOUT 1200)
+# 15 to 50 s each on the shared 2-core machine (mostly the library check they start with).
+set_tests_properties(coq_script_check_rejects_cheats coq_paper_names coq_hand_pair_data_matches_json
+  PROPERTIES LABELS "coq;slow" TIMEOUT 1200)
