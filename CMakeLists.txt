@@ -42,8 +42,12 @@ target_link_libraries(bench-solvers PRIVATE ttql)
 
 add_subdirectory(checker)
 
-enable_testing()
-add_subdirectory(tests)
+# The tests need Catch2; the main job does not (scripts/run-example.sh builds with it OFF).
+option(TTQL_TESTS "build the tests (needs Catch2)" ON)
+if(TTQL_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
 
 add_executable(bench-rates bench/bench_rates.cpp)
 target_link_libraries(bench-rates PRIVATE ttql)

@@ -1,14 +1,26 @@
 #!/usr/bin/env bash
-# Installs, from Debian 12's own archive, every package ttql-certify needs to build and test.
+# Installs, from Debian 12's own archive, the packages ttql-certify needs.
+#   setup.sh            everything to build and run every test (Catch2, Coq, coq-interval,
+#                       gnuplot, Python, and Chromium for the report's browser test)
+#   setup.sh --minimal  only what building and running ttql-certify needs
 # Idempotent: packages already present are not touched, and apt is not called at all then.
 set -euo pipefail
-packages=(
+minimal=(
   build-essential cmake pkg-config
-  libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libmpfi-dev
-  nlohmann-json3-dev libcli11-dev catch2 libssl-dev
+  libeigen3-dev libgmp-dev libmpfr-dev
+  nlohmann-json3-dev libcli11-dev libssl-dev
+)
+full=(
+  libboost-dev libmpfi-dev catch2
   coq libcoq-interval gnuplot-nox
   python3-numpy python3-setuptools python3-pip python3-venv
+  chromium
 )
+case ${1:-} in
+  --minimal) packages=("${minimal[@]}") ;;
+  "") packages=("${minimal[@]}" "${full[@]}") ;;
+  *) echo "usage: setup.sh [--minimal]" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
