@@ -18,6 +18,8 @@ add_executable(ttql-tests
   test_rates_cli.cpp
   test_output_safety.cpp
   test_prism_import.cpp
+  test_report_parts.cpp
+  test_report_cli.cpp
 )
 target_link_libraries(ttql-tests PRIVATE ttql Catch2::Catch2)
 target_compile_definitions(ttql-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -78,3 +80,8 @@ set_tests_properties(python_ttql_pair PROPERTIES
 # `pip install ./python` into a fresh venv, offline (12-20 s: a venv and pip).
 add_test(NAME python_pip_install COMMAND ${TTQL_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pip_install.py)
 set_tests_properties(python_pip_install PROPERTIES LABELS slow)
+
+# The reviewer's report in headless Chromium (tests/report_browser.sh): renders, no console
+# message, table and plots visible. Four browser loads and three small runs: slow.
+add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
+set_tests_properties(report_in_browser PROPERTIES LABELS slow TIMEOUT 600)

@@ -9,6 +9,7 @@
 #include "ttql/app/cli_parse.hpp"
 #include "ttql/io/coq_export.hpp"
 #include "ttql/app/import_cli.hpp"
+#include "ttql/app/report_cli.hpp"
 #include "ttql/mdp/input_file.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/io/output_dir.hpp"
@@ -35,7 +36,7 @@ constexpr const char* kDescription =
     "DIR (default ./<name>-certs) is never emptied: ttql-certify replaces only the files it wrote\n"
     "there before (listed in DIR/ttql-manifest.json) and refuses a directory holding anything\n"
     "else unless --force is given; even then it never overwrites a file it did not write.\n\n"
-    "Other commands: ttql-certify rates|experiment|audit|import --help\n";
+    "Other commands: ttql-certify rates|experiment|audit|import|report --help\n";
 constexpr const char* kFooter =
     "\nExit codes:\n"
     "  0  every instance decided (a violation is a finding, not an error)\n"
@@ -77,6 +78,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (argc > 1 && std::string(argv[1]) == "experiment") return run_experiment_cli(argc - 1, argv + 1, out, err);
   if (argc > 1 && std::string(argv[1]) == "audit") return run_audit_cli(argc - 1, argv + 1, out, err);
   if (argc > 1 && std::string(argv[1]) == "import") return run_import_cli(argc - 1, argv + 1, out, err);
+  if (argc > 1 && std::string(argv[1]) == "report") return run_report_cli(argc - 1, argv + 1, out, err);
   CLI::App app{kDescription, "ttql-certify"};
   app.footer(kFooter);
   app.set_version_flag("--version", version_text());

@@ -4,5 +4,12 @@ add_library(ttql_io STATIC
   experiment_output.cpp
   output_dir.cpp
   report.cpp
+  report_text.cpp
+  svg_plot.cpp
+  paper_index.cpp
+  report_input.cpp
+  checker_run.cpp
+  report_model.cpp
+  report_render.cpp
 )
 target_link_libraries(ttql_io PUBLIC ttql_sim)

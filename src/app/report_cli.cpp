@@ -1,0 +1,126 @@
+#include "ttql/app/report_cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <map>
+
+#include "ttql/app/cli_parse.hpp"
+#include "ttql/core/json_reader.hpp"
+#include "ttql/core/sha256.hpp"
+#include "ttql/io/checker_run.hpp"
+#include "ttql/io/output_dir.hpp"
+#include "ttql/io/report_model.hpp"
+#include "ttql/io/report_render.hpp"
+
+namespace ttql {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kDescription =
+    "ttql-certify report: one page a reviewer reads, from the output directories of ttql-certify\n"
+    "PAIR.json, rates, audit and experiment runs (any number, in any order): the paper's results in\n"
+    "its own numbering with a status each (holds, fails, corrected, not decidable numerically), the\n"
+    "instances and certificates behind it and the Coq theorem that proves or refutes it; Q*, the\n"
+    "policies and Delta of each pair; plots of bound / actual for the rates, Figure 1 and the\n"
+    "Theorem 1 audit. A self-contained HTML page (inline SVG, no script, no network) or Markdown.\n\n"
+    "Verified means: before anything is written, the independent checker ttql-check (next to\n"
+    "ttql-certify, or --checker) re-checks a private copy of every certificate the report reads,\n"
+    "the very bytes the report then shows. A directory it does not verify is refused (exit 2) and\n"
+    "nothing is written. A pair run needs its pair file (--mdp, matched by SHA-256). Experiment\n"
+    "runs have no certificates: they are shown as simulations, their files checked against the\n"
+    "run's ttql-manifest.json only. docs/report.md describes the page.\n";
+constexpr const char* kFooter =
+    "\nExit codes:\n"
+    "  0  the report was written\n"
+    "  2  usage error, a directory that is not a ttql-certify run, a certificate ttql-check does\n"
+    "     not verify, or an unusable --out; nothing is written\n"
+    "  5  internal inconsistency: a bug, please report\n";
+
+// The project's proofs/Paper.v: --proofs DIR, else proofs/ in the current directory or above it.
+fs::path find_coq_file(const std::string& proofs_dir) {
+  if (!proofs_dir.empty()) {
+    if (!fs::is_directory(proofs_dir)) throw UsageError("--proofs " + proofs_dir + ": not a directory");
+    return fs::absolute(proofs_dir) / "Paper.v";
+  }
+  for (fs::path d = fs::current_path(); !d.empty(); d = d.parent_path()) {
+    if (fs::exists(d / "proofs" / "_CoqProject")) return d / "proofs" / "Paper.v";
+    if (d == d.root_path()) break;
+  }
+  return {};
+}
+
+bool inside(const fs::path& file, const fs::path& dir) {
+  const fs::path f = fs::weakly_canonical(fs::absolute(file)), d = fs::weakly_canonical(fs::absolute(dir));
+  const auto rel = f.lexically_relative(d);
+  return !rel.empty() && *rel.begin() != "..";
+}
+
+}  // namespace
+
+int run_report_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{kDescription, "ttql-certify report"};
+  app.footer(kFooter);
+  app.set_version_flag("--version", version_text());
+  std::vector<std::string> dirs, mdps;
+  std::string out_file = "-", format, checker_path, proofs_dir;
+  app.add_option("DIR", dirs, "output directories of ttql-certify runs (pair, rates, audit, experiment)")->required();
+  app.add_option("--mdp", mdps, "the pair file of a pair run (repeatable; matched to runs by SHA-256)");
+  app.add_option("--out", out_file, "the report file, written atomically ('-', the default: standard output)");
+  app.add_option("--format", format, "html or md (default: from --out's extension, else html)")->check(CLI::IsMember({"html", "md"}));
+  app.add_option("--checker", checker_path, "the ttql-check to verify with (default: next to ttql-certify)");
+  app.add_option("--proofs", proofs_dir, "the project's proofs/ directory, for links to Paper.v (default: ./proofs or above)");
+  if (int rc = parse_command_line(app, argc, argv, out, err, "ttql-certify report"); rc >= 0) return rc;
+  try {
+    if (format.empty()) format = out_file.size() > 3 && out_file.ends_with(".md") ? "md" : "html";
+    const bool to_stdout = out_file == "-";
+    if (!to_stdout) {
+      if (fs::is_directory(out_file)) throw UsageError("--out " + out_file + ": a directory; name the report file");
+      for (const auto& d : dirs)
+        if (inside(out_file, d)) throw UsageError("--out " + out_file + " is inside " + d + ", a directory the report reads: write it elsewhere");
+    }
+    std::map<fs::path, std::string> mdp_sha;
+    for (const auto& m : mdps) {
+      try {
+        mdp_sha[m] = sha256_hex(read_file_limited(m, std::size_t{256} << 20));
+      } catch (const InputError& e) {
+        throw UsageError("--mdp " + m + ": " + e.located());
+      }
+    }
+    std::vector<RunDirectory> runs;
+    for (const auto& d : dirs) runs.push_back(read_run_directory(d));
+    const fs::path self = fs::read_symlink("/proc/self/exe");
+    std::optional<fs::path> checker;
+    std::vector<CheckOutcome> checks;
+    for (const auto& run : runs) {
+      if (run.kind == RunKind::experiment) {
+        checks.emplace_back();
+        continue;
+      }
+      if (!checker) checker = find_checker(checker_path, self);
+      std::optional<fs::path> mdp;
+      if (run.kind == RunKind::pair) {
+        mdp = pair_file_for(run.pair_sha256, mdp_sha);
+        if (!mdp)
+          throw UsageError(run.path.string() + " is a run of the pair '" + run.pair_name + "' (input SHA-256 " + run.pair_sha256 +
+                           "): ttql-check needs that pair file to verify it: pass --mdp PAIR.json");
+      }
+      checks.push_back(verify_run(*checker, run, mdp));
+    }
+    ReportContext ctx;
+    ctx.report_dir = to_stdout ? fs::current_path() : fs::absolute(out_file).parent_path();
+    ctx.coq_file = find_coq_file(proofs_dir);
+    const ReportModel model = build_report(runs, checks, ctx);
+    const std::string text = format == "md" ? render_report_markdown(model) : render_report_html(model);
+    if (to_stdout) out << text;
+    else {
+      write_file_atomically(out_file, text);
+      err << "ttql-certify report: wrote " << out_file << " (" << runs.size() << " director" << (runs.size() == 1 ? "y" : "ies")
+          << ", every certificate verified by ttql-check)\n";
+    }
+    return kExitDecided;
+  } catch (...) {
+    return report_current_exception(err, "ttql-certify report");
+  }
+}
+
+}  // namespace ttql

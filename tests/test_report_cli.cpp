@@ -1,0 +1,197 @@
+// ttql-certify report from outside: what it writes for the bundled certificates, and every way
+// it must refuse (exit 2, nothing written): a missing pair file, a tampered certificate, a
+// checker that is not ttql-check, an edited experiment, an --out inside a read directory.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <regex>
+
+#include "cli_support.hpp"
+#include "temp_dir.hpp"
+
+namespace fs = std::filesystem;
+using test::slurp;
+using test::write_file;
+
+namespace {
+
+const std::string kSrc = TTQL_SOURCE_DIR;
+const std::string kHandCerts = kSrc + "/certs/hand-pair";
+const std::string kHand = kSrc + "/examples/hand-pair.json";
+const std::string kCheck = TTQL_CHECK_BINARY;
+
+test::Run report(std::vector<std::string> args) {
+  args.insert(args.begin(), "report");
+  args.insert(args.end(), {"--checker", kCheck});
+  return test::run(args);
+}
+
+void copy_dir(const fs::path& from, const fs::path& to) { fs::copy(from, to, fs::copy_options::recursive); }
+
+// The <tr> of the results table whose heading is `heading`.
+std::string result_row(const std::string& html, const std::string& heading) {
+  const auto at = html.find("<strong>" + heading + "</strong>");
+  if (at == std::string::npos) return "";
+  const auto start = html.rfind("<tr", at), end = html.find("</tr>", at);
+  return html.substr(start, end - start);
+}
+
+}  // namespace
+
+TEST_CASE("report: the hand pair's page has the table, Q*, Delta and plots, verified by ttql-check") {
+  const test::TempDir tmp("report-hand");
+  const fs::path out = tmp / "report.html";
+  const test::Run r = report({kHandCerts, "--mdp", kHand, "--out", out.string()});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const std::string html = slurp(out);
+  CHECK_THAT(html, Catch::Contains("<table id=\"results-table\">"));
+  CHECK_THAT(html, Catch::Contains("verified: ttql-check verified all 82 files"));
+  // Delta = 89/228 exactly, shown rounded outward with the exact value on hover.
+  CHECK_THAT(html, Catch::Contains("title=\"exact: 89/228\">[0.39035, 0.390351]"));
+  // Q* of the source: Q*(0,0) = 2 exactly (docs/certificate-spec.md), the greedy action marked.
+  CHECK_THAT(html, Catch::Contains("<td class=\"num policy\">2</td>"));
+  // Theorem 3's middle form fails at n = 1, 2 and holds from 3 on: corrected.
+  CHECK_THAT(result_row(html, "Theorem 3 (middle form)"), Catch::Contains("s-corrected"));
+  CHECK_THAT(result_row(html, "Theorem 3 (middle form)"), Catch::Contains("violated at n = 1, 2"));
+  CHECK_THAT(result_row(html, "Proposition 1"), Catch::Contains("s-holds"));
+  CHECK_THAT(result_row(html, "Lemma 1"), Catch::Contains("not decidable numerically"));
+  CHECK_THAT(result_row(html, "Theorem 4"), Catch::Contains("mne_le_mnbe"));
+  // Links are relative: no absolute path of this machine in the page.
+  CHECK_THAT(html, Catch::Contains("href=\"" + fs::path(kHandCerts).lexically_relative(tmp.path()).generic_string() + "/delta.json\""));
+  CHECK(html.find("href=\"/") == std::string::npos);
+  // Self-contained: SVG plots inline, no script, no external resource.
+  CHECK(std::regex_search(html, std::regex("<svg [^>]*>[\\s\\S]*<path d=\"M[0-9]")));
+  CHECK(html.find("<script") == std::string::npos);
+  CHECK(html.find("<link") == std::string::npos);
+  CHECK(html.find("src=") == std::string::npos);
+  // The same input gives the same bytes.
+  const test::Run again = report({kHandCerts, "--mdp", kHand, "--out", (tmp / "again.html").string()});
+  REQUIRE(again.code == 0);
+  CHECK(slurp(tmp / "again.html") == html);
+}
+
+TEST_CASE("report --format md: the same content as Markdown, exact values as footnotes") {
+  const test::TempDir tmp("report-md");
+  const test::Run r = report({kHandCerts, "--mdp", kHand, "--format", "md"});  // standard output
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("| result | status | on which instances | why | certificates | Coq |"));
+  CHECK(std::regex_search(r.out, std::regex("\\*\\*Theorem 3 \\(middle form\\)\\*\\*[^\\n]*\\| \\*\\*corrected\\*\\* \\|")));
+  CHECK(std::regex_search(r.out, std::regex("\\[\\^[0-9]+\\]: exact value 89/228\\n")));
+  CHECK(std::regex_search(r.out, std::regex("\\[\\^[0-9]+\\]: exact value 2/3\\n")));
+  CHECK_THAT(r.out, Catch::Contains("\n<svg "));
+  // --out FILE.md picks Markdown by itself.
+  REQUIRE(report({kHandCerts, "--mdp", kHand, "--out", (tmp / "r.md").string()}).code == 0);
+  CHECK(slurp(tmp / "r.md").rfind("# ", 0) == 0);
+}
+
+TEST_CASE("report refuses a pair run without its pair file, and writes nothing") {
+  const test::TempDir tmp("report-no-mdp");
+  const fs::path out = tmp / "report.html";
+  const test::Run r = report({kHandCerts, "--out", out.string()});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("pass --mdp PAIR.json"));
+  CHECK_FALSE(fs::exists(out));
+  // The wrong pair file does not match either.
+  CHECK(report({kHandCerts, "--mdp", kSrc + "/examples/omega-counterexample.json", "--out", out.string()}).code == 2);
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("report refuses a tampered certificate and leaves an existing report as it was") {
+  const test::TempDir tmp("report-tampered");
+  const fs::path dir = tmp / "hand-pair";
+  copy_dir(kHandCerts, dir);
+  // Claim Theorem 3's middle form holds at n = 1: the checker must reject it.
+  std::string cert = slurp(dir / "thm3-middle-c3_5.json");
+  const auto at = cert.find("\"verdict\": \"violated\"");
+  REQUIRE(at != std::string::npos);
+  cert.replace(at, std::string("\"verdict\": \"violated\"").size(), "\"verdict\": \"holds\"");
+  write_file(dir / "thm3-middle-c3_5.json", cert);
+  const fs::path out = tmp / "report.html";
+  write_file(out, "the previous report\n");
+  const test::Run r = report({dir.string(), "--mdp", kHand, "--out", out.string()});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("did not verify it"));
+  CHECK_THAT(r.err, Catch::Contains("thm3-middle-c3_5.json: REJECTED"));
+  CHECK(slurp(out) == "the previous report\n");
+}
+
+TEST_CASE("report refuses a checker that is not ttql-check") {
+  const test::TempDir tmp("report-checker");
+  const fs::path out = tmp / "report.html";
+  // /bin/true exits 0 and prints nothing: no report says it verified anything.
+  test::Run r = test::run({"report", kHandCerts, "--mdp", kHand, "--out", out.string(), "--checker", "/bin/true"});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("without a ttql-check-report/1"));
+  // A script that prints a report claiming success for files it never looked at.
+  const fs::path liar = tmp / "liar.sh";
+  write_file(liar, "#!/bin/sh\necho '{\"format\": \"ttql-check-report/1\", \"files\": [], \"verified\": true}'\n");
+  fs::permissions(liar, fs::perms::owner_all);
+  r = test::run({"report", kHandCerts, "--mdp", kHand, "--out", out.string(), "--checker", liar.string()});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("did not report"));
+  r = test::run({"report", kHandCerts, "--mdp", kHand, "--out", out.string(), "--checker", (tmp / "missing").string()});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("not an executable file"));
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("report refuses what is not a ttql-certify run") {
+  const test::TempDir tmp("report-bad-dirs");
+  fs::create_directory(tmp / "empty");
+  write_file(tmp / "file.json", "{}");
+  fs::create_directory(tmp / "bad-summary");
+  write_file(tmp / "bad-summary" / "summary.json", "{\"format\": \"ttql-cert/1\", \"format\": \"x\"}");
+  for (const std::string& d : {(tmp / "empty").string(), (tmp / "file.json").string(), (tmp / "missing").string(),
+                              (tmp / "bad-summary").string()}) {
+    const test::Run r = report({d, "--out", (tmp / "r.html").string()});
+    INFO(d << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains(d));
+  }
+  CHECK_THAT(report({(tmp / "bad-summary").string()}).err, Catch::Contains("duplicate"));
+  CHECK_FALSE(fs::exists(tmp / "r.html"));
+  CHECK(report({}).code == 2);  // no DIR
+}
+
+TEST_CASE("report refuses an --out inside a directory it reads, or naming a directory") {
+  const test::TempDir tmp("report-out");
+  const fs::path dir = tmp / "hand-pair";
+  copy_dir(kHandCerts, dir);
+  test::Run r = report({dir.string(), "--mdp", kHand, "--out", (dir / "summary.json").string()});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("inside"));
+  CHECK(slurp(dir / "summary.json") == slurp(fs::path(kHandCerts) / "summary.json"));
+  CHECK(report({dir.string(), "--mdp", kHand, "--out", (dir / "report.html").string()}).code == 2);
+  CHECK_FALSE(fs::exists(dir / "report.html"));
+  r = report({dir.string(), "--mdp", kHand, "--out", tmp.string()});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("a directory"));
+}
+
+TEST_CASE("report: rates, audit and experiment runs, and an experiment edited after the run") {
+  const test::TempDir tmp("report-runs");
+  const std::string rates = (tmp / "rates").string(), audit = (tmp / "audit").string(), exp = (tmp / "exp").string();
+  REQUIRE(test::run({"rates", "--gamma-beta", "1/2", "--n", "1..20", "--lemma2", "2:2,2:5", "--out", rates, "-q"}).code == 0);
+  REQUIRE(test::run({"audit", kHand, "--runs", "20", "--n", "1,2,5", "--rule", "ttql", "--out", audit, "-q"}).code == 0);
+  REQUIRE(test::run({"experiment", "--steps", "30", "--no-plots", "--out", exp, "-q"}).code == 0);
+  const fs::path out = tmp / "report.html";
+  const test::Run r = report({rates, audit, exp, "--out", out.string()});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const std::string html = slurp(out);
+  CHECK_THAT(result_row(html, "Theorem 2"), Catch::Contains("s-fails"));  // c = 1/2 at n = 2, 3
+  CHECK_THAT(result_row(html, "Theorem 2"), Catch::Contains("violated at n = 2, 3"));
+  CHECK_THAT(result_row(html, "Lemma 2"), Catch::Contains("s-holds"));
+  CHECK_THAT(result_row(html, "Theorem 1"), Catch::Contains("not decidable numerically"));
+  CHECK_THAT(html, Catch::Contains("Figure 1 ("));
+  CHECK_THAT(html, Catch::Contains("violation rate against n"));
+  CHECK_THAT(html, Catch::Contains("no certificates (a simulation)"));
+  // An experiment's CSV edited after the run is refused.
+  const fs::path csv = fs::path(exp) / "curve-Q-learning.csv";
+  write_file(csv, slurp(csv) + "31,0,0,1,1,0,0\n");
+  const test::Run edited = report({rates, audit, exp, "--out", (tmp / "edited.html").string()});
+  CHECK(edited.code == 2);
+  CHECK_THAT(edited.err, Catch::Contains("changed since ttql-certify wrote it"));
+  CHECK_FALSE(fs::exists(tmp / "edited.html"));
+}
