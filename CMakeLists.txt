@@ -21,6 +21,9 @@ find_package(OpenSSL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 find_library(MPFR_LIB mpfr REQUIRED)
+# A target rather than a path, so that the installed package config finds MPFR anew.
+add_library(MPFR::MPFR UNKNOWN IMPORTED)
+set_target_properties(MPFR::MPFR PROPERTIES IMPORTED_LOCATION ${MPFR_LIB})
 
 # The producer in layers, one target per folder of src/ (docs/design.md). A layer links only
 # to the layers below it: core < mdp < solve < results < sim < io < pipeline < app.
@@ -58,3 +61,30 @@ add_custom_target(proofs
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-coq.sh --library-only
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMENT "Coq: building and checking proofs/")
+
+# `cmake --install build --prefix P`: the headers, the layer libraries, the programs and a
+# package config, so that other CMake projects can `find_package(ttql)` and link `ttql::ttql`
+# (tests/consumer/ builds one such project).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(TTQL_LAYERS core mdp solve results sim io pipeline app)
+# The public headers' inline directed-rounding helpers (core/rounding.hpp) are sound only when
+# the code that includes them is compiled with these flags too: consumers inherit them.
+target_compile_options(ttql_core INTERFACE -frounding-math -ffp-contract=off)
+foreach(layer ${TTQL_LAYERS})
+  set_target_properties(ttql_${layer} PROPERTIES EXPORT_NAME ${layer})
+endforeach()
+list(TRANSFORM TTQL_LAYERS PREPEND ttql_ OUTPUT_VARIABLE TTQL_LAYER_TARGETS)
+install(TARGETS ttql ${TTQL_LAYER_TARGETS} EXPORT ttqlTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS ttql-certify ttql-check ttql-gen-pair RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ttql DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(TTQL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ttql)
+install(EXPORT ttqlTargets NAMESPACE ttql:: DESTINATION ${TTQL_CMAKE_DIR})
+configure_package_config_file(cmake/ttqlConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ttqlConfig.cmake
+  INSTALL_DESTINATION ${TTQL_CMAKE_DIR})
+# 0.x: a minor version may break the API, so only the same minor version is compatible.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ttqlConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ttqlConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ttqlConfigVersion.cmake
+  DESTINATION ${TTQL_CMAKE_DIR})

@@ -81,6 +81,11 @@ set_tests_properties(python_ttql_pair PROPERTIES
 add_test(NAME python_pip_install COMMAND ${TTQL_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pip_install.py)
 set_tests_properties(python_pip_install PROPERTIES LABELS slow)
 
+# `cmake --install` gives a package others can find_package(ttql) and build on (tests/consumer/).
+# It compiles a small project: 9 s on the shared 2-core machine, so not labelled slow.
+add_test(NAME installed_library_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(installed_library_consumer PROPERTIES TIMEOUT 600)
+
 # The reviewer's report in headless Chromium (tests/report_browser.sh): renders, no console
 # message, table and plots visible. Four browser loads and three small runs: slow.
 add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})

@@ -8,7 +8,7 @@ add_library(ttql_core STATIC
   rounding.cpp
   sha256.cpp
 )
-target_link_libraries(ttql_core PUBLIC PkgConfig::GMPXX ${MPFR_LIB}
+target_link_libraries(ttql_core PUBLIC PkgConfig::GMPXX MPFR::MPFR
   PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto)
-target_include_directories(ttql_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(ttql_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_definitions(ttql_core PUBLIC TTQL_VERSION="${PROJECT_VERSION}")
