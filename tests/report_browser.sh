@@ -49,7 +49,8 @@ fi
 
 : >"$tmp/console.log"
 browse dom "file://$tmp/report.html" "$tmp/report.dom"
-height=${TTQL_SCREENSHOT_HEIGHT:-900} browse screenshot "file://$tmp/report.html" "$tmp/report.png"
+# The test looks at the page's top; the docs picture (--screenshot-to) is the whole page.
+height=$([[ -n $shot_to ]] && echo 5100 || echo 900) browse screenshot "file://$tmp/report.html" "$tmp/report.png"
 if [[ -s $tmp/console.log ]]; then echo "report_browser: console messages:" >&2; cat "$tmp/console.log" >&2; exit 1; fi
 grep -q '<table id="results-table">' "$tmp/report.dom" || { echo "report_browser: no results table in the DOM" >&2; exit 1; }
 grep -q 'Theorem 3 (middle form)' "$tmp/report.dom" || { echo "report_browser: the table lacks Theorem 3" >&2; exit 1; }
