@@ -64,8 +64,8 @@ TEST_CASE("report: the hand pair's page has the table, Q*, Delta and plots, veri
   CHECK(html.find("<script") == std::string::npos);
   CHECK(html.find("<link") == std::string::npos);
   CHECK(html.find("src=") == std::string::npos);
-  // The same input gives the same bytes.
-  const test::Run again = report({kHandCerts, "--mdp", kHand, "--out", (tmp / "again.html").string()});
+  // The same input gives the same bytes, whatever the order of options and directories.
+  const test::Run again = report({"--mdp", kHand, kHandCerts, "--out", (tmp / "again.html").string()});
   REQUIRE(again.code == 0);
   CHECK(slurp(tmp / "again.html") == html);
 }

@@ -64,7 +64,11 @@ int run_report_cli(int argc, const char* const* argv, std::ostream& out, std::os
   std::vector<std::string> dirs, mdps;
   std::string out_file = "-", format, checker_path, proofs_dir;
   app.add_option("DIR", dirs, "output directories of ttql-certify runs (pair, rates, audit, experiment)")->required();
-  app.add_option("--mdp", mdps, "the pair file of a pair run (repeatable; matched to runs by SHA-256)");
+  // One value per --mdp, so that `--mdp PAIR.json DIR` leaves DIR to the positionals.
+  app.add_option("--mdp", mdps, "the pair file of a pair run (repeatable; matched to runs by SHA-256)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--out", out_file, "the report file, written atomically ('-', the default: standard output)");
   app.add_option("--format", format, "html or md (default: from --out's extension, else html)")->check(CLI::IsMember({"html", "md"}));
   app.add_option("--checker", checker_path, "the ttql-check to verify with (default: next to ttql-certify)");
