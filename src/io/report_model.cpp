@@ -573,9 +573,9 @@ ReportModel build_report(const std::vector<RunDirectory>& runs, const std::vecto
     }
     row.status = classify_result(e);
     row.why = explain(r, row.status, c.stated[r]);
-    const std::string what = r == PaperResult::qstar ? "certificates" : "instances";
+    const std::string what = r == PaperResult::qstar ? "certificates" : r == PaperResult::lemma2 ? "conclusions" : "instances";
     row.instances = b.notes(c.stated[r], what);
-    auto more = b.notes(c.info[r], r == PaperResult::prop1 ? "chains of the proof" : "rows");
+    auto more = b.notes(c.info[r], r == PaperResult::prop1 ? "chains of the proof" : r == PaperResult::lemma2 ? "hypotheses a < b" : "rows");
     row.instances.insert(row.instances.end(), more.begin(), more.end());
     std::vector<Item> all = c.stated[r];
     all.insert(all.end(), c.info[r].begin(), c.info[r].end());
