@@ -130,6 +130,10 @@ TEST_CASE("report refuses a checker that is not ttql-check") {
   r = test::run({"report", kHandCerts, "--mdp", kHand, "--out", out.string(), "--checker", liar.string()});
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("did not report"));
+  // Without --checker: the test binary has no ttql-check beside it.
+  r = test::run({"report", kHandCerts, "--mdp", kHand, "--out", out.string()});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("ttql-check not found"));
   r = test::run({"report", kHandCerts, "--mdp", kHand, "--out", out.string(), "--checker", (tmp / "missing").string()});
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("not an executable file"));

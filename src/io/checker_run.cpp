@@ -84,7 +84,7 @@ fs::path find_checker(const std::string& given, const fs::path& self) {
   for (const fs::path& p : {dir / "ttql-check", dir / "checker" / "ttql-check"})
     if (executable(p)) return p;
   throw UsageError("ttql-check not found (looked at " + (dir / "ttql-check").string() + " and " +
-                   (dir / "checker" / "ttql-check").string() + "): pass --checker PATH");
+                   (dir / "checker" / "ttql-check").string() + "): build it (cmake --build build --target ttql-check) or pass --checker PATH");
 }
 
 std::optional<fs::path> pair_file_for(const std::string& sha256, const std::map<fs::path, std::string>& mdp_sha256) {
