@@ -35,7 +35,10 @@ grep -q '"control"' "$tmp/console.log" || { echo "report_browser: the console ch
 if [[ -z $shot_to ]]; then  # the full report; --screenshot-to makes the docs picture of the hand pair alone
   "$tool" rates --gamma-beta 1/4,1/2 --n 1..30,100,1000 --lemma2 2:2,1:10 --out "$tmp/rates" -q >/dev/null
   "$tool" audit "$src/examples/hand-pair.json" --runs 20 --n 1,2,5 --rule ttql --out "$tmp/audit" -q >/dev/null
-  "$tool" experiment --steps 30 --no-plots --out "$tmp/experiment" -q >/dev/null
+  printf '%s' '{"format": "ttql-experiment/1", "steps": 30, "seed": 1, "step_size": "analysis", "q0": "0",
+    "target": {"seed": 1, "states": 6, "actions": 3, "gamma": "0.9"},
+    "panels": [{"id": "a", "title": "gamma differs", "differ": "gamma", "distances": ["0.01", "0.1"]}]}' >"$tmp/experiment.json"
+  "$tool" experiment --config "$tmp/experiment.json" --no-plots --out "$tmp/experiment" -q >/dev/null
   extra=("$tmp/rates" "$tmp/audit" "$tmp/experiment")
 else
   extra=()

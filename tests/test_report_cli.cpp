@@ -178,7 +178,12 @@ TEST_CASE("report: rates, audit and experiment runs, and an experiment edited af
   const std::string rates = (tmp / "rates").string(), audit = (tmp / "audit").string(), exp = (tmp / "exp").string();
   REQUIRE(test::run({"rates", "--gamma-beta", "1/2", "--n", "1..20", "--lemma2", "2:2,2:5", "--out", rates, "-q"}).code == 0);
   REQUIRE(test::run({"audit", kHand, "--runs", "20", "--n", "1,2,5", "--rule", "ttql", "--out", audit, "-q"}).code == 0);
-  REQUIRE(test::run({"experiment", "--steps", "30", "--no-plots", "--out", exp, "-q"}).code == 0);
+  // A small experiment (6 x 3 MDPs): the page is the same kind, in a fraction of the time.
+  write_file(tmp / "experiment.json",
+             R"({"format": "ttql-experiment/1", "steps": 30, "seed": 1, "step_size": "analysis", "q0": "0",
+                 "target": {"seed": 1, "states": 6, "actions": 3, "gamma": "0.9"},
+                 "panels": [{"id": "a", "title": "gamma differs", "differ": "gamma", "distances": ["0.01", "0.1"]}]})");
+  REQUIRE(test::run({"experiment", "--config", (tmp / "experiment.json").string(), "--no-plots", "--out", exp, "-q"}).code == 0);
   const fs::path out = tmp / "report.html";
   const test::Run r = report({rates, audit, exp, "--out", out.string()});
   INFO(r.err);
