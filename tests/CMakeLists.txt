@@ -21,6 +21,8 @@ add_executable(ttql-tests
   test_output_safety.cpp
   test_prism_import.cpp
   test_valid_input.cpp
+  test_report_parts.cpp
+  test_report_cli.cpp
 )
 target_link_libraries(ttql-tests PRIVATE ttql Catch2::Catch2)
 target_compile_definitions(ttql-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -108,3 +110,12 @@ add_test(NAME fuzz_valid_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_valid_input.sh $<TARGET_FILE:ttql-fuzz-pair>
           $<TARGET_FILE:ttql-certify> $<TARGET_FILE:ttql-check> 1 200 2)
 set_tests_properties(fuzz_valid_input PROPERTIES LABELS slow TIMEOUT 3600)
+# `cmake --install` gives a package others can find_package(ttql) and build on (tests/consumer/).
+# It compiles a small project: 9 s on the shared 2-core machine, so not labelled slow.
+add_test(NAME installed_library_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(installed_library_consumer PROPERTIES TIMEOUT 600)
+
+# The reviewer's report in headless Chromium (tests/report_browser.sh): renders, no console
+# message, table and plots visible. Four browser loads and three small runs: slow.
+add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
+set_tests_properties(report_in_browser PROPERTIES LABELS slow TIMEOUT 600)

@@ -4,6 +4,7 @@ add_library(ttql_app STATIC
   cli.cpp
   import_command.cpp
   rates_command.cpp
+  report_command.cpp
   run_commands.cpp
 )
 target_link_libraries(ttql_app PUBLIC ttql_pipeline CLI11::CLI11)
