@@ -2,11 +2,19 @@
 add_library(ttql_results STATIC
   binomial.cpp
   certificate.cpp
+  corollary.cpp
+  lemma2.cpp
   paper_results.cpp
   prop1.cpp
+  rate_documents.cpp
+  rate_grid.cpp
+  rate_point.cpp
   rates.cpp
   rates_endpoints.cpp
   rates_instances.cpp
   safe_condition.cpp
+  thm1.cpp
+  thm2.cpp
+  thm3.cpp
 )
 target_link_libraries(ttql_results PUBLIC ttql_solve nlohmann_json::nlohmann_json)

@@ -51,4 +51,10 @@ std::string to_decimal_string(const mpq_class& x);
 
 mpq_class abs_q(const mpq_class& x);
 
+// n as an exact rational (all of uint64_t: unsigned long is 64 bits on the platforms built for).
+inline mpq_class rational_from_u64(std::uint64_t n) {
+  static_assert(sizeof(unsigned long) == sizeof(std::uint64_t));
+  return mpq_class(static_cast<unsigned long>(n));
+}
+
 }  // namespace ttql

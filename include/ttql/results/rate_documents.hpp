@@ -1,0 +1,31 @@
+// A rates series as documents: its certificate, its summary rows and its file name.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ttql/results/rate_series.hpp"
+
+namespace ttql {
+
+// Maximal runs of consecutive grid points with the same verdict (one run for a series of
+// values), with the points each run evaluated.
+struct VerdictRun {
+  std::uint64_t first, last;
+  Verdict verdict;
+  std::vector<std::uint64_t> points;
+};
+std::vector<VerdictRun> merge_runs(const RateSeries& s);
+// "holds", "violated", "undecided", or "value" for a series that makes no claim.
+const char* row_verdict_name(const RateSeries& s, Verdict v);
+
+// The certificate document of a series, and its rows for summary.json (merged runs).
+// "thm3-middle-c9_20.json": theorem, form and ratio, filesystem-safe.
+std::string rate_file_name(const RateSeries& s);
+// with_terms: each row also lists its factors' enclosures (informational; a checker
+// recomputes them), for sweeps of at most 10^4 rows.
+Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::string& file, bool with_terms = true);
+// Summary rows: one per merged run, its "n" the run's points in the --n grammar.
+Json rate_summary_rows(const RateSeries& s, const std::string& file);
+
+}  // namespace ttql

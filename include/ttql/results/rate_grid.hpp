@@ -1,0 +1,28 @@
+// The n grids of the rates results: parsed from the --n grammar and written back in it.
+#pragma once
+#include <gmpxx.h>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ttql {
+
+// Parses "1..100", "7", "logspace:a..b:k" (k values, geometric, rounded to integers)
+// and comma lists of these into an ascending, duplicate-free list of n >= 1.
+// Throws std::invalid_argument with a reason.
+std::vector<std::uint64_t> parse_n_range(const std::string& text);
+
+// A comma list of exact rationals >= 0 ("1/2,0.45"). Throws std::invalid_argument naming
+// `option` and the offending item.
+std::vector<mpq_class> parse_nonnegative_rationals(const std::string& text, const std::string& option);
+
+// The maximal runs [first, last] of consecutive integers in `ns` (ascending).
+std::vector<std::pair<std::uint64_t, std::uint64_t>> consecutive_runs(const std::vector<std::uint64_t>& ns);
+
+// The grid `ns` (ascending) in the grammar parse_n_range reads: "1..100,1000,10000" (runs
+// of three or more as a..b).
+std::string format_n_grid(const std::vector<std::uint64_t>& ns);
+
+}  // namespace ttql

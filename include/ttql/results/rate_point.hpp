@@ -1,0 +1,51 @@
+// What the rates modules (thm1, thm2, thm3, corollary) share: the context of one ratio, one
+// point n of the sweep with alpha_n and S_n, and how a row is built from two enclosures.
+#pragma once
+#include <gmpxx.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ttql/core/rational.hpp"
+#include "ttql/core/real_interval.hpp"
+#include "ttql/results/rate_series.hpp"
+#include "ttql/results/rates_endpoints.hpp"
+
+namespace ttql {
+
+// One ratio's constants at one precision. For a sequence, c is the ratios' constant part and
+// only Theorem 1's series is decided.
+struct RateContext {
+  unsigned p;
+  mpq_class c;
+  bool constant;
+  std::string ratio;  // gamma_beta as written in certificates: "P/Q" or "sequence"
+  Real cc, e2c;       // c and e^(2c), enclosed
+  Real q(const mpq_class& x) const { return Real(x, p); }
+  Real n(std::uint64_t v) const { return Real(rational_from_u64(v), p); }
+  Quantity point(const mpq_class& x) const { return Quantity::point(x, p); }
+};
+
+// One n of the grid: the left-hand sides every theorem compares (exact where small).
+struct RatePoint {
+  std::uint64_t n;
+  Quantity alpha, s;              // alpha_n and S_n = sum_k w_k^2
+  std::optional<Real> power_sum;  // sum_{t=1}^{n} t^(-2c), for a constant c
+  Real nn;                        // n itself
+  Quantity one_over_n;            // 1/n exactly
+};
+
+// The factors a row lists beside its sides (informational).
+using RateTerms = std::vector<std::pair<const char*, Quantity>>;
+
+// A row's sides and terms, scaled and rounded to the endpoint bound; the verdict follows
+// from the written enclosures (a positive scale does not change it).
+RateRow make_rate_row(std::uint64_t n, const Quantity& lhs, const Quantity& rhs, const RateTerms& terms);
+
+// An empty series of `theorem`/`form` for the context's ratio, with the shared definitions.
+RateSeries new_rate_series(const RateContext& k, const char* theorem, const char* form, std::string statement);
+
+}  // namespace ttql

@@ -1,0 +1,42 @@
+// The rows and series every rates result (Theorems 1-3, Corollary 1, Lemma 2) is decided in.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ttql/results/certificate.hpp"
+
+namespace ttql {
+
+// An enclosure of value * 2^-scale (scale 0: of the value itself), within the endpoint bound.
+struct ScaledInterval {
+  RatInterval value;
+  std::uint64_t scale = 0;
+};
+
+struct RateRow {
+  std::uint64_t n = 0;
+  RatInterval lhs, rhs;  // enclosures of the two sides times 2^-scale (rates_endpoints.hpp)
+  Verdict verdict = Verdict::undecided;
+  std::vector<std::pair<const char*, ScaledInterval>> terms;  // enclosures of the factors, informational
+  std::uint64_t scale = 0;
+};
+
+// One theorem, one printed form, one ratio (constant c or a sequence): rows for every n
+// in the formula's domain.
+struct RateSeries {
+  std::string theorem;  // thm3, thm2, thm1, corollary
+  std::string form;     // thm3: middle|final; thm2: printed|intermediate; thm1: rhs; corollary: constant
+  std::string ratio;    // gamma_beta as "P/Q", or "sequence"
+  std::string statement, definitions;
+  std::vector<RateRow> rows;
+  std::vector<std::uint64_t> outside_domain;  // n where the printed formula is undefined (a real power of n-2 < 0)
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> lemma_pairs;  // lemma2: (a, b) of rows 2j, 2j+1
+  Json extra_params = Json::object();  // thm1: e1 and delta
+  // false for a series of values (Theorem 1's right-hand side): its rows are enclosures, not
+  // claims, get the verdict "value" and are not counted as holding.
+  bool claims = true;
+};
+
+}  // namespace ttql

@@ -1,0 +1,84 @@
+#include "ttql/results/rate_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "ttql/core/rational.hpp"
+
+namespace ttql {
+
+std::vector<std::uint64_t> parse_n_range(const std::string& text) {
+  std::vector<std::uint64_t> out;
+  auto number = [](const std::string& s) {
+    if (s.empty() || s.size() > 12 || !std::all_of(s.begin(), s.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
+      throw std::invalid_argument("'" + s + "' is not an integer n >= 1 (at most 10^12)");
+    const std::uint64_t v = std::stoull(s);
+    if (v < 1) throw std::invalid_argument("n must be >= 1");
+    return v;
+  };
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string part = text.substr(start, comma - start);
+    start = comma + 1;
+    if (part.rfind("logspace:", 0) == 0) {
+      const std::string spec = part.substr(9);
+      const auto dots = spec.find(".."), colon = spec.rfind(':');
+      if (dots == std::string::npos || colon == std::string::npos || colon < dots)
+        throw std::invalid_argument("logspace needs the form logspace:a..b:k");
+      const std::uint64_t a = number(spec.substr(0, dots)), b = number(spec.substr(dots + 2, colon - dots - 2)),
+                          k = number(spec.substr(colon + 1));
+      if (b < a || k < 2 || k > 100000) throw std::invalid_argument("logspace needs a <= b and 2 <= k <= 100000");
+      for (std::uint64_t i = 0; i < k; ++i)
+        out.push_back(static_cast<std::uint64_t>(std::llround(std::exp(std::log(double(a)) + (std::log(double(b)) - std::log(double(a))) * double(i) / double(k - 1)))));
+    } else if (auto dots = part.find(".."); dots != std::string::npos) {
+      const std::uint64_t a = number(part.substr(0, dots)), b = number(part.substr(dots + 2));
+      if (b < a || b - a > 10000000) throw std::invalid_argument("a..b needs a <= b and at most 10^7 values");
+      for (std::uint64_t v = a; v <= b; ++v) out.push_back(v);
+    } else {
+      out.push_back(number(part));
+    }
+    if (comma == text.size()) break;
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<mpq_class> parse_nonnegative_rationals(const std::string& text, const std::string& option) {
+  std::vector<mpq_class> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    std::string why;
+    auto q = parse_rational(item, why);
+    if (!q || *q < 0)
+      throw std::invalid_argument(option + ": '" + item + "' is not a rational >= 0" + (why.empty() ? "" : ": " + why));
+    out.push_back(*q);
+    start = comma + 1;
+  }
+  return out;
+}
+
+std::vector<std::pair<std::uint64_t, std::uint64_t>> consecutive_runs(const std::vector<std::uint64_t>& ns) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> runs;
+  for (std::uint64_t n : ns) {
+    if (!runs.empty() && runs.back().second + 1 == n) runs.back().second = n;
+    else runs.emplace_back(n, n);
+  }
+  return runs;
+}
+
+std::string format_n_grid(const std::vector<std::uint64_t>& ns) {
+  std::string out;
+  for (const auto& [first, last] : consecutive_runs(ns)) {
+    if (!out.empty()) out += ",";
+    if (last >= first + 2) out += std::to_string(first) + ".." + std::to_string(last);
+    else for (std::uint64_t v = first; v <= last; ++v) out += (v == first ? "" : ",") + std::to_string(v);
+  }
+  return out;
+}
+
+}  // namespace ttql
