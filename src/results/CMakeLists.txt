@@ -2,10 +2,16 @@
 add_library(ttql_results STATIC
   binomial.cpp
   certificate.cpp
+  corner_cube.cpp
   corollary.cpp
+  delta.cpp
   lemma2.cpp
   paper_results.cpp
   prop1.cpp
+  prop1_chain.cpp
+  prop1_instances.cpp
+  prop1_step.cpp
+  qstar_instances.cpp
   rate_documents.cpp
   rate_grid.cpp
   rate_point.cpp

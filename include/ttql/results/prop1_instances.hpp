@@ -1,0 +1,21 @@
+// The prop1 result: Proposition 1 as printed, Delta <= its right-hand side, for every
+// (gamma', gamma'', r', r'') in Omega and both readings of ||P1 - P2||: 32 instances.
+#pragma once
+#include <vector>
+
+#include "ttql/results/certificate.hpp"
+#include "ttql/results/prop1.hpp"
+
+namespace ttql {
+
+// One instance and the choice it was decided for.
+struct Prop1Decision {
+  Instance instance;
+  Side gamma_p, gamma_pp, r_p, r_pp;
+  PNorm norm;
+};
+
+// Every prop1 instance of the pair, with Delta enclosed by `delta`.
+std::vector<Prop1Decision> prop1_instances(const MdpPair& pair, const PairDistances& distances, const RatInterval& delta);
+
+}  // namespace ttql

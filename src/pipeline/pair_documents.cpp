@@ -1,0 +1,83 @@
+#include "ttql/pipeline/pair_documents.hpp"
+
+#include "ttql/io/coq_export.hpp"
+#include "ttql/results/paper_results.hpp"
+
+namespace ttql {
+namespace {
+
+// Coq scripts for every certificate that has one; what has none goes to coq_notes.
+void add_coq_scripts(PairResult& result, const MdpPair& pair, const PairCoqInputs& in) {
+  auto add = [&](const std::string& json_file, std::optional<CoqScript> script, const char* why_none) {
+    if (!script) {
+      result.coq_notes.push_back(json_file + ": no Coq script (" + why_none + ")");
+      return;
+    }
+    for (const auto& n : script->not_covered) result.coq_notes.push_back(json_file + ": " + n);
+    result.files.emplace_back(script->file, std::move(script->text));
+  };
+  for (const auto& [file, j] : in.qstar_files) {
+    const CubeMdp& s = in.cube.distinct[j];
+    if (!s.cert.exact_witness()) {
+      result.coq_notes.push_back(file + ": no Coq script (the witness is a rounding with a residual bound)");
+      continue;
+    }
+    add(file, coq_qstar(file, s.mdp, s.cert.q_hat_rational), "");
+  }
+  auto of = [&](Side sd) -> const Mdp& { return sd == Side::source ? pair.source : pair.target; };
+  for (const auto& d : in.prop1)
+    add(d.instance.file,
+        coq_prop1(Prop1Coq{d.instance.file, pnorm_name(d.norm), pair.source.gamma, pair.target.gamma, of(d.gamma_p).gamma,
+                           of(d.gamma_pp).gamma, in.distances.reward, in.distances.transition(d.norm),
+                           reward_sup_norm(of(d.r_p)), reward_sup_norm(of(d.r_pp)), in.delta, d.instance.verdict}),
+        "undecided");
+  for (const auto& r : result.rates) {
+    const std::string file = rate_file_name(r.series);
+    add(file, coq_rates(r.series, file), "no row has a Coq proof");
+  }
+}
+
+Json assumptions_json(const MdpPair& pair) {
+  const bool unit_rewards = rewards_in_unit_interval(pair.source) && rewards_in_unit_interval(pair.target);
+  return Json{{"rewards_in_unit_interval", Json{{"source", rewards_in_unit_interval(pair.source)},
+                                                {"target", rewards_in_unit_interval(pair.target)}}},
+              {"affects", unit_rewards ? Json::array()
+                                       : Json::array({"thm1: the paper's Hoeffding step assumes rewards in [0,1]; "
+                                                      "its bound is not covered for this pair"})},
+              {"unaffected", Json::array({"qstar", "delta", "prop1", "prop1.chain", "prop1.step"})}};
+}
+
+}  // namespace
+
+void add_pair_documents(PairResult& result, const MdpPair& pair, const std::string& sha256, const CertifyOptions& options,
+                        const Json& skipped, const PairCoqInputs* coq) {
+  const CertHeader header{sha256, pair.name, pair.normalized};
+  if (!rewards_in_unit_interval(pair.source) || !rewards_in_unit_interval(pair.target))
+    result.warnings.push_back("rewards outside [0, 1] (the paper's standing assumption, used by Theorem 1's Hoeffding step): "
+                              "Theorem 1's bound is not covered for this pair");
+  for (const auto& in : result.instances) result.files.emplace_back(in.file, dump_document(certificate_json(header, in)));
+  Json rate_rows = Json::array();
+  std::vector<RateSeries> decided_series;
+  for (const auto& [series, origin] : result.rates) {
+    const std::string file = rate_file_name(series);
+    Json cert = rate_certificate_json(series, options.rates_precision, file, false);  // keep certs/ small
+    cert["params"]["beta_star"] = origin;
+    result.files.emplace_back(file, dump_document(cert));
+    for (auto row : rate_summary_rows(series, file)) {
+      row["params"]["beta_star"] = origin;
+      rate_rows.push_back(row);
+    }
+    decided_series.push_back(series);
+  }
+  if (coq) add_coq_scripts(result, pair, *coq);
+  result.summary = summary_json(header, result.instances, Json{{"assumptions", assumptions_json(pair)}});
+  // The headline counts cover every decided instance, the rates rows included.
+  const ResultTally all = total_tally(tally_results(result.instances, decided_series));
+  result.summary["counts"] = Json{{"holds", all.holds}, {"violated", all.violated}, {"undecided", all.undecided}};
+  if (options.rates) result.summary["rates_n_evaluated"] = format_n_grid(parse_n_range(options.rates_n));
+  result.summary["rates"] = rate_rows;
+  if (!skipped.empty()) result.summary["skipped"] = skipped;
+  result.files.emplace_back("summary.json", dump_document(result.summary));
+}
+
+}  // namespace ttql

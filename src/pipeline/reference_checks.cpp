@@ -1,0 +1,71 @@
+#include "ttql/pipeline/reference_checks.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "ttql/core/errors.hpp"
+#include "ttql/core/parallel.hpp"
+#include "ttql/solve/value_iteration.hpp"
+
+namespace ttql {
+namespace {
+
+// Runs the MPFR reference on one MDP for at most max_iterations and checks it against the
+// certified Q*.
+Json reference_check(const CubeMdp& s, const CertifyOptions& o, const std::string& role, int max_iterations) {
+  ValueIterationResult vi = value_iteration_mpfr(s.mdp, o.vi_precision, o.vi_width, max_iterations);
+  for (std::size_t i = 0; i < vi.q.size(); ++i) {
+    const bool agrees = s.cert.exact_q ? vi.q[i].contains((*s.cert.exact_q)[i]) : vi.q[i].intersects(s.cert.enclosure(i));
+    if (!agrees)
+      throw ConsistencyError("MPFR value iteration disagrees with the certified Q* of the " + role + " at (s,a) = (" +
+                             std::to_string(i / s.mdp.actions) + "," + std::to_string(i % s.mdp.actions) + ")");
+  }
+  return Json{{"method", "mpfr-value-iteration"},
+              {"precision_bits", o.vi_precision},
+              {"iterations", vi.iterations},
+              {"radius", rational_json(vi.radius)},
+              {"width_reached", vi.width_reached},
+              {"agrees", true}};
+}
+
+}  // namespace
+
+std::vector<Json> reference_checks(const CornerCube& cube, const CertifyOptions& options, Json& skipped,
+                                   std::ostream* progress) {
+  using clock = std::chrono::steady_clock;
+  const std::size_t src = cube.source, tgt = cube.target;
+  auto role = [&](std::size_t j) { return j == src ? "source" : "target"; };
+  std::vector<std::size_t> targets;
+  std::vector<int> cap;
+  for (std::size_t j : src == tgt ? std::vector<std::size_t>{src} : std::vector<std::size_t>{src, tgt}) {
+    const std::uint64_t needed = value_iteration_iterations_needed(cube.distinct[j].mdp, options.vi_precision, options.vi_width);
+    if (progress)
+      *progress << "ttql-certify: MPFR value iteration for " << role(j) << " needs about " << needed << " iterations (budget "
+                << options.vi_budget << ")\n";
+    if (needed > options.vi_budget) {
+      skipped.push_back(Json{{"check", std::string("mpfr-value-iteration reference of the ") + role(j)},
+                             {"reason", "its stopping rule needs about " + std::to_string(needed) +
+                                            " iterations (gamma, ||r|| and --vi-width), above --vi-budget " +
+                                            std::to_string(options.vi_budget)}});
+      continue;
+    }
+    targets.push_back(j);
+    // a margin past the prediction for the checks every 10 iterations and rounding
+    cap.push_back(static_cast<int>(std::min<std::uint64_t>({options.vi_budget, needed + needed / 10 + 20, 1u << 30})));
+  }
+  std::vector<Json> references(cube.distinct.size());
+  std::vector<double> ms(targets.size());
+  parallel_for(targets.size(), default_workers(), [&](std::size_t k) {
+    const std::size_t j = targets[k];
+    const auto t0 = clock::now();
+    references[j] = reference_check(cube.distinct[j], options, role(j), cap[k]);
+    ms[k] = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+  });
+  if (progress)
+    for (std::size_t k = 0; k < targets.size(); ++k)
+      *progress << "ttql-certify: MPFR value iteration agrees for " << role(targets[k]) << " ("
+                << references[targets[k]]["iterations"] << " iterations, " << static_cast<long>(ms[k]) << " ms)\n";
+  return references;
+}
+
+}  // namespace ttql
