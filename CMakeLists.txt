@@ -27,6 +27,13 @@ find_library(FLINT_LIB flint REQUIRED)
 # A target rather than a path, so that the installed package config finds MPFR anew.
 add_library(MPFR::MPFR UNKNOWN IMPORTED)
 set_target_properties(MPFR::MPFR PROPERTIES IMPORTED_LOCATION ${MPFR_LIB})
+# MPFI (libmpfi-dev) under Boost.Multiprecision's mpfi_float: the rigorous real intervals.
+find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
+find_library(MPFI_LIB mpfi REQUIRED)
+add_library(MPFI::MPFI UNKNOWN IMPORTED)
+set_target_properties(MPFI::MPFI PROPERTIES IMPORTED_LOCATION ${MPFI_LIB} INTERFACE_INCLUDE_DIRECTORIES ${MPFI_INCLUDE_DIR})
+# Boost.Multiprecision and Boost.Interval (libboost-dev): header-only.
+find_package(Boost 1.74 REQUIRED)
 
 # The producer in layers, one target per folder of src/ (docs/design.md). A layer links only
 # to the layers below it: core < mdp < solve < results < sim < io < pipeline < app.

@@ -1,5 +1,6 @@
 # Exact rationals, intervals, directed rounding, strict JSON, errors: no other layer below.
 add_library(ttql_core STATIC
+  dyadic_rounding.cpp
   errors.cpp
   interval.cpp
   json_reader.cpp
@@ -8,7 +9,7 @@ add_library(ttql_core STATIC
   rounding.cpp
   sha256.cpp
 )
-target_link_libraries(ttql_core PUBLIC PkgConfig::GMPXX MPFR::MPFR
+target_link_libraries(ttql_core PUBLIC PkgConfig::GMPXX MPFI::MPFI MPFR::MPFR Boost::headers
   PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_include_directories(ttql_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_definitions(ttql_core PUBLIC TTQL_VERSION="${PROJECT_VERSION}")

@@ -6,115 +6,117 @@ namespace ttql {
 
 // The one place that touches the endpoints.
 struct RealOps {
-  static mpfr_ptr lo(Real& r) { return r.lo_; }
-  static mpfr_ptr hi(Real& r) { return r.hi_; }
+  static mpfi_ptr data(Real& r) { return r.data(); }
+  static mpfi_srcptr data(const Real& r) { return r.data(); }
+  static mpfr_ptr lo(Real& r) { return &r.data()->left; }
+  static mpfr_ptr hi(Real& r) { return &r.data()->right; }
 };
 
 namespace {
 unsigned common(const Real& a, const Real& b) { return std::max(a.precision(), b.precision()); }
-using F = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t);
-// Image of a monotone increasing function.
-Real increasing(const Real& x, F f) {
+// Image of a monotone increasing function, by MPFI.
+Real increasing(const Real& x, int (*f)(mpfi_ptr, mpfi_srcptr)) {
   Real r(x.precision());
-  f(RealOps::lo(r), x.lo(), MPFR_RNDD);
-  f(RealOps::hi(r), x.hi(), MPFR_RNDU);
+  f(RealOps::data(r), RealOps::data(x));
   return r;
 }
 }  // namespace
 
-Real::Real(unsigned precision) : precision_(precision) {
-  mpfr_init2(lo_, precision);
-  mpfr_init2(hi_, precision);
-  mpfr_set_zero(lo_, 1);
-  mpfr_set_zero(hi_, 1);
+Real::Real(unsigned precision) {
+  mpfi_set_prec(data(), precision);
+  mpfi_set_ui(data(), 0);
 }
-Real::Real(const mpq_class& x, unsigned precision) : Real(precision) {
-  mpfr_set_q(lo_, x.get_mpq_t(), MPFR_RNDD);
-  mpfr_set_q(hi_, x.get_mpq_t(), MPFR_RNDU);
-}
+Real::Real(const mpq_class& x, unsigned precision) : Real(precision) { mpfi_set_q(data(), x.get_mpq_t()); }
 Real Real::from_endpoints(mpfr_srcptr lo, mpfr_srcptr hi, unsigned precision) {
   Real r(precision);
-  mpfr_set(r.lo_, lo, MPFR_RNDD);
-  mpfr_set(r.hi_, hi, MPFR_RNDU);
+  mpfi_interv_fr(r.data(), lo, hi);
   return r;
-}
-Real::Real(const Real& o) : Real(o.precision_) {
-  mpfr_set(lo_, o.lo_, MPFR_RNDD);
-  mpfr_set(hi_, o.hi_, MPFR_RNDU);
-}
-Real& Real::operator=(const Real& o) {
-  if (this != &o) {
-    precision_ = o.precision_;
-    mpfr_set_prec(lo_, precision_);
-    mpfr_set_prec(hi_, precision_);
-    mpfr_set(lo_, o.lo_, MPFR_RNDD);
-    mpfr_set(hi_, o.hi_, MPFR_RNDU);
-  }
-  return *this;
-}
-Real::~Real() {
-  mpfr_clear(lo_);
-  mpfr_clear(hi_);
 }
 
 RatInterval Real::to_rational() const {
-  if (!mpfr_number_p(lo_) || !mpfr_number_p(hi_)) throw std::overflow_error("interval endpoint is not finite");
+  if (!mpfr_number_p(lo()) || !mpfr_number_p(hi())) throw std::overflow_error("interval endpoint is not finite");
   RatInterval r;
-  mpfr_get_q(r.lo.get_mpq_t(), lo_);
-  mpfr_get_q(r.hi.get_mpq_t(), hi_);
+  mpfr_get_q(r.lo.get_mpq_t(), lo());
+  mpfr_get_q(r.hi.get_mpq_t(), hi());
   return r;
 }
-bool Real::is_positive() const { return mpfr_sgn(lo_) > 0; }
-bool Real::is_nonnegative() const { return mpfr_sgn(lo_) >= 0; }
+bool Real::is_positive() const { return mpfr_sgn(lo()) > 0; }
+bool Real::is_nonnegative() const { return mpfr_sgn(lo()) >= 0; }
+
+namespace {
+void require_nonzero(const Real& b) {
+  if (mpfr_sgn(b.lo()) <= 0 && mpfr_sgn(b.hi()) >= 0) throw std::domain_error("interval division by an interval containing 0");
+}
+}  // namespace
+
+Real& Real::operator+=(const Real& b) {
+  mpfi_add(data(), data(), b.data());
+  return *this;
+}
+Real& Real::operator*=(const Real& b) {
+  mpfi_mul(data(), data(), b.data());
+  return *this;
+}
+Real& Real::operator/=(const Real& b) {
+  require_nonzero(b);
+  mpfi_div(data(), data(), b.data());
+  return *this;
+}
+Real& Real::add_integer(unsigned long k) {
+  mpfi_add_ui(data(), data(), k);
+  return *this;
+}
+Real& Real::divide_by_integer(unsigned long k) {
+  if (k == 0) throw std::domain_error("interval division by 0");
+  mpfi_div_ui(data(), data(), k);
+  return *this;
+}
+Real& Real::square() {
+  mpfi_sqr(data(), data());
+  return *this;
+}
+Real& Real::assign(const mpq_class& x) {
+  mpfi_set_q(data(), x.get_mpq_t());
+  return *this;
+}
+Real& Real::assign_integer(unsigned long k) {
+  mpfi_set_ui(data(), k);
+  return *this;
+}
 
 Real operator+(const Real& a, const Real& b) {
   Real r(common(a, b));
-  mpfr_add(RealOps::lo(r), a.lo(), b.lo(), MPFR_RNDD);
-  mpfr_add(RealOps::hi(r), a.hi(), b.hi(), MPFR_RNDU);
+  mpfi_add(RealOps::data(r), a.data(), b.data());
   return r;
 }
 Real operator-(const Real& a, const Real& b) {
   Real r(common(a, b));
-  mpfr_sub(RealOps::lo(r), a.lo(), b.hi(), MPFR_RNDD);
-  mpfr_sub(RealOps::hi(r), a.hi(), b.lo(), MPFR_RNDU);
+  mpfi_sub(RealOps::data(r), a.data(), b.data());
   return r;
 }
-namespace {
-// min and max of op over the four endpoint pairs, each rounded in its direction.
-Real corners(const Real& a, const Real& b, int (*op)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t)) {
+Real operator*(const Real& a, const Real& b) {
   Real r(common(a, b));
-  mpfr_t t;
-  mpfr_init2(t, r.precision());
-  mpfr_srcptr xs[2] = {a.lo(), a.hi()}, ys[2] = {b.lo(), b.hi()};
-  bool first = true;
-  for (mpfr_srcptr x : xs)
-    for (mpfr_srcptr y : ys) {
-      op(t, x, y, MPFR_RNDD);
-      if (first || mpfr_less_p(t, r.lo())) mpfr_set(RealOps::lo(r), t, MPFR_RNDD);
-      op(t, x, y, MPFR_RNDU);
-      if (first || mpfr_greater_p(t, r.hi())) mpfr_set(RealOps::hi(r), t, MPFR_RNDU);
-      first = false;
-    }
-  mpfr_clear(t);
+  mpfi_mul(RealOps::data(r), a.data(), b.data());
   return r;
 }
-}  // namespace
-
-Real operator*(const Real& a, const Real& b) { return corners(a, b, mpfr_mul); }
 Real operator/(const Real& a, const Real& b) {
-  if (mpfr_sgn(b.lo()) <= 0 && mpfr_sgn(b.hi()) >= 0) throw std::domain_error("interval division by an interval containing 0");
-  return corners(a, b, mpfr_div);
+  require_nonzero(b);
+  Real r(common(a, b));
+  mpfi_div(RealOps::data(r), a.data(), b.data());
+  return r;
 }
 
-Real exp(const Real& x) { return increasing(x, mpfr_exp); }
-Real expm1(const Real& x) { return increasing(x, mpfr_expm1); }
+DoubleBounds outward_doubles(const Real& x) { return {mpfr_get_d(x.lo(), MPFR_RNDD), mpfr_get_d(x.hi(), MPFR_RNDU)}; }
+
+Real exp(const Real& x) { return increasing(x, mpfi_exp); }
+Real expm1(const Real& x) { return increasing(x, mpfi_expm1); }
 Real log(const Real& x) {
   if (!x.is_positive()) throw std::domain_error("log of an interval not > 0");
-  return increasing(x, mpfr_log);
+  return increasing(x, mpfi_log);
 }
 Real sqrt(const Real& x) {
   if (!x.is_nonnegative()) throw std::domain_error("sqrt of an interval not >= 0");
-  return increasing(x, mpfr_sqrt);
+  return increasing(x, mpfi_sqrt);
 }
 Real pow(const Real& base, const Real& e) {
   if (mpfr_zero_p(base.lo()) && mpfr_zero_p(base.hi())) {
@@ -125,6 +127,7 @@ Real pow(const Real& base, const Real& e) {
   }
   return exp(e * log(base));
 }
+// MPFI has no lnGamma: its enclosure from MPFR's correctly rounded lgamma at the endpoints.
 Real lngamma(const Real& x) {
   // lnGamma is increasing on [x0, inf) with x0 = 1.4616...; on [1, x0] decreasing.
   mpfr_t one;
@@ -164,8 +167,7 @@ WideExponentRange::~WideExponentRange() {
 
 Real euler_gamma(unsigned precision) {
   Real r(precision);
-  mpfr_const_euler(RealOps::lo(r), MPFR_RNDD);
-  mpfr_const_euler(RealOps::hi(r), MPFR_RNDU);
+  mpfi_const_euler(RealOps::data(r));
   return r;
 }
 }  // namespace ttql

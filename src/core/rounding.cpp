@@ -52,4 +52,24 @@ double to_double_nearest(const mpq_class& x, long scale) {
 UpwardRoundingScope::UpwardRoundingScope() : saved_(std::fegetround()) { std::fesetround(FE_UPWARD); }
 UpwardRoundingScope::~UpwardRoundingScope() { std::fesetround(saved_); }
 
+long binary_exponent(const mpq_class& x) {
+  if (x == 0) return 0;
+  mpfr_t f;
+  mpfr_init2(f, 53);
+  mpfr_set_q(f, x.get_mpq_t(), MPFR_RNDN);
+  const long e = mpfr_get_exp(f);
+  mpfr_clear(f);
+  return e;
+}
+
+std::string scientific_up(const mpq_class& x) {
+  mpfr_t f;
+  mpfr_init2(f, 64);
+  mpfr_set_q(f, x.get_mpq_t(), MPFR_RNDU);
+  char buf[64];
+  mpfr_snprintf(buf, sizeof buf, "%.1RUe", f);  // MPFR rounds the decimal digits up as well
+  mpfr_clear(f);
+  return buf;
+}
+
 }  // namespace ttql

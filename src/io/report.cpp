@@ -1,13 +1,12 @@
 #include "ttql/io/report.hpp"
 
-#include <mpfr.h>
-
 #include <array>
 #include <iomanip>
 #include <sstream>
 
 #include "ttql/results/paper_results.hpp"
 #include "ttql/core/rational.hpp"
+#include "ttql/core/rounding.hpp"
 
 namespace ttql {
 namespace {
@@ -47,15 +46,7 @@ std::string display_interval(const RatInterval& x, int digits) {
   return "[" + display_bound(x.lo, digits, Rounding::down) + ", " + display_bound(x.hi, digits, Rounding::up) + "]";
 }
 
-std::string display_upper_scientific(const mpq_class& x) {
-  mpfr_t f;
-  mpfr_init2(f, 64);
-  mpfr_set_q(f, x.get_mpq_t(), MPFR_RNDU);
-  char buf[64];
-  mpfr_snprintf(buf, sizeof buf, "%.1RUe", f);  // MPFR rounds the decimal digits up as well
-  mpfr_clear(f);
-  return buf;
-}
+std::string display_upper_scientific(const mpq_class& x) { return scientific_up(x); }
 
 std::string display_n_points(const std::vector<std::uint64_t>& ns) {
   std::string out;

@@ -19,15 +19,9 @@
 namespace ttql {
 namespace {
 
-struct Bounds {
-  double lo, hi;
-};
+using Bounds = DoubleBounds;
+Bounds to_doubles(const Real& x) { return outward_doubles(x); }
 
-Bounds to_doubles(const Real& x) { return {mpfr_get_d(x.lo(), MPFR_RNDD), mpfr_get_d(x.hi(), MPFR_RNDU)}; }
-
-// Inside an UpwardRoundingScope: rounded-down quotient, and a lower bound on sqrt.
-double div_down(double a, double b) { return -((-a) / b); }
-double sqrt_down(double x) { return x > 0 ? next_down(std::sqrt(x)) : 0.0; }
 
 // What one run shows at one grid point.
 enum class Outcome : char { hypothesis_fails, hypothesis_undecided, within, violated, undecided };

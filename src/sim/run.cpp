@@ -83,7 +83,7 @@ std::vector<StepRecord> run_ttql(const SimModel& model, const QStarBounds& qstar
     if (rec.transferred) {
       UpwardRoundingScope up;
       rec.beta_upper = rec.error.lower > 0 ? div_up(source_error.upper, rec.error.lower) : INFINITY;
-      rec.beta_lower = -((-source_error.lower) / rec.error.upper);
+      rec.beta_lower = div_down(source_error.lower, rec.error.upper);
     }
     if (n == c.steps) break;
     const double alpha = c.step_size == StepSize::analysis     ? 1.0 / static_cast<double>(n + 1)

@@ -1,7 +1,5 @@
 #include "ttql/solve/qstar.hpp"
 
-#include <mpfr.h>
-
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -9,6 +7,7 @@
 #include "ttql/solve/double_solver.hpp"
 #include "ttql/solve/exact_solver.hpp"
 #include "ttql/core/rational.hpp"
+#include "ttql/core/rounding.hpp"
 #include "ttql/solve/residual.hpp"
 
 namespace ttql {
@@ -35,11 +34,7 @@ std::vector<std::size_t> greedy_policy(const Mdp& m, const std::vector<Number>& 
 long reward_scale(const Mdp& m) {
   const mpq_class r = reward_sup_norm(m);
   if (r == 0) return 0;
-  mpfr_t f;
-  mpfr_init2(f, 53);
-  mpfr_set_q(f, r.get_mpq_t(), MPFR_RNDN);
-  const long e = mpfr_get_exp(f);  // r in [2^(e-1), 2^e), about
-  mpfr_clear(f);
+  const long e = binary_exponent(r);  // r in [2^(e-1), 2^e), about
   return e > 900 || e < -900 ? e : 0;
 }
 

@@ -1,11 +1,14 @@
-// Real intervals with MPFR endpoints and directed rounding: the lower end is always
-// rounded down and the upper end up, so [lo, hi] encloses the exact real result.
+// Real intervals on Boost.Multiprecision's mpfi_float (MPFI: MPFR endpoints, the lower end
+// always rounded down and the upper end up), so [lo, hi] encloses the exact real result.
 // Used for the transcendental quantities of the rates results (exp, ln, powers, lnGamma);
-// MPFR's functions are correctly rounded in each direction, unlike libm or Boost.Interval's
+// MPFI's functions are correctly rounded in each direction, unlike libm or Boost.Interval's
 // transcendental policies (docs/design.md).
 #pragma once
 #include <gmpxx.h>
+#include <mpfi.h>
 #include <mpfr.h>
+
+#include <boost/multiprecision/mpfi.hpp>
 
 #include <string>
 
@@ -15,20 +18,27 @@ namespace ttql {
 
 class Real {
  public:
-  explicit Real(unsigned precision = 128);
+  explicit Real(unsigned precision = 128);      // [0, 0]
   Real(const mpq_class& x, unsigned precision);  // [RD(x), RU(x)]
   // [RD(lo), RU(hi)]. Precondition: lo <= hi.
   static Real from_endpoints(mpfr_srcptr lo, mpfr_srcptr hi, unsigned precision);
-  Real(const Real& other);
-  Real& operator=(const Real& other);
-  ~Real();
 
-  unsigned precision() const { return precision_; }
-  mpfr_srcptr lo() const { return lo_; }
-  mpfr_srcptr hi() const { return hi_; }
+  unsigned precision() const { return static_cast<unsigned>(mpfi_get_prec(data())); }
+  mpfr_srcptr lo() const { return &data()->left; }
+  mpfr_srcptr hi() const { return &data()->right; }
   RatInterval to_rational() const;  // exact endpoints (MPFR numbers are dyadic rationals)
   bool is_positive() const;         // lo > 0
   bool is_nonnegative() const;      // lo >= 0
+
+  // In place, at this interval's precision, without allocating: for the sweeps' recurrences.
+  Real& operator+=(const Real& b);
+  Real& operator*=(const Real& b);
+  Real& operator/=(const Real& b);  // precondition: b does not contain 0 (throws std::domain_error)
+  Real& add_integer(unsigned long k);
+  Real& divide_by_integer(unsigned long k);  // precondition: k > 0
+  Real& square();
+  Real& assign(const mpq_class& x);  // [RD(x), RU(x)] at this precision
+  Real& assign_integer(unsigned long k);
 
   friend Real operator+(const Real& a, const Real& b);
   friend Real operator-(const Real& a, const Real& b);
@@ -37,10 +47,21 @@ class Real {
   friend Real operator/(const Real& a, const Real& b);
 
  private:
-  unsigned precision_;
-  mpfr_t lo_, hi_;
+  // Boost.Multiprecision's MPFI number: it owns the interval, copies at its precision and
+  // moves without copying. Arithmetic goes through MPFI's C functions on the data, at the
+  // precision we choose in bits (Boost's own operators pick a precision in decimal digits,
+  // and its conversion from a rational goes through a string).
+  boost::multiprecision::mpfi_float value_;
+  mpfi_srcptr data() const { return value_.backend().data(); }
+  mpfi_ptr data() { return value_.backend().data(); }
   friend struct RealOps;
 };
+
+// [lo, hi] as doubles, rounded outward (the lower end down, the upper end up).
+struct DoubleBounds {
+  double lo, hi;
+};
+DoubleBounds outward_doubles(const Real& x);
 
 // Elementary functions, each enclosing the exact image of the argument interval.
 Real exp(const Real& x);

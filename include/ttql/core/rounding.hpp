@@ -5,7 +5,9 @@
 #include <gmpxx.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <string>
 
 namespace ttql {
 
@@ -15,6 +17,13 @@ double to_double_down(const mpq_class& x, long scale = 0);
 double to_double_up(const mpq_class& x, long scale = 0);
 // The double nearest to x 2^-scale (ties to even).
 double to_double_nearest(const mpq_class& x, long scale = 0);
+
+// e with |x| in about [2^(e-1), 2^e): the binary exponent of x rounded to a double's 53 bits
+// (0 for x = 0). For choosing scales, not for bounds.
+long binary_exponent(const mpq_class& x);
+
+// x rounded up to 2 significant decimal digits, as "1.3e-05" (for display; never below x).
+std::string scientific_up(const mpq_class& x);
 
 // Sets num, den to x's numerator and denominator as exact doubles and returns true if both
 // are below 2^53 in magnitude; then num / den under a rounding mode is x rounded that way.
@@ -56,6 +65,9 @@ inline double sub_down(double a, double b) { return -(b - a); }
 inline double mul_up(double a, double b) { return a * b; }
 inline double mul_down(double a, double b) { return -((-a) * b); }
 inline double div_up(double a, double b) { return a / b; }
+inline double div_down(double a, double b) { return -((-a) / b); }
+// A lower bound on sqrt(x) for x >= 0: the upward-rounded root's lower neighbour.
+inline double sqrt_down(double x) { return x > 0 ? next_down(std::sqrt(x)) : 0.0; }
 
 // Bounds on p * v for p in [p_lo, p_hi] with 0 <= p_lo, and v in [v_lo, v_hi].
 inline double mul_nonneg_lower(double p_lo, double p_hi, double v_lo) {
