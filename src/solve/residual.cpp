@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ttql/core/double_interval.hpp"
 #include "ttql/core/rounding.hpp"
 
 namespace ttql {
@@ -70,18 +71,14 @@ double residual_upper_bound(const OutwardModel& o, const std::vector<double>& q)
   for (std::size_t s = 0; s < o.states; ++s)
     v[s] = *std::max_element(q.begin() + static_cast<std::ptrdiff_t>(s * o.actions),
                              q.begin() + static_cast<std::ptrdiff_t>((s + 1) * o.actions));
-  UpwardRoundingScope upward;
+  const DoubleIntervalScope upward;
+  const DoubleInterval gamma(o.gamma_lo, o.gamma_hi);
   double worst = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
-    double sum_lo = 0, sum_hi = 0;
-    for (std::size_t k = o.row_start[i]; k < o.row_start[i + 1]; ++k) {
-      const double vk = v[o.next[k]];
-      sum_lo = add_down(sum_lo, mul_nonneg_lower(o.p_lo[k], o.p_hi[k], vk));
-      sum_hi = add_up(sum_hi, mul_nonneg_upper(o.p_lo[k], o.p_hi[k], vk));
-    }
-    const double tq_lo = add_down(o.reward_lo[i], mul_nonneg_lower(o.gamma_lo, o.gamma_hi, sum_lo));
-    const double tq_hi = add_up(o.reward_hi[i], mul_nonneg_upper(o.gamma_lo, o.gamma_hi, sum_hi));
-    worst = std::max({worst, sub_up(tq_hi, q[i]), sub_up(q[i], tq_lo)});
+    DoubleInterval sum(0.0);
+    for (std::size_t k = o.row_start[i]; k < o.row_start[i + 1]; ++k) sum += DoubleInterval(o.p_lo[k], o.p_hi[k]) * v[o.next[k]];
+    const DoubleInterval tq = DoubleInterval(o.reward_lo[i], o.reward_hi[i]) + gamma * sum;
+    worst = std::max({worst, (tq - q[i]).upper(), (q[i] - tq).upper()});
   }
   return worst;
 }

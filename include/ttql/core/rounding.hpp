@@ -69,12 +69,4 @@ inline double div_down(double a, double b) { return -((-a) / b); }
 // A lower bound on sqrt(x) for x >= 0: the upward-rounded root's lower neighbour.
 inline double sqrt_down(double x) { return x > 0 ? next_down(std::sqrt(x)) : 0.0; }
 
-// Bounds on p * v for p in [p_lo, p_hi] with 0 <= p_lo, and v in [v_lo, v_hi].
-inline double mul_nonneg_lower(double p_lo, double p_hi, double v_lo) {
-  return v_lo >= 0 ? mul_down(p_lo, v_lo) : mul_down(p_hi, v_lo);
-}
-inline double mul_nonneg_upper(double p_lo, double p_hi, double v_hi) {
-  return v_hi >= 0 ? mul_up(p_hi, v_hi) : mul_up(p_lo, v_hi);
-}
-
 }  // namespace ttql
