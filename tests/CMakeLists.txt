@@ -42,6 +42,10 @@ add_test(NAME generated_examples_regenerate
 add_test(NAME committed_certificates_check
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_certs.sh $<TARGET_FILE:ttql-check> ${PROJECT_SOURCE_DIR})
 
+# Each layer of the producer includes only the layers below it; CLI11 only in app, Eigen only
+# in solve; no source file over about 300 lines (docs/design.md, "Layers").
+add_test(NAME layers_and_file_sizes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${PROJECT_SOURCE_DIR})
+
 # The checker includes nothing from the producer.
 add_test(NAME checker_is_independent
   COMMAND bash -c "! grep -rnE '#include [<\"](ttql/|\\.\\./|.*src/)' ${PROJECT_SOURCE_DIR}/checker/src")

@@ -9,7 +9,11 @@ add_library(ttql_io STATIC
   paper_index.cpp
   report_input.cpp
   checker_run.cpp
+  report_explain.cpp
+  report_fields.cpp
   report_model.cpp
+  report_pair.cpp
+  report_plots.cpp
   report_render.cpp
 )
 target_link_libraries(ttql_io PUBLIC ttql_sim)

@@ -4,7 +4,9 @@ add_library(ttql_mdp STATIC
   json_cursor.cpp
   mdp.cpp
   pair_reader.cpp
+  pair_rules.cpp
   prism_import.cpp
   random_mdp.cpp
+  random_sparse_pair.cpp
 )
 target_link_libraries(ttql_mdp PUBLIC ttql_core)
