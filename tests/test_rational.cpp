@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "ttql/core/errors.hpp"
 #include "ttql/core/rational.hpp"
 
 using ttql::parse_rational;
@@ -70,5 +71,5 @@ TEST_CASE("to_decimal_string prints decimal rationals exactly") {
   CHECK(ttql::to_decimal_string(mpq_class(-99, 8)) == "-12.375");
   CHECK(ttql::to_decimal_string(mpq_class(1, 1000)) == "0.001");
   CHECK(ttql::to_decimal_string(mpq_class(42)) == "42");
-  CHECK_THROWS_AS(ttql::to_decimal_string(mpq_class(1, 3)), std::invalid_argument);
+  CHECK_THROWS_AS(ttql::to_decimal_string(mpq_class(1, 3)), ttql::PreconditionError);
 }

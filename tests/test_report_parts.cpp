@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <set>
 
+#include "ttql/core/errors.hpp"
 #include "ttql/io/paper_index.hpp"
 #include "ttql/io/report_model.hpp"
 #include "ttql/io/report_text.hpp"
@@ -90,7 +91,7 @@ TEST_CASE("on a log axis a value 0 becomes a triangle on the bottom edge, not a 
 
 TEST_CASE("Markdown tables: header, rule, padded rows; cells escaped by markdown_escape") {
   CHECK(markdown_table({"x", "y"}, {{"1"}, {"2", "3"}}) == "| x | y |\n|---|---|\n| 1 |  |\n| 2 | 3 |\n");
-  CHECK_THROWS_AS(markdown_table({"x"}, {{"1", "2"}}), std::invalid_argument);
+  CHECK_THROWS_AS(markdown_table({"x"}, {{"1", "2"}}), PreconditionError);
   CHECK(markdown_escape("a|b*c_d\n<e>") == "a\\|b\\*c\\_d \\<e\\>");
 }
 

@@ -13,6 +13,9 @@ int report_current_exception(std::ostream& err, const std::string& program, cons
   } catch (const UsageError& e) {
     err << program << ": " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const PreconditionError& e) {
+    err << program << ": internal error, a broken precondition (a bug, please report): " << e.what() << "\n";
+    return kExitInternal;
   } catch (const std::invalid_argument& e) {  // option values rejected by the parsers
     err << program << ": " << e.what() << "\n";
     return kExitBadInput;

@@ -1,4 +1,5 @@
 #include "ttql/core/rational.hpp"
+#include "ttql/core/errors.hpp"
 
 #include <cctype>
 #include <stdexcept>
@@ -235,7 +236,7 @@ std::string to_decimal_string(const mpq_class& x) {
   mpz_class den = x.get_den();
   unsigned long twos = mpz_remove(den.get_mpz_t(), den.get_mpz_t(), mpz_class(2).get_mpz_t());
   unsigned long fives = mpz_remove(den.get_mpz_t(), den.get_mpz_t(), mpz_class(5).get_mpz_t());
-  if (den != 1) throw std::invalid_argument("to_decimal_string: not a decimal rational");
+  TTQL_EXPECT(den == 1, "not a decimal rational");
   unsigned long places = std::max(twos, fives);
   mpz_class scaled = x.get_num() * pow10(places) / x.get_den();  // exact
   bool negative = scaled < 0;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "ttql/core/rational.hpp"
+#include "ttql/core/errors.hpp"
 
 namespace ttql {
 
@@ -37,7 +38,7 @@ std::string markdown_escape(const std::string& text) {
 
 std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
   auto line = [&](const std::vector<std::string>& cells) {
-    if (cells.size() > header.size()) throw std::invalid_argument("markdown_table: a row has more cells than the header");
+    TTQL_EXPECT(cells.size() <= header.size(), "a row has more cells than the header");
     std::string out = "|";
     for (std::size_t i = 0; i < header.size(); ++i) out += " " + (i < cells.size() ? cells[i] : std::string()) + " |";
     return out + "\n";

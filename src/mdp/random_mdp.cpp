@@ -7,6 +7,7 @@
 
 #include "random_parts.hpp"
 #include "ttql/core/rational.hpp"
+#include "ttql/core/errors.hpp"
 
 namespace ttql {
 namespace random_parts {
@@ -161,7 +162,7 @@ std::string random_pair_document(const RandomPairSpec& spec) {
 }
 
 MdpPair coin_flip_pair(std::size_t states, std::size_t actions, const mpq_class& gamma) {
-  if (states < 3 || actions < 1 || gamma < 0 || gamma >= 1) throw std::invalid_argument("coin-flip pair: bad size or gamma");
+  TTQL_EXPECT(states >= 3 && actions >= 1 && gamma >= 0 && gamma < 1, "coin-flip pair: bad size or gamma");
   Mdp m;
   m.states = states;
   m.actions = actions;

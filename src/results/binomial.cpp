@@ -1,4 +1,5 @@
 #include "ttql/results/binomial.hpp"
+#include "ttql/core/errors.hpp"
 
 #include <stdexcept>
 #include <vector>
@@ -6,7 +7,7 @@
 namespace ttql {
 
 mpq_class binomial_tail_at_least(std::uint64_t trials, std::uint64_t k, const mpq_class& p) {
-  if (p < 0 || p > 1 || k > trials) throw std::invalid_argument("binomial tail: bad arguments");
+  TTQL_EXPECT(p >= 0 && p <= 1 && k <= trials, "needs 0 <= p <= 1 and k <= trials");
   if (k == 0) return 1;
   // p = a/b: P(X >= k) = sum_{j >= k} C(n, j) a^j (b - a)^(n - j) / b^n, in integers.
   const mpz_class a = p.get_num(), b = p.get_den(), c = b - a;

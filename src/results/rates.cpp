@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "ttql/core/errors.hpp"
 #include "ttql/core/rational.hpp"
 
 namespace ttql {
@@ -30,9 +31,9 @@ Real integral_of_power(const Real& a, const Real& b, const mpq_class& s, unsigne
 
 void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns, unsigned precision,
                  bool with_power_sum, const std::function<void(std::uint64_t, const RateValues&)>& visit) {
-  if (!std::is_sorted(ns.begin(), ns.end()) || (!ns.empty() && (ns.front() < 1 || ns.back() > ratios.max_n())))
-    throw std::invalid_argument("sweep_rates: n values must be ascending, >= 1 and <= max_n");
-  if (with_power_sum && !ratios.is_constant()) throw std::invalid_argument("sweep_rates: power sum needs constant c");
+  TTQL_EXPECT(std::is_sorted(ns.begin(), ns.end()) && (ns.empty() || (ns.front() >= 1 && ns.back() <= ratios.max_n())),
+              "n values must be ascending, >= 1 and <= max_n");
+  TTQL_EXPECT(!with_power_sum || ratios.is_constant(), "the power sum needs a constant c");
   // Every quantity is positive (c_n >= 0), so MPFI's operations round lower ends down and
   // upper ends up, in place. Each step works from the enclosure of c_n: no rational
   // arithmetic per step.
@@ -71,7 +72,7 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
 }
 
 Real alpha_closed_form(std::uint64_t n, const mpq_class& c, unsigned precision) {
-  if (c < 0) throw std::invalid_argument("alpha_closed_form: c < 0");
+  TTQL_EXPECT(c >= 0, "c < 0");
   const Real nn = integer(n, precision), cc = rational(c, precision), one = rational(1, precision);
   return exp(lngamma(nn + cc) - lngamma(one + cc) - lngamma(nn + one));
 }
@@ -84,7 +85,7 @@ Real power_sum(std::uint64_t n, const mpq_class& s, unsigned precision, std::uin
 }
 
 Real power_sum_tail(std::uint64_t head, std::uint64_t n, const mpq_class& s, unsigned precision) {
-  if (n <= head) throw std::invalid_argument("power_sum_tail: needs n > head");
+  TTQL_EXPECT(n > head, "needs n > head");
   // x^-s is non-increasing: int_{head+1}^{n+1} <= sum_{t=head+1}^{n} <= int_{head}^{n}.
   const Real lower = integral_of_power(integer(head + 1, precision), integer(n + 1, precision), s, precision);
   const Real upper = integral_of_power(integer(head, precision), integer(n, precision), s, precision);
@@ -92,7 +93,7 @@ Real power_sum_tail(std::uint64_t head, std::uint64_t n, const mpq_class& s, uns
 }
 
 Real s_with_tail_bound(std::uint64_t n, const mpq_class& c, unsigned precision, std::uint64_t head) {
-  if (c < 0 || c > 1) throw std::invalid_argument("s_with_tail_bound: needs 0 <= c <= 1");
+  TTQL_EXPECT(c >= 0 && c <= 1, "needs 0 <= c <= 1");
   // sum_{m=1}^{min(n,head)} R(m)^-2 by the recurrence R(m+1) = R(m) (m + c)/m, R(1) = Gamma(1+c).
   const Real cc = rational(c, precision), one = rational(1, precision);
   const Real r1 = exp(lngamma(one + cc));
@@ -118,7 +119,7 @@ Real s_with_tail_bound(std::uint64_t n, const mpq_class& c, unsigned precision, 
 }
 
 Real harmonic_range(std::uint64_t a, std::uint64_t b, unsigned precision) {
-  if (a < 1 || a > b) throw std::invalid_argument("harmonic_range: needs 1 <= a <= b");
+  TTQL_EXPECT(a >= 1 && a <= b, "needs 1 <= a <= b");
   if (b - a < 100000) {
     Real sum = rational(0, precision);
     for (std::uint64_t i = a; i <= b; ++i) sum = sum + rational(1 / rational_from_u64(i), precision);

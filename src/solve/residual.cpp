@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "ttql/core/double_interval.hpp"
+#include "ttql/core/errors.hpp"
 #include "ttql/core/rounding.hpp"
 
 namespace ttql {
@@ -63,7 +64,7 @@ OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
 }
 
 double residual_upper_bound(const OutwardModel& o, const std::vector<double>& q) {
-  if (q.size() != o.states * o.actions) throw std::invalid_argument("residual_upper_bound: wrong size");
+  TTQL_EXPECT(q.size() == o.states * o.actions, "one Q entry per (s, a)");
   for (double x : q)
     if (!std::isfinite(x)) throw std::domain_error("residual_upper_bound: non-finite Q entry");
   // max is exact in floating point, so v needs no rounding.

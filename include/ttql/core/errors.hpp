@@ -30,6 +30,18 @@ struct ConsistencyError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A broken precondition or invariant of the code: always a bug in this tool (exit 5), never
+// the user's input, which is a UsageError or InputError (exit 2). Thrown by TTQL_EXPECT.
+struct PreconditionError : std::logic_error {
+  using std::logic_error::logic_error;
+};
+
+// Throws PreconditionError "<function>: <message>" unless `condition` holds.
+#define TTQL_EXPECT(condition, message)                                                  \
+  do {                                                                                   \
+    if (!(condition)) throw ::ttql::PreconditionError(std::string(__func__) + ": " + (message)); \
+  } while (0)
+
 // Prints the current exception (call only inside a catch block) as
 // "<program>: <message>" on `err` and returns its exit code as listed above. `input`, if
 // not empty, names the file an InputError is about.

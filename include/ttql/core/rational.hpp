@@ -46,7 +46,7 @@ enum class Rounding { down, up, nearest };
 mpq_class round_to_decimal(const mpq_class& x, int significant_digits, Rounding direction);
 
 // Decimal text ("-12.375", "0.001") of x, whose denominator must be of the form 2^a 5^b.
-// Throws std::invalid_argument otherwise.
+// Precondition (TTQL_EXPECT): the denominator is of that form.
 std::string to_decimal_string(const mpq_class& x);
 
 mpq_class abs_q(const mpq_class& x);

@@ -17,8 +17,8 @@ std::string markdown_escape(const std::string& text);
 
 // A GitHub-flavoured Markdown table: the header row, the |---| row and one line per row.
 // Cells are used as given (escape them first unless they are meant as Markdown). A row with
-// fewer cells than the header is padded with empty cells; one with more throws
-// std::invalid_argument.
+// fewer cells than the header is padded with empty cells; one with more is a broken
+// precondition (PreconditionError: a bug, exit 5).
 std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
 
 // An enclosure as decimals with `digits` significant digits, rounded outward, so that the text
