@@ -53,12 +53,17 @@ AuditResult run_thm1_audit(const MdpPair& pair, const std::string& sha, const Au
   const Mdp& target = pair.target;
   const SimModel model = make_sim_model(target);
   const QStarCertificate target_cert = certify_qstar(target, SolveMode::automatic);
-  const QStarBounds qstar = qstar_bounds(target_cert);
+  // Q* itself where it was solved exactly, not a rounded witness: then a checker can re-derive
+  // every count (ttql-check --rerun, docs/certificate-spec.md).
+  auto qstar_value = [](const QStarCertificate& c, std::size_t i) { return c.exact_q ? (*c.exact_q)[i] : c.q_hat(i); };
+  QStarBounds qstar = qstar_bounds(target_cert);
+  for (std::size_t i = 0; target_cert.exact_q && i < target_cert.size(); ++i)
+    qstar.lo[i] = to_double_down((*target_cert.exact_q)[i]), qstar.hi[i] = to_double_up((*target_cert.exact_q)[i]);
   std::vector<double> q_source;
   double mnbe_source = 0;
   if (cfg.rule != TargetRule::q_learning) {
     const QStarCertificate c = certify_qstar(pair.source, SolveMode::automatic);
-    for (std::size_t k = 0; k < c.size(); ++k) q_source.push_back(to_double_nearest(c.q_hat(k)));
+    for (std::size_t k = 0; k < c.size(); ++k) q_source.push_back(to_double_nearest(qstar_value(c, k)));
     result.delta = mne_bounds(q_source, qstar);
     mnbe_source = mnbe(model, q_source);
   }
@@ -82,7 +87,7 @@ AuditResult run_thm1_audit(const MdpPair& pair, const std::string& sha, const Au
   std::size_t done = 0;
   std::vector<double> q0(model.pairs(), to_double_nearest(cfg.q0));
   if (cfg.q0_qstar)
-    for (std::size_t i = 0; i < q0.size(); ++i) q0[i] = to_double_nearest(target_cert.q_hat(i));
+    for (std::size_t i = 0; i < q0.size(); ++i) q0[i] = to_double_nearest(qstar_value(target_cert, i));
   parallel_for(cfg.runs, default_workers(), [&](std::size_t r) {
     RunConfig rc;
     rc.seed = run_seed(cfg.seed, r);

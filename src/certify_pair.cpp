@@ -378,6 +378,13 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
     const std::string file = rate_file_name(series);
     Json cert = rate_certificate_json(series, options.rates_precision, file, false);  // keep certs/ small
     cert["params"]["beta_star"] = origin;
+    // The pair's input, after "tool": a checker re-derives beta* from this pair (spec rule 13).
+    Json with_input;
+    for (auto& [key, value] : cert.items()) {
+      with_input[key] = std::move(value);
+      if (key == "tool") with_input["input"] = Json{{"sha256", sha256}, {"name", pair.name}, {"normalized", pair.normalized}};
+    }
+    cert = std::move(with_input);
     result.files.emplace_back(file, dump_document(cert));
     for (auto row : rate_summary_rows(series, file)) {
       row["params"]["beta_star"] = origin;

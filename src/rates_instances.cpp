@@ -316,7 +316,16 @@ Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::s
 Json rate_summary_rows(const RateSeries& s, const std::string& file) {
   Json out = Json::array();
   std::size_t i = 0;
-  for (const auto& run : merge_runs(s)) {
+  // A summary row "a..b" claims every n from a to b, so a run of the grid is split where the
+  // grid skips an n (a checker requires a certificate row for every n a summary row claims).
+  std::vector<VerdictRun> runs;
+  for (const auto& r : s.rows) {
+    if (!runs.empty() && runs.back().verdict == r.verdict && runs.back().last + 1 == r.n && s.theorem != "lemma2")
+      runs.back().last = r.n;
+    else
+      runs.push_back(VerdictRun{r.n, r.n, r.verdict});
+  }
+  for (const auto& run : runs) {
     RatInterval lhs = s.rows[i].lhs, rhs = s.rows[i].rhs;
     for (; i < s.rows.size() && s.rows[i].n <= run.last; ++i) {
       lhs = RatInterval{std::min(lhs.lo, s.rows[i].lhs.lo), std::max(lhs.hi, s.rows[i].lhs.hi)};

@@ -71,11 +71,13 @@ TEST_CASE("rates: a small grid reports the printed bounds' violations and merges
       CHECK(v["violated_n"] == json::array({"1..2"}));
     }
   CHECK(middle_found);
-  bool merged = false;
+  // consecutive n with one verdict merge; a gap in the grid ends a run ("a..b" claims every n in it)
+  bool merged = false, gap = false;
   for (const auto& row : summary["instances"])
     if (row["theorem"] == "thm3" && row["params"]["form"] == "middle" && row["params"]["gamma_beta"] == "9/10")
-      merged = merged || row["params"]["n"] == "3..100";
+      merged = merged || row["params"]["n"] == "3..5", gap = gap || row["params"]["n"] == 100;
   CHECK(merged);
+  CHECK(gap);
   json cert = json::parse(std::ifstream(out / "thm2-printed-c1_2.json"));
   CHECK(cert["outside_domain"] == json::array({1}));
   CHECK(cert["rows"].size() == 5);  // n = 2..5 and 100
