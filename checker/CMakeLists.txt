@@ -1,6 +1,7 @@
 # ttql-check: the independent certificate checker. It includes nothing from the producer
-# (include/ttql, src/): a test greps for that. Dependencies: GMP, nlohmann-json, and
-# OpenSSL's libcrypto for SHA-256 only.
+# (include/ttql, src/): a test greps for that. Its trusted base (docs/certificate-spec.md):
+# GMP, MPFR, RapidJSON (not the producer's nlohmann-json) and OpenSSL's libcrypto for SHA-256.
+find_package(RapidJSON REQUIRED)
 add_library(ttql_check_core STATIC
   src/json_doc.cpp
   src/exact.cpp
@@ -8,11 +9,15 @@ add_library(ttql_check_core STATIC
   src/verify_qstar.cpp
   src/verify_pair.cpp
   src/checker.cpp
+  src/verify_directory.cpp
   src/verify_rates.cpp
   src/verify_audit.cpp
+  src/rerun_audit.cpp
 )
 target_include_directories(ttql_check_core PUBLIC src)
-target_link_libraries(ttql_check_core PUBLIC nlohmann_json::nlohmann_json PkgConfig::GMPXX OpenSSL::Crypto ${MPFR_LIB})
+target_include_directories(ttql_check_core SYSTEM PUBLIC ${RAPIDJSON_INCLUDE_DIRS})
+target_link_libraries(ttql_check_core PUBLIC PkgConfig::GMPXX OpenSSL::Crypto ${MPFR_LIB})
 
 add_executable(ttql-check src/main.cpp)
+target_compile_definitions(ttql-check PRIVATE TTQL_CHECK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ttql-check PRIVATE ttql_check_core)

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libmpfi-dev
-  nlohmann-json3-dev libcli11-dev catch2 libssl-dev
+  nlohmann-json3-dev rapidjson-dev libcli11-dev catch2 libssl-dev
   coq libcoq-interval gnuplot-nox
 )
 missing=()

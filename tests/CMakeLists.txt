@@ -31,13 +31,21 @@ add_test(NAME committed_certificates_regenerate
 add_test(NAME generated_examples_regenerate
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_examples.sh $<TARGET_FILE:ttql-gen-pair> ${PROJECT_SOURCE_DIR})
 
-# Every committed certificate verifies with the independent checker.
+# Every committed certificate verifies with the independent checker (audits: all but their
+# counts, which the slow test re-derives by re-simulating every run).
 add_test(NAME committed_certificates_check
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_certs.sh $<TARGET_FILE:ttql-check> ${PROJECT_SOURCE_DIR})
+add_test(NAME committed_audits_rerun
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_certs.sh $<TARGET_FILE:ttql-check> ${PROJECT_SOURCE_DIR} --rerun)
+set_tests_properties(committed_audits_rerun PROPERTIES LABELS slow TIMEOUT 1800)
 
-# The checker includes nothing from the producer.
+# No false rejects: the producer's output under each of its options verifies.
+add_test(NAME checker_accepts_every_option
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/false_reject.sh $<TARGET_FILE:ttql-certify> $<TARGET_FILE:ttql-check> ${PROJECT_SOURCE_DIR})
+
+# The checker includes nothing from the producer, nor its JSON library (it reads JSON with RapidJSON).
 add_test(NAME checker_is_independent
-  COMMAND bash -c "! grep -rnE '#include [<\"](ttql/|\\.\\./|.*src/)' ${PROJECT_SOURCE_DIR}/checker/src")
+  COMMAND bash -c "! grep -rnE '#include [<\"](ttql/|\\.\\./|.*src/|nlohmann)' ${PROJECT_SOURCE_DIR}/checker/src")
 
 target_compile_definitions(ttql-tests PRIVATE TTQL_CHECK_BINARY="$<TARGET_FILE:ttql-check>")
 
@@ -45,11 +53,13 @@ target_compile_definitions(ttql-tests PRIVATE TTQL_CHECK_BINARY="$<TARGET_FILE:t
 add_test(NAME checker_rejects_corpus
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_reject_corpus.sh $<TARGET_FILE:ttql-check> ${PROJECT_SOURCE_DIR})
 
-# At least 1000 seeded mutations of valid certificates, each rejected by the checker.
+# At least 1000 seeded mutations of valid certificates, and 60 whole-file operations on their
+# directories, each rejected by the checker.
 add_executable(checker-mutation-tests test_checker_mutations.cpp)
 target_link_libraries(checker-mutation-tests PRIVATE ttql_check_core Catch2::Catch2)
 target_compile_definitions(checker-mutation-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME checker_rejects_mutations COMMAND checker-mutation-tests)
+add_test(NAME checker_rejects_mutations COMMAND checker-mutation-tests "[values]")
+add_test(NAME checker_rejects_file_operations COMMAND checker-mutation-tests "[files]")
 
 # Optional: a bounded libFuzzer run of the checker (cmake -DTTQL_FUZZ=ON; ctest -L fuzz).
 option(TTQL_FUZZ "register the libFuzzer run of ttql-check (label fuzz; needs clang)" OFF)

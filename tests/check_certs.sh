@@ -1,21 +1,26 @@
 #!/usr/bin/env bash
-# Runs ttql-check on every committed certificate directory (against its example pair, if any).
-# Usage: check_certs.sh TTQL_CHECK SOURCE_DIR
+# Runs ttql-check on every committed certificate directory, against its example pair. The
+# Theorem 1 audit directory (no summary.json) holds its pairs: its certificates are reported
+# unchecked (exit 3: their counts come from a simulation) unless --rerun re-simulates them.
+# Usage: check_certs.sh TTQL_CHECK SOURCE_DIR [--rerun]
 set -euo pipefail
-check=$1 src=$2
+check=$1 src=$2 rerun=${3:-}
 status=0
 for dir in "$src"/certs/*/; do
   name=$(basename "$dir")
-  # certificates of a bundled pair need its MDP file; those of `ttql-certify rates` need none
-  args=()
-  [[ -f $src/examples/$name.json ]] && args=(--mdp "$src/examples/$name.json")
-  target=("$dir")
-  # Theorem 1 audits have no summary.json: their certificates are checked one by one.
-  [[ -f $dir/summary.json ]] || mapfile -t target < <(ls "$dir"thm1-audit*.json)
-  if "$check" "${target[@]}" "${args[@]}" > /dev/null; then
-    echo "ok: certs/$name verified by ttql-check"
+  args=() want=0
+  if [[ -f $dir/summary.json ]]; then
+    [[ -f $src/examples/$name.json ]] && args=(--mdp "$src/examples/$name.json")
   else
-    echo "FAIL: certs/$name does not verify:"; "$check" "${target[@]}" "${args[@]}" | grep -v ': verified$' || true
+    for pair in "$dir"*.json; do [[ $(basename "$pair") == thm1-audit* ]] || args+=(--mdp "$pair"); done
+    if [[ -n $rerun ]]; then args+=(--rerun); else want=3; fi
+  fi
+  rc=0
+  out=$("$check" "$dir" "${args[@]}" 2>/dev/null) || rc=$?
+  if ((rc == want)) && { ((want == 0)) || ! grep -v ': UNCHECKED: its counts come from a simulation' <<< "$out" | grep -q .; }; then
+    echo "ok: certs/$name: ttql-check exit $rc"
+  else
+    echo "FAIL: certs/$name: ttql-check exit $rc (want $want):"; grep -v ': verified$' <<< "$out" | head -5 || true
     status=1
   fi
 done

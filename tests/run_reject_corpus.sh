@@ -1,20 +1,42 @@
 #!/usr/bin/env bash
-# The must-reject corpus: each tests/reject/<id>.json replaces one file of a valid base
-# directory; ttql-check must then fail with the listed exit code and message.
+# The must-reject corpus (tests/reject/MANIFEST, written by make_corpus.py). Each entry turns a
+# copy of a valid base directory into one forgery: it replaces one file with
+# tests/reject/<id>.json or, when the file column is "@", lays the directory tests/reject/<id>/
+# over the base and deletes the files its .delete lists. ttql-check must then exit with the
+# listed code and print the listed message part. The optional last column holds ttql-check's
+# arguments ({src}: the source directory; default --mdp {src}/examples/hand-pair.json).
 # Usage: run_reject_corpus.sh TTQL_CHECK SOURCE_DIR
 set -uo pipefail
 check=$1 src=$2
 status=0 count=0
-for base in certs/hand-pair tests/reject/base-rounded; do
-  "$check" "$src/$base" --mdp "$src/examples/hand-pair.json" > /dev/null \
-    || { echo "FAIL: base $base does not verify"; status=1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+for base in certs/hand-pair certs/omega-counterexample tests/reject/base-rounded tests/reject/base-rates tests/reject/base-audit; do
+  pair=$src/examples/$(basename "$base").json
+  [[ $base == */base-rounded ]] && pair=$src/examples/hand-pair.json
+  [[ $base == */base-audit ]] && pair=$src/tests/reject/coin-flip-4x2.json
+  args=(--rerun)
+  [[ -f $pair ]] && args+=(--mdp "$pair")
+  "$check" "$src/$base" "${args[@]}" > /dev/null || { echo "FAIL: base $base does not verify"; status=1; }
 done
-while IFS=$'\t' read -r id base replaces target code part; do
+while IFS=$'\t' read -r id base replaces target code part args; do
   [[ -z $id || $id == \#* ]] && continue
-  tmp=$(mktemp -d)
+  tmp=$work/$id
+  mkdir -p "$tmp"
   cp -r "$src/$base/." "$tmp/"
-  cp "$src/tests/reject/$id.json" "$tmp/$replaces"
-  out=$("$check" "$tmp/$target" --mdp "$src/examples/hand-pair.json" 2>/dev/null)
+  if [[ $replaces == @ ]]; then
+    cp -r "$src/tests/reject/$id/." "$tmp/"
+    if [[ -f $tmp/.delete ]]; then
+      while read -r name; do rm -f "$tmp/$name"; done < "$tmp/.delete"
+      rm "$tmp/.delete"
+    fi
+  else
+    cp "$src/tests/reject/$id.json" "$tmp/$replaces"
+  fi
+  [[ -n $args ]] || args='--mdp {src}/examples/hand-pair.json'
+  read -r -a argv <<< "$args"
+  argv=("${argv[@]//\{src\}/$src}")
+  out=$("$check" "$tmp/$target" "${argv[@]}" 2>/dev/null)
   rc=$?
   count=$((count + 1))
   if [[ $rc != "$code" ]] || ! grep -qF -- "$part" <<< "$out"; then
@@ -23,7 +45,6 @@ while IFS=$'\t' read -r id base replaces target code part; do
   else
     echo "ok: $id rejected with exit $rc"
   fi
-  rm -rf "$tmp"
 done < "$src/tests/reject/MANIFEST"
-echo "$count corpus certificates checked"
+echo "$count corpus entries checked"
 exit $status

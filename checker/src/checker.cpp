@@ -5,109 +5,61 @@
 namespace chk {
 namespace fs = std::filesystem;
 
-namespace {
-
-constexpr std::size_t kMaxCertificateBytes = std::size_t{1} << 30;
-
-// Keys each theorem's certificate must have beyond the common ones.
-void check_layout(const Node& doc, const std::string& theorem) {
-  std::initializer_list<const char*> common = {"format", "tool", "input", "theorem", "params", "statement",
-                                                "lhs", "rhs", "verdict"};
-  std::vector<const char*> required(common), optional;
-  if (theorem == "qstar") {
-    required.insert(required.end(), {"mdp", "same_mdp_as", "states", "actions", "gamma", "method", "policy", "q", "witness"});
-    optional.push_back("reference");
-  } else if (theorem == "delta") {
-    required.insert(required.end(), {"lhs_from", "same_mdp", "argmax", "exact"});
-  } else if (theorem == "prop1") {
-    required.insert(required.end(), {"terms", "lhs_from"});
-  } else if (theorem == "prop1.chain") {
-    required.insert(required.end(), {"steps", "lhs_from"});
-  } else if (theorem == "prop1.step") {
-    required.insert(required.end(), {"lhs_from", "same_mdp", "argmax", "orders"});
-  } else {
-    reject("/theorem", "unknown theorem '" + theorem + "'");
-  }
-  for (const auto& member : doc.members) {
-    const std::string& k = member.key;  // not a structured binding: clang 14 cannot capture those
-    auto named = [&](const char* x) { return k == x; };
-    if (std::none_of(required.begin(), required.end(), named) && std::none_of(optional.begin(), optional.end(), named))
-      reject(child("", k), "unknown field");
-  }
-  for (const char* r : required)
-    if (!find(doc, r)) reject(child("", r), "missing field");
+void expect_format(const Node& doc) {
+  if (doc.kind != Node::object) malformed("", "a certificate is a JSON object");
+  const Node* format = find(doc, "format");
+  if (!format || format->kind != Node::string || format->text != "ttql-cert/1")
+    malformed("/format", "unsupported certificate format (this checker reads ttql-cert/1)");
+  if (str_at(doc, "", "tool").rfind("ttql-certify ", 0) != 0) reject("/tool", "expected 'ttql-certify VERSION'");
 }
 
-bool same_tree(const Node& x, const Node& y) {
-  if (x.kind != y.kind || x.text != y.text || x.items.size() != y.items.size() || x.members.size() != y.members.size())
-    return false;
-  for (std::size_t j = 0; j < x.items.size(); ++j)
-    if (!same_tree(x.items[j], y.items[j])) return false;
-  for (std::size_t j = 0; j < x.members.size(); ++j)
-    if (x.members[j].key != y.members[j].key || !same_tree(x.members[j].value, y.members[j].value)) return false;
-  return true;
+Checker::Checker(const std::vector<std::string>& mdp_paths, bool rerun) : rerun_(rerun) {
+  for (const auto& path : mdp_paths) {
+    const std::string bytes = read_file(path);
+    pairs_.push_back(PairSource{path, bytes, sha256_hex(bytes), {}});
+  }
 }
 
-// Summary rows of rates series: each names a verified certificate and a run of n (an integer
-// or "a..b") whose rows there all carry the row's verdict; every certificate row is covered.
-std::vector<std::string> check_rate_rows(const fs::path& dir, const Node& rows, const std::string& ptr) {
-  if (rows.kind != Node::array) reject(ptr, "expected an array");
-  std::map<std::string, std::vector<std::pair<std::uint64_t, std::string>>> covered;  // file -> (n, verdict)
-  for (std::size_t i = 0; i < rows.items.size(); ++i) {
-    const std::string rp = child(ptr, i);
-    const Node& row = rows.items[i];
-    expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"});
-    const std::string& file = str(at(row, rp, "file"), child(rp, "file"));
-    if (file.find('/') != std::string::npos || file == "summary.json") reject(child(rp, "file"), "not a certificate file name");
-    const Node& params = at(row, rp, "params");
-    std::uint64_t first = 0, last = 0;
-    if (const Node* n = find(params, "n")) {
-      if (n->kind == Node::string) {
-        const auto dots = n->text.find("..");
-        if (dots == std::string::npos) reject(child(rp, "params/n"), "expected a..b");
-        first = index(Node{Node::number, n->text.substr(0, dots), {}, {}}, child(rp, "params/n"), 1ull << 40);
-        last = index(Node{Node::number, n->text.substr(dots + 2), {}, {}}, child(rp, "params/n"), 1ull << 40);
-      } else {
-        first = last = index(*n, child(rp, "params/n"), 1ull << 40);
-      }
-    }
-    const std::string& verdict = str(at(row, rp, "verdict"), child(rp, "verdict"));
-    covered[file].emplace_back(first, verdict);
-    covered[file].emplace_back(last, verdict);
+const PairFile& Checker::pair(const Node& input, const std::string& ptr, bool with_normalized) {
+  if (with_normalized) expect_keys(input, ptr, {"sha256", "name", "normalized"});
+  else expect_keys(input, ptr, {"sha256", "name"});
+  const std::string &sha = str_at(input, ptr, "sha256"), &name = str_at(input, ptr, "name");
+  const bool normalized = with_normalized && boolean(at(input, ptr, "normalized"), child(ptr, "normalized"));
+  if (pairs_.empty()) unchecked("needs the MDP pair '" + name.substr(0, 100) + "' (SHA-256 " + sha.substr(0, 64) + "): pass --mdp");
+  std::string given;
+  for (PairSource& src : pairs_) {
+    given += (given.empty() ? "" : ", ") + src.sha256;
+    if (src.sha256 != sha) continue;
+    auto it = src.by_normalized.find(normalized);
+    if (it == src.by_normalized.end()) it = src.by_normalized.emplace(normalized, load_pair(src.bytes, src.path, normalized)).first;
+    if (name != it->second.name) reject(child(ptr, "name"), "not the pair's name");
+    return it->second;
   }
-  std::vector<std::string> files;
-  for (const auto& [file, runs] : covered) {
-    files.push_back(file);
-    const Node cert = parse_json(read_file((dir / file).string(), kMaxCertificateBytes));
-    const Node* crow = find(cert, "rows");
-    if (!crow || crow->kind != Node::array) reject(ptr, file + " has no rows");
-    for (const Node& r : crow->items) {
-      const Node* n = find(r, "n");
-      if (!n) continue;  // lemma2 rows are keyed by (a, b)
-      const std::uint64_t v = index(*n, ptr, 1ull << 40);
-      bool ok = false;
-      for (std::size_t k = 0; k + 1 < runs.size(); k += 2)
-        ok = ok || (runs[k].first <= v && v <= runs[k + 1].first && find(r, "verdict") && find(r, "verdict")->text == runs[k].second);
-      if (!ok) reject(ptr, file + ": row n = " + std::to_string(v) + " is not covered by a summary row with its verdict");
-    }
-  }
-  return files;
+  reject(child(ptr, "sha256"), "not the SHA-256 of the MDP file given (" + given + ")");
 }
 
-}  // namespace
-
-const PairFile& Checker::pair(bool normalized) {
-  if (!mdp_path_) malformed("", "this certificate needs the MDP pair: pass --mdp PAIR.json");
-  auto it = pairs_.find(normalized);
-  if (it == pairs_.end()) it = pairs_.emplace(normalized, load_pair(*mdp_path_, normalized)).first;
-  return it->second;
+Context Checker::context(const fs::path& dir, const PairFile& p) {
+  auto named = [this, dir, &p](const std::string& name, const std::string& ptr) -> const Loaded& {
+    const Loaded& dep = dependency(dir, name, ptr);
+    if (dep.pair != &p) reject(ptr, name + " is about another input");
+    return dep;
+  };
+  return Context{p,
+                 [named](const std::string& name, const std::string& ptr) -> const QStar& {
+                   if (const Loaded& dep = named(name, ptr); dep.qstar) return *dep.qstar;
+                   reject(ptr, name + " is not a qstar certificate");
+                 },
+                 [named](const std::string& ptr) {
+                   const Loaded& dep = named("delta.json", ptr);
+                   if (str_at(dep.doc, "", "theorem") != "delta") reject(ptr, "delta.json is not a delta certificate");
+                   return *dep.lhs;
+                 }};
 }
 
 const Checker::Loaded& Checker::verified(const fs::path& file) {
   const std::string key = fs::weakly_canonical(file).string();
   if (auto it = loaded_.find(key); it != loaded_.end()) return it->second;
-  if (auto r = results_.find(key); r != results_.end())
-    reject("", "depends on " + file.filename().string() + ", rejected: " + r->second.reason);
+  if (auto r = results_.find(key); r != results_.end()) throw Failure{r->second.code, r->second.pointer, r->second.reason};
   if (std::count(in_progress_.begin(), in_progress_.end(), key)) reject("", "certificates refer to each other in a cycle");
   in_progress_.push_back(key);
   struct Pop {
@@ -116,54 +68,51 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
   } pop{in_progress_};
 
   Loaded l;
-  l.doc = parse_json(read_file(file.string(), kMaxCertificateBytes));
-  const Node& doc = l.doc;
-  if (doc.kind != Node::object) malformed("", "a certificate is a JSON object");
-  const Node* format = find(doc, "format");
-  if (!format || format->kind != Node::string || format->text != "ttql-cert/1")
-    malformed("/format", "unsupported certificate format (this checker reads ttql-cert/1)");
-  const std::string& theorem = str(at(doc, "", "theorem"), "/theorem");
+  const std::string text = read_file(file.string());
+  const Node& doc = l.doc = parse_json(text);
+  expect_format(doc);
+  const std::string& theorem = str_at(doc, "", "theorem");
+  const fs::path dir = file.parent_path();
   if (theorem == "thm1.audit") {
     verify_audit(doc);
-    return loaded_.emplace(key, std::move(l)).first->second;
+    const PairFile& p = pair(at(doc, "", "input"), "/input", false);
+    if (!rerun_) unchecked("its counts come from a simulation this run did not repeat: pass --rerun to re-derive them");
+    rerun_audit(doc, p);
+  } else if (is_rates_theorem(theorem)) {
+    expect_keys(doc, "", {"format", "tool", "theorem", "params", "statement", "definitions", "precision_bits", "outside_domain", "rows", "file"}, {"input"});
+    str_at(doc, "", "statement"), str_at(doc, "", "definitions");
+    if (str_at(doc, "", "file") != file.filename().string()) reject("/file", "not this file's name");
+    verify_rates(doc, text.size());
+    const bool origin = find(at(doc, "", "params"), "beta_star");
+    if (origin != (find(doc, "input") != nullptr)) reject("/input", "present iff /params/beta_star is (a pair job's rates)");
+    if (origin) {
+      Context ctx = context(dir, *(l.pair = &pair(at(doc, "", "input"), "/input", true)));
+      verify_rates_origin(doc, ctx);
+    }
+  } else {
+    static const std::map<std::string, std::vector<const char*>> extra = {  // keys beyond the common ones
+        {"qstar", {"mdp", "same_mdp_as", "states", "actions", "gamma", "method", "policy", "q", "witness"}},
+        {"delta", {"lhs_from", "same_mdp", "argmax", "exact"}},
+        {"prop1", {"terms", "lhs_from"}},
+        {"prop1.chain", {"steps", "lhs_from"}},
+        {"prop1.step", {"lhs_from", "same_mdp", "argmax", "orders"}}};
+    const auto it = extra.find(theorem);
+    if (it == extra.end()) reject("/theorem", "unknown theorem '" + theorem.substr(0, 100) + "'");
+    std::vector<const char*> keys = {"format", "tool", "input", "theorem", "params", "statement", "lhs", "rhs", "verdict"};
+    keys.insert(keys.end(), it->second.begin(), it->second.end());
+    expect_keys(doc, "", keys, theorem == "qstar" ? std::vector<const char*>{"reference"} : std::vector<const char*>{});
+    str_at(doc, "", "statement");
+    l.pair = &pair(at(doc, "", "input"), "/input", true);
+    l.lhs = check_sides_and_verdict(doc);
+    Context ctx = context(dir, *l.pair);
+    if (theorem == "qstar") l.qstar = verify_qstar(doc, *l.pair);
+    else if (theorem == "delta") verify_delta(doc, ctx);
+    else if (theorem == "prop1") verify_prop1(doc, ctx);
+    else if (theorem == "prop1.chain") verify_chain(doc, ctx);
+    else verify_step(doc, ctx);
   }
-  if (is_rates_theorem(theorem)) {
-    expect_keys(doc, "", {"format", "tool", "theorem", "params", "statement", "definitions", "precision_bits",
-                          "outside_domain", "rows", "file"});
-    if (str(at(doc, "", "tool"), "/tool").rfind("ttql-certify ", 0) != 0) reject("/tool", "expected 'ttql-certify VERSION'");
-    if (str(at(doc, "", "file"), "/file") != file.filename().string()) reject("/file", "not this file's name");
-    verify_rates(doc, find(at(doc, "", "params"), "beta_star") ? &pair(false) : nullptr);
-    return loaded_.emplace(key, std::move(l)).first->second;
-  }
-  check_layout(doc, theorem);
-  const std::string& tool = str(at(doc, "", "tool"), "/tool");
-  if (tool.rfind("ttql-certify ", 0) != 0) reject("/tool", "expected 'ttql-certify VERSION'");
-  str(at(doc, "", "statement"), "/statement");
-  const Node& input = at(doc, "", "input");
-  expect_keys(input, "/input", {"sha256", "name", "normalized"});
-  const PairFile& p = pair(boolean(at(input, "/input", "normalized"), "/input/normalized"));
-  if (str(at(input, "/input", "sha256"), "/input/sha256") != p.sha256)
-    reject("/input/sha256", "not the SHA-256 of the MDP file given (" + p.sha256 + ")");
-  if (str(at(input, "/input", "name"), "/input/name") != p.name) reject("/input/name", "not the pair's name");
-  l.lhs = check_sides_and_verdict(doc);
-
-  const fs::path dir = file.parent_path();
-  Context ctx{p,
-              [&](const std::string& name, const std::string& ptr) -> const QStar& {
-                const Loaded& dep = dependency(dir, name, ptr);
-                if (!dep.qstar) reject(ptr, name + " is not a qstar certificate");
-                return *dep.qstar;
-              },
-              [&](const std::string& ptr) {
-                const Loaded& dep = dependency(dir, "delta.json", ptr);
-                if (str(at(dep.doc, "", "theorem"), "/theorem") != "delta") reject(ptr, "delta.json is not a delta certificate");
-                return *dep.lhs;
-              }};
-  if (theorem == "qstar") l.qstar = verify_qstar(doc, p);
-  else if (theorem == "delta") verify_delta(doc, ctx);
-  else if (theorem == "prop1") verify_prop1(doc, ctx);
-  else if (theorem == "prop1.chain") verify_chain(doc, ctx);
-  else verify_step(doc, ctx);
+  const std::string name = file_name_for(doc);
+  if (!name.empty() && name != file.filename().string()) reject("", "misnamed: a " + theorem + " certificate with these params is " + name.substr(0, 100));
   return loaded_.emplace(key, std::move(l)).first->second;
 }
 
@@ -172,109 +121,40 @@ const Checker::Loaded& Checker::dependency(const fs::path& dir, const std::strin
   try {
     return verified(dir / name);
   } catch (const Failure& f) {
-    throw Failure{f.code, ptr, "depends on " + name + ", which fails: " + (f.pointer.empty() ? "" : f.pointer + ": ") + f.reason};
+    throw Failure{f.code, ptr, "depends on " + name.substr(0, 100) + ": " + (f.pointer.empty() ? "" : f.pointer + ": ") + f.reason};
+  }
+}
+
+Result Checker::run(const std::function<void()>& rules) {
+  try {
+    rules();
+    return Result{true, 0, "", ""};  // the one place where a file becomes verified
+  } catch (const Failure& f) {
+    return Result{false, f.code, f.pointer, f.reason};
+  } catch (const std::exception& e) {
+    return Result{false, 2, "", std::string("unreadable: ") + e.what()};
   }
 }
 
 Result Checker::check(const fs::path& file) {
   const std::string key = fs::weakly_canonical(file).string();
   if (auto r = results_.find(key); r != results_.end()) return r->second;
-  Result result;  // starts as "not verified"
-  try {
-    verified(file);
-    result.verified = true;  // the one place where a certificate becomes verified
-    result.code = 0;
-  } catch (const Failure& f) {
-    result = Result{false, f.code, f.pointer, f.reason};
-  } catch (const std::exception& e) {
-    result = Result{false, 2, "", std::string("unreadable: ") + e.what()};
-  }
+  const Result result = run([&] { verified(file); });
   if (!result.verified) results_[key] = result;
   return result;
 }
 
-void Checker::verify_summary(const fs::path& dir) {
-  const Node doc = parse_json(read_file((dir / "summary.json").string(), kMaxCertificateBytes));
-  if (doc.kind != Node::object) malformed("", "summary.json is a JSON object");
-  const Node* format = find(doc, "format");
-  if (!format || format->kind != Node::string || format->text != "ttql-cert/1") malformed("/format", "unsupported format");
-  std::vector<std::string> rate_files;
-  if (!find(doc, "input")) {  // a summary of ttql-certify rates
-    expect_keys(doc, "", {"format", "tool", "precision_bits", "violations", "instances"});
-    rate_files = check_rate_rows(dir, at(doc, "", "instances"), "/instances");
-    std::sort(rate_files.begin(), rate_files.end());
-    std::vector<std::string> present;
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().extension() == ".json" && e.path().filename() != "summary.json") present.push_back(e.path().filename().string());
-    std::sort(present.begin(), present.end());
-    if (rate_files != present) reject("/instances", "does not list exactly the certificates in the directory");
-    return;
-  }
-  expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances"}, {"rates"});
-  if (const Node* rates = find(doc, "rates")) rate_files = check_rate_rows(dir, *rates, "/rates");
-  const Node& input = at(doc, "", "input");
-  expect_keys(input, "/input", {"sha256", "name", "normalized"});
-  const PairFile& p = pair(boolean(at(input, "/input", "normalized"), "/input/normalized"));
-  if (str(at(input, "/input", "sha256"), "/input/sha256") != p.sha256) reject("/input/sha256", "not this MDP file's hash");
-  const Node& as = at(doc, "", "assumptions");
-  expect_keys(as, "/assumptions", {"rewards_in_unit_interval", "affects", "unaffected"});
-  const Node& unit = at(as, "/assumptions", "rewards_in_unit_interval");
-  expect_keys(unit, "/assumptions/rewards_in_unit_interval", {"source", "target"});
-  auto in_unit = [](const Mdp& m) { return std::all_of(m.r.begin(), m.r.end(), [](auto& x) { return x >= 0 && x <= 1; }); };
-  if (boolean(at(unit, "", "source"), "/assumptions/rewards_in_unit_interval/source") != in_unit(p.source) ||
-      boolean(at(unit, "", "target"), "/assumptions/rewards_in_unit_interval/target") != in_unit(p.target))
-    reject("/assumptions/rewards_in_unit_interval", "wrong");
-  const Node& rows = at(doc, "", "instances");
-  if (rows.kind != Node::array) reject("/instances", "expected an array");
-  std::vector<std::string> listed;
-  std::map<std::string, int> counts{{"holds", 0}, {"violated", 0}, {"undecided", 0}};
-  for (std::size_t i = 0; i < rows.items.size(); ++i) {
-    const std::string rp = child("/instances", i);
-    const Node& row = rows.items[i];
-    expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"});
-    const std::string& file = str(at(row, rp, "file"), child(rp, "file"));
-    if (file.find('/') != std::string::npos || file == "summary.json") reject(child(rp, "file"), "not a certificate file name");
-    listed.push_back(file);
-    const Node cert = parse_json(read_file((dir / file).string(), kMaxCertificateBytes));
-    for (const char* k : {"theorem", "params", "verdict", "lhs", "rhs"})
-      if (!find(cert, k) || !same_tree(at(row, rp, k), *find(cert, k))) reject(child(rp, k), "differs from " + file);
-    const std::string& v = str(at(row, rp, "verdict"), child(rp, "verdict"));
-    if (!counts.count(v)) reject(child(rp, "verdict"), "unknown verdict");
-    ++counts[v];
-  }
-  std::vector<std::string> present;
+std::vector<std::pair<std::string, Result>> Checker::check_directory(const fs::path& dir) {
+  std::vector<std::string> present;  // every *.json but summary.json: the certificates
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".json" && e.path().filename() != "summary.json") present.push_back(e.path().filename().string());
   std::sort(present.begin(), present.end());
-  std::vector<std::string> sorted = listed;
-  sorted.insert(sorted.end(), rate_files.begin(), rate_files.end());
-  std::sort(sorted.begin(), sorted.end());
-  if (sorted != present) reject("/instances", "does not list exactly the certificates in the directory");
-  const Node& c = at(doc, "", "counts");
-  expect_keys(c, "/counts", {"holds", "violated", "undecided"});
-  for (const auto& [k, n] : counts)
-    if (index(at(c, "/counts", k.c_str()), child("/counts", k), 1u << 30) != static_cast<std::size_t>(n))
-      reject(child("/counts", k), "wrong count");
-}
-
-std::vector<std::pair<std::string, Result>> Checker::check_directory(const fs::path& dir) {
+  const bool audits = !fs::exists(dir / "summary.json");  // ttql-certify audit writes no summary
   std::vector<std::pair<std::string, Result>> out;
-  Result summary;
-  try {
-    verify_summary(dir);
-    summary.verified = true;
-    summary.code = 0;
-  } catch (const Failure& f) {
-    summary = Result{false, f.code, f.pointer, f.reason};
-  } catch (const std::exception& e) {
-    summary = Result{false, 2, "", std::string("unreadable: ") + e.what()};
-  }
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".json" && e.path().filename() != "summary.json") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  for (const auto& f : files) out.emplace_back(f.string(), check(f));
-  out.emplace_back((dir / "summary.json").string(), summary);
+  for (const auto& name : present)
+    if (!audits || name.rfind("thm1-audit", 0) == 0) out.emplace_back((dir / name).string(), check(dir / name));
+  if (!audits) out.emplace_back((dir / "summary.json").string(), run([&] { verify_summary(dir, present); }));
+  else if (out.empty()) out.emplace_back(dir.string(), Result{false, 2, "", "neither summary.json nor thm1-audit*.json certificates"});
   return out;
 }
 

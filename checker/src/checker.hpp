@@ -5,8 +5,6 @@
 #include <functional>
 #include <map>
 #include <optional>
-#include <string>
-#include <vector>
 
 #include "json_doc.hpp"
 #include "mdp_file.hpp"
@@ -18,8 +16,10 @@ struct Corner {
   int p, r, g;
   bool operator==(const Corner&) const = default;
 };
-std::string label(Corner c);                    // "P1,r2,g1"
-const std::array<Corner, 8>& all_corners();     // P outermost, gamma innermost
+std::string label(Corner c);                             // "P1,r2,g1"
+const std::array<Corner, 8>& all_corners();              // P outermost, gamma innermost
+const std::array<const char*, 6>& all_orders();          // the chain orders, "r,P,gamma" first
+Corner flipped(Corner c, const std::string& component);  // that component switched to the target's
 Mdp corner_mdp(const PairFile& pair, Corner c);
 bool same_mdp(const PairFile& pair, Corner a, Corner b);  // equal as data, component by component
 
@@ -27,7 +27,6 @@ struct QStar {
   std::vector<Corner> same;  // corners whose MDP this certificate solves
   std::vector<Interval> q;   // S*A enclosures
 };
-
 // What a certificate may use of the others: the verified Q* and Delta certificates it names.
 struct Context {
   const PairFile& pair;
@@ -36,34 +35,41 @@ struct Context {
 };
 
 // Each rejects (code 4) on the first rule it finds broken; returning means verified.
+void expect_format(const Node& doc);  // rules 1-2: an object of ttql-cert/1 written by ttql-certify
+Interval check_sides_and_verdict(const Node& doc);  // rule 5; returns lhs
 QStar verify_qstar(const Node& doc, const PairFile& pair);
 void verify_delta(const Node& doc, Context& ctx);
 void verify_prop1(const Node& doc, Context& ctx);
 void verify_chain(const Node& doc, Context& ctx);
 void verify_step(const Node& doc, Context& ctx);
-// Rates certificates; `pair` is needed only for those written by ttql-certify PAIR.json.
-void verify_rates(const Node& doc, const PairFile* pair);
-bool is_rates_theorem(const std::string& theorem);
-// Theorem 1 audit certificates: counts, verdicts and Clopper-Pearson bounds (rule 14).
-void verify_audit(const Node& doc);
-
-// Rule 5: verdict from lhs and rhs; returns lhs.
-Interval check_sides_and_verdict(const Node& doc);
 // Enclosure of ||Q_a - Q_b||_inf and the first (s,a) attaining its upper end.
 std::pair<Interval, std::size_t> sup_distance(const QStar& a, const QStar& b);
+bool is_rates_theorem(const std::string& theorem);
+void verify_rates(const Node& doc, std::size_t bytes);  // rule 13's rows, which need no MDP; bytes: the file's size
+// A pair job's rates certificate: its beta* origin, e1 and delta, re-derived from the pair.
+void verify_rates_origin(const Node& doc, Context& ctx);
+// The pair's (c, origin) series in the producer's order: (gamma2, "1"), then
+// (gamma2 * beta*, "delta/mne(0)") with beta* = Delta.hi / MNE rounded up, if distinct.
+std::vector<std::pair<mpq_class, std::string>> rate_origins(Context& ctx);
+void verify_audit(const Node& doc);                      // rule 14: fields, counts, verdicts, rates
+void rerun_audit(const Node& doc, const PairFile& pair);  // --rerun: its counts re-simulated
+// The file name the spec gives a certificate, a function of theorem and params ("" if free: thm1.audit).
+std::string file_name_for(const Node& doc);
 
 struct Result {
-  bool verified = false;  // set in exactly one place: Checker::check, after every rule passed
-  int code = 2;
+  bool verified = false;  // set in exactly one place: Checker::run, after every rule passed
+  int code = 2;           // 0 verified, 3 unchecked, 4 rejected, 2 malformed
   std::string pointer, reason;
 };
 
 class Checker {
  public:
-  explicit Checker(std::optional<std::string> mdp_path) : mdp_path_(std::move(mdp_path)) {}
-  // Verifies one certificate (and, through it, the certificates it names). Never throws.
+  // mdp_paths: the pair files a certificate's input may name (by SHA-256). rerun: re-simulate audits.
+  Checker(const std::vector<std::string>& mdp_paths, bool rerun);
+  // One certificate (and, through it, those it names). Never throws.
   Result check(const std::filesystem::path& file);
-  // Verifies summary.json of a directory and every certificate in it, one result per file.
+  // A directory with summary.json: its certificates, then the summary's rules, completeness
+  // included (summary.json last). Without summary.json: its thm1-audit*.json certificates.
   std::vector<std::pair<std::string, Result>> check_directory(const std::filesystem::path& dir);
 
  private:
@@ -71,17 +77,25 @@ class Checker {
     Node doc;
     std::optional<QStar> qstar;
     std::optional<Interval> lhs;
+    const PairFile* pair = nullptr;  // the --mdp pair its input names, if any
   };
-  std::optional<std::string> mdp_path_;
-  std::map<bool, PairFile> pairs_;  // by `normalized`
-  std::map<std::string, Result> results_;
-  std::map<std::string, Loaded> loaded_;
+  struct PairSource {
+    std::string path, bytes, sha256;
+    std::map<bool, PairFile> by_normalized;
+  };
+  std::vector<PairSource> pairs_;
+  bool rerun_;
+  std::map<std::string, Result> results_;  // failures, by canonical path
+  std::map<std::string, Loaded> loaded_;   // verified certificates
   std::vector<std::string> in_progress_;
 
-  const PairFile& pair(bool normalized);
+  static Result run(const std::function<void()>& rules);  // Failure or exception -> Result
+  // The --mdp pair `input` names: unchecked() without --mdp, reject() if none has its SHA-256.
+  const PairFile& pair(const Node& input, const std::string& ptr, bool with_normalized);
+  Context context(const std::filesystem::path& dir, const PairFile& p);
   const Loaded& verified(const std::filesystem::path& file);  // throws Failure
   const Loaded& dependency(const std::filesystem::path& dir, const std::string& name, const std::string& ptr);
-  void verify_summary(const std::filesystem::path& dir);
+  void verify_summary(const std::filesystem::path& dir, const std::vector<std::string>& present);
 };
 
 }  // namespace chk

@@ -1,5 +1,8 @@
 #include "exact.hpp"
 
+#include "json_doc.hpp"
+#include "limits.hpp"
+
 namespace chk {
 
 static bool digits_only(const std::string& s) {
@@ -48,21 +51,43 @@ std::optional<mpq_class> parse_number(const std::string& t) {
   return neg ? mpq_class(-q) : q;
 }
 
-std::vector<mpq_class> bellman(const Mdp& m, const std::vector<mpq_class>& q) {
-  std::vector<const mpq_class*> v(m.S);
+void bellman_residuals(const Mdp& m, const std::vector<mpq_class>& q, const std::string& ptr,
+                       const std::function<void(std::size_t, const mpz_class&, const mpz_class&)>& visit) {
+  mpz_class D = 1;  // q(i) = Q[i] / D
+  for (const auto& x : q) {
+    if (mpz_divisible_p(D.get_mpz_t(), x.get_den_mpz_t())) continue;
+    mpz_lcm(D.get_mpz_t(), D.get_mpz_t(), x.get_den_mpz_t());
+    const std::size_t bits = mpz_sizeinbase(D.get_mpz_t(), 2);
+    if (bits > kMaxCommonDenominatorBits || bits * q.size() > (std::size_t{1} << 30))
+      beyond_limit(ptr, "the common denominator of q has at most " + std::to_string(kMaxCommonDenominatorBits) +
+                            " bits, and times S*A at most 2^30");
+  }
+  std::vector<mpz_class> Q(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    mpz_divexact(Q[i].get_mpz_t(), D.get_mpz_t(), q[i].get_den_mpz_t());
+    Q[i] *= q[i].get_num();
+  }
+  std::vector<const mpz_class*> V(m.S);  // max_a Q(s, a)
   for (std::size_t s = 0; s < m.S; ++s) {
-    v[s] = &q[s * m.A];
-    for (std::size_t a = 1; a < m.A; ++a)
-      if (q[s * m.A + a] > *v[s]) v[s] = &q[s * m.A + a];
+    V[s] = &Q[s * m.A];
+    for (std::size_t a = 1; a < m.A; ++a) V[s] = Q[s * m.A + a] > *V[s] ? &Q[s * m.A + a] : V[s];
   }
-  std::vector<mpq_class> out(m.S * m.A);
-  mpq_class e;
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    e = 0;
-    for (const auto& [s, p] : m.P[i]) e += p * *v[s];
-    out[i] = m.r[i] + m.gamma * e;
+  const mpz_class &gn = m.gamma.get_num(), &gd = m.gamma.get_den();
+  mpz_class B, E, t, num, den;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    B = 1;  // the row's common denominator: P(s,a,j) = B * p_j / B
+    for (const auto& [j, p] : m.P[i]) mpz_lcm(B.get_mpz_t(), B.get_mpz_t(), p.get_den_mpz_t());
+    E = 0;
+    for (const auto& [j, p] : m.P[i]) {
+      mpz_divexact(t.get_mpz_t(), B.get_mpz_t(), p.get_den_mpz_t());
+      E += t * p.get_num() * *V[j];
+    }
+    // T q - q = r + gamma E / (B D) - Q / D, with r = rn/rd and gamma = gn/gd, over rd gd B D
+    const mpz_class &rn = m.r[i].get_num(), &rd = m.r[i].get_den();
+    num = rn * gd * B * D + rd * gn * E - rd * gd * B * Q[i];
+    den = rd * gd * B * D;
+    visit(i, num, den);
   }
-  return out;
 }
 
 mpq_class abs_of(const mpq_class& x) { return x < 0 ? mpq_class(-x) : x; }

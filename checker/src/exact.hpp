@@ -2,6 +2,7 @@
 #pragma once
 #include <gmpxx.h>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,8 +21,12 @@ struct Mdp {
   bool operator==(const Mdp&) const = default;
 };
 
-// (T q)(s,a) = r(s,a) + gamma sum_s' P(s,a,s') max_a' q(s',a'), exactly.
-std::vector<mpq_class> bellman(const Mdp& m, const std::vector<mpq_class>& q);
+// With (T q)(s,a) = r(s,a) + gamma sum_s' P(s,a,s') max_a' q(s',a'), visits (T q - q)(i) = num / den (den > 0, not reduced) for i = 0 .. S*A-1. Every sum is
+// taken over the common denominator D of q, so the cost is linear in the size of D, not
+// quadratic as a sum of reduced fractions would be. beyond_limit(ptr) if D has more than
+// kMaxCommonDenominatorBits bits or bits(D) * S * A exceeds 2^30.
+void bellman_residuals(const Mdp& m, const std::vector<mpq_class>& q, const std::string& ptr,
+                       const std::function<void(std::size_t, const mpz_class& num, const mpz_class& den)>& visit);
 
 mpq_class abs_of(const mpq_class& x);
 

@@ -1,15 +1,21 @@
 #include "json_doc.hpp"
 
 #include <openssl/evp.h>
+#include <rapidjson/error/en.h>
+#include <rapidjson/memorystream.h>
+#include <rapidjson/reader.h>
 
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
+
+#include "limits.hpp"
 
 namespace chk {
 
 void reject(const std::string& pointer, const std::string& reason) { throw Failure{4, pointer, reason}; }
 void malformed(const std::string& pointer, const std::string& reason) { throw Failure{2, pointer, reason}; }
+void unchecked(const std::string& reason) { throw Failure{3, "", reason}; }
+void beyond_limit(const std::string& pointer, const std::string& what) { throw Failure{2, pointer, "limit: " + what}; }
 
 std::string child(const std::string& p, const std::string& key) {
   std::string out = p + "/";
@@ -19,85 +25,72 @@ std::string child(const std::string& p, const std::string& key) {
 std::string child(const std::string& p, std::size_t i) { return p + "/" + std::to_string(i); }
 
 namespace {
-class Builder {
- public:
-  using json = nlohmann::json;
-  Node root;
-  bool null() { return put({Node::null, "null", {}, {}}); }
-  bool boolean(bool b) { return put({Node::boolean, b ? "true" : "false", {}, {}}); }
-  bool number_integer(json::number_integer_t v) { return put({Node::number, std::to_string(v), {}, {}}); }
-  bool number_unsigned(json::number_unsigned_t v) { return put({Node::number, std::to_string(v), {}, {}}); }
-  bool number_float(json::number_float_t, const std::string& s) { return put({Node::number, s, {}, {}}); }
-  bool string(std::string& s) { return put({Node::string, s, {}, {}}); }
-  bool binary(json::binary_t&) { malformed(here(), "binary value"); }
-  bool start_object(std::size_t) { return open(Node::object); }
-  bool start_array(std::size_t) { return open(Node::array); }
-  bool end_object() { return close(); }
-  bool end_array() { return close(); }
-  bool key(std::string& k) {
-    if (!stack_.back().keys.insert(k).second) malformed(child(stack_.back().ptr, k), "duplicate key");
-    key_ = k;
-    return true;
-  }
-  bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& e) {
-    malformed(here(), "not valid JSON at byte " + std::to_string(pos) + ": " + e.what());
-  }
-
- private:
+// A RapidJSON SAX handler building the Node tree. Numbers arrive as their text
+// (kParseNumbersAsStringsFlag): no number is ever rounded to a double.
+struct Builder : rapidjson::BaseReaderHandler<rapidjson::UTF8<>, Builder> {
   struct Frame {
     Node* node;
     std::string ptr;
     std::set<std::string> keys;
   };
-  std::vector<Frame> stack_;
-  std::string key_;
+  Node root;
+  std::vector<Frame> stack;
+  std::string key;
   std::string here() const {
-    if (stack_.empty()) return "";
-    const Frame& f = stack_.back();
-    return f.node->kind == Node::object ? child(f.ptr, key_) : child(f.ptr, f.node->items.size());
+    if (stack.empty()) return "";
+    const Frame& f = stack.back();
+    return f.node->kind == Node::object ? child(f.ptr, key) : child(f.ptr, f.node->items.size());
   }
-  Node* place(Node n) {
-    if (stack_.empty()) return &(root = std::move(n));
-    Node* p = stack_.back().node;
-    if (p->kind == Node::object) {
-      p->members.push_back(Member{key_, std::move(n)});
-      return &p->members.back().value;
-    }
-    p->items.push_back(std::move(n));
-    return &p->items.back();
+  Node* put(Node n) {
+    if (stack.empty()) return &(root = std::move(n));
+    Node* p = stack.back().node;
+    if (p->kind == Node::array) return &p->items.emplace_back(std::move(n));
+    return &p->members.emplace_back(Member{key, std::move(n)}).value;
   }
-  bool put(Node n) {
-    place(std::move(n));
+  bool Null() { return put({Node::null, "null", {}, {}}); }
+  bool Bool(bool b) { return put({Node::boolean, b ? "true" : "false", {}, {}}); }
+  bool RawNumber(const char* s, rapidjson::SizeType n, bool) { return put({Node::number, std::string(s, n), {}, {}}); }
+  bool String(const char* s, rapidjson::SizeType n, bool) { return put({Node::string, std::string(s, n), {}, {}}); }
+  bool Key(const char* s, rapidjson::SizeType n, bool) {
+    if (!stack.back().keys.insert(key.assign(s, n)).second) malformed(child(stack.back().ptr, key), "duplicate key");
     return true;
   }
   bool open(Node::Kind k) {
-    if (stack_.size() >= 64) malformed(here(), "nested deeper than 64");
+    if (stack.size() >= kMaxDepth) malformed(here(), "nested deeper than " + std::to_string(kMaxDepth));
     std::string ptr = here();
-    stack_.push_back({place({k, {}, {}, {}}), ptr, {}});
+    stack.push_back({put({k, {}, {}, {}}), ptr, {}});
     return true;
   }
-  bool close() {
-    stack_.pop_back();
-    return true;
-  }
+  bool StartObject() { return open(Node::object); }
+  bool StartArray() { return open(Node::array); }
+  bool EndObject(rapidjson::SizeType) { return stack.pop_back(), true; }
+  bool EndArray(rapidjson::SizeType) { return stack.pop_back(), true; }
 };
 }  // namespace
 
 Node parse_json(std::string_view text) {
+  // RapidJSON reads a NUL as the end of the text: one inside it must not end the document early.
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos)
+    malformed("", "not valid JSON: a NUL byte at byte " + std::to_string(nul));
   Builder b;
-  nlohmann::json::sax_parse(text.begin(), text.end(), &b, nlohmann::json::input_format_t::json, true);
+  rapidjson::MemoryStream in(text.data(), text.size());
+  rapidjson::Reader reader;
+  constexpr unsigned flags = rapidjson::kParseValidateEncodingFlag | rapidjson::kParseNumbersAsStringsFlag | rapidjson::kParseIterativeFlag;
+  if (!reader.Parse<flags>(in, b))
+    malformed("", "not valid JSON at byte " + std::to_string(reader.GetErrorOffset()) + ": " + rapidjson::GetParseError_En(reader.GetParseErrorCode()));
+  if (in.Tell() != text.size()) malformed("", "not valid JSON: text after the value");
   return std::move(b.root);
 }
 
-std::string read_file(const std::string& path, std::size_t max_bytes) {
+std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) malformed("", "cannot open " + path);
   std::string data;
   char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    data.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (data.size() > max_bytes) malformed("", path + " is larger than " + std::to_string(max_bytes) + " bytes");
-  }
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
+    if (data.append(buffer, static_cast<std::size_t>(in.gcount())).size() > kMaxFileBytes)
+      beyond_limit("", path + " is larger than " + std::to_string(kMaxFileBytes) + " bytes");
+  if (in.bad()) malformed("", "cannot read " + path);
   return data;
 }
 
@@ -105,89 +98,86 @@ std::string sha256_hex(std::string_view bytes) {
   unsigned char d[EVP_MAX_MD_SIZE];
   unsigned int n = 0;
   if (EVP_Digest(bytes.data(), bytes.size(), d, &n, EVP_sha256(), nullptr) != 1) malformed("", "SHA-256 failed");
-  static const char* hex = "0123456789abcdef";
   std::string out;
-  for (unsigned int i = 0; i < n; ++i) out += {hex[d[i] >> 4], hex[d[i] & 15]};
+  for (unsigned int i = 0; i < n; ++i) out += {"0123456789abcdef"[d[i] >> 4], "0123456789abcdef"[d[i] & 15]};
   return out;
 }
 
-static const char* kind_word(Node::Kind k) {
-  static const char* w[] = {"null", "a boolean", "a number", "a string", "an array", "an object"};
-  return w[k];
-}
-static void expect_kind(const Node& n, const std::string& ptr, Node::Kind k) {
-  if (n.kind != k) reject(ptr, std::string("expected ") + kind_word(k) + ", found " + kind_word(n.kind));
+bool same_tree(const Node& x, const Node& y) {
+  if (x.kind != y.kind || x.text != y.text || x.items.size() != y.items.size() || x.members.size() != y.members.size()) return false;
+  for (std::size_t j = 0; j < x.items.size(); ++j)
+    if (!same_tree(x.items[j], y.items[j])) return false;
+  for (std::size_t j = 0; j < x.members.size(); ++j)
+    if (x.members[j].key != y.members[j].key || !same_tree(x.members[j].value, y.members[j].value)) return false;
+  return true;
 }
 
-void expect_keys(const Node& n, const std::string& ptr, std::initializer_list<const char*> required,
-                 std::initializer_list<const char*> optional) {
+static void expect_kind(const Node& n, const std::string& ptr, Node::Kind k) {
+  static const char* w[] = {"null", "a boolean", "a number", "a string", "an array", "an object"};
+  if (n.kind != k) reject(ptr, std::string("expected ") + w[k] + ", found " + w[n.kind]);
+}
+
+void expect_keys(const Node& n, const std::string& ptr, const std::vector<const char*>& required, const std::vector<const char*>& optional) {
   expect_kind(n, ptr, Node::object);
-  for (const auto& [k, v] : n.members) {
+  for (const auto& m : n.members) {
     bool known = false;
-    for (const char* r : required) known = known || k == r;
-    for (const char* o : optional) known = known || k == o;
-    if (!known) reject(child(ptr, k), "unknown field");
+    for (const auto* list : {&required, &optional})
+      for (const char* k : *list) known = known || m.key == k;
+    if (!known) reject(child(ptr, m.key), "unknown field");
   }
   for (const char* r : required)
     if (!find(n, r)) reject(child(ptr, r), "missing field");
 }
 
 const Node* find(const Node& n, const char* key) {
-  for (const auto& [k, v] : n.members)
-    if (k == key) return &v;
+  for (const auto& m : n.members)
+    if (m.key == key) return &m.value;
   return nullptr;
 }
 
 const Node& at(const Node& n, const std::string& ptr, const char* key) {
   expect_kind(n, ptr, Node::object);
-  const Node* v = find(n, key);
-  if (!v) reject(child(ptr, key), "missing field");
-  return *v;
+  if (const Node* v = find(n, key)) return *v;
+  reject(child(ptr, key), "missing field");
 }
 
-const std::string& str(const Node& n, const std::string& ptr) {
-  expect_kind(n, ptr, Node::string);
-  return n.text;
-}
+const std::string& str(const Node& n, const std::string& ptr) { return expect_kind(n, ptr, Node::string), n.text; }
+const std::string& str_at(const Node& n, const std::string& ptr, const char* key) { return str(at(n, ptr, key), child(ptr, key)); }
+bool boolean(const Node& n, const std::string& ptr) { return expect_kind(n, ptr, Node::boolean), n.text == "true"; }
 
-bool boolean(const Node& n, const std::string& ptr) {
-  expect_kind(n, ptr, Node::boolean);
-  return n.text == "true";
-}
-
-std::size_t index(const Node& n, const std::string& ptr, std::size_t limit) {
+std::uint64_t index(const Node& n, const std::string& ptr, std::uint64_t limit) {
   expect_kind(n, ptr, Node::number);
   const std::string& t = n.text;
-  bool digits = !t.empty() && t.size() <= 18 && (t == "0" || t[0] != '0');
+  bool digits = !t.empty() && t.size() <= 19 && (t == "0" || t[0] != '0');
   for (char c : t) digits = digits && c >= '0' && c <= '9';
   if (!digits || std::stoull(t) >= limit) reject(ptr, "expected an integer in [0, " + std::to_string(limit) + ")");
   return std::stoull(t);
 }
 
+const std::vector<Node>& array(const Node& n, const std::string& ptr) { return expect_kind(n, ptr, Node::array), n.items; }
 const std::vector<Node>& array(const Node& n, const std::string& ptr, std::size_t expected) {
-  expect_kind(n, ptr, Node::array);
-  if (n.items.size() != expected)
-    reject(ptr, "expected " + std::to_string(expected) + " entries, found " + std::to_string(n.items.size()));
+  if (array(n, ptr).size() != expected) reject(ptr, "expected " + std::to_string(expected) + " entries, found " + std::to_string(n.items.size()));
   return n.items;
 }
 
-mpq_class rational(const Node& n, const std::string& ptr) {
+mpq_class rational(const Node& n, const std::string& ptr, std::size_t max_digits) {
   const std::string& t = str(n, ptr);
-  auto slash = t.find('/');
-  auto integer_ok = [](const std::string& s, bool sign) {
+  const auto slash = t.find('/');
+  const std::string num = t.substr(0, slash), den = slash == std::string::npos ? "1" : t.substr(slash + 1);
+  if (!max_digits) max_digits = kMaxRationalDigits;
+  if (num.size() > max_digits + 1 || den.size() > max_digits)
+    beyond_limit(ptr, "this rational has at most " + std::to_string(max_digits) + " digits above and below");
+  auto canonical = [](const std::string& s, bool sign) {  // no sign but '-', no leading zero, no "-0"
     std::size_t i = sign && !s.empty() && s[0] == '-' ? 1 : 0;
-    if (s.size() == i || s.size() > 200000 || (s[i] == '0' && s.size() > i + 1) || (i == 1 && s == "-0")) return false;
+    if (s.size() == i || (s[i] == '0' && s.size() > i + 1) || (i == 1 && s == "-0")) return false;
     for (; i < s.size(); ++i)
       if (s[i] < '0' || s[i] > '9') return false;
     return true;
   };
-  const std::string num = t.substr(0, slash), den = slash == std::string::npos ? "1" : t.substr(slash + 1);
-  if (!integer_ok(num, true) || !integer_ok(den, false))
-    reject(ptr, "'" + t.substr(0, 40) + "' is not a canonical rational P or P/Q");
-  mpq_class q{mpz_class(num, 10), mpz_class(den, 10)};
+  if (!canonical(num, true) || !canonical(den, false)) reject(ptr, "'" + t.substr(0, 40) + "' is not a canonical rational P or P/Q");
+  mpq_class q{mpz_class(num, 10), mpz_class(den, 10)}, c;
   if (q.get_den() == 0 || (slash != std::string::npos && den == "1")) reject(ptr, "denominator must exceed 1");
-  mpq_class c = q;
-  c.canonicalize();
+  (c = q).canonicalize();
   if (c.get_num() != q.get_num() || c.get_den() != q.get_den()) reject(ptr, "rational not in lowest terms");
   return c;
 }
@@ -200,5 +190,10 @@ Interval interval(const Node& n, const std::string& ptr) {
 }
 
 std::string show(const mpq_class& x) { return x.get_str(); }
+
+void expect_verdict(const Node& n, const std::string& ptr, const Interval& l, const Interval& r) {
+  const std::string expected = l.hi <= r.lo ? "holds" : l.lo > r.hi ? "violated" : "undecided";
+  if (str_at(n, ptr, "verdict") != expected) reject(child(ptr, "verdict"), "the enclosures give '" + expected + "'");
+}
 
 }  // namespace chk

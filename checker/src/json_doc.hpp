@@ -1,29 +1,31 @@
-// The checker's JSON: a strict tree that keeps number text and rejects duplicate keys,
-// and the two ways a check can fail.
+// The checker's JSON: a strict tree (RapidJSON underneath, not the producer's nlohmann) that
+// keeps number text and rejects duplicate keys and any byte after the value; how a check
+// ends; and the typed accessors every rule uses.
 #pragma once
 #include <gmpxx.h>
 
-#include <initializer_list>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 namespace chk {
 
 // Thrown by every check. code 4: a well-formed certificate makes a false claim or breaks a
-// rule of the spec. code 2: unreadable, not JSON, or an unsupported format.
+// rule of the spec. code 3: a claim needs what this run was not given (--mdp, --rerun).
+// code 2: unreadable, not JSON, an unsupported format, or beyond a limit of the spec.
 struct Failure {
   int code;
   std::string pointer, reason;
 };
 [[noreturn]] void reject(const std::string& pointer, const std::string& reason);
 [[noreturn]] void malformed(const std::string& pointer, const std::string& reason);
+[[noreturn]] void unchecked(const std::string& reason);
+[[noreturn]] void beyond_limit(const std::string& pointer, const std::string& what);  // code 2, "limit: ..."
 
 struct Member;
 struct Node {
   enum Kind { null, boolean, number, string, array, object } kind = null;
-  std::string text;  // number text, string contents, "true"/"false"
+  std::string text;             // number text, string contents, "true"/"false"
   std::vector<Member> members;  // objects, in document order
   std::vector<Node> items;      // arrays
 };
@@ -32,27 +34,28 @@ struct Member {  // not std::pair: pair<string, Node> may not be instantiated wh
   Node value;
 };
 
-// Parses text; malformed() on bad JSON, trailing text, duplicate keys, depth > 64.
+// malformed() on bad JSON or UTF-8, a NUL byte, text after the value, a duplicate key, depth > 64.
 Node parse_json(std::string_view text);
-// Whole file; malformed() if unreadable or larger than max_bytes.
-std::string read_file(const std::string& path, std::size_t max_bytes);
+std::string read_file(const std::string& path);  // malformed() if unreadable; beyond_limit() above kMaxFileBytes
 std::string sha256_hex(std::string_view bytes);
-
+bool same_tree(const Node& x, const Node& y);  // equal kinds, texts, and members in order
 std::string child(const std::string& pointer, const std::string& key);
 std::string child(const std::string& pointer, std::size_t index);
 
-// Accessors that reject with the pointer on a wrong kind or a missing key.
-// expect_keys rejects any key outside required + optional and any missing required key.
-void expect_keys(const Node& n, const std::string& ptr, std::initializer_list<const char*> required,
-                 std::initializer_list<const char*> optional = {});
+// Accessors that reject with the pointer on a wrong kind or a missing key. expect_keys rejects
+// any key outside required + optional and any missing required key.
+void expect_keys(const Node& n, const std::string& ptr, const std::vector<const char*>& required,
+                 const std::vector<const char*>& optional = {});
 const Node& at(const Node& n, const std::string& ptr, const char* key);
 const Node* find(const Node& n, const char* key);
 const std::string& str(const Node& n, const std::string& ptr);
+const std::string& str_at(const Node& n, const std::string& ptr, const char* key);  // str(at(n, ptr, key))
 bool boolean(const Node& n, const std::string& ptr);
-std::size_t index(const Node& n, const std::string& ptr, std::size_t limit);  // integer in [0, limit)
+std::uint64_t index(const Node& n, const std::string& ptr, std::uint64_t limit);  // integer in [0, limit)
+const std::vector<Node>& array(const Node& n, const std::string& ptr);
 const std::vector<Node>& array(const Node& n, const std::string& ptr, std::size_t expected_size);
-// A certificate rational: a string in canonical form "P" or "P/Q" (Q > 1, lowest terms).
-mpq_class rational(const Node& n, const std::string& ptr);
+// "P" or "P/Q" (Q > 1, lowest terms), each part at most max_digits digits (else beyond_limit).
+mpq_class rational(const Node& n, const std::string& ptr, std::size_t max_digits = 0);  // 0: kMaxRationalDigits
 
 struct Interval {
   mpq_class lo, hi;
@@ -60,5 +63,7 @@ struct Interval {
 };
 Interval interval(const Node& n, const std::string& ptr);  // {"lo","hi"}, lo <= hi
 std::string show(const mpq_class& x);                       // canonical text
+// The verdict rule: "holds" iff lhs.hi <= rhs.lo, "violated" iff lhs.lo > rhs.hi, else "undecided".
+void expect_verdict(const Node& n, const std::string& ptr, const Interval& lhs, const Interval& rhs);
 
 }  // namespace chk

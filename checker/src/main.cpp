@@ -1,85 +1,69 @@
 // ttql-check: verifies ttql-cert/1 certificates independently of the tool that wrote them.
+#include <rapidjson/stringbuffer.h>
+#include <rapidjson/writer.h>
+
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "checker.hpp"
 
 namespace {
 constexpr const char* kHelp =
-    "ttql-check PATH... [--mdp PAIR.json] [--json]\n\n"
+    "ttql-check PATH... [--mdp PAIR.json]... [--rerun] [--json]\n\n"
     "Re-derives every claim of ttql-cert/1 certificates (docs/certificate-spec.md) in exact\n"
-    "rational arithmetic, from the MDP pair and each certificate's witness. PATH is a\n"
-    "certificate file or a directory holding summary.json (all its certificates are checked).\n"
-    "Certificates named by a checked one (qstar, delta) are checked too.\n\n"
-    "  --mdp PAIR.json  the ttql-mdp-pair/1 file the certificates were made from\n"
-    "  --json           print a machine-readable report instead of verdict lines\n\n"
-    "stdout ends with one verdict line per file: 'verified', 'REJECTED' or 'MALFORMED'.\n"
-    "Exit codes:\n"
-    "  0  every file verified\n"
-    "  4  some well-formed certificate was rejected (and nothing was malformed)\n"
-    "  2  malformed, unsupported or unreadable input, or a usage error\n"
-    "  (1 is never used: a stray error path must not look like a verdict.)\n";
-}
+    "rational arithmetic. PATH is a certificate, a directory with summary.json (its certificates,\n"
+    "and that it holds exactly the pair's instances), or a directory of thm1-audit*.json files.\n\n"
+    "  --mdp PAIR.json  an MDP pair the certificates may be about (matched by SHA-256); repeatable\n"
+    "  --rerun          re-simulate each Theorem 1 audit and compare its counts\n"
+    "  --json           a machine-readable report instead of one line per file\n"
+    "  --version        the version and the certificate format read\n\n"
+    "Each file ends 'verified', 'UNCHECKED' (needs --mdp or --rerun), 'REJECTED' or 'MALFORMED'.\n"
+    "Exit codes: 0 every file verified; 3 some file unchecked, none rejected or malformed;\n"
+    "4 some certificate rejected, none malformed; 2 malformed, unreadable or unsupported input,\n"
+    "a limit of the spec exceeded, or a usage error. 1 is never used.\n";
+const char* status(const chk::Result& r) { return r.verified ? "verified" : r.code == 3 ? "UNCHECKED" : r.code == 4 ? "REJECTED" : "MALFORMED"; }
+}  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> paths;
-  std::optional<std::string> mdp;
-  bool json = false;
+  std::vector<std::string> paths, mdps;
+  bool json = false, rerun = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << kHelp;
+    if (a == "--help" || a == "-h" || a == "--version") {
+      std::cout << (a == "--version" ? "ttql-check " TTQL_CHECK_VERSION " (reads ttql-cert/1)\n" : kHelp);
       return 0;
-    } else if (a == "--json") {
-      json = true;
-    } else if (a == "--mdp" && i + 1 < argc) {
-      mdp = argv[++i];
-    } else if (!a.empty() && a[0] == '-') {
-      std::cerr << "ttql-check: unknown option " << a << "\n" << kHelp;
-      return 2;
-    } else {
-      paths.push_back(a);
     }
+    if (a == "--json" || a == "--rerun") (a == "--json" ? json : rerun) = true;
+    else if (a == "--mdp" && i + 1 < argc) mdps.push_back(argv[++i]);
+    else if (!a.empty() && a[0] == '-') return std::cerr << "ttql-check: unknown option " << a << "\n" << kHelp, 2;
+    else paths.push_back(a);
   }
-  if (paths.empty()) {
-    std::cerr << kHelp;
-    return 2;
-  }
+  if (paths.empty()) return std::cerr << kHelp, 2;
   try {
-    chk::Checker checker(mdp);
+    chk::Checker checker(mdps, rerun);
     std::vector<std::pair<std::string, chk::Result>> results;
     for (const auto& p : paths) {
-      if (std::filesystem::is_directory(p)) {
-        auto r = checker.check_directory(p);
-        results.insert(results.end(), r.begin(), r.end());
-      } else {
-        results.emplace_back(p, checker.check(p));
-      }
+      if (!std::filesystem::is_directory(p)) results.emplace_back(p, checker.check(p));
+      else for (auto& r : checker.check_directory(p)) results.push_back(std::move(r));
     }
-    int code = 0;
-    nlohmann::ordered_json report{{"format", "ttql-check-report/1"}, {"files", nlohmann::ordered_json::array()}};
+    int code = 0;  // 2 over 4 over 3 over 0
+    for (const auto& [file, r] : results)
+      if (!r.verified) code = code == 2 || r.code == 2 ? 2 : code == 4 || r.code == 4 ? 4 : 3;
+    rapidjson::StringBuffer buffer;
+    rapidjson::Writer<rapidjson::StringBuffer> w(buffer);
+    auto text = [&](const std::string& s) { w.String(s.data(), static_cast<rapidjson::SizeType>(s.size())); };
+    w.StartObject(), w.Key("format"), w.String("ttql-check-report/1"), w.Key("files"), w.StartArray();
     for (const auto& [file, r] : results) {
-      if (!r.verified) code = (code == 2 || r.code == 2) ? 2 : 4;
-      report["files"].push_back({{"file", file}, {"verified", r.verified}, {"code", r.code}, {"pointer", r.pointer}, {"reason", r.reason}});
+      if (!json) std::cout << file << ": " << status(r) << (r.verified ? "" : r.code == 3 ? ": " : " at " + (r.pointer.empty() ? "/" : r.pointer) + ": ") << r.reason << "\n";
+      w.StartObject(), w.Key("file"), text(file), w.Key("verified"), w.Bool(r.verified), w.Key("status"), w.String(status(r));
+      w.Key("code"), w.Int(r.verified ? 0 : r.code), w.Key("pointer"), text(r.pointer), w.Key("reason"), text(r.reason), w.EndObject();
     }
-    report["verified"] = code == 0;
-    if (json) {
-      std::cout << report.dump(1) << "\n";
-    } else {
-      for (const auto& [file, r] : results) {
-        if (r.verified) std::cout << file << ": verified\n";
-        else
-          std::cout << file << ": " << (r.code == 2 ? "MALFORMED" : "REJECTED") << " at "
-                    << (r.pointer.empty() ? "/" : r.pointer) << ": " << r.reason << "\n";
-      }
-    }
-    std::cerr << "ttql-check: " << results.size() << " files, " << (code == 0 ? "all verified" : "not all verified") << "\n";
+    w.EndArray(), w.Key("verified"), w.Bool(code == 0), w.EndObject();
+    if (json) std::cout << buffer.GetString() << "\n";
+    std::cerr << "ttql-check: " << results.size() << " files, " << (code == 0 ? "all verified" : code == 3 ? "not all checked" : "not all verified") << "\n";
     return code;
   } catch (const std::exception& e) {
-    std::cerr << "ttql-check: " << e.what() << "\n";
-    return 2;
+    return std::cerr << "ttql-check: " << e.what() << "\n", 2;
   } catch (const chk::Failure& f) {
-    std::cerr << "ttql-check: " << f.pointer << ": " << f.reason << "\n";
-    return 2;
+    return std::cerr << "ttql-check: " << f.pointer << ": " << f.reason << "\n", 2;
   }
 }

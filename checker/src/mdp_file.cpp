@@ -70,8 +70,7 @@ Mdp read_mdp(const Node& n, const std::string& ptr, std::size_t S, std::size_t A
 
 }  // namespace
 
-PairFile load_pair(const std::string& path, bool normalize) {
-  const std::string bytes = read_file(path, std::size_t{1} << 30);
+PairFile load_pair(const std::string& bytes, const std::string& path, bool normalize) {
   return as_input_error([&] {
     const Node doc = parse_json(bytes);
     expect_keys(doc, "", {"source", "target"}, {"format", "name"});

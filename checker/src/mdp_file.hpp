@@ -14,8 +14,8 @@ struct PairFile {
   mpq_class reward_distance, induced_distance, entrywise_distance;
 };
 
-// Reads and validates the pair; rows are divided by their sums iff `normalize`, otherwise
+// Validates the pair file's bytes; rows are divided by their sums iff `normalize`, otherwise
 // each must sum to exactly 1. malformed() on any violation of the input rules.
-PairFile load_pair(const std::string& path, bool normalize);
+PairFile load_pair(const std::string& bytes, const std::string& path, bool normalize);
 
 }  // namespace chk

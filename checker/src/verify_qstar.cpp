@@ -13,6 +13,16 @@ const std::array<Corner, 8>& all_corners() {
   return c;
 }
 
+const std::array<const char*, 6>& all_orders() {
+  static const std::array<const char*, 6> o = {"r,P,gamma", "r,gamma,P", "P,r,gamma", "P,gamma,r", "gamma,r,P", "gamma,P,r"};
+  return o;
+}
+
+Corner flipped(Corner c, const std::string& component) {
+  (component == "r" ? c.r : component == "P" ? c.p : c.g) = 1;
+  return c;
+}
+
 Mdp corner_mdp(const PairFile& pair, Corner c) {
   const Mdp* side[2] = {&pair.source, &pair.target};
   Mdp m = *side[c.p];
@@ -27,13 +37,8 @@ bool same_mdp(const PairFile& pair, Corner a, Corner b) {
 
 Interval check_sides_and_verdict(const Node& doc) {
   const Interval lhs = interval(at(doc, "", "lhs"), "/lhs"), rhs = interval(at(doc, "", "rhs"), "/rhs");
-  const std::string& verdict = str(at(doc, "", "verdict"), "/verdict");
-  const std::string expected = lhs.hi <= rhs.lo ? "holds" : lhs.lo > rhs.hi ? "violated" : "undecided";
-  if (str(at(doc, "", "theorem"), "/theorem") == "delta") {
-    if (!(rhs == lhs) || verdict != "holds") reject("/verdict", "a delta certificate has rhs = lhs and holds");
-  } else if (verdict != expected) {
-    reject("/verdict", "the enclosures give '" + expected + "', not '" + verdict + "'");
-  }
+  if (str_at(doc, "", "theorem") != "delta") expect_verdict(doc, "", lhs, rhs);
+  else if (!(rhs == lhs) || str_at(doc, "", "verdict") != "holds") reject("/verdict", "a delta certificate has rhs = lhs and holds");
   return lhs;
 }
 
@@ -58,9 +63,9 @@ QStar verify_qstar(const Node& doc, const PairFile& pair) {
     if (str(listed[i], child("/same_mdp_as", i)) != label(out.same[i]))
       reject(child("/same_mdp_as", i), "expected " + label(out.same[i]));
   if (!(out.same[0] == corner)) reject("/mdp", "not the first corner of its MDP (" + label(out.same[0]) + ")");
-  if (str(at(params, "/params", "corner"), "/params/corner") != label(corner))
+  if (str_at(params, "/params", "corner") != label(corner))
     reject("/params/corner", "does not match /mdp");
-  const std::string& role = str(at(params, "/params", "mdp"), "/params/mdp");
+  const std::string& role = str_at(params, "/params", "mdp");
   const bool is_source = std::count(out.same.begin(), out.same.end(), Corner{0, 0, 0}) > 0;
   const bool is_target = std::count(out.same.begin(), out.same.end(), Corner{1, 1, 1}) > 0;
   if (!((role == "source" && is_source) || (role == "target" && is_target) ||
@@ -70,7 +75,7 @@ QStar verify_qstar(const Node& doc, const PairFile& pair) {
   if (index(at(doc, "", "states"), "/states", m.S + 1) != m.S) reject("/states", "wrong state count");
   if (index(at(doc, "", "actions"), "/actions", m.A + 1) != m.A) reject("/actions", "wrong action count");
   if (rational(at(doc, "", "gamma"), "/gamma") != m.gamma) reject("/gamma", "not this MDP's gamma");
-  const std::string& method = str(at(doc, "", "method"), "/method");
+  const std::string& method = str_at(doc, "", "method");
   if (method != "exact" && method != "enclose") reject("/method", "expected exact or enclose");
 
   // q and its centre q_hat
@@ -93,34 +98,34 @@ QStar verify_qstar(const Node& doc, const PairFile& pair) {
 
   // the witness and the claim ||T q_hat - q_hat|| <= eps
   const Node& w = at(doc, "", "witness");
-  const std::string& kind = str(at(w, "/witness", "kind"), "/witness/kind");
-  const std::vector<mpq_class> tq = bellman(m, q_hat);
-  const Interval lhs = interval(at(doc, "", "lhs"), "/lhs"), rhs = interval(at(doc, "", "rhs"), "/rhs");
+  const std::string& kind = str_at(w, "/witness", "kind");
+  auto entry = [&](std::size_t i) { return child(child("/q", i / m.A), i % m.A); };
   mpq_class eps = 0;
   if (kind == "exact") {
     expect_keys(w, "/witness", {"kind"});
-    for (std::size_t i = 0; i < q_hat.size(); ++i) {
-      const std::string p = child(child("/q", i / m.A), i % m.A);
-      if (out.q[i].lo != out.q[i].hi) reject(p, "an exact witness has lo = hi");
-      if (tq[i] != q_hat[i]) reject(p, "the Bellman backup gives " + show(tq[i]) + ", not this value");
-    }
+    for (std::size_t i = 0; i < q_hat.size(); ++i)
+      if (out.q[i].lo != out.q[i].hi) reject(entry(i), "an exact witness has lo = hi");
   } else if (kind == "residual") {
     expect_keys(w, "/witness", {"kind", "residual_bound", "radius"});
     eps = rational(at(w, "/witness", "residual_bound"), "/witness/residual_bound");
     const mpq_class radius = rational(at(w, "/witness", "radius"), "/witness/radius");
     if (eps < 0 || radius != eps / (1 - m.gamma)) reject("/witness/radius", "radius must be residual_bound / (1 - gamma)");
-    mpq_class worst = 0;
-    for (std::size_t i = 0; i < q_hat.size(); ++i) {
-      if (out.q[i].hi - out.q[i].lo != 2 * radius)
-        reject(child(child("/q", i / m.A), i % m.A), "width is not 2 * radius");
-      worst = std::max(worst, abs_of(tq[i] - q_hat[i]));
-    }
-    if (worst > eps) reject("/witness/residual_bound", "the exact residual is " + show(worst) + ", above the bound");
+    for (std::size_t i = 0; i < q_hat.size(); ++i)
+      if (out.q[i].hi - out.q[i].lo != 2 * radius) reject(entry(i), "width is not 2 * radius");
   } else {
     reject("/witness/kind", "expected exact or residual");
   }
-  if (!(lhs == Interval{0, eps})) reject("/lhs", "must be [0, residual_bound]");
-  if (!(rhs == Interval{eps, eps})) reject("/rhs", "must be [residual_bound, residual_bound]");
+  if (!(interval(at(doc, "", "lhs"), "/lhs") == Interval{0, eps})) reject("/lhs", "must be [0, residual_bound]");
+  if (!(interval(at(doc, "", "rhs"), "/rhs") == Interval{eps, eps})) reject("/rhs", "must be [residual_bound, residual_bound]");
+  bellman_residuals(m, q_hat, "/q", [&](std::size_t i, const mpz_class& num, const mpz_class& den) {
+    if (kind == "exact" && num != 0) {
+      mpq_class backup(num, den);
+      backup.canonicalize();
+      reject(entry(i), "the Bellman backup gives " + show(backup + q_hat[i]).substr(0, 80) + ", not this value");
+    }
+    if (abs(num) * eps.get_den() > eps.get_num() * den)  // |num / den| > eps
+      reject("/witness/residual_bound", "the exact residual at " + entry(i) + " is above the bound");
+  });
   if (const Node* ref = find(doc, "reference")) {  // informational, but well-formed
     expect_keys(*ref, "/reference", {"method", "precision_bits", "iterations", "radius", "width_reached", "agrees"});
     if (!boolean(at(*ref, "/reference", "agrees"), "/reference/agrees")) reject("/reference/agrees", "must be true");

@@ -4,146 +4,140 @@
 #include <mpfr.h>
 
 #include <algorithm>
-#include <optional>
+#include <cmath>
+#include <map>
+#include <set>
 
 #include "checker.hpp"
+#include "limits.hpp"
 
 namespace chk {
 namespace {
 
-class Iv {  // [lo, hi] with lo rounded down and hi up
- public:
-  explicit Iv(mpfr_prec_t p) {  // [0, 0]
-    init(p);
-    mpfr_set_zero(lo, 1);
-    mpfr_set_zero(hi, 1);
-  }
-  Iv(const mpq_class& x, mpfr_prec_t p) {
-    init(p);
-    mpfr_set_q(lo, x.get_mpq_t(), MPFR_RNDD);
-    mpfr_set_q(hi, x.get_mpq_t(), MPFR_RNDU);
-  }
-  Iv(const Iv& o) { init(mpfr_get_prec(o.lo)), mpfr_set(lo, o.lo, MPFR_RNDD), mpfr_set(hi, o.hi, MPFR_RNDU); }
-  Iv& operator=(const Iv& o) {
-    mpfr_set(lo, o.lo, MPFR_RNDD);
-    mpfr_set(hi, o.hi, MPFR_RNDU);
-    return *this;
-  }
-  ~Iv() { mpfr_clears(lo, hi, nullptr); }
+struct Iv {  // [lo, hi] with lo rounded down and hi up
   mpfr_t lo, hi;
+  Iv(const mpq_class& x, mpfr_prec_t p) {
+    mpfr_inits2(p, lo, hi, nullptr);
+    mpfr_set_q(lo, x.get_mpq_t(), MPFR_RNDD), mpfr_set_q(hi, x.get_mpq_t(), MPFR_RNDU);
+  }
+  explicit Iv(mpfr_prec_t p) : Iv(mpq_class(0), p) {}
+  Iv(const Iv& o) : Iv(mpfr_get_prec(o.lo)) { *this = o; }
+  Iv& operator=(const Iv& o) { return mpfr_set(lo, o.lo, MPFR_RNDD), mpfr_set(hi, o.hi, MPFR_RNDU), *this; }
+  ~Iv() { mpfr_clears(lo, hi, nullptr); }
   mpfr_prec_t prec() const { return mpfr_get_prec(lo); }
-
- private:
-  void init(mpfr_prec_t p) { mpfr_inits2(p, lo, hi, nullptr); }
+  void scale(const mpz_class& num, const mpz_class& den) {  // *= num / den, both positive
+    mpfr_mul_z(lo, lo, num.get_mpz_t(), MPFR_RNDD), mpfr_div_z(lo, lo, den.get_mpz_t(), MPFR_RNDD);
+    mpfr_mul_z(hi, hi, num.get_mpz_t(), MPFR_RNDU), mpfr_div_z(hi, hi, den.get_mpz_t(), MPFR_RNDU);
+  }
+  void add_power(std::uint64_t t, const Iv& e, mpfr_ptr scratch) {  // += t^e: increasing in e for t >= 1
+    Iv base(Z(t), prec());  // exact: t < 2^64 fits the precision
+    mpfr_pow(scratch, base.lo, e.lo, MPFR_RNDD), mpfr_add(lo, lo, scratch, MPFR_RNDD);
+    mpfr_pow(scratch, base.lo, e.hi, MPFR_RNDU), mpfr_add(hi, hi, scratch, MPFR_RNDU);
+  }
+  static mpz_class Z(std::uint64_t n) { return mpz_class(static_cast<unsigned long>(n)); }
 };
+mpq_class Q(std::uint64_t n) { return mpq_class(Iv::Z(n)); }
 
 using Op = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t);
 Iv corners(const Iv& a, const Iv& b, Op op) {  // min and max over the four endpoint pairs
-  Iv r(a.prec());
-  mpfr_t t;
-  mpfr_init2(t, a.prec());
+  Iv r(a.prec()), t(a.prec());
   bool first = true;
   for (mpfr_srcptr x : {a.lo, a.hi})
     for (mpfr_srcptr y : {b.lo, b.hi}) {
-      op(t, x, y, MPFR_RNDD);
-      if (first || mpfr_less_p(t, r.lo)) mpfr_set(r.lo, t, MPFR_RNDD);
-      op(t, x, y, MPFR_RNDU);
-      if (first || mpfr_greater_p(t, r.hi)) mpfr_set(r.hi, t, MPFR_RNDU);
+      op(t.lo, x, y, MPFR_RNDD), op(t.hi, x, y, MPFR_RNDU);
+      if (first || mpfr_less_p(t.lo, r.lo)) mpfr_set(r.lo, t.lo, MPFR_RNDD);
+      if (first || mpfr_greater_p(t.hi, r.hi)) mpfr_set(r.hi, t.hi, MPFR_RNDU);
       first = false;
     }
-  mpfr_clear(t);
   return r;
 }
 Iv operator+(const Iv& a, const Iv& b) {
   Iv r(a.prec());
-  mpfr_add(r.lo, a.lo, b.lo, MPFR_RNDD);
-  mpfr_add(r.hi, a.hi, b.hi, MPFR_RNDU);
-  return r;
+  return mpfr_add(r.lo, a.lo, b.lo, MPFR_RNDD), mpfr_add(r.hi, a.hi, b.hi, MPFR_RNDU), r;
 }
 Iv operator-(const Iv& a, const Iv& b) {
   Iv r(a.prec());
-  mpfr_sub(r.lo, a.lo, b.hi, MPFR_RNDD);
-  mpfr_sub(r.hi, a.hi, b.lo, MPFR_RNDU);
-  return r;
+  return mpfr_sub(r.lo, a.lo, b.hi, MPFR_RNDD), mpfr_sub(r.hi, a.hi, b.lo, MPFR_RNDU), r;
 }
 Iv operator*(const Iv& a, const Iv& b) { return corners(a, b, mpfr_mul); }
 Iv operator/(const Iv& a, const Iv& b) {
   if (mpfr_sgn(b.lo) <= 0 && mpfr_sgn(b.hi) >= 0) reject("", "checker: division by an interval containing 0");
   return corners(a, b, mpfr_div);
 }
-using Fn = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t);
-Iv up(const Iv& x, Fn f) {  // increasing functions
+Iv up(const Iv& x, int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t)) {  // increasing functions
   Iv r(x.prec());
-  f(r.lo, x.lo, MPFR_RNDD);
-  f(r.hi, x.hi, MPFR_RNDU);
-  return r;
+  return f(r.lo, x.lo, MPFR_RNDD), f(r.hi, x.hi, MPFR_RNDU), r;
 }
 Iv ln(const Iv& x) { return up(x, mpfr_log); }
 Iv ex(const Iv& x) { return up(x, mpfr_exp); }
 Iv lgam(const Iv& x) {  // increasing for x >= 2
   Iv r(x.prec());
   int sign;
-  mpfr_lgamma(r.lo, &sign, x.lo, MPFR_RNDD);
-  mpfr_lgamma(r.hi, &sign, x.hi, MPFR_RNDU);
-  return r;
+  return mpfr_lgamma(r.lo, &sign, x.lo, MPFR_RNDD), mpfr_lgamma(r.hi, &sign, x.hi, MPFR_RNDU), r;
 }
 // x^y for x > 0, with 0^y = 0 (y > 0) and 0^0 = 1.
 Iv pw(const Iv& x, const mpq_class& y, mpfr_prec_t p) {
-  if (mpfr_zero_p(x.hi)) return Iv(y == 0 ? mpq_class(1) : mpq_class(0), p);
-  return y == 0 ? Iv(mpq_class(1), p) : ex(Iv(y, p) * ln(x));
+  if (mpfr_zero_p(x.hi) || y == 0) return Iv(mpq_class(y == 0 ? 1 : 0), p);
+  return ex(Iv(y, p) * ln(x));
 }
-mpq_class Q(std::uint64_t n) { return mpq_class(mpz_class(std::to_string(n), 10)); }
-
-// sum += t^e for an integer t >= 1 and e = [e.lo, e.hi]: t^e is increasing in e, and
-// mpfr_pow is correctly rounded in each direction.
-void add_power(Iv& sum, std::uint64_t t, const Iv& e, mpfr_ptr scratch_t, mpfr_ptr scratch) {
-  mpfr_set_ui(scratch_t, static_cast<unsigned long>(t), MPFR_RNDN);  // exact: t < 2^64 fits the precision
-  mpfr_pow(scratch, scratch_t, e.lo, MPFR_RNDD);
-  mpfr_add(sum.lo, sum.lo, scratch, MPFR_RNDD);
-  mpfr_pow(scratch, scratch_t, e.hi, MPFR_RNDU);
-  mpfr_add(sum.hi, sum.hi, scratch, MPFR_RNDU);
+// integral_a^b x^(-e) dx for 1 <= a <= b.
+Iv integral(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p) {
+  const Iv A(Q(a), p), B(Q(b), p);
+  return e == 1 ? ln(B) - ln(A) : (pw(B, 1 - e, p) - pw(A, 1 - e, p)) / Iv(1 - e, p);
+}
+// H_m = sum_{i<=m} 1/i: summed for m <= 2000 (once per precision), else Euler-Maclaurin,
+// ln m + gamma + 1/(2m) - 1/(12m^2) + 1/(120m^4) - 1/(252m^6) + 1/(240m^8) - 1/(132m^10)
+// + (0, 691/(32760m^12)): the remainder has the sign and at most the size of the next term.
+Iv harmonic(std::uint64_t m, mpfr_prec_t p) {
+  static std::map<mpfr_prec_t, std::vector<Iv>> sums;
+  std::vector<Iv>& h = sums[p];
+  for (std::uint64_t i = h.size(); i <= 2000; ++i) h.push_back(i ? h.back() + Iv(1 / Q(i), p) : Iv(p));
+  if (m <= 2000) return h[m];
+  const mpq_class M = Q(m), x = 1 / (M * M);
+  const mpq_class sum = 1 / (2 * M) + x * (mpq_class(-1, 12) + x * (mpq_class(1, 120) + x * (mpq_class(-1, 252) + x * (mpq_class(1, 240) - x / 132))));
+  Iv g(p), rem(p);
+  mpfr_const_euler(g.lo, MPFR_RNDD), mpfr_const_euler(g.hi, MPFR_RNDU);
+  mpfr_set_q(rem.hi, mpq_class(mpq_class(691, 32760) * x * x * x * x * x * x).get_mpq_t(), MPFR_RNDU);
+  return ln(Iv(M, p)) + g + Iv(sum, p) + rem;
 }
 
-// alpha_n, S_n, sum_{t<=n} t^(-2c) for the rows' n, own recurrences and closed forms.
+constexpr std::uint64_t kHead = 20000;  // closed forms' exact head: twice the producer's, so this enclosure is the tighter
+
+// alpha_n, S_n and sum_{t<=n} t^(-2c) for the rows' n: exact (n <= 8, c = 0), by the
+// recurrences, or by closed forms (constant 0 <= c <= 1, n above the producer's sweep).
 struct Quantities {
   Iv alpha, s, psum;
   bool exact = false;
   mpq_class alpha_q, s_q;
 };
-
-// integral_a^b x^(-e) dx for 1 <= a <= b.
-Iv integral(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p) {
-  const mpq_class t = 1 - e;
-  const Iv A(Q(a), p), B(Q(b), p);
-  if (t == 0) return ln(B) - ln(A);
-  return (pw(B, t, p) - pw(A, t, p)) / Iv(t, p);
-}
-
 class Rates {
  public:
-  // Mirrors the producer's split: the recurrence up to sweep_limit, closed forms above it
-  // (constant 0 <= c <= 1), with a longer exact head so that this enclosure is the tighter.
-  Rates(const std::vector<mpq_class>& c, bool constant, mpfr_prec_t p, std::uint64_t sweep_limit, bool need_psum)
-      : c_(c), constant_(constant), p_(p), sweep_limit_(sweep_limit), need_psum_(need_psum) {}
+  Rates(const std::vector<mpq_class>& c, bool constant, const mpq_class& c_bound, mpfr_prec_t p, std::uint64_t sweep_limit, bool psum)
+      : c_(c), constant_(constant), p_(p), sweep_limit_(sweep_limit), psum_(psum), minus_2c_(-2 * c_bound, p) {}
   const mpq_class& c(std::uint64_t i) const { return constant_ ? c_[0] : c_.at(i - 1); }
+  bool closed_form(std::uint64_t n) const { return constant_ && c_[0] <= 1 && n > std::max(sweep_limit_, kHead); }
 
   Quantities at(std::uint64_t n) {
-    if (!constant_ && n > c_.size() + 1) reject("", "row n = " + std::to_string(n) + " needs more c values");
-    Quantities q{Iv(p_), Iv(p_), Iv(p_), false, 0, 0};
-    if (n <= 8 || (constant_ && c_[0] == 0)) {
-      q.exact = true;
-      q.alpha_q = 1;
+    if (!constant_ && n > c_.size() + 1) reject("/rows", "row n = " + std::to_string(n) + " needs more c values");
+    Quantities q{Iv(p_), Iv(p_), Iv(p_), false, 1, 0};
+    if ((q.exact = constant_ && c_[0] == 0)) q.alpha_q = q.s_q = 1 / Q(n);
+    if (!q.exact && (q.exact = n <= 8)) {
       mpq_class w = 1 / Q(n);
       q.s_q = w * w;
-      for (std::uint64_t i = 1; i < n && !(constant_ && c_[0] == 0); ++i) q.alpha_q *= (Q(i) + c(i)) / (Q(i) + 1);
-      for (std::uint64_t k = 1; k < n && !(constant_ && c_[0] == 0); ++k) {
-        w *= (Q(n - k) + c(n - k)) / Q(n - k);
-        q.s_q += w * w;
-      }
-      if (constant_ && c_[0] == 0) q.alpha_q = q.s_q = 1 / Q(n);
+      for (std::uint64_t i = 1; i < n; ++i) q.alpha_q *= (Q(i) + c(i)) / (Q(i) + 1);
+      for (std::uint64_t k = 1; k < n; ++k) w *= (Q(n - k) + c(n - k)) / Q(n - k), q.s_q += w * w;
     }
-    if (n > std::max(sweep_limit_, kHead) && constant_ && c_[0] <= 1) return closed(n, q);
-    advance_to(n);
+    if (closed_form(n)) return closed(n, q);
+    // alpha_{m+1} = alpha_m (m + c_m)/(m + 1), u_{m+1} = 1 + ((m + c_m)/m)^2 u_m, S_n = u_n / n^2
+    mpfr_t t;
+    mpfr_init2(t, p_);
+    for (; n_ < n; ++n_) {  // rows come in increasing n; c_m = P/Q gives m + c_m = (mQ + P)/Q
+      const mpz_class num = c(n_).get_den() * Iv::Z(n_) + c(n_).get_num(), den = c(n_).get_den() * Iv::Z(n_);
+      a_.scale(num, den + c(n_).get_den()), u_.scale(num, den), u_.scale(num, den);
+      mpfr_add_ui(u_.lo, u_.lo, 1, MPFR_RNDD), mpfr_add_ui(u_.hi, u_.hi, 1, MPFR_RNDU);
+      if (psum_) ps_.add_power(n_ + 1, minus_2c_, t);
+    }
+    mpfr_clear(t);
     q.alpha = a_, q.s = u_ / Iv(Q(n) * Q(n), p_), q.psum = ps_;
     return q;
   }
@@ -153,79 +147,39 @@ class Rates {
   bool constant_;
   mpfr_prec_t p_;
   std::uint64_t sweep_limit_;
-  bool need_psum_;
-  static constexpr std::uint64_t kHead = 20000;  // twice the producer's: this enclosure is the tighter
-  std::optional<std::pair<Iv, Iv>> head_sums_;   // sum_{m<=kHead} R(m)^-2 and m^-2c, computed once
+  bool psum_;
+  Iv minus_2c_;
   std::uint64_t n_ = 1;
   Iv a_{mpq_class(1), p_}, u_{mpq_class(1), p_}, ps_{mpq_class(1), p_};
 
-  void advance_to(std::uint64_t n) {
-    if (n < n_) reject("/rows", "rows must be in increasing n");
-    if (n > 10000000) reject("", "checker: no method for n = " + std::to_string(n) + " with this gamma*beta");
-    // In place on the endpoints: every factor is positive, so lower ends round down, upper up.
-    mpfr_t f, tt, tp;
-    mpfr_inits2(p_, f, tt, tp, nullptr);
-    const Iv minus_2c(-2 * c_[0], p_);
-    for (; n_ < n; ++n_) {
-      const mpq_class step = (Q(n_) + c(n_)) / (Q(n_) + 1), ratio = (Q(n_) + c(n_)) / Q(n_);
-      mpfr_set_q(f, step.get_mpq_t(), MPFR_RNDD);
-      mpfr_mul(a_.lo, a_.lo, f, MPFR_RNDD);
-      mpfr_set_q(f, step.get_mpq_t(), MPFR_RNDU);
-      mpfr_mul(a_.hi, a_.hi, f, MPFR_RNDU);
-      mpfr_set_q(f, ratio.get_mpq_t(), MPFR_RNDD);
-      mpfr_mul(u_.lo, u_.lo, f, MPFR_RNDD);
-      mpfr_mul(u_.lo, u_.lo, f, MPFR_RNDD);
-      mpfr_add_ui(u_.lo, u_.lo, 1, MPFR_RNDD);
-      mpfr_set_q(f, ratio.get_mpq_t(), MPFR_RNDU);
-      mpfr_mul(u_.hi, u_.hi, f, MPFR_RNDU);
-      mpfr_mul(u_.hi, u_.hi, f, MPFR_RNDU);
-      mpfr_add_ui(u_.hi, u_.hi, 1, MPFR_RNDU);
-      if (constant_ && need_psum_) add_power(ps_, n_ + 1, minus_2c, tt, tp);
+  // sum_{m<=kHead} R(m)^-2 and m^-2c, R(m) = Gamma(m+c)/Gamma(m), R(1) = Gamma(1+c): once per (c, p).
+  const std::pair<Iv, Iv>& head_sums(const Iv& lg1c) {
+    static std::map<std::tuple<std::string, mpfr_prec_t, bool>, std::pair<Iv, Iv>> cache;
+    const mpq_class& c = c_[0];
+    const auto key = std::make_tuple(show(c), p_, psum_);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+    Iv r = ex(lg1c), sum = Iv(mpq_class(1), p_) / (r * r), ps(mpq_class(1), p_), t(p_);
+    for (std::uint64_t m = 1; m < kHead; ++m) {  // in place: r, 1/r^2 and the sums are positive
+      r.scale(c.get_den() * Iv::Z(m) + c.get_num(), c.get_den() * Iv::Z(m));
+      mpfr_sqr(t.lo, r.hi, MPFR_RNDU), mpfr_ui_div(t.lo, 1, t.lo, MPFR_RNDD);  // lower end of 1/r^2 from the upper of r
+      mpfr_sqr(t.hi, r.lo, MPFR_RNDD), mpfr_ui_div(t.hi, 1, t.hi, MPFR_RNDU);
+      sum = sum + t;
+      if (psum_) ps.add_power(m + 1, minus_2c_, t.lo);
     }
-    mpfr_clears(f, tt, tp, nullptr);
+    return cache.emplace(key, std::make_pair(sum, ps)).first->second;
   }
   // Gamma-function forms: lnGamma(1+c) = lnGamma(2+c) - ln(1+c) keeps lgamma on [2, inf).
   Quantities closed(std::uint64_t n, Quantities q) {
     const mpq_class& c = c_[0];
-    const std::uint64_t head = kHead;
-    const Iv N(Q(n), p_), C(c, p_), one(mpq_class(1), p_);
-    const Iv lg1c = lgam(Iv(2 + c, p_)) - ln(Iv(1 + c, p_));
+    const Iv N(Q(n), p_), C(c, p_), one(mpq_class(1), p_), lg1c = lgam(Iv(2 + c, p_)) - ln(Iv(1 + c, p_));
     q.alpha = ex(lgam(N + C + one) - ln(N + C) - lg1c - lgam(N + one));  // lnGamma(n+c) via n+c+1
-    // S_n = R(n)^2/n^2 sum_m R(m)^-2, R(m) = Gamma(m+c)/Gamma(m), R(1) = Gamma(1+c).
-    if (!head_sums_) {  // in place: r, 1/r^2 and the sums are positive
-      Iv r = ex(lg1c), sum = one / (r * r), ps(mpq_class(1), p_);
-      mpfr_t f, t, tt;
-      mpfr_inits2(p_, f, t, tt, nullptr);
-      const Iv minus_2c(-2 * c, p_);
-      for (std::uint64_t m = 1; m < head; ++m) {
-        const mpq_class ratio = (Q(m) + c) / Q(m);
-        mpfr_set_q(f, ratio.get_mpq_t(), MPFR_RNDD);
-        mpfr_mul(r.lo, r.lo, f, MPFR_RNDD);
-        mpfr_set_q(f, ratio.get_mpq_t(), MPFR_RNDU);
-        mpfr_mul(r.hi, r.hi, f, MPFR_RNDU);
-        mpfr_sqr(t, r.hi, MPFR_RNDU);  // lower end of 1/r^2 from the upper end of r
-        mpfr_ui_div(t, 1, t, MPFR_RNDD);
-        mpfr_add(sum.lo, sum.lo, t, MPFR_RNDD);
-        mpfr_sqr(t, r.lo, MPFR_RNDD);
-        mpfr_ui_div(t, 1, t, MPFR_RNDU);
-        mpfr_add(sum.hi, sum.hi, t, MPFR_RNDU);
-        if (need_psum_) add_power(ps, m + 1, minus_2c, tt, t);
-      }
-      mpfr_clears(f, t, tt, nullptr);
-      head_sums_.emplace(sum, ps);
-    }
-    const Iv &sum = head_sums_->first, &ps = head_sums_->second;
-    Iv tail(p_), ptail(p_);
-    {
-      const Iv lower = integral(head + 1, n + 1, 2 * c, p_), upper = integral(head, n, 2 * c, p_);
-      const Iv upper_w = upper * pw(Iv(1 + c / Q(head + 1), p_), 2 - 2 * c, p_);
-      mpfr_set(tail.lo, lower.lo, MPFR_RNDD);
-      mpfr_set(tail.hi, upper_w.hi, MPFR_RNDU);
-      mpfr_set(ptail.lo, lower.lo, MPFR_RNDD);
-      mpfr_set(ptail.hi, upper.hi, MPFR_RNDU);
-    }
-    const Iv lgn_c = lgam(N + C + one) - ln(N + C);
-    const Iv rn = ex(lgn_c - (lgam(N + one) - ln(N)));
+    // S_n = R(n)^2/n^2 sum_m R(m)^-2, the tail beyond kHead by Wendel's inequality
+    const auto& [sum, ps] = head_sums(lg1c);
+    const Iv lower = integral(kHead + 1, n + 1, 2 * c, p_), upper = integral(kHead, n, 2 * c, p_);
+    const Iv upper_w = upper * pw(Iv(1 + c / Q(kHead + 1), p_), 2 - 2 * c, p_);
+    Iv tail = lower, ptail = lower;
+    mpfr_set(tail.hi, upper_w.hi, MPFR_RNDU), mpfr_set(ptail.hi, upper.hi, MPFR_RNDU);
+    const Iv rn = ex(lgam(N + C + one) - ln(N + C) - (lgam(N + one) - ln(N)));
     q.s = rn * rn * (sum + tail) / (N * N);
     q.psum = ps + ptail;
     return q;
@@ -235,58 +189,68 @@ class Rates {
 // Rule: the checker's enclosure (or exact value) lies inside the certificate's.
 void inside(const Interval& cert, const Iv& own, const std::string& ptr) {
   mpq_class lo, hi;
-  mpfr_get_q(lo.get_mpq_t(), own.lo);
-  mpfr_get_q(hi.get_mpq_t(), own.hi);
+  mpfr_get_q(lo.get_mpq_t(), own.lo), mpfr_get_q(hi.get_mpq_t(), own.hi);
   if (!mpfr_number_p(own.lo) || !mpfr_number_p(own.hi) || cert.lo > lo || hi > cert.hi)
     reject(ptr, "does not contain the checker's enclosure [" + show(lo) + ", " + show(hi) + "]");
 }
 void inside(const Interval& cert, const mpq_class& exact, const std::string& ptr) {
-  if (cert.lo > exact || exact > cert.hi) reject(ptr, "does not contain the exact value " + show(exact));
+  if (cert.lo > exact || exact > cert.hi) reject(ptr, "does not contain the exact value " + show(exact).substr(0, 80));
 }
 
-void check_verdict(const Node& row, const std::string& rp, const Interval& l, const Interval& r) {
-  const std::string expected = l.hi <= r.lo ? "holds" : l.lo > r.hi ? "violated" : "undecided";
-  if (str(at(row, rp, "verdict"), child(rp, "verdict")) != expected) reject(child(rp, "verdict"), "the enclosures give " + expected);
+// A row's n: in [1, kMaxN], above the previous row's.
+std::uint64_t row_n(const Node& n, const std::string& ptr, std::uint64_t previous) {
+  const std::uint64_t v = index(n, ptr, kMaxN + 1);
+  if (v < 1 || v <= previous) reject(ptr, "n >= 1, strictly increasing");
+  return v;
 }
 
-void verify_lemma2(const Node& doc, mpfr_prec_t p) {
-  const auto& rows = at(doc, "", "rows").items;
+// Rows in (hypothesis, conclusion) pairs per (a, b): a < b as a <= b - 1, and
+// sum_{i=a}^{b} 1/i <= 1/a + ln b - ln a.
+void verify_lemma2(const Node& params, const std::vector<Node>& rows, const std::vector<Node>& outside, mpfr_prec_t p) {
+  expect_keys(params, "/params", {"gamma_beta", "form"});
+  if (str_at(params, "/params", "gamma_beta") != "-" || str_at(params, "/params", "form") != "hypothesis+conclusion")
+    reject("/params", "lemma2 has gamma_beta '-' and form 'hypothesis+conclusion'");
+  if (!outside.empty() || rows.size() % 2) reject("/rows", "rows in (hypothesis, conclusion) pairs, none outside the domain");
+  std::set<std::pair<std::uint64_t, std::uint64_t>> seen;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string rp = child("/rows", i);
     expect_keys(rows[i], rp, {"a", "b", "part", "lhs", "rhs", "verdict"});
-    const std::uint64_t a = index(at(rows[i], rp, "a"), child(rp, "a"), 1ull << 40);
-    const std::uint64_t b = index(at(rows[i], rp, "b"), child(rp, "b"), 1ull << 40);
+    const std::uint64_t a = index(at(rows[i], rp, "a"), child(rp, "a"), kMaxN + 1), b = index(at(rows[i], rp, "b"), child(rp, "b"), kMaxN + 1);
     if (a < 1 || b < a) reject(rp, "needs 1 <= a <= b");
+    if (str_at(rows[i], rp, "part") != (i % 2 ? "conclusion" : "hypothesis") ||
+        (i % 2 ? !same_tree(at(rows[i - 1], rp, "a"), at(rows[i], rp, "a")) || !same_tree(at(rows[i - 1], rp, "b"), at(rows[i], rp, "b"))
+               : !seen.emplace(a, b).second))
+      reject(rp, "each (a, b) once: its hypothesis row, then its conclusion row");
     const Interval l = interval(at(rows[i], rp, "lhs"), child(rp, "lhs")), r = interval(at(rows[i], rp, "rhs"), child(rp, "rhs"));
-    const std::string& part = str(at(rows[i], rp, "part"), child(rp, "part"));
-    if (part == "hypothesis") {
-      if (!(l == Interval{Q(a), Q(a)}) || !(r == Interval{Q(b) - 1, Q(b) - 1})) reject(rp, "the hypothesis a < b is a <= b - 1");
-    } else if (part == "conclusion") {
-      if (b - a <= 100000) {
-        Iv sum(mpq_class(0), p);
-        mpq_class exact = 0;
-        for (std::uint64_t k = a; k <= b; ++k) (b - a <= 200 ? (void)(exact += 1 / Q(k)) : (void)(sum = sum + Iv(1 / Q(k), p)));
-        if (b - a <= 200) inside(l, exact, child(rp, "lhs"));
-        else inside(l, sum, child(rp, "lhs"));
-      } else {  // H_b - H_{a-1}, H_m in ln m + gamma + 1/(2m) - 1/(12m^2) + (0, 1/(120 m^4))
-        auto H = [&](std::uint64_t m) {
-          Iv g(p);
-          mpfr_const_euler(g.lo, MPFR_RNDD);
-          mpfr_const_euler(g.hi, MPFR_RNDU);
-          const mpq_class M = Q(m);
-          Iv rem(p);
-          mpfr_set_q(rem.hi, mpq_class(1 / (120 * M * M * M * M)).get_mpq_t(), MPFR_RNDU);
-          return ln(Iv(M, p)) + g + Iv(1 / (2 * M) - 1 / (12 * M * M), p) + rem;
-        };
-        inside(l, a == 1 ? H(b) : H(b) - H(a - 1), child(rp, "lhs"));
-      }
+    if (i % 2 == 0 && (!(l == Interval{Q(a), Q(a)}) || !(r == Interval{Q(b) - 1, Q(b) - 1})))
+      reject(rp, "the hypothesis a < b is a <= b - 1");
+    if (i % 2) {  // a point lhs (the producer's, for b - a <= 200) is checked exactly
+      mpq_class exact = 0;
+      for (std::uint64_t k = a; b - a <= 200 && l.lo == l.hi && k <= b; ++k) exact += 1 / Q(k);
+      if (b - a <= 200 && l.lo == l.hi) inside(l, exact, child(rp, "lhs"));
+      else inside(l, harmonic(b, p) - harmonic(a - 1, p), child(rp, "lhs"));
       if (a == b) inside(r, mpq_class(1 / Q(a)), child(rp, "rhs"));
       else inside(r, Iv(1 / Q(a), p) + ln(Iv(Q(b), p)) - ln(Iv(Q(a), p)), child(rp, "rhs"));
-    } else {
-      reject(child(rp, "part"), "expected hypothesis or conclusion");
     }
-    check_verdict(rows[i], rp, l, r);
+    expect_verdict(rows[i], rp, l, r);
   }
+}
+
+// x >= 0 rounded up to 3 significant decimal digits, as the producer rounds beta*.
+mpq_class round_up_3_digits(const mpq_class& x) {
+  if (x == 0) return x;
+  auto power = [](long e) {
+    mpz_class t;
+    mpz_ui_pow_ui(t.get_mpz_t(), 10, static_cast<unsigned long>(e < 0 ? -e : e));
+    return e >= 0 ? mpq_class(t) : mpq_class(1, t);
+  };
+  long k = static_cast<long>(mpz_sizeinbase(x.get_num_mpz_t(), 10)) - static_cast<long>(mpz_sizeinbase(x.get_den_mpz_t(), 10));
+  while (x >= power(k)) ++k;
+  while (x < power(k - 1)) --k;  // now 10^(k-1) <= x < 10^k
+  const mpq_class scaled = x * power(3 - k);
+  mpz_class n;
+  mpz_cdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+  return mpq_class(n) / power(3 - k);
 }
 
 }  // namespace
@@ -295,95 +259,125 @@ bool is_rates_theorem(const std::string& t) {
   return t == "thm1" || t == "thm2" || t == "thm3" || t == "corollary" || t == "lemma2";
 }
 
-void verify_rates(const Node& doc, const PairFile* pair) {
-  const std::string& theorem = str(at(doc, "", "theorem"), "/theorem");
+std::vector<std::pair<mpq_class, std::string>> rate_origins(Context& ctx) {
+  const mpq_class& gamma = ctx.pair.target.gamma;
+  std::vector<std::pair<mpq_class, std::string>> out{{gamma, "1"}};
+  mpq_class mne = 0;  // a lower bound on MNE(Q_0 = 0) = max |Q2*|
+  for (const Interval& e : ctx.qstar("qstar-target.json", "/params/beta_star").q)
+    mne = std::max(mne, e.lo > 0 ? e.lo : e.hi < 0 ? mpq_class(-e.hi) : mpq_class(0));
+  if (mne == 0) return out;
+  const mpq_class c = gamma * round_up_3_digits(ctx.delta("/params/beta_star").hi / mne);
+  if (c != gamma) out.emplace_back(c, "delta/mne(0)");
+  return out;
+}
+
+void verify_rates_origin(const Node& doc, Context& ctx) {
   const Node& params = at(doc, "", "params");
-  const std::string& form = str(at(params, "/params", "form"), "/params/form");
-  const mpfr_prec_t p = static_cast<mpfr_prec_t>(index(at(doc, "", "precision_bits"), "/precision_bits", 100001)) + 32;
-  if (theorem == "lemma2") return verify_lemma2(doc, p);
-  const std::string& ratio = str(at(params, "/params", "gamma_beta"), "/params/gamma_beta");
+  if (str_at(params, "/params", "gamma_beta") == "sequence") reject("/params/beta_star", "a pair's rates have a constant c");
+  const mpq_class c = rational(at(params, "/params", "gamma_beta"), "/params/gamma_beta");
+  std::string expected = "given";
+  for (const auto& [value, name] : rate_origins(ctx))
+    if (value == c && expected == "given") expected = name;
+  if (str_at(params, "/params", "beta_star") != expected)
+    reject("/params/beta_star", "c = " + show(c) + " is the pair's beta* origin '" + expected + "'");
+  if (str_at(doc, "", "theorem") == "thm1" && (rational(at(params, "/params", "e1"), "/params/e1") != 1 ||
+                                             rational(at(params, "/params", "delta"), "/params/delta") != mpq_class(1, 20)))
+    reject("/params", "the pair job's Theorem 1 rows have e1 = 1 and delta = 1/20");
+}
+
+void verify_rates(const Node& doc, std::size_t bytes) {
+  const std::string& theorem = str_at(doc, "", "theorem");
+  const Node& params = at(doc, "", "params");
+  const std::uint64_t bits = index(at(doc, "", "precision_bits"), "/precision_bits", kMaxN);
+  if (bits > kMaxPrecisionBits) beyond_limit("/precision_bits", "at most " + std::to_string(kMaxPrecisionBits));
+  const mpfr_prec_t p = static_cast<mpfr_prec_t>(std::max<std::uint64_t>(bits, 53)) + 32;
+  const auto &rows = array(at(doc, "", "rows"), "/rows"), &outside = array(at(doc, "", "outside_domain"), "/outside_domain");
+  if (rows.size() > kMaxRows || outside.size() > kMaxRows) beyond_limit("/rows", "at most " + std::to_string(kMaxRows) + " rows");
+  if (rows.empty()) reject("/rows", "a rates certificate has at least one row");
+  if (theorem == "lemma2") return verify_lemma2(params, rows, outside, p);
+
+  if (theorem == "thm1") expect_keys(params, "/params", {"gamma_beta", "form", "e1", "delta"}, {"beta_star", "c_sequence"});
+  else expect_keys(params, "/params", {"gamma_beta", "form"}, {"beta_star", "c_sequence"});
+  const std::string& form = str_at(params, "/params", "form");
+  const bool constant = str_at(params, "/params", "gamma_beta") != "sequence";
+  if (constant == (find(params, "c_sequence") != nullptr)) reject("/params/c_sequence", "present iff gamma_beta is 'sequence'");
   std::vector<mpq_class> cs;
-  const bool constant = ratio != "sequence";
-  if (constant) cs.push_back(rational(at(params, "/params", "gamma_beta"), "/params/gamma_beta"));
-  else
-    for (std::size_t i = 0; i < at(params, "/params", "c_sequence").items.size(); ++i)
-      cs.push_back(rational(at(params, "/params", "c_sequence").items[i], child("/params/c_sequence", i)));
-  for (const auto& x : cs)
-    if (x < 0) reject("/params/gamma_beta", "gamma*beta must be >= 0");
-  if (const Node* b = find(params, "beta_star")) {  // written by ttql-certify PAIR.json
-    if (!pair) malformed("", "this certificate needs the MDP pair: pass --mdp PAIR.json");
-    const std::string& origin = str(*b, "/params/beta_star");
-    if (origin == "1" && cs[0] != pair->target.gamma) reject("/params/gamma_beta", "beta* = 1 means c = the target's gamma");
-    if (origin != "1" && origin != "delta/mne(0)" && origin != "given") reject("/params/beta_star", "unknown origin");
+  if (constant) {
+    cs.push_back(rational(at(params, "/params", "gamma_beta"), "/params/gamma_beta"));
+  } else {
+    const auto& seq = array(at(params, "/params", "c_sequence"), "/params/c_sequence");
+    if (seq.size() > kMaxSequence) beyond_limit("/params/c_sequence", "at most " + std::to_string(kMaxSequence) + " values");
+    for (std::size_t i = 0; i < seq.size(); ++i) cs.push_back(rational(seq[i], child("/params/c_sequence", i)));
   }
-  const mpq_class& c = cs[0];
-  const auto& rows = at(doc, "", "rows").items;
-  const auto& outside = at(doc, "", "outside_domain").items;
-  Rates rates(cs, constant, p, std::max<std::uint64_t>(1000, 10 * (rows.size() + outside.size())), form == "intermediate");
+  if (cs.empty()) reject("/params/c_sequence", "expected at least one value");
+  if (*std::min_element(cs.begin(), cs.end()) < 0) reject("/params/gamma_beta", "gamma*beta must be >= 0");
+  // The theorems assume beta_i <= beta*: a sequence's bound is the bound at its largest c_i.
+  const mpq_class c = *std::max_element(cs.begin(), cs.end());
+  const bool undefined_at_1 = form == "intermediate" || (form == "printed" && c == mpq_class(1, 2));
+  std::vector<std::uint64_t> ns, undefined;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    ns.push_back(row_n(at(rows[i], child("/rows", i), "n"), child(child("/rows", i), "n"), ns.empty() ? 0 : ns.back()));
   for (std::size_t i = 0; i < outside.size(); ++i) {
-    const std::uint64_t n = index(outside[i], child("/outside_domain", i), 1ull << 40);
-    const bool undefined = n == 1 && (form == "intermediate" || (form == "printed" && c == mpq_class(1, 2)));
-    if (!undefined) reject(child("/outside_domain", i), "the formula is defined at this n");
+    undefined.push_back(row_n(outside[i], child("/outside_domain", i), undefined.empty() ? 0 : undefined.back()));
+    if (!(undefined.back() == 1 && undefined_at_1)) reject(child("/outside_domain", i), "the formula is defined at this n");
+  }
+  Rates rates(cs, constant, c, p, std::max<std::uint64_t>(1000, 10 * (rows.size() + outside.size())), form == "intermediate");
+  {  // the work limit (docs/certificate-spec.md, "Limits")
+    const double P = static_cast<double>(p) / 160, f = std::sqrt(P);
+    std::uint64_t swept = 0, swept_rows = 0, closed = 0;
+    for (std::uint64_t n : ns) rates.closed_form(n) ? ++closed : (++swept_rows, swept = n);
+    if (swept > kMaxSweptN) beyond_limit("/rows", "n above " + std::to_string(kMaxSweptN) + " needs a constant 0 <= c <= 1");
+    const double steps = static_cast<double>(swept + (closed ? kHead : 0)) * (form == "intermediate" ? 3 : 1);
+    const double work = f * (steps + 30.0 * static_cast<double>(swept_rows)) + 500 * P * static_cast<double>(closed);
+    const double budget = std::max(kMaxRatesWork, kRatesWorkPerByte * static_cast<double>(bytes));
+    if (work > budget)
+      beyond_limit("/rows", "these rows need " + std::to_string(static_cast<std::uint64_t>(work)) + " work units, more than " +
+                                std::to_string(static_cast<std::uint64_t>(budget)));
   }
   const Iv C(c, p), one(mpq_class(1), p), e2c = ex(Iv(2 * c, p));
   const Iv C1 = Iv(1 + c, p) * ex((Iv(mpq_class(1, 2), p) - ln(Iv(mpq_class(2), p))) * C);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string rp = child("/rows", i);
     const Node& row = rows[i];
+    const std::uint64_t n = ns[i];
     expect_keys(row, rp, {"n", "lhs", "rhs", "verdict"}, {"terms"});
-    const std::uint64_t n = index(at(row, rp, "n"), child(rp, "n"), 1ull << 40);
-    if (n < 1) reject(child(rp, "n"), "n >= 1");
+    if (const Node* terms = find(row, "terms"))  // informational: typed only
+      for (const auto& m : terms->members) interval(m.value, child(child(rp, "terms"), m.key));
     const Interval l = interval(at(row, rp, "lhs"), child(rp, "lhs")), r = interval(at(row, rp, "rhs"), child(rp, "rhs"));
+    if (n == 1 && undefined_at_1) reject(child(rp, "n"), "outside the formula's domain");
     const Quantities q = rates.at(n);
-    const Iv N(Q(n), p);
-    auto lhs_is = [&](const Iv& own, const mpq_class& exact) {
-      if (q.exact) inside(l, exact, child(rp, "lhs"));
-      else inside(l, own, child(rp, "lhs"));
-    };
-    auto rhs_is = [&](const Iv& own) {
-      if (c == 0 && constant) inside(r, mpq_class(1 / Q(n)), child(rp, "rhs"));
-      else inside(r, own, child(rp, "rhs"));
-    };
-    const Iv S = q.exact ? Iv(q.s_q, p) : q.s;
-    if (theorem == "thm3" && form == "middle") {
+    const Iv N(Q(n), p), S = q.exact ? Iv(q.s_q, p) : q.s;
+    auto lhs_is = [&](const Iv& own, const mpq_class& exact) { q.exact ? inside(l, exact, child(rp, "lhs")) : inside(l, own, child(rp, "lhs")); };
+    auto rhs_is = [&](const Iv& own) { c == 0 ? inside(r, mpq_class(1 / Q(n)), child(rp, "rhs")) : inside(r, own, child(rp, "rhs")); };
+    if (theorem == "thm3" && (form == "middle" || form == "final")) {
       lhs_is(q.alpha, q.alpha_q);
-      rhs_is(pw(Iv(Q(n - 1), p), c, p) / N * C1);
-    } else if (theorem == "thm3" && form == "final") {
-      lhs_is(q.alpha, q.alpha_q);
-      rhs_is(C1 / pw(N, 1 - c, p));
+      rhs_is(form == "middle" ? pw(Iv(Q(n - 1), p), c, p) / N * C1 : C1 / pw(N, 1 - c, p));
     } else if (theorem == "thm2" && (form == "printed" || form == "intermediate")) {
-      if (n == 1 && (form == "intermediate" || c == mpq_class(1, 2))) reject(child(rp, "n"), "outside the formula's domain");
       lhs_is(q.s, q.s_q);
       if (form == "intermediate") rhs_is(pw(Iv(Q(n - 2), p), 2 * c, p) / (N * N) * e2c * q.psum);
       else if (c == mpq_class(1, 2)) rhs_is(Iv(Q(n - 2), p) / (N * N) * e2c * (one + ln(N)));
       else rhs_is(e2c / pw(N, 2 - 2 * c, p) * ((pw(N, 1 - 2 * c, p) - one) / Iv(1 - 2 * c, p) + one));
     } else if (theorem == "corollary" && form == "constant") {
       if (c < mpq_class(1, 2)) {
-        if (q.exact) inside(l, mpq_class(Q(n) * q.s_q), child(rp, "lhs"));
-        else inside(l, N * S, child(rp, "lhs"));
-        if (c == 0) inside(r, mpq_class(1), child(rp, "rhs"));
-        else inside(r, e2c / Iv(1 - 2 * c, p), child(rp, "rhs"));
+        q.exact ? inside(l, mpq_class(Q(n) * q.s_q), child(rp, "lhs")) : inside(l, N * S, child(rp, "lhs"));
+        c == 0 ? inside(r, mpq_class(1), child(rp, "rhs")) : inside(r, e2c / Iv(1 - 2 * c, p), child(rp, "rhs"));
       } else if (c == mpq_class(1, 2)) {
-        inside(l, N * S / (one + ln(N)), child(rp, "lhs"));
-        inside(r, ex(one), child(rp, "rhs"));
+        inside(l, N * S / (one + ln(N)), child(rp, "lhs")), inside(r, ex(one), child(rp, "rhs"));
       } else {
-        inside(l, pw(N, 2 - 2 * c, p) * S, child(rp, "lhs"));
-        inside(r, e2c * Iv(2 * c / (2 * c - 1), p), child(rp, "rhs"));
+        inside(l, pw(N, 2 - 2 * c, p) * S, child(rp, "lhs")), inside(r, e2c * Iv(2 * c / (2 * c - 1), p), child(rp, "rhs"));
       }
     } else if (theorem == "thm1" && form == "rhs") {
-      const mpq_class e1 = rational(at(params, "/params", "e1"), "/params/e1");
-      const mpq_class delta = rational(at(params, "/params", "delta"), "/params/delta");
+      const mpq_class e1 = rational(at(params, "/params", "e1"), "/params/e1"), delta = rational(at(params, "/params", "delta"), "/params/delta");
       if (e1 < 0 || delta <= 0 || delta >= 1) reject("/params", "needs e1 >= 0 and 0 < delta < 1");
       const Iv A = q.exact ? Iv(q.alpha_q, p) : q.alpha;
-      const Iv own = A * Iv(e1, p) + up(ln(Iv(1 / delta, p)) * S / Iv(mpq_class(2), p), mpfr_sqrt);
-      inside(l, own, child(rp, "lhs"));
+      inside(l, A * Iv(e1, p) + up(ln(Iv(1 / delta, p)) * S / Iv(mpq_class(2), p), mpfr_sqrt), child(rp, "lhs"));
       if (!(l == r)) reject(child(rp, "rhs"), "an enclosure row has rhs = lhs");
-      if (str(at(row, rp, "verdict"), child(rp, "verdict")) != "holds") reject(child(rp, "verdict"), "an enclosure holds");
+      if (str_at(row, rp, "verdict") != "holds") reject(child(rp, "verdict"), "an enclosure holds");
       continue;
     } else {
       reject("/params/form", "unknown theorem/form " + theorem + "/" + form);
     }
-    check_verdict(row, rp, l, r);
+    expect_verdict(row, rp, l, r);
   }
 }
 

@@ -1,43 +1,129 @@
 #!/usr/bin/env python3
-"""Writes the must-reject corpus: one certificate per rule of docs/certificate-spec.md,
-each a valid certificate of a base directory with exactly one rule broken. The outputs
-are committed; this script documents how each was made. Run from the repository root."""
-import json, copy
+"""Writes the must-reject corpus: one forgery per rule of docs/certificate-spec.md, each a
+valid base directory with exactly one rule broken, and the bases it needs. The outputs are
+committed; this script documents how each was made. Run from the repository root, after a
+build: python3 tests/reject/make_corpus.py [build/ttql-certify].
+
+An entry either replaces one file of its base (tests/reject/<id>.json) or, for forgeries of a
+whole directory, is an overlay tests/reject/<id>/ (files copied over the base, and a .delete
+file listing the files removed). tests/run_reject_corpus.sh applies and checks each."""
+import copy, json, os, shutil, subprocess, sys, tempfile
+sys.set_int_max_str_digits(0)
 from fractions import Fraction
+
+PRODUCER = sys.argv[1] if len(sys.argv) > 1 else "build/ttql-certify"
+HAND, OMEGA, AUDIT = "certs/hand-pair", "certs/omega-counterexample", "certs/thm1-audit"
+ROUNDED, RATES, SMALL_AUDIT = "tests/reject/base-rounded", "tests/reject/base-rates", "tests/reject/base-audit"
+COIN = "tests/reject/coin-flip-4x2.json"
+COIN_ARGS = "--mdp {src}/" + COIN + " --rerun"
+OMEGA_ARGS = "--mdp {src}/examples/omega-counterexample.json"
+
+
+def run(*args):
+    subprocess.run([PRODUCER, *args, "-q"], check=False, stdout=subprocess.DEVNULL)
+
+
+def fresh(path):
+    shutil.rmtree(path, ignore_errors=True)
+    os.makedirs(path)
+
+
+def make_bases():
+    """The bases that are not committed certs/ directories, rebuilt by the producer."""
+    with tempfile.TemporaryDirectory() as t:
+        run("examples/hand-pair.json", "--witness", "rounded", "--out", f"{t}/rounded")
+        with open(f"{t}/beta.json", "w") as f:
+            json.dump({"gamma": "9/10", "beta": ["0", "1/2", "1", "1/3", "2/3", "1", "1/10", "1/2"]}, f)
+        run("rates", "--gamma-beta", "1/2,9/10", "--n", "1..5,100", "--lemma2", "1:1,2:10,3:250", "--beta-file", f"{t}/beta.json",
+            "--out", f"{t}/rates")
+        run("audit", COIN, "--runs", "40", "--n", "1,2,5,10,100", "--rule", "ttql", "--out", f"{t}/audit")
+        for src, dst in [(f"{t}/rounded", ROUNDED), (f"{t}/rates", RATES), (f"{t}/audit", SMALL_AUDIT)]:
+            fresh(dst)
+            for name in os.listdir(src):
+                if name.endswith(".json"):
+                    shutil.copy(f"{src}/{name}", dst)
+
+
+def coin_flip_pair():
+    """A 4x2 coin-flip MDP (states 0 and 1 absorb with rewards 0 and 1; the others pay 1/2
+    and move to 0 or 1), on which Theorem 1 fails for TTQL with an exact source."""
+    def mdp():
+        return {"gamma": "9/10", "reward": [[0, 0], [1, 1], ["1/2", "1/2"], ["1/2", "1/2"]],
+                "transition": [[{"0": 1}] * 2, [{"1": 1}] * 2] + [[{"0": "1/2", "1": "1/2"}] * 2] * 2}
+    with open(COIN, "w") as f:
+        f.write(json.dumps({"format": "ttql-mdp-pair/1", "name": "coin-flip-4x2", "source": mdp(), "target": mdp()}, indent=1) + "\n")
+
 
 def load(base, name):
     with open(f"{base}/{name}") as f:
         return json.load(f)
 
+
 def rat(x):
     x = Fraction(x)
     return str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
 
-HAND, ROUNDED = "certs/hand-pair", "tests/reject/base-rounded"
-corpus = []  # (id, base, file replaced, target checked, exit code, message part, text)
 
-def add(cid, base, replaces, code, part, doc=None, text=None, target=None):
-    if text is None:
-        text = json.dumps(doc, indent=1) + "\n"
-    corpus.append((cid, base, replaces, target or replaces, code, part, text))
+def dump(doc):
+    return json.dumps(doc, indent=1) + "\n"
+
+
+def with_input(cert, inp, origin):
+    """A rates certificate as the pair job writes it: input after tool, params.beta_star."""
+    out = {}
+    for k, v in cert.items():
+        out[k] = v
+        if k == "tool":
+            out["input"] = inp
+    out["params"]["beta_star"] = origin
+    return out
+
+
+def recount(summary):
+    counts = {"holds": 0, "violated": 0, "undecided": 0}
+    for row in summary["instances"]:
+        counts[row["verdict"]] += 1
+    summary["counts"] = counts
+    return summary
+
+
+corpus = []  # (id, base, file replaced or "@", target checked, exit code, message part, text or overlay, args)
+
+
+def add(cid, base, replaces, code, part, doc=None, text=None, target=None, args=""):
+    corpus.append((cid, base, replaces, target or replaces, code, part, text if doc is None else dump(doc), args))
+
+
+def overlay(cid, base, code, part, files, delete=(), target=".", args=""):
+    corpus.append((cid, base, "@", target, code, part, (files, list(delete)), args))
+
 
 def edit(base, name, f):
-    d = load(base, name); f(d); return d
+    d = load(base, name)
+    f(d)
+    return d
 
+
+make_bases()
+coin_flip_pair()
 delta_text = open(f"{HAND}/delta.json").read()
-# rule 1: well-formed JSON, no duplicate keys, no unknown keys
+hand_input = load(HAND, "delta.json")["input"]
+
+# rule 1: well-formed JSON, no duplicate keys, no unknown keys, nothing after the value
 add("r01-duplicate-key", HAND, "delta.json", 2, "duplicate key",
     text=delta_text.replace('"theorem": "delta",', '"theorem": "delta",\n "theorem": "delta",', 1))
 add("r01-unknown-field", HAND, "delta.json", 4, "unknown field", edit(HAND, "delta.json", lambda d: d.update(note="x")))
 add("r01-truncated", HAND, "delta.json", 2, "not valid JSON", text=delta_text[: len(delta_text) // 2])
 add("r01-trailing-garbage", HAND, "delta.json", 2, "not valid JSON", text=delta_text + "}\n")
+add("r01-nul-and-junk-after-value", HAND, "delta.json", 2, "NUL byte", text=delta_text + "\0junk")
+add("r01-nested-too-deep", HAND, "delta.json", 2, "nested deeper", text="[" * 100 + "]" * 100)
 add("r01-missing-witness", HAND, "qstar-source.json", 4, "missing field", edit(HAND, "qstar-source.json", lambda d: d.pop("witness")))
 add("r01-unknown-theorem", HAND, "delta.json", 4, "unknown theorem", edit(HAND, "delta.json", lambda d: d.update(theorem="prop2")))
 # rule 2: format version
 add("r02-wrong-version", HAND, "delta.json", 2, "unsupported certificate format", edit(HAND, "delta.json", lambda d: d.update(format="ttql-cert/2")))
 # rule 3: the input's hash
 add("r03-hash-of-other-input", HAND, "delta.json", 4, "not the SHA-256",
-    edit(HAND, "delta.json", lambda d: d["input"].update(sha256=load("certs/omega-counterexample", "delta.json")["input"]["sha256"])))
+    edit(HAND, "delta.json", lambda d: d["input"].update(sha256=load(OMEGA, "delta.json")["input"]["sha256"])))
 # rule 4: canonical rationals, lo <= hi
 add("r04-noncanonical-rational", HAND, "prop1-g1-g1-r1-r1-induced.json", 4, "lowest terms",
     edit(HAND, "prop1-g1-g1-r1-r1-induced.json", lambda d: d["rhs"].update(lo="22/20", hi="22/20")))
@@ -60,6 +146,8 @@ add("r07-exact-witness-not-a-point", HAND, "qstar-source.json", 4, "lo = hi",
     edit(HAND, "qstar-source.json", lambda d: d["q"][0][1].update(hi="1")))
 add("r07-qstar-lhs-not-residual", HAND, "qstar-source.json", 4, "[0, residual_bound]",
     edit(HAND, "qstar-source.json", lambda d: (d["lhs"].update(hi="1/2"), d["rhs"].update(lo="1/2", hi="1/2"))))
+
+
 # rule 8: residual witnesses
 def shrink_bound(d):
     eps = Fraction(d["witness"]["residual_bound"])
@@ -75,6 +163,8 @@ def shrink_bound(d):
     d["witness"].update(residual_bound=rat(eps2), radius=rat(r2))
     d["lhs"]["hi"] = rat(eps2)
     d["rhs"].update(lo=rat(eps2), hi=rat(eps2))
+
+
 add("r08-residual-bound-one-unit-too-small", ROUNDED, "qstar-source.json", 4, "above the bound", edit(ROUNDED, "qstar-source.json", shrink_bound))
 add("r08-radius-inconsistent", ROUNDED, "qstar-source.json", 4, "radius must be",
     edit(ROUNDED, "qstar-source.json", lambda d: d["witness"].update(radius=rat(2 * Fraction(d["witness"]["radius"])))))
@@ -101,13 +191,43 @@ add("r11-step-not-adjacent", HAND, "prop1.step-r-P1-r1-g1.json", 4, "differ in r
     edit(HAND, "prop1.step-r-P1-r1-g1.json", lambda d: d["params"].update(to="P2,r2,g1")))
 add("r11-step-bound-wrong", HAND, "prop1.step-r-P1-r1-g1.json", 4, "recomputed rhs",
     edit(HAND, "prop1.step-r-P1-r1-g1.json", lambda d: d["rhs"].update(lo="1/4", hi="1/4")))
-# rule 12: the summary
+
+# rule 12: the summary binds every certificate, and a pair's directory holds exactly its instances
 add("r12-summary-row-differs", HAND, "summary.json", 4, "differs from", target=".",
     doc=edit(HAND, "summary.json", lambda d: d["instances"][5].update(verdict="violated")))
 add("r12-summary-missing-file", HAND, "summary.json", 4, "does not list exactly", target=".",
-    doc=edit(HAND, "summary.json", lambda d: d["instances"].pop()))
+    doc=edit(HAND, "summary.json", lambda d: (d["instances"].pop(), recount(d))))
+add("r12-summary-lists-a-file-twice", HAND, "summary.json", 4, "twice", target=".",
+    doc=edit(HAND, "summary.json", lambda d: (d["instances"].append(d["instances"][3]), recount(d))))
+add("r12-summary-names-an-absent-file", HAND, "summary.json", 4, "names no certificate", target=".",
+    doc=edit(HAND, "summary.json", lambda d: d["instances"][3].update(file="prop1-g1-g1-r1-r1-spectral.json")))
+add("r12-dependency-of-another-input", HAND, "delta.json", 4, "is about another input", target=".",
+    doc=edit(HAND, "delta.json", lambda d: d["input"].update(normalized=True)))
+add("r12-summary-of-another-input", HAND, "summary.json", 4, "is not about this input", target=".",
+    doc=edit(HAND, "summary.json", lambda d: d["input"].update(normalized=True)))
+add("r12-misnamed-certificate", HAND, "prop1-g1-g1-r1-r1-entrywise.json", 4, "misnamed",
+    doc=load(HAND, "prop1-g1-g1-r1-r1-induced.json"))
+omega_summary = load(OMEGA, "summary.json")
+violated = [r["file"] for r in omega_summary["instances"] if r["verdict"] == "violated"]
+holding = next(r for r in omega_summary["instances"] if r["theorem"] == "prop1" and r["verdict"] == "holds")
+overlay("r12-violated-prop1-deleted", OMEGA, 4, "not the complete set of the pair's instances: missing",
+        {"summary.json": dump(recount(edit(OMEGA, "summary.json", lambda d: d.update(
+            instances=[r for r in d["instances"] if r["file"] not in violated]))))}, delete=violated, args=OMEGA_ARGS)
+overlay("r12-holding-prop1-over-violated-names", OMEGA, 4, "misnamed",
+        dict({f: dump(load(OMEGA, holding["file"])) for f in violated},
+             **{"summary.json": dump(recount(edit(OMEGA, "summary.json", lambda d: d.update(instances=[
+                 dict(holding, file=r["file"]) if r["file"] in violated else r for r in d["instances"]]))))}), args=OMEGA_ARGS)
+kept = ["qstar-source.json", "qstar-target.json", "delta.json", holding["file"]]
+overlay("r12-only-qstar-delta-and-one-prop1", OMEGA, 4, "not the complete set of the pair's instances: missing",
+        {"summary.json": dump(recount(edit(OMEGA, "summary.json", lambda d: d.update(
+            instances=[r for r in d["instances"] if r["file"] in kept], rates=[]))))},
+        delete=[f for f in os.listdir(OMEGA) if f.endswith(".json") and f != "summary.json" and f not in kept], args=OMEGA_ARGS)
+overlay("r12-extra-copy-of-a-certificate", HAND, 4, "misnamed",
+        {"delta-copy.json": delta_text,
+         "summary.json": dump(recount(edit(HAND, "summary.json", lambda d: d["instances"].append(
+             dict(next(r for r in d["instances"] if r["file"] == "delta.json"), file="delta-copy.json")))))})
 
-# rule 13: rates certificates (thm1-3, corollary): each side must contain the checker's value
+# rule 13: rates certificates (thm1-3, corollary, lemma2): each side must contain the checker's value
 R = "thm2-printed-c3_5.json"
 add("r13-rates-verdict-wrong", HAND, R, 4, "the enclosures give", edit(HAND, R, lambda d: d["rows"][0].update(verdict="violated")))
 add("r13-rates-exact-lhs-wrong", HAND, "thm3-middle-c3_5.json", 4, "does not contain the exact value",
@@ -116,21 +236,147 @@ add("r13-rates-rhs-wrong", HAND, R, 4, "does not contain the checker's enclosure
     edit(HAND, R, lambda d: d["rows"][20]["rhs"].update(lo=d["rows"][20]["rhs"]["hi"])))
 add("r13-rates-outside-domain-wrong", HAND, "thm2-intermediate-c3_5.json", 4, "defined at this n",
     edit(HAND, "thm2-intermediate-c3_5.json", lambda d: d.update(outside_domain=[1, 2])))
-add("r13-rates-beta-star-wrong", HAND, R, 4, "beta* = 1", edit(HAND, R, lambda d: d["params"].update(gamma_beta="1/2")))
-add("r13-rates-summary-run-wrong", HAND, "summary.json", 4, "not covered by a summary row", target=".",
+add("r13-rates-summary-run-wrong", HAND, "summary.json", 4, "differs from a row it claims", target=".",
     doc=edit(HAND, "summary.json", lambda d: d["rates"][0].update(verdict="holds")))
+# ... binding: a summary run claims exactly rows of its certificate, field for field
+add("r13-summary-claims-unevaluated-n", HAND, "summary.json", 4, "has no row for every n it claims", target=".",
+    doc=edit(HAND, "summary.json", lambda d: d["rates"].insert(0, dict(copy.deepcopy(d["rates"][1]), params=dict(d["rates"][1]["params"], n="1..1000000")))))
+add("r13-summary-violated-run-relabelled-final", HAND, "summary.json", 4, "differs from", target=".",
+    doc=edit(HAND, "summary.json", lambda d: d["rates"][0]["params"].update(form="final")))
+
+
+def drop_violated_rows(d):
+    d["rows"] = [r for r in d["rows"] if r["n"] > 2]
+
+
+def widen_first_run(d):  # "1..2 violated" and "3..100 holds" become "1..100 holds"
+    d["rates"] = [r for r in d["rates"] if not (r["file"] == "thm3-middle-c3_5.json" and r["params"]["n"] == "1..2")]
+    next(r for r in d["rates"] if r["file"] == "thm3-middle-c3_5.json")["params"]["n"] = "1..100"
+
+
+overlay("r13-rows-dropped-run-widened", HAND, 4, "has no row for every n it claims",
+        {"thm3-middle-c3_5.json": dump(edit(HAND, "thm3-middle-c3_5.json", drop_violated_rows)), "summary.json": dump(edit(HAND, "summary.json", widen_first_run))})
+add("r13-rows-empty", HAND, "thm2-intermediate-c3_5.json", 4, "at least one row", edit(HAND, "thm2-intermediate-c3_5.json", lambda d: d.update(rows=[])))
+add("r13-rows-an-object", HAND, "thm2-intermediate-c3_5.json", 4, "expected an array", edit(HAND, "thm2-intermediate-c3_5.json", lambda d: d.update(rows={})))
+add("r13-lemma2-summary-verdict-flipped", RATES, "summary.json", 4, "differs from a row it claims", target=".",
+    doc=edit(RATES, "summary.json", lambda d: next(r for r in d["instances"] if r["theorem"] == "lemma2").update(verdict="holds")))
+add("r13-lemma2-verdict-flipped", RATES, "lemma2-hypothesis+conclusion.json", 4, "the enclosures give",
+    edit(RATES, "lemma2-hypothesis+conclusion.json", lambda d: d["rows"][1].update(verdict="violated")))
+# ... beta*, e1, delta and input of a pair's rates certificates, re-derived from the pair
+add("r13-rates-beta-star-wrong", HAND, "thm2-printed-c261_2500.json", 4, "is the pair's beta* origin 'delta/mne(0)'",
+    edit(HAND, "thm2-printed-c261_2500.json", lambda d: d["params"].update(beta_star="1")))
+add("r13-rates-beta-star-relabelled", HAND, R, 4, "is the pair's beta* origin '1'", edit(HAND, R, lambda d: d["params"].update(beta_star="given")))
+add("r13-rates-without-input", HAND, "thm3-final-c3_5.json", 4, "present iff", edit(HAND, "thm3-final-c3_5.json", lambda d: d.pop("input")))
+with tempfile.TemporaryDirectory() as t:
+    run("rates", "--gamma-beta", "3/10", "--out", f"{t}/c")
+    run("rates", "--gamma-beta", "3/5", "--e1", "2", "--out", f"{t}/e1")
+    run("rates", "--gamma-beta", "3/5", "--delta", "1/10", "--out", f"{t}/delta")
+    other = {f: with_input(load(f"{t}/c", f), hand_input, "delta/mne(0)") for f in os.listdir(f"{t}/c") if f.startswith(("thm", "corollary"))}
+    other_rows = [dict(r, params=dict(r["params"], beta_star="delta/mne(0)")) for r in load(f"{t}/c", "summary.json")["instances"]]
+    e1 = with_input(load(f"{t}/e1", "thm1-rhs-c3_5.json"), hand_input, "1")
+    delta_free = with_input(load(f"{t}/delta", "thm1-rhs-c3_5.json"), hand_input, "1")
+old = [f for f in os.listdir(HAND) if f.endswith("-c261_2500.json")]
+overlay("r13-rates-at-another-c", HAND, 4, "c = 3/10 is the pair's beta* origin 'given'",
+        dict({f: dump(d) for f, d in other.items()}, **{"summary.json": dump(edit(HAND, "summary.json", lambda d: d.update(
+            rates=[r for r in d["rates"] if r["file"] not in old] + other_rows)))}), delete=old)
+add("r13-rates-e1-not-the-pair-jobs", HAND, "thm1-rhs-c3_5.json", 4, "e1 = 1 and delta = 1/20", e1)
+add("r13-rates-delta-not-the-pair-jobs", HAND, "thm1-rhs-c3_5.json", 4, "e1 = 1 and delta = 1/20", delta_free)
+# ... sequences: the bound is evaluated at the largest c_i, not at c_1
+seq = [Fraction(0)] + [Fraction(9, 10)] * 4
+
+
+def alpha(n):  # alpha_n = prod_{i<n} (i + c_i) / prod_{2..n} i
+    a = Fraction(1)
+    for i in range(1, n):
+        a *= (i + seq[i - 1]) / (i + 1)
+    return a
+
+
+middle = edit(RATES, "thm3-middle-c1_2.json", lambda d: d.update(
+    params={"gamma_beta": "sequence", "form": "middle", "c_sequence": [rat(c) for c in seq]}, outside_domain=[],
+    file="thm3-middle-csequence.json",
+    rows=[{"n": n, "lhs": {"lo": rat(alpha(n)), "hi": rat(alpha(n))}, "rhs": {"lo": rat(Fraction(1, n)), "hi": rat(Fraction(1, n))},
+           "verdict": "violated"} for n in (3, 4, 5)]))  # the bound at c_1 = 0 is 1/n
+add("r13-sequence-bound-at-first-c", RATES, "thm3-middle-csequence.json", 4, "does not contain the checker's enclosure", middle)
+add("r13-sequence-empty", RATES, "thm1-rhs-csequence.json", 4, "expected at least one value",
+    edit(RATES, "thm1-rhs-csequence.json", lambda d: d["params"].update(c_sequence=[])))
+add("r13-sequence-a-string", RATES, "thm1-rhs-csequence.json", 4, "expected an array",
+    edit(RATES, "thm1-rhs-csequence.json", lambda d: d["params"].update(c_sequence="9/10")))
+
 # rule 14: Theorem 1 audit certificates: verdict and Clopper-Pearson bounds follow from the counts
-AUDIT, A = "certs/thm1-audit", "thm1-audit-9_10-zero-ttql.json"
+A = "thm1-audit-9_10-zero-ttql.json"
 add("r14-audit-verdict-wrong", AUDIT, A, 4, "the counts give", edit(AUDIT, A, lambda d: d["rows"][0].update(verdict="consistent")))
 add("r14-audit-rate-too-narrow", AUDIT, A, 4, "lower end above", edit(AUDIT, A, lambda d: d["rows"][1]["rate"].update(lo="1")))
 add("r14-audit-counts-inconsistent", AUDIT, A, 4, "more violations than runs",
     edit(AUDIT, A, lambda d: d["rows"][2].update(hypothesis_holds=d["rows"][2]["violations"] - 1)))
 add("r14-audit-row-missing", AUDIT, A, 4, "one row per n", edit(AUDIT, A, lambda d: d["rows"].pop()))
+# ... every field typed, the input checked, and (--rerun) the counts re-simulated
+SA = "thm1-audit.json"
 
+
+def zero_counts(d):  # no violation anywhere, with the verdicts and intervals that then follow
+    for r in d["rows"]:
+        r.update(violations=0, undecided=0, verdict="consistent" if r["hypothesis_holds"] else "no-runs", rate={"lo": "0", "hi": "1"})
+
+
+add("r14-audit-counts-zeroed", SMALL_AUDIT, SA, 4, "the re-simulated runs give", edit(SMALL_AUDIT, SA, zero_counts), args=COIN_ARGS)
+add("r14-audit-zero-hash", SMALL_AUDIT, SA, 4, "not the SHA-256", edit(SMALL_AUDIT, SA, lambda d: d["input"].update(sha256="0" * 64)), args=COIN_ARGS)
+add("r14-audit-of-another-pair", SMALL_AUDIT, SA, 4, "not the SHA-256", load(SMALL_AUDIT, SA))
+add("r14-audit-rule-untyped", SMALL_AUDIT, SA, 4, "expected q-learning", edit(SMALL_AUDIT, SA, lambda d: d["params"].update(rule="sarsa")), args=COIN_ARGS)
+add("r14-audit-seed-untyped", SMALL_AUDIT, SA, 4, "expected an integer in [0, 2^64)", edit(SMALL_AUDIT, SA, lambda d: d["params"].update(seed="1")), args=COIN_ARGS)
+add("r14-audit-q0-untyped", SMALL_AUDIT, SA, 4, "expected a string", edit(SMALL_AUDIT, SA, lambda d: d["params"].update(q0=0)), args=COIN_ARGS)
+add("r14-audit-rerun-untyped", SMALL_AUDIT, SA, 4, "expected a string", edit(SMALL_AUDIT, SA, lambda d: d.update(rerun=7)), args=COIN_ARGS)
+add("r14-audit-no-runs-any-rate", SMALL_AUDIT, SA, 4, "the rate is [0, 1]", edit(SMALL_AUDIT, SA, lambda d: d["rows"][4].update(
+    hypothesis_holds=0, hypothesis_undecided=0, violations=0, undecided=0, verdict="no-runs", rate={"lo": "1/2", "hi": "1/2"})), args=COIN_ARGS)
+
+# Limits (docs/certificate-spec.md): beyond them exit 2 with the limit named, at once
+add("r15-limit-precision-bits", RATES, "thm2-printed-c1_2.json", 2, "limit: at most 1024",
+    edit(RATES, "thm2-printed-c1_2.json", lambda d: d.update(precision_bits=100000)))
+sweep = lambda n: {"format": "ttql-cert/1", "tool": "ttql-certify 0.1.0", "theorem": "thm3", "params": {"gamma_beta": "3/2", "form": "middle"},
+                   "statement": "", "definitions": "", "precision_bits": 128, "outside_domain": [], "file": "thm3-middle-c3_2.json",
+                   "rows": [{"n": n, "lhs": {"lo": "0", "hi": "1"}, "rhs": {"lo": "0", "hi": "1"}, "verdict": "undecided"}]}
+add("r15-limit-rates-work", RATES, "thm3-middle-c3_2.json", 2, "work units", sweep(9000000))
+add("r15-limit-swept-n", RATES, "thm3-middle-c3_2.json", 2, "limit: n above 10000000", sweep(20000000))
+add("r15-limit-rational-digits", HAND, "delta.json", 2, "limit: this rational has at most", edit(HAND, "delta.json", lambda d: d["lhs"].update(lo="1" * 100001)))
+
+
+def huge_denominators(d):  # pairwise coprime denominators: their common denominator has ~316000 bits
+    for (s, a), den in zip([(0, 0), (0, 1), (1, 0), (1, 1)], [3**50000, 5**34000, 7**28000, 11**22800]):
+        d["q"][s][a] = {"lo": f"1/{den}", "hi": f"1/{den}"}
+    d["policy"] = [1, 0]  # the smallest greedy actions of these values
+
+
+add("r15-limit-qstar-common-denominator", HAND, "qstar-source.json", 2, "limit: the common denominator", edit(HAND, "qstar-source.json", huge_denominators))
+add("r15-limit-audit-runs", SMALL_AUDIT, SA, 2, "limit: at most 100000 runs", edit(SMALL_AUDIT, SA, lambda d: d["params"].update(runs=100001)), args=COIN_ARGS)
+add("r15-limit-audit-delta-digits", SMALL_AUDIT, SA, 2, "limit: this rational has at most 100",
+    edit(SMALL_AUDIT, SA, lambda d: d["params"].update(delta="1/1" + "0" * 2999 + "1")), args=COIN_ARGS)
+add("r15-limit-audit-tail-work", SMALL_AUDIT, SA, 2, "limit: runs times rows",
+    edit(SMALL_AUDIT, SA, lambda d: d.update(rows=d["rows"] * 3, params=dict(d["params"], runs=100000, n=list(range(1, 16))))), args=COIN_ARGS)
+add("r15-limit-rerun-work", SMALL_AUDIT, SA, 2, "limit: --rerun simulates at most",
+    edit(SMALL_AUDIT, SA, lambda d: (d["params"].update(runs=2000, n=[1, 1000000]), d.update(rows=[
+        dict(r, n=n, hypothesis_holds=0, hypothesis_undecided=0, violations=0, undecided=0, verdict="no-runs", rate={"lo": "0", "hi": "1"})
+        for r, n in zip(d["rows"], [1, 1000000])]))), args=COIN_ARGS)
+
+for d in os.listdir("tests/reject"):
+    if os.path.isdir(f"tests/reject/{d}") and d.startswith("r"):
+        shutil.rmtree(f"tests/reject/{d}")
+for f in os.listdir("tests/reject"):
+    if f.startswith("r") and f.endswith(".json"):
+        os.remove(f"tests/reject/{f}")
 with open("tests/reject/MANIFEST", "w") as m:
-    m.write("# id base replaces checked exit-code message-part (tab-separated); made by make_corpus.py\n")
-    for cid, base, replaces, target, code, part, text in corpus:
-        with open(f"tests/reject/{cid}.json", "w") as f:
-            f.write(text)
-        m.write("\t".join([cid, base, replaces, target, str(code), part]) + "\n")
+    m.write("# id base file-or-@ checked exit-code message-part [ttql-check args] (tab-separated); made by make_corpus.py\n")
+    for cid, base, replaces, target, code, part, content, args in corpus:
+        if replaces == "@":
+            files, delete = content
+            os.makedirs(f"tests/reject/{cid}")
+            for name, text in files.items():
+                with open(f"tests/reject/{cid}/{name}", "w") as f:
+                    f.write(text)
+            if delete:
+                with open(f"tests/reject/{cid}/.delete", "w") as f:
+                    f.write("\n".join(delete) + "\n")
+        else:
+            with open(f"tests/reject/{cid}.json", "w") as f:
+                f.write(content)
+        m.write("\t".join([cid, base, replaces, target, str(code), part] + ([args] if args else [])) + "\n")
 print(len(corpus), "corpus entries")

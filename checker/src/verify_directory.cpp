@@ -1,0 +1,252 @@
+// summary.json and the directory around it: every summary row bound to its certificate,
+// field for field, and (a pair run) the directory holding exactly the pair's instances.
+#include <algorithm>
+#include <optional>
+#include <set>
+
+#include "checker.hpp"
+#include "limits.hpp"
+
+namespace chk {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string dashed(std::string s) {
+  std::replace(s.begin(), s.end(), ',', '-');
+  return s;
+}
+
+Node instance(const std::string& theorem, std::initializer_list<std::pair<const char*, std::string>> params) {
+  Node p{Node::object, "", {}, {}};
+  for (const auto& [k, v] : params) p.members.push_back(Member{k, Node{Node::string, v, {}, {}}});
+  return Node{Node::object, "", {Member{"theorem", Node{Node::string, theorem, {}, {}}}, Member{"params", std::move(p)}}, {}};
+}
+
+using CertLookup = std::function<const Node&(const std::string& file, const std::string& ptr)>;
+
+// A rates certificate's rows by n, or by (a, b, part) for lemma2 (the certificate is verified:
+// n strictly increasing, (a, b, part) unique).
+struct RowIndex {
+  std::vector<std::uint64_t> n;
+  std::map<std::string, std::size_t> lemma;
+  explicit RowIndex(const Node& cert) {
+    const auto& rows = at(cert, "", "rows").items;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (find(rows[k], "n")) n.push_back(std::stoull(find(rows[k], "n")->text));
+      else lemma[key(rows[k])] = k;
+  }
+  static std::string key(const Node& x) { return find(x, "a")->text + ":" + find(x, "b")->text + ":" + find(x, "part")->text; }
+};
+
+// Which rows of a rates certificate a summary row claims, as [first, last]: n = a claims the
+// row n = a; "a..b" claims one row for every n from a to b (and is refused if one is
+// missing); a lemma2 row claims its (a, b, part) row. A future row kind covering an n range
+// with a certified bound would be resolved here.
+std::pair<std::size_t, std::size_t> claimed_rows(const Node& params, const std::string& pp, const RowIndex& rows,
+                                                 const std::string& file) {
+  if (!find(params, "n")) {
+    expect_keys(params, pp, {"a", "b", "part"});
+    for (const char* k : {"a", "b", "part"})
+      if (at(params, pp, k).kind != (k[0] == 'p' ? Node::string : Node::number)) reject(child(pp, k), "wrong kind");
+    const auto it = rows.lemma.find(RowIndex::key(params));
+    if (it == rows.lemma.end()) reject(pp, "names no row of " + file);
+    return {it->second, it->second};
+  }
+  const Node& n = at(params, pp, "n");
+  std::uint64_t a, b;
+  if (n.kind == Node::string) {
+    const auto dots = n.text.find("..");
+    auto number = [&](const std::string& t) { return index(Node{Node::number, t, {}, {}}, child(pp, "n"), kMaxN + 1); };
+    if (dots == std::string::npos) reject(child(pp, "n"), "expected a..b");
+    a = number(n.text.substr(0, dots)), b = number(n.text.substr(dots + 2));
+    if (a >= b) reject(child(pp, "n"), "a..b needs a < b");
+  } else {
+    a = b = index(n, child(pp, "n"), kMaxN + 1);
+  }
+  const std::size_t first = static_cast<std::size_t>(std::lower_bound(rows.n.begin(), rows.n.end(), a) - rows.n.begin());
+  if (first + (b - a) >= rows.n.size() || rows.n[first] != a || rows.n[first + (b - a)] != b)
+    reject(child(pp, "n"), file + " has no row for every n it claims");
+  return {first, first + (b - a)};
+}
+
+// Summary rows of rates series: theorem and params as in the certificate, verdict that of
+// every row claimed, lhs and rhs their hull; every certificate row claimed exactly once.
+void bind_rate_rows(const Node& rows, const std::string& ptr, const CertLookup& cert, std::set<std::string>& listed) {
+  std::map<std::string, std::pair<RowIndex, std::vector<bool>>> claimed;
+  for (std::size_t i = 0; i < array(rows, ptr).size(); ++i) {
+    const std::string rp = child(ptr, i), pp = child(rp, "params");
+    const Node& row = rows.items[i];
+    expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"});
+    const std::string& file = str_at(row, rp, "file");
+    const Node& c = cert(file, child(rp, "file"));
+    if (!is_rates_theorem(str_at(c, "", "theorem")) || str_at(row, rp, "theorem") != str_at(c, "", "theorem"))
+      reject(child(rp, "theorem"), "differs from " + file);
+    const Node &params = at(row, rp, "params"), &cp = at(c, "", "params");
+    if (str_at(c, "", "theorem") != "lemma2") {
+      expect_keys(params, pp, {"gamma_beta", "n", "form"}, {"beta_star"});
+      for (const char* k : {"gamma_beta", "form", "beta_star"})
+        if (!find(params, k) != !find(cp, k) || (find(params, k) && !same_tree(*find(params, k), *find(cp, k))))
+          reject(child(pp, k), "differs from " + file);
+    } else if (find(params, "n")) {
+      reject(child(pp, "n"), "a lemma2 row is named by a, b and part");
+    }
+    const auto& crows = at(c, "", "rows").items;
+    auto it = claimed.find(file);
+    if (it == claimed.end()) it = claimed.try_emplace(file, RowIndex(c), std::vector<bool>(crows.size(), false)).first;
+    auto& [index_of, flags] = it->second;
+    const auto [first, last] = claimed_rows(params, pp, index_of, file);
+    Interval l = interval(at(crows[first], "", "lhs"), ""), r = interval(at(crows[first], "", "rhs"), "");
+    for (std::size_t k = first; k <= last; ++k) {
+      if (flags[k]) reject(pp, "claims a row of " + file + " that another summary row claims");
+      flags[k] = true;
+      if (!same_tree(at(crows[k], "", "verdict"), at(row, rp, "verdict"))) reject(child(rp, "verdict"), "differs from a row it claims in " + file);
+      const Interval lk = interval(at(crows[k], "", "lhs"), ""), rk = interval(at(crows[k], "", "rhs"), "");
+      l = {std::min(l.lo, lk.lo), std::max(l.hi, lk.hi)}, r = {std::min(r.lo, rk.lo), std::max(r.hi, rk.hi)};
+    }
+    if (!(interval(at(row, rp, "lhs"), child(rp, "lhs")) == l) || !(interval(at(row, rp, "rhs"), child(rp, "rhs")) == r))
+      reject(rp, "lhs and rhs must be the hull of the rows it claims in " + file);
+    listed.insert(file);
+  }
+  for (const auto& [file, entry] : claimed)
+    if (const auto k = std::find(entry.second.begin(), entry.second.end(), false); k != entry.second.end())
+      reject(ptr, file + ": row " + std::to_string(k - entry.second.begin()) + " is not covered by a summary row");
+}
+
+// Names in `want` and not in `have`, for a message.
+std::string difference(const std::set<std::string>& want, const std::set<std::string>& have) {
+  std::string out;
+  std::size_t count = 0;
+  for (const auto& f : want)
+    if (!have.count(f) && ++count <= 5) out += (out.empty() ? "" : ", ") + f.substr(0, 100);
+  return count > 5 ? out + " and " + std::to_string(count - 5) + " more" : count ? out : "none";
+}
+
+// The certificates a pair run writes (docs/certificate-spec.md, "Files"), rates aside.
+std::set<std::string> pair_instances(const PairFile& p) {
+  std::set<std::string> out{"qstar-source.json", "qstar-target.json", "delta.json"};
+  for (Corner c : all_corners()) {  // one auxiliary Q* per distinct MDP that is neither M1 nor M2
+    const Corner first = *std::find_if(all_corners().begin(), all_corners().end(), [&](Corner d) { return same_mdp(p, c, d); });
+    if (first == c && !same_mdp(p, c, {0, 0, 0}) && !same_mdp(p, c, {1, 1, 1}))
+      out.insert(file_name_for(instance("qstar", {{"mdp", "auxiliary"}, {"corner", label(c)}})));
+  }
+  const char* sides[] = {"source", "target"};
+  for (const char* norm : {"induced", "entrywise"}) {
+    for (const char* gp : sides)
+      for (const char* gpp : sides)
+        for (const char* rp : sides)
+          for (const char* rpp : sides)
+            out.insert(file_name_for(
+                instance("prop1", {{"gamma_p", gp}, {"gamma_pp", gpp}, {"r_p", rp}, {"r_pp", rpp}, {"norm", norm}})));
+    for (const char* order : all_orders()) out.insert(file_name_for(instance("prop1.chain", {{"order", order}, {"norm", norm}})));
+    for (const char* component : {"r", "P", "gamma"})
+      for (Corner from : all_corners())
+        if (!(flipped(from, component) == from) && (norm == std::string("induced") || component == std::string("P")))
+          out.insert(file_name_for(instance("prop1.step", {{"component", component}, {"from", label(from)}, {"norm", norm}})));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string file_name_for(const Node& doc) {
+  const std::string& t = str_at(doc, "", "theorem");
+  const Node& p = at(doc, "", "params");
+  auto s = [&](const char* key) { return str_at(p, "/params", key); };
+  auto side = [&](const char* key) { return s(key) == "source" ? "1" : s(key) == "target" ? "2" : "?"; };
+  if (t == "qstar") return "qstar-" + (s("mdp") == "auxiliary" ? dashed(s("corner")) : s("mdp")) + ".json";
+  if (t == "delta") return "delta.json";
+  if (t == "prop1")
+    return std::string("prop1-g") + side("gamma_p") + "-g" + side("gamma_pp") + "-r" + side("r_p") + "-r" + side("r_pp") + "-" +
+           s("norm") + ".json";
+  if (t == "prop1.chain") return "prop1.chain-" + dashed(s("order")) + "-" + s("norm") + ".json";
+  if (t == "prop1.step") return "prop1.step-" + s("component") + "-" + dashed(s("from")) + (s("component") == "P" ? "-" + s("norm") : "") + ".json";
+  if (!is_rates_theorem(t)) return "";
+  std::string form = s("form"), c = s("gamma_beta");
+  std::replace(form.begin(), form.end(), '/', '_');
+  std::replace(c.begin(), c.end(), '/', '_');
+  return t + "-" + form + (c == "-" ? "" : "-c" + c) + ".json";
+}
+
+void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>& present) {
+  const Node doc = parse_json(read_file((dir / "summary.json").string()));
+  expect_format(doc);
+  const CertLookup cert = [&](const std::string& file, const std::string& ptr) -> const Node& {
+    if (!std::binary_search(present.begin(), present.end(), file)) reject(ptr, "names no certificate of this directory");
+    return dependency(dir, file, ptr).doc;
+  };
+  const bool pair_run = find(doc, "input") != nullptr;
+  std::set<std::string> listed;
+  if (!pair_run) {  // ttql-certify rates
+    expect_keys(doc, "", {"format", "tool", "precision_bits", "violations", "instances"});
+    bind_rate_rows(at(doc, "", "instances"), "/instances", cert, listed);
+    array(at(doc, "", "violations"), "/violations");  // informational
+    const std::uint64_t bits = index(at(doc, "", "precision_bits"), "/precision_bits", kMaxN);
+    for (const auto& f : listed)
+      if (index(at(cert(f, "/instances"), "", "precision_bits"), "/precision_bits", kMaxN) != bits)
+        reject("/precision_bits", "differs from " + f);
+  } else {
+    expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances", "rates"});
+    std::map<std::string, std::uint64_t> counts{{"holds", 0}, {"violated", 0}, {"undecided", 0}};
+    for (std::size_t i = 0; i < array(at(doc, "", "instances"), "/instances").size(); ++i) {
+      const std::string rp = child("/instances", i);
+      const Node& row = at(doc, "", "instances").items[i];
+      expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"});
+      const std::string& file = str_at(row, rp, "file");
+      const Node& c = cert(file, child(rp, "file"));
+      if (is_rates_theorem(str_at(c, "", "theorem"))) reject(child(rp, "file"), "rates certificates are summarised in /rates");
+      for (const char* k : {"theorem", "params", "verdict", "lhs", "rhs"})
+        if (!same_tree(at(row, rp, k), at(c, "", k))) reject(child(rp, k), "differs from " + file);
+      if (!listed.insert(file).second) reject(child(rp, "file"), "lists " + file + " twice");
+      ++counts[str_at(row, rp, "verdict")];
+    }
+    const Node& c = at(doc, "", "counts");
+    expect_keys(c, "/counts", {"holds", "violated", "undecided"});
+    for (const auto& [k, n] : counts)
+      if (index(at(c, "/counts", k.c_str()), child("/counts", k), kMaxN) != n) reject(child("/counts", k), "wrong count");
+    bind_rate_rows(at(doc, "", "rates"), "/rates", cert, listed);
+  }
+  const std::set<std::string> files(present.begin(), present.end());
+  if (listed != files) reject("/instances", "does not list exactly the certificates in the directory: not listed: " + difference(files, listed));
+  if (!pair_run) return;
+
+  // A pair run: the pair, then exactly its instances, all about this input.
+  const Node& input = at(doc, "", "input");
+  const PairFile& p = pair(input, "/input", true);
+  for (const auto& f : files)
+    if (const Node* in = find(cert(f, "/input"), "input"); !in || !same_tree(*in, input)) reject("/input", f + " is not about this input");
+  const Node& as = at(doc, "", "assumptions");
+  expect_keys(as, "/assumptions", {"rewards_in_unit_interval", "affects", "unaffected"});
+  array(at(as, "/assumptions", "affects"), "/assumptions/affects"), array(at(as, "/assumptions", "unaffected"), "/assumptions/unaffected");
+  const Node& unit = at(as, "/assumptions", "rewards_in_unit_interval");
+  expect_keys(unit, "/assumptions/rewards_in_unit_interval", {"source", "target"});
+  auto in_unit = [](const Mdp& m) { return std::all_of(m.r.begin(), m.r.end(), [](auto& x) { return x >= 0 && x <= 1; }); };
+  if (boolean(at(unit, "", "source"), "/assumptions/rewards_in_unit_interval/source") != in_unit(p.source) ||
+      boolean(at(unit, "", "target"), "/assumptions/rewards_in_unit_interval/target") != in_unit(p.target))
+    reject("/assumptions/rewards_in_unit_interval", "wrong");
+
+  std::set<std::string> expected = pair_instances(p);
+  std::vector<std::string> cs;  // the rates series: every beta* origin's c, or none (--no-rates)
+  std::optional<std::vector<std::uint64_t>> grid;  // one n grid for all: rows and outside_domain
+  for (const auto& f : files) {
+    const Node& c = cert(f, "/rates");
+    if (!is_rates_theorem(str_at(c, "", "theorem"))) continue;
+    Context ctx = context(dir, p);
+    for (const auto& [value, origin] : rate_origins(ctx)) cs.push_back(show(value));
+    if (str_at(at(c, "", "params"), "/params", "beta_star") == "given") cs.push_back(str_at(at(c, "", "params"), "/params", "gamma_beta"));
+    std::vector<std::uint64_t> g;
+    for (const Node& row : at(c, "", "rows").items) g.push_back(std::stoull(at(row, "", "n").text));
+    for (const Node& n : at(c, "", "outside_domain").items) g.push_back(std::stoull(n.text));
+    std::sort(g.begin(), g.end());
+    if (grid && g != *grid) reject("/rates", f + " is evaluated on another n grid than the pair's other rates certificates");
+    grid = g;
+  }
+  for (const auto& c : cs)
+    for (const auto& [theorem, form] : {std::pair{"thm3", "middle"}, {"thm3", "final"}, {"thm2", "printed"}, {"thm2", "intermediate"}, {"corollary", "constant"}, {"thm1", "rhs"}})
+      expected.insert(file_name_for(instance(theorem, {{"gamma_beta", c}, {"form", form}})));
+  if (expected != files)
+    reject("", "not the complete set of the pair's instances: missing " + difference(expected, files) + "; extra " +
+                   difference(files, expected));
+}
+
+}  // namespace chk
