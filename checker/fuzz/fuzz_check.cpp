@@ -18,7 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // it is a rates or audit certificate (their names are free or carry their params).
   for (const char* name : {"/delta.json", "/thm3-middle-c3_5.json", "/thm1-audit.json"}) {
     const std::string file = dir + name;
-    std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+    std::ofstream(file, std::ios::binary)
+        .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
     // Not --rerun: a valid audit may ask for seconds of simulation by design (its own limit).
     chk::Checker checker({std::string(TTQL_SOURCE_DIR) + "/examples/hand-pair.json"}, false);
     (void)checker.check(file);

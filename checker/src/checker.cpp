@@ -21,17 +21,21 @@ Checker::Checker(const std::vector<std::string>& mdp_paths, bool rerun) : rerun_
 }
 
 const PairFile& Checker::pair(const Node& input, const std::string& ptr, bool with_normalized) {
-  if (with_normalized) expect_keys(input, ptr, {"sha256", "name", "normalized"});
-  else expect_keys(input, ptr, {"sha256", "name"});
+  if (with_normalized)
+    expect_keys(input, ptr, {"sha256", "name", "normalized"});
+  else
+    expect_keys(input, ptr, {"sha256", "name"});
   const std::string &sha = str_at(input, ptr, "sha256"), &name = str_at(input, ptr, "name");
   const bool normalized = with_normalized && boolean(at(input, ptr, "normalized"), child(ptr, "normalized"));
-  if (pairs_.empty()) unchecked("needs the MDP pair '" + name.substr(0, 100) + "' (SHA-256 " + sha.substr(0, 64) + "): pass --mdp");
+  if (pairs_.empty())
+    unchecked("needs the MDP pair '" + name.substr(0, 100) + "' (SHA-256 " + sha.substr(0, 64) + "): pass --mdp");
   std::string given;
   for (PairSource& src : pairs_) {
     given += (given.empty() ? "" : ", ") + src.sha256;
     if (src.sha256 != sha) continue;
     auto it = src.by_normalized.find(normalized);
-    if (it == src.by_normalized.end()) it = src.by_normalized.emplace(normalized, load_pair(src.bytes, src.path, normalized)).first;
+    if (it == src.by_normalized.end())
+      it = src.by_normalized.emplace(normalized, load_pair(src.bytes, src.path, normalized)).first;
     if (name != it->second.name) reject(child(ptr, "name"), "not the pair's name");
     return it->second;
   }
@@ -59,8 +63,10 @@ Context Checker::context(const fs::path& dir, const PairFile& p) {
 const Checker::Loaded& Checker::verified(const fs::path& file) {
   const std::string key = fs::weakly_canonical(file).string();
   if (auto it = loaded_.find(key); it != loaded_.end()) return it->second;
-  if (auto r = results_.find(key); r != results_.end()) throw Failure{r->second.code, r->second.pointer, r->second.reason};
-  if (std::count(in_progress_.begin(), in_progress_.end(), key)) reject("", "certificates refer to each other in a cycle");
+  if (auto r = results_.find(key); r != results_.end())
+    throw Failure{r->second.code, r->second.pointer, r->second.reason};
+  if (std::count(in_progress_.begin(), in_progress_.end(), key))
+    reject("", "certificates refer to each other in a cycle");
   in_progress_.push_back(key);
   struct Pop {
     std::vector<std::string>& v;
@@ -79,18 +85,23 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
     if (!rerun_) unchecked("its counts come from a simulation this run did not repeat: pass --rerun to re-derive them");
     rerun_audit(doc, p);
   } else if (is_rates_theorem(theorem)) {
-    expect_keys(doc, "", {"format", "tool", "theorem", "params", "statement", "definitions", "precision_bits", "outside_domain", "rows", "file"}, {"input"});
+    expect_keys(doc, "",
+                {"format", "tool", "theorem", "params", "statement", "definitions", "precision_bits", "outside_domain",
+                 "rows", "file"},
+                {"input"});
     str_at(doc, "", "statement"), str_at(doc, "", "definitions");
     if (str_at(doc, "", "file") != file.filename().string()) reject("/file", "not this file's name");
     verify_rates(doc, text.size());
     const bool origin = find(at(doc, "", "params"), "beta_star");
-    if (origin != (find(doc, "input") != nullptr)) reject("/input", "present iff /params/beta_star is (a pair job's rates)");
+    if (origin != (find(doc, "input") != nullptr))
+      reject("/input", "present iff /params/beta_star is (a pair job's rates)");
     if (origin) {
       Context ctx = context(dir, *(l.pair = &pair(at(doc, "", "input"), "/input", true)));
       verify_rates_origin(doc, ctx);
     }
   } else {
-    static const std::map<std::string, std::vector<const char*>> extra = {  // keys beyond the common ones
+    static const std::map<std::string, std::vector<const char*>> extra = {
+        // keys beyond the common ones
         {"qstar", {"mdp", "same_mdp_as", "states", "actions", "gamma", "method", "policy", "q", "witness"}},
         {"delta", {"lhs_from", "same_mdp", "argmax", "exact"}},
         {"prop1", {"terms", "lhs_from"}},
@@ -98,21 +109,28 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
         {"prop1.step", {"lhs_from", "same_mdp", "argmax", "orders"}}};
     const auto it = extra.find(theorem);
     if (it == extra.end()) reject("/theorem", "unknown theorem '" + theorem.substr(0, 100) + "'");
-    std::vector<const char*> keys = {"format", "tool", "input", "theorem", "params", "statement", "lhs", "rhs", "verdict"};
+    std::vector<const char*> keys = {"format",    "tool", "input", "theorem", "params",
+                                     "statement", "lhs",  "rhs",   "verdict"};
     keys.insert(keys.end(), it->second.begin(), it->second.end());
     expect_keys(doc, "", keys, theorem == "qstar" ? std::vector<const char*>{"reference"} : std::vector<const char*>{});
     str_at(doc, "", "statement");
     l.pair = &pair(at(doc, "", "input"), "/input", true);
     l.lhs = check_sides_and_verdict(doc);
     Context ctx = context(dir, *l.pair);
-    if (theorem == "qstar") l.qstar = verify_qstar(doc, *l.pair);
-    else if (theorem == "delta") verify_delta(doc, ctx);
-    else if (theorem == "prop1") verify_prop1(doc, ctx);
-    else if (theorem == "prop1.chain") verify_chain(doc, ctx);
-    else verify_step(doc, ctx);
+    if (theorem == "qstar")
+      l.qstar = verify_qstar(doc, *l.pair);
+    else if (theorem == "delta")
+      verify_delta(doc, ctx);
+    else if (theorem == "prop1")
+      verify_prop1(doc, ctx);
+    else if (theorem == "prop1.chain")
+      verify_chain(doc, ctx);
+    else
+      verify_step(doc, ctx);
   }
   const std::string name = file_name_for(doc);
-  if (!name.empty() && name != file.filename().string()) reject("", "misnamed: a " + theorem + " certificate with these params is " + name.substr(0, 100));
+  if (!name.empty() && name != file.filename().string())
+    reject("", "misnamed: a " + theorem + " certificate with these params is " + name.substr(0, 100));
   return loaded_.emplace(key, std::move(l)).first->second;
 }
 
@@ -121,7 +139,8 @@ const Checker::Loaded& Checker::dependency(const fs::path& dir, const std::strin
   try {
     return verified(dir / name);
   } catch (const Failure& f) {
-    throw Failure{f.code, ptr, "depends on " + name.substr(0, 100) + ": " + (f.pointer.empty() ? "" : f.pointer + ": ") + f.reason};
+    throw Failure{f.code, ptr,
+                  "depends on " + name.substr(0, 100) + ": " + (f.pointer.empty() ? "" : f.pointer + ": ") + f.reason};
   }
 }
 
@@ -147,14 +166,17 @@ Result Checker::check(const fs::path& file) {
 std::vector<std::pair<std::string, Result>> Checker::check_directory(const fs::path& dir) {
   std::vector<std::string> present;  // every *.json but summary.json: the certificates
   for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".json" && e.path().filename() != "summary.json") present.push_back(e.path().filename().string());
+    if (e.path().extension() == ".json" && e.path().filename() != "summary.json")
+      present.push_back(e.path().filename().string());
   std::sort(present.begin(), present.end());
   const bool audits = !fs::exists(dir / "summary.json");  // ttql-certify audit writes no summary
   std::vector<std::pair<std::string, Result>> out;
   for (const auto& name : present)
     if (!audits || name.rfind("thm1-audit", 0) == 0) out.emplace_back((dir / name).string(), check(dir / name));
-  if (!audits) out.emplace_back((dir / "summary.json").string(), run([&] { verify_summary(dir, present); }));
-  else if (out.empty()) out.emplace_back(dir.string(), Result{false, 2, "", "neither summary.json nor thm1-audit*.json certificates"});
+  if (!audits)
+    out.emplace_back((dir / "summary.json").string(), run([&] { verify_summary(dir, present); }));
+  else if (out.empty())
+    out.emplace_back(dir.string(), Result{false, 2, "", "neither summary.json nor thm1-audit*.json certificates"});
   return out;
 }
 

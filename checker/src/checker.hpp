@@ -35,7 +35,7 @@ struct Context {
 };
 
 // Each rejects (code 4) on the first rule it finds broken; returning means verified.
-void expect_format(const Node& doc);  // rules 1-2: an object of ttql-cert/1 written by ttql-certify
+void expect_format(const Node& doc);                // rules 1-2: an object of ttql-cert/1 written by ttql-certify
 Interval check_sides_and_verdict(const Node& doc);  // rule 5; returns lhs
 QStar verify_qstar(const Node& doc, const PairFile& pair);
 void verify_delta(const Node& doc, Context& ctx);
@@ -51,7 +51,7 @@ void verify_rates_origin(const Node& doc, Context& ctx);
 // The pair's (c, origin) series in the producer's order: (gamma2, "1"), then
 // (gamma2 * beta*, "delta/mne(0)") with beta* = Delta.hi / MNE rounded up, if distinct.
 std::vector<std::pair<mpq_class, std::string>> rate_origins(Context& ctx);
-void verify_audit(const Node& doc);                      // rule 14: fields, counts, verdicts, rates
+void verify_audit(const Node& doc);                       // rule 14: fields, counts, verdicts, rates
 void rerun_audit(const Node& doc, const PairFile& pair);  // --rerun: its counts re-simulated
 // The file name the spec gives a certificate, a function of theorem and params ("" if free: thm1.audit).
 std::string file_name_for(const Node& doc);

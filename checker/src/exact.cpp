@@ -1,54 +1,45 @@
-#include "exact.hpp"
-
 #include "json_doc.hpp"
 #include "limits.hpp"
+#include "mdp_file.hpp"
 
 namespace chk {
 
-static bool digits_only(const std::string& s) {
-  if (s.empty()) return false;
-  for (char c : s)
-    if (c < '0' || c > '9') return false;
-  return true;
-}
-
 std::optional<mpq_class> parse_number(const std::string& t) {
-  std::string s = t;
-  bool neg = !s.empty() && s[0] == '-';
-  if (!s.empty() && (s[0] == '-' || s[0] == '+')) s = s.substr(1);
-  if (auto slash = s.find('/'); slash != std::string::npos) {
-    std::string n = s.substr(0, slash), d = s.substr(slash + 1);
-    if (!digits_only(n) || !digits_only(d)) return std::nullopt;
-    mpz_class den(d, 10);
-    if (den == 0) return std::nullopt;
-    mpq_class q(mpz_class(n, 10), den);
+  std::size_t i = !t.empty() && (t[0] == '-' || t[0] == '+');
+  auto digits = [&] {  // the run of decimal digits at i
+    const std::size_t start = i;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+    return t.substr(start, i - start);
+  };
+  const std::string ip = digits();
+  mpq_class q;
+  if (ip.empty()) return std::nullopt;
+  if (i < t.size() && t[i] == '/') {  // P/Q
+    ++i;
+    const std::string d = digits();
+    if (d.empty() || i != t.size() || d.find_first_not_of('0') == std::string::npos) return std::nullopt;
+    q = mpq_class(mpz_class(ip, 10), mpz_class(d, 10));
     q.canonicalize();
-    return neg ? mpq_class(-q) : q;
+  } else {  // I[.F][(e|E)[+-]X] with |X| <= 10000
+    std::string fp;
+    long e = 0;
+    if (i < t.size() && t[i] == '.' && (++i, (fp = digits()).empty())) return std::nullopt;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+      const bool negative = ++i < t.size() && t[i] == '-';
+      i += i < t.size() && (t[i] == '-' || t[i] == '+');
+      std::string x = digits();
+      x.erase(0, std::min(x.find_first_not_of('0'), x.size() - 1));
+      if (x.empty() || x.size() > 5 || std::stol(x) > 10000) return std::nullopt;
+      e = negative ? -std::stol(x) : std::stol(x);
+    }
+    if (i != t.size()) return std::nullopt;
+    e -= static_cast<long>(fp.size());
+    mpz_class scale;
+    mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(e < 0 ? -e : e));
+    q = mpz_class(ip + fp, 10);  // base 10: the default base 0 reads "09" as octal
+    q = e < 0 ? mpq_class(q / scale) : mpq_class(q * scale);
   }
-  long e = 0;
-  if (auto p = s.find_first_of("eE"); p != std::string::npos) {
-    std::string ex = s.substr(p + 1);
-    s = s.substr(0, p);
-    bool eneg = !ex.empty() && ex[0] == '-';
-    if (!ex.empty() && (ex[0] == '-' || ex[0] == '+')) ex = ex.substr(1);
-    if (!digits_only(ex)) return std::nullopt;
-    ex.erase(0, std::min(ex.find_first_not_of('0'), ex.size() - 1));
-    if (ex.size() > 5 || std::stol(ex) > 10000) return std::nullopt;
-    e = eneg ? -std::stol(ex) : std::stol(ex);
-  }
-  std::string ip = s, fp;
-  if (auto dot = s.find('.'); dot != std::string::npos) {
-    ip = s.substr(0, dot);
-    fp = s.substr(dot + 1);
-    if (!digits_only(fp)) return std::nullopt;
-  }
-  if (!digits_only(ip)) return std::nullopt;
-  e -= static_cast<long>(fp.size());
-  mpz_class scale;
-  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(e < 0 ? -e : e));
-  mpq_class q(mpz_class(ip + fp, 10));  // base 10: the default base 0 reads "09" as octal
-  q = e < 0 ? mpq_class(q / scale) : mpq_class(q * scale);
-  return neg ? mpq_class(-q) : q;
+  return t[0] == '-' ? mpq_class(-q) : q;
 }
 
 void bellman_residuals(const Mdp& m, const std::vector<mpq_class>& q, const std::string& ptr,

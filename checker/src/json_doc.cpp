@@ -75,9 +75,11 @@ Node parse_json(std::string_view text) {
   Builder b;
   rapidjson::MemoryStream in(text.data(), text.size());
   rapidjson::Reader reader;
-  constexpr unsigned flags = rapidjson::kParseValidateEncodingFlag | rapidjson::kParseNumbersAsStringsFlag | rapidjson::kParseIterativeFlag;
+  constexpr unsigned flags =
+      rapidjson::kParseValidateEncodingFlag | rapidjson::kParseNumbersAsStringsFlag | rapidjson::kParseIterativeFlag;
   if (!reader.Parse<flags>(in, b))
-    malformed("", "not valid JSON at byte " + std::to_string(reader.GetErrorOffset()) + ": " + rapidjson::GetParseError_En(reader.GetParseErrorCode()));
+    malformed("", "not valid JSON at byte " + std::to_string(reader.GetErrorOffset()) + ": " +
+                      rapidjson::GetParseError_En(reader.GetParseErrorCode()));
   if (in.Tell() != text.size()) malformed("", "not valid JSON: text after the value");
   return std::move(b.root);
 }
@@ -104,7 +106,8 @@ std::string sha256_hex(std::string_view bytes) {
 }
 
 bool same_tree(const Node& x, const Node& y) {
-  if (x.kind != y.kind || x.text != y.text || x.items.size() != y.items.size() || x.members.size() != y.members.size()) return false;
+  if (x.kind != y.kind || x.text != y.text || x.items.size() != y.items.size() || x.members.size() != y.members.size())
+    return false;
   for (std::size_t j = 0; j < x.items.size(); ++j)
     if (!same_tree(x.items[j], y.items[j])) return false;
   for (std::size_t j = 0; j < x.members.size(); ++j)
@@ -117,7 +120,8 @@ static void expect_kind(const Node& n, const std::string& ptr, Node::Kind k) {
   if (n.kind != k) reject(ptr, std::string("expected ") + w[k] + ", found " + w[n.kind]);
 }
 
-void expect_keys(const Node& n, const std::string& ptr, const std::vector<const char*>& required, const std::vector<const char*>& optional) {
+void expect_keys(const Node& n, const std::string& ptr, const std::vector<const char*>& required,
+                 const std::vector<const char*>& optional) {
   expect_kind(n, ptr, Node::object);
   for (const auto& m : n.members) {
     bool known = false;
@@ -142,7 +146,9 @@ const Node& at(const Node& n, const std::string& ptr, const char* key) {
 }
 
 const std::string& str(const Node& n, const std::string& ptr) { return expect_kind(n, ptr, Node::string), n.text; }
-const std::string& str_at(const Node& n, const std::string& ptr, const char* key) { return str(at(n, ptr, key), child(ptr, key)); }
+const std::string& str_at(const Node& n, const std::string& ptr, const char* key) {
+  return str(at(n, ptr, key), child(ptr, key));
+}
 bool boolean(const Node& n, const std::string& ptr) { return expect_kind(n, ptr, Node::boolean), n.text == "true"; }
 
 std::uint64_t index(const Node& n, const std::string& ptr, std::uint64_t limit) {
@@ -154,9 +160,12 @@ std::uint64_t index(const Node& n, const std::string& ptr, std::uint64_t limit) 
   return std::stoull(t);
 }
 
-const std::vector<Node>& array(const Node& n, const std::string& ptr) { return expect_kind(n, ptr, Node::array), n.items; }
+const std::vector<Node>& array(const Node& n, const std::string& ptr) {
+  return expect_kind(n, ptr, Node::array), n.items;
+}
 const std::vector<Node>& array(const Node& n, const std::string& ptr, std::size_t expected) {
-  if (array(n, ptr).size() != expected) reject(ptr, "expected " + std::to_string(expected) + " entries, found " + std::to_string(n.items.size()));
+  if (array(n, ptr).size() != expected)
+    reject(ptr, "expected " + std::to_string(expected) + " entries, found " + std::to_string(n.items.size()));
   return n.items;
 }
 
@@ -174,7 +183,8 @@ mpq_class rational(const Node& n, const std::string& ptr, std::size_t max_digits
       if (s[i] < '0' || s[i] > '9') return false;
     return true;
   };
-  if (!canonical(num, true) || !canonical(den, false)) reject(ptr, "'" + t.substr(0, 40) + "' is not a canonical rational P or P/Q");
+  if (!canonical(num, true) || !canonical(den, false))
+    reject(ptr, "'" + t.substr(0, 40) + "' is not a canonical rational P or P/Q");
   mpq_class q{mpz_class(num, 10), mpz_class(den, 10)}, c;
   if (q.get_den() == 0 || (slash != std::string::npos && den == "1")) reject(ptr, "denominator must exceed 1");
   (c = q).canonicalize();

@@ -8,21 +8,21 @@ namespace chk {
 
 inline constexpr std::size_t kMaxFileBytes = std::size_t{256} << 20;
 inline constexpr std::size_t kMaxDepth = 64;
+inline constexpr std::size_t kMaxPairDigits = 10000000;             // the digits of all numbers of an MDP pair
 inline constexpr std::size_t kMaxRationalDigits = 80000;            // numerator, denominator: each
 inline constexpr std::size_t kMaxCommonDenominatorBits = 1u << 18;  // of one qstar certificate's q
 inline constexpr std::uint64_t kMaxPrecisionBits = 1024;
-inline constexpr std::size_t kMaxRows = 100000;                     // rows, outside_domain
-inline constexpr std::size_t kMaxSequence = 10000000;               // c_sequence
-inline constexpr std::uint64_t kMaxN = 1000000000000;               // 10^12
+inline constexpr std::size_t kMaxRows = 100000;        // rows, outside_domain
+inline constexpr std::size_t kMaxSequence = 10000000;  // c_sequence
+inline constexpr std::uint64_t kMaxN = 1000000000000;  // 10^12
 // A rates certificate's work (docs/certificate-spec.md gives the formula), in units of about a
 // microsecond: at most this, or kRatesWorkPerByte per byte of the file if that is more.
-inline constexpr double kMaxRatesWork = 4e6, kRatesWorkPerByte = 5;
+inline constexpr double kMaxRatesWork = 4e6, kRatesWorkPerByte = 4;
 inline constexpr std::uint64_t kMaxSweptN = 10000000;  // the producer's own sweep stops there
-inline constexpr std::uint64_t kMaxLemmaTerms = 2000000;  // harmonic terms summed per certificate
 inline constexpr std::uint64_t kMaxRuns = 100000;
 inline constexpr std::uint64_t kMaxAuditN = 10000000;
 inline constexpr std::uint64_t kMaxAuditTailWork = 1000000;  // runs times rows (binomial tails)
 inline constexpr std::size_t kMaxAuditDigits = 100;          // of delta and alpha, each part
-inline constexpr double kMaxRerunWork = 1e9;  // --rerun: runs x max n x (|S||A| + 16), about 10 s
+inline constexpr double kMaxRerunWork = 1e9;                 // --rerun: runs x max n x (|S||A| + 16), about 10 s
 
 }  // namespace chk

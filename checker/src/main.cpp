@@ -20,7 +20,9 @@ constexpr const char* kHelp =
     "Exit codes: 0 every file verified; 3 some file unchecked, none rejected or malformed;\n"
     "4 some certificate rejected, none malformed; 2 malformed, unreadable or unsupported input,\n"
     "a limit of the spec exceeded, or a usage error. 1 is never used.\n";
-const char* status(const chk::Result& r) { return r.verified ? "verified" : r.code == 3 ? "UNCHECKED" : r.code == 4 ? "REJECTED" : "MALFORMED"; }
+const char* status(const chk::Result& r) {
+  return r.verified ? "verified" : r.code == 3 ? "UNCHECKED" : r.code == 4 ? "REJECTED" : "MALFORMED";
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -32,18 +34,24 @@ int main(int argc, char** argv) {
       std::cout << (a == "--version" ? "ttql-check " TTQL_CHECK_VERSION " (reads ttql-cert/1)\n" : kHelp);
       return 0;
     }
-    if (a == "--json" || a == "--rerun") (a == "--json" ? json : rerun) = true;
-    else if (a == "--mdp" && i + 1 < argc) mdps.push_back(argv[++i]);
-    else if (!a.empty() && a[0] == '-') return std::cerr << "ttql-check: unknown option " << a << "\n" << kHelp, 2;
-    else paths.push_back(a);
+    if (a == "--json" || a == "--rerun")
+      (a == "--json" ? json : rerun) = true;
+    else if (a == "--mdp" && i + 1 < argc)
+      mdps.push_back(argv[++i]);
+    else if (!a.empty() && a[0] == '-')
+      return std::cerr << "ttql-check: unknown option " << a << "\n" << kHelp, 2;
+    else
+      paths.push_back(a);
   }
   if (paths.empty()) return std::cerr << kHelp, 2;
   try {
     chk::Checker checker(mdps, rerun);
     std::vector<std::pair<std::string, chk::Result>> results;
     for (const auto& p : paths) {
-      if (!std::filesystem::is_directory(p)) results.emplace_back(p, checker.check(p));
-      else for (auto& r : checker.check_directory(p)) results.push_back(std::move(r));
+      if (!std::filesystem::is_directory(p))
+        results.emplace_back(p, checker.check(p));
+      else
+        for (auto& r : checker.check_directory(p)) results.push_back(std::move(r));
     }
     int code = 0;  // 2 over 4 over 3 over 0
     for (const auto& [file, r] : results)
@@ -53,13 +61,24 @@ int main(int argc, char** argv) {
     auto text = [&](const std::string& s) { w.String(s.data(), static_cast<rapidjson::SizeType>(s.size())); };
     w.StartObject(), w.Key("format"), w.String("ttql-check-report/1"), w.Key("files"), w.StartArray();
     for (const auto& [file, r] : results) {
-      if (!json) std::cout << file << ": " << status(r) << (r.verified ? "" : r.code == 3 ? ": " : " at " + (r.pointer.empty() ? "/" : r.pointer) + ": ") << r.reason << "\n";
-      w.StartObject(), w.Key("file"), text(file), w.Key("verified"), w.Bool(r.verified), w.Key("status"), w.String(status(r));
-      w.Key("code"), w.Int(r.verified ? 0 : r.code), w.Key("pointer"), text(r.pointer), w.Key("reason"), text(r.reason), w.EndObject();
+      if (!json)
+        std::cout << file << ": " << status(r)
+                  << (r.verified    ? ""
+                      : r.code == 3 ? ": "
+                                    : " at " + (r.pointer.empty() ? "/" : r.pointer) + ": ")
+                  << r.reason << "\n";
+      w.StartObject(), w.Key("file"), text(file), w.Key("verified"), w.Bool(r.verified), w.Key("status"),
+          w.String(status(r));
+      w.Key("code"), w.Int(r.verified ? 0 : r.code), w.Key("pointer"), text(r.pointer), w.Key("reason"), text(r.reason),
+          w.EndObject();
     }
     w.EndArray(), w.Key("verified"), w.Bool(code == 0), w.EndObject();
     if (json) std::cout << buffer.GetString() << "\n";
-    std::cerr << "ttql-check: " << results.size() << " files, " << (code == 0 ? "all verified" : code == 3 ? "not all checked" : "not all verified") << "\n";
+    std::cerr << "ttql-check: " << results.size() << " files, "
+              << (code == 0   ? "all verified"
+                  : code == 3 ? "not all checked"
+                              : "not all verified")
+              << "\n";
     return code;
   } catch (const std::exception& e) {
     return std::cerr << "ttql-check: " << e.what() << "\n", 2;

@@ -1,10 +1,27 @@
-// The checker's own reading of a ttql-mdp-pair/1 file (docs/input-format.md).
+// The checker's own reading of a ttql-mdp-pair/1 file (docs/input-format.md): exact numbers
+// (decimals and fractions), the MDPs, and exact Bellman arithmetic on them.
 #pragma once
-#include <string>
+#include <gmpxx.h>
 
-#include "exact.hpp"
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace chk {
+
+// An input number's text ("0.1", "-2.5e-3", "1/3") as an exact rational; nullopt if it is
+// not one (NaN, Inf, 1/0, exponent beyond +-10000, anything else).
+std::optional<mpq_class> parse_number(const std::string& text);
+mpq_class abs_of(const mpq_class& x);
+
+struct Mdp {
+  std::size_t S = 0, A = 0;
+  mpq_class gamma;
+  std::vector<mpq_class> r;                                       // S*A
+  std::vector<std::vector<std::pair<std::size_t, mpq_class>>> P;  // S*A rows, sorted, no zeros
+  bool operator==(const Mdp&) const = default;
+};
 
 struct PairFile {
   std::string sha256, name;  // name: the document's "name" or the file's stem
@@ -17,5 +34,13 @@ struct PairFile {
 // Validates the pair file's bytes; rows are divided by their sums iff `normalize`, otherwise
 // each must sum to exactly 1. malformed() on any violation of the input rules.
 PairFile load_pair(const std::string& bytes, const std::string& path, bool normalize);
+
+// With (T q)(s,a) = r(s,a) + gamma sum_s' P(s,a,s') max_a' q(s',a'), visits (T q - q)(i) =
+// num / den (den > 0, not reduced) for i = 0 .. S*A-1. Sums are taken over the common
+// denominator D of q: the cost is linear in the size of D, not quadratic as a sum of reduced
+// fractions. beyond_limit(ptr) if D has more than kMaxCommonDenominatorBits bits or
+// bits(D) * S * A exceeds 2^30.
+void bellman_residuals(const Mdp& m, const std::vector<mpq_class>& q, const std::string& ptr,
+                       const std::function<void(std::size_t, const mpz_class& num, const mpz_class& den)>& visit);
 
 }  // namespace chk

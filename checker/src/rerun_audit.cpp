@@ -130,12 +130,14 @@ std::vector<mpq_class> exact_qstar(const Mdp& m) {
       q[i] = d.r[i] + d.gamma * e;
     }
     const std::vector<double> w = d.values(q);
-    for (std::size_t s = 0; s < S; ++s) change = std::max(change, std::fabs(w[s] - v[s])), size = std::max(size, std::fabs(w[s]));
+    for (std::size_t s = 0; s < S; ++s)
+      change = std::max(change, std::fabs(w[s] - v[s])), size = std::max(size, std::fabs(w[s]));
     v = w;
     if (change <= 1e-13 * (1 + size)) break;
   }
   std::vector<std::size_t> policy(S);
-  for (std::size_t s = 0; s < S; ++s) policy[s] = std::max_element(q.begin() + s * A, q.begin() + (s + 1) * A) - (q.begin() + s * A);
+  for (std::size_t s = 0; s < S; ++s)
+    policy[s] = std::max_element(q.begin() + s * A, q.begin() + (s + 1) * A) - (q.begin() + s * A);
   std::vector<mpq_class> Q(S * A);
   for (bool improved = true; improved;) {
     std::vector<mpq_class> M(S * S), x(S);  // (I - gamma P_pi) x = r_pi
@@ -208,7 +210,8 @@ std::vector<std::pair<Bounds, Bounds>> mpfr_alpha_s(const mpq_class& c, const st
       mpfr_sqr(f_hi, t, MPFR_RNDD);
       mpfr_div(f_lo, u_lo, f_lo, MPFR_RNDD);
       mpfr_div(f_hi, u_hi, f_hi, MPFR_RNDU);
-      out.push_back({{mpfr_get_d(a_lo, MPFR_RNDD), mpfr_get_d(a_hi, MPFR_RNDU)}, {mpfr_get_d(f_lo, MPFR_RNDD), mpfr_get_d(f_hi, MPFR_RNDU)}});
+      out.push_back({{mpfr_get_d(a_lo, MPFR_RNDD), mpfr_get_d(a_hi, MPFR_RNDU)},
+                     {mpfr_get_d(f_lo, MPFR_RNDD), mpfr_get_d(f_hi, MPFR_RNDU)}});
       if (out.size() == grid.size()) break;
     }
     const mpq_class N(mpz_class(static_cast<unsigned long>(n))), ratio = (N + c) / N, step = (N + c) / (N + 1);
@@ -239,13 +242,17 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
   const Node& params = at(doc, "", "params");
   const Mdp& target = pair.target;
   if (target.S > 100)
-    unchecked("--rerun: the producer solves a target of more than 100 states in doubles, which a checker cannot repeat");
-  const std::string &rule = str_at(params, "", "rule"), &step = str_at(params, "", "step_size"), &q0_text = str_at(params, "", "q0");
-  const std::uint64_t runs = index(at(params, "", "runs"), "", kMaxRuns + 1), seed = std::stoull(at(params, "", "seed").text);
+    unchecked(
+        "--rerun: the producer solves a target of more than 100 states in doubles, which a checker cannot repeat");
+  const std::string &rule = str_at(params, "", "rule"), &step = str_at(params, "", "step_size"),
+                    &q0_text = str_at(params, "", "q0");
+  const std::uint64_t runs = index(at(params, "", "runs"), "", kMaxRuns + 1),
+                      seed = std::stoull(at(params, "", "seed").text);
   std::vector<std::uint64_t> grid;
   for (const Node& n : at(params, "", "n").items) grid.push_back(std::stoull(n.text));
   const std::uint64_t N = grid.back();
-  if (static_cast<double>(runs) * static_cast<double>(N) * static_cast<double>(target.S * target.A + 16) > kMaxRerunWork)
+  if (static_cast<double>(runs) * static_cast<double>(N) * static_cast<double>(target.S * target.A + 16) >
+      kMaxRerunWork)
     beyond_limit("/params", "--rerun simulates at most 10^9 runs x n x (|S||A| + 16) updates");
 
   const Model model(target);
@@ -280,7 +287,8 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
     log_inv_delta.hi = mpfr_get_d(y, MPFR_RNDU);
     mpfr_clears(x, y, nullptr);
   }
-  const auto reference = rule == "q-learning" ? mpfr_alpha_s(target.gamma, grid) : std::vector<std::pair<Bounds, Bounds>>{};
+  const auto reference =
+      rule == "q-learning" ? mpfr_alpha_s(target.gamma, grid) : std::vector<std::pair<Bounds, Bounds>>{};
 
   std::vector<Counts> counts(grid.size());
   for (std::uint64_t run = 0; run < runs; ++run) {
@@ -302,22 +310,28 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
           if (!reference.empty()) {
             const auto& [ra, rs] = reference[g];
             if (a.lo > ra.hi || ra.lo > a.hi || sv.lo > rs.hi || rs.lo > sv.hi)
-              reject("/rows", "no audit has these rows: the double recurrences for alpha_n, S_n disagree with MPFR at n = " + std::to_string(n));
+              reject("/rows",
+                     "no audit has these rows: the double recurrences for alpha_n, S_n disagree with MPFR at n = " +
+                         std::to_string(n));
             a = {std::max(a.lo, ra.lo), std::min(a.hi, ra.hi)}, sv = {std::max(sv.lo, rs.lo), std::min(sv.hi, rs.hi)};
           }
           const double rhs_hi = a.hi * e1.hi + std::sqrt(log_inv_delta.hi * sv.hi / 2);
           const double r = div_dn(mul_dn(log_inv_delta.lo, sv.lo), 2);
           const double rhs_lo = add_dn(mul_dn(a.lo, e1.lo), r > 0 ? next_down(std::sqrt(r)) : 0.0);
           Counts& c = counts[g];
-          if (hypothesis == hypothesis_undecided) ++c.hypothesis_undecided;
-          else if (hypothesis == within) ++c.holds, c.violations += e.lo > rhs_hi, c.undecided += !(e.lo > rhs_hi) && !(e.hi <= rhs_lo);
+          if (hypothesis == hypothesis_undecided)
+            ++c.hypothesis_undecided;
+          else if (hypothesis == within)
+            ++c.holds, c.violations += e.lo > rhs_hi, c.undecided += !(e.lo > rhs_hi) && !(e.hi <= rhs_lo);
           if (++g == grid.size()) break;
         }
         // beta_n, c_n = gamma beta_n, and the step of alpha, S from n to n + 1
         Bounds beta{1, 1};
         if (transferred) beta = {-((-source_error.lo) / e.hi), e.lo > 0 ? source_error.hi / e.lo : INFINITY};
-        if (beta.lo > 1 || beta.hi < 0) hypothesis = hypothesis_fails;
-        else if ((beta.hi > 1 || beta.lo < 0) && hypothesis == within) hypothesis = hypothesis_undecided;
+        if (beta.lo > 1 || beta.hi < 0)
+          hypothesis = hypothesis_fails;
+        else if ((beta.hi > 1 || beta.lo < 0) && hypothesis == within)
+          hypothesis = hypothesis_undecided;
         const Bounds c{mul_dn(gamma.lo, std::max(beta.lo, 0.0)), gamma.hi * beta.hi};
         const double m = static_cast<double>(n), m1 = m + 1;
         const Bounds ratio{div_dn(add_dn(m, c.lo), m1), (m + c.hi) / m1};
@@ -327,7 +341,7 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
       }
       std::fesetround(FE_TONEAREST);
       // the synchronous update from Q_n: one s' ~ P(.|s,a) for every (s,a), in index order
-      const double step_size = step == "analysis" ? 1.0 / static_cast<double>(n + 1)
+      const double step_size = step == "analysis"     ? 1.0 / static_cast<double>(n + 1)
                                : step == "algorithm1" ? 1.0 / static_cast<double>(n + 2)
                                                       : 1.0 / static_cast<double>(N);
       const std::vector<double> v = transferred ? v_source : model.values(q);
@@ -341,8 +355,10 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
   const auto& rows = at(doc, "", "rows").items;
   for (std::size_t g = 0; g < grid.size(); ++g) {
     const Counts& c = counts[g];
-    const std::pair<const char*, std::uint64_t> fields[] = {
-        {"hypothesis_holds", c.holds}, {"hypothesis_undecided", c.hypothesis_undecided}, {"violations", c.violations}, {"undecided", c.undecided}};
+    const std::pair<const char*, std::uint64_t> fields[] = {{"hypothesis_holds", c.holds},
+                                                            {"hypothesis_undecided", c.hypothesis_undecided},
+                                                            {"violations", c.violations},
+                                                            {"undecided", c.undecided}};
     for (const auto& [k, value] : fields)
       if (std::stoull(at(rows[g], "", k).text) != value)
         reject(child(child("/rows", g), k), "the re-simulated runs give " + std::to_string(value));

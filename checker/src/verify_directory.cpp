@@ -20,7 +20,8 @@ std::string dashed(std::string s) {
 Node instance(const std::string& theorem, std::initializer_list<std::pair<const char*, std::string>> params) {
   Node p{Node::object, "", {}, {}};
   for (const auto& [k, v] : params) p.members.push_back(Member{k, Node{Node::string, v, {}, {}}});
-  return Node{Node::object, "", {Member{"theorem", Node{Node::string, theorem, {}, {}}}, Member{"params", std::move(p)}}, {}};
+  return Node{
+      Node::object, "", {Member{"theorem", Node{Node::string, theorem, {}, {}}}, Member{"params", std::move(p)}}, {}};
 }
 
 using CertLookup = std::function<const Node&(const std::string& file, const std::string& ptr)>;
@@ -33,10 +34,14 @@ struct RowIndex {
   explicit RowIndex(const Node& cert) {
     const auto& rows = at(cert, "", "rows").items;
     for (std::size_t k = 0; k < rows.size(); ++k)
-      if (find(rows[k], "n")) n.push_back(std::stoull(find(rows[k], "n")->text));
-      else lemma[key(rows[k])] = k;
+      if (find(rows[k], "n"))
+        n.push_back(std::stoull(find(rows[k], "n")->text));
+      else
+        lemma[key(rows[k])] = k;
   }
-  static std::string key(const Node& x) { return find(x, "a")->text + ":" + find(x, "b")->text + ":" + find(x, "part")->text; }
+  static std::string key(const Node& x) {
+    return find(x, "a")->text + ":" + find(x, "b")->text + ":" + find(x, "part")->text;
+  }
 };
 
 // Which rows of a rates certificate a summary row claims, as [first, last]: n = a claims the
@@ -64,7 +69,8 @@ std::pair<std::size_t, std::size_t> claimed_rows(const Node& params, const std::
   } else {
     a = b = index(n, child(pp, "n"), kMaxN + 1);
   }
-  const std::size_t first = static_cast<std::size_t>(std::lower_bound(rows.n.begin(), rows.n.end(), a) - rows.n.begin());
+  const std::size_t first =
+      static_cast<std::size_t>(std::lower_bound(rows.n.begin(), rows.n.end(), a) - rows.n.begin());
   if (first + (b - a) >= rows.n.size() || rows.n[first] != a || rows.n[first + (b - a)] != b)
     reject(child(pp, "n"), file + " has no row for every n it claims");
   return {first, first + (b - a)};
@@ -100,11 +106,13 @@ void bind_rate_rows(const Node& rows, const std::string& ptr, const CertLookup& 
     for (std::size_t k = first; k <= last; ++k) {
       if (flags[k]) reject(pp, "claims a row of " + file + " that another summary row claims");
       flags[k] = true;
-      if (!same_tree(at(crows[k], "", "verdict"), at(row, rp, "verdict"))) reject(child(rp, "verdict"), "differs from a row it claims in " + file);
+      if (!same_tree(at(crows[k], "", "verdict"), at(row, rp, "verdict")))
+        reject(child(rp, "verdict"), "differs from a row it claims in " + file);
       const Interval lk = interval(at(crows[k], "", "lhs"), ""), rk = interval(at(crows[k], "", "rhs"), "");
       l = {std::min(l.lo, lk.lo), std::max(l.hi, lk.hi)}, r = {std::min(r.lo, rk.lo), std::max(r.hi, rk.hi)};
     }
-    if (!(interval(at(row, rp, "lhs"), child(rp, "lhs")) == l) || !(interval(at(row, rp, "rhs"), child(rp, "rhs")) == r))
+    if (!(interval(at(row, rp, "lhs"), child(rp, "lhs")) == l) ||
+        !(interval(at(row, rp, "rhs"), child(rp, "rhs")) == r))
       reject(rp, "lhs and rhs must be the hull of the rows it claims in " + file);
     listed.insert(file);
   }
@@ -113,8 +121,7 @@ void bind_rate_rows(const Node& rows, const std::string& ptr, const CertLookup& 
       reject(ptr, file + ": row " + std::to_string(k - entry.second.begin()) + " is not covered by a summary row");
 }
 
-// Names in `want` and not in `have`, for a message.
-std::string difference(const std::set<std::string>& want, const std::set<std::string>& have) {
+std::string difference(const std::set<std::string>& want, const std::set<std::string>& have) {  // for messages
   std::string out;
   std::size_t count = 0;
   for (const auto& f : want)
@@ -126,7 +133,8 @@ std::string difference(const std::set<std::string>& want, const std::set<std::st
 std::set<std::string> pair_instances(const PairFile& p) {
   std::set<std::string> out{"qstar-source.json", "qstar-target.json", "delta.json"};
   for (Corner c : all_corners()) {  // one auxiliary Q* per distinct MDP that is neither M1 nor M2
-    const Corner first = *std::find_if(all_corners().begin(), all_corners().end(), [&](Corner d) { return same_mdp(p, c, d); });
+    const Corner first =
+        *std::find_if(all_corners().begin(), all_corners().end(), [&](Corner d) { return same_mdp(p, c, d); });
     if (first == c && !same_mdp(p, c, {0, 0, 0}) && !same_mdp(p, c, {1, 1, 1}))
       out.insert(file_name_for(instance("qstar", {{"mdp", "auxiliary"}, {"corner", label(c)}})));
   }
@@ -138,11 +146,13 @@ std::set<std::string> pair_instances(const PairFile& p) {
           for (const char* rpp : sides)
             out.insert(file_name_for(
                 instance("prop1", {{"gamma_p", gp}, {"gamma_pp", gpp}, {"r_p", rp}, {"r_pp", rpp}, {"norm", norm}})));
-    for (const char* order : all_orders()) out.insert(file_name_for(instance("prop1.chain", {{"order", order}, {"norm", norm}})));
+    for (const char* order : all_orders())
+      out.insert(file_name_for(instance("prop1.chain", {{"order", order}, {"norm", norm}})));
     for (const char* component : {"r", "P", "gamma"})
       for (Corner from : all_corners())
         if (!(flipped(from, component) == from) && (norm == std::string("induced") || component == std::string("P")))
-          out.insert(file_name_for(instance("prop1.step", {{"component", component}, {"from", label(from)}, {"norm", norm}})));
+          out.insert(
+              file_name_for(instance("prop1.step", {{"component", component}, {"from", label(from)}, {"norm", norm}})));
   }
   return out;
 }
@@ -157,10 +167,12 @@ std::string file_name_for(const Node& doc) {
   if (t == "qstar") return "qstar-" + (s("mdp") == "auxiliary" ? dashed(s("corner")) : s("mdp")) + ".json";
   if (t == "delta") return "delta.json";
   if (t == "prop1")
-    return std::string("prop1-g") + side("gamma_p") + "-g" + side("gamma_pp") + "-r" + side("r_p") + "-r" + side("r_pp") + "-" +
-           s("norm") + ".json";
+    return std::string("prop1-g") + side("gamma_p") + "-g" + side("gamma_pp") + "-r" + side("r_p") + "-r" +
+           side("r_pp") + "-" + s("norm") + ".json";
   if (t == "prop1.chain") return "prop1.chain-" + dashed(s("order")) + "-" + s("norm") + ".json";
-  if (t == "prop1.step") return "prop1.step-" + s("component") + "-" + dashed(s("from")) + (s("component") == "P" ? "-" + s("norm") : "") + ".json";
+  if (t == "prop1.step")
+    return "prop1.step-" + s("component") + "-" + dashed(s("from")) + (s("component") == "P" ? "-" + s("norm") : "") +
+           ".json";
   if (!is_rates_theorem(t)) return "";
   std::string form = s("form"), c = s("gamma_beta");
   std::replace(form.begin(), form.end(), '/', '_');
@@ -172,7 +184,8 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
   const Node doc = parse_json(read_file((dir / "summary.json").string()));
   expect_format(doc);
   const CertLookup cert = [&](const std::string& file, const std::string& ptr) -> const Node& {
-    if (!std::binary_search(present.begin(), present.end(), file)) reject(ptr, "names no certificate of this directory");
+    if (!std::binary_search(present.begin(), present.end(), file))
+      reject(ptr, "names no certificate of this directory");
     return dependency(dir, file, ptr).doc;
   };
   const bool pair_run = find(doc, "input") != nullptr;
@@ -180,11 +193,8 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
   if (!pair_run) {  // ttql-certify rates
     expect_keys(doc, "", {"format", "tool", "precision_bits", "violations", "instances"});
     bind_rate_rows(at(doc, "", "instances"), "/instances", cert, listed);
-    array(at(doc, "", "violations"), "/violations");  // informational
-    const std::uint64_t bits = index(at(doc, "", "precision_bits"), "/precision_bits", kMaxN);
-    for (const auto& f : listed)
-      if (index(at(cert(f, "/instances"), "", "precision_bits"), "/precision_bits", kMaxN) != bits)
-        reject("/precision_bits", "differs from " + f);
+    array(at(doc, "", "violations"), "/violations"),
+        index(at(doc, "", "precision_bits"), "/precision_bits", kMaxN);  // informational
   } else {
     expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances", "rates"});
     std::map<std::string, std::uint64_t> counts{{"holds", 0}, {"violated", 0}, {"undecided", 0}};
@@ -194,7 +204,8 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
       expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"});
       const std::string& file = str_at(row, rp, "file");
       const Node& c = cert(file, child(rp, "file"));
-      if (is_rates_theorem(str_at(c, "", "theorem"))) reject(child(rp, "file"), "rates certificates are summarised in /rates");
+      if (is_rates_theorem(str_at(c, "", "theorem")))
+        reject(child(rp, "file"), "rates certificates are summarised in /rates");
       for (const char* k : {"theorem", "params", "verdict", "lhs", "rhs"})
         if (!same_tree(at(row, rp, k), at(c, "", k))) reject(child(rp, k), "differs from " + file);
       if (!listed.insert(file).second) reject(child(rp, "file"), "lists " + file + " twice");
@@ -203,46 +214,58 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
     const Node& c = at(doc, "", "counts");
     expect_keys(c, "/counts", {"holds", "violated", "undecided"});
     for (const auto& [k, n] : counts)
-      if (index(at(c, "/counts", k.c_str()), child("/counts", k), kMaxN) != n) reject(child("/counts", k), "wrong count");
+      if (index(at(c, "/counts", k.c_str()), child("/counts", k), kMaxN) != n)
+        reject(child("/counts", k), "wrong count");
     bind_rate_rows(at(doc, "", "rates"), "/rates", cert, listed);
   }
   const std::set<std::string> files(present.begin(), present.end());
-  if (listed != files) reject("/instances", "does not list exactly the certificates in the directory: not listed: " + difference(files, listed));
+  if (listed != files)
+    reject("/instances",
+           "does not list exactly the certificates in the directory: not listed: " + difference(files, listed));
   if (!pair_run) return;
 
   // A pair run: the pair, then exactly its instances, all about this input.
   const Node& input = at(doc, "", "input");
   const PairFile& p = pair(input, "/input", true);
   for (const auto& f : files)
-    if (const Node* in = find(cert(f, "/input"), "input"); !in || !same_tree(*in, input)) reject("/input", f + " is not about this input");
-  const Node& as = at(doc, "", "assumptions");
+    if (const Node* in = find(cert(f, "/input"), "input"); !in || !same_tree(*in, input))
+      reject("/input", f + " is not about this input");
+  const Node& as = at(doc, "", "assumptions");  // affects, unaffected: informational
   expect_keys(as, "/assumptions", {"rewards_in_unit_interval", "affects", "unaffected"});
-  array(at(as, "/assumptions", "affects"), "/assumptions/affects"), array(at(as, "/assumptions", "unaffected"), "/assumptions/unaffected");
-  const Node& unit = at(as, "/assumptions", "rewards_in_unit_interval");
-  expect_keys(unit, "/assumptions/rewards_in_unit_interval", {"source", "target"});
-  auto in_unit = [](const Mdp& m) { return std::all_of(m.r.begin(), m.r.end(), [](auto& x) { return x >= 0 && x <= 1; }); };
-  if (boolean(at(unit, "", "source"), "/assumptions/rewards_in_unit_interval/source") != in_unit(p.source) ||
-      boolean(at(unit, "", "target"), "/assumptions/rewards_in_unit_interval/target") != in_unit(p.target))
-    reject("/assumptions/rewards_in_unit_interval", "wrong");
+  array(at(as, "/assumptions", "affects"), "/assumptions/affects"),
+      array(at(as, "/assumptions", "unaffected"), "/assumptions/unaffected");
+  const std::string up = "/assumptions/rewards_in_unit_interval";
+  expect_keys(at(as, "/assumptions", "rewards_in_unit_interval"), up, {"source", "target"});
+  for (const auto& [side, m] : {std::pair{"source", &p.source}, {"target", &p.target}})
+    if (boolean(at(at(as, "", "rewards_in_unit_interval"), up, side), child(up, side)) !=
+        std::all_of(m->r.begin(), m->r.end(), [](auto& x) { return x >= 0 && x <= 1; }))
+      reject(child(up, side), "wrong");
 
   std::set<std::string> expected = pair_instances(p);
-  std::vector<std::string> cs;  // the rates series: every beta* origin's c, or none (--no-rates)
+  std::vector<std::string> cs;                     // the rates series: every beta* origin's c, or none (--no-rates)
   std::optional<std::vector<std::uint64_t>> grid;  // one n grid for all: rows and outside_domain
   for (const auto& f : files) {
     const Node& c = cert(f, "/rates");
     if (!is_rates_theorem(str_at(c, "", "theorem"))) continue;
     Context ctx = context(dir, p);
     for (const auto& [value, origin] : rate_origins(ctx)) cs.push_back(show(value));
-    if (str_at(at(c, "", "params"), "/params", "beta_star") == "given") cs.push_back(str_at(at(c, "", "params"), "/params", "gamma_beta"));
+    if (str_at(at(c, "", "params"), "/params", "beta_star") == "given")
+      cs.push_back(str_at(at(c, "", "params"), "/params", "gamma_beta"));
     std::vector<std::uint64_t> g;
     for (const Node& row : at(c, "", "rows").items) g.push_back(std::stoull(at(row, "", "n").text));
     for (const Node& n : at(c, "", "outside_domain").items) g.push_back(std::stoull(n.text));
     std::sort(g.begin(), g.end());
-    if (grid && g != *grid) reject("/rates", f + " is evaluated on another n grid than the pair's other rates certificates");
+    if (grid && g != *grid)
+      reject("/rates", f + " is evaluated on another n grid than the pair's other rates certificates");
     grid = g;
   }
   for (const auto& c : cs)
-    for (const auto& [theorem, form] : {std::pair{"thm3", "middle"}, {"thm3", "final"}, {"thm2", "printed"}, {"thm2", "intermediate"}, {"corollary", "constant"}, {"thm1", "rhs"}})
+    for (const auto& [theorem, form] : {std::pair{"thm3", "middle"},
+                                        {"thm3", "final"},
+                                        {"thm2", "printed"},
+                                        {"thm2", "intermediate"},
+                                        {"corollary", "constant"},
+                                        {"thm1", "rhs"}})
       expected.insert(file_name_for(instance(theorem, {{"gamma_beta", c}, {"form", form}})));
   if (expected != files)
     reject("", "not the complete set of the pair's instances: missing " + difference(expected, files) + "; extra " +

@@ -33,8 +33,10 @@ Corner parse_corner(const Node& params, const char* key) {
 std::vector<std::string> components(const std::string& order) {  // "r,P,gamma" -> r, P, gamma
   std::vector<std::string> out(1);
   for (char ch : order)
-    if (ch == ',') out.emplace_back();
-    else out.back() += ch;
+    if (ch == ',')
+      out.emplace_back();
+    else
+      out.back() += ch;
   return out;
 }
 
@@ -51,18 +53,21 @@ void expect_rational(const Node& n, const std::string& ptr, const mpq_class& exp
   if (rational(n, ptr) != expected) reject(ptr, "recomputed value is " + show(expected));
 }
 void expect_point_rhs(const Node& doc, const mpq_class& value) {
-  if (!(interval(at(doc, "", "rhs"), "/rhs") == Interval{value, value})) reject("/rhs", "recomputed rhs is " + show(value));
+  if (!(interval(at(doc, "", "rhs"), "/rhs") == Interval{value, value}))
+    reject("/rhs", "recomputed rhs is " + show(value));
 }
 void expect_lhs_is_delta(const Node& doc, Context& ctx) {
   if (str_at(doc, "", "lhs_from") != "delta.json") reject("/lhs_from", "expected delta.json");
-  if (!(ctx.delta("/lhs_from") == interval(at(doc, "", "lhs"), "/lhs"))) reject("/lhs", "differs from delta.json's lhs");
+  if (!(ctx.delta("/lhs_from") == interval(at(doc, "", "lhs"), "/lhs")))
+    reject("/lhs", "differs from delta.json's lhs");
 }
 
 // lhs of a distance certificate from two Q* certificates; checks same_mdp and argmax too.
 void check_distance(const Node& doc, const QStar& a, const QStar& b, bool same, const Mdp& shape) {
   if (boolean(at(doc, "", "same_mdp"), "/same_mdp") != same) reject("/same_mdp", "wrong");
   auto [d, arg] = same ? std::pair<Interval, std::size_t>{Interval{0, 0}, 0} : sup_distance(a, b);
-  if (!(interval(at(doc, "", "lhs"), "/lhs") == d)) reject("/lhs", "recomputed enclosure is [" + show(d.lo) + ", " + show(d.hi) + "]");
+  if (!(interval(at(doc, "", "lhs"), "/lhs") == d))
+    reject("/lhs", "recomputed enclosure is [" + show(d.lo) + ", " + show(d.hi) + "]");
   const auto& am = array(at(doc, "", "argmax"), "/argmax", 2);
   if (index(am[0], "/argmax/0", shape.S) != arg / shape.A || index(am[1], "/argmax/1", shape.A) != arg % shape.A)
     reject("/argmax", "expected [" + std::to_string(arg / shape.A) + ", " + std::to_string(arg % shape.A) + "]");
@@ -100,12 +105,17 @@ void verify_prop1(const Node& doc, Context& ctx) {
   const PairFile& pair = ctx.pair;
   const mpq_class &gp = side(pair, p, "gamma_p").gamma, &gpp = side(pair, p, "gamma_pp").gamma, &pn = norm_of(pair, p);
   const mpq_class &g1 = pair.source.gamma, &g2 = pair.target.gamma;
-  const mpq_class t_r = pair.reward_distance / (1 - gp), t_p = gpp * sup_norm(side(pair, p, "r_p").r) / ((1 - gpp) * (1 - gpp)) * pn,
+  const mpq_class t_r = pair.reward_distance / (1 - gp),
+                  t_p = gpp * sup_norm(side(pair, p, "r_p").r) / ((1 - gpp) * (1 - gpp)) * pn,
                   t_g = abs_of(g1 - g2) / ((1 - g1) * (1 - g2)) * sup_norm(side(pair, p, "r_pp").r);
   const Node& terms = at(doc, "", "terms");
-  expect_keys(terms, "/terms", {"reward_distance", "transition_distance", "reward_term", "transition_term", "gamma_term"});
-  const std::pair<const char*, const mpq_class*> expected[] = {
-      {"reward_distance", &pair.reward_distance}, {"transition_distance", &pn}, {"reward_term", &t_r}, {"transition_term", &t_p}, {"gamma_term", &t_g}};
+  expect_keys(terms, "/terms",
+              {"reward_distance", "transition_distance", "reward_term", "transition_term", "gamma_term"});
+  const std::pair<const char*, const mpq_class*> expected[] = {{"reward_distance", &pair.reward_distance},
+                                                               {"transition_distance", &pn},
+                                                               {"reward_term", &t_r},
+                                                               {"transition_term", &t_p},
+                                                               {"gamma_term", &t_g}};
   for (const auto& [k, v] : expected) expect_rational(at(terms, "/terms", k), child("/terms", k), *v);
   expect_point_rhs(doc, t_r + t_p + t_g);
   expect_lhs_is_delta(doc, ctx);
@@ -116,7 +126,8 @@ void verify_chain(const Node& doc, Context& ctx) {
   expect_keys(p, "/params", {"order", "norm"});
   const mpq_class& pn = norm_of(ctx.pair, p);
   const std::string& order = str_at(p, "/params", "order");
-  if (std::find(all_orders().begin(), all_orders().end(), order) == all_orders().end()) reject("/params/order", "not an order");
+  if (std::find(all_orders().begin(), all_orders().end(), order) == all_orders().end())
+    reject("/params/order", "not an order");
   const auto& steps = array(at(doc, "", "steps"), "/steps", 3);
   Corner at_corner{0, 0, 0};
   mpq_class total = 0;
@@ -124,7 +135,8 @@ void verify_chain(const Node& doc, Context& ctx) {
     const std::string component = components(order)[k], sp = child("/steps", k);
     expect_keys(steps[k], sp, {"component", "from", "to", "bound"});
     const Corner next = flipped(at_corner, component);
-    if (str_at(steps[k], sp, "component") != component || str_at(steps[k], sp, "from") != label(at_corner) || str_at(steps[k], sp, "to") != label(next))
+    if (str_at(steps[k], sp, "component") != component || str_at(steps[k], sp, "from") != label(at_corner) ||
+        str_at(steps[k], sp, "to") != label(next))
       reject(sp, "expected the " + component + " step from " + label(at_corner));
     const mpq_class bound = step_bound(ctx.pair, at_corner, component, pn);
     expect_rational(at(steps[k], sp, "bound"), child(sp, "bound"), bound);
@@ -138,15 +150,18 @@ void verify_step(const Node& doc, Context& ctx) {
   const Node& p = at(doc, "", "params");
   const std::string& component = str_at(p, "/params", "component");
   if (component != "r" && component != "P" && component != "gamma") reject("/params/component", "unknown component");
-  if (component == "P") expect_keys(p, "/params", {"component", "from", "to", "norm"});
-  else expect_keys(p, "/params", {"component", "from", "to"});
+  if (component == "P")
+    expect_keys(p, "/params", {"component", "from", "to", "norm"});
+  else
+    expect_keys(p, "/params", {"component", "from", "to"});
   const Corner from = parse_corner(p, "from"), to = parse_corner(p, "to");
   if (flipped(from, component) == from || !(flipped(from, component) == to))
     reject("/params/to", "from and to must differ in " + component + " only, source to target");
   expect_point_rhs(doc, step_bound(ctx.pair, from, component, component == "P" ? norm_of(ctx.pair, p) : mpq_class(0)));
   const Node& lf = at(doc, "", "lhs_from");
   expect_keys(lf, "/lhs_from", {"from", "to"});
-  const QStar &a = ctx.qstar(str_at(lf, "/lhs_from", "from"), "/lhs_from/from"), &b = ctx.qstar(str_at(lf, "/lhs_from", "to"), "/lhs_from/to");
+  const QStar &a = ctx.qstar(str_at(lf, "/lhs_from", "from"), "/lhs_from/from"),
+              &b = ctx.qstar(str_at(lf, "/lhs_from", "to"), "/lhs_from/to");
   if (std::count(a.same.begin(), a.same.end(), from) == 0 || std::count(b.same.begin(), b.same.end(), to) == 0)
     reject("/lhs_from", "must name Q* certificates of the corners from and to");
   check_distance(doc, a, b, same_mdp(ctx.pair, from, to), ctx.pair.source);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "checker.hpp"
@@ -13,6 +14,9 @@
 
 namespace chk {
 namespace {
+
+mpz_class Z(std::uint64_t n) { return mpz_class(static_cast<unsigned long>(n)); }
+mpq_class Q(std::uint64_t n) { return mpq_class(Z(n)); }
 
 struct Iv {  // [lo, hi] with lo rounded down and hi up
   mpfr_t lo, hi;
@@ -30,14 +34,11 @@ struct Iv {  // [lo, hi] with lo rounded down and hi up
     mpfr_mul_z(hi, hi, num.get_mpz_t(), MPFR_RNDU), mpfr_div_z(hi, hi, den.get_mpz_t(), MPFR_RNDU);
   }
   void add_power(std::uint64_t t, const Iv& e, mpfr_ptr scratch) {  // += t^e: increasing in e for t >= 1
-    Iv base(Z(t), prec());  // exact: t < 2^64 fits the precision
+    const Iv base(Q(t), prec());                                    // exact: t < 2^64 fits the precision
     mpfr_pow(scratch, base.lo, e.lo, MPFR_RNDD), mpfr_add(lo, lo, scratch, MPFR_RNDD);
     mpfr_pow(scratch, base.lo, e.hi, MPFR_RNDU), mpfr_add(hi, hi, scratch, MPFR_RNDU);
   }
-  static mpz_class Z(std::uint64_t n) { return mpz_class(static_cast<unsigned long>(n)); }
 };
-mpq_class Q(std::uint64_t n) { return mpq_class(Iv::Z(n)); }
-
 using Op = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t);
 Iv corners(const Iv& a, const Iv& b, Op op) {  // min and max over the four endpoint pairs
   Iv r(a.prec()), t(a.prec());
@@ -51,14 +52,8 @@ Iv corners(const Iv& a, const Iv& b, Op op) {  // min and max over the four endp
     }
   return r;
 }
-Iv operator+(const Iv& a, const Iv& b) {
-  Iv r(a.prec());
-  return mpfr_add(r.lo, a.lo, b.lo, MPFR_RNDD), mpfr_add(r.hi, a.hi, b.hi, MPFR_RNDU), r;
-}
-Iv operator-(const Iv& a, const Iv& b) {
-  Iv r(a.prec());
-  return mpfr_sub(r.lo, a.lo, b.hi, MPFR_RNDD), mpfr_sub(r.hi, a.hi, b.lo, MPFR_RNDU), r;
-}
+Iv operator+(const Iv& a, const Iv& b) { return corners(a, b, mpfr_add); }
+Iv operator-(const Iv& a, const Iv& b) { return corners(a, b, mpfr_sub); }
 Iv operator*(const Iv& a, const Iv& b) { return corners(a, b, mpfr_mul); }
 Iv operator/(const Iv& a, const Iv& b) {
   if (mpfr_sgn(b.lo) <= 0 && mpfr_sgn(b.hi) >= 0) reject("", "checker: division by an interval containing 0");
@@ -75,13 +70,10 @@ Iv lgam(const Iv& x) {  // increasing for x >= 2
   int sign;
   return mpfr_lgamma(r.lo, &sign, x.lo, MPFR_RNDD), mpfr_lgamma(r.hi, &sign, x.hi, MPFR_RNDU), r;
 }
-// x^y for x > 0, with 0^y = 0 (y > 0) and 0^0 = 1.
-Iv pw(const Iv& x, const mpq_class& y, mpfr_prec_t p) {
-  if (mpfr_zero_p(x.hi) || y == 0) return Iv(mpq_class(y == 0 ? 1 : 0), p);
-  return ex(Iv(y, p) * ln(x));
+Iv pw(const Iv& x, const mpq_class& y, mpfr_prec_t p) {  // x^y, x >= 0: 0^y = 0 (y > 0), 0^0 = 1
+  return mpfr_zero_p(x.hi) || y == 0 ? Iv(mpq_class(y == 0 ? 1 : 0), p) : ex(Iv(y, p) * ln(x));
 }
-// integral_a^b x^(-e) dx for 1 <= a <= b.
-Iv integral(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p) {
+Iv integral(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p) {  // of x^(-e) over [a, b], a >= 1
   const Iv A(Q(a), p), B(Q(b), p);
   return e == 1 ? ln(B) - ln(A) : (pw(B, 1 - e, p) - pw(A, 1 - e, p)) / Iv(1 - e, p);
 }
@@ -94,52 +86,59 @@ Iv harmonic(std::uint64_t m, mpfr_prec_t p) {
   for (std::uint64_t i = h.size(); i <= 2000; ++i) h.push_back(i ? h.back() + Iv(1 / Q(i), p) : Iv(p));
   if (m <= 2000) return h[m];
   const mpq_class M = Q(m), x = 1 / (M * M);
-  const mpq_class sum = 1 / (2 * M) + x * (mpq_class(-1, 12) + x * (mpq_class(1, 120) + x * (mpq_class(-1, 252) + x * (mpq_class(1, 240) - x / 132))));
+  const mpq_class sum =
+      1 / (2 * M) +
+      x * (mpq_class(-1, 12) + x * (mpq_class(1, 120) + x * (mpq_class(-1, 252) + x * (mpq_class(1, 240) - x / 132))));
   Iv g(p), rem(p);
   mpfr_const_euler(g.lo, MPFR_RNDD), mpfr_const_euler(g.hi, MPFR_RNDU);
   mpfr_set_q(rem.hi, mpq_class(mpq_class(691, 32760) * x * x * x * x * x * x).get_mpq_t(), MPFR_RNDU);
   return ln(Iv(M, p)) + g + Iv(sum, p) + rem;
 }
 
-constexpr std::uint64_t kHead = 20000;  // closed forms' exact head: twice the producer's, so this enclosure is the tighter
-
-// alpha_n, S_n and sum_{t<=n} t^(-2c) for the rows' n: exact (n <= 8, c = 0), by the
-// recurrences, or by closed forms (constant 0 <= c <= 1, n above the producer's sweep).
-struct Quantities {
-  Iv alpha, s, psum;
-  bool exact = false;
-  mpq_class alpha_q, s_q;
+// A quantity's enclosure, and its exact value where the checker knows it.
+struct Value {
+  Iv iv;
+  std::optional<mpq_class> exact;
 };
+Value exactly(const mpq_class& x, mpfr_prec_t p) { return {Iv(x, p), x}; }
+// Rule 13: the checker's exact value, or else its enclosure, lies inside the certificate's.
+void inside(const Interval& cert, const Value& own, const std::string& ptr) {
+  if (own.exact && (cert.lo > *own.exact || *own.exact > cert.hi))
+    reject(ptr, "does not contain the exact value " + show(*own.exact).substr(0, 80));
+  mpq_class lo, hi;
+  mpfr_get_q(lo.get_mpq_t(), own.iv.lo), mpfr_get_q(hi.get_mpq_t(), own.iv.hi);
+  if (!own.exact && (!mpfr_number_p(own.iv.lo) || !mpfr_number_p(own.iv.hi) || cert.lo > lo || hi > cert.hi))
+    reject(ptr, "does not contain the checker's enclosure [" + show(lo) + ", " + show(hi) + "]");
+}
+
+constexpr std::uint64_t kHead =
+    20000;  // closed forms' exact head: twice the producer's, so this enclosure is the tighter
+
+// alpha_n, S_n and sum_{t<=n} t^(-2c) at the rows' n: exact for n <= 8 or c = 0, by the
+// recurrences, or by closed forms (constant 0 <= c <= 1 above the producer's sweep).
 class Rates {
  public:
-  Rates(const std::vector<mpq_class>& c, bool constant, const mpq_class& c_bound, mpfr_prec_t p, std::uint64_t sweep_limit, bool psum)
+  Rates(const std::vector<mpq_class>& c, bool constant, const mpq_class& c_bound, mpfr_prec_t p,
+        std::uint64_t sweep_limit, bool psum)
       : c_(c), constant_(constant), p_(p), sweep_limit_(sweep_limit), psum_(psum), minus_2c_(-2 * c_bound, p) {}
   const mpq_class& c(std::uint64_t i) const { return constant_ ? c_[0] : c_.at(i - 1); }
   bool closed_form(std::uint64_t n) const { return constant_ && c_[0] <= 1 && n > std::max(sweep_limit_, kHead); }
 
-  Quantities at(std::uint64_t n) {
+  void at(std::uint64_t n) {  // sets alpha, s and psum for row n
     if (!constant_ && n > c_.size() + 1) reject("/rows", "row n = " + std::to_string(n) + " needs more c values");
-    Quantities q{Iv(p_), Iv(p_), Iv(p_), false, 1, 0};
-    if ((q.exact = constant_ && c_[0] == 0)) q.alpha_q = q.s_q = 1 / Q(n);
-    if (!q.exact && (q.exact = n <= 8)) {
-      mpq_class w = 1 / Q(n);
-      q.s_q = w * w;
-      for (std::uint64_t i = 1; i < n; ++i) q.alpha_q *= (Q(i) + c(i)) / (Q(i) + 1);
-      for (std::uint64_t k = 1; k < n; ++k) w *= (Q(n - k) + c(n - k)) / Q(n - k), q.s_q += w * w;
+    alpha.exact = s.exact = std::nullopt;
+    if (constant_ && c_[0] == 0) alpha.exact = s.exact = 1 / Q(n);
+    if (n <= 8 && !alpha.exact) {
+      mpq_class w = 1 / Q(n), a = 1, sum = w * w;
+      for (std::uint64_t i = 1; i < n; ++i) a *= (Q(i) + c(i)) / (Q(i) + 1);
+      for (std::uint64_t k = 1; k < n; ++k) w *= (Q(n - k) + c(n - k)) / Q(n - k), sum += w * w;
+      alpha.exact = a, s.exact = sum;
     }
-    if (closed_form(n)) return closed(n, q);
-    // alpha_{m+1} = alpha_m (m + c_m)/(m + 1), u_{m+1} = 1 + ((m + c_m)/m)^2 u_m, S_n = u_n / n^2
-    mpfr_t t;
-    mpfr_init2(t, p_);
-    for (; n_ < n; ++n_) {  // rows come in increasing n; c_m = P/Q gives m + c_m = (mQ + P)/Q
-      const mpz_class num = c(n_).get_den() * Iv::Z(n_) + c(n_).get_num(), den = c(n_).get_den() * Iv::Z(n_);
-      a_.scale(num, den + c(n_).get_den()), u_.scale(num, den), u_.scale(num, den);
-      mpfr_add_ui(u_.lo, u_.lo, 1, MPFR_RNDD), mpfr_add_ui(u_.hi, u_.hi, 1, MPFR_RNDU);
-      if (psum_) ps_.add_power(n_ + 1, minus_2c_, t);
-    }
-    mpfr_clear(t);
-    q.alpha = a_, q.s = u_ / Iv(Q(n) * Q(n), p_), q.psum = ps_;
-    return q;
+    if (closed_form(n))
+      closed(n);
+    else
+      sweep(n);
+    if (alpha.exact) alpha.iv = Iv(*alpha.exact, p_), s.iv = Iv(*s.exact, p_);
   }
 
  private:
@@ -152,6 +151,25 @@ class Rates {
   std::uint64_t n_ = 1;
   Iv a_{mpq_class(1), p_}, u_{mpq_class(1), p_}, ps_{mpq_class(1), p_};
 
+ public:
+  Value alpha{Iv(p_), {}}, s{Iv(p_), {}};
+  Iv psum{p_};
+
+ private:
+  // alpha_{m+1} = alpha_m (m + c_m)/(m + 1), u_{m+1} = 1 + ((m + c_m)/m)^2 u_m, S_n = u_n / n^2,
+  // in place (every factor is positive); rows come in increasing n. c_m = P/Q: m + c_m = (mQ + P)/Q.
+  void sweep(std::uint64_t n) {
+    mpfr_t t;
+    mpfr_init2(t, p_);
+    for (; n_ < n; ++n_) {
+      const mpz_class num = c(n_).get_den() * Z(n_) + c(n_).get_num(), den = c(n_).get_den() * Z(n_);
+      a_.scale(num, den + c(n_).get_den()), u_.scale(num, den), u_.scale(num, den);
+      mpfr_add_ui(u_.lo, u_.lo, 1, MPFR_RNDD), mpfr_add_ui(u_.hi, u_.hi, 1, MPFR_RNDU);
+      if (psum_) ps_.add_power(n_ + 1, minus_2c_, t);
+    }
+    mpfr_clear(t);
+    alpha.iv = a_, s.iv = u_ / Iv(Q(n) * Q(n), p_), psum = ps_;
+  }
   // sum_{m<=kHead} R(m)^-2 and m^-2c, R(m) = Gamma(m+c)/Gamma(m), R(1) = Gamma(1+c): once per (c, p).
   const std::pair<Iv, Iv>& head_sums(const Iv& lg1c) {
     static std::map<std::tuple<std::string, mpfr_prec_t, bool>, std::pair<Iv, Iv>> cache;
@@ -160,42 +178,29 @@ class Rates {
     if (auto it = cache.find(key); it != cache.end()) return it->second;
     Iv r = ex(lg1c), sum = Iv(mpq_class(1), p_) / (r * r), ps(mpq_class(1), p_), t(p_);
     for (std::uint64_t m = 1; m < kHead; ++m) {  // in place: r, 1/r^2 and the sums are positive
-      r.scale(c.get_den() * Iv::Z(m) + c.get_num(), c.get_den() * Iv::Z(m));
+      r.scale(c.get_den() * Z(m) + c.get_num(), c.get_den() * Z(m));
       mpfr_sqr(t.lo, r.hi, MPFR_RNDU), mpfr_ui_div(t.lo, 1, t.lo, MPFR_RNDD);  // lower end of 1/r^2 from the upper of r
       mpfr_sqr(t.hi, r.lo, MPFR_RNDD), mpfr_ui_div(t.hi, 1, t.hi, MPFR_RNDU);
-      sum = sum + t;
+      mpfr_add(sum.lo, sum.lo, t.lo, MPFR_RNDD), mpfr_add(sum.hi, sum.hi, t.hi, MPFR_RNDU);
       if (psum_) ps.add_power(m + 1, minus_2c_, t.lo);
     }
     return cache.emplace(key, std::make_pair(sum, ps)).first->second;
   }
-  // Gamma-function forms: lnGamma(1+c) = lnGamma(2+c) - ln(1+c) keeps lgamma on [2, inf).
-  Quantities closed(std::uint64_t n, Quantities q) {
+  // Gamma-function forms: lnGamma(1+c) = lnGamma(2+c) - ln(1+c) keeps lgamma on [2, inf);
+  // S_n = R(n)^2/n^2 sum_m R(m)^-2, the tail beyond kHead by Wendel's inequality.
+  void closed(std::uint64_t n) {
     const mpq_class& c = c_[0];
     const Iv N(Q(n), p_), C(c, p_), one(mpq_class(1), p_), lg1c = lgam(Iv(2 + c, p_)) - ln(Iv(1 + c, p_));
-    q.alpha = ex(lgam(N + C + one) - ln(N + C) - lg1c - lgam(N + one));  // lnGamma(n+c) via n+c+1
-    // S_n = R(n)^2/n^2 sum_m R(m)^-2, the tail beyond kHead by Wendel's inequality
+    alpha.iv = ex(lgam(N + C + one) - ln(N + C) - lg1c - lgam(N + one));  // lnGamma(n+c) via n+c+1
     const auto& [sum, ps] = head_sums(lg1c);
     const Iv lower = integral(kHead + 1, n + 1, 2 * c, p_), upper = integral(kHead, n, 2 * c, p_);
     const Iv upper_w = upper * pw(Iv(1 + c / Q(kHead + 1), p_), 2 - 2 * c, p_);
     Iv tail = lower, ptail = lower;
     mpfr_set(tail.hi, upper_w.hi, MPFR_RNDU), mpfr_set(ptail.hi, upper.hi, MPFR_RNDU);
     const Iv rn = ex(lgam(N + C + one) - ln(N + C) - (lgam(N + one) - ln(N)));
-    q.s = rn * rn * (sum + tail) / (N * N);
-    q.psum = ps + ptail;
-    return q;
+    s.iv = rn * rn * (sum + tail) / (N * N), psum = ps + ptail;
   }
 };
-
-// Rule: the checker's enclosure (or exact value) lies inside the certificate's.
-void inside(const Interval& cert, const Iv& own, const std::string& ptr) {
-  mpq_class lo, hi;
-  mpfr_get_q(lo.get_mpq_t(), own.lo), mpfr_get_q(hi.get_mpq_t(), own.hi);
-  if (!mpfr_number_p(own.lo) || !mpfr_number_p(own.hi) || cert.lo > lo || hi > cert.hi)
-    reject(ptr, "does not contain the checker's enclosure [" + show(lo) + ", " + show(hi) + "]");
-}
-void inside(const Interval& cert, const mpq_class& exact, const std::string& ptr) {
-  if (cert.lo > exact || exact > cert.hi) reject(ptr, "does not contain the exact value " + show(exact).substr(0, 80));
-}
 
 // A row's n: in [1, kMaxN], above the previous row's.
 std::uint64_t row_n(const Node& n, const std::string& ptr, std::uint64_t previous) {
@@ -210,45 +215,51 @@ void verify_lemma2(const Node& params, const std::vector<Node>& rows, const std:
   expect_keys(params, "/params", {"gamma_beta", "form"});
   if (str_at(params, "/params", "gamma_beta") != "-" || str_at(params, "/params", "form") != "hypothesis+conclusion")
     reject("/params", "lemma2 has gamma_beta '-' and form 'hypothesis+conclusion'");
-  if (!outside.empty() || rows.size() % 2) reject("/rows", "rows in (hypothesis, conclusion) pairs, none outside the domain");
+  if (!outside.empty() || rows.size() % 2)
+    reject("/rows", "rows in (hypothesis, conclusion) pairs, none outside the domain");
   std::set<std::pair<std::uint64_t, std::uint64_t>> seen;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string rp = child("/rows", i);
     expect_keys(rows[i], rp, {"a", "b", "part", "lhs", "rhs", "verdict"});
-    const std::uint64_t a = index(at(rows[i], rp, "a"), child(rp, "a"), kMaxN + 1), b = index(at(rows[i], rp, "b"), child(rp, "b"), kMaxN + 1);
+    const std::uint64_t a = index(at(rows[i], rp, "a"), child(rp, "a"), kMaxN + 1),
+                        b = index(at(rows[i], rp, "b"), child(rp, "b"), kMaxN + 1);
     if (a < 1 || b < a) reject(rp, "needs 1 <= a <= b");
     if (str_at(rows[i], rp, "part") != (i % 2 ? "conclusion" : "hypothesis") ||
-        (i % 2 ? !same_tree(at(rows[i - 1], rp, "a"), at(rows[i], rp, "a")) || !same_tree(at(rows[i - 1], rp, "b"), at(rows[i], rp, "b"))
+        (i % 2 ? !same_tree(at(rows[i - 1], rp, "a"), at(rows[i], rp, "a")) ||
+                     !same_tree(at(rows[i - 1], rp, "b"), at(rows[i], rp, "b"))
                : !seen.emplace(a, b).second))
       reject(rp, "each (a, b) once: its hypothesis row, then its conclusion row");
-    const Interval l = interval(at(rows[i], rp, "lhs"), child(rp, "lhs")), r = interval(at(rows[i], rp, "rhs"), child(rp, "rhs"));
+    const Interval l = interval(at(rows[i], rp, "lhs"), child(rp, "lhs")),
+                   r = interval(at(rows[i], rp, "rhs"), child(rp, "rhs"));
     if (i % 2 == 0 && (!(l == Interval{Q(a), Q(a)}) || !(r == Interval{Q(b) - 1, Q(b) - 1})))
       reject(rp, "the hypothesis a < b is a <= b - 1");
-    if (i % 2) {  // a point lhs (the producer's, for b - a <= 200) is checked exactly
-      mpq_class exact = 0;
-      for (std::uint64_t k = a; b - a <= 200 && l.lo == l.hi && k <= b; ++k) exact += 1 / Q(k);
-      if (b - a <= 200 && l.lo == l.hi) inside(l, exact, child(rp, "lhs"));
-      else inside(l, harmonic(b, p) - harmonic(a - 1, p), child(rp, "lhs"));
-      if (a == b) inside(r, mpq_class(1 / Q(a)), child(rp, "rhs"));
-      else inside(r, Iv(1 / Q(a), p) + ln(Iv(Q(b), p)) - ln(Iv(Q(a), p)), child(rp, "rhs"));
+    if (i % 2 && b - a <= 200 && l.lo == l.hi) {  // a point lhs (the producer's for b - a <= 200) is checked exactly
+      mpq_class sum = 0;
+      for (std::uint64_t k = a; k <= b; ++k) sum += 1 / Q(k);
+      inside(l, exactly(sum, p), child(rp, "lhs"));
+    } else if (i % 2) {
+      inside(l, {harmonic(b, p) - harmonic(a - 1, p), {}}, child(rp, "lhs"));
     }
+    if (i % 2)
+      inside(r, a == b ? exactly(1 / Q(a), p) : Value{Iv(1 / Q(a), p) + ln(Iv(Q(b), p)) - ln(Iv(Q(a), p)), {}},
+             child(rp, "rhs"));
     expect_verdict(rows[i], rp, l, r);
   }
 }
 
 // x >= 0 rounded up to 3 significant decimal digits, as the producer rounds beta*.
 mpq_class round_up_3_digits(const mpq_class& x) {
-  if (x == 0) return x;
   auto power = [](long e) {
     mpz_class t;
     mpz_ui_pow_ui(t.get_mpz_t(), 10, static_cast<unsigned long>(e < 0 ? -e : e));
     return e >= 0 ? mpq_class(t) : mpq_class(1, t);
   };
-  long k = static_cast<long>(mpz_sizeinbase(x.get_num_mpz_t(), 10)) - static_cast<long>(mpz_sizeinbase(x.get_den_mpz_t(), 10));
-  while (x >= power(k)) ++k;
-  while (x < power(k - 1)) --k;  // now 10^(k-1) <= x < 10^k
-  const mpq_class scaled = x * power(3 - k);
+  long k = static_cast<long>(mpz_sizeinbase(x.get_num_mpz_t(), 10)) -
+           static_cast<long>(mpz_sizeinbase(x.get_den_mpz_t(), 10));
+  while (x != 0 && x >= power(k)) ++k;
+  while (x != 0 && x < power(k - 1)) --k;  // now 10^(k-1) <= x < 10^k
   mpz_class n;
+  const mpq_class scaled = x * power(3 - k);
   mpz_cdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
   return mpq_class(n) / power(3 - k);
 }
@@ -273,15 +284,17 @@ std::vector<std::pair<mpq_class, std::string>> rate_origins(Context& ctx) {
 
 void verify_rates_origin(const Node& doc, Context& ctx) {
   const Node& params = at(doc, "", "params");
-  if (str_at(params, "/params", "gamma_beta") == "sequence") reject("/params/beta_star", "a pair's rates have a constant c");
+  if (str_at(params, "/params", "gamma_beta") == "sequence")
+    reject("/params/beta_star", "a pair's rates have a constant c");
   const mpq_class c = rational(at(params, "/params", "gamma_beta"), "/params/gamma_beta");
   std::string expected = "given";
   for (const auto& [value, name] : rate_origins(ctx))
     if (value == c && expected == "given") expected = name;
   if (str_at(params, "/params", "beta_star") != expected)
     reject("/params/beta_star", "c = " + show(c) + " is the pair's beta* origin '" + expected + "'");
-  if (str_at(doc, "", "theorem") == "thm1" && (rational(at(params, "/params", "e1"), "/params/e1") != 1 ||
-                                             rational(at(params, "/params", "delta"), "/params/delta") != mpq_class(1, 20)))
+  if (str_at(doc, "", "theorem") == "thm1" &&
+      (rational(at(params, "/params", "e1"), "/params/e1") != 1 ||
+       rational(at(params, "/params", "delta"), "/params/delta") != mpq_class(1, 20)))
     reject("/params", "the pair job's Theorem 1 rows have e1 = 1 and delta = 1/20");
 }
 
@@ -291,24 +304,29 @@ void verify_rates(const Node& doc, std::size_t bytes) {
   const std::uint64_t bits = index(at(doc, "", "precision_bits"), "/precision_bits", kMaxN);
   if (bits > kMaxPrecisionBits) beyond_limit("/precision_bits", "at most " + std::to_string(kMaxPrecisionBits));
   const mpfr_prec_t p = static_cast<mpfr_prec_t>(std::max<std::uint64_t>(bits, 53)) + 32;
-  const auto &rows = array(at(doc, "", "rows"), "/rows"), &outside = array(at(doc, "", "outside_domain"), "/outside_domain");
-  if (rows.size() > kMaxRows || outside.size() > kMaxRows) beyond_limit("/rows", "at most " + std::to_string(kMaxRows) + " rows");
+  const auto &rows = array(at(doc, "", "rows"), "/rows"),
+             &outside = array(at(doc, "", "outside_domain"), "/outside_domain");
+  if (rows.size() > kMaxRows || outside.size() > kMaxRows)
+    beyond_limit("/rows", "at most " + std::to_string(kMaxRows) + " rows");
   if (rows.empty()) reject("/rows", "a rates certificate has at least one row");
   if (theorem == "lemma2") return verify_lemma2(params, rows, outside, p);
 
-  if (theorem == "thm1") expect_keys(params, "/params", {"gamma_beta", "form", "e1", "delta"}, {"beta_star", "c_sequence"});
-  else expect_keys(params, "/params", {"gamma_beta", "form"}, {"beta_star", "c_sequence"});
+  if (theorem == "thm1")
+    expect_keys(params, "/params", {"gamma_beta", "form", "e1", "delta"}, {"beta_star", "c_sequence"});
+  else
+    expect_keys(params, "/params", {"gamma_beta", "form"}, {"beta_star", "c_sequence"});
   const std::string& form = str_at(params, "/params", "form");
   const bool constant = str_at(params, "/params", "gamma_beta") != "sequence";
-  if (constant == (find(params, "c_sequence") != nullptr)) reject("/params/c_sequence", "present iff gamma_beta is 'sequence'");
+  if (constant == (find(params, "c_sequence") != nullptr))
+    reject("/params/c_sequence", "present iff gamma_beta is 'sequence'");
   std::vector<mpq_class> cs;
-  if (constant) {
+  if (constant)
     cs.push_back(rational(at(params, "/params", "gamma_beta"), "/params/gamma_beta"));
-  } else {
-    const auto& seq = array(at(params, "/params", "c_sequence"), "/params/c_sequence");
-    if (seq.size() > kMaxSequence) beyond_limit("/params/c_sequence", "at most " + std::to_string(kMaxSequence) + " values");
+  else if (const auto& seq = array(at(params, "/params", "c_sequence"), "/params/c_sequence");
+           seq.size() > kMaxSequence)
+    beyond_limit("/params/c_sequence", "at most " + std::to_string(kMaxSequence) + " values");
+  else
     for (std::size_t i = 0; i < seq.size(); ++i) cs.push_back(rational(seq[i], child("/params/c_sequence", i)));
-  }
   if (cs.empty()) reject("/params/c_sequence", "expected at least one value");
   if (*std::min_element(cs.begin(), cs.end()) < 0) reject("/params/gamma_beta", "gamma*beta must be >= 0");
   // The theorems assume beta_i <= beta*: a sequence's bound is the bound at its largest c_i.
@@ -319,59 +337,67 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     ns.push_back(row_n(at(rows[i], child("/rows", i), "n"), child(child("/rows", i), "n"), ns.empty() ? 0 : ns.back()));
   for (std::size_t i = 0; i < outside.size(); ++i) {
     undefined.push_back(row_n(outside[i], child("/outside_domain", i), undefined.empty() ? 0 : undefined.back()));
-    if (!(undefined.back() == 1 && undefined_at_1)) reject(child("/outside_domain", i), "the formula is defined at this n");
+    if (!(undefined.back() == 1 && undefined_at_1))
+      reject(child("/outside_domain", i), "the formula is defined at this n");
   }
-  Rates rates(cs, constant, c, p, std::max<std::uint64_t>(1000, 10 * (rows.size() + outside.size())), form == "intermediate");
+  Rates rates(cs, constant, c, p, std::max<std::uint64_t>(1000, 10 * (rows.size() + outside.size())),
+              form == "intermediate");
   {  // the work limit (docs/certificate-spec.md, "Limits")
     const double P = static_cast<double>(p) / 160, f = std::sqrt(P);
     std::uint64_t swept = 0, swept_rows = 0, closed = 0;
     for (std::uint64_t n : ns) rates.closed_form(n) ? ++closed : (++swept_rows, swept = n);
-    if (swept > kMaxSweptN) beyond_limit("/rows", "n above " + std::to_string(kMaxSweptN) + " needs a constant 0 <= c <= 1");
+    if (swept > kMaxSweptN)
+      beyond_limit("/rows", "n above " + std::to_string(kMaxSweptN) + " needs a constant 0 <= c <= 1");
     const double steps = static_cast<double>(swept + (closed ? kHead : 0)) * (form == "intermediate" ? 3 : 1);
     const double work = f * (steps + 30.0 * static_cast<double>(swept_rows)) + 500 * P * static_cast<double>(closed);
     const double budget = std::max(kMaxRatesWork, kRatesWorkPerByte * static_cast<double>(bytes));
     if (work > budget)
-      beyond_limit("/rows", "these rows need " + std::to_string(static_cast<std::uint64_t>(work)) + " work units, more than " +
-                                std::to_string(static_cast<std::uint64_t>(budget)));
+      beyond_limit("/rows", "these rows need " + std::to_string(static_cast<std::uint64_t>(work)) +
+                                " work units, more than " + std::to_string(static_cast<std::uint64_t>(budget)));
   }
-  const Iv C(c, p), one(mpq_class(1), p), e2c = ex(Iv(2 * c, p));
-  const Iv C1 = Iv(1 + c, p) * ex((Iv(mpq_class(1, 2), p) - ln(Iv(mpq_class(2), p))) * C);
+  const Iv C(c, p), one(mpq_class(1), p),
+      e2c = ex(Iv(2 * c, p)), C1 = Iv(1 + c, p) * ex((Iv(mpq_class(1, 2), p) - ln(Iv(mpq_class(2), p))) * C);
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::string rp = child("/rows", i);
+    const std::string rp = child("/rows", i), lp = child(rp, "lhs"), hp = child(rp, "rhs");
     const Node& row = rows[i];
     const std::uint64_t n = ns[i];
     expect_keys(row, rp, {"n", "lhs", "rhs", "verdict"}, {"terms"});
     if (const Node* terms = find(row, "terms"))  // informational: typed only
       for (const auto& m : terms->members) interval(m.value, child(child(rp, "terms"), m.key));
-    const Interval l = interval(at(row, rp, "lhs"), child(rp, "lhs")), r = interval(at(row, rp, "rhs"), child(rp, "rhs"));
+    const Interval l = interval(at(row, rp, "lhs"), lp), r = interval(at(row, rp, "rhs"), hp);
     if (n == 1 && undefined_at_1) reject(child(rp, "n"), "outside the formula's domain");
-    const Quantities q = rates.at(n);
-    const Iv N(Q(n), p), S = q.exact ? Iv(q.s_q, p) : q.s;
-    auto lhs_is = [&](const Iv& own, const mpq_class& exact) { q.exact ? inside(l, exact, child(rp, "lhs")) : inside(l, own, child(rp, "lhs")); };
-    auto rhs_is = [&](const Iv& own) { c == 0 ? inside(r, mpq_class(1 / Q(n)), child(rp, "rhs")) : inside(r, own, child(rp, "rhs")); };
+    rates.at(n);
+    const Value &A = rates.alpha, &S = rates.s;
+    const Iv N(Q(n), p);
+    auto bound = [&](const Iv& own) {
+      return c == 0 ? exactly(1 / Q(n), p) : Value{own, {}};
+    };  // every bound is 1/n at c = 0
     if (theorem == "thm3" && (form == "middle" || form == "final")) {
-      lhs_is(q.alpha, q.alpha_q);
-      rhs_is(form == "middle" ? pw(Iv(Q(n - 1), p), c, p) / N * C1 : C1 / pw(N, 1 - c, p));
-    } else if (theorem == "thm2" && (form == "printed" || form == "intermediate")) {
-      lhs_is(q.s, q.s_q);
-      if (form == "intermediate") rhs_is(pw(Iv(Q(n - 2), p), 2 * c, p) / (N * N) * e2c * q.psum);
-      else if (c == mpq_class(1, 2)) rhs_is(Iv(Q(n - 2), p) / (N * N) * e2c * (one + ln(N)));
-      else rhs_is(e2c / pw(N, 2 - 2 * c, p) * ((pw(N, 1 - 2 * c, p) - one) / Iv(1 - 2 * c, p) + one));
+      inside(l, A, lp),
+          inside(r, bound(form == "middle" ? pw(Iv(Q(n - 1), p), c, p) / N * C1 : C1 / pw(N, 1 - c, p)), hp);
+    } else if (theorem == "thm2" && form == "intermediate") {
+      inside(l, S, lp), inside(r, bound(pw(Iv(Q(n - 2), p), 2 * c, p) / (N * N) * e2c * rates.psum), hp);
+    } else if (theorem == "thm2" && form == "printed") {
+      inside(l, S, lp);
+      if (c == mpq_class(1, 2))
+        inside(r, bound(Iv(Q(n - 2), p) / (N * N) * e2c * (one + ln(N))), hp);
+      else
+        inside(r, bound(e2c / pw(N, 2 - 2 * c, p) * ((pw(N, 1 - 2 * c, p) - one) / Iv(1 - 2 * c, p) + one)), hp);
     } else if (theorem == "corollary" && form == "constant") {
       if (c < mpq_class(1, 2)) {
-        q.exact ? inside(l, mpq_class(Q(n) * q.s_q), child(rp, "lhs")) : inside(l, N * S, child(rp, "lhs"));
-        c == 0 ? inside(r, mpq_class(1), child(rp, "rhs")) : inside(r, e2c / Iv(1 - 2 * c, p), child(rp, "rhs"));
+        inside(l, S.exact ? exactly(Q(n) * *S.exact, p) : Value{N * S.iv, {}}, lp);
+        inside(r, c == 0 ? exactly(1, p) : Value{e2c / Iv(1 - 2 * c, p), {}}, hp);
       } else if (c == mpq_class(1, 2)) {
-        inside(l, N * S / (one + ln(N)), child(rp, "lhs")), inside(r, ex(one), child(rp, "rhs"));
+        inside(l, {N * S.iv / (one + ln(N)), {}}, lp), inside(r, {ex(one), {}}, hp);
       } else {
-        inside(l, pw(N, 2 - 2 * c, p) * S, child(rp, "lhs")), inside(r, e2c * Iv(2 * c / (2 * c - 1), p), child(rp, "rhs"));
+        inside(l, {pw(N, 2 - 2 * c, p) * S.iv, {}}, lp), inside(r, {e2c * Iv(2 * c / (2 * c - 1), p), {}}, hp);
       }
     } else if (theorem == "thm1" && form == "rhs") {
-      const mpq_class e1 = rational(at(params, "/params", "e1"), "/params/e1"), delta = rational(at(params, "/params", "delta"), "/params/delta");
+      const mpq_class e1 = rational(at(params, "/params", "e1"), "/params/e1"),
+                      delta = rational(at(params, "/params", "delta"), "/params/delta");
       if (e1 < 0 || delta <= 0 || delta >= 1) reject("/params", "needs e1 >= 0 and 0 < delta < 1");
-      const Iv A = q.exact ? Iv(q.alpha_q, p) : q.alpha;
-      inside(l, A * Iv(e1, p) + up(ln(Iv(1 / delta, p)) * S / Iv(mpq_class(2), p), mpfr_sqrt), child(rp, "lhs"));
-      if (!(l == r)) reject(child(rp, "rhs"), "an enclosure row has rhs = lhs");
+      inside(l, {A.iv * Iv(e1, p) + up(ln(Iv(1 / delta, p)) * S.iv / Iv(mpq_class(2), p), mpfr_sqrt), {}}, lp);
+      if (!(l == r)) reject(hp, "an enclosure row has rhs = lhs");
       if (str_at(row, rp, "verdict") != "holds") reject(child(rp, "verdict"), "an enclosure holds");
       continue;
     } else {
