@@ -32,6 +32,9 @@ produce() {
   if ((rc != 0 && rc != 3)); then echo "FAIL: $what: ttql-certify exit $rc"; status=1; fi
 }
 
+version=$("$check" --version)
+if [[ $version == "ttql-check "[0-9]*" (reads ttql-cert/1)" ]]; then echo "ok: --version: $version"; else echo "FAIL: --version: $version"; status=1; fi
+
 # The pair job under its options.
 produce plain -- "$hand" --out "$work/plain"
 expect 0 "plain run" -- "$work/plain" --mdp "$hand"
