@@ -27,9 +27,9 @@ std::string child(const std::string& p, std::size_t i) { return p + "/" + std::t
 
 namespace {
 // RapidJSON refuses numbers beyond double range ("Number too big") although only their text is
-// used. So every number token outside strings that is valid JSON grammar is replaced, in a copy,
-// by "0" and spaces (same length), and the builder takes its text back by its index among the
-// number tokens: RapidJSON checks the structure, this the grammar of each number.
+// used. So every number token outside strings (a run of [-+.0-9eE] from '-' or a digit) must be
+// of JSON's grammar, and is replaced, in a copy, by "0" and spaces (same length); the builder
+// takes its text back by its index: RapidJSON checks the structure, this each number.
 bool json_number(std::string_view t) {
   std::size_t i = !t.empty() && t[0] == '-';
   auto digits = [&] {
@@ -56,10 +56,10 @@ std::vector<std::string> take_numbers(std::string& text) {
     if (text[i] != '-' && (text[i] < '0' || text[i] > '9')) continue;
     std::size_t end = i;
     while (end < text.size() && text[end] && std::strchr("0123456789+-.eE", text[end])) ++end;
-    if (json_number(std::string_view(text).substr(i, end - i))) {
-      numbers.push_back(text.substr(i, end - i));
-      text.replace(i, end - i, "0" + std::string(end - i - 1, ' '));
-    }
+    numbers.push_back(text.substr(i, end - i));  // outside strings, a run of these is a number
+    if (!json_number(numbers.back()))
+      malformed("", "not valid JSON at byte " + std::to_string(i) + ": '" + numbers.back().substr(0, 40) + "' is not a number");
+    text.replace(i, end - i, "0" + std::string(end - i - 1, ' '));
     i = end - 1;
   }
   return numbers;

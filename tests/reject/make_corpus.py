@@ -119,6 +119,9 @@ add("r01-unknown-field", HAND, "delta.json", 4, "unknown field", edit(HAND, "del
 add("r01-truncated", HAND, "delta.json", 2, "not valid JSON", text=delta_text[: len(delta_text) // 2])
 add("r01-trailing-garbage", HAND, "delta.json", 2, "not valid JSON", text=delta_text + "}\n")
 add("r01-nul-and-junk-after-value", HAND, "delta.json", 2, "NUL byte", text=delta_text + "\0junk")
+# numbers are lexed by the checker's own JSON-grammar rule (RapidJSON reads the structure)
+add("r01-number-not-json-grammar", HAND, "qstar-source.json", 2, "'02' is not a number",
+    text=open(f"{HAND}/qstar-source.json").read().replace('"states": 2,', '"states": 02,', 1))
 add("r01-nested-too-deep", HAND, "delta.json", 2, "nested deeper", text="[" * 100 + "]" * 100)
 add("r01-missing-witness", HAND, "qstar-source.json", 4, "missing field", edit(HAND, "qstar-source.json", lambda d: d.pop("witness")))
 add("r01-unknown-theorem", HAND, "delta.json", 4, "unknown theorem", edit(HAND, "delta.json", lambda d: d.update(theorem="prop2")))
