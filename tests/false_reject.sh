@@ -64,6 +64,15 @@ produce rates -- rates --gamma-beta 0,1/2,3/2 --n 1..12,1000,30000 --lemma2 1:1,
 expect 0 "rates" -- "$work/rates"
 produce beta-file -- rates --beta-file "$work/beta.json" --n 1..7 --out "$work/beta-file"
 expect 0 "rates --beta-file" -- "$work/beta-file"
+# Two rates certificates of one c whose rows lie below the first one's largest n: the checker
+# shares one memoized sweep per c, and a second certificate sweeps again at most once (it
+# once swept afresh for every such row: 10^9 steps here). A generous CPU bound catches that.
+produce shared-a -- rates --gamma-beta 3/2 --n 1..999,1000000 --out "$work/shared-a"
+produce shared-b -- rates --gamma-beta 3/2 --n 900001..901000 --out "$work/shared-b"
+printf '#!/bin/sh\nulimit -t 60\nexec "%s" "$@"\n' "$check" > "$work/bounded-check"
+chmod +x "$work/bounded-check"
+check=$work/bounded-check expect 0 "one c, rows below another certificate's (60 s of CPU at most)" -- \
+  "$work/shared-a/thm3-final-c3_2.json" "$work/shared-b/thm3-middle-c3_2.json"
 
 # ttql-certify audit: every rule and step size, re-simulated.
 produce audit -- audit "$hand" --runs 25 --n 1,2,3,10,40 --rule ttql-safe --step-size algorithm1 --q0 qstar --out "$work/audit"

@@ -189,12 +189,12 @@ class Rates {
     if (auto it = memo_.find(n); it != memo_.end()) return it->second;
     if (!constant_ && n > c_.size() + 1) reject("/rows", "row n = " + std::to_string(n) + " needs more c values");
     At q{{Iv(p_), {}}, {Iv(p_), {}}, Iv(p_)};
-    if (closed_form(n))
+    if (closed_form(n)) {
       closed(n, q);
-    else if (n < n_)  // another certificate's rows went further
-      q = Rates(c_, constant_, c_bound_, p_, sweep_limit_, psum_).at(n);
-    else
+    } else {  // another certificate's rows went further: sweep again (at most once per certificate)
+      if (n < n_) n_ = 1, a_ = u_ = ps_ = Iv(mpq_class(1), p_);
       sweep(n, q);
+    }
     if (constant_ && c_[0] == 0) q.alpha = q.s = exactly(1 / Q(n), p_);
     if (n <= 8 && !q.alpha.exact) {
       mpq_class w = 1 / Q(n), a = 1, sum = w * w;
