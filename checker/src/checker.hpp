@@ -45,13 +45,13 @@ void verify_step(const Node& doc, Context& ctx);
 // Enclosure of ||Q_a - Q_b||_inf and the first (s,a) attaining its upper end.
 std::pair<Interval, std::size_t> sup_distance(const QStar& a, const QStar& b);
 bool is_rates_theorem(const std::string& theorem);
-void verify_rates(const Node& doc, std::size_t bytes);
+void verify_rates(const Node& doc, std::size_t bytes);  // rule 13's rows, which need no MDP; bytes: the file's size
 // Rule 13's number rules, shared with the summary's: the sign of x 2^-scale - y, exactly; i if
 // its endpoints are within the endpoint bound (|P|, Q < 2^1104), else reject(ptr); a row's
-// "scale" (0 if absent, else at least 1).
+// "scale" (0 if absent, else at least 1; reject(ptr) otherwise).
 int compare_scaled(const mpq_class& x, std::uint64_t scale, const mpq_class& y);
 Interval bounded(const Interval& i, const std::string& ptr);
-std::uint64_t scale_of(const Node& row, const std::string& ptr);  // rule 13's rows, which need no MDP; bytes: the file's size
+std::uint64_t scale_of(const Node& row, const std::string& ptr);
 // A pair job's rates certificate: its beta* origin, e1 and delta, re-derived from the pair.
 void verify_rates_origin(const Node& doc, Context& ctx);
 // The pair's (c, origin) series in the producer's order: (gamma2, "1"), then
