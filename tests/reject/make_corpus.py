@@ -254,6 +254,11 @@ def half_n1_outside(d):  # (n-2)^(2c) = (n-2)^1 at c = 1/2 is an integer power, 
     d["outside_domain"] = [1]
 
 
+# a truly scaled row (c = 5*10^7: alpha_1000 is about 2^(4.8*10^8)) whose scale is one off
+with tempfile.TemporaryDirectory() as t:
+    run("rates", "--gamma-beta", "50000000", "--n", "1000,2000", "--out", f"{t}/big")
+    add("r13-rates-scaled-row-scale-off-by-one", RATES, "thm3-middle-c50000000.json", 4, "does not contain the checker's enclosure",
+        edit(f"{t}/big", "thm3-middle-c50000000.json", lambda d: d["rows"][0].update(scale=d["rows"][0]["scale"] + 1)))
 add("r13-rates-integer-power-outside-domain", RATES, "thm2-printed-c1_2.json", 4, "defined at this n",
     edit(RATES, "thm2-printed-c1_2.json", half_n1_outside))
 add("r13-rates-summary-run-wrong", HAND, "summary.json", 4, "differs from a row it claims", target=".",
