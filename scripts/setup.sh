@@ -8,7 +8,7 @@ set -euo pipefail
 minimal=(
   build-essential cmake pkg-config
   libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libmpfi-dev libflint-dev
-  nlohmann-json3-dev libcli11-dev libssl-dev
+  nlohmann-json3-dev rapidjson-dev libcli11-dev libssl-dev
 )
 full=(
   catch2

@@ -185,7 +185,7 @@ TEST_CASE("report: rates, audit and experiment runs, and an experiment edited af
                  "panels": [{"id": "a", "title": "gamma differs", "differ": "gamma", "distances": ["0.01", "0.1"]}]})");
   REQUIRE(test::run({"experiment", "--config", (tmp / "experiment.json").string(), "--no-plots", "--out", exp, "-q"}).code == 0);
   const fs::path out = tmp / "report.html";
-  const test::Run r = report({rates, audit, exp, "--out", out.string()});
+  const test::Run r = report({rates, audit, exp, "--mdp", kHand, "--out", out.string()});
   INFO(r.err);
   REQUIRE(r.code == 0);
   const std::string html = slurp(out);
@@ -199,8 +199,13 @@ TEST_CASE("report: rates, audit and experiment runs, and an experiment edited af
   // An experiment's CSV edited after the run is refused.
   const fs::path csv = fs::path(exp) / "curve-Q-learning.csv";
   write_file(csv, slurp(csv) + "31,0,0,1,1,0,0\n");
-  const test::Run edited = report({rates, audit, exp, "--out", (tmp / "edited.html").string()});
+  const test::Run edited = report({rates, audit, exp, "--mdp", kHand, "--out", (tmp / "edited.html").string()});
   CHECK(edited.code == 2);
   CHECK_THAT(edited.err, Catch::Contains("changed since ttql-certify wrote it"));
   CHECK_FALSE(fs::exists(tmp / "edited.html"));
+  // An audit is verified only by re-simulating it, which needs its pair file.
+  const test::Run no_pair = report({audit, "--out", (tmp / "no-pair.html").string()});
+  CHECK(no_pair.code == 2);
+  CHECK_THAT(no_pair.err, Catch::Contains("hand-pair") && Catch::Contains("pass --mdp"));
+  CHECK_FALSE(fs::exists(tmp / "no-pair.html"));
 }

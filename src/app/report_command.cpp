@@ -1,4 +1,5 @@
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -25,7 +26,8 @@ constexpr const char* kDescription =
     "Verified means: before anything is written, the independent checker ttql-check (next to\n"
     "ttql-certify, or --checker) re-checks a private copy of every certificate the report reads,\n"
     "the very bytes the report then shows. A directory it does not verify is refused (exit 2) and\n"
-    "nothing is written. A pair run needs its pair file (--mdp, matched by SHA-256). Experiment\n"
+    "nothing is written. Pair and audit runs need their pair files (--mdp, matched by SHA-256;\n"
+    "audits are re-simulated, ttql-check --rerun). Experiment\n"
     "runs have no certificates: they are shown as simulations, their files checked against the\n"
     "run's ttql-manifest.json only. docs/report.md describes the page.\n";
 constexpr const char* kFooter =
@@ -87,14 +89,23 @@ int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
       continue;
     }
     if (!checker) checker = find_checker(checker_path, self);
-    std::optional<fs::path> mdp;
-    if (run.kind == RunKind::pair) {
-      mdp = pair_file_for(run.pair_sha256, mdp_sha);
+    // The pair files the checker needs: a pair run's own, and each audit's.
+    std::vector<std::pair<std::string, std::string>> needed;  // (name, sha256)
+    if (run.kind == RunKind::pair) needed.emplace_back(run.pair_name, run.pair_sha256);
+    if (run.kind == RunKind::audit)
+      for (const auto& file : run.certificates) {
+        const Json input = run.documents.at(file).value("input", Json::object());
+        needed.emplace_back(input.value("name", std::string("?")), input.value("sha256", std::string()));
+      }
+    std::vector<fs::path> pair_files;
+    for (const auto& [name, sha] : needed) {
+      const auto mdp = pair_file_for(sha, mdp_sha);
       if (!mdp)
-        throw UsageError(run.path.string() + " is a run of the pair '" + run.pair_name + "' (input SHA-256 " + run.pair_sha256 +
-                         "): ttql-check needs that pair file to verify it: pass --mdp PAIR.json");
+        throw UsageError(run.path.string() + " holds certificates of the pair '" + name + "' (input SHA-256 " + sha +
+                         "): ttql-check needs that pair file to verify them: pass --mdp PAIR.json");
+      if (std::find(pair_files.begin(), pair_files.end(), *mdp) == pair_files.end()) pair_files.push_back(*mdp);
     }
-    checks.push_back(verify_run(*checker, run, mdp));
+    checks.push_back(verify_run(*checker, run, pair_files));
   }
   ReportContext ctx;
   ctx.report_dir = to_stdout ? fs::current_path() : fs::absolute(out_file).parent_path();
@@ -118,7 +129,7 @@ Command add_report_command(CLI::App& root, std::ostream& out, std::ostream& err)
   app->footer(std::string(kDescription) + kFooter);
   app->add_option("DIR", a->dirs, "output directories of ttql-certify runs (pair, rates, audit, experiment)")->required();
   // One value per --mdp, so that `--mdp PAIR.json DIR` leaves DIR to the positionals.
-  app->add_option("--mdp", a->mdps, "the pair file of a pair run (repeatable; matched to runs by SHA-256)")
+  app->add_option("--mdp", a->mdps, "the pair file of a pair or audit run (repeatable; matched to runs by SHA-256)")
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);

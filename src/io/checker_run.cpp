@@ -93,7 +93,7 @@ std::optional<fs::path> pair_file_for(const std::string& sha256, const std::map<
   return std::nullopt;
 }
 
-CheckOutcome verify_run(const fs::path& checker, const RunDirectory& run, const std::optional<fs::path>& mdp) {
+CheckOutcome verify_run(const fs::path& checker, const RunDirectory& run, const std::vector<fs::path>& mdps) {
   if (run.kind == RunKind::experiment) throw std::logic_error("verify_run: an experiment has no certificates");
   PrivateDir tmp;
   const fs::path copy = tmp.path / "run";
@@ -111,7 +111,15 @@ CheckOutcome verify_run(const fs::path& checker, const RunDirectory& run, const 
     args.push_back(copy.string());
     expected.insert("summary.json");
   }
-  if (mdp) args.insert(args.end(), {"--mdp", fs::absolute(*mdp).string()});
+  std::string shown_options;
+  for (const auto& m : mdps) {
+    args.insert(args.end(), {"--mdp", fs::absolute(m).string()});
+    shown_options += " --mdp " + m.string();
+  }
+  if (run.kind == RunKind::audit) {
+    args.push_back("--rerun");
+    shown_options += " --rerun";
+  }
   const int code = run_program(args, tmp.path / "out", tmp.path / "err");
   const std::string out = slurp(tmp.path / "out"), err = slurp(tmp.path / "err");
   const std::string who = run.path.string() + ": ttql-check (" + checker.string() + ")";
@@ -141,7 +149,7 @@ CheckOutcome verify_run(const fs::path& checker, const RunDirectory& run, const 
     if (!verified.count(name)) throw UsageError(who + " exited 0 but did not report " + name + " as verified");
   CheckOutcome outcome;
   outcome.verified = verified.size();
-  outcome.command = "ttql-check --json " + run.path.string() + (mdp ? " --mdp " + mdp->string() : "");
+  outcome.command = "ttql-check --json " + run.path.string() + shown_options;
   return outcome;
 }
 

@@ -22,12 +22,13 @@ struct CheckOutcome {
 };
 
 // Verifies run.certificates (and a pair or rates run's summary.json) with `checker`: writes the
-// run's files into a fresh private directory, runs `checker --json` on it (with --mdp `mdp`,
-// when given), and returns only if the checker exits 0 and its ttql-check-report/1 lists each
-// of those files as verified. Throws UsageError otherwise, with the checker's reasons.
+// run's files into a fresh private directory, runs `checker --json` on it (with --mdp for each
+// of `mdps`, and, for an audit run, --rerun: an audit's counts verify only when re-simulated),
+// and returns only if the checker exits 0 and its ttql-check-report/1 lists each of those
+// files as verified. Throws UsageError otherwise, with the checker's reasons.
 // Experiment runs have no certificates and must not be passed.
 CheckOutcome verify_run(const std::filesystem::path& checker, const RunDirectory& run,
-                        const std::optional<std::filesystem::path>& mdp);
+                        const std::vector<std::filesystem::path>& mdps);
 
 // The pair file among `mdps` whose SHA-256 is `sha256`, or nullopt.
 std::optional<std::filesystem::path> pair_file_for(const std::string& sha256, const std::map<std::filesystem::path, std::string>& mdp_sha256);

@@ -1,0 +1,359 @@
+// summary.json and the directory around it: every summary row bound to its certificate,
+// field for field, and (a pair run) the directory holding exactly the pair's instances.
+#include <algorithm>
+#include <optional>
+#include <set>
+
+#include "checker.hpp"
+#include "limits.hpp"
+
+namespace chk {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string dashed(std::string s) {
+  std::replace(s.begin(), s.end(), ',', '-');
+  return s;
+}
+
+Node instance(const std::string& theorem, std::initializer_list<std::pair<const char*, std::string>> params) {
+  Node p{Node::object, "", {}, {}};
+  for (const auto& [k, v] : params) p.members.push_back(Member{k, Node{Node::string, v, {}, {}}});
+  return Node{
+      Node::object, "", {Member{"theorem", Node{Node::string, theorem, {}, {}}}, Member{"params", std::move(p)}}, {}};
+}
+
+using CertLookup = std::function<const Node&(const std::string& file, const std::string& ptr)>;
+
+// A rates certificate's rows by n, or by (a, b, part) for lemma2 (the certificate is verified:
+// n strictly increasing, (a, b, part) unique).
+struct RowIndex {
+  std::vector<std::uint64_t> n;
+  std::map<std::string, std::size_t> lemma;
+  explicit RowIndex(const Node& cert) {
+    const auto& rows = at(cert, "", "rows").items;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (find(rows[k], "n"))
+        n.push_back(std::stoull(find(rows[k], "n")->text));
+      else
+        lemma[key(rows[k])] = k;
+  }
+  static std::string key(const Node& x) {
+    return find(x, "a")->text + ":" + find(x, "b")->text + ":" + find(x, "part")->text;
+  }
+};
+
+// The producer's form of a list of n (the --n grammar): "a..b" for three or more consecutive n.
+std::string canonical(const std::vector<std::uint64_t>& ns) {
+  std::string out;
+  auto add = [&](const std::string& t) { out += (out.empty() ? "" : ",") + t; };
+  for (std::size_t i = 0, j = 0; i < ns.size(); i = j + 1) {
+    for (j = i; j + 1 < ns.size() && ns[j + 1] == ns[j] + 1;) ++j;
+    if (j >= i + 2) add(std::to_string(ns[i]) + ".." + std::to_string(ns[j]));
+    else for (std::size_t k = i; k <= j; ++k) add(std::to_string(ns[k]));
+  }
+  return out;
+}
+
+// A list of n: an integer, or a text of a..b and integers, ascending and canonical, at most
+// `most` points (before any is expanded beyond that).
+std::vector<std::uint64_t> point_list(const Node& n, const std::string& ptr, std::size_t most) {
+  if (n.kind != Node::string) return {index(n, ptr, kMaxN + 1)};
+  std::vector<std::uint64_t> out;
+  auto number = [&](const std::string& t) { return index(Node{Node::number, t, {}, {}}, ptr, kMaxN + 1); };
+  for (std::size_t start = 0; start <= n.text.size();) {
+    const std::size_t comma = std::min(n.text.find(',', start), n.text.size());
+    const std::string part = n.text.substr(start, comma - start);
+    const auto dots = part.find("..");
+    const std::uint64_t a = number(part.substr(0, dots)), b = dots == std::string::npos ? a : number(part.substr(dots + 2));
+    if (b < a || (!out.empty() && a <= out.back())) reject(ptr, "not an ascending list of n");
+    if (b - a >= most - out.size()) reject(ptr, "lists more than " + std::to_string(most) + " n, more than any grid has");
+    for (std::uint64_t v = a; v <= b; ++v) out.push_back(v);
+    start = comma + 1;
+  }
+  if (canonical(out) != n.text) reject(ptr, "not in the canonical form " + canonical(out).substr(0, 100));
+  return out;
+}
+
+// Which rows of a rates certificate a summary row claims, as [first, last]: the rows of the n
+// it lists (an integer, or a list of at least two), consecutive rows of the certificate, each
+// present (a listed n without a row is refused); a lemma2 row claims its (a, b, part) row.
+std::pair<std::size_t, std::size_t> claimed_rows(const Node& params, const std::string& pp, const RowIndex& rows,
+                                                 const std::string& file) {
+  if (!find(params, "n")) {
+    expect_keys(params, pp, {"a", "b", "part"});
+    for (const char* k : {"a", "b", "part"})
+      if (at(params, pp, k).kind != (k[0] == 'p' ? Node::string : Node::number)) reject(child(pp, k), "wrong kind");
+    const auto it = rows.lemma.find(RowIndex::key(params));
+    if (it == rows.lemma.end()) reject(pp, "names no row of " + file);
+    return {it->second, it->second};
+  }
+  const Node& n = at(params, pp, "n");
+  const std::vector<std::uint64_t> points = point_list(n, child(pp, "n"), 2 * kMaxRows);
+  if (n.kind == Node::string && points.size() < 2) reject(child(pp, "n"), "a single n is written as an integer");
+  if (index(at(params, pp, "points"), child(pp, "points"), kMaxN) != points.size())
+    reject(child(pp, "points"), "not the number of n listed");
+  const std::size_t first =
+      static_cast<std::size_t>(std::lower_bound(rows.n.begin(), rows.n.end(), points[0]) - rows.n.begin());
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (first + k >= rows.n.size() || rows.n[first + k] != points[k])
+      reject(child(pp, "n"), std::binary_search(rows.n.begin(), rows.n.end(), points[k])
+                                 ? "lists n = " + std::to_string(points[k]) + ", not the next row of " + file
+                                 : file + " has no row n = " + std::to_string(points[k]));
+  return {first, first + points.size() - 1};
+}
+
+// Summary rows of rates series: theorem and params as in the certificate, verdict that of
+// every row claimed, scale their largest, lhs and rhs their hull (each row brought to that
+// scale: contained, and equal to the hull when no row needed rescaling); every certificate row
+// claimed exactly once. Counts each claimed row's verdict but "value" (a value, not a claim).
+void bind_rate_rows(const Node& rows, const std::string& ptr, const CertLookup& cert, std::set<std::string>& listed,
+                    std::map<std::string, std::uint64_t>& counts) {
+  std::map<std::string, std::pair<RowIndex, std::vector<bool>>> claimed;
+  for (std::size_t i = 0; i < array(rows, ptr).size(); ++i) {
+    const std::string rp = child(ptr, i), pp = child(rp, "params");
+    const Node& row = rows.items[i];
+    expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"}, {"scale"});
+    const std::string& file = str_at(row, rp, "file");
+    const Node& c = cert(file, child(rp, "file"));
+    if (!is_rates_theorem(str_at(c, "", "theorem")) || str_at(row, rp, "theorem") != str_at(c, "", "theorem"))
+      reject(child(rp, "theorem"), "differs from " + file);
+    const Node &params = at(row, rp, "params"), &cp = at(c, "", "params");
+    if (str_at(c, "", "theorem") != "lemma2") {
+      expect_keys(params, pp, {"gamma_beta", "n", "points", "form"}, {"beta_star"});
+      for (const char* k : {"gamma_beta", "form", "beta_star"})
+        if (!find(params, k) != !find(cp, k) || (find(params, k) && !same_tree(*find(params, k), *find(cp, k))))
+          reject(child(pp, k), "differs from " + file);
+    } else if (find(params, "n")) {
+      reject(child(pp, "n"), "a lemma2 row is named by a, b and part");
+    }
+    const auto& crows = at(c, "", "rows").items;
+    auto it = claimed.find(file);
+    if (it == claimed.end()) it = claimed.try_emplace(file, RowIndex(c), std::vector<bool>(crows.size(), false)).first;
+    auto& [index_of, flags] = it->second;
+    const auto [first, last] = claimed_rows(params, pp, index_of, file);
+    std::uint64_t scale = 0;
+    for (std::size_t k = first; k <= last; ++k) scale = std::max(scale, scale_of(crows[k], ""));
+    if (scale_of(row, rp) != scale) reject(child(rp, "scale"), "not the largest scale of the rows it claims");
+    const Interval l = bounded(interval(at(row, rp, "lhs"), child(rp, "lhs")), child(rp, "lhs")),
+                   r = bounded(interval(at(row, rp, "rhs"), child(rp, "rhs")), child(rp, "rhs"));
+    Interval hl = interval(at(crows[first], "", "lhs"), ""), hr = interval(at(crows[first], "", "rhs"), "");
+    bool rescaled = false;
+    for (std::size_t k = first; k <= last; ++k) {
+      if (flags[k]) reject(pp, "claims a row of " + file + " that another summary row claims");
+      flags[k] = true;
+      if (!same_tree(at(crows[k], "", "verdict"), at(row, rp, "verdict")))
+        reject(child(rp, "verdict"), "differs from a row it claims in " + file);
+      if (const std::string& v = str_at(crows[k], "", "verdict"); v != "value") ++counts[v];
+      const Interval lk = interval(at(crows[k], "", "lhs"), ""), rk = interval(at(crows[k], "", "rhs"), "");
+      const std::uint64_t extra = scale - scale_of(crows[k], "");
+      rescaled = rescaled || extra;
+      for (const auto& [own, sum] : {std::pair{&lk, &l}, {&rk, &r}})
+        if (compare_scaled(own->lo, extra, sum->lo) < 0 || compare_scaled(own->hi, extra, sum->hi) > 0)
+          reject(rp, "lhs and rhs must contain every row it claims in " + file);
+      hl = {std::min(hl.lo, lk.lo), std::max(hl.hi, lk.hi)}, hr = {std::min(hr.lo, rk.lo), std::max(hr.hi, rk.hi)};
+    }
+    if (!rescaled && (!(l == hl) || !(r == hr)))
+      reject(rp, "lhs and rhs must be the hull of the rows it claims in " + file);
+    listed.insert(file);
+  }
+  for (const auto& [file, entry] : claimed)
+    if (const auto k = std::find(entry.second.begin(), entry.second.end(), false); k != entry.second.end())
+      reject(ptr, file + ": row " + std::to_string(k - entry.second.begin()) + " is not covered by a summary row");
+}
+
+// summary.json's counts: every decided instance, the rates rows included.
+void check_counts(const Node& doc, const std::map<std::string, std::uint64_t>& counts) {
+  const Node& c = at(doc, "", "counts");
+  expect_keys(c, "/counts", {"holds", "violated", "undecided"});
+  for (const char* k : {"holds", "violated", "undecided"})
+    if (index(at(c, "/counts", k), child("/counts", k), kMaxN) != (counts.count(k) ? counts.at(k) : 0))
+      reject(child("/counts", k), "wrong count");
+}
+
+std::string difference(const std::set<std::string>& want, const std::set<std::string>& have) {  // for messages
+  std::string out;
+  std::size_t count = 0;
+  for (const auto& f : want)
+    if (!have.count(f) && ++count <= 5) out += (out.empty() ? "" : ", ") + f.substr(0, 100);
+  return count > 5 ? out + " and " + std::to_string(count - 5) + " more" : count ? out : "none";
+}
+
+// The certificates a pair run writes (docs/certificate-spec.md, "Files"), rates aside.
+std::set<std::string> pair_instances(const PairFile& p) {
+  std::set<std::string> out{"qstar-source.json", "qstar-target.json", "delta.json"};
+  for (Corner c : all_corners()) {  // one auxiliary Q* per distinct MDP that is neither M1 nor M2
+    const Corner first =
+        *std::find_if(all_corners().begin(), all_corners().end(), [&](Corner d) { return same_mdp(p, c, d); });
+    if (first == c && !same_mdp(p, c, {0, 0, 0}) && !same_mdp(p, c, {1, 1, 1}))
+      out.insert(file_name_for(instance("qstar", {{"mdp", "auxiliary"}, {"corner", label(c)}})));
+  }
+  const char* sides[] = {"source", "target"};
+  for (const char* norm : {"induced", "entrywise"}) {
+    for (const char* gp : sides)
+      for (const char* gpp : sides)
+        for (const char* rp : sides)
+          for (const char* rpp : sides)
+            out.insert(file_name_for(
+                instance("prop1", {{"gamma_p", gp}, {"gamma_pp", gpp}, {"r_p", rp}, {"r_pp", rpp}, {"norm", norm}})));
+    for (const char* order : all_orders())
+      out.insert(file_name_for(instance("prop1.chain", {{"order", order}, {"norm", norm}})));
+    for (const char* component : {"r", "P", "gamma"})
+      for (Corner from : all_corners())
+        if (!(flipped(from, component) == from) && (norm == std::string("induced") || component == std::string("P")))
+          out.insert(
+              file_name_for(instance("prop1.step", {{"component", component}, {"from", label(from)}, {"norm", norm}})));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string file_name_for(const Node& doc) {
+  const std::string& t = str_at(doc, "", "theorem");
+  const Node& p = at(doc, "", "params");
+  auto s = [&](const char* key) { return str_at(p, "/params", key); };
+  auto side = [&](const char* key) { return s(key) == "source" ? "1" : s(key) == "target" ? "2" : "?"; };
+  if (t == "qstar") return "qstar-" + (s("mdp") == "auxiliary" ? dashed(s("corner")) : s("mdp")) + ".json";
+  if (t == "delta") return "delta.json";
+  if (t == "prop1")
+    return std::string("prop1-g") + side("gamma_p") + "-g" + side("gamma_pp") + "-r" + side("r_p") + "-r" +
+           side("r_pp") + "-" + s("norm") + ".json";
+  if (t == "prop1.chain") return "prop1.chain-" + dashed(s("order")) + "-" + s("norm") + ".json";
+  if (t == "prop1.step")
+    return "prop1.step-" + s("component") + "-" + dashed(s("from")) + (s("component") == "P" ? "-" + s("norm") : "") +
+           ".json";
+  if (!is_rates_theorem(t)) return "";
+  std::string form = s("form"), c = s("gamma_beta");
+  std::replace(form.begin(), form.end(), '/', '_');
+  std::replace(c.begin(), c.end(), '/', '_');
+  if (c.size() > 64) c = c.substr(0, 40) + "-" + sha256_hex(s("gamma_beta")).substr(0, 16);  // names under 255 bytes
+  return t + "-" + form + (c == "-" ? "" : "-c" + c) + ".json";
+}
+
+void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>& present) {
+  const Node doc = parse_json(read_file((dir / "summary.json").string()));
+  expect_format(doc);
+  const CertLookup cert = [&](const std::string& file, const std::string& ptr) -> const Node& {
+    if (!std::binary_search(present.begin(), present.end(), file))
+      reject(ptr, "names no certificate of this directory");
+    return dependency(dir, file, ptr).doc;
+  };
+  const bool pair_run = find(doc, "input") != nullptr;
+  std::set<std::string> listed;
+  std::map<std::string, std::uint64_t> counts;
+  if (!pair_run) {  // ttql-certify rates
+    expect_keys(doc, "", {"format", "tool", "precision_bits", "counts", "violations", "instances"});
+    bind_rate_rows(at(doc, "", "instances"), "/instances", cert, listed, counts);
+    array(at(doc, "", "violations"), "/violations"),
+        index(at(doc, "", "precision_bits"), "/precision_bits", kMaxN);  // informational
+  } else {
+    expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances", "rates"},
+                {"rates_n_evaluated", "skipped"});
+    for (std::size_t i = 0; i < array(at(doc, "", "instances"), "/instances").size(); ++i) {
+      const std::string rp = child("/instances", i);
+      const Node& row = at(doc, "", "instances").items[i];
+      expect_keys(row, rp, {"theorem", "params", "verdict", "lhs", "rhs", "file"});
+      const std::string& file = str_at(row, rp, "file");
+      const Node& c = cert(file, child(rp, "file"));
+      if (is_rates_theorem(str_at(c, "", "theorem")))
+        reject(child(rp, "file"), "rates certificates are summarised in /rates");
+      for (const char* k : {"theorem", "params", "verdict", "lhs", "rhs"})
+        if (!same_tree(at(row, rp, k), at(c, "", k))) reject(child(rp, k), "differs from " + file);
+      if (!listed.insert(file).second) reject(child(rp, "file"), "lists " + file + " twice");
+      ++counts[str_at(row, rp, "verdict")];
+    }
+    bind_rate_rows(at(doc, "", "rates"), "/rates", cert, listed, counts);
+  }
+  check_counts(doc, counts);
+  const std::set<std::string> files(present.begin(), present.end());
+  if (listed != files)
+    reject("/instances",
+           "does not list exactly the certificates in the directory: not listed: " + difference(files, listed));
+  if (!pair_run) return;
+
+  // A pair run: the pair, then exactly its instances, all about this input.
+  const Node& input = at(doc, "", "input");
+  const PairFile& p = pair(input, "/input", true);
+  for (const auto& f : files)
+    if (const Node* in = find(cert(f, "/input"), "input"); !in || !same_tree(*in, input))
+      reject("/input", f + " is not about this input");
+  const Node& as = at(doc, "", "assumptions");  // affects, unaffected: informational
+  expect_keys(as, "/assumptions", {"rewards_in_unit_interval", "affects", "unaffected"});
+  array(at(as, "/assumptions", "affects"), "/assumptions/affects"),
+      array(at(as, "/assumptions", "unaffected"), "/assumptions/unaffected");
+  const std::string up = "/assumptions/rewards_in_unit_interval";
+  expect_keys(at(as, "/assumptions", "rewards_in_unit_interval"), up, {"source", "target"});
+  for (const auto& [side, m] : {std::pair{"source", &p.source}, {"target", &p.target}})
+    if (boolean(at(at(as, "", "rewards_in_unit_interval"), up, side), child(up, side)) !=
+        std::all_of(m->r.begin(), m->r.end(), [](auto& x) { return x >= 0 && x <= 1; }))
+      reject(child(up, side), "wrong");
+
+  std::set<std::string> expected = pair_instances(p), skipped, explained;  // skipped: checks not made
+  if (const Node* list = find(doc, "skipped"))
+    for (std::size_t i = 0; i < array(*list, "/skipped").size(); ++i) {
+      const std::string sp = child("/skipped", i);
+      expect_keys(list->items[i], sp, {"check", "reason"}), str_at(list->items[i], sp, "reason");
+      if (!skipped.insert(str_at(list->items[i], sp, "check")).second) reject(child(sp, "check"), "listed twice");
+    }
+  if (!std::includes(files.begin(), files.end(), expected.begin(), expected.end()))
+    reject("", "not the complete set of the pair's instances: missing " + difference(expected, files));
+  // The MPFR reference of the source and target Q* (one, if they are the same MDP): present
+  // unless the summary lists it as skipped. Informational, not a claim.
+  for (const char* role : {"source", "target"}) {
+    const std::string vi = std::string("mpfr-value-iteration reference of the ") +
+                           (same_mdp(p, {0, 0, 0}, {1, 1, 1}) ? "source" : role),
+                      q = std::string("qstar-") + role + ".json";
+    if (!find(cert(q, "/skipped"), "reference") != (skipped.count(vi) > 0))
+      reject("/skipped", q + (skipped.count(vi) ? " has a reference, yet the summary lists '" + vi + "'"
+                                                : " has no reference, and the summary does not list '" + vi + "'"));
+    explained.insert(vi);
+  }
+  // The rates series: with rates_n_evaluated, six for every beta* origin's c (re-derived; a c
+  // above 10^15 listed as skipped instead) and every given beta*'s, all on exactly that n grid.
+  std::vector<std::string> cs;
+  std::vector<std::uint64_t> grid;
+  if (const Node* g = find(doc, "rates_n_evaluated")) {
+    grid = point_list(*g, "/rates_n_evaluated", 2 * kMaxRows);
+    Context ctx = context(dir, p);
+    const mpq_class c_max(mpz_class("1000000000000000"));
+    for (const auto& [value, origin] : rate_origins(ctx)) {
+      const std::string check = "rates results for beta* " + origin;
+      if ((value > c_max) != (skipped.count(check) > 0))
+        reject("/skipped", value > c_max ? "c = gamma * beta* (" + origin + ") is above 10^15: '" + check + "' must be listed"
+                                         : "lists '" + check + "', but c = " + show(value).substr(0, 100) +
+                                               " is at most 10^15: its rates results are due");
+      if (value <= c_max) cs.push_back(show(value));
+      explained.insert(check);
+    }
+    explained.insert("rates results for beta* given");  // the run's --beta: not derivable
+  }
+  for (const auto& f : files) {
+    const Node& c = cert(f, "/rates");
+    if (!is_rates_theorem(str_at(c, "", "theorem"))) continue;
+    if (!find(doc, "rates_n_evaluated")) reject("/rates_n_evaluated", "missing field: " + f + " is a rates certificate");
+    if (str_at(at(c, "", "params"), "/params", "beta_star") == "given")
+      cs.push_back(str_at(at(c, "", "params"), "/params", "gamma_beta"));
+    std::vector<std::uint64_t> g;
+    for (const Node& row : at(c, "", "rows").items) g.push_back(std::stoull(at(row, "", "n").text));
+    for (const Node& n : at(c, "", "outside_domain").items) g.push_back(std::stoull(n.text));
+    std::sort(g.begin(), g.end());
+    if (g != grid) reject("/rates_n_evaluated", f + " is not evaluated on exactly this n grid");
+  }
+  for (const auto& c : cs)
+    for (const auto& [theorem, form] : {std::pair{"thm3", "middle"},
+                                        {"thm3", "final"},
+                                        {"thm2", "printed"},
+                                        {"thm2", "intermediate"},
+                                        {"corollary", "constant"},
+                                        {"thm1", "rhs"}})
+      expected.insert(file_name_for(instance(theorem, {{"gamma_beta", c}, {"form", form}})));
+  if (expected != files)
+    reject("", "not the complete set of the pair's instances: missing " + difference(expected, files) + "; extra " +
+                   difference(files, expected));
+  for (const auto& check : skipped)
+    if (!explained.count(check)) reject("/skipped", "'" + check.substr(0, 100) + "' is no check of this pair run");
+}
+
+}  // namespace chk
