@@ -14,6 +14,8 @@ add_executable(ttql-tests
   test_coq_export.cpp
   test_runs.cpp
   test_runs_cli.cpp
+  test_safe_rules.cpp
+  test_bands.cpp
   test_cli.cpp
   test_rates.cpp
   test_rates_instances.cpp

@@ -84,7 +84,7 @@ TEST_CASE("TTQL with the exact Q* as its source averages to Q* at the Monte Carl
   const std::vector<double> qs = doubles(q2_star());
   RunConfig c;
   c.steps = 100000;
-  c.rule = TargetRule::transfer;
+  c.rule = TargetRule::no_safe;
   c.q0 = {5, 5, 5, 5};
   c.q_source = &qs;
   c.record_mnbe = false;
@@ -117,7 +117,7 @@ TEST_CASE("the safe condition compares the exact Bellman errors on hand-built ca
   for (const auto& [start, expect] : {std::pair{doubles({0, 0, 0, 0}), true}, std::pair{doubles(q2_star()), false}}) {
     RunConfig c;
     c.steps = 1;
-    c.rule = TargetRule::transfer_safe;
+    c.rule = TargetRule::mnbe_safe;
     c.q0 = start;
     c.q_source = &qs;
     CHECK(run_ttql(sim, b, c, source_mnbe)[0].transferred == expect);
@@ -135,7 +135,7 @@ TEST_CASE("one seed gives one run and another seed another") {
     RunConfig c;
     c.seed = seed;
     c.steps = 300;
-    c.rule = TargetRule::transfer_safe;
+    c.rule = TargetRule::mnbe_safe;
     c.q0.assign(sim.pairs(), 0);
     c.q_source = &qs;
     std::vector<double> out;

@@ -46,14 +46,14 @@ int run_audit_search(std::size_t runs, const OutputRequest& request, bool quiet,
       const std::string pair_file = pair.name + ".json", doc = pair_document(pair);
       files.emplace_back(pair_file, doc);
       for (bool q0_qstar : {false, true})
-        for (TargetRule rule : {TargetRule::q_learning, TargetRule::transfer}) {
+        for (TargetRule rule : {TargetRule::q_learning, TargetRule::no_safe}) {
           AuditConfig cfg;
           cfg.runs = runs;
           cfg.ns = {2, 5, 10, 100, 1000};
           cfg.rule = rule;
           cfg.q0_qstar = q0_qstar;
           const AuditResult r = run_thm1_audit(pair, sha256_hex(doc), cfg, nullptr);
-          const std::string name = "thm1-audit-" + file_token(g) + "-" + (q0_qstar ? "qstar" : "zero") + "-" + rule_name(rule) + ".json";
+          const std::string name = "thm1-audit-" + file_token(g) + "-" + (q0_qstar ? "qstar" : "zero") + "-" + audit_rule_name(rule) + ".json";
           const Json cert = audit_certificate_json(r, pair_file);
           files.emplace_back(name, dump_document(cert));
           std::string violated;
@@ -64,10 +64,10 @@ int run_audit_search(std::size_t runs, const OutputRequest& request, bool quiet,
           }
           std::ostringstream rs;
           rs << std::setprecision(4) << ratio;
-          table << std::setw(8) << g << std::setw(8) << (q0_qstar ? "Q*" : "0") << std::setw(12) << rule_name(rule)
+          table << std::setw(8) << g << std::setw(8) << (q0_qstar ? "Q*" : "0") << std::setw(12) << audit_rule_name(rule)
                 << std::setw(22) << (violated.empty() ? "-" : violated) << rs.str() << "\n";
           if (!quiet) err << "ttql-certify audit --search: gamma " << g << ", Q_0 " << (q0_qstar ? "Q*" : "0") << ", "
-                          << rule_name(rule) << ": " << r.seconds << " s\n";
+                          << audit_rule_name(rule) << ": " << r.seconds << " s\n";
         }
     }
     files.emplace_back("search.txt", table.str());
@@ -80,7 +80,7 @@ int run_audit_search(std::size_t runs, const OutputRequest& request, bool quiet,
 
 struct ExperimentArgs {
   std::string config_file, out_dir = "experiment";
-  std::size_t steps = 0;
+  std::size_t steps = 0, targets = 0, seeds = 0;
   bool no_plots = false, quiet = false, force = false;
 };
 
@@ -88,6 +88,8 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   ExperimentConfig config = default_experiment_config();
   if (!a.config_file.empty()) config = parse_experiment_config(read_json_strict(read_file_limited(a.config_file, 1 << 20)));
   if (a.steps) config.steps = a.steps;
+  if (a.targets) config.targets = a.targets;
+  if (a.seeds) config.seeds = a.seeds;
   const OutputRequest request{a.out_dir, a.force, "ttql-certify experiment"};
   check_output_directory(request);
   const ExperimentResult result = run_experiment(config, a.quiet ? nullptr : &err);
@@ -140,15 +142,22 @@ Command add_experiment_command(CLI::App& root, std::ostream& out, std::ostream& 
   CLI::App* app = root.add_subcommand("experiment", "TTQL runs: the paper's Figure 1, curves and tables");
   app->footer(
       "\nttql-certify experiment: the paper's experiments (Figure 1). A random 50x50 target M0, sources\n"
-      "differing from it in gamma (a), r (b), P (c) at increasing distances, and in all three (d-f)\n"
-      "run with and without the safe condition; every TTQL curve next to plain Q-learning. Writes\n"
-      "fig1a.svg .. fig1f.svg (gnuplot), one CSV per curve (every step: E_n bounds, beta_n, the\n"
-      "safe-condition flag, MNBE), table.txt and results.json to DIR. docs/experiments.md\n"
-      "describes the default configuration and the config file format (ttql-experiment/1).");
+      "differing from it in gamma (a), r (b), P (c) at increasing distances, and in all three (d-f),\n"
+      "each run under every rule (no-safe, mnbe-safe, oracle-safe, sampled-mnbe-safe) next to\n"
+      "Q-learning (1/n and rescaled-linear steps, and started from Q_source). --targets T --seeds K\n"
+      "repeats it on T generated targets x K sampling seeds: curves are means with 95% t-bands.\n"
+      "Writes one CSV per curve (every step: mean, lo, hi), runs.csv (per run: transfers, those\n"
+      "with beta > 1), delta-sweep.csv, table.txt, results.json, and the figures (fig1<panel>-<rule>.svg,\n"
+      "delta-sweep.svg) with figure1.gp and its .dat files to DIR. docs/experiments.md describes the\n"
+      "default configuration and the config file format (ttql-experiment/1).");
   app->add_option("--config", a->config_file, "a ttql-experiment/1 file (default: the paper's setting, docs/experiments.md)");
   app->add_option("--out", a->out_dir, "output directory (default ./experiment; only files ttql-certify wrote there are replaced)");
   app->add_flag("--force", a->force, "write into an output directory that holds other files too (they are kept)");
   app->add_option("--steps", a->steps, "override the number of steps N")->check(CLI::Range(std::size_t{1}, std::size_t{10000000}));
+  app->add_option("--targets", a->targets, "number T of generated target MDPs (generator seeds target.seed + t; default 1)")
+      ->check(CLI::Range(std::size_t{1}, kMaxTargetsOrSeeds));
+  app->add_option("--seeds", a->seeds, "number K of sampling seeds per target (seed + k; default 1)")
+      ->check(CLI::Range(std::size_t{1}, kMaxTargetsOrSeeds));
   app->add_flag("--no-plots", a->no_plots, "skip the SVG figures (no gnuplot needed)");
   app->add_flag("-q,--quiet", a->quiet, "no progress lines on stderr");
   return Command{app, "ttql-certify experiment", [a, &out, &err] { return experiment(*a, out, err); },
@@ -171,8 +180,9 @@ Command add_audit_command(CLI::App& root, std::ostream& out, std::ostream& err) 
   app->add_option("--n", a->n, "grid of n, e.g. 1..100,1000 or logspace:1..10000:20");
   app->add_option("--delta", a->delta, "Theorem 1's delta in (0,1) (default 1/20)");
   app->add_option("--alpha", a->alpha, "1 - confidence of the Clopper-Pearson intervals (default 1/20)");
-  app->add_option("--rule", a->rule, "q-learning (beta = 1), ttql (Q_target = Q_source) or ttql-safe (Algorithm 2)");
-  app->add_option("--step-size", a->step, "analysis (1/n, default), algorithm1 (1/(t+1)) or constant (1/N)");
+  app->add_option("--rule", a->rule, "q-learning (beta = 1), no-safe (Q_target = Q_source; alias ttql), mnbe-safe (Algorithm 2; alias "
+                  "ttql-safe), oracle-safe (Delta <= E_n) or sampled-mnbe-safe (docs/experiments.md)");
+  app->add_option("--step-size", a->step, "analysis (1/n, default), algorithm1 (1/(t+1)), constant (1/N) or rescaled-linear (1/(1+(1-gamma)n))");
   app->add_option("--seed", a->config.seed, "base seed; run r uses splitmix64(seed + r) (default 1)");
   app->add_option("--q0", a->q0, "Q_0(s,a) for every (s,a): an exact rational (default 0), or qstar for the target's Q*");
   app->add_flag("--search", a->search,

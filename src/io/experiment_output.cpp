@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -25,6 +26,7 @@ std::string file_token(const std::string& label) {
 }
 
 std::string csv_name(const Curve& c) { return "curve-" + (c.panel == "all" ? "" : c.panel + "-") + file_token(c.label) + ".csv"; }
+std::string dat_name(const Curve& c) { return "plot-" + (c.panel == "all" ? "" : c.panel + "-") + file_token(c.label) + ".dat"; }
 
 std::string num(double x) {
   std::ostringstream o;
@@ -32,13 +34,55 @@ std::string num(double x) {
   return o.str();
 }
 
+// Four significant digits, rounded to nearest: the table and the legends print numbers alike.
+std::string short_num(double x) {
+  std::ostringstream o;
+  o << std::setprecision(4) << x;
+  return o.str();
+}
+
 std::string curve_csv(const Curve& c) {
   std::ostringstream o;
-  o << "step,error_lower,error_upper,beta_lower,beta_upper,transferred,mnbe\n";
-  for (std::size_t n = 0; n < c.records.size(); ++n) {
-    const StepRecord& r = c.records[n];
-    o << n << ',' << num(r.error.lower) << ',' << num(r.error.upper) << ',' << num(r.beta_lower) << ','
-      << num(r.beta_upper) << ',' << (r.transferred ? 1 : 0) << ',' << num(r.mnbe) << '\n';
+  o << "step,mean,lo,hi,mean_error_lower,runs_transferred\n";
+  for (std::size_t n = 0; n < c.error.steps(); ++n)
+    o << n << ',' << num(c.error.mean(n)) << ',' << num(c.error.lo(n)) << ',' << num(c.error.hi(n)) << ','
+      << num(c.mean_error_lower[n]) << ',' << c.runs_transferred[n] << '\n';
+  return o.str();
+}
+
+std::string runs_csv(const ExperimentResult& r) {
+  std::ostringstream o;
+  o << "panel,curve,rule,step_size,target_seed,sampling_seed,delta_lower,delta_upper,final_error_lower,final_error_upper,"
+       "transfers,beta_above_1,beta_maybe_above_1\n";
+  for (const auto& c : r.curves)
+    for (const auto& run : c.runs)
+      o << c.panel << ",\"" << c.label << "\"," << rule_name(c.rule) << ',' << step_size_name(c.step_size) << ','
+        << run.target_seed << ',' << run.sampling_seed << ',' << num(run.delta.lower) << ',' << num(run.delta.upper) << ','
+        << num(run.final_error.lower) << ',' << num(run.final_error.upper) << ',' << run.transfers.transfers << ','
+        << run.transfers.beta_above_1 << ',' << run.transfers.beta_maybe_above_1 << '\n';
+  return o.str();
+}
+
+TransferCounts total_transfers(const Curve& c) {
+  TransferCounts t;
+  for (const auto& run : c.runs) {
+    t.transfers += run.transfers.transfers;
+    t.beta_above_1 += run.transfers.beta_above_1;
+    t.beta_maybe_above_1 += run.transfers.beta_maybe_above_1;
+  }
+  return t;
+}
+
+// E_N against Delta for every curve that has a source, and from which step its mean stays above Q-learning's.
+std::string delta_sweep_csv(const ExperimentResult& r) {
+  std::ostringstream o;
+  const std::size_t N = r.config.steps;
+  o << "panel,source,curve_kind,rule,delta_mean,final_mean,final_lo,final_hi,above_q_learning_from\n";
+  for (const auto& c : r.curves) {
+    if (c.source.empty()) continue;
+    o << c.panel << ",\"" << c.source << "\"," << c.kind << ',' << rule_name(c.rule) << ',' << num(c.delta_mean()) << ','
+      << num(c.error.mean(N)) << ',' << num(c.error.lo(N)) << ',' << num(c.error.hi(N)) << ',' << above_from(c, r.curves[0])
+      << '\n';
   }
   return o.str();
 }
@@ -52,9 +96,12 @@ std::vector<std::size_t> plot_steps(std::size_t N) {
   return {s.begin(), s.end()};
 }
 
+// Columns: step, mean, lo, hi (the 95% band).
 std::string plot_data(const Curve& c) {
   std::ostringstream o;
-  for (std::size_t n : plot_steps(c.records.size() - 1)) o << n << ' ' << num(c.records[n].error.upper) << '\n';
+  o << "# step mean lo hi: " << c.label << "\n";
+  for (std::size_t n : plot_steps(c.error.steps() - 1))
+    o << n << ' ' << num(c.error.mean(n)) << ' ' << num(c.error.lo(n)) << ' ' << num(c.error.hi(n)) << '\n';
   return o.str();
 }
 
@@ -64,38 +111,127 @@ std::string gnuplot_quote(const std::string& s) {
   return t + "\"";
 }
 
-// Runs gnuplot on the panels' scripts in a scratch directory and returns name -> SVG text.
-std::vector<std::pair<std::string, std::string>> render(const ExperimentResult& r) {
-  namespace fs = std::filesystem;
-  char tmpl[] = "/tmp/ttql-plot-XXXXXX";
-  if (!mkdtemp(tmpl)) throw std::runtime_error("cannot create a scratch directory for gnuplot");
-  const fs::path dir(tmpl);
-  auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream f(dir / name, std::ios::binary);
-    f << text;
-  };
-  std::vector<std::string> svgs;
-  std::ostringstream script;
-  write("q-learning.dat", plot_data(r.curves[0]));
+const char* const kColours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#1f78b4"};
+
+// What a figure shows: its name, title, and the curves besides the baselines.
+struct Figure {
+  std::string svg, title;
+  std::vector<const Curve*> curves;
+};
+
+// Panel figures: one per (panel, rule) and the q-from-source baseline, and for a panel with
+// one source all its curves together.
+std::vector<Figure> panel_figures(const ExperimentResult& r) {
+  std::vector<Figure> figs;
   for (const auto& panel : r.config.panels) {
-    const std::string svg = "fig1" + panel.id + ".svg";
-    svgs.push_back(svg);
-    script << "set terminal svg size 800,520 dynamic font 'sans,12'\nset output '" << svg << "'\n"
-           << "set title " << gnuplot_quote("(" + panel.id + ") " + panel.title) << " noenhanced\n"
-           << "set logscale xy\nset xlabel 'step n'\nset ylabel 'E_n = max |Q_n - Q*| (upper bound)'\n"
-           << "set key bottom left opaque box noenhanced\nset grid\nset xrange [1:" << r.config.steps << "]\n"
-           << "plot 'q-learning.dat' using 1:2 with lines dashtype 2 linewidth 2 linecolor 'black' title 'Q-learning'";
-    int k = 0;
-    for (const auto& c : r.curves) {
-      if (c.panel != panel.id) continue;
-      const std::string dat = file_token(panel.id + "-" + c.label) + ".dat";
-      write(dat, plot_data(c));
-      script << ", \\\n  '" << dat << "' using 1:2 with linespoints pointtype " << (++k + 3) << " pointinterval 25 linewidth 2 title "
-             << gnuplot_quote(c.label + ", Delta=" + num(c.delta.upper).substr(0, 6));
+    std::vector<std::string> kinds;
+    for (TargetRule rule : panel.rules) kinds.push_back(rule_name(rule));
+    if (r.config.from_source_baseline) kinds.push_back("q-from-source");
+    for (const auto& kind : kinds) {
+      Figure f{"fig1" + panel.id + "-" + kind + ".svg", "(" + panel.id + ") " + panel.title + ": " + kind, {}};
+      for (const auto& c : r.curves)
+        if (c.panel == panel.id && (c.kind == "rule" ? rule_name(c.rule) == kind : c.kind == kind)) f.curves.push_back(&c);
+      figs.push_back(std::move(f));
     }
+    if (panel.distances.size() == 1) {
+      Figure f{"fig1" + panel.id + ".svg", "(" + panel.id + ") " + panel.title + ": every rule", {}};
+      for (const auto& c : r.curves)
+        if (c.panel == panel.id) f.curves.push_back(&c);
+      figs.push_back(std::move(f));
+    }
+  }
+  return figs;
+}
+
+std::string band_note(const ExperimentResult& r) {
+  const std::size_t T = r.config.targets, K = r.config.seeds;
+  if (T == 1 && K == 1) return "one run, no band";
+  return "mean, 95% t-band over " + (T > 1 ? std::to_string(T) + " targets (each the mean of " + std::to_string(K) + " seeds)"
+                                          : std::to_string(K) + " seeds");
+}
+
+// The gnuplot script of every figure; the .dat files it reads are added to `files`.
+std::string figure_script(const ExperimentResult& r, std::vector<std::pair<std::string, std::string>>& files,
+                          std::vector<std::string>& svgs) {
+  std::ostringstream script;
+  std::set<std::string> written;
+  auto data = [&](const Curve& c) {
+    if (written.insert(dat_name(c)).second) files.emplace_back(dat_name(c), plot_data(c));
+    return dat_name(c);
+  };
+  const Curve& ql = r.curves[0];
+  const Curve* rescaled = r.curves.size() > 1 && r.curves[1].panel == "all" ? &r.curves[1] : nullptr;
+  for (const Figure& f : panel_figures(r)) {
+    svgs.push_back(f.svg);
+    script << "set terminal svg size 900,560 dynamic font 'sans,12'\nset output '" << f.svg << "'\n"
+           << "set title " << gnuplot_quote(f.title + " (" + band_note(r) + ")") << " noenhanced\n"
+           << "set logscale xy\nset xlabel 'step n'\nset ylabel 'E_n = max |Q_n - Q*| (certified upper bound)'\n"
+           << "set key bottom left opaque box noenhanced\nset grid\nset xrange [1:" << r.config.steps << "]\nplot ";
+    std::string sep;
+    std::size_t k = 0;
+    // Bands first, then the means, then the baselines on top: a covered baseline stays visible.
+    for (const Curve* c : f.curves) {
+      const char* colour = kColours[k++ % 8];
+      script << sep << "'" << data(*c) << "' using 1:($3>0?$3:1/0):4 with filledcurves fillcolor rgb '" << colour
+             << "' fillstyle transparent solid 0.2 noborder notitle";
+      sep = ", \\\n  ";
+    }
+    k = 0;
+    for (const Curve* c : f.curves) {
+      const char* colour = kColours[k % 8];
+      std::string title = c->label;
+      if (c->kind == "rule" || c->kind == "q-from-source") title += ", Delta=" + short_num(c->delta_mean());
+      script << sep << "'" << data(*c) << "' using 1:2 with linespoints linecolor rgb '" << colour << "' pointtype "
+             << (k + 4) << " pointinterval 25 linewidth 2 title " << gnuplot_quote(title);
+      ++k;
+    }
+    if (rescaled)
+      script << sep << "'" << data(*rescaled) << "' using 1:2 with lines dashtype 3 linewidth 2 linecolor 'grey40' title "
+             << gnuplot_quote(rescaled->label);
+    script << sep << "'" << data(ql) << "' using 1:2 with lines dashtype 2 linewidth 4 linecolor 'black' title 'Q-learning'";
     script << "\nunset output\nreset\n";
   }
-  write("figure1.gp", script.str());
+  // The Delta sweep: E_N against Delta, one series per rule, with Q-learning's E_N as a line.
+  std::map<std::string, std::ostringstream> series;
+  const std::size_t N = r.config.steps;
+  for (const auto& c : r.curves)
+    if (!c.source.empty())
+      series[c.kind == "rule" ? rule_name(c.rule) : c.kind] << num(c.delta_mean()) << ' ' << num(c.error.mean(N)) << ' '
+                                                            << num(c.error.lo(N)) << ' ' << num(c.error.hi(N)) << '\n';
+  if (!series.empty()) {
+    svgs.push_back("delta-sweep.svg");
+    script << "set terminal svg size 900,560 dynamic font 'sans,12'\nset output 'delta-sweep.svg'\n"
+           << "set title " << gnuplot_quote("E_N at N = " + std::to_string(N) + " against Delta, every source (" + band_note(r) + ")")
+           << " noenhanced\nset logscale xy\nset xlabel 'Delta = MNE(Q_source)'\nset ylabel 'E_N (certified upper bound)'\n"
+           << "set key top left opaque box noenhanced\nset grid\nplot ";
+    std::string sep;
+    std::size_t k = 0;
+    for (auto& [name, text] : series) {
+      const std::string dat = "delta-sweep-" + name + ".dat";
+      files.emplace_back(dat, "# delta E_N_mean lo hi: " + name + "\n" + text.str());
+      script << sep << "'" << dat << "' using 1:2:($3>0?$3:1/0):4 with yerrorbars linecolor rgb '" << kColours[k % 8]
+             << "' pointtype " << (k + 4) << " pointsize 1.5 title " << gnuplot_quote(name);
+      sep = ", \\\n  ";
+      ++k;
+    }
+    script << sep << num(ql.error.mean(N)) << " with lines dashtype 2 linewidth 4 linecolor 'black' title 'Q-learning E_N'";
+    script << "\nunset output\nreset\n";
+  }
+  return script.str();
+}
+
+// Runs gnuplot on the figures' script in a scratch directory; appends the SVGs, the script
+// and the .dat files it plots to `files`.
+void render(const ExperimentResult& r, std::vector<std::pair<std::string, std::string>>& files) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<std::string, std::string>> inputs;
+  std::vector<std::string> svgs;
+  const std::string script = figure_script(r, inputs, svgs);
+  inputs.emplace_back("figure1.gp", script);
+  std::string tmpl = (fs::temp_directory_path() / "ttql-plot-XXXXXX").string();
+  if (!mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a scratch directory for gnuplot");
+  const fs::path dir(tmpl);
+  for (const auto& [name, text] : inputs) std::ofstream(dir / name, std::ios::binary) << text;
   const std::string cmd = "cd '" + dir.string() + "' && gnuplot figure1.gp > gnuplot.log 2>&1";
   const int rc = std::system(cmd.c_str());
   std::vector<std::pair<std::string, std::string>> out;
@@ -107,11 +243,11 @@ std::vector<std::pair<std::string, std::string>> render(const ExperimentResult& 
       if (ss.str().empty()) break;
       out.emplace_back(svg, ss.str());
     }
-  out.emplace_back("figure1.gp", script.str());
   fs::remove_all(dir);
-  if (rc != 0 || out.size() != svgs.size() + 1)
+  if (rc != 0 || out.size() != svgs.size())
     throw PlotterError("gnuplot failed or is missing (install gnuplot-nox, or pass --no-plots)");
-  return out;
+  for (auto& f : inputs) files.push_back(std::move(f));
+  for (auto& f : out) files.push_back(std::move(f));
 }
 
 }  // namespace
@@ -119,53 +255,71 @@ std::vector<std::pair<std::string, std::string>> render(const ExperimentResult& 
 std::string experiment_table(const ExperimentResult& r) {
   std::ostringstream o;
   const std::size_t N = r.config.steps, tenth = std::max<std::size_t>(1, N / 10);
-  o << std::left << std::setw(6) << "panel" << std::setw(34) << "curve" << std::setw(11) << "rule" << std::setw(12)
-    << "Delta" << std::setw(14) << ("E_" + std::to_string(tenth)) << std::setw(14) << ("E_" + std::to_string(N))
-    << "transfers\n";
+  const Curve& ql = r.curves[0];
+  o << std::left << std::setw(6) << "panel" << std::setw(48) << "curve" << std::setw(10) << "Delta" << std::setw(11)
+    << ("E_" + std::to_string(tenth)) << std::setw(34) << ("E_" + std::to_string(N) + " [95% band]") << std::setw(13)
+    << "transfers" << std::setw(14) << "beta>1 (max)" << "above QL from\n";
   for (const auto& c : r.curves) {
-    std::size_t transfers = 0;
-    for (std::size_t n = 0; n < N; ++n) transfers += c.records[n].transferred;
-    auto e = [](double x) {
-      std::ostringstream s;
-      s << std::setprecision(4) << x;
-      return s.str();
-    };
-    o << std::setw(6) << c.panel << std::setw(34) << c.label << std::setw(11) << rule_name(c.rule) << std::setw(12)
-      << (c.rule == TargetRule::q_learning ? std::string("-") : e(c.delta.upper)) << std::setw(14)
-      << e(c.records[tenth].error.upper) << std::setw(14) << e(c.records[N].error.upper) << transfers << "/" << N << "\n";
+    const TransferCounts t = total_transfers(c);
+    const std::string band = short_num(c.error.mean(N)) +
+                             (c.error.units() > 1 ? " [" + short_num(c.error.lo(N)) + ", " + short_num(c.error.hi(N)) + "]" : "");
+    const std::size_t runs = std::max<std::size_t>(1, c.runs.size());
+    std::ostringstream per_run;
+    per_run << std::setprecision(6) << static_cast<double>(t.transfers) / static_cast<double>(runs);
+    const std::size_t above = &c == &ql ? 0 : above_from(c, ql);
+    o << std::setw(6) << c.panel << std::setw(48) << c.label << std::setw(10) << (c.source.empty() ? std::string("-") : short_num(c.delta_mean()))
+      << std::setw(11) << short_num(c.error.mean(tenth)) << std::setw(34) << band << std::setw(13) << per_run.str()
+      << std::setw(14)
+      << (c.kind == "rule" ? std::to_string(t.beta_above_1) + " (" + std::to_string(t.beta_above_1 + t.beta_maybe_above_1) + ")"
+                           : std::string("-"))
+      << (&c == &ql ? std::string("-") : above ? std::to_string(above) : std::string("never")) << "\n";
   }
-  o << "E_n are certified upper bounds on max |Q_n - Q*| for the simulated Q_n; seed " << r.config.seed
-    << " (one sampling stream for every curve), step size " << step_size_name(r.config.step_size) << "\n";
+  o << "E_n: certified upper bounds on max |Q_n - Q*| for the simulated Q_n, " << band_note(r) << "; Delta: mean over targets.\n"
+    << "transfers: per run (updates from Q_0..Q_{N-1} with Q_source as target); beta>1: total over runs of transfers with\n"
+    << "beta_n = Delta/E_n certainly above 1 (in brackets: possibly above 1); above QL from: the step from which the mean\n"
+    << "stays above Q-learning's. Targets: generator seeds " << r.config.target.seed << ".." << r.config.target.seed + r.config.targets - 1
+    << "; sampling seeds " << r.config.seed << ".." << r.config.seed + r.config.seeds - 1
+    << " (one stream per seed, shared by every curve); step size " << step_size_name(r.config.step_size) << "\n";
   return o.str();
 }
 
 std::vector<std::pair<std::string, std::string>> experiment_files(const ExperimentResult& r, bool plots) {
   std::vector<std::pair<std::string, std::string>> files;
   Json curves = Json::array();
+  const std::size_t N = r.config.steps;
   for (const auto& c : r.curves) {
     files.emplace_back(csv_name(c), curve_csv(c));
-    const std::size_t N = c.records.size() - 1;
-    std::size_t transfers = 0;
-    for (std::size_t n = 0; n < N; ++n) transfers += c.records[n].transferred;
+    const TransferCounts t = total_transfers(c);
     curves.push_back(Json{{"panel", c.panel},
                           {"label", c.label},
+                          {"kind", c.kind},
                           {"rule", rule_name(c.rule)},
+                          {"step_size", step_size_name(c.step_size)},
                           {"differ", c.differ},
                           {"distance", to_decimal_string(c.distance)},
-                          {"delta", Json{{"lower", c.delta.lower}, {"upper", c.delta.upper}}},
-                          {"final_error", Json{{"lower", c.records[N].error.lower}, {"upper", c.records[N].error.upper}}},
-                          {"transfers", transfers},
+                          {"delta_mean", c.delta_mean()},
+                          {"final_error", Json{{"mean", c.error.mean(N)}, {"lo", c.error.lo(N)}, {"hi", c.error.hi(N)}}},
+                          {"transfers", t.transfers},
+                          {"transfers_beta_above_1", t.beta_above_1},
+                          {"transfers_beta_maybe_above_1", t.beta_maybe_above_1},
+                          {"above_q_learning_from", &c == &r.curves[0] ? 0 : above_from(c, r.curves[0])},
                           {"csv", csv_name(c)}});
   }
-  Json results{{"format", "ttql-experiment-result/1"},
+  Json results{{"format", "ttql-experiment-result/2"},
                {"config", experiment_config_json(r.config)},
-               {"seeds", Json{{"sampling", r.config.seed},
-                              {"note", "every curve draws s' from one xoshiro256** stream seeded with this value"}}},
+               {"seeds", Json{{"targets", Json{{"first", r.config.target.seed}, {"count", r.config.targets}}},
+                              {"sampling", Json{{"first", r.config.seed}, {"count", r.config.seeds}}},
+                              {"note", "target t uses generator seed target.seed + t; seed k draws s' from one xoshiro256** "
+                                       "stream seeded with seed + k, shared by every curve"}}},
+               {"bands", Json{{"method", "Student t, two-sided 95%: mean +- t_{0.975,m-1} sd/sqrt(m)"},
+                              {"units", r.config.targets > 1 ? "per-target means over the seeds" : "runs (seeds)"},
+                              {"of", "the certified upper bounds on E_n"}}},
                {"curves", curves}};
   files.emplace_back("results.json", dump_document(results));
   files.emplace_back("table.txt", experiment_table(r));
-  if (plots)
-    for (auto& f : render(r)) files.push_back(std::move(f));
+  files.emplace_back("runs.csv", runs_csv(r));
+  files.emplace_back("delta-sweep.csv", delta_sweep_csv(r));
+  if (plots) render(r, files);
   return files;
 }
 

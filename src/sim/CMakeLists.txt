@@ -1,6 +1,7 @@
 # TTQL runs (Algorithms 1 and 2), sampling, the experiments and the Theorem 1 audit.
 add_library(ttql_sim STATIC
   audit.cpp
+  bands.cpp
   experiment.cpp
   run.cpp
   simulation.cpp

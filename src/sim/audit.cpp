@@ -39,6 +39,14 @@ struct RunOutcomes {
 
 }  // namespace
 
+const char* audit_rule_name(TargetRule r) {
+  switch (r) {
+    case TargetRule::no_safe: return "ttql";
+    case TargetRule::mnbe_safe: return "ttql-safe";
+    default: return rule_name(r);
+  }
+}
+
 AuditResult run_thm1_audit(const MdpPair& pair, const std::string& sha, const AuditConfig& cfg, std::ostream* progress) {
   if (cfg.runs < 1 || cfg.runs > 100000) throw std::invalid_argument("--runs must be in [1, 100000]");
   if (cfg.ns.empty()) throw std::invalid_argument("the n grid is empty");
@@ -178,7 +186,7 @@ std::string audit_rerun_command(const AuditConfig& c, const std::string& input_p
   std::ostringstream o;
   o << "ttql-certify audit " << (plain && !input_path.empty() ? input_path : quoted) << " --runs " << c.runs << " --n "
     << format_n_grid(c.ns) << " --delta " << to_rational_string(c.delta) << " --alpha " << to_rational_string(c.alpha)
-    << " --rule " << rule_name(c.rule) << " --step-size " << step_size_name(c.step_size) << " --seed " << c.seed
+    << " --rule " << audit_rule_name(c.rule) << " --step-size " << step_size_name(c.step_size) << " --seed " << c.seed
     << " --q0 " << (c.q0_qstar ? std::string("qstar") : to_rational_string(c.q0));
   return o.str();
 }
@@ -200,7 +208,7 @@ Json audit_certificate_json(const AuditResult& r, const std::string& input_path)
               {"input", Json{{"sha256", r.input_sha256}, {"name", r.pair_name}}},
               {"theorem", "thm1.audit"},
               {"params",
-               Json{{"rule", rule_name(c.rule)},
+               Json{{"rule", audit_rule_name(c.rule)},
                     {"step_size", step_size_name(c.step_size)},
                     {"runs", c.runs},
                     {"delta", to_rational_string(c.delta)},
@@ -230,7 +238,7 @@ std::string audit_table(const AuditResult& r) {
     o << std::setw(10) << row.n << std::setw(12) << row.hypothesis_holds << std::setw(12) << row.violations << std::setw(11)
       << row.undecided << std::setw(28) << ci.str() << std::setw(14) << ratio.str() << row.verdict << "\n";
   }
-  o << r.config.runs << " runs, rule " << rule_name(r.config.rule) << ", delta = " << to_rational_string(r.config.delta)
+  o << r.config.runs << " runs, rule " << audit_rule_name(r.config.rule) << ", delta = " << to_rational_string(r.config.delta)
     << ", seed " << r.config.seed << ", " << std::fixed << std::setprecision(1) << r.seconds << " s\n";
   return o.str();
 }

@@ -1,6 +1,7 @@
 #include "ttql/sim/experiment.hpp"
 
-#include <mutex>
+#include <chrono>
+#include <cstdint>
 #include <stdexcept>
 
 #include "ttql/core/parallel.hpp"
@@ -35,24 +36,29 @@ std::string read_string(const JsonValue& v, const std::string& ptr) {
 
 }  // namespace
 
+std::vector<TargetRule> all_transfer_rules() {
+  return {TargetRule::no_safe, TargetRule::mnbe_safe, TargetRule::oracle_safe, TargetRule::sampled_mnbe_safe};
+}
+
 ExperimentConfig default_experiment_config() {
   ExperimentConfig c;
   c.target.seed = 1;
   c.target.gamma = q("0.9");
-  const std::vector<TargetRule> plain{TargetRule::transfer}, both{TargetRule::transfer, TargetRule::transfer_safe};
+  const std::vector<TargetRule> all = all_transfer_rules();
   c.panels = {
-      {"a", "sources M11-M13 differ from M0 in gamma", "gamma", qs({"0.01", "0.03", "0.1"}), plain},
-      {"b", "sources M21-M23 differ from M0 in r", "r", qs({"0.01", "0.05", "0.2"}), plain},
-      {"c", "sources M31-M33 differ from M0 in P", "P", qs({"0.1", "0.3", "0.6"}), plain},
-      {"d", "source M4 (all components, d = 0.02), with and without the safe condition", "all", qs({"0.02"}), both},
-      {"e", "source M5 (all components, d = 0.1), with and without the safe condition", "all", qs({"0.1"}), both},
-      {"f", "source M6 (all components, d = 0.3), with and without the safe condition", "all", qs({"0.3"}), both},
+      {"a", "sources M11-M13 differ from M0 in gamma", "gamma", qs({"0.01", "0.03", "0.1"}), all},
+      {"b", "sources M21-M23 differ from M0 in r", "r", qs({"0.01", "0.05", "0.2"}), all},
+      {"c", "sources M31-M33 differ from M0 in P", "P", qs({"0.1", "0.3", "0.6"}), all},
+      {"d", "source M4 (all components, d = 0.02)", "all", qs({"0.02"}), all},
+      {"e", "source M5 (all components, d = 0.1)", "all", qs({"0.1"}), all},
+      {"f", "source M6 (all components, d = 0.3)", "all", qs({"0.3"}), all},
   };
   return c;
 }
 
 ExperimentConfig parse_experiment_config(const JsonValue& doc) {
-  check_keys(doc, "", {"format", "steps", "seed", "step_size", "q0", "target", "panels"}, {"format", "panels"});
+  check_keys(doc, "", {"format", "steps", "seed", "step_size", "q0", "target", "panels", "targets", "seeds", "baselines"},
+             {"format", "panels"});
   if (doc.find("format")->kind != JsonValue::Kind::string || doc.find("format")->text != "ttql-experiment/1")
     throw InputError("/format", "expected \"ttql-experiment/1\"");
   ExperimentConfig c = default_experiment_config();
@@ -67,6 +73,19 @@ ExperimentConfig parse_experiment_config(const JsonValue& doc) {
     }
   }
   if (auto* v = doc.find("q0")) c.q0 = read_rational(*v, "/q0");
+  if (auto* v = doc.find("targets")) c.targets = read_count(*v, "/targets", 1, kMaxTargetsOrSeeds);
+  if (auto* v = doc.find("seeds")) c.seeds = read_count(*v, "/seeds", 1, kMaxTargetsOrSeeds);
+  if (auto* bs = doc.find("baselines")) {
+    require_kind(*bs, JsonValue::Kind::array, "/baselines");
+    c.rescaled_baseline = c.from_source_baseline = false;
+    for (std::size_t k = 0; k < bs->items.size(); ++k) {
+      const std::string bp = pointer_append("/baselines", k);
+      const std::string text = read_string(bs->items[k], bp);
+      if (text == "rescaled-linear") c.rescaled_baseline = true;
+      else if (text == "q-from-source") c.from_source_baseline = true;
+      else throw InputError(bp, "expected \"rescaled-linear\" or \"q-from-source\"");
+    }
+  }
   if (auto* t = doc.find("target")) {
     check_keys(*t, "/target", {"seed", "states", "actions", "gamma"}, {});
     if (auto* v = t->find("seed")) c.target.seed = read_count(*v, "/target/seed", 0, UINT64_MAX);
@@ -103,15 +122,22 @@ ExperimentConfig parse_experiment_config(const JsonValue& doc) {
       if (d < 0 || d > 1) throw InputError(pointer_append(p + "/distances", k), "a distance must be in [0, 1]");
       panel.distances.push_back(d);
     }
-    panel.rules = {TargetRule::transfer};
+    panel.rules = all_transfer_rules();
     if (auto* rs = pv.find("rules")) {
       require_kind(*rs, JsonValue::Kind::array, p + "/rules");
       panel.rules.clear();
       for (std::size_t k = 0; k < rs->items.size(); ++k) {
         const std::string rp = pointer_append(p + "/rules", k);
-        const std::string text = read_string(rs->items[k], rp);
-        if (text != "ttql" && text != "ttql-safe") throw InputError(rp, "expected \"ttql\" or \"ttql-safe\"");
-        panel.rules.push_back(parse_rule(text));
+        TargetRule rule;
+        try {
+          rule = parse_rule(read_string(rs->items[k], rp));
+        } catch (const std::invalid_argument& e) {
+          throw InputError(rp, e.what());
+        }
+        if (rule == TargetRule::q_learning) throw InputError(rp, "q-learning is run for every panel; name a transfer rule");
+        for (TargetRule other : panel.rules)
+          if (other == rule) throw InputError(rp, std::string("duplicate rule ") + rule_name(rule));
+        panel.rules.push_back(rule);
       }
       if (panel.rules.empty()) throw InputError(p + "/rules", "expected at least one rule");
     }
@@ -128,9 +154,15 @@ Json experiment_config_json(const ExperimentConfig& c) {
     for (auto r : p.rules) rs.push_back(rule_name(r));
     panels.push_back(Json{{"id", p.id}, {"title", p.title}, {"differ", p.differ}, {"distances", ds}, {"rules", rs}});
   }
+  Json baselines = Json::array();
+  if (c.rescaled_baseline) baselines.push_back("rescaled-linear");
+  if (c.from_source_baseline) baselines.push_back("q-from-source");
   return Json{{"format", "ttql-experiment/1"},
               {"steps", c.steps},
               {"seed", c.seed},
+              {"targets", c.targets},
+              {"seeds", c.seeds},
+              {"baselines", baselines},
               {"step_size", step_size_name(c.step_size)},
               {"q0", to_decimal_string(c.q0)},
               {"target",
@@ -139,77 +171,184 @@ Json experiment_config_json(const ExperimentConfig& c) {
               {"panels", panels}};
 }
 
-ExperimentResult run_experiment(const ExperimentConfig& config, std::ostream* progress) {
-  ExperimentResult result{config, {}};
-  // Sources: one per (panel, distance); the target is the same in every generated pair.
-  struct Source {
-    std::size_t panel;
-    mpq_class distance;
-    Mdp mdp;
-    std::vector<double> q;
-    ErrorBounds delta{0, 0};
-    double mnbe = 0;
-  };
-  std::vector<Source> sources;
-  Mdp target;
-  for (std::size_t p = 0; p < config.panels.size(); ++p)
-    for (const auto& d : config.panels[p].distances) {
-      RandomPairSpec spec = config.target;
-      spec.differ = config.panels[p].differ;
-      spec.distance = d;
-      MdpPair pair = random_pair(spec);
-      target = std::move(pair.target);
-      sources.push_back(Source{p, d, std::move(pair.source), {}, {0, 0}, 0});
-    }
-  const QStarCertificate target_cert = certify_qstar(target, SolveMode::automatic);
-  const QStarBounds bounds = qstar_bounds(target_cert);
-  const SimModel model = make_sim_model(target);
-  parallel_for(sources.size(), default_workers(), [&](std::size_t i) {
-    const QStarCertificate c = certify_qstar(sources[i].mdp, SolveMode::automatic);
-    for (std::size_t k = 0; k < c.size(); ++k) sources[i].q.push_back(to_double_nearest(c.q_hat(k)));
-    sources[i].delta = mne_bounds(sources[i].q, bounds);
-    sources[i].mnbe = mnbe(model, sources[i].q);
-  });
-  if (progress) *progress << "ttql-certify experiment: Q* certified for the target and " << sources.size() << " sources\n";
+namespace {
 
-  struct Job {
-    Curve curve;
-    const Source* source;
-  };
-  std::vector<Job> jobs;
-  jobs.push_back(Job{Curve{"all", "Q-learning", TargetRule::q_learning, "-", 0, {0, 0}, {}}, nullptr});
-  // Paper names: M11..M13 (gamma), M21.. (r), M31.. (P), M4, M5, .. (all).
+// What a curve runs: its rule, step size, and whether it starts from (or transfers) a source.
+struct CurveSpec {
+  std::size_t source = SIZE_MAX;  // index into the sources, SIZE_MAX for the shared baselines
+  TargetRule rule = TargetRule::q_learning;
+  StepSize step_size = StepSize::analysis;
+  bool q0_from_source = false;
+};
+
+// The sources of one generated target: one per (panel, distance).
+struct Source {
+  std::size_t panel;
+  mpq_class distance;
+  Mdp mdp;
+  std::vector<double> q;
+  ErrorBounds delta{0, 0};
+  double mnbe = 0;
+};
+
+// Paper names: M11..M13 (gamma), M21.. (r), M31.. (P), M4, M5, .. (all).
+std::vector<std::string> source_labels(const ExperimentConfig& config) {
+  std::vector<std::string> labels;
   std::size_t count[4] = {0, 0, 0, 0};
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    const PanelConfig& panel = config.panels[sources[i].panel];
-    const int row = panel.differ == "gamma" ? 1 : panel.differ == "r" ? 2 : panel.differ == "P" ? 3 : 0;
-    std::string label = row ? "M" + std::to_string(row) + std::to_string(++count[row])
-                            : "M" + std::to_string(4 + count[0]++);
-    label += " (" + panel.differ + ", d=" + to_decimal_string(sources[i].distance) + ")";
-    for (TargetRule rule : panel.rules) {
-      std::string l = label;
-      if (panel.rules.size() > 1) l += rule == TargetRule::transfer_safe ? " W-SC" : " WO-SC";
-      jobs.push_back(Job{Curve{panel.id, l, rule, panel.differ, sources[i].distance, sources[i].delta, {}}, &sources[i]});
+  for (const auto& panel : config.panels)
+    for (const auto& d : panel.distances) {
+      const int row = panel.differ == "gamma" ? 1 : panel.differ == "r" ? 2 : panel.differ == "P" ? 3 : 0;
+      std::string label = row ? "M" + std::to_string(row) + std::to_string(++count[row]) : "M" + std::to_string(4 + count[0]++);
+      labels.push_back(label + " (" + panel.differ + ", d=" + to_decimal_string(d) + ")");
     }
+  return labels;
+}
+
+Curve named_curve(std::string panel, std::string label, std::string source, std::string kind) {
+  Curve c;
+  c.panel = std::move(panel);
+  c.label = std::move(label);
+  c.source = std::move(source);
+  c.kind = std::move(kind);
+  return c;
+}
+
+// The curves of an experiment, empty of data, and what each runs.
+void plan_curves(const ExperimentConfig& config, std::vector<Curve>& curves, std::vector<CurveSpec>& specs) {
+  const std::size_t N1 = config.steps + 1;
+  auto add = [&](Curve c, CurveSpec spec) {
+    c.step_size = spec.step_size;
+    c.rule = spec.rule;
+    c.error = StepStats(N1);
+    c.mean_error_lower.assign(N1, 0);
+    c.runs_transferred.assign(N1, 0);
+    curves.push_back(std::move(c));
+    specs.push_back(spec);
+  };
+  add(named_curve("all", "Q-learning", "", "q-learning"), CurveSpec{SIZE_MAX, TargetRule::q_learning, config.step_size, false});
+  if (config.rescaled_baseline && config.step_size != StepSize::rescaled_linear)
+    add(named_curve("all", "Q-learning rescaled-linear", "", "q-learning"),
+        CurveSpec{SIZE_MAX, TargetRule::q_learning, StepSize::rescaled_linear, false});
+  const std::vector<std::string> labels = source_labels(config);
+  std::size_t i = 0;
+  for (const auto& panel : config.panels)
+    for (const auto& d : panel.distances) {
+      for (TargetRule rule : panel.rules) {
+        Curve c = named_curve(panel.id, labels[i] + " " + rule_name(rule), labels[i], "rule");
+        c.differ = panel.differ;
+        c.distance = d;
+        add(std::move(c), CurveSpec{i, rule, config.step_size, false});
+      }
+      if (config.from_source_baseline) {
+        Curve c = named_curve(panel.id, labels[i] + " Q-learning from Q_source", labels[i], "q-from-source");
+        c.differ = panel.differ;
+        c.distance = d;
+        add(std::move(c), CurveSpec{i, TargetRule::q_learning, config.step_size, true});
+      }
+      ++i;
+    }
+}
+
+}  // namespace
+
+double Curve::delta_mean() const {
+  double sum = 0;
+  for (const auto& r : runs) sum += r.delta.upper;
+  return runs.empty() ? 0 : sum / static_cast<double>(runs.size());
+}
+
+std::size_t above_from(const Curve& a, const Curve& b) {
+  const std::size_t N = a.error.steps() - 1;
+  if (N == 0 || b.error.steps() != a.error.steps() || !(a.error.mean(N) > b.error.mean(N))) return 0;
+  std::size_t n = N;
+  while (n > 1 && a.error.mean(n - 1) > b.error.mean(n - 1)) --n;
+  return n;
+}
+
+ExperimentResult run_experiment(const ExperimentConfig& config, std::ostream* progress) {
+  if (config.targets < 1 || config.targets > kMaxTargetsOrSeeds || config.seeds < 1 || config.seeds > kMaxTargetsOrSeeds)
+    throw std::invalid_argument("targets and seeds must be in [1, " + std::to_string(kMaxTargetsOrSeeds) + "]");
+  const auto started = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return static_cast<long>(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()); };
+  ExperimentResult result{config, {}};
+  std::vector<CurveSpec> specs;
+  plan_curves(config, result.curves, specs);
+  std::vector<Curve>& curves = result.curves;
+  const std::size_t N1 = config.steps + 1, T = config.targets, K = config.seeds;
+  for (auto& c : curves) c.runs.resize(T * K);
+
+  for (std::size_t t = 0; t < T; ++t) {
+    // Sources: one per (panel, distance); the target is the same in every generated pair.
+    std::vector<Source> sources;
+    Mdp target;
+    for (std::size_t p = 0; p < config.panels.size(); ++p)
+      for (const auto& d : config.panels[p].distances) {
+        RandomPairSpec spec = config.target;
+        spec.seed = config.target.seed + t;
+        spec.differ = config.panels[p].differ;
+        spec.distance = d;
+        MdpPair pair = random_pair(spec);
+        target = std::move(pair.target);
+        sources.push_back(Source{p, d, std::move(pair.source), {}, {0, 0}, 0});
+      }
+    const QStarCertificate target_cert = certify_qstar(target, SolveMode::automatic);
+    const QStarBounds bounds = qstar_bounds(target_cert);
+    const SimModel model = make_sim_model(target);
+    parallel_for(sources.size(), default_workers(), [&](std::size_t i) {
+      const QStarCertificate c = certify_qstar(sources[i].mdp, SolveMode::automatic);
+      for (std::size_t k = 0; k < c.size(); ++k) sources[i].q.push_back(to_double_nearest(c.q_hat(k)));
+      sources[i].delta = mne_bounds(sources[i].q, bounds);
+      sources[i].mnbe = mnbe(model, sources[i].q);
+    });
+    if (progress)
+      *progress << "ttql-certify experiment: target " << t + 1 << "/" << T << " (generator seed " << config.target.seed + t
+                << "): Q* certified for it and " << sources.size() << " sources (" << elapsed() << " s)\n";
+
+    const std::vector<double> q0(model.pairs(), to_double_nearest(config.q0));
+    std::vector<std::vector<double>> seed_sum(curves.size(), std::vector<double>(N1, 0));
+    for (std::size_t k = 0; k < K; ++k) {
+      std::vector<std::vector<StepRecord>> records(curves.size());
+      parallel_for(curves.size(), default_workers(), [&](std::size_t j) {
+        const CurveSpec& spec = specs[j];
+        const Source* src = spec.source == SIZE_MAX ? nullptr : &sources[spec.source];
+        RunConfig rc;
+        rc.seed = config.seed + k;
+        rc.steps = config.steps;
+        rc.step_size = spec.step_size;
+        rc.rule = spec.rule;
+        rc.q0 = spec.q0_from_source ? src->q : q0;
+        rc.q_source = spec.rule == TargetRule::q_learning ? nullptr : &src->q;
+        rc.record_mnbe = false;
+        records[j] = run_ttql(model, bounds, rc, src ? src->mnbe : 0);
+      });
+      // Folded in curve order, so the means do not depend on which thread finished first.
+      for (std::size_t j = 0; j < curves.size(); ++j) {
+        Curve& c = curves[j];
+        const std::vector<StepRecord>& rec = records[j];
+        std::vector<double> upper(N1);
+        for (std::size_t n = 0; n < N1; ++n) {
+          upper[n] = rec[n].error.upper;
+          c.mean_error_lower[n] += rec[n].error.lower / static_cast<double>(T * K);
+          c.runs_transferred[n] += rec[n].transferred;
+          seed_sum[j][n] += upper[n];
+        }
+        const bool transfers = specs[j].rule != TargetRule::q_learning;
+        c.runs[t * K + k] = RunSummary{config.target.seed + t, config.seed + k,
+                                       transfers || specs[j].q0_from_source ? sources[specs[j].source].delta : ErrorBounds{0, 0},
+                                       rec[config.steps].error, count_transfers(rec)};
+        if (T == 1) c.error.add(upper);
+      }
+      const std::size_t done = t * K + k + 1;
+      if (progress && (T * K <= 20 || done % ((T * K + 19) / 20) == 0 || done == T * K))
+        *progress << "ttql-certify experiment: " << done << "/" << T * K << " (target, seed) runs of " << curves.size()
+                  << " curves, " << config.steps << " steps (" << elapsed() << " s)\n";
+    }
+    if (T > 1)
+      for (std::size_t j = 0; j < curves.size(); ++j) {
+        for (auto& x : seed_sum[j]) x /= static_cast<double>(K);
+        curves[j].error.add(seed_sum[j]);
+      }
   }
-  const std::vector<double> q0(model.pairs(), to_double_nearest(config.q0));
-  std::mutex out_lock;
-  parallel_for(jobs.size(), default_workers(), [&](std::size_t j) {
-    RunConfig rc;
-    rc.seed = config.seed;
-    rc.steps = config.steps;
-    rc.step_size = config.step_size;
-    rc.rule = jobs[j].curve.rule;
-    rc.q0 = q0;
-    rc.q_source = jobs[j].source ? &jobs[j].source->q : nullptr;
-    jobs[j].curve.records = run_ttql(model, bounds, rc, jobs[j].source ? jobs[j].source->mnbe : 0);
-    if (progress) {
-      std::lock_guard<std::mutex> g(out_lock);
-      *progress << "ttql-certify experiment: ran " << jobs[j].curve.label << " (" << rule_name(rc.rule) << "), "
-                << config.steps << " steps\n";
-    }
-  });
-  for (auto& j : jobs) result.curves.push_back(std::move(j.curve));
   return result;
 }
 

@@ -13,6 +13,7 @@ const char* step_size_name(StepSize s) {
     case StepSize::analysis: return "analysis";
     case StepSize::algorithm1: return "algorithm1";
     case StepSize::constant: return "constant";
+    case StepSize::rescaled_linear: return "rescaled-linear";
   }
   return "?";
 }
@@ -20,8 +21,10 @@ const char* step_size_name(StepSize s) {
 const char* rule_name(TargetRule r) {
   switch (r) {
     case TargetRule::q_learning: return "q-learning";
-    case TargetRule::transfer: return "ttql";
-    case TargetRule::transfer_safe: return "ttql-safe";
+    case TargetRule::no_safe: return "no-safe";
+    case TargetRule::mnbe_safe: return "mnbe-safe";
+    case TargetRule::oracle_safe: return "oracle-safe";
+    case TargetRule::sampled_mnbe_safe: return "sampled-mnbe-safe";
   }
   return "?";
 }
@@ -30,14 +33,18 @@ StepSize parse_step_size(const std::string& t) {
   if (t == "analysis") return StepSize::analysis;
   if (t == "algorithm1") return StepSize::algorithm1;
   if (t == "constant") return StepSize::constant;
-  throw std::invalid_argument("step size must be analysis, algorithm1 or constant, not \"" + t + "\"");
+  if (t == "rescaled-linear") return StepSize::rescaled_linear;
+  throw std::invalid_argument("step size must be analysis, algorithm1, constant or rescaled-linear, not \"" + t + "\"");
 }
 
 TargetRule parse_rule(const std::string& t) {
   if (t == "q-learning") return TargetRule::q_learning;
-  if (t == "ttql") return TargetRule::transfer;
-  if (t == "ttql-safe") return TargetRule::transfer_safe;
-  throw std::invalid_argument("rule must be q-learning, ttql or ttql-safe, not \"" + t + "\"");
+  if (t == "no-safe" || t == "ttql") return TargetRule::no_safe;
+  if (t == "mnbe-safe" || t == "ttql-safe") return TargetRule::mnbe_safe;
+  if (t == "oracle-safe") return TargetRule::oracle_safe;
+  if (t == "sampled-mnbe-safe") return TargetRule::sampled_mnbe_safe;
+  throw std::invalid_argument("rule must be q-learning, no-safe, mnbe-safe, oracle-safe or sampled-mnbe-safe, not \"" + t +
+                              "\"");
 }
 
 QStarBounds qstar_bounds(const QStarCertificate& cert) {
@@ -61,45 +68,86 @@ ErrorBounds mne_bounds(const std::vector<double>& q, const QStarBounds& b) {
   return e;
 }
 
+namespace {
+
+// max_sa |q(s,a) - r(s,a) - gamma v(s'_sa)|: the Bellman error of q estimated from one draw per (s,a).
+double sampled_mnbe(const SimModel& m, const std::vector<double>& q, const std::vector<double>& v,
+                    const std::vector<std::uint32_t>& draws) {
+  double worst = 0;
+  for (std::size_t sa = 0; sa < m.pairs(); ++sa)
+    worst = std::max(worst, std::fabs(q[sa] - (m.reward[sa] + m.gamma * v[draws[sa]])));
+  return worst;
+}
+
+double step_size(StepSize s, std::size_t n, std::size_t steps, double gamma) {
+  switch (s) {
+    case StepSize::analysis: return 1.0 / static_cast<double>(n);
+    case StepSize::algorithm1: return 1.0 / static_cast<double>(n + 1);
+    case StepSize::constant: return 1.0 / static_cast<double>(steps);
+    case StepSize::rescaled_linear: return 1.0 / (1.0 + (1.0 - gamma) * static_cast<double>(n));
+  }
+  return 0;
+}
+
+}  // namespace
+
 std::vector<StepRecord> run_ttql(const SimModel& model, const QStarBounds& qstar, const RunConfig& c,
                                  double mnbe_source) {
   const std::size_t SA = model.pairs();
   if (c.q0.size() != SA) throw std::invalid_argument("Q_0 has the wrong size");
   const bool transfer = c.rule != TargetRule::q_learning;
   if (transfer && (!c.q_source || c.q_source->size() != SA)) throw std::invalid_argument("the transfer rules need Q_source");
-  const bool need_mnbe = c.record_mnbe || c.rule == TargetRule::transfer_safe;
+  const bool need_mnbe = c.record_mnbe || c.rule == TargetRule::mnbe_safe;
   const ErrorBounds source_error = transfer ? mne_bounds(*c.q_source, qstar) : ErrorBounds{0, 0};
 
   Rng rng(c.seed);
   std::vector<double> q = c.q0, v_target, v_source;
+  std::vector<std::uint32_t> draws(SA);
   if (transfer) state_values(model, *c.q_source, v_source);
   std::vector<StepRecord> records(c.steps + 1);
   for (std::size_t n = 0;; ++n) {
     StepRecord& rec = records[n];
     rec.error = mne_bounds(q, qstar);
     if (need_mnbe) rec.mnbe = mnbe(model, q);
-    // The target of the update that starts from Q_n (Algorithm 2 decides with MNBE).
-    rec.transferred = c.rule == TargetRule::transfer || (c.rule == TargetRule::transfer_safe && mnbe_source <= rec.mnbe);
+    // This step's draws, in (s,a) order: the same stream for every rule.
+    for (std::size_t sa = 0; sa < SA; ++sa) draws[sa] = model.sample(sa, rng);
+    state_values(model, q, v_target);
+    // The target of the update that starts from Q_n.
+    switch (c.rule) {
+      case TargetRule::q_learning: rec.transferred = false; break;
+      case TargetRule::no_safe: rec.transferred = true; break;
+      case TargetRule::mnbe_safe: rec.transferred = mnbe_source <= rec.mnbe; break;
+      case TargetRule::oracle_safe: rec.transferred = source_error.upper <= rec.error.lower; break;
+      case TargetRule::sampled_mnbe_safe:
+        rec.transferred = sampled_mnbe(model, *c.q_source, v_source, draws) <= sampled_mnbe(model, q, v_target, draws);
+        break;
+    }
     if (rec.transferred) {
       UpwardRoundingScope up;
       rec.beta_upper = rec.error.lower > 0 ? div_up(source_error.upper, rec.error.lower) : INFINITY;
       rec.beta_lower = -((-source_error.lower) / rec.error.upper);
     }
     if (n == c.steps) break;
-    const double alpha = c.step_size == StepSize::analysis     ? 1.0 / static_cast<double>(n + 1)
-                         : c.step_size == StepSize::algorithm1 ? 1.0 / static_cast<double>(n + 2)
-                                                               : 1.0 / static_cast<double>(c.steps);
-    const std::vector<double>* v = &v_source;
-    if (!rec.transferred) {
-      state_values(model, q, v_target);
-      v = &v_target;
-    }
+    const double alpha = step_size(c.step_size, n + 1, c.steps, model.gamma);
+    const std::vector<double>& v = rec.transferred ? v_source : v_target;
     for (std::size_t sa = 0; sa < SA; ++sa) {
-      const double target = model.reward[sa] + model.gamma * (*v)[model.sample(sa, rng)];
+      const double target = model.reward[sa] + model.gamma * v[draws[sa]];
       q[sa] = (1 - alpha) * q[sa] + alpha * target;
     }
   }
   return records;
+}
+
+TransferCounts count_transfers(const std::vector<StepRecord>& records) {
+  TransferCounts t;
+  for (std::size_t n = 0; n + 1 < records.size(); ++n) {
+    const StepRecord& r = records[n];
+    if (!r.transferred) continue;
+    ++t.transfers;
+    if (r.beta_lower > 1) ++t.beta_above_1;
+    else if (r.beta_upper > 1) ++t.beta_maybe_above_1;
+  }
+  return t;
 }
 
 }  // namespace ttql

@@ -53,6 +53,11 @@ struct AuditResult {
 AuditResult run_thm1_audit(const MdpPair& pair, const std::string& input_sha256, const AuditConfig& config,
                            std::ostream* progress);
 
+// The rule's name in thm1.audit certificates, their rerun lines and file names: no_safe and
+// mnbe_safe keep the names "ttql" and "ttql-safe" they had when the format was fixed (both
+// are accepted by parse_rule); the other rules use rule_name.
+const char* audit_rule_name(TargetRule r);
+
 // The command that reproduces an audit, runnable as written (the input as `input_path`).
 std::string audit_rerun_command(const AuditConfig& config, const std::string& input_path);
 

@@ -14,14 +14,26 @@ namespace ttql {
 //   analysis:   Q_n = (1 - 1/n) Q_{n-1} + (1/n) target, n = 1, 2, ... (Theorem 1's proof; default)
 //   algorithm1: alpha_t = 1/(t+1), t = 1, 2, ... (Algorithm 1, line 2): Q_0 counts as one sample
 //   constant:   alpha = 1/N for all N steps (Algorithm 1's update line read literally)
-enum class StepSize { analysis, algorithm1, constant };
-// q_learning: Q_target = Q_n; transfer: Q_target = Q_source always ("TTQL without the safe
-// condition"); transfer_safe: Q_source when MNBE(Q_source) <= MNBE(Q_n) (Algorithm 2), else Q_n.
-enum class TargetRule { q_learning, transfer, transfer_safe };
+// and a baseline the paper does not use:
+//   rescaled_linear: alpha_n = 1/(1 + (1 - gamma) n), n = 1, 2, ... (Wainwright 2019), which
+//                    avoids the n^-(1-gamma) slowness of 1/n for Q-learning.
+enum class StepSize { analysis, algorithm1, constant, rescaled_linear };
+
+// Which target the update that starts from Q_n uses (Q_source or Q_n):
+//   q_learning:        Q_n always.
+//   no_safe:           Q_source always ("TTQL without the safe condition"; alias "ttql").
+//   mnbe_safe:         Q_source iff MNBE(Q_source) <= MNBE(Q_n), both on the target's model P
+//                      (Algorithm 2; alias "ttql-safe"). It needs P, which a model-free learner lacks.
+//   oracle_safe:       Q_source iff beta_hat_n = Delta / E_n <= 1 is certain from the certified
+//                      bounds (Delta.upper <= E_n.lower): Theorem 4's condition, which needs Q*.
+//   sampled_mnbe_safe: Algorithm 2 with each Bellman error estimated from the step's own draws,
+//                      max |Q(s,a) - r(s,a) - gamma max_a' Q(s'_n, a')| (model-free, not sound).
+enum class TargetRule { q_learning, no_safe, mnbe_safe, oracle_safe, sampled_mnbe_safe };
 
 const char* step_size_name(StepSize s);
 const char* rule_name(TargetRule r);
-// Throw std::invalid_argument naming the accepted values.
+// Throw std::invalid_argument naming the accepted values. parse_rule also accepts the
+// names of earlier versions, "ttql" (no_safe) and "ttql-safe" (mnbe_safe).
 StepSize parse_step_size(const std::string& text);
 TargetRule parse_rule(const std::string& text);
 
@@ -59,9 +71,17 @@ struct StepRecord {
 };
 
 // Runs N synchronous updates: at every step, one s' ~ P(.|s,a) for every (s,a), and returns
-// the records of Q_0 .. Q_N. mnbe_source = MNBE(Q_source) on this model (transfer_safe).
-// Deterministic in the seed.
+// the records of Q_0 .. Q_N. mnbe_source = MNBE(Q_source) on this model (mnbe_safe).
+// Deterministic in the seed; the draws do not depend on the rule (common random numbers).
 std::vector<StepRecord> run_ttql(const SimModel& model, const QStarBounds& qstar, const RunConfig& config,
                                  double mnbe_source = 0);
+
+// The transfers of a run (the updates from Q_0 .. Q_{N-1} that used Q_source) and how many of
+// them had beta_n = MNE(Q_source) / E_n > 1, which Theorem 1 excludes: certainly (its lower
+// bound exceeds 1) or possibly (only its upper bound does).
+struct TransferCounts {
+  std::size_t transfers = 0, beta_above_1 = 0, beta_maybe_above_1 = 0;
+};
+TransferCounts count_transfers(const std::vector<StepRecord>& records);
 
 }  // namespace ttql
