@@ -117,6 +117,19 @@ TEST_CASE("experiment draws one SVG per panel with gnuplot") {
   }
 }
 
+TEST_CASE("experiment draws the figures of a one-step run on a one-state MDP") {
+  // Once broken: with N = 1 the x range [1:1] was empty and gnuplot failed (exit 2).
+  const test::TempDir dir_tmp("runs-experiment-tiny");
+  const fs::path dir = dir_tmp / "out", cfg = dir_tmp / "tiny.json";
+  write(cfg, R"({"format": "ttql-experiment/1", "steps": 1,
+                 "target": {"seed": 2, "states": 1, "actions": 1, "gamma": "0"},
+                 "panels": [{"id": "a", "differ": "r", "distances": ["0", "1"]}]})");
+  const Run r = run({"experiment", "--config", cfg.string(), "--out", dir.string(), "-q", "--seeds", "2"});
+  REQUIRE(r.code == 0);
+  CHECK(fs::exists(dir / "fig1a-oracle-safe.svg"));
+  CHECK(fs::exists(dir / "delta-sweep.svg"));
+}
+
 TEST_CASE("experiment --targets --seeds: means with 95% t-bands over targets") {
   const test::TempDir dir_tmp("runs-experiment-many");
   const fs::path dir = dir_tmp / "out", cfg = dir_tmp / "many.json";

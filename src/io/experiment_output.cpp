@@ -111,6 +111,13 @@ std::string gnuplot_quote(const std::string& s) {
   return t + "\"";
 }
 
+// Whether every mean error from step 1 on is positive, so that a log scale can show the curve.
+bool positive_from_step_1(const Curve& c) {
+  for (std::size_t n = 1; n < c.error.steps(); ++n)
+    if (!(c.error.mean(n) > 0)) return false;
+  return true;
+}
+
 const char* const kColours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#1f78b4"};
 
 // What a figure shows: its name, title, and the curves besides the baselines.
@@ -163,10 +170,13 @@ std::string figure_script(const ExperimentResult& r, std::vector<std::pair<std::
   const Curve* rescaled = r.curves.size() > 1 && r.curves[1].panel == "all" ? &r.curves[1] : nullptr;
   for (const Figure& f : panel_figures(r)) {
     svgs.push_back(f.svg);
+    // A log y axis cannot show an error of 0 (an exact source, a deterministic target).
+    bool log_y = positive_from_step_1(ql) && (!rescaled || positive_from_step_1(*rescaled));
+    for (const Curve* c : f.curves) log_y = log_y && positive_from_step_1(*c);
     script << "set terminal svg size 900,560 dynamic font 'sans,12'\nset output '" << f.svg << "'\n"
            << "set title " << gnuplot_quote(f.title + " (" + band_note(r) + ")") << " noenhanced\n"
-           << "set logscale xy\nset xlabel 'step n'\nset ylabel 'E_n = max |Q_n - Q*| (certified upper bound)'\n"
-           << "set key bottom left opaque box noenhanced\nset grid\nset xrange [1:" << r.config.steps << "]\nplot ";
+           << (log_y ? "set logscale xy" : "set logscale x") << "\nset xlabel 'step n'\nset ylabel 'E_n = max |Q_n - Q*| (certified upper bound)' noenhanced\n"
+           << "set key bottom left opaque box noenhanced\nset grid\nset xrange [1:" << std::max<std::size_t>(2, r.config.steps) << "]\nplot ";
     std::string sep;
     std::size_t k = 0;
     // Bands first, then the means, then the baselines on top: a covered baseline stays visible.
@@ -176,13 +186,17 @@ std::string figure_script(const ExperimentResult& r, std::vector<std::pair<std::
              << "' fillstyle transparent solid 0.2 noborder notitle";
       sep = ", \\\n  ";
     }
+    // Curves that coincide (a rule that transfers once and Q-learning from Q_source, say) stay
+    // visible: earlier curves are drawn wider underneath, with markers at offset steps.
     k = 0;
     for (const Curve* c : f.curves) {
       const char* colour = kColours[k % 8];
       std::string title = c->label;
       if (c->kind == "rule" || c->kind == "q-from-source") title += ", Delta=" + short_num(c->delta_mean());
       script << sep << "'" << data(*c) << "' using 1:2 with linespoints linecolor rgb '" << colour << "' pointtype "
-             << (k + 4) << " pointinterval 25 linewidth 2 title " << gnuplot_quote(title);
+             << (k + 4) << " pointinterval " << (19 + 6 * k) << " pointsize 1.2 linewidth "
+             << (1.5 + 1.5 * static_cast<double>(f.curves.size() - 1 - k)) << " dashtype "
+             << (c->kind == "q-from-source" ? 2 : 1) << " title " << gnuplot_quote(title);
       ++k;
     }
     if (rescaled)
@@ -194,6 +208,12 @@ std::string figure_script(const ExperimentResult& r, std::vector<std::pair<std::
   // The Delta sweep: E_N against Delta, one series per rule, with Q-learning's E_N as a line.
   std::map<std::string, std::ostringstream> series;
   const std::size_t N = r.config.steps;
+  bool log_x = true, log_y = ql.error.mean(N) > 0;
+  for (const auto& c : r.curves)
+    if (!c.source.empty()) {
+      log_x = log_x && c.delta_mean() > 0;
+      log_y = log_y && c.error.mean(N) > 0;
+    }
   for (const auto& c : r.curves)
     if (!c.source.empty())
       series[c.kind == "rule" ? rule_name(c.rule) : c.kind] << num(c.delta_mean()) << ' ' << num(c.error.mean(N)) << ' '
@@ -202,7 +222,8 @@ std::string figure_script(const ExperimentResult& r, std::vector<std::pair<std::
     svgs.push_back("delta-sweep.svg");
     script << "set terminal svg size 900,560 dynamic font 'sans,12'\nset output 'delta-sweep.svg'\n"
            << "set title " << gnuplot_quote("E_N at N = " + std::to_string(N) + " against Delta, every source (" + band_note(r) + ")")
-           << " noenhanced\nset logscale xy\nset xlabel 'Delta = MNE(Q_source)'\nset ylabel 'E_N (certified upper bound)'\n"
+           << " noenhanced\n" << (log_x ? "set logscale x\n" : "") << (log_y ? "set logscale y\n" : "")
+           << "set xlabel 'Delta = MNE(Q_source)' noenhanced\nset ylabel 'E_N (certified upper bound)' noenhanced\n"
            << "set key top left opaque box noenhanced\nset grid\nplot ";
     std::string sep;
     std::size_t k = 0;
@@ -210,7 +231,8 @@ std::string figure_script(const ExperimentResult& r, std::vector<std::pair<std::
       const std::string dat = "delta-sweep-" + name + ".dat";
       files.emplace_back(dat, "# delta E_N_mean lo hi: " + name + "\n" + text.str());
       script << sep << "'" << dat << "' using 1:2:($3>0?$3:1/0):4 with yerrorbars linecolor rgb '" << kColours[k % 8]
-             << "' pointtype " << (k + 4) << " pointsize 1.5 title " << gnuplot_quote(name);
+             << "' pointtype " << (2 * k + 4) << " pointsize " << (2.6 - 0.4 * static_cast<double>(k)) << " title "
+             << gnuplot_quote(name);
       sep = ", \\\n  ";
       ++k;
     }
