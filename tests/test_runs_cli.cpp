@@ -117,7 +117,7 @@ TEST_CASE("experiment draws one SVG per panel with gnuplot") {
   }
 }
 
-TEST_CASE("experiment draws the figures of a one-step run on a one-state MDP") {
+TEST_CASE("experiment draws the figures of a one-step run and of errors that are exactly 0") {
   // Once broken: with N = 1 the x range [1:1] was empty and gnuplot failed (exit 2).
   const test::TempDir dir_tmp("runs-experiment-tiny");
   const fs::path dir = dir_tmp / "out", cfg = dir_tmp / "tiny.json";
@@ -128,6 +128,15 @@ TEST_CASE("experiment draws the figures of a one-step run on a one-state MDP") {
   REQUIRE(r.code == 0);
   CHECK(fs::exists(dir / "fig1a-oracle-safe.svg"));
   CHECK(fs::exists(dir / "delta-sweep.svg"));
+  // Once broken: generator seed 16 gives this one-state target a reward exact in binary, so
+  // Q_1 = r = Q* and every E_n (n >= 1) is exactly 0, which a log axis cannot show.
+  const fs::path zero = dir_tmp / "zero";
+  write(cfg, R"({"format": "ttql-experiment/1", "steps": 3,
+                 "target": {"seed": 16, "states": 1, "actions": 1, "gamma": "0"},
+                 "panels": [{"id": "a", "differ": "r", "distances": ["0"]}]})");
+  REQUIRE(run({"experiment", "--config", cfg.string(), "--out", zero.string(), "-q"}).code == 0);
+  CHECK(load(zero / "results.json")["curves"][0]["final_error"]["mean"] == 0);
+  CHECK(fs::exists(zero / "fig1a-no-safe.svg"));
 }
 
 TEST_CASE("experiment --targets --seeds: means with 95% t-bands over targets") {
