@@ -50,7 +50,7 @@ TEST_CASE("experiment writes a CSV per curve, the table and results.json") {
     std::string line;
     int lines = 0;
     std::getline(csv, line);
-    CHECK(line == "step,mean,lo,hi,mean_error_lower,runs_transferred");
+    CHECK(line == "step,mean,lo,hi,mean_error_lower,runs_transferred,runs_beta_above_1");
     while (std::getline(csv, line)) ++lines;
     CHECK(lines == 51);  // steps 0..50
   }
@@ -158,8 +158,9 @@ TEST_CASE("experiment --targets --seeds: means with 95% t-bands over targets") {
   std::string line;
   std::getline(csv, line);
   int rows = 0, strict = 0;
+  std::size_t beta_above_1 = 0;  // over the updates from Q_0 .. Q_{N-1}
   while (std::getline(csv, line)) {
-    double v[4];
+    double v[7];
     std::istringstream f(line);
     for (double& x : v) {
       std::string cell;
@@ -169,14 +170,27 @@ TEST_CASE("experiment --targets --seeds: means with 95% t-bands over targets") {
     CHECK(v[2] <= v[1]);
     CHECK(v[1] <= v[3]);
     strict += v[2] < v[1] && v[1] < v[3];
+    if (v[0] < 40) beta_above_1 += static_cast<std::size_t>(v[6]);
     ++rows;
   }
   CHECK(rows == 41);
   CHECK(strict == 41);  // three different targets: never a zero-width band
+  // runs.csv: 3 targets x 2 seeds per curve; its per-run counts of transfers with beta > 1 add
+  // up to the per-step column of the curve's CSV.
   std::ifstream runs(dir / "runs.csv");
   int lines = 0;
-  while (std::getline(runs, line)) lines += line.find("M4 (all, d=0.2) oracle-safe") != std::string::npos;
-  CHECK(lines == 6);  // 3 targets x 2 seeds
+  std::size_t run_beta_above_1 = 0;
+  while (std::getline(runs, line)) {
+    lines += line.find("M4 (all, d=0.2) oracle-safe") != std::string::npos;
+    if (line.find("M4 (all, d=0.2) no-safe") == std::string::npos) continue;
+    // ...,transfers,beta_above_1,beta_maybe_above_1
+    const std::size_t last = line.rfind(','), before = line.rfind(',', last - 1);
+    run_beta_above_1 += std::stoul(line.substr(before + 1, last - before - 1));
+  }
+  CHECK(lines == 6);
+  CHECK(run_beta_above_1 > 0);  // a fixed far source: beta_n > 1 once E_n < Delta
+  CHECK(run_beta_above_1 < 6 * 40);  // but not at the first step, where E_0 is large
+  CHECK(beta_above_1 == run_beta_above_1);
 }
 
 TEST_CASE("experiment config errors name the place and write nothing") {

@@ -43,10 +43,10 @@ std::string short_num(double x) {
 
 std::string curve_csv(const Curve& c) {
   std::ostringstream o;
-  o << "step,mean,lo,hi,mean_error_lower,runs_transferred\n";
+  o << "step,mean,lo,hi,mean_error_lower,runs_transferred,runs_beta_above_1\n";
   for (std::size_t n = 0; n < c.error.steps(); ++n)
     o << n << ',' << num(c.error.mean(n)) << ',' << num(c.error.lo(n)) << ',' << num(c.error.hi(n)) << ','
-      << num(c.mean_error_lower[n]) << ',' << c.runs_transferred[n] << '\n';
+      << num(c.mean_error_lower[n]) << ',' << c.runs_transferred[n] << ',' << c.runs_beta_above_1[n] << '\n';
   return o.str();
 }
 

@@ -222,6 +222,7 @@ void plan_curves(const ExperimentConfig& config, std::vector<Curve>& curves, std
     c.error = StepStats(N1);
     c.mean_error_lower.assign(N1, 0);
     c.runs_transferred.assign(N1, 0);
+    c.runs_beta_above_1.assign(N1, 0);
     curves.push_back(std::move(c));
     specs.push_back(spec);
   };
@@ -330,6 +331,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, std::ostream* pr
           upper[n] = rec[n].error.upper;
           c.mean_error_lower[n] += rec[n].error.lower / static_cast<double>(T * K);
           c.runs_transferred[n] += rec[n].transferred;
+          c.runs_beta_above_1[n] += rec[n].transferred && rec[n].beta_lower > 1;
           seed_sum[j][n] += upper[n];
         }
         const bool transfers = specs[j].rule != TargetRule::q_learning;

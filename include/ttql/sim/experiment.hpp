@@ -71,6 +71,7 @@ struct Curve {
   StepStats error;
   std::vector<double> mean_error_lower;    // mean of the certified lower bounds on E_n
   std::vector<std::size_t> runs_transferred;  // runs whose update from Q_n used Q_source
+  std::vector<std::size_t> runs_beta_above_1;  // ... with beta_n certainly above 1
   std::vector<RunSummary> runs;        // target-major, then seed
   double delta_mean() const;           // mean over targets of the upper bounds on Delta
 };
