@@ -84,8 +84,9 @@ void read_experiment_run(RunDirectory& run) {
   add(run, "ttql-manifest.json");
   const fs::path results = run.path / "results.json";
   const Json& doc = run.documents.at("results.json");
-  if (member(doc, "format", results, Json::value_t::string) != "ttql-experiment-result/1")
-    refuse(results, "at /format: not a ttql-experiment-result/1 file");
+  const std::string format = member(doc, "format", results, Json::value_t::string);
+  if (format != "ttql-experiment-result/1" && format != "ttql-experiment-result/2")
+    refuse(results, "at /format: not a ttql-experiment-result/1 or /2 file");
   for (const auto& c : member(doc, "curves", results, Json::value_t::array)) {
     const std::string csv = member(c, "csv", results, Json::value_t::string).get<std::string>();
     if (csv.find('/') != std::string::npos || !csv.ends_with(".csv")) refuse(results, "a curve's csv is not a file name: " + csv);

@@ -69,9 +69,11 @@ std::vector<std::pair<double, double>> csv_curve(const RunDirectory& run, const 
     while (std::getline(h, cell, ',')) header.push_back(cell);
   }
   const auto step_col = std::find(header.begin(), header.end(), "step") - header.begin();
-  const auto err_col = std::find(header.begin(), header.end(), "error_upper") - header.begin();
+  // ttql-experiment-result/2: "hi", the upper end of the mean's 95% band; /1: "error_upper".
+  auto err_col = std::find(header.begin(), header.end(), "hi") - header.begin();
+  if (err_col == static_cast<long>(header.size())) err_col = std::find(header.begin(), header.end(), "error_upper") - header.begin();
   if (step_col == static_cast<long>(header.size()) || err_col == static_cast<long>(header.size()))
-    refuse(run, file, "line 1: expected the columns step and error_upper");
+    refuse(run, file, "line 1: expected the columns step and hi (or error_upper)");
   std::vector<std::pair<double, double>> all;
   for (std::size_t lineno = 2; std::getline(in, line); ++lineno) {
     std::vector<std::string> cells;
@@ -104,8 +106,9 @@ void figure1_plots(const RunDirectory& run, ReportModel& m) {
   const Json& doc = run.documents.at("results.json");
   PlotGroup g;
   g.heading = "Figure 1 (" + dir_label(run) + ")";
-  g.caption = "E_n = max |Q_n − Q*| against the step n, from the experiment's CSVs (certified upper bounds on E_n of the simulated "
-              "runs). A simulation, not a certificate: these files are checked only against the run's ttql-manifest.json.";
+  g.caption = "E_n = max |Q_n − Q*| against the step n, from the experiment's CSVs (the upper end of the 95% band of the mean of "
+              "certified upper bounds on E_n over the simulated runs). A simulation, not a certificate: these files are checked only "
+              "against the run's ttql-manifest.json.";
   const Json panels = doc.value("config", Json::object()).value("panels", Json::array());
   std::vector<Json> curves(doc.at("curves").begin(), doc.at("curves").end());
   for (const auto& panel : panels) {
