@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the Coq library proofs/ and compiles every .v file under the given directories
-# (default: certs/ and proofs/examples/) against it.  Fails on any error.
+# (default: certs/, the per-pair developments pair.v and the scripts) against it.  Fails on any error.
 # - Words that let a file assume instead of prove (Admitted, admit, Axiom, Parameter,
 #   Hypothesis, Variable, Context, Conjecture, Abort, ...) are rejected anywhere in proofs/ and
 #   in every script, comments included.  Scripts may not use the commands that would escape
@@ -29,7 +29,7 @@ while [[ ${1:-} == --* ]]; do
   shift
 done
 dirs=("$@")
-((${#dirs[@]})) || dirs=("$root/certs" "$proofs/examples")
+((${#dirs[@]})) || dirs=("$root/certs")
 command -v coqc >/dev/null || { echo "check-coq: coqc not found (run scripts/setup.sh)" >&2; exit 1; }
 command -v perl >/dev/null || { echo "check-coq: perl not found" >&2; exit 1; }
 
@@ -82,7 +82,7 @@ mapfile -t files < <(find "${dirs[@]}" -name '*.v' | sort)
 ((${#files[@]})) || { echo "check-coq: no .v files under ${dirs[*]}"; exit 0; }
 check_words "$assume_words|$script_words" "${files[@]}"
 check_no_strings "${files[@]}"
-# kind = file name without its parameters: qstar, prop1, thm3_middle, thm2_printed, ...
+# kind = file name without its parameters: pair, thm1_rhs, ...
 kind_of() { basename "$1" .v | sed -E 's/_(c[0-9].*|g[12]_.*|P[12]_.*|source|target)$//'; }
 # The leading imports of a file (before anything else but comments and blank lines) are
 # hoisted to the batch head; an import further down stays where it is, so that the batch

@@ -12,6 +12,7 @@ add_executable(ttql-tests
   test_solvers.cpp
   test_prop1.cpp
   test_coq_export.cpp
+  test_coq_pair.cpp
   test_runs.cpp
   test_runs_cli.cpp
   test_cli.cpp
@@ -66,23 +67,28 @@ if(TTQL_FUZZ)
 endif()
 
 # The Coq library builds with no Admitted and no axiom outside its allowlist, and every
-# committed per-instance script (certs/**/*.v) and example development (proofs/examples/)
-# compiles against it, with Print Assumptions over every declaration.
-add_test(NAME coq_proofs_and_certificates
-  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-coq.sh ${PROJECT_SOURCE_DIR}/certs ${PROJECT_SOURCE_DIR}/proofs/examples)
+# committed per-pair development and per-instance script (certs/**/*.v, the 50x50 pairs
+# included) compiles against it, with Print Assumptions over every declaration.
+add_test(NAME coq_proofs_and_certificates COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-coq.sh ${PROJECT_SOURCE_DIR}/certs)
 # The script check accepts tests/coq/accept/ (shape checks that fail on an extra column) and
 # rejects each cheat of tests/coq/reject/ (a Hypothesis, a Section Variable, an imported axiom, ...).
 add_test(NAME coq_script_check_rejects_cheats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_scripts.sh ${PROJECT_SOURCE_DIR})
 # proofs/Paper.v defines exactly the theorems of issue 12, each on allowlisted axioms only.
 add_test(NAME coq_paper_names COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_paper_names.sh ${PROJECT_SOURCE_DIR})
-# The data of the hand-written per-pair development are those of examples/hand-pair.json.
-add_test(NAME coq_hand_pair_data_matches_json
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_hand_pair_data.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
+# The data of each generated pair.v are those of its examples/*.json, read by an independent
+# Python reader: the small examples, and one 50x50 pair whose target shares the source's P.
+add_test(NAME coq_pair_data_matches_json
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_pair_data.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR}
+    hand-pair omega-counterexample entrywise-counterexample small10x5)
+add_test(NAME coq_pair_data_matches_json_50x50
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_pair_data.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR} paper50-r)
 # Editing a number in a generated script makes coqc fail.
 add_test(NAME coq_scripts_fail_when_edited
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_mutations.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
 set_tests_properties(coq_proofs_and_certificates coq_scripts_fail_when_edited coq_script_check_rejects_cheats
-  coq_paper_names coq_hand_pair_data_matches_json PROPERTIES LABELS "coq;slow" TIMEOUT 1200)
+  coq_paper_names coq_pair_data_matches_json coq_pair_data_matches_json_50x50 PROPERTIES LABELS "coq;slow" TIMEOUT 1200)
+# Three 50x50 developments: about 5 min of CPU, more on a loaded machine.
+set_tests_properties(coq_proofs_and_certificates PROPERTIES TIMEOUT 2400)
 
 # The everyday suite is `ctest -LE slow` (under 3 minutes); .ci/run runs everything.
 set_tests_properties(committed_certificates_regenerate checker_rejects_corpus checker_rejects_mutations

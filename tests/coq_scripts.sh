@@ -16,13 +16,13 @@ else
   echo "FAIL: tests/coq/accept is rejected"; sed 's/^/  /' "$work/accept.log"; status=1
 fi
 
-# rejected CASE REASON [CLEAN]: CASE.v (under a prop1 script's name, after the clean script
-# CLEAN of the same kind when given) makes the check fail with REASON on stderr.
+# rejected CASE REASON [CLEAN]: CASE.v (under a script's name, in a directory with the clean
+# development CLEAN when given) makes the check fail with REASON on stderr.
 rejected() {
   local case=$1 reason=$2 clean=${3:-} d
   d=$work/$case; mkdir -p "$d"
-  [[ -n $clean ]] && cp "$src/$clean" "$d/prop1_g1_g1_r1_r1_induced.v"
-  cp "$src/tests/coq/reject/$case.v" "$d/prop1_g2_g2_r2_r2_induced.v"
+  [[ -n $clean ]] && cp "$src/$clean" "$d/pair.v"
+  cp "$src/tests/coq/reject/$case.v" "$d/thm1_rhs_c3_5.v"
   if bash "$check" --scripts-only "$d" >"$d/log" 2>&1; then
     echo "FAIL: $case was accepted"; status=1
   elif ! grep -qF "$reason" "$d/log"; then
@@ -31,7 +31,7 @@ rejected() {
     echo "ok: $case rejected ($reason)"
   fi
 }
-clean=certs/hand-pair/prop1_g1_g1_r1_r1_induced.v
+clean=certs/hand-pair/pair.v
 rejected hypothesis_cheat "forbidden word" "$clean"
 rejected section_variable "forbidden word" "$clean"
 rejected context_cheat "forbidden word" "$clean"

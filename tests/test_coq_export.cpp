@@ -17,59 +17,46 @@ TEST_CASE("coq literals are exact") {
   CHECK(coq_q(Q("12345678901234567890123/10")) == "(12345678901234567890123 # 10)");
 }
 
-TEST_CASE("prop1 coq: undecided gets no script while holds and violated state the same inequality") {
-  Prop1Coq in{"prop1-x.json", "induced", Q("1/2"), Q("3/5"), Q("1/2"), Q("3/5"), Q("1/10"), Q("1/5"), 1, Q("9/10"),
-              RatInterval{Q("89/228"), Q("89/228")}, Verdict::undecided};
-  CHECK_FALSE(coq_prop1(in).has_value());
-  in.verdict = Verdict::holds;
-  auto holds = coq_prop1(in);
-  REQUIRE(holds);
-  CHECK(holds->file == "prop1_x.v");
-  CHECK(holds->text.find("Definition delta_hi : Q := (89 # 228).") != std::string::npos);
-  CHECK(holds->text.find("-> Delta <= prop1_rhs.") != std::string::npos);
-  in.verdict = Verdict::violated;
-  auto violated = coq_prop1(in);
-  REQUIRE(violated);
-  CHECK(violated->text.find("-> ~ (Delta <= prop1_rhs).") != std::string::npos);
-  // Same definitions either way: only the theorem differs.
-  const auto defs = [](const std::string& t) { return t.substr(0, t.find("Theorem")); };
-  CHECK(defs(holds->text) == defs(violated->text));
+RateSeries thm1_series(std::vector<RateRow> rows) {
+  RateSeries s;
+  s.theorem = "thm1";
+  s.form = "rhs";
+  s.ratio = "3/5";
+  s.extra_params = Json{{"e1", "1"}, {"delta", "1/20"}};
+  s.rows = std::move(rows);
+  return s;
 }
 
-TEST_CASE("rates coq: undecided rows and rows beyond the exact range are reported and not scripted") {
-  RateSeries s;
-  s.theorem = "thm2";
-  s.form = "printed";
-  s.ratio = "3/5";
-  s.rows = {RateRow{3, {}, {}, Verdict::holds, {}}, RateRow{4, {}, {}, Verdict::undecided, {}},
-            RateRow{100, {}, {}, Verdict::holds, {}}, RateRow{1000, {}, {}, Verdict::holds, {}}};
-  auto script = coq_rates(s, "thm2-printed-c3_5.json");
+TEST_CASE("thm1 coq: undecided rows and rows beyond the exact range are reported and not scripted") {
+  auto script = coq_rates(thm1_series({RateRow{3, {Q("1/2"), Q("3/4")}, {}, Verdict::holds, {}},
+                                       RateRow{4, {}, {}, Verdict::undecided, {}}, RateRow{100, {}, {}, Verdict::holds, {}},
+                                       RateRow{1000, {}, {}, Verdict::holds, {}}}),
+                          "thm1-rhs-c3_5.json");
   REQUIRE(script);
-  CHECK(script->file == "thm2_printed_c3_5.v");
-  CHECK(script->text.find("Theorem thm2_printed_n3 : sum_w2 (fun _ => c) 3 <= thm2_printed_rhs c 3.") != std::string::npos);
-  CHECK(script->text.find("thm2_printed_n4") == std::string::npos);
-  CHECK(script->text.find("thm2_printed_n100") == std::string::npos);
+  CHECK(script->file == "thm1_rhs_c3_5.v");
+  CHECK(script->text.find("Theorem thm1_rhs_n3 : (1 / 2) <= thm1_rhs (fun _ => c) (1) (1 / 20) 3 <= (3 / 4).") !=
+        std::string::npos);
+  CHECK(script->text.find("thm1_rhs_n4") == std::string::npos);
+  CHECK(script->text.find("thm1_rhs_n100") == std::string::npos);
   REQUIRE(script->not_covered.size() == 2);
   CHECK(script->not_covered[0] == "n = 4: undecided");
   CHECK(script->not_covered[1].rfind("n = 100..1000 (2 rows): n > 8", 0) == 0);
 }
 
-TEST_CASE("thm3 coq: the middle form is proved false at n = 1 and 2 and true from n = 3") {
-  RateSeries s;
-  s.theorem = "thm3";
-  s.form = "middle";
-  s.ratio = "1/2";
-  s.rows = {RateRow{1, {}, {}, Verdict::violated, {}}, RateRow{2, {}, {}, Verdict::violated, {}},
-            RateRow{3, {}, {}, Verdict::holds, {}}, RateRow{4, {}, {}, Verdict::violated, {}}};
-  auto script = coq_rates(s, "thm3-middle-c1_2.json");
-  REQUIRE(script);
-  CHECK(script->text.find("thm3_middle_n1 : ~ (alpha") != std::string::npos);
-  CHECK(script->text.find("apply thm3_middle_fails_n2") != std::string::npos);
-  CHECK(script->text.find("thm3_middle_n3 : alpha") != std::string::npos);
-  // No lemma proves the middle form false at n = 4 (it is true there): no script row, a note.
-  CHECK(script->text.find("thm3_middle_n4") == std::string::npos);
-  REQUIRE(script->not_covered.size() == 1);
-  CHECK(script->not_covered[0].rfind("n = 4: no general Coq lemma", 0) == 0);
+TEST_CASE("rates coq: results that Paper.v proves for every n get no per-certificate script, and say why") {
+  for (const char* theorem : {"thm3", "thm2", "lemma2"}) {
+    RateSeries s;
+    s.theorem = theorem;
+    s.form = std::string(theorem) == "thm3" ? "middle" : "printed";
+    s.ratio = "1/2";
+    s.rows = {RateRow{3, {}, {}, Verdict::holds, {}}};
+    CHECK_FALSE(coq_rates(s, "x.json").has_value());
+    CHECK_THAT(coq_rates_why_none(s), Catch::Contains("Paper."));
+  }
+  // A thm1 series whose every row is out of reach gets no script either, with its reason.
+  const RateSeries far = thm1_series({RateRow{100, {}, {}, Verdict::holds, {}}});
+  CHECK_FALSE(coq_rates(far, "x.json").has_value());
+  CHECK(coq_rates_why_none(far) == "no row has a Coq proof");
 }
 
 TEST_CASE("coq report lists the scripts and the notes") {

@@ -110,18 +110,18 @@ TEST_CASE("a plain run next to --coq scripts says that it removes them, and keep
   const test::TempDir tmp("safety-coq");
   const fs::path out = tmp / "out";
   REQUIRE(test::run({kHand, "--out", out.string(), "--no-rates", "--coq", "-q"}).code == 0);
-  REQUIRE(fs::exists(out / "qstar_source.v"));
+  REQUIRE(fs::exists(out / "pair.v"));
   REQUIRE(fs::exists(out / "coq-report.txt"));
   const test::Run plain = test::run({kHand, "--out", out.string(), "--no-rates", "-q"});
   CHECK(plain.code == 0);
   CHECK_THAT(plain.err, Catch::Contains("removed"));
   CHECK_THAT(plain.err, Catch::Contains("previous run"));
-  CHECK_FALSE(fs::exists(out / "qstar_source.v"));
+  CHECK_FALSE(fs::exists(out / "pair.v"));
   // With a user's file in it, the same directory is refused before anything happens.
   REQUIRE(test::run({kHand, "--out", out.string(), "--no-rates", "--coq", "-q"}).code == 0);
   write_file(out / "MyProof.v", "(* mine *)");
   CHECK(test::run({kHand, "--out", out.string(), "--no-rates", "-q"}).code == 2);
-  CHECK(fs::exists(out / "qstar_source.v"));
+  CHECK(fs::exists(out / "pair.v"));
   CHECK(slurp(out / "MyProof.v") == "(* mine *)");
 }
 

@@ -138,7 +138,7 @@ int rates(const RatesArgs& args, std::ostream& out, std::ostream& err) {
         for (const auto& n : script->not_covered) coq_notes.push_back(file + ": " + n);
         files.emplace_back(script->file, std::move(script->text));
       } else {
-        coq_notes.push_back(file + ": no Coq script (no row has a Coq proof)");
+        coq_notes.push_back(file + ": no Coq script (" + coq_rates_why_none(s) + ")");
       }
     }
     for (const auto& r : rate_summary_rows(s, file)) rows.push_back(r);

@@ -52,175 +52,42 @@ std::string coq_r(const mpq_class& x) {
   return "(" + x.get_num().get_str(10) + " / " + x.get_den().get_str(10) + ")";
 }
 
-std::optional<CoqScript> coq_prop1(const Prop1Coq& in) {
-  if (in.verdict == Verdict::undecided) return std::nullopt;
-  std::ostringstream v;
-  v << header(in.json_file, "Proposition 1, final inequality, " + in.norm + " norm of P1 - P2")
-    << "From Coq Require Import QArith Qabs.\nOpen Scope Q_scope.\n\n"
-    << "Definition gamma_1 : Q := " << coq_q(in.gamma1) << ".\n"
-    << "Definition gamma_2 : Q := " << coq_q(in.gamma2) << ".\n"
-    << "Definition gamma' : Q := " << coq_q(in.gamma_p) << ".\n"
-    << "Definition gamma'' : Q := " << coq_q(in.gamma_pp) << ".\n"
-    << "Definition reward_distance : Q := " << coq_q(in.reward_distance) << ".  (* ||r1 - r2||_inf *)\n"
-    << "Definition transition_distance : Q := " << coq_q(in.transition_distance) << ".  (* ||P1 - P2||, "
-    << in.norm << " *)\n"
-    << "Definition r'_norm : Q := " << coq_q(in.r_p_norm) << ".  (* ||r'||_inf *)\n"
-    << "Definition r''_norm : Q := " << coq_q(in.r_pp_norm) << ".  (* ||r''||_inf *)\n"
-    << "Definition delta_lo : Q := " << coq_q(in.delta.lo) << ".  (* the certified enclosure of Delta(M1,M2) *)\n"
-    << "Definition delta_hi : Q := " << coq_q(in.delta.hi) << ".\n\n"
-    << "Definition prop1_rhs : Q :=\n"
-    << "  reward_distance / (1 - gamma') +\n"
-    << "  gamma'' * r'_norm / ((1 - gamma'') * (1 - gamma'')) * transition_distance +\n"
-    << "  Qabs (gamma_1 - gamma_2) / ((1 - gamma_1) * (1 - gamma_2)) * r''_norm.\n\n";
-  if (in.verdict == Verdict::holds) {
-    v << "Theorem prop1_instance : forall Delta, delta_lo <= Delta <= delta_hi -> Delta <= prop1_rhs.\n"
-      << "Proof.\n  intros D [_ H]. apply Qle_trans with delta_hi; [exact H|].\n"
-      << "  apply Qle_bool_imp_le. vm_compute. reflexivity.\nQed.\n";
-  } else {
-    v << "Theorem prop1_instance : forall Delta, delta_lo <= Delta <= delta_hi -> ~ (Delta <= prop1_rhs).\n"
-      << "Proof.\n  intros D [H _] Hle.\n"
-      << "  assert (E : Qle_bool delta_lo prop1_rhs = true) by (apply Qle_bool_iff; apply Qle_trans with D; assumption).\n"
-      << "  vm_compute in E. discriminate E.\nQed.\n";
-  }
-  v << all_rows({"prop1_instance"});
-  return CoqScript{v_name(in.json_file), v.str(), {}};
-}
-
-std::optional<CoqScript> coq_qstar(const std::string& json_file, const Mdp& m, const std::vector<mpq_class>& q) {
-  const std::size_t S = m.states, A = m.actions;
-  std::ostringstream v;
-  v << header(json_file, "exact Q* of a " + std::to_string(S) + "x" + std::to_string(A) + " MDP")
-    << "From Coq Require Import Reals QArith List.\nFrom TTQL Require Import Residual Bellman QBellman.\n"
-    << "Import ListNotations.\n\n";
-  v << "Definition P : list (list (list Q)) := [\n";
-  for (std::size_t s = 0; s < S; ++s) {
-    v << "  [";
-    for (std::size_t a = 0; a < A; ++a) {
-      std::vector<mpq_class> dense(S, 0);
-      for (const auto& t : m.rows[s * A + a]) dense[t.next] = t.probability;
-      v << (a ? ";\n   [" : "[");
-      for (std::size_t j = 0; j < S; ++j) v << (j ? "; " : "") << coq_q(dense[j]);
-      v << "]";
-    }
-    v << "]" << (s + 1 < S ? ";" : "") << "\n";
-  }
-  v << "].\n\n";
-  auto table = [&](const char* name, const std::vector<mpq_class>& x) {
-    v << "Definition " << name << " : list (list Q) := [\n";
-    for (std::size_t s = 0; s < S; ++s) {
-      v << "  [";
-      for (std::size_t a = 0; a < A; ++a) v << (a ? "; " : "") << coq_q(x[s * A + a]);
-      v << "]" << (s + 1 < S ? ";" : "") << "\n";
-    }
-    v << "].\n\n";
-  };
-  table("r", m.reward);
-  table("Qstar", q);
-  v << "Definition M : mdpQ := {| q_states := " << S << "; q_actions := " << A
-    << "; q_trans := P; q_reward := r; q_discount := " << coq_q(m.gamma) << " |}.\n\n"
-    << "(* Qstar solves the Bellman optimality equations of M exactly, and every real fixed point\n"
-    << "   of M's Bellman operator equals it: Qstar is Q*. *)\n"
-    << "Theorem qstar_instance :\n"
-    << "  is_fixed_point _ (pairs (mdp_of M)) (bellman (mdp_of M)) (qfun Qstar) /\\\n"
-    << "  forall q', is_fixed_point _ (pairs (mdp_of M)) (bellman (mdp_of M)) q' ->\n"
-    << "    forall s a, (s < " << S << ")%nat -> (a < " << A << ")%nat -> q' (s, a) = qfun Qstar (s, a).\n"
-    << "Proof. apply qstar_certified; vm_cast_no_check (eq_refl true). Qed.  (* the kernel evaluates the checks once, at Qed *)\n"
-    << all_rows({"qstar_instance"});
-  return CoqScript{v_name(json_file), v.str(), {}};
+std::string coq_rates_why_none(const RateSeries& s) {
+  if (s.theorem == "thm3")
+    return "Paper.thm3_middle (n >= 3), thm3_middle_false_n1 and thm3_final (0 <= c <= 1) cover every n; "
+           "no per-certificate script";
+  if (s.theorem == "thm2" && s.form == "printed")
+    return "Paper.thm2_printed (c != 1/2) and thm2_c_half_false cover every n; no per-certificate script";
+  if (s.theorem == "lemma2") return "Paper.sumint covers every 1 <= a <= b; no per-certificate script";
+  if (s.theorem == "thm1" && s.ratio == "sequence") return "the ratios vary with i; only constant ratios are scripted";
+  if (s.theorem == "thm1") return "no row has a Coq proof";
+  return "no Coq lemma states this result";
 }
 
 std::optional<CoqScript> coq_rates(const RateSeries& s, const std::string& json_file) {
-  const bool thm3 = s.theorem == "thm3", thm2 = s.theorem == "thm2" && s.form == "printed";
-  const bool thm1 = s.theorem == "thm1", lemma2 = s.theorem == "lemma2";
-  if (!(thm3 || thm2 || thm1 || lemma2) || (!lemma2 && s.ratio == "sequence")) return std::nullopt;
-  const mpq_class c = lemma2 ? mpq_class(0) : rational_of(s.ratio);
-  const mpq_class half(1, 2);
-
+  if (s.theorem != "thm1" || s.ratio == "sequence") return std::nullopt;
+  const mpq_class c = rational_of(s.ratio);
+  const mpq_class e1 = rational_of(s.extra_params.at("e1").get<std::string>());
+  const mpq_class delta = rational_of(s.extra_params.at("delta").get<std::string>());
   std::ostringstream body;
   std::vector<std::string> names;
   std::vector<std::pair<std::uint64_t, std::string>> skipped;  // (n, why), merged into runs below
-  auto note = [&](std::uint64_t n, const std::string& why) { skipped.emplace_back(n, why); };
-  for (std::size_t i = 0; i < s.rows.size(); ++i) {
-    const RateRow& row = s.rows[i];
-    if (row.verdict == Verdict::undecided) {
-      note(row.n, "undecided");
+  for (const RateRow& row : s.rows) {
+    std::string why;
+    if (row.verdict == Verdict::undecided) why = "undecided";
+    else if (row.scale != 0) why = "the row is scaled by a power of two (values beyond 2^1024)";
+    else if (row.n > kCoqExactMaxN) why = "n > " + std::to_string(kCoqExactMaxN) + ": S_n is not computed in Coq";
+    else if (c == 0) why = "c = 0 makes the bound tight, beyond interval's reach";
+    if (!why.empty()) {
+      skipped.emplace_back(row.n, why);
       continue;
     }
-    if (row.scale != 0) {
-      note(row.n, "the row is scaled by a power of two (values beyond 2^1024)");
-      continue;
-    }
-    if (thm2 && c == half && row.n == 1) {  // Coq's Rpower of the negative base n - 2 is not the integer power
-      note(row.n, "(n-2)^(2c) at n = 1 is an integer power of -1, which rpow does not model");
-      continue;
-    }
-    const bool holds = row.verdict == Verdict::holds;
-    const std::string n = std::to_string(row.n);
-    const std::string N = "(N.to_nat " + n + "%N)";
-    std::string name = ident(s.theorem + "_" + s.form + "_n" + n), statement, proof;
-    if (thm3 && s.form == "middle") {
-      statement = "alpha (fun _ => c) " + N + " <= thm3_middle_rhs c " + N;
-      if (holds && row.n >= 3)
-        proof = "apply thm3_middle; [apply nat_le_N; reflexivity | unfold c; lra | intros; unfold c; lra].";
-      else if (holds && c == 0)
-        proof = "apply thm3_middle_c0_small; [simpl; lia | reflexivity].";
-      else if (!holds && row.n == 1 && c > 0)
-        proof = "apply thm3_middle_fails_n1. unfold c; lra.";
-      else if (!holds && row.n == 2 && c > 0)
-        proof = "apply thm3_middle_fails_n2; [unfold c; lra | reflexivity].";
-    } else if (thm3 && s.form == "final") {
-      statement = "alpha (fun _ => c) " + N + " <= thm3_final_rhs c " + N;
-      if (holds && c <= 1)
-        proof = "apply thm3_final; [apply nat_le_N; reflexivity | unfold c; lra | intros; unfold c; lra].";
-    } else if (thm2 || thm1) {
-      if (row.n > kCoqExactMaxN) {
-        note(row.n, "n > " + std::to_string(kCoqExactMaxN) + ": S_n is not computed in Coq");
-        continue;
-      }
-      if (c == 0) {
-        note(row.n, "c = 0 makes the bound tight, beyond interval's reach");
-        continue;
-      }
-      if (thm2 && c == half) {
-        statement = "sum_w2 (fun _ => c) " + n + " <= thm2_printed_rhs_half c " + n;
-        std::string base = row.n > 2 ? "rewrite rpow_pos_base by (simpl; lra). " : "rewrite rpow_zero_base by (unfold c; simpl; lra). ";
-        proof = "unfold thm2_printed_rhs_half. " + base + (holds ? "" : "apply Rlt_not_le. ") +
-                "unfold sum_w2, w, Rpower, c; simpl; interval with (i_prec 90).";
-      } else if (thm2) {
-        statement = "sum_w2 (fun _ => c) " + n + " <= thm2_printed_rhs c " + n;
-        proof = std::string(holds ? "" : "apply Rlt_not_le. ") +
-                "unfold sum_w2, w, thm2_printed_rhs, Rpower, c; simpl; interval with (i_prec 90).";
-      } else {
-        const mpq_class e1 = rational_of(s.extra_params.at("e1").get<std::string>());
-        const mpq_class delta = rational_of(s.extra_params.at("delta").get<std::string>());
-        statement = coq_r(row.lhs.lo) + " <= thm1_rhs (fun _ => c) " + coq_r(e1) + " " + coq_r(delta) + " " + n +
-                    " <= " + coq_r(row.lhs.hi);
-        proof = "unfold thm1_rhs, alpha, sum_w2, w, c; simpl; split; interval with (i_prec 200).";
-      }
-      if (!holds) statement = "~ (" + statement + ")";
-      body << "Theorem " << name << " : " << statement << ".\nProof. " << proof << " Qed.\n";
-      names.push_back(name);
-      continue;
-    } else if (lemma2) {
-      const auto [a, b] = s.lemma_pairs.at(row.n / 2);
-      const std::string A = std::to_string(a), B = std::to_string(b);
-      if (row.n % 2 == 0) {  // the hypothesis a < b
-        name = "lemma2_hypothesis_" + A + "_" + B;
-        statement = holds ? "(" + A + " < " + B + ")%N" : "~ (" + A + " < " + B + ")%N";
-        proof = holds ? "reflexivity." : "intro H. vm_compute in H. discriminate H.";
-      } else {
-        name = "lemma2_conclusion_" + A + "_" + B;
-        const std::string NA = "(N.to_nat " + A + "%N)", NB = "(N.to_nat " + B + "%N)";
-        statement = "harmonic " + NA + " " + NB + " <= / INR " + NA + " + ln (INR " + NB + ") - ln (INR " + NA + ")";
-        if (holds) proof = "apply sumint; [apply nat_le_N | apply N_to_nat_le]; reflexivity.";
-      }
-    }
-    if (proof.empty()) {
-      note(row.n, std::string("no general Coq lemma gives this verdict (") + verdict_name(row.verdict) + ")");
-      continue;
-    }
-    if (!holds && statement.rfind("~", 0) != 0) statement = "~ (" + statement + ")";
-    body << "Theorem " << name << " : " << statement << ".\nProof. " << proof << " Qed.\n";
+    const std::string n = std::to_string(row.n), name = "thm1_rhs_n" + n;
+    std::string statement = coq_r(row.lhs.lo) + " <= thm1_rhs (fun _ => c) " + coq_r(e1) + " " + coq_r(delta) + " " + n +
+                            " <= " + coq_r(row.lhs.hi);
+    if (row.verdict != Verdict::holds) statement = "~ (" + statement + ")";
+    body << "Theorem " << name << " : " << statement
+         << ".\nProof. unfold thm1_rhs, alpha, sum_w2, w, c; simpl; split; interval with (i_prec 200). Qed.\n";
     names.push_back(name);
   }
   std::vector<std::string> not_covered;
@@ -228,17 +95,17 @@ std::optional<CoqScript> coq_rates(const RateSeries& s, const std::string& json_
     std::size_t j = i;
     while (j + 1 < skipped.size() && skipped[j + 1].second == skipped[i].second) ++j;
     const std::string first = std::to_string(skipped[i].first), last = std::to_string(skipped[j].first);
-    not_covered.push_back((lemma2 ? "row " : "n = ") + (i == j ? first : first + ".." + last + " (" + std::to_string(j - i + 1) + " rows)") +
+    not_covered.push_back("n = " + (i == j ? first : first + ".." + last + " (" + std::to_string(j - i + 1) + " rows)") +
                           ": " + skipped[i].second);
     i = j + 1;
   }
   if (names.empty()) return std::nullopt;
   std::ostringstream v;
-  v << header(json_file, s.theorem + " " + s.form + (lemma2 ? "" : ", c = gamma*beta* = " + s.ratio))
+  v << header(json_file, s.theorem + " " + s.form + ", c = gamma*beta* = " + s.ratio)
     << "From Coq Require Import Reals Lra Lia NArith.\nFrom Interval Require Import Tactic.\n"
-    << "From TTQL Require Import Finite SumInt RatesDefs Theorem3 Instances.\nOpen Scope R_scope.\n\n";
-  if (!lemma2) v << "Definition c : R := " << coq_r(c) << ".  (* gamma * beta_i for every i *)\n\n";
-  v << body.str() << all_rows(names);
+    << "From TTQL Require Import Finite SumInt RatesDefs Theorem3 Instances.\nOpen Scope R_scope.\n\n"
+    << "Definition c : R := " << coq_r(c) << ".  (* gamma * beta_i for every i *)\n\n"
+    << body.str() << all_rows(names);
   return CoqScript{v_name(json_file), v.str(), not_covered};
 }
 

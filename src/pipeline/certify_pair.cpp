@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "ttql/io/coq_export.hpp"
+#include "ttql/io/coq_pair.hpp"
 #include "ttql/results/paper_results.hpp"
 #include "ttql/core/parallel.hpp"
 #include "ttql/results/prop1.hpp"
@@ -21,37 +21,6 @@ struct Solved {
   QStarCertificate cert;
   std::string file;
 };
-
-struct QstarCoq {
-  std::string json_file;
-  const Mdp* mdp;
-  const QStarCertificate* cert;
-};
-
-// Coq scripts for every certificate that has one; what has none goes to coq_notes.
-void add_coq_scripts(PairResult& result, const std::vector<QstarCoq>& qstars, const std::vector<Prop1Coq>& prop1s,
-                     const std::vector<std::pair<RateSeries, std::string>>& rates) {
-  auto add = [&](const std::string& json_file, std::optional<CoqScript> script, const char* why_none) {
-    if (!script) {
-      result.coq_notes.push_back(json_file + ": no Coq script (" + why_none + ")");
-      return;
-    }
-    for (const auto& n : script->not_covered) result.coq_notes.push_back(json_file + ": " + n);
-    result.files.emplace_back(script->file, std::move(script->text));
-  };
-  for (const auto& q : qstars) {
-    if (!q.cert->exact_witness()) {
-      result.coq_notes.push_back(q.json_file + ": no Coq script (the witness is a rounding with a residual bound)");
-      continue;
-    }
-    add(q.json_file, coq_qstar(q.json_file, *q.mdp, q.cert->q_hat_rational), "");
-  }
-  for (const auto& p : prop1s) add(p.json_file, coq_prop1(p), "undecided");
-  for (const auto& [series, origin] : rates) {
-    const std::string file = rate_file_name(series);
-    add(file, coq_rates(series, file), "no row has a Coq proof");
-  }
-}
 
 const std::array<Corner, 8> kCorners = [] {
   std::array<Corner, 8> c{};
@@ -195,7 +164,6 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
   std::vector<Instance> instances;
   const PairDistances distances = measure_distances(pair);
   // 4. qstar: source, target, then the auxiliary MDPs that are neither.
-  std::vector<QstarCoq> qstar_coq;
   auto qstar_instance = [&](std::size_t j, const std::string& role) {
     const Solved& s = solved[j];
     Instance in;
@@ -224,7 +192,6 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
                       {"witness", witness}};
     if (!references[j].is_null()) in.details["reference"] = references[j];
     in.file = role == "source" ? "qstar-source.json" : role == "target" ? "qstar-target.json" : s.file;
-    if (options.coq) qstar_coq.push_back(QstarCoq{in.file, &s.mdp, &s.cert});
     instances.push_back(std::move(in));
   };
   qstar_instance(src, "source");
@@ -252,7 +219,6 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
   }
 
   // 6. prop1 over Omega x both norms.
-  std::vector<Prop1Coq> prop1_coq;
   const Side sides[2] = {Side::source, Side::target};
   auto idx = [](Side s) { return s == Side::source ? "1" : "2"; };
   for (PNorm norm : {PNorm::induced, PNorm::entrywise})
@@ -280,12 +246,6 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
                 {"lhs_from", "delta.json"}};
             in.file = std::string("prop1-g") + idx(gp) + "-g" + idx(gpp) + "-r" + idx(rp) + "-r" + idx(rpp) + "-" +
                       pnorm_name(norm) + ".json";
-            if (options.coq) {
-              auto of = [&](Side sd) -> const Mdp& { return sd == Side::source ? pair.source : pair.target; };
-              prop1_coq.push_back(Prop1Coq{in.file, pnorm_name(norm), pair.source.gamma, pair.target.gamma, of(gp).gamma,
-                                           of(gpp).gamma, distances.reward, distances.transition(norm),
-                                           reward_sup_norm(of(rp)), reward_sup_norm(of(rpp)), delta, in.verdict});
-            }
             instances.push_back(std::move(in));
           }
 
@@ -419,7 +379,7 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
     decided_series.push_back(series);
     result.rates.push_back(PairRates{series, origin});
   }
-  if (options.coq) add_coq_scripts(result, qstar_coq, prop1_coq, rate_series);
+  if (options.coq) add_pair_coq_scripts(pair, instances, rate_series, result.files, result.coq_notes);
   result.summary = summary_json(header, instances, Json{{"assumptions", assumptions}});
   // The headline counts cover every decided instance, the rates rows included.
   const std::vector<ResultTally> tallies = tally_results(instances, decided_series);

@@ -4,7 +4,8 @@
 // Each script states the instance from its definitions (the paper's formulas over the
 // instance's exact parameters) and proves it, or proves its negation when the verdict is
 // `violated`. The verdict only chooses which of the two is proved: a wrong verdict or a
-// wrong number makes coqc fail. Undecided instances get no script.
+// wrong number makes coqc fail. Undecided instances get no script. The per-pair
+// development (qstar, delta, prop1*) is io/coq_pair.hpp.
 #pragma once
 #include <gmpxx.h>
 
@@ -12,8 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "ttql/core/interval.hpp"
-#include "ttql/mdp/mdp.hpp"
 #include "ttql/results/rates_instances.hpp"
 
 namespace ttql {
@@ -28,26 +27,13 @@ struct CoqScript {
 std::string coq_q(const mpq_class& x);
 std::string coq_r(const mpq_class& x);
 
-// Proposition 1's final inequality Delta <= rhs between exact rationals, for Delta in its
-// certified enclosure. gamma_p/gamma_pp/r_p_norm/r_pp_norm are the corner's choices in Omega.
-struct Prop1Coq {
-  std::string json_file, norm;
-  mpq_class gamma1, gamma2, gamma_p, gamma_pp;
-  mpq_class reward_distance, transition_distance, r_p_norm, r_pp_norm;
-  RatInterval delta;
-  Verdict verdict = Verdict::undecided;
-};
-std::optional<CoqScript> coq_prop1(const Prop1Coq& in);
-
-// An exact qstar certificate: the MDP and Q in rationals; vm_compute checks T Q = Q and
-// proofs/QBellman.v concludes Q is the unique fixed point. q[s*A + a] = Q*(s, a).
-std::optional<CoqScript> coq_qstar(const std::string& json_file, const Mdp& m, const std::vector<mpq_class>& q);
-
-// A rates series (thm3 middle/final, thm2 printed, thm1 rhs, lemma2) with constant ratio.
-// thm3 and lemma2 rows follow from the general theorems for every n; thm2 and thm1 rows
-// are computed in Coq up to n = kCoqExactMaxN, larger rows are listed in not_covered.
+// A thm1 rhs series with constant ratio: its rows up to n = kCoqExactMaxN enclosed in Coq
+// (interval), larger rows listed in not_covered. Every other rates series gets no script:
+// Paper.v proves thm3, thm2 printed and lemma2 for every n (docs/coq.md); coq_rates_why_none
+// says so, or why a thm1 series has no script.
 inline constexpr std::uint64_t kCoqExactMaxN = 8;
 std::optional<CoqScript> coq_rates(const RateSeries& s, const std::string& json_file);
+std::string coq_rates_why_none(const RateSeries& s);
 
 // Appends coq-report.txt to `files`: the .v scripts among them, then `notes` (what has no
 // script, and why). Returns a one-line summary for the human-readable table.
