@@ -50,6 +50,7 @@ TEST_CASE("pair.v states the data once, as integer rows over each row's least co
   CHECK_FALSE(has(v.text, "Lemma same_"));
   CHECK(has(v.text, "Definition rho_P2_r1_g2 : Q := Eval vm_compute in radiusZ (C Target Source Target) q_P2_r1_g2."));
   CHECK(v.not_covered.empty());
+  CHECK_FALSE(has(v.text, "hand-pair"));  // a pair's name could hold a word the script check refuses
   // No literal for Delta or a norm: computed from the data and the tables.
   CHECK(has(v.text, "Definition lo_pair : Q := Eval vm_compute in delta_loZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2."));
   CHECK(has(v.text, "Definition norms_pair : pair_norms := Eval vm_compute in pair_normsZ D1 D2."));
