@@ -332,3 +332,15 @@ Theorem step_fails_of : forall nrm k A B lo hi N, pair_enclosure A B lo hi N ->
   negb (Qle_bool lo (step_boundN N (z_discount A) (z_discount B) nrm k)) = true ->
   step_bound nrm k (mdp_ofZ A) (mdp_ofZ B) < Delta (mdp_ofZ A) (mdp_ofZ B).
 Proof. intros nrm k A B lo hi N HP H. eapply (enclosure_gt _ _ _ _ _ _ _ HP); [apply (step_boundN_spec _ _ lo hi); exact HP | exact H]. Qed.
+
+(* A certificate's printed enclosure [clo, chi] of Delta, proven from the computed one, which it
+   contains up to Delta >= 0 (the certificate's radii are at least the exact residual's). *)
+Theorem delta_within_of : forall A B lo hi N clo chi, pair_enclosure A B lo hi N ->
+  (Qle_bool clo (qmax 0 lo) && Qle_bool hi chi)%bool = true ->
+  Q2R clo <= Delta (mdp_ofZ A) (mdp_ofZ B) <= Q2R chi.
+Proof.
+  intros A B lo hi N clo chi HP H. apply andb_prop in H as [H1 H2]. apply Qle_bool_R in H1, H2.
+  rewrite Q2R_qmax, Q2R_zero in H1. pose proof (pair_enclosure_delta _ _ _ _ _ HP) as [Hlo Hhi].
+  pose proof (delta_nonneg (mdp_ofZ A) (mdp_ofZ B)). split; [|lra].
+  eapply Rle_trans; [exact H1|]. apply Rmax_lub; lra.
+Qed.

@@ -45,6 +45,8 @@ mutate "$hand" 's/(Theorem prop1_step_r_P1_r1_g1 : .*step_bound Induced) Comp_r/
   "a step's component r replaced by gamma"
 mutate "$hand" 's/(Theorem prop1_chain_r_P_gamma_entrywise : \()Delta M1 M2 <= (.*)\)%R\.\nProof\. apply \(chain_holds_of/${1}${2} < Delta M1 M2)%R.\nProof. apply (chain_fails_of/' \
   "a chain verdict flipped from holds to violated"
+mutate "$hand" 's/(Theorem delta_certificate : .*<= Q2R \()([0-9]+)( # )/$1.($2 - 1).$3/e' \
+  "delta.json's upper end lowered by 1/den in delta_certificate"
 mutate "$omega" 's/(Theorem prop1_g1_g1_r1_r1_induced : .*r_pp := )Source/${1}Target/' \
   "a violated prop1's r'' changed from r1 to r2"
 mutate "$omega" 's/(Theorem prop1_g1_g1_r1_r1_induced : \()(.*) < Delta M1 M2\)%R\.\nProof\. apply \(prop1_fails_of/${1}Delta M1 M2 <= ${2})%R.\nProof. apply (prop1_holds_of/' \

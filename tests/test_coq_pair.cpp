@@ -54,6 +54,9 @@ TEST_CASE("pair.v states the data once, as integer rows over each row's least co
   // No literal for Delta or a norm: computed from the data and the tables.
   CHECK(has(v.text, "Definition lo_pair : Q := Eval vm_compute in delta_loZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2."));
   CHECK(has(v.text, "Definition norms_pair : pair_norms := Eval vm_compute in pair_normsZ D1 D2."));
+  // delta.json's enclosure, Delta = |Q2*(1,1) - Q1*(1,1)| = 655/380 - 4/3 = 89/228 by hand, proven from the computed one.
+  CHECK(has(v.text, "Theorem delta_certificate : (Q2R (89 # 228)%Q <= Delta M1 M2 <= Q2R (89 # 228)%Q)%R.  (* delta.json *)\n"
+                    "Proof. apply (delta_within_of _ _ _ _ _ _ _ ok_pair)."));
 }
 
 TEST_CASE("pair.v shares a component equal to the source's and rewrites corners with the same data") {

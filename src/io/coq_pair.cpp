@@ -269,6 +269,13 @@ class Writer {
        << "Proof. exact (pair_enclosure_lo_le_hi _ _ _ _ _ ok_pair). Qed.\n";
     names_.push_back("delta_enclosed");
     names_.push_back("delta_interval_nonempty");
+    for (const auto& in : instances_)
+      if (in.theorem == "delta") {  // the certificate's printed enclosure, from the computed one
+        v_ << "Theorem delta_certificate : (Q2R " << coq_q(in.lhs.lo) << "%Q <= Delta M1 M2 <= Q2R " << coq_q(in.lhs.hi)
+           << "%Q)%R.  (* " << in.file << " *)\nProof. " << pair_prelude()
+           << "apply (delta_within_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.\n";
+        names_.push_back("delta_certificate");
+      }
   }
 
   // Delta LHS <= RHS when it holds, RHS < Delta LHS when violated.
