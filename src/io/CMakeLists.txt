@@ -1,6 +1,8 @@
 # Certificates, reports, Coq export, figures and output directories.
 add_library(ttql_io STATIC
   coq_export.cpp
+  coq_pair.cpp
+  coq_pair_text.cpp
   experiment_figures.cpp
   experiment_output.cpp
   output_dir.cpp

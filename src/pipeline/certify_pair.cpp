@@ -7,6 +7,7 @@
 #include "ttql/pipeline/reference_checks.hpp"
 #include "ttql/results/delta.hpp"
 #include "ttql/results/prop1_chain.hpp"
+#include "ttql/results/prop1_instances.hpp"
 #include "ttql/results/prop1_step.hpp"
 #include "ttql/results/qstar_instances.hpp"
 
@@ -46,11 +47,7 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
 
   PairResult result;
   // qstar: source, target, then the auxiliary MDPs that are neither.
-  std::vector<std::pair<std::string, std::size_t>> qstar_files;
-  auto add_qstar = [&](std::size_t j, const char* role) {
-    result.instances.push_back(qstar_instance(cube, j, role, references[j]));
-    qstar_files.emplace_back(result.instances.back().file, j);
-  };
+  auto add_qstar = [&](std::size_t j, const char* role) { result.instances.push_back(qstar_instance(cube, j, role, references[j])); };
   add_qstar(cube.source, "source");
   add_qstar(cube.target, "target");
   for (std::size_t j = 0; j < cube.distinct.size(); ++j)
@@ -59,15 +56,13 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
   const SupDistance delta = sup_distance(cube.distinct[cube.source], cube.distinct[cube.target]);
   result.instances.push_back(delta_instance(cube, delta));
   const PairDistances distances = measure_distances(pair);
-  const std::vector<Prop1Decision> prop1 = prop1_instances(pair, distances, delta.value);
-  for (const auto& d : prop1) result.instances.push_back(d.instance);
+  append(result.instances, prop1_instances(pair, distances, delta.value));
   append(result.instances, prop1_chain_instances(pair, distances, delta.value));
   append(result.instances, prop1_step_instances(pair, distances, cube));
   if (options.rates)
     result.rates = decide_pair_rates(pair, cube.distinct[cube.target], delta.value, options, skipped, progress);
 
-  const PairCoqInputs coq{cube, std::move(qstar_files), prop1, distances, delta.value};
-  add_pair_documents(result, pair, sha256, options, skipped, options.coq ? &coq : nullptr);
+  add_pair_documents(result, pair, sha256, options, skipped);
   return result;
 }
 

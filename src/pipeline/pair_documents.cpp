@@ -1,41 +1,10 @@
 #include "ttql/pipeline/pair_documents.hpp"
 
-#include "ttql/io/coq_export.hpp"
+#include "ttql/io/coq_pair.hpp"
 #include "ttql/results/paper_results.hpp"
 
 namespace ttql {
 namespace {
-
-// Coq scripts for every certificate that has one; what has none goes to coq_notes.
-void add_coq_scripts(PairResult& result, const MdpPair& pair, const PairCoqInputs& in) {
-  auto add = [&](const std::string& json_file, std::optional<CoqScript> script, const char* why_none) {
-    if (!script) {
-      result.coq_notes.push_back(json_file + ": no Coq script (" + why_none + ")");
-      return;
-    }
-    for (const auto& n : script->not_covered) result.coq_notes.push_back(json_file + ": " + n);
-    result.files.emplace_back(script->file, std::move(script->text));
-  };
-  for (const auto& [file, j] : in.qstar_files) {
-    const CubeMdp& s = in.cube.distinct[j];
-    if (!s.cert.exact_witness()) {
-      result.coq_notes.push_back(file + ": no Coq script (the witness is a rounding with a residual bound)");
-      continue;
-    }
-    add(file, coq_qstar(file, s.mdp, s.cert.q_hat_rational), "");
-  }
-  auto of = [&](Side sd) -> const Mdp& { return sd == Side::source ? pair.source : pair.target; };
-  for (const auto& d : in.prop1)
-    add(d.instance.file,
-        coq_prop1(Prop1Coq{d.instance.file, pnorm_name(d.norm), pair.source.gamma, pair.target.gamma, of(d.gamma_p).gamma,
-                           of(d.gamma_pp).gamma, in.distances.reward, in.distances.transition(d.norm),
-                           reward_sup_norm(of(d.r_p)), reward_sup_norm(of(d.r_pp)), in.delta, d.instance.verdict}),
-        "undecided");
-  for (const auto& r : result.rates) {
-    const std::string file = rate_file_name(r.series);
-    add(file, coq_rates(r.series, file), "no row has a Coq proof");
-  }
-}
 
 Json assumptions_json(const MdpPair& pair) {
   const bool unit_rewards = rewards_in_unit_interval(pair.source) && rewards_in_unit_interval(pair.target);
@@ -50,7 +19,7 @@ Json assumptions_json(const MdpPair& pair) {
 }  // namespace
 
 void add_pair_documents(PairResult& result, const MdpPair& pair, const std::string& sha256, const CertifyOptions& options,
-                        const Json& skipped, const PairCoqInputs* coq) {
+                        const Json& skipped) {
   const CertHeader header{sha256, pair.name, pair.normalized};
   if (!rewards_in_unit_interval(pair.source) || !rewards_in_unit_interval(pair.target))
     result.warnings.push_back("rewards outside [0, 1] (the paper's standing assumption, used by Theorem 1's Hoeffding step): "
@@ -76,7 +45,11 @@ void add_pair_documents(PairResult& result, const MdpPair& pair, const std::stri
     }
     decided_series.push_back(series);
   }
-  if (coq) add_coq_scripts(result, pair, *coq);
+  if (options.coq) {
+    std::vector<const RateSeries*> series;
+    for (const auto& r : result.rates) series.push_back(&r.series);
+    add_pair_coq_scripts(pair, result.instances, series, result.files, result.coq_notes);
+  }
   result.summary = summary_json(header, result.instances, Json{{"assumptions", assumptions_json(pair)}});
   // The headline counts cover every decided instance, the rates rows included.
   const ResultTally all = total_tally(tally_results(result.instances, decided_series));

@@ -2,8 +2,8 @@
 
 namespace ttql {
 
-std::vector<Prop1Decision> prop1_instances(const MdpPair& pair, const PairDistances& distances, const RatInterval& delta) {
-  std::vector<Prop1Decision> out;
+std::vector<Instance> prop1_instances(const MdpPair& pair, const PairDistances& distances, const RatInterval& delta) {
+  std::vector<Instance> out;
   const Side sides[2] = {Side::source, Side::target};
   auto idx = [](Side s) { return s == Side::source ? "1" : "2"; };
   for (PNorm norm : {PNorm::induced, PNorm::entrywise})
@@ -30,7 +30,7 @@ std::vector<Prop1Decision> prop1_instances(const MdpPair& pair, const PairDistan
                               {"lhs_from", "delta.json"}};
             in.file = std::string("prop1-g") + idx(gp) + "-g" + idx(gpp) + "-r" + idx(rp) + "-r" + idx(rpp) + "-" +
                       pnorm_name(norm) + ".json";
-            out.push_back(Prop1Decision{std::move(in), gp, gpp, rp, rpp, norm});
+            out.push_back(std::move(in));
           }
   return out;
 }

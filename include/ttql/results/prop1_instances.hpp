@@ -8,14 +8,7 @@
 
 namespace ttql {
 
-// One instance and the choice it was decided for.
-struct Prop1Decision {
-  Instance instance;
-  Side gamma_p, gamma_pp, r_p, r_pp;
-  PNorm norm;
-};
-
 // Every prop1 instance of the pair, with Delta enclosed by `delta`.
-std::vector<Prop1Decision> prop1_instances(const MdpPair& pair, const PairDistances& distances, const RatInterval& delta);
+std::vector<Instance> prop1_instances(const MdpPair& pair, const PairDistances& distances, const RatInterval& delta);
 
 }  // namespace ttql

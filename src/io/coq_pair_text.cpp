@@ -1,0 +1,69 @@
+#include "coq_pair_text.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+#include "ttql/core/rational.hpp"
+
+namespace ttql::coq_text {
+
+mpq_class rational_at(const Json& j) {
+  std::string why;
+  auto q = parse_rational(j.get<std::string>(), why);
+  if (!q) throw std::logic_error("coq pair: not a rational in a certificate: " + j.dump());
+  return *q;
+}
+
+// [x0; x1; ...] as integers over their least common denominator: "mkrow d [z0; z1; ...]".
+std::string row_text(const std::vector<mpq_class>& xs) {
+  mpz_class d = 1;
+  for (const auto& x : xs) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), x.get_den().get_mpz_t());
+  std::string s = "mkrow " + d.get_str() + " [";
+  for (std::size_t j = 0; j < xs.size(); ++j) {
+    const mpz_class z = xs[j].get_num() * (d / xs[j].get_den());
+    s += (j ? "; " : "") + z.get_str();
+  }
+  return s + "]";
+}
+
+std::vector<mpq_class> dense_row(const Mdp& m, std::size_t s, std::size_t a) {
+  std::vector<mpq_class> row(m.states, 0);
+  for (const auto& t : m.rows[s * m.actions + a]) row[t.next] = t.probability;
+  return row;
+}
+
+bool same_transitions(const Mdp& x, const Mdp& y) {
+  if (x.rows.size() != y.rows.size()) return false;
+  for (std::size_t i = 0; i < x.rows.size(); ++i) {
+    if (x.rows[i].size() != y.rows[i].size()) return false;
+    for (std::size_t k = 0; k < x.rows[i].size(); ++k)
+      if (x.rows[i][k].next != y.rows[i][k].next || x.rows[i][k].probability != y.rows[i][k].probability) return false;
+  }
+  return true;
+}
+
+// "P1,r2,g1" -> "P1_r2_g1" (a name), "(C Source Target Source)" (the corner's data); the source
+// and target corners are D1 and D2.
+std::string tag_of(std::string label) {
+  std::replace(label.begin(), label.end(), ',', '_');
+  return label;
+}
+std::string term_of(const std::string& label) {
+  if (label == kSourceLabel) return "D1";
+  if (label == kTargetLabel) return "D2";
+  if (label.size() != 8 || label[0] != 'P' || label[3] != 'r' || label[6] != 'g')
+    throw std::logic_error("coq pair: not a corner label: " + label);
+  auto side = [&](char c) { return c == '1' ? std::string("Source") : std::string("Target"); };
+  return "(C " + side(label[1]) + " " + side(label[4]) + " " + side(label[7]) + ")";
+}
+std::string side_term(const Json& j) { return j.get<std::string>() == "source" ? "Source" : "Target"; }
+std::string norm_term(const std::string& n) { return n == "induced" ? "Induced" : "Entrywise"; }
+std::string theorem_name(const std::string& json_file) {
+  std::string s = json_file.substr(0, json_file.size() - 5);
+  for (char& ch : s)
+    if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return s;
+}
+
+}  // namespace ttql::coq_text
