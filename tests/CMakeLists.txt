@@ -36,7 +36,7 @@ catch_discover_tests(ttql-tests)
 
 # The committed certificates must be exactly what the current code writes.
 add_test(NAME committed_certificates_regenerate
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_certs.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR} --check)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_certs.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR} --check $<TARGET_FILE:ttql-check>)
 
 # The generated example pairs must be what the seeded generator writes.
 add_test(NAME generated_examples_regenerate

@@ -1,12 +1,27 @@
 #!/usr/bin/env bash
 # Regenerates the certificates of every bundled example (examples/*.json) and, with
 # --check, fails on any byte of difference from the committed certs/<name>/.
-# Usage: regenerate_certs.sh TTQL_CERTIFY SOURCE_DIR [--check]
+# The examples listed in certs/NOT-COMMITTED are regenerated but not committed (they would
+# take certs/ past its 5 MB): --check runs them and has TTQL_CHECK verify their directories.
+# Usage: regenerate_certs.sh TTQL_CERTIFY SOURCE_DIR [--check TTQL_CHECK]
 set -euo pipefail
-tool=$1 src=$2 mode=${3:-write}
+tool=$1 src=$2 mode=${3:-write} checker=${4:-}
 status=0
+not_committed=" $(grep -v '^#' "$src/certs/NOT-COMMITTED" | tr '\n' ' ') "
 for pair in "$src"/examples/*.json; do
   name=$(basename "$pair" .json)
+  if [[ $not_committed == *" $name "* ]]; then
+    [[ $mode == --check ]] || continue
+    out=$(mktemp -d)
+    rc=0
+    "$tool" "$pair" --out "$out/$name" --coq -q >/dev/null || rc=$?
+    if ((rc != 0 && rc != 3)); then echo "FAIL: $name: ttql-certify exited $rc"; status=1
+    elif [[ -z $checker ]]; then echo "FAIL: $name is not committed: --check needs TTQL_CHECK to verify it"; status=1
+    elif ! "$checker" "$out/$name" --mdp "$pair" >/dev/null; then echo "FAIL: ttql-check does not verify $name"; status=1
+    else echo "ok: $name (not committed) regenerated and verified by ttql-check"; fi
+    rm -rf "$out"
+    continue
+  fi
   if [[ $mode == --check ]]; then
     out=$(mktemp -d)
     rc=0
