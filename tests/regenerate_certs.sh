@@ -7,7 +7,8 @@
 set -euo pipefail
 tool=$1 src=$2 mode=${3:-write} checker=${4:-}
 status=0
-not_committed=" $(grep -v '^#' "$src/certs/NOT-COMMITTED" | tr '\n' ' ') "
+[[ -f $src/certs/NOT-COMMITTED ]] || { echo "FAIL: $src/certs/NOT-COMMITTED is missing"; exit 1; }
+not_committed=" $(grep -v '^#' "$src/certs/NOT-COMMITTED" | tr '\n' ' ' || true) "
 for pair in "$src"/examples/*.json; do
   name=$(basename "$pair" .json)
   if [[ $not_committed == *" $name "* ]]; then
