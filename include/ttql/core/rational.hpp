@@ -9,6 +9,10 @@
 
 namespace ttql {
 
+// The exact rational type of the producer. New code names it, not the library's type, so
+// that the type can move to Boost.Multiprecision's mpq_rational in one place.
+using Rational = mpq_class;
+
 // Largest |decimal exponent| accepted in input text. Beyond it a number is rejected
 // rather than expanded into a 10^k-digit integer (docs/design.md: bound the exponent).
 inline constexpr long kMaxDecimalExponent = 10000;
