@@ -11,6 +11,7 @@ add_library(ttql_check_core STATIC
   src/checker.cpp
   src/verify_directory.cpp
   src/verify_rates.cpp
+  src/audit_stats.cpp
   src/verify_audit.cpp
   src/rerun_audit.cpp
 )

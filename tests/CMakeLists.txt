@@ -14,6 +14,7 @@ add_executable(ttql-tests
   test_coq_export.cpp
   test_coq_pair.cpp
   test_runs.cpp
+  test_audit_stats.cpp
   test_runs_cli.cpp
   test_safe_rules.cpp
   test_bands.cpp

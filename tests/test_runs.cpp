@@ -172,8 +172,4 @@ TEST_CASE("binomial tails are exact and Clopper-Pearson intervals contain the ex
   CHECK(all.hi == 1);
   CHECK(all.lo.get_d() <= std::pow(0.025, 0.1));
   CHECK(all.lo.get_d() >= std::pow(0.025, 0.1) - std::ldexp(1.0, -15));
-  // 12 violations in 100 runs reject "rate <= 1/20" (P(X >= 12 | 1/20) = 0.0043 < 0.025); 8 do not (0.128).
-  CHECK(clopper_pearson_lower_exceeds(12, 100, Q("1/20"), Q("1/20")));
-  CHECK_FALSE(clopper_pearson_lower_exceeds(8, 100, Q("1/20"), Q("1/20")));
-  CHECK_FALSE(clopper_pearson_lower_exceeds(0, 100, Q("1/20"), Q("1/20")));
 }

@@ -246,7 +246,13 @@ TEST_CASE("audit writes a re-runnable certificate and rejects bad parameters") {
   REQUIRE(cert["rows"].size() == 4);
   for (const auto& row : cert["rows"]) {
     CHECK(row["hypothesis_holds"] == 40);  // Q-learning: beta = 1
-    CHECK(row["verdict"] == "consistent");
+    // 0 of 40: p-value 1 exactly; the upper confidence limit 1 - (1/40)^(1/40) = 0.088 exceeds
+    // delta = 1/20, so no violation is found but none is excluded either.
+    for (const char* bound : {"printed", "corrected"}) {
+      CHECK(row[bound]["violations"] == 0);
+      CHECK(row[bound]["p_value"]["lo"] == "1");
+      CHECK(row[bound]["verdict"] == "not-refuted");
+    }
   }
   for (const auto& [args, message] :
        std::vector<std::pair<std::vector<std::string>, std::string>>{{{"--delta", "1"}, "--delta"},
@@ -275,11 +281,16 @@ TEST_CASE("audit finds Theorem 1 violated for TTQL with an exact source on the c
   const auto cert = load(dir / "thm1-audit-9_10-zero-ttql.json");
   for (const auto& row : cert["rows"]) {
     CHECK(row["hypothesis_holds"] == 5);
-    CHECK(row["violations"] == 5);
-    CHECK(row["verdict"] == "violated");
+    CHECK(row["printed"]["violations"] == 5);
+    // p = (1/20)^5 = 1/3200000 <= alpha / 5 = 1/100: Holm rejects all five rows.
+    CHECK(row["printed"]["p_value"]["hi"] == "3125000000000001/10000000000000000000000");
+    CHECK(row["printed"]["verdict"] == "violated");
+    CHECK(row["corrected"]["violations"] == 0);  // the corrected bound's noise term is 9 sqrt(ln(2 * 2500 * 20) ...)
   }
+  CHECK(cert["params"]["pairs"] == 2500);
+  CHECK(cert["params"]["range"] == "9");  // gamma (r_max - r_min) / (1 - gamma) = 0.9 / 0.1
   const auto ql = load(dir / "thm1-audit-9_10-zero-q-learning.json");
-  for (const auto& row : ql["rows"]) CHECK(row["violations"] == 0);
+  for (const auto& row : ql["rows"]) CHECK(row["printed"]["violations"] == 0);
 }
 
 TEST_CASE("audit takes the new rule names and writes the names its certificates always had") {

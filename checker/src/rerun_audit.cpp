@@ -4,6 +4,7 @@
 // producer's code. It is not part of the core checker's line budget.
 #include <mpfr.h>
 
+#include <algorithm>
 #include <bit>
 #include <cfenv>
 #include <cmath>
@@ -233,8 +234,23 @@ std::vector<std::pair<Bounds, Bounds>> mpfr_alpha_s(const mpq_class& c, const st
 }
 
 struct Counts {
-  std::uint64_t holds = 0, hypothesis_undecided = 0, violations = 0, undecided = 0;
+  std::uint64_t holds = 0, hypothesis_undecided = 0, violations[2] = {0, 0}, undecided[2] = {0, 0};
 };
+
+// ln(x) rounded down and up to doubles, from MPFR at 128 bits.
+Bounds log_bounds(const mpq_class& x) {
+  Bounds out;
+  mpfr_t a, y;
+  mpfr_inits2(128, a, y, nullptr);
+  mpfr_set_q(a, x.get_mpq_t(), MPFR_RNDD);
+  mpfr_log(y, a, MPFR_RNDD);
+  out.lo = mpfr_get_d(y, MPFR_RNDD);
+  mpfr_set_q(a, x.get_mpq_t(), MPFR_RNDU);
+  mpfr_log(y, a, MPFR_RNDU);
+  out.hi = mpfr_get_d(y, MPFR_RNDU);
+  mpfr_clears(a, y, nullptr);
+  return out;
+}
 
 }  // namespace
 
@@ -274,19 +290,19 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
     std::fesetround(FE_TONEAREST);
   }
   const Bounds gamma{to_double(target.gamma, MPFR_RNDD), to_double(target.gamma, MPFR_RNDU)};
-  Bounds log_inv_delta;
-  {
-    const mpq_class inv = 1 / rational(at(params, "", "delta"), "");
-    mpfr_t x, y;
-    mpfr_inits2(128, x, y, nullptr);
-    mpfr_set_q(x, inv.get_mpq_t(), MPFR_RNDD);
-    mpfr_log(y, x, MPFR_RNDD);
-    log_inv_delta.lo = mpfr_get_d(y, MPFR_RNDD);
-    mpfr_set_q(x, inv.get_mpq_t(), MPFR_RNDU);
-    mpfr_log(y, x, MPFR_RNDU);
-    log_inv_delta.hi = mpfr_get_d(y, MPFR_RNDU);
-    mpfr_clears(x, y, nullptr);
-  }
+  // The corrected bound's constants: |S||A| and the range gamma (r_max - r_min) / (1 - gamma).
+  const mpq_class r_min = *std::min_element(target.r.begin(), target.r.end()),
+                  r_max = *std::max_element(target.r.begin(), target.r.end()),
+                  range = target.gamma * (r_max - r_min) / (1 - target.gamma);
+  const std::uint64_t pairs = target.S * target.A;
+  if (std::stoull(at(params, "", "pairs").text) != pairs)
+    reject("/params/pairs", "the target has |S||A| = " + std::to_string(pairs));
+  if (rational(at(params, "", "range"), "") != range)
+    reject("/params/range", "the target's gamma (r_max - r_min) / (1 - gamma) is " + range.get_str());
+  const mpq_class delta = rational(at(params, "", "delta"), "");
+  // Per bound (printed, corrected): the factor in front of the square root and the logarithm.
+  const Bounds scale[2] = {{1, 1}, {to_double(range, MPFR_RNDD), to_double(range, MPFR_RNDU)}};
+  const Bounds log_term[2] = {log_bounds(1 / delta), log_bounds(2 * mpq_class(static_cast<unsigned long>(pairs)) / delta)};
   const auto reference =
       rule == "q-learning" ? mpfr_alpha_s(target.gamma, grid) : std::vector<std::pair<Bounds, Bounds>>{};
 
@@ -315,14 +331,15 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
                          std::to_string(n));
             a = {std::max(a.lo, ra.lo), std::min(a.hi, ra.hi)}, sv = {std::max(sv.lo, rs.lo), std::min(sv.hi, rs.hi)};
           }
-          const double rhs_hi = a.hi * e1.hi + std::sqrt(log_inv_delta.hi * sv.hi / 2);
-          const double r = div_dn(mul_dn(log_inv_delta.lo, sv.lo), 2);
-          const double rhs_lo = add_dn(mul_dn(a.lo, e1.lo), r > 0 ? next_down(std::sqrt(r)) : 0.0);
           Counts& c = counts[g];
-          if (hypothesis == hypothesis_undecided)
-            ++c.hypothesis_undecided;
-          else if (hypothesis == within)
-            ++c.holds, c.violations += e.lo > rhs_hi, c.undecided += !(e.lo > rhs_hi) && !(e.hi <= rhs_lo);
+          if (hypothesis == hypothesis_undecided) ++c.hypothesis_undecided;
+          if (hypothesis == within) ++c.holds;
+          for (int b = 0; hypothesis == within && b < 2; ++b) {
+            const double rhs_hi = a.hi * e1.hi + scale[b].hi * std::sqrt(log_term[b].hi * sv.hi / 2);
+            const double r = div_dn(mul_dn(log_term[b].lo, sv.lo), 2);
+            const double rhs_lo = add_dn(mul_dn(a.lo, e1.lo), mul_dn(scale[b].lo, r > 0 ? next_down(std::sqrt(r)) : 0.0));
+            c.violations[b] += e.lo > rhs_hi, c.undecided[b] += !(e.lo > rhs_hi) && !(e.hi <= rhs_lo);
+          }
           if (++g == grid.size()) break;
         }
         // beta_n, c_n = gamma beta_n, and the step of alpha, S from n to n + 1
@@ -353,15 +370,21 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
     std::fesetround(FE_TONEAREST);
   }
   const auto& rows = at(doc, "", "rows").items;
+  const char* keys[2] = {"printed", "corrected"};
   for (std::size_t g = 0; g < grid.size(); ++g) {
     const Counts& c = counts[g];
-    const std::pair<const char*, std::uint64_t> fields[] = {{"hypothesis_holds", c.holds},
-                                                            {"hypothesis_undecided", c.hypothesis_undecided},
-                                                            {"violations", c.violations},
-                                                            {"undecided", c.undecided}};
-    for (const auto& [k, value] : fields)
-      if (std::stoull(at(rows[g], "", k).text) != value)
-        reject(child(child("/rows", g), k), "the re-simulated runs give " + std::to_string(value));
+    const std::string rp = child("/rows", g);
+    auto expect = [&](const Node& node, const std::string& ptr, const char* k, std::uint64_t value) {
+      if (std::stoull(at(node, "", k).text) != value)
+        reject(child(ptr, k), "the re-simulated runs give " + std::to_string(value));
+    };
+    expect(rows[g], rp, "hypothesis_holds", c.holds);
+    expect(rows[g], rp, "hypothesis_undecided", c.hypothesis_undecided);
+    for (int b = 0; b < 2; ++b) {
+      const Node& t = at(rows[g], "", keys[b]);
+      expect(t, child(rp, keys[b]), "violations", c.violations[b]);
+      expect(t, child(rp, keys[b]), "undecided", c.undecided[b]);
+    }
   }
 }
 

@@ -1,49 +1,101 @@
 // Rule 14: Theorem 1 audit certificates (theorem "thm1.audit"): every field typed, each row's
-// counts consistent, its verdict and Clopper-Pearson ends what the counts give, with binomial
-// tails of this checker's own. The counts come from a simulation: --rerun repeats it.
+// counts consistent, for each bound (printed, corrected) its Clopper-Pearson ends, p-value
+// bracket and Holm verdict what the counts give, with binomial tails of this checker's own. The counts come from a simulation: --rerun repeats it.
 #include <mpfr.h>
 
+#include "audit_stats.hpp"
 #include "checker.hpp"
 #include "limits.hpp"
 
 namespace chk {
 namespace {
 
-// The sign of P(X >= k) - bound, X ~ Binomial(m, p), 0 < p < 1, 1 <= k <= m, from MPFR
-// enclosures of the tail: t_k = C(m,k) p^k q^(m-k), t_{j+1} = t_j (m-j) p / ((j+1) q), all
-// positive, lower ends rounded down; at 256 bits, then (at most `retries` times per
-// certificate: near ties are made on purpose) 2048 and 16384. A tie is beyond the limit.
-int tail_sign(std::uint64_t m, std::uint64_t k, const mpq_class& p, const mpq_class& bound, const std::string& ptr,
-              int& retries) {
-  const mpfr_rnd_t dir[2] = {MPFR_RNDD, MPFR_RNDU};
-  const mpq_class q = 1 - p;
-  mpz_class binomial;
-  mpz_bin_uiui(binomial.get_mpz_t(), m, k);
-  for (mpfr_prec_t bits = 256; bits <= 16384 && bits * m <= (std::uint64_t{1} << 26) && (bits == 256 || retries-- > 0);
-       bits *= 8) {
-    mpfr_t t[2], s[2], pe[2], qe[2], x;
-    mpfr_init2(x, bits);
-    for (int e = 0; e < 2; ++e)
-      mpfr_inits2(bits, t[e], s[e], pe[e], qe[e], nullptr), mpfr_set_q(pe[e], p.get_mpq_t(), dir[e]),
-          mpfr_set_q(qe[e], q.get_mpq_t(), dir[e]);
-    for (int e = 0; e < 2; ++e) {
-      mpfr_set_z(t[e], binomial.get_mpz_t(), dir[e]);
-      mpfr_pow_ui(x, pe[e], k, dir[e]), mpfr_mul(t[e], t[e], x, dir[e]);
-      mpfr_pow_ui(x, qe[e], m - k, dir[e]), mpfr_mul(t[e], t[e], x, dir[e]);
-      mpfr_set(s[e], t[e], dir[e]);
-      for (std::uint64_t j = k; j < m; ++j) {
-        mpfr_mul_ui(t[e], t[e], m - j, dir[e]), mpfr_div_ui(t[e], t[e], j + 1, dir[e]);
-        mpfr_mul(t[e], t[e], pe[e], dir[e]),
-            mpfr_div(t[e], t[e], qe[1 - e], dir[e]);  // the lower end divides by q's upper
-        mpfr_add(s[e], s[e], t[e], dir[e]);
-      }
-    }
-    const int sign = mpfr_cmp_q(s[1], bound.get_mpq_t()) < 0 ? -1 : mpfr_cmp_q(s[0], bound.get_mpq_t()) > 0 ? 1 : 0;
-    for (int e = 0; e < 2; ++e) mpfr_clears(t[e], s[e], pe[e], qe[e], nullptr);
-    mpfr_clear(x);
-    if (sign) return sign;
+// The p-value bracket of docs/certificate-spec.md: `end` bounds P(X >= k) from the side `side`
+// (-1: below, +1: above), strictly and within a relative 10^-14, or is exactly 1 for k = 0,
+// or is the floor [0, 10^-60] for a tail below 10^-60.
+void check_p_end(const mpq_class& end, int side, std::uint64_t m, std::uint64_t k, const mpq_class& delta,
+                 TailOracle& oracle, const std::string& ptr) {
+  mpz_class ten60;
+  mpz_ui_pow_ui(ten60.get_mpz_t(), 10, 60);
+  const mpq_class floor_value(1, ten60), slack(1, mpz_class("100000000000000"));
+  if (k == 0) {
+    if (end != 1) reject(ptr, "no violations: the p-value is exactly 1");
+    return;
   }
-  beyond_limit(ptr, "a binomial tail too close to its bound to decide (docs/certificate-spec.md, Limits)");
+  if ((side < 0 && end == 0) || (side > 0 && end == floor_value)) {
+    if (oracle.sign(m, k, delta, floor_value, ptr) >= 0) reject(ptr, "the floor bracket [0, 10^-60] is for tails below 10^-60");
+    return;
+  }
+  const Tail t = oracle.tail(m, k, delta, ptr);
+  if (oracle.sign(t, m, k, delta, end, ptr) != -side) reject(ptr, side < 0 ? "not below the p-value" : "not above the p-value");
+  const mpq_class near = side < 0 ? mpq_class(end * (1 + slack)) : mpq_class(end * (1 - slack));
+  if (oracle.sign(t, m, k, delta, near, ptr) != side) reject(ptr, "not within a relative 10^-14 of the p-value");
+}
+
+// One bound's part of a row: counts, Clopper-Pearson ends and p-value bracket; returns the
+// counts for the family's Holm tests.
+std::pair<std::uint64_t, std::uint64_t> check_bound_test(const Node& t, const std::string& tp, std::uint64_t m,
+                                                         const mpq_class& delta, const mpq_class& alpha,
+                                                         TailOracle& oracle) {
+  expect_keys(t, tp, {"violations", "undecided", "rate", "p_value", "verdict"});
+  auto count = [&](const char* k) { return index(at(t, tp, k), child(tp, k), m + 1); };
+  const std::uint64_t v = count("violations"), u = count("undecided");
+  if (v + u > m) reject(tp, "more violations than runs satisfying the hypothesis");
+  str_at(t, tp, "verdict");
+  const Node& rate_node = at(t, tp, "rate");
+  const Interval rate = interval(rate_node, child(tp, "rate"));
+  for (const char* k : {"lo", "hi"}) rational(at(rate_node, "", k), child(child(tp, "rate"), k), kMaxAuditDigits);
+  const Node& p_node = at(t, tp, "p_value");
+  const std::string pp = child(tp, "p_value");
+  const Interval p = interval(p_node, pp);
+  for (const char* k : {"lo", "hi"}) rational(at(p_node, "", k), child(pp, k), kMaxAuditDigits);
+  if (m == 0) {
+    if (!(rate == Interval{0, 1})) reject(child(tp, "rate"), "no run satisfies the hypothesis: the rate is [0, 1]");
+    if (!(p == Interval{1, 1})) reject(pp, "no run satisfies the hypothesis: the p-value is [1, 1]");
+    return {v, u};
+  }
+  // rate.lo <= L(v): P(X >= v | rate.lo) < alpha/2 (or rate.lo = 0); rate.hi >= U(v + u).
+  if (rate.lo < 0 || rate.hi > 1) reject(child(tp, "rate"), "outside [0, 1]");
+  if (rate.lo > 0 &&
+      !(v > 0 && oracle.sign(m, v, rate.lo, alpha / 2, child(tp, "rate")) < 0))
+    reject(child(tp, "rate"), "lower end above the Clopper-Pearson lower bound");
+  if (rate.hi < 1 && !(v + u < m && oracle.sign(m, v + u + 1, rate.hi, 1 - alpha / 2, child(tp, "rate")) > 0))
+    reject(child(tp, "rate"), "upper end below the Clopper-Pearson upper bound");
+  check_p_end(p.lo, -1, m, v + u, delta, oracle, child(pp, "lo"));
+  check_p_end(p.hi, +1, m, v, delta, oracle, child(pp, "hi"));
+  return {v, u};
+}
+
+// Holm's decisions for one bound (`key`) over the rows with hypothesis_holds > 0, and each
+// row's verdict: violated | undecided | supported | not-refuted | no-runs.
+void check_verdicts(const std::vector<Node>& rows, const char* key, const std::vector<std::uint64_t>& holds,
+                    const std::vector<std::pair<std::uint64_t, std::uint64_t>>& counts, const mpq_class& delta,
+                    const mpq_class& alpha, TailOracle& oracle) {
+  std::vector<HolmTest> certain, possible;
+  std::vector<std::size_t> family;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (holds[i] == 0) continue;
+    const std::string tp = child(child("/rows", i), key);
+    const auto [v, u] = counts[i];
+    family.push_back(i);
+    certain.push_back(HolmTest{holds[i], v, oracle.tail(holds[i], v, delta, tp), tp});
+    possible.push_back(HolmTest{holds[i], v + u, oracle.tail(holds[i], v + u, delta, tp), tp});
+  }
+  const std::vector<bool> rejected = holm(certain, delta, alpha, oracle),
+                          possibly = holm(possible, delta, alpha, oracle);
+  for (std::size_t i = 0, j = 0; i < rows.size(); ++i) {
+    const std::string tp = child(child("/rows", i), key);
+    std::string expected = "no-runs";
+    if (holds[i] > 0) {
+      const std::uint64_t m = holds[i], k = counts[i].first + counts[i].second;
+      // Clopper-Pearson's upper limit U(k) <= delta iff P(X >= k + 1 | delta) >= 1 - alpha/2.
+      const bool supported = k < m && oracle.sign(m, k + 1, delta, 1 - alpha / 2, tp) >= 0;
+      expected = rejected[j] ? "violated" : possibly[j] ? "undecided" : supported ? "supported" : "not-refuted";
+      ++j;
+    }
+    if (str_at(at(rows[i], "", key), tp, "verdict") != expected)
+      reject(child(tp, "verdict"), "the counts and Holm's correction give '" + expected + "'");
+  }
 }
 
 }  // namespace
@@ -58,7 +110,12 @@ void verify_audit(const Node& doc) {
     if (at(mne, "/delta_mne_source", k).kind != Node::number)
       reject(child("/delta_mne_source", k), "expected a number");
   const Node& params = at(doc, "", "params");
-  expect_keys(params, "/params", {"rule", "step_size", "runs", "delta", "alpha", "seed", "run_seed", "q0", "n"});
+  expect_keys(params, "/params",
+              {"rule", "step_size", "runs", "delta", "alpha", "seed", "run_seed", "q0", "n", "pairs", "range", "holm_family"});
+  if (index(at(params, "/params", "pairs"), "/params/pairs", kMaxN) == 0) reject("/params/pairs", "at least one pair");
+  if (rational(at(params, "/params", "range"), "/params/range") < 0) reject("/params/range", "a range is at least 0");
+  if (str_at(params, "/params", "holm_family") != "per bound: the rows of this certificate with hypothesis_holds > 0")
+    reject("/params/holm_family", "not the family of docs/certificate-spec.md");
   const std::string &rule = str_at(params, "/params", "rule"), &step = str_at(params, "/params", "step_size");
   if (rule != "q-learning" && rule != "ttql" && rule != "ttql-safe")
     reject("/params/rule", "expected q-learning, ttql or ttql-safe");
@@ -88,41 +145,26 @@ void verify_audit(const Node& doc) {
   if (runs * rows.size() > kMaxAuditTailWork)
     beyond_limit("/rows", "runs times rows is at most " + std::to_string(kMaxAuditTailWork));
   std::uint64_t previous = 0;
-  int retries = 8;
+  TailOracle oracle(8);
+  std::vector<std::uint64_t> holds(rows.size());
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> counts[2];
+  const char* keys[2] = {"printed", "corrected"};
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string rp = child("/rows", i);
     const Node& row = rows[i];
-    expect_keys(row, rp,
-                {"n", "hypothesis_holds", "hypothesis_undecided", "violations", "undecided", "rate", "verdict"});
+    expect_keys(row, rp, {"n", "hypothesis_holds", "hypothesis_undecided", "printed", "corrected"});
     const std::uint64_t n = index(ns[i], child("/params/n", i), kMaxAuditN + 1);
     if (n <= previous) reject(child("/params/n", i), "n >= 1, strictly increasing");
     if (index(at(row, rp, "n"), child(rp, "n"), kMaxAuditN + 1) != (previous = n))
       reject(child(rp, "n"), "differs from /params/n");
-    auto count = [&](const char* k) { return index(at(row, rp, k), child(rp, k), runs + 1); };
-    const std::uint64_t m = count("hypothesis_holds"), hu = count("hypothesis_undecided"), v = count("violations"),
-                        u = count("undecided");
+    const std::uint64_t m = index(at(row, rp, "hypothesis_holds"), child(rp, "hypothesis_holds"), runs + 1),
+                        hu = index(at(row, rp, "hypothesis_undecided"), child(rp, "hypothesis_undecided"), runs + 1);
     if (m + hu > runs) reject(rp, "more runs counted than were run");
-    if (v + u > m) reject(rp, "more violations than runs satisfying the hypothesis");
-    const Node& rate_node = at(row, rp, "rate");
-    const Interval rate = interval(rate_node, child(rp, "rate"));
-    for (const char* k : {"lo", "hi"}) rational(at(rate_node, "", k), child(child(rp, "rate"), k), kMaxAuditDigits);
-    // verdict: violated iff P(X >= v | delta) < alpha/2; consistent unless that holds for v + u
-    auto rejects = [&](std::uint64_t k) { return k > 0 && tail_sign(m, k, delta, alpha / 2, rp, retries) < 0; };
-    const std::string expected = m == 0            ? "no-runs"
-                                 : rejects(v)      ? "violated"
-                                 : !rejects(v + u) ? "consistent"
-                                                   : "undecided";
-    if (str_at(row, rp, "verdict") != expected) reject(child(rp, "verdict"), "the counts give '" + expected + "'");
-    if (m == 0 && !(rate == Interval{0, 1}))
-      reject(child(rp, "rate"), "no run satisfies the hypothesis: the rate is [0, 1]");
-    if (m == 0) continue;
-    // rate.lo <= L(v): P(X >= v | rate.lo) < alpha/2 (or rate.lo = 0); rate.hi >= U(v + u).
-    if (rate.lo < 0 || rate.hi > 1) reject(child(rp, "rate"), "outside [0, 1]");
-    if (rate.lo > 0 && !(v > 0 && tail_sign(m, v, rate.lo, alpha / 2, rp, retries) < 0))
-      reject(child(rp, "rate"), "lower end above the Clopper-Pearson lower bound");
-    if (rate.hi < 1 && !(v + u < m && tail_sign(m, v + u + 1, rate.hi, 1 - alpha / 2, rp, retries) > 0))
-      reject(child(rp, "rate"), "upper end below the Clopper-Pearson upper bound");
+    holds[i] = m;
+    for (int b = 0; b < 2; ++b)
+      counts[b].push_back(check_bound_test(at(row, rp, keys[b]), child(rp, keys[b]), m, delta, alpha, oracle));
   }
+  for (int b = 0; b < 2; ++b) check_verdicts(rows, keys[b], holds, counts[b], delta, alpha, oracle);
 }
 
 }  // namespace chk

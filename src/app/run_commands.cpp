@@ -37,8 +37,9 @@ int run_audit_search(std::size_t runs, const OutputRequest& request, bool quiet,
   const char* gammas[] = {"1/2", "9/10", "99/100"};
   OutputFiles files;
   std::ostringstream table;
-  table << std::left << std::setw(8) << "gamma" << std::setw(8) << "Q_0" << std::setw(12) << "rule" << std::setw(22)
-        << "violated at n" << "max E_n/rhs\n";
+  table << std::left << std::setw(8) << "gamma" << std::setw(8) << "Q_0" << std::setw(12) << "rule" << std::setw(26)
+        << "printed: violated at n" << std::setw(13) << "max E_n/rhs" << std::setw(26) << "corrected: violated at n"
+        << "max E_n/rhs\n";
   check_output_directory(request);
   {
     for (const char* g : gammas) {
@@ -56,16 +57,20 @@ int run_audit_search(std::size_t runs, const OutputRequest& request, bool quiet,
           const std::string name = "thm1-audit-" + file_token(g) + "-" + (q0_qstar ? "qstar" : "zero") + "-" + audit_rule_name(rule) + ".json";
           const Json cert = audit_certificate_json(r, pair_file);
           files.emplace_back(name, dump_document(cert));
-          std::string violated;
-          double ratio = 0;
+          std::string violated, corrected;
+          double ratio = 0, corrected_ratio = 0;
           for (const auto& row : r.rows) {
-            if (row.verdict == "violated") violated += (violated.empty() ? "" : ",") + std::to_string(row.n);
-            ratio = std::max(ratio, row.max_ratio);
+            if (row.printed.verdict == "violated") violated += (violated.empty() ? "" : ",") + std::to_string(row.n);
+            if (row.corrected.verdict == "violated") corrected += (corrected.empty() ? "" : ",") + std::to_string(row.n);
+            ratio = std::max(ratio, row.printed.max_ratio);
+            corrected_ratio = std::max(corrected_ratio, row.corrected.max_ratio);
           }
-          std::ostringstream rs;
+          std::ostringstream rs, cs;
           rs << std::setprecision(4) << ratio;
+          cs << std::setprecision(4) << corrected_ratio;
           table << std::setw(8) << g << std::setw(8) << (q0_qstar ? "Q*" : "0") << std::setw(12) << audit_rule_name(rule)
-                << std::setw(22) << (violated.empty() ? "-" : violated) << rs.str() << "\n";
+                << std::setw(26) << (violated.empty() ? "-" : violated) << std::setw(13) << rs.str() << std::setw(26)
+                << (corrected.empty() ? "-" : corrected) << cs.str() << "\n";
           if (!quiet) err << "ttql-certify audit --search: gamma " << g << ", Q_0 " << (q0_qstar ? "Q*" : "0") << ", "
                           << audit_rule_name(rule) << ": " << r.seconds << " s\n";
         }
@@ -131,7 +136,7 @@ int audit(AuditArgs& a, std::ostream& out, std::ostream& err) {
   if (a.json) out << dump_document(cert);
   else out << audit_table(r) << "certificate: " << a.out_dir << "/thm1-audit.json\n";
   for (const auto& row : r.rows)
-    if (row.verdict == "undecided") return kExitUndecided;
+    if (row.printed.verdict == "undecided" || row.corrected.verdict == "undecided") return kExitUndecided;
   return kExitDecided;
 }
 
@@ -170,16 +175,19 @@ Command add_audit_command(CLI::App& root, std::ostream& out, std::ostream& err) 
   app->footer(
       "\nttql-certify audit: Theorem 1 audited by simulation. R independent runs on PAIR.json's target\n"
       "(Q_source = the source's certified Q* for the ttql rules); at each n of the grid, the runs with\n"
-      "0 <= beta_i <= 1 (i < n) are counted, and those whose certified E_n exceeds the certified\n"
-      "alpha_n E_1 + sqrt(ln(1/delta) S_n / 2), with c_i = gamma beta_i of the run itself. The\n"
-      "violation rate gets a Clopper-Pearson interval; verdict 'violated' if its lower end exceeds\n"
-      "delta, 'consistent' otherwise. Writes thm1-audit.json (seeds, R, n, delta: enough to re-run it).");
+      "0 <= beta_i <= 1 (i < n) are counted, and those whose certified E_n exceeds each certified bound,\n"
+      "with c_i = gamma beta_i of the run itself: printed  alpha_n E_1 + sqrt(ln(1/delta) S_n / 2), and\n"
+      "corrected  alpha_n E_1 + range sqrt(ln(2|S||A|/delta) S_n / 2), range = gamma (r_max - r_min)/(1 - gamma).\n"
+      "Per row: the exact p-value P(Bin(runs, delta) >= violations); verdict 'violated' only if Holm's\n"
+      "step-down at level alpha over the rows of that bound rejects; 'supported' if the upper confidence\n"
+      "limit is at most delta; 'not-refuted' otherwise (no evidence against the bound, not evidence for it).\n"
+      "Writes thm1-audit.json (seeds, R, n, delta: enough to re-run it).");
   app->add_option("PAIR.json", a->input, "the MDP pair (its target is learned; its source gives Q_source; '-': stdin)");
   app->add_option("--runs", a->config.runs, "number of independent runs R (default 100)")
       ->each([a](const std::string&) { a->runs_given = true; });
   app->add_option("--n", a->n, "grid of n, e.g. 1..100,1000 or logspace:1..10000:20");
   app->add_option("--delta", a->delta, "Theorem 1's delta in (0,1) (default 1/20)");
-  app->add_option("--alpha", a->alpha, "1 - confidence of the Clopper-Pearson intervals (default 1/20)");
+  app->add_option("--alpha", a->alpha, "family-wise level of Holm's correction, and 1 - confidence of the Clopper-Pearson intervals (default 1/20)");
   app->add_option("--rule", a->rule, "q-learning (beta = 1), no-safe (Q_target = Q_source; alias ttql), mnbe-safe (Algorithm 2; alias "
                   "ttql-safe), oracle-safe (Delta <= E_n) or sampled-mnbe-safe (docs/experiments.md)");
   app->add_option("--step-size", a->step, "analysis (1/n, default), algorithm1 (1/(t+1)), constant (1/N) or rescaled-linear (1/(1+(1-gamma)n))");

@@ -82,12 +82,16 @@ void collect_audit(const RunDirectory& run, std::size_t index, const std::string
   const Json params = doc.value("params", Json::object());
   const std::string setting = doc.value("input", Json::object()).value("name", std::string("?")) + ", " +
                               params.value("rule", std::string("?")) + ", Q_0 = " + params.value("q0", std::string("?"));
-  for (const auto& r : field(run, file, doc, "rows")) {
-    ReportItem it{index, file, text_field(run, file, r, "verdict"), 0, "", Json::object()};
-    it.n = field(run, file, r, "n").get<std::uint64_t>();
-    it.series = setting;
-    c.stated[PaperResult::thm1].push_back(it);
-  }
+  // The printed bound is the statement; the corrected one (docs/experiments.md) is listed beside
+  // it, with verdicts (supported, not-refuted) that never count as "holds".
+  for (const auto& r : field(run, file, doc, "rows"))
+    for (const std::string bound : {"printed", "corrected"}) {
+      const Json& test = field(run, file, r, bound.c_str());
+      ReportItem it{index, file, text_field(run, file, test, "verdict"), 0, "", Json::object()};
+      it.n = field(run, file, r, "n").get<std::uint64_t>();
+      it.series = setting + ", " + bound + " bound";
+      (bound == "printed" ? c.stated : c.info)[PaperResult::thm1].push_back(it);
+    }
 }
 
 bool is_rates_theorem(const std::string& t) {
@@ -99,7 +103,7 @@ std::string series_summary(const std::vector<const ReportItem*>& rows) {
   std::map<std::string, std::vector<std::uint64_t>> by;
   for (const ReportItem* r : rows) by[r->verdict].push_back(r->n);
   std::string out;
-  for (const char* v : {"violated", "undecided", "holds", "consistent", "no-runs", "value"}) {
+  for (const char* v : {"violated", "undecided", "holds", "supported", "not-refuted", "no-runs", "value"}) {
     auto it = by.find(v);
     if (it == by.end()) continue;
     std::sort(it->second.begin(), it->second.end());

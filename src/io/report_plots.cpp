@@ -136,8 +136,9 @@ void figure1_plots(const RunDirectory& run, ReportModel& m) {
 void audit_plots(const RunDirectory& run, ReportModel& m) {
   PlotGroup g;
   g.heading = "Theorem 1 audit: violation rate against n (" + dir_label(run) + ")";
-  g.caption = "For each n, the fraction of runs (among those with 0 ≤ β_i ≤ 1) whose certified E_n exceeds Theorem 1's bound, with "
-              "its Clopper–Pearson interval; the dashed line is δ. 'violated' means the interval lies above δ.";
+  g.caption = "For each n, the fraction of runs (among those with 0 ≤ β_i ≤ 1) whose certified E_n exceeds Theorem 1's printed "
+              "bound and the corrected bound, with Clopper–Pearson intervals; the dashed line is δ. 'violated': Holm's correction "
+              "at level α rejects a rate ≤ δ. An interval reaching above δ without that is not refuted, which is not verified.";
   for (const auto& name : run.certificates) {
     const Json& doc = run.documents.at(name);
     const Json params = doc.value("params", Json::object());
@@ -152,23 +153,28 @@ void audit_plots(const RunDirectory& run, ReportModel& m) {
     p.height = 280;
     p.reference_y = to_double(params.value("delta", std::string("0")));
     p.reference_label = "δ = " + params.value("delta", std::string("?"));
-    PlotSeries points;
-    points.name = "violations / runs counted";
-    points.color = "#0072b2";
-    points.line = false;
-    points.markers = true;
-    for (const auto& r : doc.at("rows")) {
-      const double n = static_cast<double>(r.value("n", std::uint64_t{0}));
-      const std::uint64_t m_runs = r.value("hypothesis_holds", std::uint64_t{0}), k = r.value("violations", std::uint64_t{0});
-      const Json rate = r.value("rate", Json::object());
-      ErrorBar e{n, to_double(rate.value("lo", "0")), to_double(rate.value("hi", "1")), std::nullopt};
-      if (m_runs) e.mid = static_cast<double>(k) / static_cast<double>(m_runs);
-      p.error_bars.push_back(e);
-      if (m_runs && r.value("verdict", "") == "violated") points.highlighted.push_back(points.points.size());
-      if (m_runs) points.points.emplace_back(n, static_cast<double>(k) / static_cast<double>(m_runs));
+    const char* bounds[2][3] = {{"printed", "printed bound: violations / runs counted", "#0072b2"},
+                                {"corrected", "corrected bound: violations / runs counted", "#d55e00"}};
+    for (const auto& [bound, name, color] : bounds) {
+      PlotSeries points;
+      points.name = name;
+      points.color = color;
+      points.line = false;
+      points.markers = true;
+      for (const auto& r : doc.at("rows")) {
+        const double n = static_cast<double>(r.value("n", std::uint64_t{0}));
+        const Json t = r.value(bound, Json::object());
+        const std::uint64_t m_runs = r.value("hypothesis_holds", std::uint64_t{0}), k = t.value("violations", std::uint64_t{0});
+        const Json rate = t.value("rate", Json::object());
+        ErrorBar e{n, to_double(rate.value("lo", "0")), to_double(rate.value("hi", "1")), std::nullopt};
+        if (m_runs) e.mid = static_cast<double>(k) / static_cast<double>(m_runs);
+        p.error_bars.push_back(e);
+        if (m_runs && t.value("verdict", "") == "violated") points.highlighted.push_back(points.points.size());
+        if (m_runs) points.points.emplace_back(n, static_cast<double>(k) / static_cast<double>(m_runs));
+      }
+      p.series.push_back(points);
     }
-    p.highlight_label = "violated";
-    p.series.push_back(points);
+    p.highlight_label = "violated (Holm)";
     g.svgs.push_back(render_svg(p));
   }
   if (!g.svgs.empty()) m.plots.push_back(std::move(g));

@@ -32,10 +32,6 @@ mpq_class binomial_tail_at_least(std::uint64_t trials, std::uint64_t k, const mp
   return r;
 }
 
-bool clopper_pearson_lower_exceeds(std::uint64_t k, std::uint64_t trials, const mpq_class& alpha, const mpq_class& p0) {
-  return k > 0 && binomial_tail_at_least(trials, k, p0) < alpha / 2;
-}
-
 RatInterval clopper_pearson(std::uint64_t k, std::uint64_t trials, const mpq_class& alpha, int bits) {
   const mpq_class half = alpha / 2, scale = mpq_class(mpz_class(1) << bits);
   // Smallest multiple m / 2^bits with tail(m) >= target, for a tail increasing in p.

@@ -1,6 +1,8 @@
 # TTQL runs (Algorithms 1 and 2), sampling, the experiments and the Theorem 1 audit.
 add_library(ttql_sim STATIC
   audit.cpp
+  audit_verdicts.cpp
+  audit_certificate.cpp
   bands.cpp
   experiment.cpp
   experiment_config.cpp

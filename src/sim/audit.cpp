@@ -2,12 +2,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <iomanip>
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
 
-#include "ttql/results/binomial.hpp"
+#include <algorithm>
+
+#include "ttql/sim/audit_verdicts.hpp"
 #include "ttql/core/errors.hpp"
 #include "ttql/core/parallel.hpp"
 #include "ttql/results/rates.hpp"
@@ -27,9 +27,23 @@ Bounds to_doubles(const Real& x) { return outward_doubles(x); }
 enum class Outcome : char { hypothesis_fails, hypothesis_undecided, within, violated, undecided };
 
 struct RunOutcomes {
-  std::vector<Outcome> at;  // per grid point
-  std::vector<double> ratio;
+  std::vector<Outcome> at[2];  // per bound (printed, corrected), per grid point
+  std::vector<double> ratio[2];
 };
+
+// The two right-hand sides alpha_n E_1 + scale sqrt(log_term S_n / 2), enclosed: the printed
+// (scale 1, log_term ln(1/delta)) and the corrected (the range, ln(2 |S||A| / delta)).
+struct BoundConstants {
+  Bounds scale, log_term;
+};
+
+// Upper and lower bounds on one right-hand side; call in an UpwardRoundingScope.
+Bounds rhs_bounds(const BoundConstants& k, const Bounds& alpha, const ErrorBounds& e1, const Bounds& s) {
+  const double hi = add_up(mul_up(alpha.hi, e1.upper), mul_up(k.scale.hi, std::sqrt(div_up(mul_up(k.log_term.hi, s.hi), 2))));
+  const double lo =
+      add_down(mul_down(alpha.lo, e1.lower), mul_down(k.scale.lo, sqrt_down(div_down(mul_down(k.log_term.lo, s.lo), 2))));
+  return {lo, hi};
+}
 
 }  // namespace
 
@@ -72,7 +86,13 @@ AuditResult run_thm1_audit(const MdpPair& pair, const std::string& sha, const Au
   }
   const std::uint64_t N = cfg.ns.back();
   const Bounds gamma{to_double_down(target.gamma), to_double_up(target.gamma)};
-  const Bounds log_inv_delta = to_doubles(log(Real(1 / cfg.delta, cfg.precision)));
+  result.pairs = target.pairs();
+  const auto [r_min, r_max] = std::minmax_element(target.reward.begin(), target.reward.end());
+  result.range = target.gamma * (*r_max - *r_min) / (1 - target.gamma);
+  const Bounds range{to_double_down(result.range), to_double_up(result.range)};
+  const BoundConstants bounds[2] = {
+      {{1, 1}, to_doubles(log(Real(1 / cfg.delta, cfg.precision)))},
+      {range, to_doubles(log(Real(2 * rational_from_u64(result.pairs) / cfg.delta, cfg.precision)))}};
 
   // Q-learning (beta = 1): alpha_n and S_n at c = gamma from the certified MPFR evaluator,
   // which the per-run double recurrences must agree with.
@@ -101,7 +121,8 @@ AuditResult run_thm1_audit(const MdpPair& pair, const std::string& sha, const Au
     rc.q_source = q_source.empty() ? nullptr : &q_source;
     rc.record_mnbe = false;
     const std::vector<StepRecord> rec = run_ttql(model, qstar, rc, mnbe_source);
-    RunOutcomes out{std::vector<Outcome>(cfg.ns.size()), std::vector<double>(cfg.ns.size(), 0)};
+    RunOutcomes out;
+    for (int b = 0; b < 2; ++b) out.at[b].resize(cfg.ns.size()), out.ratio[b].assign(cfg.ns.size(), 0);
     UpwardRoundingScope up;
     const ErrorBounds e1 = rec[1].error;
     Bounds alpha{1, 1}, s{1, 1};  // alpha_1 = 1, S_1 = w_0(1)^2 = 1
@@ -117,12 +138,13 @@ AuditResult run_thm1_audit(const MdpPair& pair, const std::string& sha, const Au
           a = {std::max(a.lo, mpfr_alpha[g].lo), std::min(a.hi, mpfr_alpha[g].hi)};
           sv = {std::max(sv.lo, mpfr_s[g].lo), std::min(sv.hi, mpfr_s[g].hi)};
         }
-        const double rhs_hi = add_up(mul_up(a.hi, e1.upper), std::sqrt(div_up(mul_up(log_inv_delta.hi, sv.hi), 2)));
-        const double rhs_lo = add_down(mul_down(a.lo, e1.lower), sqrt_down(div_down(mul_down(log_inv_delta.lo, sv.lo), 2)));
         const ErrorBounds en = rec[n].error;
-        if (hypothesis != Outcome::within) out.at[g] = hypothesis;
-        else out.at[g] = en.lower > rhs_hi ? Outcome::violated : en.upper <= rhs_lo ? Outcome::within : Outcome::undecided;
-        out.ratio[g] = rhs_lo > 0 ? div_up(en.upper, rhs_lo) : INFINITY;
+        for (int b = 0; b < 2; ++b) {
+          const Bounds rhs = rhs_bounds(bounds[b], a, e1, sv);
+          if (hypothesis != Outcome::within) out.at[b][g] = hypothesis;
+          else out.at[b][g] = en.lower > rhs.hi ? Outcome::violated : en.upper <= rhs.lo ? Outcome::within : Outcome::undecided;
+          out.ratio[b][g] = rhs.lo > 0 ? div_up(en.upper, rhs.lo) : INFINITY;
+        }
         ++g;
       }
       // beta_n and c_n = gamma beta_n, for the step from n to n + 1.
@@ -150,96 +172,22 @@ AuditResult run_thm1_audit(const MdpPair& pair, const std::string& sha, const Au
     AuditRow row;
     row.n = cfg.ns[g];
     for (const auto& o : outcomes) {
-      switch (o.at[g]) {
-        case Outcome::hypothesis_fails: break;
-        case Outcome::hypothesis_undecided: ++row.hypothesis_undecided; break;
-        case Outcome::within: ++row.hypothesis_holds; break;
-        case Outcome::violated: ++row.hypothesis_holds, ++row.violations; break;
-        case Outcome::undecided: ++row.hypothesis_holds, ++row.undecided; break;
+      row.hypothesis_undecided += o.at[0][g] == Outcome::hypothesis_undecided;
+      row.hypothesis_holds += o.at[0][g] == Outcome::within || o.at[0][g] == Outcome::violated || o.at[0][g] == Outcome::undecided;
+      for (int b = 0; b < 2; ++b) {
+        BoundTest& t = b == 0 ? row.printed : row.corrected;
+        t.violations += o.at[b][g] == Outcome::violated;
+        t.undecided += o.at[b][g] == Outcome::undecided;
+        if (o.at[b][g] == Outcome::within || o.at[b][g] == Outcome::violated || o.at[b][g] == Outcome::undecided)
+          t.max_ratio = std::max(t.max_ratio, o.ratio[b][g]);
       }
-      if (o.at[g] == Outcome::within || o.at[g] == Outcome::violated || o.at[g] == Outcome::undecided)
-        row.max_ratio = std::max(row.max_ratio, o.ratio[g]);
-    }
-    const std::size_t m = row.hypothesis_holds, k_lo = row.violations, k_hi = row.violations + row.undecided;
-    if (m == 0) {
-      row.verdict = "no-runs";
-      row.rate = RatInterval{0, 1};
-    } else {
-      row.rate = RatInterval{clopper_pearson(k_lo, m, cfg.alpha).lo, clopper_pearson(k_hi, m, cfg.alpha).hi};
-      if (clopper_pearson_lower_exceeds(k_lo, m, cfg.alpha, cfg.delta)) row.verdict = "violated";
-      else if (!clopper_pearson_lower_exceeds(k_hi, m, cfg.alpha, cfg.delta)) row.verdict = "consistent";
-      else row.verdict = "undecided";
     }
     result.rows.push_back(row);
   }
+  decide_audit_verdicts(result.rows, &AuditRow::printed, cfg.delta, cfg.alpha);
+  decide_audit_verdicts(result.rows, &AuditRow::corrected, cfg.delta, cfg.alpha);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
-}
-
-std::string audit_rerun_command(const AuditConfig& c, const std::string& input_path) {
-  const bool plain = input_path.find_first_not_of(
-                         "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-/+") == std::string::npos;
-  std::string quoted = "'";
-  for (char ch : input_path) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  quoted += "'";
-  std::ostringstream o;
-  o << "ttql-certify audit " << (plain && !input_path.empty() ? input_path : quoted) << " --runs " << c.runs << " --n "
-    << format_n_grid(c.ns) << " --delta " << to_rational_string(c.delta) << " --alpha " << to_rational_string(c.alpha)
-    << " --rule " << audit_rule_name(c.rule) << " --step-size " << step_size_name(c.step_size) << " --seed " << c.seed
-    << " --q0 " << (c.q0_qstar ? std::string("qstar") : to_rational_string(c.q0));
-  return o.str();
-}
-
-Json audit_certificate_json(const AuditResult& r, const std::string& input_path) {
-  const AuditConfig& c = r.config;
-  Json ns = Json::array(), rows = Json::array();
-  for (auto n : c.ns) ns.push_back(n);
-  for (const auto& row : r.rows)
-    rows.push_back(Json{{"n", row.n},
-                        {"hypothesis_holds", row.hypothesis_holds},
-                        {"hypothesis_undecided", row.hypothesis_undecided},
-                        {"violations", row.violations},
-                        {"undecided", row.undecided},
-                        {"rate", interval_json(row.rate)},
-                        {"verdict", row.verdict}});
-  return Json{{"format", kCertFormat},
-              {"tool", std::string("ttql-certify ") + TTQL_VERSION},
-              {"input", Json{{"sha256", r.input_sha256}, {"name", r.pair_name}}},
-              {"theorem", "thm1.audit"},
-              {"params",
-               Json{{"rule", audit_rule_name(c.rule)},
-                    {"step_size", step_size_name(c.step_size)},
-                    {"runs", c.runs},
-                    {"delta", to_rational_string(c.delta)},
-                    {"alpha", to_rational_string(c.alpha)},
-                    {"seed", c.seed},
-                    {"run_seed", "run r (0-based) uses xoshiro256** seeded by splitmix64(seed + r)"},
-                    {"q0", c.q0_qstar ? std::string("qstar") : to_rational_string(c.q0)},
-                    {"n", ns}}},
-              {"statement",
-               "per n: among runs with 0 <= beta_i <= 1 for all i < n, the rate of E_n > alpha_n E_1 + "
-               "sqrt(ln(1/delta) S_n / 2) is at most delta (Theorem 1); verdict 'violated' iff the "
-               "Clopper-Pearson interval's lower end exceeds delta, i.e. P(X >= violations | rate = delta) < alpha/2"},
-              {"delta_mne_source", Json{{"lower", r.delta.lower}, {"upper", r.delta.upper}}},
-              {"rows", rows},
-              {"rerun", audit_rerun_command(c, input_path)}};
-}
-
-std::string audit_table(const AuditResult& r) {
-  std::ostringstream o;
-  o << std::left << std::setw(10) << "n" << std::setw(12) << "hyp.holds" << std::setw(12) << "violations" << std::setw(11)
-    << "undecided" << std::setw(28) << "rate (95% Clopper-Pearson)" << std::setw(14) << "max E_n/rhs"
-    << "verdict\n";
-  for (const auto& row : r.rows) {
-    std::ostringstream ci, ratio;
-    ci << "[" << std::setprecision(4) << row.rate.lo.get_d() << ", " << row.rate.hi.get_d() << "]";
-    ratio << std::setprecision(4) << row.max_ratio;
-    o << std::setw(10) << row.n << std::setw(12) << row.hypothesis_holds << std::setw(12) << row.violations << std::setw(11)
-      << row.undecided << std::setw(28) << ci.str() << std::setw(14) << ratio.str() << row.verdict << "\n";
-  }
-  o << r.config.runs << " runs, rule " << audit_rule_name(r.config.rule) << ", delta = " << to_rational_string(r.config.delta)
-    << ", seed " << r.config.seed << ", " << std::fixed << std::setprecision(1) << r.seconds << " s\n";
-  return o.str();
 }
 
 }  // namespace ttql

@@ -17,7 +17,4 @@ mpq_class binomial_tail_at_least(std::uint64_t trials, std::uint64_t k, const mp
 // if k = trials).
 RatInterval clopper_pearson(std::uint64_t k, std::uint64_t trials, const mpq_class& alpha, int bits = 16);
 
-// L > p0 exactly, i.e. P(X >= k | p0) < alpha/2: the data reject "rate <= p0" at level alpha/2.
-bool clopper_pearson_lower_exceeds(std::uint64_t k, std::uint64_t trials, const mpq_class& alpha, const mpq_class& p0);
-
 }  // namespace ttql
