@@ -39,6 +39,13 @@ TEST_CASE("rates: bad input exits 2 with a reason and writes nothing") {
       {{"--gamma-beta", "1/2", "--n", "1..200000"}, "at most 100000"},
       {{"--beta-file", beta.string()}, "/gamma"},
       {{}, "give --gamma-beta"},
+      {{"--gamma-beta", "0", "--pairs", "4"}, "--pairs and --range go together"},
+      {{"--gamma-beta", "0", "--range", "9"}, "--pairs and --range go together"},
+      {{"--gamma-beta", "0", "--pairs", "0", "--range", "9"}, "--pairs must be an integer"},
+      {{"--gamma-beta", "0", "--pairs", "5/2", "--range", "9"}, "--pairs must be an integer"},
+      {{"--gamma-beta", "0", "--pairs", "1000000000001", "--range", "9"}, "--pairs must be an integer"},
+      {{"--gamma-beta", "0", "--pairs", "4", "--range", "-1"}, "--range must be a rational >= 0"},
+      {{"--gamma-beta", "0", "--pairs", "4", "--range", "NaN"}, "--range must be a rational >= 0"},
   };
   for (const auto& [args, message] : cases) {
     std::vector<std::string> a = args;

@@ -69,10 +69,49 @@ TEST_CASE("Theorem 1's right-hand side encloses alpha_n E_1 + sqrt(ln(1/delta) S
   CHECK(mpq_class(r.rhs.hi - r.rhs.lo) < mpq_class("1/100000000000000000000", 10));
 }
 
+TEST_CASE("the corrected Theorem 1 encloses alpha_n E_1 + range sqrt(ln(2 pairs / delta) S_n / 2)") {
+  // c = 0: alpha_n = S_n = 1/n exactly. pairs = 4, delta = 1/20, range = 9: ln(160); the
+  // values below are python's decimal module at 40 digits, 1/n + 9 sqrt(ln(160)/(2n)).
+  RatesOptions o;
+  o.pairs = 4;
+  o.range = 9;
+  auto all = decide_rates(DiscountedRatios{mpq_class(0), {}}, {1, 2, 4}, o);
+  const RateSeries& s = find(all, "thm1", "corrected");
+  CHECK(s.extra_params.at("pairs") == 4);
+  CHECK(s.extra_params.at("range") == "9");
+  const char* expected[] = {"1533682459671492215638630750746367387962/100000000000000000000000000000000000000",
+                            "1063766589301921091695420306628468091749/100000000000000000000000000000000000000",
+                            "7418412298357461078193153753731836939810/1000000000000000000000000000000000000000"};
+  const mpq_class ulp40("1/1000000000000000000000000000000000000000", 10);  // the decimal's last digit
+  for (std::size_t i = 0; i < 3; ++i) {
+    const mpq_class x(expected[i], 10);
+    const RateRow& r = s.rows.at(i);
+    INFO("n = " << r.n);
+    CHECK(r.lhs.lo <= x + ulp40);
+    CHECK(r.lhs.hi >= x - ulp40);
+    CHECK(mpq_class(r.lhs.hi - r.lhs.lo) < mpq_class("1/100000000000000000000", 10));
+  }
+  // range = 0: the sampling term vanishes and the enclosure contains 1/n exactly.
+  o.range = 0;
+  const auto without_range = decide_rates(DiscountedRatios{mpq_class(0), {}}, {1, 2, 4}, o);
+  const RateSeries& zero = find(without_range, "thm1", "corrected");
+  for (const RateRow& r : zero.rows) {
+    CHECK(r.lhs.lo <= mpq_class(1, r.n));
+    CHECK(r.lhs.hi >= mpq_class(1, r.n));
+  }
+  // pairs = 0 (the default) writes no corrected series.
+  CHECK_THROWS_AS(find(decide_rates(DiscountedRatios{mpq_class(0), {}}, {1}, RatesOptions{}), "thm1", "corrected"),
+                  std::logic_error);
+}
+
 TEST_CASE("explicit beta sequences give Theorem 1 only, within the sequence") {
   DiscountedRatios seq{0, {mpq_class(1, 2), mpq_class(1, 4), mpq_class(1, 8)}};
   auto all = decide_rates(seq, {1, 2, 3, 4}, RatesOptions{});
   REQUIRE(all.size() == 1);
+  RatesOptions corrected;
+  corrected.pairs = 2;
+  corrected.range = 1;
+  CHECK(decide_rates(seq, {1, 2, 3, 4}, corrected).size() == 2);  // thm1 rhs and corrected
   CHECK(all[0].rows.size() == 4);
   CHECK_THROWS_AS(decide_rates(seq, {5}, RatesOptions{}), std::invalid_argument);
 }

@@ -20,6 +20,7 @@ inline constexpr std::uint64_t kMaxN = 1000000000000;  // 10^12
 inline constexpr double kMaxRatesWork = 4e6, kRatesWorkPerByte = 4;
 inline constexpr std::uint64_t kMaxSweptN = 10000000;  // the producer's own sweep stops there
 inline constexpr std::uint64_t kMaxRuns = 100000;
+inline constexpr std::uint64_t kMaxCorrectedPairs = 1000000000000;  // |S||A| of a corrected Theorem 1 series
 inline constexpr std::uint64_t kMaxAuditN = 10000000;
 inline constexpr std::uint64_t kMaxAuditTailWork = 1000000;  // runs times rows (binomial tails)
 inline constexpr std::size_t kMaxAuditDigits = 100;          // of delta and alpha, each part

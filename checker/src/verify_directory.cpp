@@ -310,7 +310,7 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
                                                 : " has no reference, and the summary does not list '" + vi + "'"));
     explained.insert(vi);
   }
-  // The rates series: with rates_n_evaluated, six for every beta* origin's c (re-derived; a c
+  // The rates series: with rates_n_evaluated, seven for every beta* origin's c (re-derived; a c
   // above 10^15 listed as skipped instead) and every given beta*'s, all on exactly that n grid.
   std::vector<std::string> cs;
   std::vector<std::uint64_t> grid;
@@ -347,7 +347,8 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
                                         {"thm2", "printed"},
                                         {"thm2", "intermediate"},
                                         {"corollary", "constant"},
-                                        {"thm1", "rhs"}})
+                                        {"thm1", "rhs"},
+                                        {"thm1", "corrected"}})
       expected.insert(file_name_for(instance(theorem, {{"gamma_beta", c}, {"form", form}})));
   if (expected != files)
     reject("", "not the complete set of the pair's instances: missing " + difference(expected, files) + "; extra " +

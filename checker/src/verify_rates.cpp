@@ -380,6 +380,15 @@ void verify_rates_origin(const Node& doc, Context& ctx) {
       (rational(at(params, "/params", "e1"), "/params/e1") != 1 ||
        rational(at(params, "/params", "delta"), "/params/delta") != mpq_class(1, 20)))
     reject("/params", "the pair job's Theorem 1 rows have e1 = 1 and delta = 1/20");
+  if (str_at(doc, "", "theorem") == "thm1" && str_at(params, "/params", "form") == "corrected") {
+    const Mdp& target = ctx.pair.target;
+    const mpq_class r_min = *std::min_element(target.r.begin(), target.r.end()),
+                    r_max = *std::max_element(target.r.begin(), target.r.end());
+    if (std::stoull(at(params, "/params", "pairs").text) != target.S * target.A)
+      reject("/params/pairs", "the target has |S||A| = " + std::to_string(target.S * target.A));
+    if (rational(at(params, "/params", "range"), "/params/range") != target.gamma * (r_max - r_min) / (1 - target.gamma))
+      reject("/params/range", "not the target's gamma (r_max - r_min) / (1 - gamma)");
+  }
 }
 
 void verify_rates(const Node& doc, std::size_t bytes) {
@@ -395,7 +404,9 @@ void verify_rates(const Node& doc, std::size_t bytes) {
   if (rows.empty()) reject("/rows", "a rates certificate has at least one row");
   if (theorem == "lemma2") return verify_lemma2(params, rows, outside, p);
 
-  if (theorem == "thm1")
+  if (theorem == "thm1" && str_at(params, "/params", "form") == "corrected")
+    expect_keys(params, "/params", {"gamma_beta", "form", "e1", "delta", "pairs", "range"}, {"beta_star", "c_sequence"});
+  else if (theorem == "thm1")
     expect_keys(params, "/params", {"gamma_beta", "form", "e1", "delta"}, {"beta_star", "c_sequence"});
   else
     expect_keys(params, "/params", {"gamma_beta", "form"}, {"beta_star", "c_sequence"});
@@ -490,11 +501,20 @@ void verify_rates(const Node& doc, std::size_t bytes) {
       } else {
         inside(l, {pw(N, 2 - 2 * c, p) * S.iv, {}}, lp), inside(r, {e2c * Iv(2 * c / (2 * c - 1), p), {}}, hp);
       }
-    } else if (theorem == "thm1" && form == "rhs") {
+    } else if (theorem == "thm1" && (form == "rhs" || form == "corrected")) {
       const mpq_class e1 = rational(at(params, "/params", "e1"), "/params/e1"),
                       delta = rational(at(params, "/params", "delta"), "/params/delta");
       if (e1 < 0 || delta <= 0 || delta >= 1) reject("/params", "needs e1 >= 0 and 0 < delta < 1");
-      inside(l, {A.iv * Iv(e1, p) + up(ln(Iv(1 / delta, p)) * S.iv / Iv(mpq_class(2), p), mpfr_sqrt), {}}, lp);
+      // printed: sqrt(ln(1/delta) S/2); corrected: range sqrt(ln(2 pairs/delta) S/2) (docs/experiments.md)
+      mpq_class log_argument = 1 / delta, range = 1;
+      if (form == "corrected") {
+        const std::uint64_t pairs = index(at(params, "/params", "pairs"), "/params/pairs", kMaxCorrectedPairs + 1);
+        if (pairs == 0) reject("/params/pairs", "|S||A| is at least 1");
+        range = rational(at(params, "/params", "range"), "/params/range");
+        if (range < 0) reject("/params/range", "a range is at least 0");
+        log_argument = 2 * mpq_class(static_cast<unsigned long>(pairs)) / delta;
+      }
+      inside(l, {A.iv * Iv(e1, p) + Iv(range, p) * up(ln(Iv(log_argument, p)) * S.iv / Iv(mpq_class(2), p), mpfr_sqrt), {}}, lp);
       if (!(l == r)) reject(hp, "an enclosure row has rhs = lhs");
       if (str_at(row, rp, "verdict") != "value") reject(child(rp, "verdict"), "an enclosure is a value");
       continue;

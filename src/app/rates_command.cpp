@@ -17,6 +17,8 @@ namespace {
 
 // One certificate row per n: beyond this many n the files would run to gigabytes.
 constexpr std::size_t kMaxGridPoints = 100000;
+// The corrected Theorem 1's |S||A| from --pairs: an MDP the tool can read has far fewer.
+constexpr std::uint64_t kMaxCorrectedPairs = 1000000000000;
 
 constexpr const char* kDescription =
     "ttql-certify rates: Theorems 1-3, the harmonic-sum lemma and the Corollary's constants of\n"
@@ -47,7 +49,7 @@ DiscountedRatios read_beta_file(const std::string& path) {
 }
 
 struct RatesArgs {
-  std::string ratios, n = "1..100,1000,10000,100000,1000000", delta = "1/20", e1 = "1", beta_file, lemma,
+  std::string ratios, n = "1..100,1000,10000,100000,1000000", delta = "1/20", e1 = "1", beta_file, lemma, pairs, range,
                       out_dir = "rates-certs";
   bool search = false, json = false, quiet = false, coq = false, force = false, fail_on_violation = false;
   unsigned precision = 128;
@@ -81,6 +83,16 @@ std::vector<RateSeries> decide_requested(const RatesArgs& a, std::ostream& err) 
   o.precision = a.precision;
   o.delta = *delta;
   o.e1 = *e1;
+  // The corrected Theorem 1 needs both its constants, or neither.
+  if (a.pairs.empty() != a.range.empty()) throw UsageError("--pairs and --range go together (the corrected Theorem 1 needs both)");
+  if (!a.pairs.empty()) {
+    const auto pairs = parse_rational(a.pairs, why), range = parse_rational(a.range, why);
+    if (!pairs || pairs->get_den() != 1 || *pairs < 1 || *pairs > rational_from_u64(kMaxCorrectedPairs))
+      throw UsageError("--pairs must be an integer |S||A| in [1, 10^12]");
+    if (!range || *range < 0) throw UsageError("--range must be a rational >= 0 (b - a = gamma (r_max - r_min) / (1 - gamma))");
+    o.pairs = pairs->get_num().get_ui();
+    o.range = *range;
+  }
   std::vector<mpq_class> ratios;
   std::vector<std::uint64_t> ns = parse_n_range(a.n);
   if (ns.size() > kMaxGridPoints)
@@ -188,6 +200,8 @@ Command add_rates_command(CLI::App& root, std::ostream& out, std::ostream& err) 
   app->add_option("--n", a->n, "the n grid (default 1..100,1000,10000,100000,1000000)");
   app->add_option("--delta", a->delta, "Theorem 1's delta in (0,1) (default 1/20)");
   app->add_option("--e1", a->e1, "Theorem 1's E_1 >= 0 (default 1)");
+  app->add_option("--pairs", a->pairs, "|S||A| for the corrected Theorem 1 (with --range; docs/experiments.md)");
+  app->add_option("--range", a->range, "b - a = gamma (r_max - r_min)/(1 - gamma) >= 0 for the corrected Theorem 1 (with --pairs)");
   app->add_option("--beta-file", a->beta_file, "a sequence {\"gamma\": g, \"beta\": [b_1, ...]}: c_i = g b_i (Theorem 1 only)");
   app->add_option("--lemma2", a->lemma, "comma list of a:b pairs for the harmonic-sum lemma");
   app->add_flag("--search", a->search, "counterexample search over the documented grid (docs/rates.md)");

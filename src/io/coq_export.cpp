@@ -59,13 +59,14 @@ std::string coq_rates_why_none(const RateSeries& s) {
   if (s.theorem == "thm2" && s.form == "printed")
     return "Paper.thm2_printed (c != 1/2) and thm2_c_half_false cover every n; no per-certificate script";
   if (s.theorem == "lemma2") return "Paper.sumint covers every 1 <= a <= b; no per-certificate script";
+  if (s.theorem == "thm1" && s.form == "corrected") return "no Coq lemma states the corrected Theorem 1";
   if (s.theorem == "thm1" && s.ratio == "sequence") return "the ratios vary with i; only constant ratios are scripted";
   if (s.theorem == "thm1") return "no row has a Coq proof";
   return "no Coq lemma states this result";
 }
 
 std::optional<CoqScript> coq_rates(const RateSeries& s, const std::string& json_file) {
-  if (s.theorem != "thm1" || s.ratio == "sequence") return std::nullopt;
+  if (s.theorem != "thm1" || s.form != "rhs" || s.ratio == "sequence") return std::nullopt;
   const mpq_class c = rational_of(s.ratio);
   const mpq_class e1 = rational_of(s.extra_params.at("e1").get<std::string>());
   const mpq_class delta = rational_of(s.extra_params.at("delta").get<std::string>());

@@ -10,7 +10,8 @@ std::string paper_result_name(const std::string& theorem, const std::string& for
   if (theorem == "prop1.step") return "Proposition 1's proof, one-component steps";
   if (theorem == "thm3") return form == "middle" ? "Theorem 3 (middle form)" : "Theorem 3";
   if (theorem == "thm2") return form == "intermediate" ? "Theorem 2's proof, bound (sumw2)" : "Theorem 2";
-  if (theorem == "thm1") return form == "rhs" ? "Theorem 1's right-hand side" : "Theorem 1";
+  if (theorem == "thm1")
+    return form == "rhs" ? "Theorem 1's right-hand side" : form == "corrected" ? "Theorem 1's corrected right-hand side" : "Theorem 1";
   if (theorem == "corollary") return "Corollary 1";
   if (theorem == "lemma2") return "Lemma 2";
   return theorem;

@@ -38,7 +38,7 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   Thm3Series thm3(k);
   Thm2Series thm2(k);
   CorollarySeries corollary(k);
-  Thm1Series thm1(k, o.e1, o.delta, ratios);
+  Thm1Series thm1(k, o.e1, o.delta, o.pairs, o.range, ratios);
 
   // Dense low n: one O(max n) sweep. Sparse high n (constant 0 <= c <= 1): O(1)-ish closed
   // forms per point (lnGamma; exact head of 10^4 terms plus a tail bound). Otherwise sweep.
@@ -91,8 +91,11 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   for (std::uint64_t n : big)
     decide_n(n, alpha_closed_form(n, c, o.precision), s_with_tail_bound(n, c, o.precision, kClosedFormHead),
              sparse_psum(n));
-  if (!constant) return {thm1.rhs};
-  return {thm3.middle, thm3.final_form, thm2.printed, thm2.intermediate, corollary.constant, thm1.rhs};
+  std::vector<RateSeries> out;
+  if (constant) out = {thm3.middle, thm3.final_form, thm2.printed, thm2.intermediate, corollary.constant};
+  out.push_back(thm1.rhs);
+  if (thm1.corrected) out.push_back(*thm1.corrected);
+  return out;
 }
 
 }  // namespace ttql

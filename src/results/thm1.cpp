@@ -2,12 +2,15 @@
 
 namespace ttql {
 
-Thm1Series::Thm1Series(const RateContext& k, const mpq_class& e1, const mpq_class& delta, const DiscountedRatios& ratios)
+Thm1Series::Thm1Series(const RateContext& k, const Rational& e1, const Rational& delta, std::uint64_t pairs,
+                       const Rational& range, const DiscountedRatios& ratios)
     : rhs(new_rate_series(k, "thm1", "rhs",
                           "enclosure of alpha_n E_1 + sqrt(ln(1/delta) S_n / 2), E_1 = " + to_rational_string(e1) +
                               ", delta = " + to_rational_string(delta))),
       e1_(e1),
-      log_inv_delta_(log(k.q(1 / delta))) {
+      range_(range),
+      log_inv_delta_(log(k.q(1 / delta))),
+      log_union_(log(k.q(2 * rational_from_u64(pairs > 0 ? pairs : 1) / delta))) {
   rhs.claims = false;
   rhs.extra_params = Json{{"e1", to_rational_string(e1)}, {"delta", to_rational_string(delta)}};
   if (!k.constant) {
@@ -15,13 +18,29 @@ Thm1Series::Thm1Series(const RateContext& k, const mpq_class& e1, const mpq_clas
     for (const auto& x : ratios.sequence) cs.push_back(to_rational_string(x));
     rhs.extra_params["c_sequence"] = cs;
   }
+  if (pairs == 0) return;
+  corrected = new_rate_series(k, "thm1", "corrected",
+                              "enclosure of alpha_n E_1 + range sqrt(ln(2 pairs / delta) S_n / 2) (the corrected Theorem 1), "
+                              "E_1 = " + to_rational_string(e1) + ", delta = " + to_rational_string(delta) +
+                                  ", pairs = |S||A| = " + std::to_string(pairs) +
+                                  ", range = gamma (r_max - r_min) / (1 - gamma) = " + to_rational_string(range));
+  corrected->claims = false;
+  corrected->extra_params = rhs.extra_params;
+  corrected->extra_params["pairs"] = pairs;
+  corrected->extra_params["range"] = to_rational_string(range);
 }
 
 void Thm1Series::add(const RateContext& k, const RatePoint& p) {
-  const Quantity value = Quantity::of(p.alpha.real * k.q(e1_) + sqrt(log_inv_delta_ * p.s.real / k.q(2)));
+  const Real initial = p.alpha.real * k.q(e1_);
+  const Quantity value = Quantity::of(initial + sqrt(log_inv_delta_ * p.s.real / k.q(2)));
   RateRow r = make_rate_row(p.n, value, value, RateTerms{{"alpha", p.alpha}, {"S", p.s}});
   r.verdict = Verdict::holds;
   rhs.rows.push_back(r);
+  if (!corrected) return;
+  const Quantity fixed = Quantity::of(initial + k.q(range_) * sqrt(log_union_ * p.s.real / k.q(2)));
+  RateRow c = make_rate_row(p.n, fixed, fixed, RateTerms{{"alpha", p.alpha}, {"S", p.s}});
+  c.verdict = Verdict::holds;
+  corrected->rows.push_back(c);
 }
 
 }  // namespace ttql

@@ -2,6 +2,7 @@
 // sweep of alpha_n and S_n (each theorem's rows in its own module: thm1, thm2, thm3,
 // corollary), and, for the callers, the grids, Lemma 2 and the documents of a series.
 #pragma once
+#include "ttql/core/rational.hpp"
 #include <gmpxx.h>
 
 #include <cstdint>
@@ -23,6 +24,10 @@ struct RatesOptions {
   unsigned precision = 128;
   mpq_class delta{1, 20};  // Theorem 1's confidence parameter
   mpq_class e1{1};         // Theorem 1's E_1
+  // The corrected Theorem 1 (docs/experiments.md): written only when pairs > 0, with
+  // pairs = |S||A| and range = b - a = gamma (r_max - r_min) / (1 - gamma).
+  std::uint64_t pairs = 0;
+  Rational range = 0;
   // Exact rational alpha_n, S_n up to this n, when every c_i has at most kExactRatioBits bits
   // in numerator and denominator (their size grows with n and with c's).
   std::uint64_t exact_lhs_max_n = 8;

@@ -1,6 +1,11 @@
-// Theorem 1's right-hand side alpha_n E_1 + sqrt(ln(1/delta) S_n / 2): an enclosure per n, a
-// value rather than a claim (the audit against runs compares E_n with it).
+// Theorem 1's right-hand side alpha_n E_1 + sqrt(ln(1/delta) S_n / 2) as printed, and the
+// corrected alpha_n E_1 + range sqrt(ln(2 pairs / delta) S_n / 2) (docs/experiments.md, "The
+// corrected Theorem 1"): enclosures per n, values rather than claims (the audit against runs
+// compares E_n with them).
 #pragma once
+#include <optional>
+
+#include "ttql/core/rational.hpp"
 #include "ttql/results/rate_point.hpp"
 #include "ttql/results/rates.hpp"
 
@@ -8,14 +13,17 @@ namespace ttql {
 
 struct Thm1Series {
   RateSeries rhs;
-  // e1 = E_1, delta = the confidence parameter; a sequence of ratios is listed in the
-  // certificate so that a checker can recompute every row.
-  Thm1Series(const RateContext& k, const mpq_class& e1, const mpq_class& delta, const DiscountedRatios& ratios);
+  std::optional<RateSeries> corrected;  // iff pairs > 0
+  // e1 = E_1, delta = the confidence parameter, pairs = |S||A| and range = b - a of the
+  // corrected bound (pairs = 0: none); a sequence of ratios is listed in the certificate so
+  // that a checker can recompute every row.
+  Thm1Series(const RateContext& k, const Rational& e1, const Rational& delta, std::uint64_t pairs, const Rational& range,
+             const DiscountedRatios& ratios);
   void add(const RateContext& k, const RatePoint& p);
 
  private:
-  mpq_class e1_;
-  Real log_inv_delta_;
+  Rational e1_, range_;
+  Real log_inv_delta_, log_union_;
 };
 
 }  // namespace ttql
