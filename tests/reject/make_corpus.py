@@ -329,19 +329,29 @@ add("r13-rates-beta-star-wrong", HAND, "thm2-printed-c261_2500.json", 4, "is the
 add("r13-rates-beta-star-relabelled", HAND, R, 4, "is the pair's beta* origin '1'", edit(HAND, R, lambda d: d["params"].update(beta_star="given")))
 add("r13-rates-without-input", HAND, "thm3-final-c3_5.json", 4, "present iff", edit(HAND, "thm3-final-c3_5.json", lambda d: d.pop("input")))
 with tempfile.TemporaryDirectory() as t:
-    run("rates", "--gamma-beta", "3/10", "--out", f"{t}/c")
+    run("rates", "--gamma-beta", "3/10", "--pairs", "4", "--range", "27/20", "--out", f"{t}/c")
+    run("rates", "--gamma-beta", "3/5", "--pairs", "4", "--range", "1", "--out", f"{t}/range")
     run("rates", "--gamma-beta", "3/5", "--e1", "2", "--out", f"{t}/e1")
     run("rates", "--gamma-beta", "3/5", "--delta", "1/10", "--out", f"{t}/delta")
     other = {f: with_input(load(f"{t}/c", f), hand_input, "delta/mne(0)") for f in os.listdir(f"{t}/c") if f.startswith(("thm", "corollary"))}
     other_rows = [dict(r, params=dict(r["params"], beta_star="delta/mne(0)")) for r in load(f"{t}/c", "summary.json")["instances"]]
     e1 = with_input(load(f"{t}/e1", "thm1-rhs-c3_5.json"), hand_input, "1")
     delta_free = with_input(load(f"{t}/delta", "thm1-rhs-c3_5.json"), hand_input, "1")
+    range_free = with_input(load(f"{t}/range", "thm1-corrected-c3_5.json"), hand_input, "1")
 old = [f for f in os.listdir(HAND) if f.endswith("-c261_2500.json")]
 overlay("r13-rates-at-another-c", HAND, 4, "c = 3/10 is the pair's beta* origin 'given'",
         dict({f: dump(d) for f, d in other.items()}, **{"summary.json": dump(edit(HAND, "summary.json", lambda d: d.update(
             rates=[r for r in d["rates"] if r["file"] not in old] + other_rows)))}), delete=old)
 add("r13-rates-e1-not-the-pair-jobs", HAND, "thm1-rhs-c3_5.json", 4, "e1 = 1 and delta = 1/20", e1)
 add("r13-rates-delta-not-the-pair-jobs", HAND, "thm1-rhs-c3_5.json", 4, "e1 = 1 and delta = 1/20", delta_free)
+# ... the corrected Theorem 1: its rows re-derived, its range and |S||A| the target's, and present
+add("r13-rates-corrected-range-not-the-targets", HAND, "thm1-corrected-c3_5.json", 4, "not the target's gamma (r_max - r_min)", range_free)
+add("r13-rates-corrected-row-tampered", HAND, "thm1-corrected-c3_5.json", 4, "does not contain the checker's enclosure",
+    edit(HAND, "thm1-corrected-c3_5.json", lambda d: d["rows"][0].update(
+        lhs=load(HAND, "thm1-rhs-c3_5.json")["rows"][0]["lhs"], rhs=load(HAND, "thm1-rhs-c3_5.json")["rows"][0]["lhs"])))
+overlay("r12-corrected-series-missing", HAND, 4, "not the complete set of the pair's instances: missing thm1-corrected-c3_5.json",
+        {"summary.json": dump(edit(HAND, "summary.json", lambda d: d.update(
+            rates=[r for r in d["rates"] if r["file"] != "thm1-corrected-c3_5.json"])))}, delete=["thm1-corrected-c3_5.json"])
 # ... sequences: the bound is evaluated at the largest c_i, not at c_1
 seq = [Fraction(0)] + [Fraction(9, 10)] * 4
 
@@ -364,31 +374,57 @@ add("r13-sequence-empty", RATES, "thm1-rhs-csequence.json", 4, "expected at leas
 add("r13-sequence-a-string", RATES, "thm1-rhs-csequence.json", 4, "expected an array",
     edit(RATES, "thm1-rhs-csequence.json", lambda d: d["params"].update(c_sequence="9/10")))
 
-# rule 14: Theorem 1 audit certificates: verdict and Clopper-Pearson bounds follow from the counts
+# rule 14: Theorem 1 audit certificates: per bound, verdict (Holm), p-value bracket and
+# Clopper-Pearson bounds follow from the counts
 A = "thm1-audit-9_10-zero-ttql.json"
-add("r14-audit-verdict-wrong", AUDIT, A, 4, "the counts give", edit(AUDIT, A, lambda d: d["rows"][0].update(verdict="consistent")))
-add("r14-audit-rate-too-narrow", AUDIT, A, 4, "lower end above", edit(AUDIT, A, lambda d: d["rows"][1]["rate"].update(lo="1")))
+add("r14-audit-verdict-wrong", AUDIT, A, 4, "Holm's correction give", edit(AUDIT, A, lambda d: d["rows"][0]["printed"].update(verdict="not-refuted")))
+# the corrected bound's 1 violation in 200 at n = 1000 is not evidence against it: Holm does not reject
+add("r14-audit-holm-verdict-tampered", AUDIT, A, 4, "Holm's correction give 'supported'",
+    edit(AUDIT, A, lambda d: d["rows"][4]["corrected"].update(verdict="violated")))
+add("r14-audit-p-value-tampered", AUDIT, A, 4, "not above the p-value",
+    edit(AUDIT, A, lambda d: d["rows"][4]["corrected"]["p_value"].update(hi=d["rows"][4]["corrected"]["p_value"]["lo"])))
+add("r14-audit-p-value-loose", AUDIT, A, 4, "within a relative 10^-14",
+    edit(AUDIT, A, lambda d: d["rows"][4]["corrected"]["p_value"].update(lo="1/2")))
+add("r14-audit-p-value-floor-misused", AUDIT, A, 4, "the floor bracket",
+    edit(AUDIT, A, lambda d: d["rows"][4]["corrected"]["p_value"].update(lo="0")))
+add("r14-audit-rate-too-narrow", AUDIT, A, 4, "lower end above", edit(AUDIT, A, lambda d: d["rows"][1]["printed"]["rate"].update(lo="1")))
 add("r14-audit-counts-inconsistent", AUDIT, A, 4, "more violations than runs",
-    edit(AUDIT, A, lambda d: d["rows"][2].update(hypothesis_holds=d["rows"][2]["violations"] - 1)))
+    edit(AUDIT, A, lambda d: d["rows"][4]["corrected"].update(undecided=d["rows"][4]["hypothesis_holds"])))  # 1 + 200 > 200
 add("r14-audit-row-missing", AUDIT, A, 4, "one row per n", edit(AUDIT, A, lambda d: d["rows"].pop()))
+add("r14-audit-holm-family-changed", AUDIT, A, 4, "not the family",
+    edit(AUDIT, A, lambda d: d["params"].update(holm_family="per row")))
 # ... every field typed, the input checked, and (--rerun) the counts re-simulated
 SA = "thm1-audit.json"
 
 
-def zero_counts(d):  # no violation anywhere, with the verdicts and intervals that then follow
+def zero_counts(d):  # no violation anywhere, with the verdicts and intervals that then follow (U(0) of 40 > 1/20)
     for r in d["rows"]:
-        r.update(violations=0, undecided=0, verdict="consistent" if r["hypothesis_holds"] else "no-runs", rate={"lo": "0", "hi": "1"})
+        for b in ("printed", "corrected"):
+            r[b] = {"violations": 0, "undecided": 0, "rate": {"lo": "0", "hi": "1"}, "p_value": {"lo": "1", "hi": "1"},
+                    "verdict": "not-refuted" if r["hypothesis_holds"] else "no-runs"}
+
+
+def corrected_as_printed(d):  # a corrected bound that fails like the printed one: consistent statistics, false counts
+    for r in d["rows"]:
+        r["corrected"] = dict(r["printed"])
 
 
 add("r14-audit-counts-zeroed", SMALL_AUDIT, SA, 4, "the re-simulated runs give", edit(SMALL_AUDIT, SA, zero_counts), args=COIN_ARGS)
+add("r14-audit-corrected-row-tampered", SMALL_AUDIT, SA, 4, "the re-simulated runs give",
+    edit(SMALL_AUDIT, SA, corrected_as_printed), args=COIN_ARGS)
+add("r14-audit-range-tampered", SMALL_AUDIT, SA, 4, "r_max - r_min",
+    edit(SMALL_AUDIT, SA, lambda d: d["params"].update(range="1")), args=COIN_ARGS)
+add("r14-audit-pairs-tampered", SMALL_AUDIT, SA, 4, "the target has |S||A|",
+    edit(SMALL_AUDIT, SA, lambda d: d["params"].update(pairs=1)), args=COIN_ARGS)
 add("r14-audit-zero-hash", SMALL_AUDIT, SA, 4, "not the SHA-256", edit(SMALL_AUDIT, SA, lambda d: d["input"].update(sha256="0" * 64)), args=COIN_ARGS)
 add("r14-audit-of-another-pair", SMALL_AUDIT, SA, 4, "not the SHA-256", load(SMALL_AUDIT, SA))
 add("r14-audit-rule-untyped", SMALL_AUDIT, SA, 4, "expected q-learning", edit(SMALL_AUDIT, SA, lambda d: d["params"].update(rule="sarsa")), args=COIN_ARGS)
 add("r14-audit-seed-untyped", SMALL_AUDIT, SA, 4, "expected an integer in [0, 2^64)", edit(SMALL_AUDIT, SA, lambda d: d["params"].update(seed="1")), args=COIN_ARGS)
 add("r14-audit-q0-untyped", SMALL_AUDIT, SA, 4, "expected a string", edit(SMALL_AUDIT, SA, lambda d: d["params"].update(q0=0)), args=COIN_ARGS)
 add("r14-audit-rerun-untyped", SMALL_AUDIT, SA, 4, "expected a string", edit(SMALL_AUDIT, SA, lambda d: d.update(rerun=7)), args=COIN_ARGS)
+NO_RUNS = {"violations": 0, "undecided": 0, "rate": {"lo": "0", "hi": "1"}, "p_value": {"lo": "1", "hi": "1"}, "verdict": "no-runs"}
 add("r14-audit-no-runs-any-rate", SMALL_AUDIT, SA, 4, "the rate is [0, 1]", edit(SMALL_AUDIT, SA, lambda d: d["rows"][4].update(
-    hypothesis_holds=0, hypothesis_undecided=0, violations=0, undecided=0, verdict="no-runs", rate={"lo": "1/2", "hi": "1/2"})), args=COIN_ARGS)
+    hypothesis_holds=0, hypothesis_undecided=0, printed=dict(NO_RUNS, rate={"lo": "1/2", "hi": "1/2"}), corrected=NO_RUNS)), args=COIN_ARGS)
 
 # Limits (docs/certificate-spec.md): beyond them exit 2 with the limit named, at once
 add("r15-limit-precision-bits", RATES, "thm2-printed-c1_2.json", 2, "limit: at most 1024",
@@ -415,7 +451,7 @@ add("r15-limit-audit-tail-work", SMALL_AUDIT, SA, 2, "limit: runs times rows",
     edit(SMALL_AUDIT, SA, lambda d: d.update(rows=d["rows"] * 3, params=dict(d["params"], runs=100000, n=list(range(1, 16))))), args=COIN_ARGS)
 add("r15-limit-rerun-work", SMALL_AUDIT, SA, 2, "limit: --rerun simulates at most",
     edit(SMALL_AUDIT, SA, lambda d: (d["params"].update(runs=2000, n=[1, 1000000]), d.update(rows=[
-        dict(r, n=n, hypothesis_holds=0, hypothesis_undecided=0, violations=0, undecided=0, verdict="no-runs", rate={"lo": "0", "hi": "1"})
+        dict(r, n=n, hypothesis_holds=0, hypothesis_undecided=0, printed=NO_RUNS, corrected=NO_RUNS)
         for r, n in zip(d["rows"], [1, 1000000])]))), args=COIN_ARGS)
 
 for d in os.listdir("tests/reject"):
