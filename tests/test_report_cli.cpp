@@ -45,7 +45,7 @@ TEST_CASE("report: the hand pair's page has the table, Q*, Delta and plots, veri
   REQUIRE(r.code == 0);
   const std::string html = slurp(out);
   CHECK_THAT(html, Catch::Contains("<table id=\"results-table\">"));
-  CHECK_THAT(html, Catch::Contains("verified: ttql-check verified all 82 files"));
+  CHECK_THAT(html, Catch::Contains("verified: ttql-check verified all 84 files"));
   // Delta = 89/228 exactly, shown rounded outward with the exact value on hover.
   CHECK_THAT(html, Catch::Contains("title=\"exact: 89/228\">[0.39035, 0.390351]"));
   // Q* of the source: Q*(0,0) = 2 exactly (docs/certificate-spec.md), the greedy action marked.

@@ -69,7 +69,8 @@ std::vector<bool> holm(const std::vector<HolmTest>& tests, const mpq_class& p, c
   std::vector<mpq_class> lower, upper;
   for (const auto& t : tests) lower.push_back(t.tail.lo), upper.push_back(t.tail.hi);
   std::sort(lower.begin(), lower.end()), std::sort(upper.begin(), upper.end());
-  auto threshold = [&](std::size_t j) { return alpha / mpq_class(static_cast<unsigned long>(n - j + 1)); };  // j from 1
+  // j from 1; an mpq_class, not a gmpxx expression that would outlive its temporary
+  auto threshold = [&](std::size_t j) -> mpq_class { return alpha / mpq_class(static_cast<unsigned long>(n - j + 1)); };
   auto at_most = [&](const HolmTest& t, const mpq_class& bound) { return oracle.sign(t.tail, t.m, t.k, p, bound, t.ptr) <= 0; };
   std::size_t r = 0;
   for (std::size_t j = 1; j <= n; ++j) {
