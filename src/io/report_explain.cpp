@@ -39,7 +39,8 @@ std::string explain_result(PaperResult r, ResultStatus s, const std::vector<Repo
         return "Audited by simulation: an exact binomial test rejects a violation rate ≤ δ, with Holm's correction across the rows "
                "of each audit. The proof applies Lemma 1 without its factor (b − a)² (x(s′) ranges over [0, γ/(1−γ)]) and takes the "
                "max over (s, a) before the Hoeffding step, which needs a union bound over the |S||A| pairs; the corrected bound "
-               "α_n E_1 + (b − a) sqrt(ln(2|S||A|/δ) S_n / 2) is audited beside it ('not-refuted': no evidence against it; "
+               "α_n E_1 + (b − a) sqrt(ln(2|S||A|/δ) S_n / 2), proved for β = 0 (docs/experiments.md), is audited beside it "
+               "('not-refuted': no evidence against it; "
                "'supported': the upper confidence limit of its violation rate is at most δ).";
       return "A statement about probabilities: the certificates give its right-hand side (values, not claims), and a simulation audit "
              "can only find evidence against it.";
