@@ -65,6 +65,9 @@ endif()
 add_executable(bench-input bench/bench_input.cpp)
 target_link_libraries(bench-input PRIVATE ttql)
 
+add_executable(bench-reference bench/bench_reference.cpp)
+target_link_libraries(bench-reference PRIVATE ttql)
+
 add_executable(bench-rates bench/bench_rates.cpp)
 target_link_libraries(bench-rates PRIVATE ttql)
 

@@ -5,14 +5,13 @@
 // --solve adds, for the source MDP, plain double policy iteration (reading the rationals into
 // doubles included) and enclosure mode (certify_qstar: double PI + one outward-rounded backup).
 // Usage: bench-input [--only new|old] [--repeats N] [--solve] FILE...
-#include <time.h>
-
 #include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <string>
 
+#include "cpu_time.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/mdp/input_file.hpp"
 #include "ttql/mdp/pair_reader.hpp"
@@ -20,15 +19,10 @@
 #include "ttql/solve/qstar.hpp"
 
 using namespace ttql;
+using ttql::timing::cpu_seconds;
 
 namespace {
 
-// CPU seconds of this process: the machine is shared, and reading is single-threaded.
-double cpu_seconds() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 // The best of `repeats` calls of read(), which returns the pair; freeing it is not timed.
 template <class F>

@@ -5,8 +5,6 @@
 //        bench-solvers --exact-scaling [MAX_STATES]: exact mode (certify_qstar) on the source
 //        of ttql-gen-pair --differ P --actions 4, dense and with 8 successors, at 50, 100,
 //        200, 500, 1000 states (up to MAX_STATES), in CPU seconds (the machine is shared).
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -16,6 +14,7 @@
 #include <sstream>
 #include <random>
 
+#include "cpu_time.hpp"
 #include "ttql/mdp/pair_reader.hpp"
 #include "ttql/mdp/random_mdp.hpp"
 #include "ttql/solve/double_solver.hpp"
@@ -24,6 +23,7 @@
 #include "ttql/solve/value_iteration.hpp"
 
 using namespace ttql;
+using ttql::timing::cpu_seconds;
 
 namespace {
 
@@ -104,14 +104,9 @@ void bench(const std::string& label, const Mdp& m, bool exact, int repeats) {
   row(label, "enclosure mode (double PI + outward-rounded backup)", enc, plain,
       "radius " + scientific(c.radius.get_d()));
   ValueIterationResult vi;
-  double v = seconds([&] { vi = value_iteration_mpfr(m, 113, mpq_class(1, 1000000), 1000000); }, 1);
-  row(label, "MPFR value iteration, 113 bits, width 1e-6", v, plain, std::to_string(vi.iterations) + " iterations");
-}
-
-double cpu_seconds() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  double v = seconds([&] { vi = value_iteration_reference(m, 113, mpq_class(1, 1000000), 1000000); }, 1);
+  row(label, "reference value iteration (doubles, then 113-bit MPFR if needed), width 1e-6", v, plain,
+      std::to_string(vi.iterations) + " iterations, " + vi.method());
 }
 
 // The source of ttql-gen-pair --differ P (rows (1 - d) P + d Q, d = 1/20), dense or sparse.

@@ -1,0 +1,83 @@
+// The reference value iteration's cost, in CPU seconds, beside the certification it checks:
+// for each MDP of a pair file, the certified Q* (certify_qstar), the whole reference
+// (value_iteration_reference at the default width 1e-6 and 113 bits), its parts (the double
+// sweeps alone, one exact residual), and the MPFR-only iteration it replaced (the same
+// sweeps in 113-bit MPFR from Q_0 = 0, plus the exact residual). docs/benchmarks.md.
+// Usage: bench-reference [--no-mpfr] PAIR.json...
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+
+#include "cpu_time.hpp"
+#include "ttql/mdp/input_file.hpp"
+#include "ttql/mdp/pair_reader.hpp"
+#include "ttql/solve/exact_solver.hpp"
+#include "ttql/solve/qstar.hpp"
+#include "ttql/solve/value_iteration.hpp"
+#include "ttql/solve/value_iteration_sweeps.hpp"
+
+using namespace ttql;
+using ttql::timing::cpu_seconds;
+
+namespace {
+
+
+template <class F>
+double timed(F&& f) {
+  const double t0 = cpu_seconds();
+  f();
+  return cpu_seconds() - t0;
+}
+
+void bench(const std::string& label, const Mdp& m, bool mpfr_only_too) {
+  const Rational width(1, 1000000);
+  const double certify = timed([&] { certify_qstar(m, SolveMode::automatic); });
+  ValueIterationResult vi;
+  const int cap = static_cast<int>(value_iteration_iterations_needed(m, 113, width) * 11 / 10 + 20);
+  const double reference = timed([&] { vi = value_iteration_reference(m, 113, width, cap); });
+  DoubleSweeps doubles(m);
+  const double sweeps = timed([&] {
+    for (int k = 0; k < vi.iterations; ++k) doubles.sweep();
+  });
+  std::vector<Rational> q;
+  for (double x : doubles.q()) q.emplace_back(x);
+  const std::vector<ScaledRow> rows = scale_rows(m);
+  const double residual = timed([&] { bellman_residual_exact(m, rows, q); });
+  std::string mpfr = "not run";
+  if (mpfr_only_too) {
+    mpfr = std::to_string(timed([&] {
+      MpfrSweeps precise(m, 113);
+      for (int k = 0; k < vi.iterations; ++k) precise.sweep_and_compare(0);
+      bellman_residual_exact(m, rows, precise.exact_q());
+    }));
+  }
+  std::cout << "| " << label << " | " << certify << " | " << reference << " | " << vi.method() << ", " << vi.iterations
+            << " sweeps | " << sweeps << " | " << residual << " | " << mpfr << " |" << std::endl;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool mpfr_only_too = true;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--no-mpfr")) mpfr_only_too = false;
+    else files.emplace_back(argv[i]);
+  }
+  if (files.empty()) {
+    std::cerr << "usage: bench-reference [--no-mpfr] PAIR.json...\n";
+    return 2;
+  }
+  std::cout << std::setprecision(3) << "| MDP | certified Q* (auto) | reference | how | its double sweeps | its exact residual "
+            << "| MPFR-only, 113 bits (before) |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& path : files) {
+    ParseOptions options;
+    options.default_name = "bench";
+    const MdpPair pair = read_mdp_pair(read_pair_input(path, std::size_t{1} << 40), options);
+    const std::string name = path.substr(path.find_last_of('/') + 1);
+    bench(name + " source (" + std::to_string(pair.source.states) + "x" + std::to_string(pair.source.actions) + ")",
+          pair.source, mpfr_only_too);
+    if (!(pair.source == pair.target)) bench(name + " target", pair.target, mpfr_only_too);
+  }
+  return 0;
+}
