@@ -10,6 +10,7 @@ add_executable(ttql-tests
   test_interval.cpp
   test_rounding.cpp
   test_solvers.cpp
+  test_reference_vi.cpp
   test_prop1.cpp
   test_coq_export.cpp
   test_coq_pair.cpp

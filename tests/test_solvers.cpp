@@ -67,7 +67,7 @@ TEST_CASE("every certification route encloses the exact Q*") {
     QStarCertificate enclose = certify_qstar(m, SolveMode::enclose);
     QStarCertificate rounded = certify_qstar(m, SolveMode::exact, 0);  // forces the residual witness
     QStarCertificate full = certify_qstar(m, SolveMode::exact);
-    ValueIterationResult vi = value_iteration_mpfr(m, 96, mpq_class(1, 1000000), 100000);
+    ValueIterationResult vi = value_iteration_reference(m, 96, mpq_class(1, 1000000), 100000);
     REQUIRE(vi.width_reached);
     REQUIRE(full.exact_witness());
     for (std::size_t i = 0; i < exact.size(); ++i) {
@@ -85,9 +85,9 @@ TEST_CASE("every certification route encloses the exact Q*") {
   }
 }
 
-TEST_CASE("MPFR value iteration that runs out of iterations is still rigorous") {
+TEST_CASE("the reference value iteration that runs out of iterations is still rigorous") {
   Mdp m = hand_target();
-  ValueIterationResult vi = value_iteration_mpfr(m, 64, mpq_class(1, 1000000000), 3);
+  ValueIterationResult vi = value_iteration_reference(m, 64, mpq_class(1, 1000000000), 3);
   CHECK_FALSE(vi.width_reached);
   const std::vector<mpq_class> exact{Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")};
   for (std::size_t i = 0; i < 4; ++i) CHECK(vi.q[i].contains(exact[i]));
@@ -156,7 +156,7 @@ TEST_CASE("the predicted value-iteration count is ln(width (1-gamma) / (2 ||r||)
   for (int trial = 0; trial < 30; ++trial) {
     Mdp m = test::random_mdp(rng, 1 + rng() % 7, 1 + rng() % 3, true);
     const std::uint64_t needed = value_iteration_iterations_needed(m, 113, mpq_class(1, 1000000));
-    ValueIterationResult vi = value_iteration_mpfr(m, 113, mpq_class(1, 1000000), static_cast<int>(needed + needed / 10 + 20));
+    ValueIterationResult vi = value_iteration_reference(m, 113, mpq_class(1, 1000000), static_cast<int>(needed + needed / 10 + 20));
     INFO("trial " << trial << " needed " << needed << " ran " << vi.iterations);
     CHECK(vi.width_reached);
   }

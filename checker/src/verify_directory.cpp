@@ -299,10 +299,10 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
     }
   if (!std::includes(files.begin(), files.end(), expected.begin(), expected.end()))
     reject("", "not the complete set of the pair's instances: missing " + difference(expected, files));
-  // The MPFR reference of the source and target Q* (one, if they are the same MDP): present
+  // The reference value iteration of the source and target Q* (one, if they are the same MDP): present
   // unless the summary lists it as skipped. Informational, not a claim.
   for (const char* role : {"source", "target"}) {
-    const std::string vi = std::string("mpfr-value-iteration reference of the ") +
+    const std::string vi = std::string("value-iteration reference of the ") +
                            (same_mdp(p, {0, 0, 0}, {1, 1, 1}) ? "source" : role),
                       q = std::string("qstar-") + role + ".json";
     if (!find(cert(q, "/skipped"), "reference") != (skipped.count(vi) > 0))

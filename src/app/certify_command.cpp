@@ -26,8 +26,8 @@ constexpr const char* kDescription =
     "Convergence Analysis' (AAAI 2019) on a concrete pair of finite discounted MDPs.\n\n"
     "Reads PAIR.json (format ttql-mdp-pair/1, docs/input-format.md; '-' reads standard input),\n"
     "computes the optimal Q-functions of both MDPs and of the auxiliary MDPs of Proposition 1's\n"
-    "proof exactly in rationals or as rigorous enclosures, cross-checks them with MPFR value\n"
-    "iteration, and decides every instance of Proposition 1 and its proof, and of Theorems 1-3\n"
+    "proof exactly in rationals or as rigorous enclosures, cross-checks them with value iteration\n"
+    "(doubles, then MPFR), and decides every instance of Proposition 1 and its proof, and of Theorems 1-3\n"
     "and Corollary 1 for the pair's gamma*beta*, as holds, violated or undecided. One certificate\n"
     "per instance (docs/certificate-spec.md) and summary.json are written to DIR.\n\n"
     "DIR (default ./<name>-certs) is never emptied: ttql-certify replaces only the files it wrote\n"
@@ -165,7 +165,7 @@ Command add_certify_command(CLI::App& app, std::ostream& out, std::ostream& err)
                  "exact; rounded (20-digit Q* with an exact residual bound: small certificates)")
       ->check(CLI::IsMember({"auto", "exact", "rounded"}));
   app.add_option("--precision", a->precision,
-                 "bits of the MPFR reference value iteration (default 113, IEEE quad precision, on MPFR's two-limb fast path)")
+                 "bits of the reference value iteration where doubles fall short of --vi-width (default 113, IEEE quad precision, on MPFR's two-limb fast path)")
       ->check(CLI::Range(32u, 100000u));
   app.add_option("--vi-width", a->vi_width,
                  "certified width at which the reference value iteration stops, an exact rational (default 1/1000000)");

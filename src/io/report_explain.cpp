@@ -20,7 +20,7 @@ std::string explain_result(PaperResult r, ResultStatus s, const std::vector<Repo
   switch (r) {
     case PaperResult::qstar:
       return "Each Q* is certified (an exact fixed point of the Bellman optimality operator, or a rounding with an exact residual "
-             "bound) and cross-checked with MPFR value iteration; Δ is enclosed from the two.";
+             "bound) and cross-checked with an independent value iteration; Δ is enclosed from the two.";
     case PaperResult::prop1:
       if (s == ResultStatus::holds) return "Δ is at most the right-hand side for every (γ′, γ″, r′, r″) ∈ Ω and both readings of ‖P1 − P2‖.";
       if (violated_norms == std::set<std::string>{"entrywise"})

@@ -10,18 +10,12 @@
 namespace ttql {
 namespace {
 
-// Runs the MPFR reference on one MDP for at most max_iterations and checks it against the
-// certified Q*.
+// Runs the reference on one MDP for at most max_iterations and checks it against the certified Q*.
 Json reference_check(const CubeMdp& s, const CertifyOptions& o, const std::string& role, int max_iterations) {
-  ValueIterationResult vi = value_iteration_mpfr(s.mdp, o.vi_precision, o.vi_width, max_iterations);
-  for (std::size_t i = 0; i < vi.q.size(); ++i) {
-    const bool agrees = s.cert.exact_q ? vi.q[i].contains((*s.cert.exact_q)[i]) : vi.q[i].intersects(s.cert.enclosure(i));
-    if (!agrees)
-      throw ConsistencyError("MPFR value iteration disagrees with the certified Q* of the " + role + " at (s,a) = (" +
-                             std::to_string(i / s.mdp.actions) + "," + std::to_string(i % s.mdp.actions) + ")");
-  }
-  return Json{{"method", "mpfr-value-iteration"},
-              {"precision_bits", o.vi_precision},
+  const ValueIterationResult vi = value_iteration_reference(s.mdp, o.vi_precision, o.vi_width, max_iterations);
+  check_reference_agrees(vi, s.cert, s.mdp.actions, role);
+  return Json{{"method", vi.method()},
+              {"precision_bits", vi.precision_bits},
               {"iterations", vi.iterations},
               {"radius", rational_json(vi.radius)},
               {"width_reached", vi.width_reached},
@@ -29,6 +23,17 @@ Json reference_check(const CubeMdp& s, const CertifyOptions& o, const std::strin
 }
 
 }  // namespace
+
+void check_reference_agrees(const ValueIterationResult& vi, const QStarCertificate& cert, std::size_t actions,
+                            const std::string& role) {
+  TTQL_EXPECT(vi.q.size() == cert.size() && actions > 0, "the reference and the certificate are of one MDP");
+  for (std::size_t i = 0; i < vi.q.size(); ++i) {
+    const bool agrees = cert.exact_q ? vi.q[i].contains((*cert.exact_q)[i]) : vi.q[i].intersects(cert.enclosure(i));
+    if (!agrees)
+      throw ConsistencyError("the reference value iteration disagrees with the certified Q* of the " + role +
+                             " at (s,a) = (" + std::to_string(i / actions) + "," + std::to_string(i % actions) + ")");
+  }
+}
 
 std::vector<Json> reference_checks(const CornerCube& cube, const CertifyOptions& options, Json& skipped,
                                    std::ostream* progress) {
@@ -40,10 +45,10 @@ std::vector<Json> reference_checks(const CornerCube& cube, const CertifyOptions&
   for (std::size_t j : src == tgt ? std::vector<std::size_t>{src} : std::vector<std::size_t>{src, tgt}) {
     const std::uint64_t needed = value_iteration_iterations_needed(cube.distinct[j].mdp, options.vi_precision, options.vi_width);
     if (progress)
-      *progress << "ttql-certify: MPFR value iteration for " << role(j) << " needs about " << needed << " iterations (budget "
+      *progress << "ttql-certify: the reference value iteration for " << role(j) << " needs about " << needed << " iterations (budget "
                 << options.vi_budget << ")\n";
     if (needed > options.vi_budget) {
-      skipped.push_back(Json{{"check", std::string("mpfr-value-iteration reference of the ") + role(j)},
+      skipped.push_back(Json{{"check", std::string("value-iteration reference of the ") + role(j)},
                              {"reason", "its stopping rule needs about " + std::to_string(needed) +
                                             " iterations (gamma, ||r|| and --vi-width), above --vi-budget " +
                                             std::to_string(options.vi_budget)}});
@@ -63,8 +68,8 @@ std::vector<Json> reference_checks(const CornerCube& cube, const CertifyOptions&
   });
   if (progress)
     for (std::size_t k = 0; k < targets.size(); ++k)
-      *progress << "ttql-certify: MPFR value iteration agrees for " << role(targets[k]) << " ("
-                << references[targets[k]]["iterations"] << " iterations, " << static_cast<long>(ms[k]) << " ms)\n";
+      *progress << "ttql-certify: the reference value iteration agrees for " << role(targets[k]) << " ("
+                << references[targets[k]]["iterations"] << " iterations, " << references[targets[k]]["method"].get<std::string>() << ", " << static_cast<long>(ms[k]) << " ms)\n";
   return references;
 }
 

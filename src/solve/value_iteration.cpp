@@ -1,132 +1,135 @@
 #include "ttql/solve/value_iteration.hpp"
 
-#include <mpfr.h>
-
 #include <algorithm>
 #include <cmath>
 
+#include "ttql/core/errors.hpp"
+#include "ttql/core/rounding.hpp"
 #include "ttql/solve/exact_solver.hpp"
+#include "ttql/solve/value_iteration_sweeps.hpp"
 
 namespace ttql {
 namespace {
 
-// A vector of MPFR numbers that clears itself.
-class MpfrVector {
+// Sweeps between two exact residuals while the iterates look converged, and the double sweeps
+// without a new smallest change after which rounding, not the contraction, sets the change.
+constexpr int kCheckSpacing = 10;
+constexpr int kStallSweeps = 20;
+
+// Certifies iterates by their exact residual: radius = ||T q - q|| / (1 - gamma).
+class ExactCertifier {
  public:
-  MpfrVector(std::size_t n, unsigned precision) : v_(n) {
-    for (auto& x : v_) {
-      mpfr_init2(&x, precision);
-      mpfr_set_zero(&x, 1);
-    }
+  ExactCertifier(const Mdp& m, const Rational& max_width)
+      : m_(m), rows_(scale_rows(m)), one_minus_gamma_(1 - m.gamma), max_width_(max_width) {}
+  // Records q's enclosure in `result`; returns whether it meets the width.
+  bool certify(std::vector<Rational> q, ValueIterationResult& result) const {
+    result.radius = bellman_residual_exact(m_, rows_, q) / one_minus_gamma_;
+    result.width_reached = 2 * result.radius <= max_width_;
+    result.q.clear();
+    result.q.reserve(q.size());
+    for (auto& x : q) result.q.push_back(RatInterval{x - result.radius, x + result.radius});
+    return result.width_reached;
   }
-  ~MpfrVector() {
-    for (auto& x : v_) mpfr_clear(&x);
-  }
-  MpfrVector(const MpfrVector&) = delete;
-  MpfrVector& operator=(const MpfrVector&) = delete;
-  mpfr_ptr operator[](std::size_t i) { return &v_[i]; }
-  void swap(MpfrVector& o) { v_.swap(o.v_); }
 
  private:
-  std::vector<__mpfr_struct> v_;
+  const Mdp& m_;
+  std::vector<ScaledRow> rows_;
+  Rational one_minus_gamma_, max_width_;
 };
+
+std::vector<Rational> exactly(const std::vector<double>& q) {
+  std::vector<Rational> out;
+  out.reserve(q.size());
+  for (double x : q) out.emplace_back(x);  // a double is a dyadic rational: exact
+  return out;
+}
+
+// The double phase: sweeps until the width is certified (true), or the changes stall or the
+// budget ends (false; the last certified iterate is in `result`, or none if it went non-finite).
+// From Q_0 = 0 the first sweep's change is 0 (v_0 = v_-1 = 0): no measurement, except at
+// gamma = 0, where Q_1 = r = Q*.
+bool double_phase(DoubleSweeps& sweeps, const ExactCertifier& certifier, double threshold, bool gamma_is_zero,
+                  int max_iterations, ValueIterationResult& result) {
+  double smallest = HUGE_VAL;
+  int smallest_at = 1, last_check = -kCheckSpacing;
+  for (int k = 1; k <= max_iterations; ++k) {
+    const double change = sweeps.sweep();
+    result.iterations = k;
+    if (!std::isfinite(change)) return false;
+    if (k == 1 && !gamma_is_zero && k < max_iterations) continue;
+    if (change < smallest) {
+      smallest = change;
+      smallest_at = k;
+    }
+    const bool stalled = k - smallest_at >= kStallSweeps;
+    const bool looks_done = change <= threshold && k - last_check >= kCheckSpacing;
+    if (!stalled && !looks_done && k < max_iterations) continue;
+    last_check = k;
+    if (certifier.certify(exactly(sweeps.q()), result)) return true;
+    if (stalled) return false;
+  }
+  return false;
+}
 
 }  // namespace
 
-ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, const mpq_class& max_width,
-                                          int max_iterations) {
-  const std::size_t n = m.pairs();
-  MpfrVector p(m.nonzeros(), precision), r(n, precision), q(n, precision), q_next(n, precision),
-      v(m.states, precision), scratch(3, precision);
-  // The heuristic convergence test in 64-bit MPFR numbers (no double: values may exceed
-  // DBL_MAX, and 1 - gamma may round to 0 in a double).
-  MpfrVector v_previous(m.states, 64), heuristic(3, 64);
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    mpfr_set_q(r[i], m.reward[i].get_mpq_t(), MPFR_RNDN);
-    for (const auto& t : m.rows[i]) mpfr_set_q(p[k++], t.probability.get_mpq_t(), MPFR_RNDN);
-  }
-  mpfr_ptr gamma = scratch[0];
-  mpfr_ptr acc = scratch[1];
-  mpfr_ptr product = scratch[2];
-  mpfr_set_q(gamma, m.gamma.get_mpq_t(), MPFR_RNDN);
-  mpfr_ptr change = heuristic[0], difference = heuristic[1], threshold = heuristic[2];
-  // looks converged once gamma * change <= width (1 - gamma) / 4, change = gamma max |v_k - v_{k-1}|
-  const mpq_class threshold_q = m.gamma == 0 ? mpq_class(0) : max_width * (1 - m.gamma) / (4 * m.gamma * m.gamma);
-  mpfr_set_q(threshold, threshold_q.get_mpq_t(), MPFR_RNDN);
-  const std::vector<ScaledRow> rows = scale_rows(m);
-  const mpq_class one_minus_gamma = 1 - m.gamma;
+std::string ValueIterationResult::method() const {
+  if (mpfr_iterations == 0) return "double-value-iteration";
+  return mpfr_iterations == iterations ? "mpfr-value-iteration" : "double-then-mpfr-value-iteration";
+}
 
+ValueIterationResult value_iteration_reference(const Mdp& m, unsigned mpfr_bits, const Rational& max_width,
+                                               int max_iterations) {
+  TTQL_EXPECT(max_iterations >= 1, "at least one sweep");
+  const ExactCertifier certifier(m, max_width);
+  // Looks converged once gamma * change <= width (1 - gamma) / 4, where gamma * change bounds
+  // ||Q_{k+1} - Q_k||: the residual is then about half what the width allows.
+  const Rational threshold = m.gamma == 0 ? Rational(0) : max_width * (1 - m.gamma) / (4 * m.gamma * m.gamma);
   ValueIterationResult result;
-  int last_check = -1000;
-  std::vector<mpq_class> q_hat(n);
-  for (result.iterations = 1; result.iterations <= max_iterations; ++result.iterations) {
-    // The heuristic convergence test watches v = max_a q: ||Q_{k+1} - Q_k|| <= gamma ||v_k - v_{k-1}||.
-    mpfr_set_zero(change, 1);
-    for (std::size_t s = 0; s < m.states; ++s) {
-      mpfr_set(v[s], q[s * m.actions], MPFR_RNDN);
-      for (std::size_t a = 1; a < m.actions; ++a) mpfr_max(v[s], v[s], q[s * m.actions + a], MPFR_RNDN);
-      mpfr_sub(difference, v[s], v_previous[s], MPFR_RNDN);
-      mpfr_abs(difference, difference, MPFR_RNDN);
-      mpfr_max(change, change, difference, MPFR_RNDN);
-      mpfr_set(v_previous[s], v[s], MPFR_RNDN);
-    }
-    k = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      mpfr_set_zero(acc, 1);
-      for (const auto& t : m.rows[i]) {
-        mpfr_mul(product, p[k++], v[t.next], MPFR_RNDN);  // mul + add beats mpfr_fma here
-        mpfr_add(acc, acc, product, MPFR_RNDN);
-      }
-      mpfr_fma(q_next[i], gamma, acc, r[i], MPFR_RNDN);
-    }
-    q.swap(q_next);
-    const bool looks_done = mpfr_lessequal_p(change, threshold) || result.iterations == max_iterations;
-    if (!looks_done || result.iterations - last_check < 10) continue;
-    last_check = result.iterations;
-    for (std::size_t i = 0; i < n; ++i) mpfr_get_q(q_hat[i].get_mpq_t(), q[i]);
-    result.radius = bellman_residual_exact(m, rows, q_hat) / one_minus_gamma;
-    if (2 * result.radius <= max_width) {
-      result.width_reached = true;
-      break;
-    }
+  result.precision_bits = 53;
+  DoubleSweeps doubles(m);
+  bool start_from_doubles = false;
+  if (doubles.usable()) {
+    if (double_phase(doubles, certifier, to_double_nearest(threshold), m.gamma == 0, max_iterations, result)) return result;
+    start_from_doubles = !result.q.empty();  // certified, so finite
+    if (result.iterations >= max_iterations && start_from_doubles) return result;
   }
-  if (last_check != result.iterations && !result.width_reached) {
-    for (std::size_t i = 0; i < n; ++i) mpfr_get_q(q_hat[i].get_mpq_t(), q[i]);
-    result.radius = bellman_residual_exact(m, rows, q_hat) / one_minus_gamma;
+  // The MPFR phase, from the double iterate (or from 0 if doubles could not hold the iterates).
+  const int done = start_from_doubles ? result.iterations : 0;
+  MpfrSweeps precise(m, mpfr_bits);
+  if (start_from_doubles) precise.start_from(doubles.q());
+  result.precision_bits = mpfr_bits;
+  int last_check = -kCheckSpacing;
+  for (int k = 1; done + k <= max_iterations; ++k) {
+    const bool looks_done = precise.sweep_and_compare(threshold) && (k > 1 || start_from_doubles || m.gamma == 0);
+    result.iterations = done + k;
+    result.mpfr_iterations = k;
+    if ((!looks_done || k - last_check < kCheckSpacing) && done + k < max_iterations) continue;
+    last_check = k;
+    if (certifier.certify(precise.exact_q(), result)) break;
   }
-  result.iterations = std::min(result.iterations, max_iterations);
-  result.q.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) result.q.push_back(RatInterval{q_hat[i] - result.radius, q_hat[i] + result.radius});
   return result;
 }
 
-std::uint64_t value_iteration_iterations_needed(const Mdp& m, unsigned precision, const mpq_class& max_width) {
-  const mpq_class r = reward_sup_norm(m);
+std::uint64_t value_iteration_iterations_needed(const Mdp& m, unsigned precision, const Rational& max_width) {
+  using Number = boost::multiprecision::mpfr_float;  // a heuristic count: any precision serves
+  const Rational r = reward_sup_norm(m);
   if (r == 0 || m.gamma == 0) return 1;
   std::size_t longest = 0;
   for (const auto& row : m.rows) longest = std::max(longest, row.size());
   // The residual to reach, in units of ||r||: width (1 - gamma) / 2, or the rounding floor
   // (L + 2) 2^-p / (1 - gamma), whichever is larger; then k = ln(target) / ln gamma.
-  mpfr_t target, floor, one_minus_gamma, log_gamma;
-  mpfr_inits2(64, target, floor, one_minus_gamma, log_gamma, nullptr);
-  const mpq_class width_target = max_width * (1 - m.gamma) / 2 / r;
-  mpfr_set_q(target, width_target.get_mpq_t(), MPFR_RNDN);
-  mpfr_set_q(one_minus_gamma, mpq_class(1 - m.gamma).get_mpq_t(), MPFR_RNDN);
-  mpfr_set_ui_2exp(floor, static_cast<unsigned long>(longest + 2), -static_cast<mpfr_exp_t>(precision), MPFR_RNDN);
-  mpfr_div(floor, floor, one_minus_gamma, MPFR_RNDN);
-  mpfr_max(target, target, floor, MPFR_RNDN);
-  std::uint64_t needed = 1;
-  if (mpfr_cmp_ui(target, 1) < 0) {
-    mpfr_neg(one_minus_gamma, one_minus_gamma, MPFR_RNDN);
-    mpfr_log1p(log_gamma, one_minus_gamma, MPFR_RNDN);  // ln gamma, accurate for gamma near 1
-    mpfr_log(target, target, MPFR_RNDN);
-    mpfr_div(target, target, log_gamma, MPFR_RNDN);  // both negative
-    mpfr_ceil(target, target);
-    needed = mpfr_cmp_ui_2exp(target, 1, 62) >= 0 ? std::uint64_t{1} << 62 : std::max<std::uint64_t>(1, mpfr_get_ui(target, MPFR_RNDN));
-  }
-  mpfr_clears(target, floor, one_minus_gamma, log_gamma, nullptr);
-  return needed;
+  const Rational one_minus_gamma_q = 1 - m.gamma, width_target_q = max_width * one_minus_gamma_q / 2 / r;
+  Number one_minus_gamma, target;
+  one_minus_gamma.backend() = one_minus_gamma_q.get_mpq_t();
+  target.backend() = width_target_q.get_mpq_t();
+  Number floor = ldexp(Number(longest + 2), -static_cast<int>(std::min(precision, 1u << 30))) / one_minus_gamma;
+  if (floor > target) target = floor;
+  if (target >= 1) return 1;
+  // ln gamma through log1p, accurate for gamma near 1; both logarithms are negative
+  const Number needed = ceil(log(target) / log1p(-one_minus_gamma));
+  if (needed >= ldexp(Number(1), 62)) return std::uint64_t{1} << 62;
+  return std::max<std::uint64_t>(1, needed.convert_to<std::uint64_t>());
 }
 
 }  // namespace ttql

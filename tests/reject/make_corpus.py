@@ -314,7 +314,7 @@ overlay("r12-skipped-hides-a-beta-star", HAND, 4, "is at most 10^15: its rates r
 add("r12-reference-dropped-not-skipped", HAND, "qstar-source.json", 4, "has no reference, and the summary does not list", target=".",
     doc=edit(HAND, "qstar-source.json", lambda d: d.pop("reference")))
 add("r12-skipped-reference-present", HAND, "summary.json", 4, "has a reference, yet the summary lists", target=".",
-    doc=edit(HAND, "summary.json", lambda d: d.update(skipped=[{"check": "mpfr-value-iteration reference of the target", "reason": "x"}])))
+    doc=edit(HAND, "summary.json", lambda d: d.update(skipped=[{"check": "value-iteration reference of the target", "reason": "x"}])))
 add("r12-skipped-unknown-check", HAND, "summary.json", 4, "is no check of this pair run", target=".",
     doc=edit(HAND, "summary.json", lambda d: d.update(skipped=[{"check": "prop1 of the source", "reason": "x"}])))
 add("r13-rows-empty", HAND, "thm2-intermediate-c3_5.json", 4, "at least one row", edit(HAND, "thm2-intermediate-c3_5.json", lambda d: d.update(rows=[])))

@@ -24,7 +24,7 @@ enum ExitCode : int {
   kExitInternal = 5,   // two methods disagreed or an invariant failed: a bug
 };
 
-// Two independent methods disagreed (e.g. MPFR value iteration outside the exact Q*).
+// Two independent methods disagreed (e.g. the reference value iteration outside the exact Q*).
 // Always a bug in this tool, never a finding about the paper.
 struct ConsistencyError : std::runtime_error {
   using std::runtime_error::runtime_error;

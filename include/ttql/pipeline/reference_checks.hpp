@@ -1,4 +1,4 @@
-// The MPFR value-iteration reference of the pair's own two MDPs, compared with their certified Q*.
+// The reference value iteration of the pair's own two MDPs, compared with their certified Q*.
 #pragma once
 #include <ostream>
 #include <vector>
@@ -6,6 +6,8 @@
 #include "ttql/pipeline/certify_options.hpp"
 #include "ttql/results/certificate.hpp"
 #include "ttql/results/corner_cube.hpp"
+#include "ttql/solve/qstar.hpp"
+#include "ttql/solve/value_iteration.hpp"
 
 namespace ttql {
 
@@ -15,5 +17,11 @@ namespace ttql {
 // was run). Throws ConsistencyError when the reference disagrees with a certified Q*.
 std::vector<Json> reference_checks(const CornerCube& cube, const CertifyOptions& options, Json& skipped,
                                    std::ostream* progress);
+
+// Throws ConsistencyError (naming `role` and the first (s, a)) unless the reference's enclosure
+// contains the exact Q* (exact mode) or meets the certified enclosure at every (s, a).
+// Precondition: both are of one MDP with `actions` actions.
+void check_reference_agrees(const ValueIterationResult& reference, const QStarCertificate& certified, std::size_t actions,
+                            const std::string& role);
 
 }  // namespace ttql

@@ -10,7 +10,7 @@ namespace ttql {
 
 // The instance of cube.distinct[j] as `role` ("source", "target" or "auxiliary": a pair whose
 // source equals its target has one MDP in both roles, and two instances); `reference` (null if
-// none) is the MPFR value iteration that was compared with it.
+// none) is the reference value iteration that was compared with it.
 Instance qstar_instance(const CornerCube& cube, std::size_t j, const std::string& role, const Json& reference);
 
 }  // namespace ttql

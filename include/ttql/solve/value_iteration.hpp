@@ -1,29 +1,38 @@
-// Arbitrary-precision (MPFR) value iteration: the independent reference that users of
-// the paper expect, with a certified stopping rule.
+// The reference value iteration: the independent comparison for the certified Q*, with a
+// certified stopping rule. It iterates in doubles while they suffice and continues in MPFR
+// (Boost.Multiprecision's mpfr_float) from the double iterate where they do not.
 #pragma once
-#include <gmpxx.h>
-
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "ttql/core/interval.hpp"
+#include "ttql/core/rational.hpp"
 #include "ttql/mdp/mdp.hpp"
 
 namespace ttql {
 
 struct ValueIterationResult {
   std::vector<RatInterval> q;  // rigorous enclosure of Q*: q_k +- radius
-  mpq_class radius;            // >= ||q_k - Q*||_inf, from the exact residual of q_k
-  int iterations = 0;
-  bool width_reached = false;  // 2 * radius <= the requested width
+  Rational radius;             // >= ||q_k - Q*||_inf, from the exact residual of q_k
+  int iterations = 0;          // sweeps in all, doubles and MPFR
+  int mpfr_iterations = 0;     // of them in MPFR (0: doubles reached the width)
+  unsigned precision_bits = 0;  // of the certified iterate: 53 (double) or the MPFR precision
+  bool width_reached = false;   // 2 * radius <= the requested width
+  // "double-value-iteration", "double-then-mpfr-value-iteration" or "mpfr-value-iteration"
+  // (doubles unusable: data or iterates beyond double range, gamma rounding to 1)
+  std::string method() const;
 };
 
-// Runs Q_{k+1} = T Q_k from Q_0 = 0 with `precision_bits`-bit MPFR arithmetic (round to
-// nearest). When the iterates look converged it certifies the current Q_k: the exact
-// rational residual eps = ||T Q_k - Q_k|| (Q_k is dyadic, so exact) gives
-// ||Q_k - Q*|| <= eps / (1 - gamma). Stops once 2 * radius <= max_width, or after
-// max_iterations (then width_reached is false and the enclosure is still rigorous).
-ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision_bits, const mpq_class& max_width,
-                                          int max_iterations);
+// Runs Q_{k+1} = T Q_k (Jacobi sweeps) from Q_0 = 0, at most max_iterations sweeps in all:
+// first in doubles; when the double sweeps stop shrinking (rounding has taken over) without
+// meeting the width, in `mpfr_bits`-bit MPFR from the double iterate. When the iterates look
+// converged it certifies the current Q_k: Q_k is dyadic, so the exact rational residual
+// eps = ||T Q_k - Q_k|| gives ||Q_k - Q*|| <= eps / (1 - gamma), whatever the rounding of the
+// sweeps. Stops once 2 * radius <= max_width, or after max_iterations (then width_reached is
+// false and the enclosure is still rigorous). Precondition: max_iterations >= 1, mpfr_bits >= 2.
+ValueIterationResult value_iteration_reference(const Mdp& m, unsigned mpfr_bits, const Rational& max_width,
+                                               int max_iterations);
 
 // The iteration count k after which that stopping rule is met, from gamma, the reward range
 // and the width, before running: from Q_0 = 0, ||T Q_k - Q_k|| <= gamma^k ||T 0 - 0|| =
@@ -32,6 +41,6 @@ ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision_bits,
 // Rounding leaves a residual of about (L + 2) 2^-precision ||r|| / (1 - gamma) (L the longest
 // row); a width below that cannot be met, and k is then the count that reaches that floor.
 // 1 if ||r|| = 0 or gamma = 0 (Q_1 = r exactly); saturates at 2^62.
-std::uint64_t value_iteration_iterations_needed(const Mdp& m, unsigned precision_bits, const mpq_class& max_width);
+std::uint64_t value_iteration_iterations_needed(const Mdp& m, unsigned precision_bits, const Rational& max_width);
 
 }  // namespace ttql
