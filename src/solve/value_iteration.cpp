@@ -91,7 +91,8 @@ ValueIterationResult value_iteration_reference(const Mdp& m, unsigned mpfr_bits,
   bool start_from_doubles = false;
   if (doubles.usable()) {
     if (double_phase(doubles, certifier, to_double_nearest(threshold), m.gamma == 0, max_iterations, result)) return result;
-    start_from_doubles = !result.q.empty();  // certified, so finite
+    // from the last double iterate when it is finite (an overflow ends the phase early)
+    start_from_doubles = std::all_of(doubles.q().begin(), doubles.q().end(), [](double x) { return std::isfinite(x); });
     if (result.iterations >= max_iterations && start_from_doubles) return result;
   }
   // The MPFR phase, from the double iterate (or from 0 if doubles could not hold the iterates).
