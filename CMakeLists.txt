@@ -19,6 +19,8 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(PkgConfig REQUIRED)
+# GMP under Boost.Multiprecision's mpq_rational (the producer); gmpxx for the checker only.
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 find_library(MPFR_LIB mpfr REQUIRED)
 # FLINT (Debian: libflint-dev, no pkg-config file) for exact policy evaluation.

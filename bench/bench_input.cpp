@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
       const QStarCertificate c = certify_qstar(m, SolveMode::enclose);
       const double t2 = cpu_seconds();
       std::ostringstream radius;
-      radius << std::scientific << std::setprecision(2) << c.radius.get_d();
+      radius << std::scientific << std::setprecision(2) << c.radius.convert_to<double>();
       std::cout << " " << fixed(t1 - t0, 2) << " | " << fixed(t2 - t1, 2) << " | " << radius.str() << " |";
     }
     std::cout << std::endl;

@@ -22,15 +22,15 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // The former sweep: alpha_{n+1} = alpha_n (n + c)/(n + 1), u_{n+1} = 1 + ((n + c)/n)^2 u_n,
 // S_n = u_n / n^2, lower ends rounded down and upper ends up by hand. Returns S_N's upper end.
-double raw_mpfr_sweep(const mpq_class& c, std::uint64_t last, unsigned precision) {
+double raw_mpfr_sweep(const Rational& c, std::uint64_t last, unsigned precision) {
   mpfr_t a_lo, a_hi, u_lo, u_hi, f_lo, f_hi, t, c_lo, c_hi, nf;
   mpfr_ptr all[] = {a_lo, a_hi, u_lo, u_hi, f_lo, f_hi, t, c_lo, c_hi, nf};
   for (mpfr_ptr x : all) {
     mpfr_init2(x, precision);
     mpfr_set_ui(x, 1, MPFR_RNDN);
   }
-  mpfr_set_q(c_lo, c.get_mpq_t(), MPFR_RNDD);
-  mpfr_set_q(c_hi, c.get_mpq_t(), MPFR_RNDU);
+  mpfr_set_q(c_lo, c.backend().data(), MPFR_RNDD);
+  mpfr_set_q(c_hi, c.backend().data(), MPFR_RNDU);
   double checksum = 0;
   for (std::uint64_t n = 1; n <= last; ++n) {
     mpfr_set_ui(nf, n, MPFR_RNDN);
@@ -63,13 +63,13 @@ double raw_mpfr_sweep(const mpq_class& c, std::uint64_t last, unsigned precision
 int main(int argc, char** argv) {
   const std::uint64_t last = argc > 1 ? std::stoull(argv[1]) : 100000;
   std::cout << "| measurement | gamma*beta | value |\n|---|---|---|\n";
-  for (const mpq_class& c : {mpq_class(9, 20), mpq_class(1, 2), mpq_class(9, 10)}) {
+  for (const Rational& c : {Rational(9, 20), Rational(1, 2), Rational(9, 10)}) {
     const auto t0 = std::chrono::steady_clock::now();
     auto single = decide_rates(DiscountedRatios{c, {}}, {1000000000}, RatesOptions{});
-    std::cout << "| one n = 10^9, all " << single.size() << " series (closed forms) | " << c.get_str() << " | "
+    std::cout << "| one n = 10^9, all " << single.size() << " series (closed forms) | " << c.str() << " | "
               << seconds_since(t0) << " s |\n";
   }
-  const mpq_class c(9, 20);
+  const Rational c(9, 20);
   std::vector<std::uint64_t> ns;
   for (std::uint64_t n = 1; n <= last; ++n) ns.push_back(n);
   auto t0 = std::chrono::steady_clock::now();
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
   const double s = seconds_since(t0);
   std::size_t instances = 0;
   for (const auto& x : series) instances += x.rows.size();
-  std::cout << "| sweep n = 1.." << last << ", " << series.size() << " series | " << c.get_str() << " | "
+  std::cout << "| sweep n = 1.." << last << ", " << series.size() << " series | " << c.str() << " | "
             << instances / s << " instances/s (" << s << " s for " << instances << ") |\n";
   // The recurrence alone, visited at the last n only: the arithmetic, not the rows.
   t0 = std::chrono::steady_clock::now();
@@ -89,8 +89,8 @@ int main(int argc, char** argv) {
   t0 = std::chrono::steady_clock::now();
   const double raw_upper = raw_mpfr_sweep(c, last, 128);
   const double raw_s = seconds_since(t0);
-  std::cout << "| alpha_n, S_n recurrence to n = " << last << ", mpfi_float (sweep_rates) | " << c.get_str() << " | "
+  std::cout << "| alpha_n, S_n recurrence to n = " << last << ", mpfi_float (sweep_rates) | " << c.str() << " | "
             << mpfi_s << " s |\n";
-  std::cout << "| the same on raw MPFR, hand-directed rounding (the former code) | " << c.get_str() << " | " << raw_s
+  std::cout << "| the same on raw MPFR, hand-directed rounding (the former code) | " << c.str() << " | " << raw_s
             << " s (" << mpfi_s / raw_s << "x; S_N upper ends " << mpfi_upper << " and " << raw_upper << ") |\n";
 }

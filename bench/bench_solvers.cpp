@@ -28,7 +28,7 @@ using namespace ttql;
 namespace {
 
 // Random MDP with probabilities that are multiples of 1/1000 (decimal input, as users write).
-Mdp random_mdp(std::uint64_t seed, std::size_t S, std::size_t A, std::size_t successors, const mpq_class& gamma) {
+Mdp random_mdp(std::uint64_t seed, std::size_t S, std::size_t A, std::size_t successors, const Rational& gamma) {
   std::mt19937_64 rng(seed);
   Mdp m;
   m.states = S;
@@ -36,7 +36,7 @@ Mdp random_mdp(std::uint64_t seed, std::size_t S, std::size_t A, std::size_t suc
   m.gamma = gamma;
   for (std::size_t i = 0; i < S * A; ++i) {
     m.reward.emplace_back(static_cast<long>(rng() % 1001), 1000);
-    m.reward.back().canonicalize();
+    canonicalize(m.reward.back());
     std::vector<std::size_t> next;
     if (successors >= S) {
       for (std::size_t s = 0; s < S; ++s) next.push_back(s);
@@ -51,8 +51,8 @@ Mdp random_mdp(std::uint64_t seed, std::size_t S, std::size_t A, std::size_t suc
     for (long left = 1000 - static_cast<long>(next.size()); left > 0; --left) ++units[rng() % next.size()];
     std::vector<Transition> row;
     for (std::size_t k = 0; k < next.size(); ++k) {
-      mpq_class p(units[k], 1000);
-      p.canonicalize();
+      Rational p(units[k], 1000);
+      canonicalize(p);
       row.push_back(Transition{next[k], p});
     }
     m.rows.push_back(std::move(row));
@@ -102,9 +102,9 @@ void bench(const std::string& label, const Mdp& m, bool exact, int repeats) {
   QStarCertificate c;
   double enc = seconds([&] { c = certify_qstar(m, SolveMode::enclose); }, repeats);
   row(label, "enclosure mode (double PI + outward-rounded backup)", enc, plain,
-      "radius " + scientific(c.radius.get_d()));
+      "radius " + scientific(c.radius.convert_to<double>()));
   ValueIterationResult vi;
-  double v = seconds([&] { vi = value_iteration_mpfr(m, 113, mpq_class(1, 1000000), 1000000); }, 1);
+  double v = seconds([&] { vi = value_iteration_mpfr(m, 113, Rational(1, 1000000), 1000000); }, 1);
   row(label, "MPFR value iteration, 113 bits, width 1e-6", v, plain, std::to_string(vi.iterations) + " iterations");
 }
 
@@ -116,7 +116,7 @@ double cpu_seconds() {
 
 // The source of ttql-gen-pair --differ P (rows (1 - d) P + d Q, d = 1/20), dense or sparse.
 Mdp generated_source(std::size_t states, std::size_t successors) {
-  RandomPairSpec spec{3, states, 4, mpq_class(9, 10), "P", mpq_class(1, 20), "bench", successors};
+  RandomPairSpec spec{3, states, 4, Rational(9, 10), "P", Rational(1, 20), "bench", successors};
   if (successors == 0) return random_pair(spec).source;
   std::ostringstream doc;
   write_random_pair(doc, spec);
@@ -148,9 +148,9 @@ int main(int argc, char** argv) {
   }
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   std::cout << "| MDP | method | seconds | x double PI | note |\n|---|---|---|---|---|\n";
-  bench("dense 50x50, 50 successors, gamma 0.9", random_mdp(1, 50, 50, 50, mpq_class(9, 10)), true, 3);
+  bench("dense 50x50, 50 successors, gamma 0.9", random_mdp(1, 50, 50, 50, Rational(9, 10)), true, 3);
   const std::size_t S = quick ? 10000 : 100000;
-  bench("sparse " + std::to_string(S) + "x4, 8 successors, gamma 0.9", random_mdp(2, S, 4, 8, mpq_class(9, 10)), false,
+  bench("sparse " + std::to_string(S) + "x4, 8 successors, gamma 0.9", random_mdp(2, S, 4, 8, Rational(9, 10)), false,
         quick ? 1 : 3);
   return 0;
 }

@@ -1,7 +1,7 @@
 // The command line end to end: bad input leaves nothing behind, results match hand oracles.
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -12,6 +12,7 @@
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using ttql::Rational;
 
 namespace {
 
@@ -190,12 +191,12 @@ TEST_CASE("enclosure mode contains the exact values and leaves tight steps undec
   json q = json::parse(slurp(dir / "qstar-source.json"));
   CHECK(q["method"] == "enclose");
   CHECK(q["witness"]["kind"] == "residual");
-  const mpq_class exact[2][2] = {{2, mpq_class(2, 3)}, {mpq_class(2, 3), mpq_class(4, 3)}};
+  const Rational exact[2][2] = {{2, Rational(2, 3)}, {Rational(2, 3), Rational(4, 3)}};
   for (int s = 0; s < 2; ++s)
     for (int a = 0; a < 2; ++a) {
-      mpq_class lo(q["q"][s][a]["lo"].get<std::string>()), hi(q["q"][s][a]["hi"].get<std::string>());
-      lo.canonicalize();
-      hi.canonicalize();
+      Rational lo(q["q"][s][a]["lo"].get<std::string>()), hi(q["q"][s][a]["hi"].get<std::string>());
+      ttql::canonicalize(lo);
+      ttql::canonicalize(hi);
       CHECK(lo <= exact[s][a]);
       CHECK(exact[s][a] <= hi);
       CHECK(lo < hi);

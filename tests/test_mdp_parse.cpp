@@ -48,11 +48,11 @@ TEST_CASE("a valid pair is read exactly with dense and sparse rows alike") {
   CHECK(p.name == "t");
   CHECK(p.source.states == 2);
   CHECK(p.source.actions == 2);
-  CHECK(p.source.gamma == mpq_class(1, 2));
-  CHECK(p.target.gamma == mpq_class(3, 5));
-  CHECK(p.target.reward[0] == mpq_class(9, 10));
+  CHECK(p.source.gamma == Rational(1, 2));
+  CHECK(p.target.gamma == Rational(3, 5));
+  CHECK(p.target.reward[0] == Rational(9, 10));
   REQUIRE(p.target.rows[3].size() == 2);
-  CHECK(p.target.rows[3][0].probability == mpq_class(3, 5));
+  CHECK(p.target.rows[3][0].probability == Rational(3, 5));
   // dense zero entries are dropped
   CHECK(p.source.rows[0].size() == 1);
 }
@@ -118,8 +118,8 @@ TEST_CASE("the normalize option rescales rows exactly") {
   rejected(doc, "/source/transition/1/1", "not exactly 1");
   MdpPair p = parse(doc, true);
   CHECK(p.normalized);
-  CHECK(p.source.rows[3][0].probability == mpq_class(1, 4));
-  CHECK(p.source.rows[3][1].probability == mpq_class(3, 4));
+  CHECK(p.source.rows[3][0].probability == Rational(1, 4));
+  CHECK(p.source.rows[3][1].probability == Rational(3, 4));
   try {
     parse(replaced(kValid, "[0.5, 0.5]", "[0, 0]"), true);
     FAIL("an all-zero row was normalized");
@@ -145,6 +145,6 @@ TEST_CASE("NaN and Inf and other non-numbers in number places are rejected") {
 
 TEST_CASE("numeric strings are exact rationals") {
   MdpPair p = parse(replaced(kValid, R"([[0.9, 0], [0, 0.5]])", R"([["1/3", "2.5e-3"], [0, 0.5]])"));
-  CHECK(p.target.reward[0] == mpq_class(1, 3));
-  CHECK(p.target.reward[1] == mpq_class(1, 400));
+  CHECK(p.target.reward[0] == Rational(1, 3));
+  CHECK(p.target.reward[1] == Rational(1, 400));
 }

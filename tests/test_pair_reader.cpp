@@ -46,17 +46,17 @@ Outcome run_stream(const std::string& text, const ParseOptions& o) {
 }
 
 bool canonical(const Mdp& m) {
-  auto is_canonical = [](const mpq_class& q) {
-    mpz_class g;
-    mpz_gcd(g.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
-    return g == 1 && sgn(q.get_den()) > 0;
+  auto is_canonical = [](const Rational& q) {
+    Integer g;
+    mpz_gcd(g.backend().data(), mpq_numref(q.backend().data()), mpq_denref(q.backend().data()));
+    return g == 1 && sign(denominator(q)) > 0;
   };
   if (!is_canonical(m.gamma) || m.reward.size() != m.pairs() || m.rows.size() != m.pairs()) return false;
   for (const auto& r : m.reward)
     if (!is_canonical(r)) return false;
   for (const auto& row : m.rows)
     for (std::size_t k = 0; k < row.size(); ++k)
-      if (!is_canonical(row[k].probability) || sgn(row[k].probability) <= 0 || (k && row[k - 1].next >= row[k].next))
+      if (!is_canonical(row[k].probability) || sign(row[k].probability) <= 0 || (k && row[k - 1].next >= row[k].next))
         return false;
   return true;
 }
@@ -170,12 +170,12 @@ class DocumentMaker {
   // A distribution in thousandths (some entries zero), then now and then spoilt.
   std::string row() {
     if (chance(0.02)) return one_of({"5", "null", R"("x")", "true"}, {});
-    std::vector<mpq_class> q(states_, 0);
+    std::vector<Rational> q(states_, 0);
     long left = 1000;
     for (std::size_t s = 0; s < states_; ++s) {
       const long units = s + 1 == states_ ? left : static_cast<long>(pick(static_cast<std::size_t>(left) + 1));
       left -= units;
-      q[s] = mpq_class(units, 1000);
+      q[s] = Rational(units, 1000);
     }
     std::vector<std::string> text;
     for (const auto& x : q) text.push_back(decimal(x));
@@ -194,10 +194,10 @@ class DocumentMaker {
     return object(members);
   }
 
-  static std::string decimal(const mpq_class& x) {
+  static std::string decimal(const Rational& x) {
     // thousandths: "0.125", "1", "0"
-    mpz_class n = x.get_num() * (1000 / x.get_den());
-    std::string digits = n.get_str();
+    Integer n = numerator(x) * (1000 / denominator(x));
+    std::string digits = n.str();
     if (n == 0) return "0";
     if (n == 1000) return "1";
     while (digits.size() < 3) digits = "0" + digits;
@@ -326,11 +326,11 @@ TEST_CASE("the one-pass reader agrees on the generator's dense pairs") {
 TEST_CASE("numbers beyond double range are read exactly from their text") {
   const MdpPair p = read_mdp_pair(R"({"source": {"gamma": 0.5, "reward": [[1e400]], "transition": [[[1]]]},
       "target": {"gamma": "1/3", "reward": [[-2.5E-400]], "transition": [[{"0": 1.0}]]}})", ParseOptions{false, "x"});
-  mpz_class big;
-  mpz_ui_pow_ui(big.get_mpz_t(), 10, 400);
-  CHECK(p.source.reward[0] == mpq_class(big));
-  CHECK(p.target.reward[0] == mpq_class(-5, 2) / mpq_class(big));
-  CHECK(p.target.gamma == mpq_class(1, 3));
+  Integer big;
+  mpz_ui_pow_ui(big.backend().data(), 10, 400);
+  CHECK(p.source.reward[0] == Rational(big));
+  CHECK(p.target.reward[0] == Rational(-5, 2) / Rational(big));
+  CHECK(p.target.gamma == Rational(1, 3));
 }
 
 TEST_CASE("short decimals take the fast path and equal parse_rational's value") {
@@ -344,12 +344,12 @@ TEST_CASE("short decimals take the fast path and equal parse_rational's value") 
     REQUIRE(slow);
     ShortDecimal d;
     if (!parse_short_decimal(text, d)) continue;
-    mpq_class fast;
+    Rational fast;
     assign_short_decimal(fast, d);
     INFO(text);
     CHECK(fast == *slow);
-    CHECK(fast.get_num() == slow->get_num());  // canonical, like parse_rational's
-    CHECK(fast.get_den() == slow->get_den());
+    CHECK(numerator(fast) == numerator(*slow));  // canonical, like parse_rational's
+    CHECK(denominator(fast) == denominator(*slow));
   }
   ShortDecimal d;
   CHECK(parse_short_decimal("0.0001", d));

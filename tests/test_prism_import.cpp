@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include "ttql/core/rational.hpp"
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 
 namespace fs = std::filesystem;
 using test::Run;
+using ttql::Rational;
 using test::run;
 
 namespace {
@@ -145,9 +147,9 @@ TEST_CASE("import prism: decimals are exact, so 0.1 + 0.2 + 0.7 is a row") {
   REQUIRE(r.code == 0);
   const ttql::MdpPair p = f.pair();
   REQUIRE(p.target.rows[0].size() == 3);
-  CHECK(p.target.rows[0][0].probability == mpq_class(1, 10));
-  CHECK(p.target.rows[0][2].probability == mpq_class(7, 10));
-  CHECK(p.target.reward[2] == mpq_class(1, 1000));
+  CHECK(p.target.rows[0][0].probability == Rational(1, 10));
+  CHECK(p.target.rows[0][2].probability == Rational(7, 10));
+  CHECK(p.target.reward[2] == Rational(1, 1000));
   CHECK(p.source.reward[0] == 0);
 }
 
@@ -159,8 +161,8 @@ TEST_CASE("import prism: --normalize divides a row by its exact sum; without it 
   INFO(r.err);
   REQUIRE(r.code == 0);
   const ttql::MdpPair p = f.pair();
-  CHECK(p.target.rows[3][0].probability == mpq_class(1, 3));
-  CHECK(p.target.rows[3][1].probability == mpq_class(2, 3));
+  CHECK(p.target.rows[3][0].probability == Rational(1, 3));
+  CHECK(p.target.rows[3][1].probability == Rational(2, 3));
   CHECK(read(f.out).find("\"1/3\"") != std::string::npos);
   // A row of zeros has no sum to divide by.
   write(f.dir / "t.tra", "2 4 5\n0 0 0 1\n0 1 1 1\n1 0 1 1\n1 1 0 0\n1 1 1 0.0\n");

@@ -7,8 +7,8 @@
 using namespace ttql;
 
 namespace {
-DiscountedRatios constant(const mpq_class& c) { return DiscountedRatios{c, {}}; }
-bool encloses(const Real& r, const mpq_class& x) { return r.to_rational().contains(x); }
+DiscountedRatios constant(const Rational& c) { return DiscountedRatios{c, {}}; }
+bool encloses(const Real& r, const Rational& x) { return r.to_rational().contains(x); }
 
 // (n, alpha_n, S_n) for the requested n, by the sweep.
 std::vector<RateValues> swept(const DiscountedRatios& d, const std::vector<std::uint64_t>& ns, bool with_sum = false) {
@@ -19,22 +19,22 @@ std::vector<RateValues> swept(const DiscountedRatios& d, const std::vector<std::
 }  // namespace
 
 TEST_CASE("hand-computed alpha_2, alpha_3, S_1, S_2, S_3 for rational c") {
-  for (const mpq_class& c : {mpq_class(0), mpq_class(9, 20), mpq_class(1, 2), mpq_class(7, 8), mpq_class(3, 2)}) {
+  for (const Rational& c : {Rational(0), Rational(9, 20), Rational(1, 2), Rational(7, 8), Rational(3, 2)}) {
     const DiscountedRatios d = constant(c);
     CHECK(alpha_exact(1, d) == 1);
     CHECK(alpha_exact(2, d) == (1 + c) / 2);
     CHECK(alpha_exact(3, d) == (1 + c) * (2 + c) / 6);
     CHECK(s_exact(1, d) == 1);
-    CHECK(s_exact(2, d) == mpq_class(1, 4) + (1 + c) * (1 + c) / 4);
-    CHECK(s_exact(3, d) == mpq_class(1, 9) + (2 + c) * (2 + c) / 36 + (1 + c) * (1 + c) * (2 + c) * (2 + c) / 36);
+    CHECK(s_exact(2, d) == Rational(1, 4) + (1 + c) * (1 + c) / 4);
+    CHECK(s_exact(3, d) == Rational(1, 9) + (2 + c) * (2 + c) / 36 + (1 + c) * (1 + c) * (2 + c) * (2 + c) / 36);
     auto v = swept(d, {1, 2, 3});
     CHECK(encloses(v[0].alpha, 1));
     CHECK(encloses(v[1].alpha, (1 + c) / 2));
     CHECK(encloses(v[2].s, s_exact(3, d)));
   }
   // c = 0: alpha_n = S_n = 1/n
-  CHECK(alpha_exact(7, constant(0)) == mpq_class(1, 7));
-  CHECK(s_exact(7, constant(0)) == mpq_class(1, 7));
+  CHECK(alpha_exact(7, constant(0)) == Rational(1, 7));
+  CHECK(s_exact(7, constant(0)) == Rational(1, 7));
 }
 
 TEST_CASE("every enclosure contains the exact value on random rational c and sequences") {
@@ -42,12 +42,12 @@ TEST_CASE("every enclosure contains the exact value on random rational c and seq
   std::vector<std::uint64_t> ns;
   for (std::uint64_t n = 1; n <= 40; ++n) ns.push_back(n);
   for (int trial = 0; trial < 30; ++trial) {
-    mpq_class c(static_cast<long>(rng() % 200), static_cast<long>(rng() % 97 + 1));
-    c.canonicalize();
+    Rational c(static_cast<long>(rng() % 200), static_cast<long>(rng() % 97 + 1));
+    canonicalize(c);
     DiscountedRatios seq;
     for (int i = 0; i < 40; ++i) {
-      mpq_class x(static_cast<long>(rng() % 100), 101);
-      x.canonicalize();
+      Rational x(static_cast<long>(rng() % 100), 101);
+      canonicalize(x);
       seq.sequence.push_back(x);
     }
     for (const DiscountedRatios& d : {constant(c), seq}) {
@@ -65,39 +65,39 @@ TEST_CASE("every enclosure contains the exact value on random rational c and seq
 }
 
 TEST_CASE("the O(1) methods agree with the O(n) sweep at large n") {
-  for (const mpq_class& c : {mpq_class(0), mpq_class(1, 3), mpq_class(1, 2), mpq_class(9, 10), mpq_class(1)}) {
+  for (const Rational& c : {Rational(0), Rational(1, 3), Rational(1, 2), Rational(9, 10), Rational(1)}) {
     auto v = swept(constant(c), {1000, 200000});
     const RatInterval a = alpha_closed_form(200000, c, 128).to_rational(), b = v[1].alpha.to_rational();
     CHECK(a.intersects(b));
     const RatInterval s1 = s_with_tail_bound(200000, c, 128, 1000).to_rational(), s2 = v[1].s.to_rational();
     CHECK(s1.intersects(s2));
     // the tail bound is tight enough to decide: relative width below 1e-3
-    CHECK((s1.hi - s1.lo) / s1.lo < mpq_class(1, 1000));
+    CHECK((s1.hi - s1.lo) / s1.lo < Rational(1, 1000));
   }
 }
 
 TEST_CASE("power sums and harmonic ranges contain their exact values") {
   // s = 2: sum 1/t^2 exactly
-  mpq_class exact = 0;
-  for (int t = 1; t <= 50; ++t) exact += mpq_class(1, t * t);
+  Rational exact = 0;
+  for (int t = 1; t <= 50; ++t) exact += Rational(1, t * t);
   CHECK(encloses(power_sum(50, 2, 128), exact));
-  CHECK(power_sum(300000, mpq_class(3, 5), 128, 1000).to_rational().intersects(power_sum(300000, mpq_class(3, 5), 128).to_rational()));
-  mpq_class h = 0;
-  for (int i = 3; i <= 99; ++i) h += mpq_class(1, i);
+  CHECK(power_sum(300000, Rational(3, 5), 128, 1000).to_rational().intersects(power_sum(300000, Rational(3, 5), 128).to_rational()));
+  Rational h = 0;
+  for (int i = 3; i <= 99; ++i) h += Rational(1, i);
   CHECK(encloses(harmonic_range(3, 99, 128), h));
   // Euler-Maclaurin (range >= 1e5) against direct summation of the same range
-  Real direct(mpq_class(0), 128);
-  for (std::uint64_t i = 5; i <= 150004; ++i) direct = direct + Real(mpq_class(1, static_cast<long>(i)), 128);
+  Real direct(Rational(0), 128);
+  for (std::uint64_t i = 5; i <= 150004; ++i) direct = direct + Real(Rational(1, static_cast<long>(i)), 128);
   CHECK(harmonic_range(5, 150004, 128).to_rational().intersects(direct.to_rational()));
 }
 
 TEST_CASE("monotonicity the mathematics guarantees holds for the enclosures") {
   // alpha_{n+1} / alpha_n = (n + c)/(n + 1) < 1 for c < 1; alpha_n and S_n grow with c.
-  auto low = swept(constant(mpq_class(1, 5)), {10, 11, 500});
-  auto high = swept(constant(mpq_class(4, 5)), {10, 11, 500});
+  auto low = swept(constant(Rational(1, 5)), {10, 11, 500});
+  auto high = swept(constant(Rational(4, 5)), {10, 11, 500});
   CHECK(low[1].alpha.to_rational().hi < low[0].alpha.to_rational().lo);
   CHECK(low[2].alpha.to_rational().hi < high[2].alpha.to_rational().lo);
   CHECK(low[2].s.to_rational().hi < high[2].s.to_rational().lo);
   // c = 1: alpha_n = prod_{i=1}^{n-1} (i+1) / prod_{i=2}^{n} i = 1, no decay at all
-  CHECK(alpha_exact(5, constant(1)) == mpq_class(1));  // prod (i+1)/prod i over the ranges = n!/n! = 1
+  CHECK(alpha_exact(5, constant(1)) == Rational(1));  // prod (i+1)/prod i over the ranges = n!/n! = 1
 }

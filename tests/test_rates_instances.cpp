@@ -28,7 +28,7 @@ TEST_CASE("n ranges parse and reject bad text") {
 }
 
 TEST_CASE("c = 1/2: the printed Theorem 2 fails at n = 2, 3 and holds from 4") {
-  auto all = decide_rates(DiscountedRatios{mpq_class(1, 2), {}}, {1, 2, 3, 4, 50}, RatesOptions{});
+  auto all = decide_rates(DiscountedRatios{Rational(1, 2), {}}, {1, 2, 3, 4, 50}, RatesOptions{});
   const RateSeries& printed = find(all, "thm2", "printed");
   CHECK(printed.outside_domain.empty());       // (n-2)^(2c) = (n-2)^1 is defined at n = 1
   CHECK(at(printed, 1) == Verdict::violated);  // bound (-1)/1 e (1 + ln 1) = -e < S_1 = 1
@@ -46,7 +46,7 @@ TEST_CASE("c = 1/2: the printed Theorem 2 fails at n = 2, 3 and holds from 4") {
 }
 
 TEST_CASE("c = 0: every bound is tight and holds exactly") {
-  auto all = decide_rates(DiscountedRatios{mpq_class(0), {}}, {1, 2, 3, 1000}, RatesOptions{});
+  auto all = decide_rates(DiscountedRatios{Rational(0), {}}, {1, 2, 3, 1000}, RatesOptions{});
   for (const auto& s : all) {
     if (s.theorem == "thm1") continue;
     for (const auto& r : s.rows) {
@@ -59,18 +59,18 @@ TEST_CASE("c = 0: every bound is tight and holds exactly") {
 
 TEST_CASE("Theorem 1's right-hand side encloses alpha_n E_1 + sqrt(ln(1/delta) S_n / 2)") {
   RatesOptions o;
-  o.e1 = mpq_class(3, 2);
-  o.delta = mpq_class(1, 10);
-  auto all = decide_rates(DiscountedRatios{mpq_class(0), {}}, {4}, o);
+  o.e1 = Rational(3, 2);
+  o.delta = Rational(1, 10);
+  auto all = decide_rates(DiscountedRatios{Rational(0), {}}, {4}, o);
   const RateRow& r = find(all, "thm1", "rhs").rows.at(0);
   const double expected = 1.5 / 4 + std::sqrt(std::log(10.0) * 0.25 / 2);
-  CHECK(r.rhs.lo.get_d() <= expected + 1e-12);
-  CHECK(r.rhs.hi.get_d() >= expected - 1e-12);
-  CHECK(mpq_class(r.rhs.hi - r.rhs.lo) < mpq_class("1/100000000000000000000", 10));
+  CHECK(r.rhs.lo.convert_to<double>() <= expected + 1e-12);
+  CHECK(r.rhs.hi.convert_to<double>() >= expected - 1e-12);
+  CHECK(Rational(r.rhs.hi - r.rhs.lo) < Rational(Integer(1), decimal_integer("100000000000000000000")));
 }
 
 TEST_CASE("explicit beta sequences give Theorem 1 only, within the sequence") {
-  DiscountedRatios seq{0, {mpq_class(1, 2), mpq_class(1, 4), mpq_class(1, 8)}};
+  DiscountedRatios seq{0, {Rational(1, 2), Rational(1, 4), Rational(1, 8)}};
   auto all = decide_rates(seq, {1, 2, 3, 4}, RatesOptions{});
   REQUIRE(all.size() == 1);
   CHECK(all[0].rows.size() == 4);
@@ -88,7 +88,7 @@ TEST_CASE("the harmonic-sum lemma: hypothesis and conclusion are decided separat
 }
 
 TEST_CASE("consecutive n with one verdict merge into one run") {
-  auto all = decide_rates(DiscountedRatios{mpq_class(9, 10), {}}, {1, 2, 3, 4, 5}, RatesOptions{});
+  auto all = decide_rates(DiscountedRatios{Rational(9, 10), {}}, {1, 2, 3, 4, 5}, RatesOptions{});
   auto runs = merge_runs(find(all, "thm3", "middle"));
   REQUIRE(runs.size() == 2);
   CHECK(runs[0].first == 1);
@@ -99,23 +99,23 @@ TEST_CASE("consecutive n with one verdict merge into one run") {
 }
 
 TEST_CASE("n = 1 of the intermediate bound: (-1)^(2c) is defined exactly when 2c is an integer") {
-  auto rows_at_1 = [](const mpq_class& c) {
+  auto rows_at_1 = [](const Rational& c) {
     auto all = decide_rates(DiscountedRatios{c, {}}, {1, 2}, RatesOptions{});
     return find(all, "thm2", "intermediate");
   };
-  const RateSeries half = rows_at_1(mpq_class(1, 2));
+  const RateSeries half = rows_at_1(Rational(1, 2));
   CHECK(half.outside_domain.empty());
   CHECK(at(half, 1) == Verdict::violated);  // (-1)^1 e^1 * 1 = -e < S_1 = 1
   CHECK(half.rows.at(0).rhs.hi < -2);
-  const RateSeries one = rows_at_1(mpq_class(1));
+  const RateSeries one = rows_at_1(Rational(1));
   CHECK(at(one, 1) == Verdict::holds);  // (-1)^2 e^2 * 1 = e^2 >= 1
   CHECK(one.rows.at(0).rhs.lo > 7);
-  const RateSeries three_halves = rows_at_1(mpq_class(3, 2));
+  const RateSeries three_halves = rows_at_1(Rational(3, 2));
   CHECK(at(three_halves, 1) == Verdict::violated);  // -e^3
-  const RateSeries zero = rows_at_1(mpq_class(0));
+  const RateSeries zero = rows_at_1(Rational(0));
   CHECK(at(zero, 1) == Verdict::holds);  // (-1)^0 * 1 * 1 = 1 = S_1
   CHECK((zero.rows.at(0).rhs.lo == 1 && zero.rows.at(0).rhs.hi == 1));
-  const RateSeries third = rows_at_1(mpq_class(1, 3));
+  const RateSeries third = rows_at_1(Rational(1, 3));
   CHECK(third.outside_domain == std::vector<std::uint64_t>{1});  // (-1)^(2/3): a real power of a negative base
   CHECK(third.rows.size() == 1);
 }
@@ -127,7 +127,7 @@ std::uint64_t check_bounded(const std::vector<RateSeries>& all) {
   for (const auto& s : all)
     for (const auto& r : s.rows) {
       INFO(s.theorem << " " << s.form << " n = " << r.n);
-      for (const mpq_class* x : {&r.lhs.lo, &r.lhs.hi, &r.rhs.lo, &r.rhs.hi}) CHECK(fits_endpoint_bound(*x));
+      for (const Rational* x : {&r.lhs.lo, &r.lhs.hi, &r.rhs.lo, &r.rhs.hi}) CHECK(fits_endpoint_bound(*x));
       for (const auto& [name, t] : r.terms) CHECK((fits_endpoint_bound(t.value.lo) && fits_endpoint_bound(t.value.hi)));
       largest = std::max(largest, r.scale);
     }
@@ -137,7 +137,7 @@ std::uint64_t check_bounded(const std::vector<RateSeries>& all) {
 
 TEST_CASE("large c (tiny target rewards): rows are scaled, endpoints stay bounded, verdicts as by hand") {
   // c = 5e8 is what R = 1e-9 gives; e^(2c) alone is beyond MPFR's default exponent range.
-  auto all = decide_rates(DiscountedRatios{mpq_class(500000000), {}}, {1, 2, 3, 100, 100000}, RatesOptions{});
+  auto all = decide_rates(DiscountedRatios{Rational(500000000), {}}, {1, 2, 3, 100, 100000}, RatesOptions{});
   CHECK(check_bounded(all) > 1000000);  // (n-1)^c at n = 10^5 is about 2^(8.3e9)
   const RateSeries& final_form = find(all, "thm3", "final");
   CHECK(at(final_form, 1) == Verdict::violated);  // alpha_1 = 1 > C1 = (1+c) e^(-0.19 c)
@@ -148,22 +148,22 @@ TEST_CASE("large c (tiny target rewards): rows are scaled, endpoints stay bounde
 }
 
 TEST_CASE("tiny c: no exact rational blow-up, endpoints bounded") {
-  const mpq_class c(mpz_class(1), mpz_class("1" + std::string(300, '0')));  // 1e-300
+  const Rational c(Integer(1), decimal_integer("1" + std::string(300, '0')));  // 1e-300
   auto all = decide_rates(DiscountedRatios{c, {}}, {1, 2, 3, 8, 100, 1000000}, RatesOptions{});
   CHECK(check_bounded(all) == 0);
   CHECK(at(find(all, "thm3", "middle"), 1) == Verdict::violated);  // 0^c = 0 < alpha_1 = 1
 }
 
 TEST_CASE("c above 10^15 is refused with a reason, and 10^15 itself works") {
-  const mpq_class limit(mpz_class(std::to_string(kMaxRatesC), 10));
-  CHECK_THROWS_WITH(decide_rates(DiscountedRatios{limit + mpq_class(1, 2), {}}, {1}, RatesOptions{}),
+  const Rational limit = rational_from_u64(kMaxRatesC);
+  CHECK_THROWS_WITH(decide_rates(DiscountedRatios{limit + Rational(1, 2), {}}, {1}, RatesOptions{}),
                     Catch::Contains("above 10^15"));
   auto all = decide_rates(DiscountedRatios{limit, {}}, {1, 2, 50}, RatesOptions{});
   check_bounded(all);
 }
 
 TEST_CASE("summary rows of scaled runs bring every row to the run's largest scale") {
-  auto all = decide_rates(DiscountedRatios{mpq_class(100000), {}}, {2, 3, 4, 5}, RatesOptions{});
+  auto all = decide_rates(DiscountedRatios{Rational(100000), {}}, {2, 3, 4, 5}, RatesOptions{});
   const RateSeries& final_form = find(all, "thm3", "final");
   const Json rows = rate_summary_rows(final_form, "f.json");
   REQUIRE(rows.size() == 1);  // one run of 'holds'

@@ -4,8 +4,9 @@
 #include "ttql/core/rational.hpp"
 
 using ttql::parse_rational;
+using ttql::Rational;
 
-static mpq_class parsed(const char* text) {
+static Rational parsed(const char* text) {
   std::string why;
   auto q = parse_rational(text, why);
   INFO(text << ": " << why);
@@ -21,21 +22,21 @@ static std::string rejection(const char* text) {
 }
 
 TEST_CASE("decimal text is read exactly and never through a double") {
-  CHECK(parsed("0.1") == mpq_class(1, 10));
-  CHECK(parsed("-2.5e-3") == mpq_class(-1, 400));
+  CHECK(parsed("0.1") == Rational(1, 10));
+  CHECK(parsed("-2.5e-3") == Rational(-1, 400));
   CHECK(parsed("2.5E+3") == 2500);
   CHECK(parsed("7") == 7);
-  CHECK(parsed("0.30000000000000000000000000001") == mpq_class("30000000000000000000000000001/100000000000000000000000000000"));
+  CHECK(parsed("0.30000000000000000000000000001") == Rational("30000000000000000000000000001/100000000000000000000000000000"));
   // 1e-400 underflows a double to 0; here it stays 10^-400.
-  mpq_class tiny = parsed("1e-400");
+  Rational tiny = parsed("1e-400");
   CHECK(tiny > 0);
   CHECK(tiny * parsed("1e400") == 1);
-  CHECK(parsed("12345678901234567890123") == mpq_class("12345678901234567890123"));
+  CHECK(parsed("12345678901234567890123") == Rational("12345678901234567890123"));
 }
 
 TEST_CASE("fractions P/Q are read exactly and in lowest terms") {
-  CHECK(parsed("1/3") == mpq_class(1, 3));
-  CHECK(parsed("-6/4") == mpq_class(-3, 2));
+  CHECK(parsed("1/3") == Rational(1, 3));
+  CHECK(parsed("-6/4") == Rational(-3, 2));
   CHECK(ttql::to_rational_string(parsed("6/4")) == "3/2");
 }
 
@@ -56,20 +57,42 @@ TEST_CASE("non-rational text is rejected with a reason") {
 }
 
 TEST_CASE("round_to_decimal respects its direction") {
-  const mpq_class third(1, 3);
-  mpq_class lo = ttql::round_to_decimal(third, 5, ttql::Rounding::down);
-  mpq_class hi = ttql::round_to_decimal(third, 5, ttql::Rounding::up);
+  const Rational third(1, 3);
+  Rational lo = ttql::round_to_decimal(third, 5, ttql::Rounding::down);
+  Rational hi = ttql::round_to_decimal(third, 5, ttql::Rounding::up);
   CHECK(lo <= third);
   CHECK(hi >= third);
-  CHECK(hi - lo <= mpq_class(1, 10000));
-  CHECK(ttql::round_to_decimal(mpq_class(-1, 3), 3, ttql::Rounding::down) < mpq_class(-1, 3));
-  CHECK(ttql::round_to_decimal(mpq_class(5, 4), 2, ttql::Rounding::nearest) == mpq_class(13, 10));
-  CHECK(ttql::round_to_decimal(mpq_class(0), 3, ttql::Rounding::up) == 0);
+  CHECK(hi - lo <= Rational(1, 10000));
+  CHECK(ttql::round_to_decimal(Rational(-1, 3), 3, ttql::Rounding::down) < Rational(-1, 3));
+  CHECK(ttql::round_to_decimal(Rational(5, 4), 2, ttql::Rounding::nearest) == Rational(13, 10));
+  CHECK(ttql::round_to_decimal(Rational(0), 3, ttql::Rounding::up) == 0);
 }
 
 TEST_CASE("to_decimal_string prints decimal rationals exactly") {
-  CHECK(ttql::to_decimal_string(mpq_class(-99, 8)) == "-12.375");
-  CHECK(ttql::to_decimal_string(mpq_class(1, 1000)) == "0.001");
-  CHECK(ttql::to_decimal_string(mpq_class(42)) == "42");
-  CHECK_THROWS_AS(ttql::to_decimal_string(mpq_class(1, 3)), ttql::PreconditionError);
+  CHECK(ttql::to_decimal_string(Rational(-99, 8)) == "-12.375");
+  CHECK(ttql::to_decimal_string(Rational(1, 1000)) == "0.001");
+  CHECK(ttql::to_decimal_string(Rational(42)) == "42");
+  CHECK_THROWS_AS(ttql::to_decimal_string(Rational(1, 3)), ttql::PreconditionError);
+}
+
+// Boost's string constructor reads a leading 0 as octal and 0x as hex; input text must not.
+TEST_CASE("leading zeros are decimal, never octal or hex") {
+  CHECK(ttql::decimal_integer("010") == 10);
+  CHECK(ttql::decimal_integer("0009") == 9);
+  CHECK(parsed("010") == Rational(10));
+  CHECK(parsed("007/010") == Rational(7, 10));
+  CHECK(parsed("0.010") == Rational(1, 100));
+  CHECK(parsed("-010e0") == Rational(-10));
+  std::string why;
+  CHECK_FALSE(parse_rational("0x10", why));
+  CHECK_THROWS_AS(ttql::decimal_integer("0x10"), ttql::PreconditionError);
+  CHECK_THROWS_AS(ttql::decimal_integer(""), ttql::PreconditionError);
+}
+
+TEST_CASE("P/Q text comes back in lowest terms with a positive denominator") {
+  const Rational q = parsed("-6/4");
+  CHECK(ttql::to_rational_string(q) == "-3/2");
+  CHECK(numerator(q) == -3);
+  CHECK(denominator(q) == 2);
+  CHECK(parsed("10/20") == Rational(1, 2));
 }

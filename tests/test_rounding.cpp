@@ -11,24 +11,24 @@ using namespace ttql;
 TEST_CASE("to_double_down/up bracket the exact rational") {
   std::mt19937_64 rng(11);
   for (int i = 0; i < 5000; ++i) {
-    mpq_class x(static_cast<long>(rng() % 2000001) - 1000000, static_cast<long>(rng() % 999983 + 1));
-    x.canonicalize();
+    Rational x(static_cast<long>(rng() % 2000001) - 1000000, static_cast<long>(rng() % 999983 + 1));
+    canonicalize(x);
     double lo = to_double_down(x), hi = to_double_up(x);
-    REQUIRE(mpq_class(lo) <= x);
-    REQUIRE(mpq_class(hi) >= x);
+    REQUIRE(Rational(lo) <= x);
+    REQUIRE(Rational(hi) >= x);
     REQUIRE(std::nextafter(lo, INFINITY) >= hi);  // adjacent or equal
   }
-  CHECK(to_double_down(mpq_class(1, 10)) < to_double_up(mpq_class(1, 10)));
-  CHECK(to_double_down(mpq_class(1, 4)) == to_double_up(mpq_class(1, 4)));
+  CHECK(to_double_down(Rational(1, 10)) < to_double_up(Rational(1, 10)));
+  CHECK(to_double_down(Rational(1, 4)) == to_double_up(Rational(1, 4)));
 }
 
 TEST_CASE("the upward-rounding layer rounds both ways so 40 + 0.01 is not a point") {
-  volatile double a = 40, b = to_double_up(mpq_class(1, 100));
+  volatile double a = 40, b = to_double_up(Rational(1, 100));
   UpwardRoundingScope up;
   double hi = add_up(a, b), lo = add_down(a, b);
   CHECK(lo < hi);
-  CHECK(mpq_class(hi) >= mpq_class(40) + mpq_class(b));
-  CHECK(mpq_class(lo) <= mpq_class(40) + mpq_class(b));
+  CHECK(Rational(hi) >= Rational(40) + Rational(b));
+  CHECK(Rational(lo) <= Rational(40) + Rational(b));
 }
 
 TEST_CASE("the outward-rounded residual bounds the exact residual of a double Q") {
@@ -36,18 +36,18 @@ TEST_CASE("the outward-rounded residual bounds the exact residual of a double Q"
   for (int trial = 0; trial < 200; ++trial) {
     Mdp m = test::random_mdp(rng, 1 + rng() % 6, 1 + rng() % 4, true);
     std::vector<double> q(m.pairs());
-    std::vector<mpq_class> q_exact(m.pairs());
+    std::vector<Rational> q_exact(m.pairs());
     for (std::size_t i = 0; i < q.size(); ++i) {
       q[i] = static_cast<double>(static_cast<long>(rng() % 20001) - 10000) / 37.0;
-      q_exact[i] = mpq_class(q[i]);
+      q_exact[i] = Rational(q[i]);
     }
     const double bound = residual_upper_bound(to_outward_model(m), q);
     // oracle: the naive exact backup of the same dyadic q
-    std::vector<mpq_class> tq = test::naive_bellman(m, q_exact);
-    mpq_class exact = 0;
-    for (std::size_t i = 0; i < q.size(); ++i) exact = std::max(exact, mpq_class(abs(tq[i] - q_exact[i])));
-    REQUIRE(mpq_class(bound) >= exact);
-    REQUIRE(mpq_class(bound) <= exact * (1 + mpq_class(1, 1000000)) + mpq_class(1, 1000000000));  // and is tight
+    std::vector<Rational> tq = test::naive_bellman(m, q_exact);
+    Rational exact = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) exact = std::max(exact, Rational(abs(tq[i] - q_exact[i])));
+    REQUIRE(Rational(bound) >= exact);
+    REQUIRE(Rational(bound) <= exact * (1 + Rational(1, 1000000)) + Rational(1, 1000000000));  // and is tight
     REQUIRE(bellman_residual_exact(m, scale_rows(m), q_exact) == exact);
   }
 }
@@ -58,15 +58,15 @@ TEST_CASE("outward_from_parts gives adjacent bounds that bracket the rational") 
   for (int i = 0; i < 20000; ++i) {
     const long num = static_cast<long>(rng() % 2000001) - 1000000;
     const long den = static_cast<long>(rng() % 1000000) + 1;
-    mpq_class x(num, den);
-    x.canonicalize();
+    Rational x(num, den);
+    canonicalize(x);
     if (x == 0) continue;
     double n, d, lo, hi;
     REQUIRE(exact_double_parts(x, n, d));
-    const bool pow2 = mpz_scan1(x.get_den_mpz_t(), 0) + 1 == mpz_sizeinbase(x.get_den_mpz_t(), 2);
+    const bool pow2 = mpz_scan1(mpq_denref(x.backend().data()), 0) + 1 == mpz_sizeinbase(mpq_denref(x.backend().data()), 2);
     outward_from_parts(n, d, pow2, lo, hi);
-    REQUIRE(mpq_class(lo) <= x);
-    REQUIRE(mpq_class(hi) >= x);
+    REQUIRE(Rational(lo) <= x);
+    REQUIRE(Rational(hi) >= x);
     REQUIRE(lo == to_double_down(x));
     REQUIRE(hi == to_double_up(x));
   }

@@ -24,11 +24,11 @@ Mdp hand_target() {
   return test::make_mdp(2, 2, Q("3/5"), {Q("9/10"), 0, 0, Q("1/2")},
                         {{{0, 1}}, {{1, 1}}, {{1, 1}}, {{0, Q("3/5")}, {1, Q("2/5")}}});
 }
-std::vector<mpq_class> q1_star() { return {2, Q("2/3"), Q("2/3"), Q("4/3")}; }
-std::vector<mpq_class> q2_star() { return {Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")}; }
-std::vector<double> doubles(const std::vector<mpq_class>& v) {
+std::vector<Rational> q1_star() { return {2, Q("2/3"), Q("2/3"), Q("4/3")}; }
+std::vector<Rational> q2_star() { return {Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")}; }
+std::vector<double> doubles(const std::vector<Rational>& v) {
   std::vector<double> d;
-  for (const auto& x : v) d.push_back(x.get_d());
+  for (const auto& x : v) d.push_back(x.convert_to<double>());
   return d;
 }
 }  // namespace
@@ -36,10 +36,10 @@ std::vector<double> doubles(const std::vector<mpq_class>& v) {
 TEST_CASE("the sampler's frequencies match P within 5.5 standard deviations per cell") {
   // False-alarm rate: a correct sampler fails one cell with probability 3.8e-8 (two-sided
   // normal tail at 5.5 sigma); over the 12 cells checked here, below 1e-6 in all.
-  std::vector<std::vector<std::pair<std::size_t, mpq_class>>> rows(12, {{0, 1}});
+  std::vector<std::vector<std::pair<std::size_t, Rational>>> rows(12, {{0, 1}});
   rows[0] = {{0, Q("1/10")}, {1, Q("1/5")}, {2, Q("3/10")}, {3, Q("1/20")}, {4, Q("3/20")}, {5, Q("1/5")}};
   rows[1] = {{1, Q("999/1000")}, {4, Q("1/1000")}};
-  const Mdp m = test::make_mdp(6, 2, Q("1/2"), std::vector<mpq_class>(12, 0), rows);
+  const Mdp m = test::make_mdp(6, 2, Q("1/2"), std::vector<Rational>(12, 0), rows);
   const SimModel sim = make_sim_model(m);
   Rng rng(12345);
   const int draws = 400000;
@@ -47,7 +47,7 @@ TEST_CASE("the sampler's frequencies match P within 5.5 standard deviations per 
     std::vector<int> count(6, 0);
     for (int i = 0; i < draws; ++i) ++count[sim.sample(sa, rng)];
     for (const auto& t : m.rows[sa]) {
-      const double p = t.probability.get_d(), mean = draws * p, sd = std::sqrt(draws * p * (1 - p));
+      const double p = t.probability.convert_to<double>(), mean = draws * p, sd = std::sqrt(draws * p * (1 - p));
       CHECK(std::fabs(count[t.next] - mean) <= 5.5 * sd);
     }
     int outside = 0;
@@ -166,12 +166,12 @@ TEST_CASE("binomial tails are exact and Clopper-Pearson intervals contain the ex
   // k = 0 of 10: U = 1 - 0.025^(1/10) = 0.30849...; k = 10 of 10: L = 0.025^(1/10) = 0.69150...
   const RatInterval none = clopper_pearson(0, 10, Q("1/20"));
   CHECK(none.lo == 0);
-  CHECK(none.hi.get_d() >= 1 - std::pow(0.025, 0.1));
-  CHECK(none.hi.get_d() <= 1 - std::pow(0.025, 0.1) + std::ldexp(1.0, -15));
+  CHECK(none.hi.convert_to<double>() >= 1 - std::pow(0.025, 0.1));
+  CHECK(none.hi.convert_to<double>() <= 1 - std::pow(0.025, 0.1) + std::ldexp(1.0, -15));
   const RatInterval all = clopper_pearson(10, 10, Q("1/20"));
   CHECK(all.hi == 1);
-  CHECK(all.lo.get_d() <= std::pow(0.025, 0.1));
-  CHECK(all.lo.get_d() >= std::pow(0.025, 0.1) - std::ldexp(1.0, -15));
+  CHECK(all.lo.convert_to<double>() <= std::pow(0.025, 0.1));
+  CHECK(all.lo.convert_to<double>() >= std::pow(0.025, 0.1) - std::ldexp(1.0, -15));
   // 12 violations in 100 runs reject "rate <= 1/20" (P(X >= 12 | 1/20) = 0.0043 < 0.025); 8 do not (0.128).
   CHECK(clopper_pearson_lower_exceeds(12, 100, Q("1/20"), Q("1/20")));
   CHECK_FALSE(clopper_pearson_lower_exceeds(8, 100, Q("1/20"), Q("1/20")));

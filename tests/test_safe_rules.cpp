@@ -19,9 +19,9 @@ namespace {
 // (Q0 = 1 + Q1/2, Q1 = Q0/2). Deterministic, so every run is the hand computation below.
 Mdp swap_mdp() { return test::make_mdp(2, 1, Q("1/2"), {1, 0}, {{{1, 1}}, {{0, 1}}}); }
 
-std::vector<double> doubles(const std::vector<mpq_class>& v) {
+std::vector<double> doubles(const std::vector<Rational>& v) {
   std::vector<double> d;
-  for (const auto& x : v) d.push_back(x.get_d());
+  for (const auto& x : v) d.push_back(x.convert_to<double>());
   return d;
 }
 
@@ -85,7 +85,7 @@ TEST_CASE("every rule decides the hand-worked two-state run as worked by hand") 
   CHECK(decisions(swap_run(TargetRule::mnbe_safe, b)) == std::vector<bool>{true, false, false});
 
   // The exact deciders agree with the hand values.
-  const std::vector<mpq_class> qstar{Q("4/3"), Q("2/3")}, qa{Q("17/6"), Q("13/6")}, zero{0, 0};
+  const std::vector<Rational> qstar{Q("4/3"), Q("2/3")}, qa{Q("17/6"), Q("13/6")}, zero{0, 0};
   const SafeConditionResult o = oracle_safe_condition_exact(qstar, qa, zero);
   CHECK(o.mnbe_source == Q("3/2"));
   CHECK(o.mnbe_current == Q("4/3"));
@@ -103,9 +103,9 @@ TEST_CASE("on a stochastic run every rule's decisions match an exact replay of t
   // The hand pair's target (docs/input-format.md): row (1,1) moves to 0 or 1 with 3/5, 2/5.
   const Mdp target = test::make_mdp(2, 2, Q("3/5"), {Q("9/10"), 0, 0, Q("1/2")},
                                     {{{0, 1}}, {{1, 1}}, {{1, 1}}, {{0, Q("3/5")}, {1, Q("2/5")}}});
-  const std::vector<mpq_class> qstar{Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")};
+  const std::vector<Rational> qstar{Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")};
   // A source Q_s = Q* + (1/2, -1/2, 1/4, 0): Delta = 1/2.
-  const std::vector<mpq_class> qs{Q("11/4"), Q("203/380"), Q("488/380"), Q("131/76")};
+  const std::vector<Rational> qs{Q("11/4"), Q("203/380"), Q("488/380"), Q("131/76")};
   const SimModel sim = make_sim_model(target);
   const QStarBounds bounds = qstar_bounds(certify_qstar(target, SolveMode::exact));
   const std::vector<double> qs_d = doubles(qs);
@@ -120,7 +120,7 @@ TEST_CASE("on a stochastic run every rule's decisions match an exact replay of t
       const auto rec = run_ttql(sim, bounds, c, mnbe(sim, qs_d));
       // The replay: the same draws, the same rule, in exact rationals (alpha = 1/n).
       Rng rng(seed);
-      std::vector<mpq_class> q(4, 0);
+      std::vector<Rational> q(4, 0);
       for (std::size_t n = 0; n < 3; ++n) {
         std::vector<std::uint32_t> draws(4);
         for (std::size_t sa = 0; sa < 4; ++sa) draws[sa] = sim.sample(sa, rng);
@@ -129,22 +129,22 @@ TEST_CASE("on a stochastic run every rule's decisions match an exact replay of t
         else if (rule == TargetRule::mnbe_safe) d = safe_condition_exact(target, qs, q);
         else if (rule == TargetRule::oracle_safe) d = oracle_safe_condition_exact(qstar, qs, q);
         else d = sampled_safe_condition_exact(target, draws, qs, q);
-        if (rule != TargetRule::no_safe) REQUIRE(abs(d.mnbe_source - d.mnbe_current) > mpq_class(1, 1000000));  // no near tie
+        if (rule != TargetRule::no_safe) REQUIRE(abs(d.mnbe_source - d.mnbe_current) > Rational(1, 1000000));  // no near tie
         INFO(rule_name(rule) << ", seed " << seed << ", n = " << n);
         CHECK(rec[n].transferred == d.transfer);
-        const std::vector<mpq_class>& tq = d.transfer ? qs : q;
-        std::vector<mpq_class> next(4);
-        const mpq_class alpha(1, n + 1);
+        const std::vector<Rational>& tq = d.transfer ? qs : q;
+        std::vector<Rational> next(4);
+        const Rational alpha(1, n + 1);
         for (std::size_t sa = 0; sa < 4; ++sa) {
           const std::size_t s = draws[sa];
-          const mpq_class v = std::max(tq[2 * s], tq[2 * s + 1]);
+          const Rational v = std::max(tq[2 * s], tq[2 * s + 1]);
           next[sa] = (1 - alpha) * q[sa] + alpha * (target.reward[sa] + target.gamma * v);
         }
         q = next;
-        mpq_class e = 0;
-        for (std::size_t i = 0; i < 4; ++i) e = std::max<mpq_class>(e, abs(q[i] - qstar[i]));
-        CHECK(rec[n + 1].error.lower <= e.get_d() + 1e-12);
-        CHECK(rec[n + 1].error.upper >= e.get_d() - 1e-12);
+        Rational e = 0;
+        for (std::size_t i = 0; i < 4; ++i) e = std::max<Rational>(e, abs(q[i] - qstar[i]));
+        CHECK(rec[n + 1].error.lower <= e.convert_to<double>() + 1e-12);
+        CHECK(rec[n + 1].error.upper >= e.convert_to<double>() - 1e-12);
       }
     }
 }

@@ -26,7 +26,7 @@ Mdp hand_target() {  // Q* = [[9/4, 393/380], [393/380, 131/76]]
 TEST_CASE("one state has Q*(a) = r(a) + gamma max r / (1 - gamma)") {
   Mdp m = test::make_mdp(1, 3, Q("9/10"), {Q("1/3"), 1, Q("-2")}, {{{0, 1}}, {{0, 1}}, {{0, 1}}});
   ExactSolution sol = solve_exact(m, {0});
-  const mpq_class v = mpq_class(1) / (1 - Q("9/10"));  // max r = 1
+  const Rational v = Rational(1) / (1 - Q("9/10"));  // max r = 1
   CHECK(sol.q[0] == Q("1/3") + Q("9/10") * v);
   CHECK(sol.q[1] == v);
   CHECK(sol.q[2] == Q("-2") + Q("9/10") * v);
@@ -36,10 +36,10 @@ TEST_CASE("one state has Q*(a) = r(a) + gamma max r / (1 - gamma)") {
 
 TEST_CASE("the hand-solved pair has the hand-computed Q*") {
   ExactSolution s = solve_exact(hand_source(), {1, 0});  // deliberately non-optimal start
-  CHECK(s.q == std::vector<mpq_class>{2, Q("2/3"), Q("2/3"), Q("4/3")});
+  CHECK(s.q == std::vector<Rational>{2, Q("2/3"), Q("2/3"), Q("4/3")});
   CHECK(s.policy == std::vector<std::size_t>{0, 1});
   ExactSolution t = solve_exact(hand_target(), {0, 0});
-  CHECK(t.q == std::vector<mpq_class>{Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")});
+  CHECK(t.q == std::vector<Rational>{Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")});
 }
 
 TEST_CASE("ties resolve to the smallest optimal action") {
@@ -63,11 +63,11 @@ TEST_CASE("every certification route encloses the exact Q*") {
   std::mt19937_64 rng(99);
   for (int trial = 0; trial < 40; ++trial) {
     Mdp m = test::random_mdp(rng, 1 + rng() % 7, 1 + rng() % 3, true);
-    const std::vector<mpq_class> exact = solve_exact(m, std::vector<std::size_t>(m.states, 0)).q;
+    const std::vector<Rational> exact = solve_exact(m, std::vector<std::size_t>(m.states, 0)).q;
     QStarCertificate enclose = certify_qstar(m, SolveMode::enclose);
     QStarCertificate rounded = certify_qstar(m, SolveMode::exact, 0);  // forces the residual witness
     QStarCertificate full = certify_qstar(m, SolveMode::exact);
-    ValueIterationResult vi = value_iteration_mpfr(m, 96, mpq_class(1, 1000000), 100000);
+    ValueIterationResult vi = value_iteration_mpfr(m, 96, Rational(1, 1000000), 100000);
     REQUIRE(vi.width_reached);
     REQUIRE(full.exact_witness());
     for (std::size_t i = 0; i < exact.size(); ++i) {
@@ -76,20 +76,20 @@ TEST_CASE("every certification route encloses the exact Q*") {
       REQUIRE(full.enclosure(i).is_point());
       REQUIRE(full.enclosure(i).lo == exact[i]);
       REQUIRE(vi.q[i].contains(exact[i]));
-      REQUIRE(vi.q[i].hi - vi.q[i].lo <= mpq_class(1, 1000000));
+      REQUIRE(vi.q[i].hi - vi.q[i].lo <= Rational(1, 1000000));
     }
     // the enclosure's radius is its residual bound over 1 - gamma, and is tight
     REQUIRE(enclose.radius == enclose.residual_bound / (1 - m.gamma));
-    REQUIRE(enclose.radius < mpq_class(1, 1000000000));
-    REQUIRE(rounded.radius < mpq_class("1/100000000000000"));
+    REQUIRE(enclose.radius < Rational(1, 1000000000));
+    REQUIRE(rounded.radius < Rational("1/100000000000000"));
   }
 }
 
 TEST_CASE("MPFR value iteration that runs out of iterations is still rigorous") {
   Mdp m = hand_target();
-  ValueIterationResult vi = value_iteration_mpfr(m, 64, mpq_class(1, 1000000000), 3);
+  ValueIterationResult vi = value_iteration_mpfr(m, 64, Rational(1, 1000000000), 3);
   CHECK_FALSE(vi.width_reached);
-  const std::vector<mpq_class> exact{Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")};
+  const std::vector<Rational> exact{Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")};
   for (std::size_t i = 0; i < 4; ++i) CHECK(vi.q[i].contains(exact[i]));
 }
 
@@ -107,17 +107,17 @@ TEST_CASE("rewards far outside double range: enclosure mode scales them exactly 
     for (int trial = 0; trial < 10; ++trial) {
       Mdp m = test::random_mdp(rng, 1 + rng() % 6, 1 + rng() % 3, trial % 2 == 0);
       std::string why;
-      for (auto& r : m.reward) r *= mpq_class(factor == std::string("9e307") ? "9" + std::string(307, '0')
+      for (auto& r : m.reward) r *= test::Q(factor == std::string("9e307") ? "9" + std::string(307, '0')
                                              : factor == std::string("1e400") ? "1" + std::string(400, '0')
                                              : factor == std::string("1e-400") ? "1/1" + std::string(400, '0')
-                                                                               : "1/1" + std::string(320, '0'), 10);
-      const std::vector<mpq_class> exact = solve_exact(m, std::vector<std::size_t>(m.states, 0)).q;
+                                                                               : "1/1" + std::string(320, '0'));
+      const std::vector<Rational> exact = solve_exact(m, std::vector<std::size_t>(m.states, 0)).q;
       const QStarCertificate c = certify_qstar(m, SolveMode::enclose);
       INFO(factor << " trial " << trial);
       for (std::size_t i = 0; i < exact.size(); ++i) REQUIRE(c.enclosure(i).contains(exact[i]));
       // not merely rigorous but tight: radius a tiny fraction of max |Q*| (or 0)
-      mpq_class largest = 0;
-      for (const auto& x : exact) largest = std::max(largest, mpq_class(abs(x)));
+      Rational largest = 0;
+      for (const auto& x : exact) largest = std::max(largest, Rational(abs(x)));
       CHECK(c.radius <= largest / 1000000000);
     }
   }
@@ -127,7 +127,7 @@ TEST_CASE("gamma whose nearest double is 1: every mode certifies Q* = r / (1 - g
   // 0.99999999999999995 and 0.9999999999999999
   for (const char* g : {"19999999999999999/20000000000000000", "9999999999999999/10000000000000000"}) {
     Mdp m = test::make_mdp(1, 1, Q(g), {1}, {{{0, 1}}});
-    const mpq_class exact = 1 / (1 - m.gamma);
+    const Rational exact = 1 / (1 - m.gamma);
     for (SolveMode mode : {SolveMode::exact, SolveMode::enclose, SolveMode::automatic}) {
       INFO(g << " mode " << static_cast<int>(mode));
       const QStarCertificate c = certify_qstar(m, mode);  // once: "sparse LU failed"
@@ -141,22 +141,22 @@ TEST_CASE("the predicted value-iteration count is ln(width (1-gamma) / (2 ||r||)
   // 1 state, r = 1: the formula by hand, in doubles
   for (const char* g : {"1/2", "9/10", "999/1000", "999999/1000000"}) {
     Mdp m = test::make_mdp(1, 1, Q(g), {1}, {{{0, 1}}});
-    const double gamma = Q(g).get_d();
+    const double gamma = Q(g).convert_to<double>();
     const double by_hand = std::ceil(std::log(1e-6 * (1 - gamma) / 2) / std::log1p(-(1 - gamma)));
     INFO(g);
-    CHECK(std::abs(double(value_iteration_iterations_needed(m, 113, mpq_class(1, 1000000))) - by_hand) <= 1);
+    CHECK(std::abs(double(value_iteration_iterations_needed(m, 113, Rational(1, 1000000))) - by_hand) <= 1);
   }
-  CHECK(value_iteration_iterations_needed(test::make_mdp(1, 1, Q("9/10"), {0}, {{{0, 1}}}), 113, mpq_class(1, 1000000)) == 1);
-  CHECK(value_iteration_iterations_needed(test::make_mdp(1, 1, 0, {5}, {{{0, 1}}}), 113, mpq_class(1, 1000000)) == 1);
+  CHECK(value_iteration_iterations_needed(test::make_mdp(1, 1, Q("9/10"), {0}, {{{0, 1}}}), 113, Rational(1, 1000000)) == 1);
+  CHECK(value_iteration_iterations_needed(test::make_mdp(1, 1, 0, {5}, {{{0, 1}}}), 113, Rational(1, 1000000)) == 1);
   // a width below the rounding floor: the count that reaches the floor, not infinity
-  Mdp huge = test::make_mdp(1, 1, Q("1/2"), {mpq_class("9" + std::string(307, '0'), 10)}, {{{0, 1}}});
-  CHECK(value_iteration_iterations_needed(huge, 113, mpq_class(1, 1000000)) < 200);
+  Mdp huge = test::make_mdp(1, 1, Q("1/2"), {test::Q("9" + std::string(307, '0'))}, {{{0, 1}}});
+  CHECK(value_iteration_iterations_needed(huge, 113, Rational(1, 1000000)) < 200);
   // on random MDPs the run meets the width within the prediction plus its margin
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 30; ++trial) {
     Mdp m = test::random_mdp(rng, 1 + rng() % 7, 1 + rng() % 3, true);
-    const std::uint64_t needed = value_iteration_iterations_needed(m, 113, mpq_class(1, 1000000));
-    ValueIterationResult vi = value_iteration_mpfr(m, 113, mpq_class(1, 1000000), static_cast<int>(needed + needed / 10 + 20));
+    const std::uint64_t needed = value_iteration_iterations_needed(m, 113, Rational(1, 1000000));
+    ValueIterationResult vi = value_iteration_mpfr(m, 113, Rational(1, 1000000), static_cast<int>(needed + needed / 10 + 20));
     INFO("trial " << trial << " needed " << needed << " ran " << vi.iterations);
     CHECK(vi.width_reached);
   }

@@ -19,7 +19,7 @@ RandomPairSpec sparse_spec(const std::string& differ, std::size_t k, std::uint64
   spec.states = 40;
   spec.actions = 3;
   spec.differ = differ;
-  spec.distance = mpq_class(1, 20);
+  spec.distance = Rational(1, 20);
   spec.name = "sparse";
   spec.successors = k;
   return spec;
@@ -39,11 +39,11 @@ void check_rows(const Mdp& m, std::size_t k) {
   REQUIRE(m.rows.size() == m.pairs());
   for (const auto& row : m.rows) {
     REQUIRE(row.size() == k);
-    mpq_class sum = 0;
+    Rational sum = 0;
     for (std::size_t j = 0; j < row.size(); ++j) {
       if (j) CHECK(row[j - 1].next < row[j].next);
       CHECK(row[j].next < m.states);
-      CHECK(row[j].probability >= mpq_class(1, 10000));
+      CHECK(row[j].probability >= Rational(1, 10000));
       sum += row[j].probability;
     }
     CHECK(sum == 1);
@@ -61,7 +61,7 @@ TEST_CASE("sparse rows have K distinct successors summing to exactly 1") {
 }
 
 TEST_CASE("the sparse source differs from the target as documented") {
-  const mpq_class d(1, 20);
+  const Rational d(1, 20);
   SECTION("gamma") {
     const MdpPair p = read_back(sparse_spec("gamma", 8));
     CHECK(p.source.gamma == p.target.gamma - d);
@@ -73,10 +73,10 @@ TEST_CASE("the sparse source differs from the target as documented") {
     const MdpPair p = read_back(sparse_spec("r", 8));
     std::size_t moved_up = 0, moved_down = 0;
     for (std::size_t i = 0; i < p.source.reward.size(); ++i) {
-      const mpq_class& r = p.target.reward[i];
-      const mpq_class& s = p.source.reward[i];
-      const bool up = s == (r + d > 1 ? mpq_class(1) : mpq_class(r + d));
-      const bool down = s == (r - d < 0 ? mpq_class(0) : mpq_class(r - d));
+      const Rational& r = p.target.reward[i];
+      const Rational& s = p.source.reward[i];
+      const bool up = s == (r + d > 1 ? Rational(1) : Rational(r + d));
+      const bool down = s == (r - d < 0 ? Rational(0) : Rational(r - d));
       CHECK((up || down));
       moved_up += up && s > r;
       moved_down += down && s < r;
@@ -90,7 +90,7 @@ TEST_CASE("the sparse source differs from the target as documented") {
     for (std::size_t i = 0; i < p.source.rows.size(); ++i)
       for (std::size_t j = 0; j < 8; ++j) {
         CHECK(p.source.rows[i][j].next == p.target.rows[i][j].next);
-        const mpq_class gap = p.source.rows[i][j].probability - p.target.rows[i][j].probability;
+        const Rational gap = p.source.rows[i][j].probability - p.target.rows[i][j].probability;
         CHECK(abs(gap) <= d);
         changed += gap != 0;
       }
@@ -112,11 +112,11 @@ TEST_CASE("sparse pairs are deterministic in the seed") {
 
 TEST_CASE("a distance that is no short decimal still gives exact rows") {
   RandomPairSpec spec = sparse_spec("all", 4);
-  spec.distance = mpq_class(1, 3);
-  spec.gamma = mpq_class(9, 10);
+  spec.distance = Rational(1, 3);
+  spec.gamma = Rational(9, 10);
   const MdpPair p = read_back(spec);
   check_rows(p.source, 4);
-  CHECK(p.source.gamma == mpq_class(9, 10) - mpq_class(1, 3));
+  CHECK(p.source.gamma == Rational(9, 10) - Rational(1, 3));
 }
 
 TEST_CASE("dense output is unchanged and bad sparse requests are refused") {

@@ -1,7 +1,7 @@
 // Test helpers: hand-built MDPs, seeded random rational MDPs, and a deliberately naive
 // exact Bellman operator used as an oracle independent of src/exact_solver.cpp.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <random>
 #include <string>
@@ -11,11 +11,16 @@
 
 namespace ttql::test {
 
-inline mpq_class Q(const char* text) { return mpq_class(text, 10); }  // "p/q" or integer, base 10
+// "p/q" or an integer, base 10, in lowest terms (Boost keeps "P/Q" text as written).
+inline Rational Q(const std::string& text) {
+  Rational q(text);
+  ttql::canonicalize(q);
+  return q;
+}
 
 // rows[s*A+a] lists (next, probability) pairs; probabilities must sum to 1.
-inline Mdp make_mdp(std::size_t S, std::size_t A, mpq_class gamma, std::vector<mpq_class> reward,
-                    std::vector<std::vector<std::pair<std::size_t, mpq_class>>> rows) {
+inline Mdp make_mdp(std::size_t S, std::size_t A, Rational gamma, std::vector<Rational> reward,
+                    std::vector<std::vector<std::pair<std::size_t, Rational>>> rows) {
   Mdp m;
   m.states = S;
   m.actions = A;
@@ -35,11 +40,11 @@ inline Mdp random_mdp(std::mt19937_64& rng, std::size_t S, std::size_t A, bool n
   Mdp m;
   m.states = S;
   m.actions = A;
-  m.gamma = mpq_class(uni(0, 19), 20);
-  m.gamma.canonicalize();
+  m.gamma = Rational(uni(0, 19), 20);
+  canonicalize(m.gamma);
   for (std::size_t i = 0; i < S * A; ++i) {
-    mpq_class r(uni(negative_rewards ? -30 : 0, 30), uni(1, 7));
-    r.canonicalize();
+    Rational r(uni(negative_rewards ? -30 : 0, 30), uni(1, 7));
+    canonicalize(r);
     m.reward.push_back(r);
     std::vector<long> w(S, 0);
     long total = 0;
@@ -48,8 +53,8 @@ inline Mdp random_mdp(std::mt19937_64& rng, std::size_t S, std::size_t A, bool n
     std::vector<Transition> row;
     for (std::size_t s = 0; s < S; ++s)
       if (w[s]) {
-        mpq_class p(w[s], total);
-        p.canonicalize();
+        Rational p(w[s], total);
+        canonicalize(p);
         row.push_back(Transition{s, p});
       }
     m.rows.push_back(row);
@@ -58,15 +63,15 @@ inline Mdp random_mdp(std::mt19937_64& rng, std::size_t S, std::size_t A, bool n
 }
 
 // (T q)(s,a) by the textbook formula, in plain mpq arithmetic.
-inline std::vector<mpq_class> naive_bellman(const Mdp& m, const std::vector<mpq_class>& q) {
-  std::vector<mpq_class> v(m.states);
+inline std::vector<Rational> naive_bellman(const Mdp& m, const std::vector<Rational>& q) {
+  std::vector<Rational> v(m.states);
   for (std::size_t s = 0; s < m.states; ++s) {
     v[s] = q[s * m.actions];
     for (std::size_t a = 1; a < m.actions; ++a) v[s] = std::max(v[s], q[s * m.actions + a]);
   }
-  std::vector<mpq_class> out(m.pairs());
+  std::vector<Rational> out(m.pairs());
   for (std::size_t i = 0; i < m.pairs(); ++i) {
-    mpq_class e = 0;
+    Rational e = 0;
     for (const auto& t : m.rows[i]) e += t.probability * v[t.next];
     out[i] = m.reward[i] + m.gamma * e;
   }

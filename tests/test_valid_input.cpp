@@ -1,6 +1,7 @@
 // Issue 17: ordinary valid inputs that once ended in exit 5, runaway memory or certificates
 // the checker rejected. Each is decided (exit 0 or 3) and verified by ttql-check.
 #include <catch2/catch.hpp>
+#include "ttql/core/rational.hpp"
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using ttql::Rational;
 
 namespace {
 
@@ -101,7 +103,7 @@ TEST_CASE("gamma within 1e-6 of 1: the reference value iteration is skipped, and
   ttql::RandomPairSpec spec;
   spec.states = 60;
   spec.actions = 4;
-  spec.gamma = mpq_class(999999, 1000000);
+  spec.gamma = Rational(999999, 1000000);
   spec.differ = "r";
   spec.name = "near-one";
   const fs::path dir = test::unique_dir("vi-budget");

@@ -32,7 +32,7 @@ PrismFiles file_pair(const std::string& text, const char* option) {
   return PrismFiles{text.substr(0, comma), text.substr(comma + 1)};
 }
 
-mpq_class gamma_option(const std::string& text, const char* option) {
+Rational gamma_option(const std::string& text, const char* option) {
   std::string why;
   auto g = parse_rational(text, why);
   if (!g || *g < 0 || *g >= 1)

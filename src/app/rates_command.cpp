@@ -34,12 +34,12 @@ DiscountedRatios read_beta_file(const std::string& path) {
   const JsonValue* g = doc.find("gamma");
   const JsonValue* b = doc.find("beta");
   if (!g || !b) throw InputError(!g ? "/gamma" : "/beta", "missing required key");
-  const mpq_class gamma = read_rational(*g, "/gamma");
+  const Rational gamma = read_rational(*g, "/gamma");
   if (gamma < 0 || gamma >= 1) throw InputError("/gamma", "gamma outside [0, 1)");
   if (b->kind != JsonValue::Kind::array || b->items.empty()) throw InputError("/beta", "expected a non-empty array");
   DiscountedRatios d;
   for (std::size_t i = 0; i < b->items.size(); ++i) {
-    const mpq_class beta = read_rational(b->items[i], pointer_append("/beta", i));
+    const Rational beta = read_rational(b->items[i], pointer_append("/beta", i));
     if (beta < 0) throw InputError(pointer_append("/beta", i), "beta must be >= 0");
     d.sequence.push_back(gamma * beta);
   }
@@ -81,16 +81,16 @@ std::vector<RateSeries> decide_requested(const RatesArgs& a, std::ostream& err) 
   o.precision = a.precision;
   o.delta = *delta;
   o.e1 = *e1;
-  std::vector<mpq_class> ratios;
+  std::vector<Rational> ratios;
   std::vector<std::uint64_t> ns = parse_n_range(a.n);
   if (ns.size() > kMaxGridPoints)
     throw UsageError("--n has " + std::to_string(ns.size()) + " points; certificates are written for at most " +
                      std::to_string(kMaxGridPoints) + " (use logspace:a..b:k for wide ranges)");
   std::vector<std::pair<std::uint64_t, std::uint64_t>> lemma;
   if (a.search) {
-    for (int k = 0; k < 20; ++k) ratios.push_back(mpq_class(k, 20));
-    ratios.push_back(mpq_class(99, 100));
-    for (auto& r : ratios) r.canonicalize();
+    for (int k = 0; k < 20; ++k) ratios.push_back(Rational(k, 20));
+    ratios.push_back(Rational(99, 100));
+    for (auto& r : ratios) canonicalize(r);
     ns = parse_n_range("1..200,logspace:300..1000000:12");
     for (std::uint64_t x = 1; x <= 30; ++x)
       for (std::uint64_t y = x; y <= 30; ++y) lemma.emplace_back(x, y);

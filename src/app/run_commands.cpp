@@ -25,7 +25,7 @@ std::string file_token(std::string s) {
   return s;
 }
 
-mpq_class rational_option(const std::string& text, const char* option) {
+Rational rational_option(const std::string& text, const char* option) {
   std::string why;
   auto q = parse_rational(text, why);
   if (!q) throw std::invalid_argument(std::string(option) + " must be an exact rational" + (why.empty() ? "" : ": " + why));

@@ -14,37 +14,37 @@ mpfr_rnd_t mode(Rounding direction) {
 
 }  // namespace
 
-mpq_class flushed_endpoint(int sign_of_x, Rounding direction, long range) {
+Rational flushed_endpoint(int sign_of_x, Rounding direction, long range) {
   const bool away = direction == Rounding::down ? sign_of_x < 0 : sign_of_x > 0;  // 0 would lie on the wrong side of x
   if (!away) return 0;
-  mpq_class tiny;
-  mpq_div_2exp(tiny.get_mpq_t(), mpq_class(1).get_mpq_t(), static_cast<mp_bitcnt_t>(range));
-  return direction == Rounding::down ? mpq_class(-tiny) : tiny;
+  Rational tiny;
+  mpq_div_2exp(tiny.backend().data(), Rational(1).backend().data(), static_cast<mp_bitcnt_t>(range));
+  return direction == Rounding::down ? Rational(-tiny) : tiny;
 }
 
-mpq_class round_scaled(mpfr_srcptr x, Rounding direction, std::uint64_t shift, unsigned bits, long range) {
+Rational round_scaled(mpfr_srcptr x, Rounding direction, std::uint64_t shift, unsigned bits, long range) {
   const WideExponentRange wide;  // x may be huge or tiny; so may x * 2^-shift
   mpfr_t t;
   mpfr_init2(t, bits);
   mpfr_div_2ui(t, x, shift, mode(direction));
-  mpq_class q;
+  Rational q;
   if (mpfr_zero_p(t) || mpfr_get_exp(t) <= -range) {
     q = flushed_endpoint(mpfr_sgn(x), direction, range);
   } else if (mpfr_get_exp(t) > range + 1) {
     mpfr_clear(t);
     throw std::logic_error("rounded endpoint above 2^(range + 1)");
   } else {
-    mpfr_get_q(q.get_mpq_t(), t);
+    mpfr_get_q(q.backend().data(), t);
   }
   mpfr_clear(t);
   return q;
 }
 
-mpq_class round_rational(const mpq_class& x, Rounding direction, unsigned bits, long range) {
+Rational round_rational(const Rational& x, Rounding direction, unsigned bits, long range) {
   mpfr_t t;
   mpfr_init2(t, bits);
-  mpfr_set_q(t, x.get_mpq_t(), mode(direction));
-  mpq_class q = round_scaled(t, direction, 0, bits, range);
+  mpfr_set_q(t, x.backend().data(), mode(direction));
+  Rational q = round_scaled(t, direction, 0, bits, range);
   mpfr_clear(t);
   return q;
 }

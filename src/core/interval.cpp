@@ -5,10 +5,10 @@
 namespace ttql {
 
 RatInterval abs_difference(const RatInterval& a, const RatInterval& b) {
-  mpq_class d_lo = a.lo - b.hi, d_hi = a.hi - b.lo;  // x - y lies in [d_lo, d_hi]
+  Rational d_lo = a.lo - b.hi, d_hi = a.hi - b.lo;  // x - y lies in [d_lo, d_hi]
   if (d_lo >= 0) return {d_lo, d_hi};
   if (d_hi <= 0) return {-d_hi, -d_lo};
-  return {0, std::max(mpq_class(-d_lo), d_hi)};
+  return {0, std::max(Rational(-d_lo), d_hi)};
 }
 
 RatInterval max_of(const RatInterval& a, const RatInterval& b) {

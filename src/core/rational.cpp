@@ -14,13 +14,13 @@ bool all_digits(std::string_view s) {
   return true;
 }
 
-mpz_class pow10(unsigned long k) {
-  mpz_class r;
-  mpz_ui_pow_ui(r.get_mpz_t(), 10, k);
+Integer pow10(unsigned long k) {
+  Integer r;
+  mpz_ui_pow_ui(r.backend().data(), 10, k);
   return r;
 }
 
-std::optional<mpz_class> parse_integer(std::string_view s, std::string& why) {
+std::optional<Integer> parse_integer(std::string_view s, std::string& why) {
   bool negative = false;
   if (!s.empty() && (s[0] == '-' || s[0] == '+')) {
     negative = s[0] == '-';
@@ -30,11 +30,11 @@ std::optional<mpz_class> parse_integer(std::string_view s, std::string& why) {
     why = "not an integer";
     return std::nullopt;
   }
-  mpz_class z(std::string(s), 10);
-  return negative ? mpz_class(-z) : z;
+  Integer z = decimal_integer(s);
+  return negative ? Integer(-z) : z;
 }
 
-std::optional<mpq_class> parse_decimal(std::string_view s, std::string& why) {
+std::optional<Rational> parse_decimal(std::string_view s, std::string& why) {
   bool negative = false;
   if (!s.empty() && (s[0] == '-' || s[0] == '+')) {
     negative = s[0] == '-';
@@ -75,21 +75,29 @@ std::optional<mpq_class> parse_decimal(std::string_view s, std::string& why) {
     why = "not a number";
     return std::nullopt;
   }
-  mpz_class digits(std::string(int_part) + std::string(frac_part), 10);
+  Integer digits = decimal_integer(std::string(int_part) + std::string(frac_part));
   exponent -= static_cast<long>(frac_part.size());
-  mpq_class value;
+  Rational value;
   if (exponent >= 0) {
-    value = mpq_class(digits * pow10(static_cast<unsigned long>(exponent)));
+    value = Rational(digits * pow10(static_cast<unsigned long>(exponent)));
   } else {
-    value = mpq_class(digits, pow10(static_cast<unsigned long>(-exponent)));
-    value.canonicalize();
+    value = Rational(digits, pow10(static_cast<unsigned long>(-exponent)));
+    canonicalize(value);
   }
-  return negative ? mpq_class(-value) : value;
+  return negative ? Rational(-value) : value;
 }
 
 }  // namespace
 
-std::optional<mpq_class> parse_rational(std::string_view text, std::string& why) {
+Integer decimal_integer(std::string_view digits) {
+  TTQL_EXPECT(all_digits(digits), "decimal_integer: not a nonempty run of digits");
+  Integer z;
+  const std::string text(digits);
+  mpz_set_str(z.backend().data(), text.c_str(), 10);
+  return z;
+}
+
+std::optional<Rational> parse_rational(std::string_view text, std::string& why) {
   if (text.empty()) {
     why = "empty number";
     return std::nullopt;
@@ -114,8 +122,8 @@ std::optional<mpq_class> parse_rational(std::string_view text, std::string& why)
       why = "zero denominator";
       return std::nullopt;
     }
-    mpq_class q(*num, *den);
-    q.canonicalize();
+    Rational q(*num, *den);
+    canonicalize(q);
     return q;
   }
   return parse_decimal(text, why);
@@ -165,16 +173,16 @@ bool parse_short_decimal(std::string_view s, ShortDecimal& out) {
   return true;
 }
 
-void assign_short_decimal(mpq_class& q, const ShortDecimal& d) {
+void assign_short_decimal(Rational& q, const ShortDecimal& d) {
   std::uint64_t num = d.mantissa;
   if (d.exponent >= 0) {
-    mpz_set_ui(q.get_num_mpz_t(), num);
+    mpz_set_ui(mpq_numref(q.backend().data()), num);
     if (d.exponent > 0) {
-      mpz_class scale;
-      mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(d.exponent));
-      mpz_mul(q.get_num_mpz_t(), q.get_num_mpz_t(), scale.get_mpz_t());
+      Integer scale;
+      mpz_ui_pow_ui(scale.backend().data(), 10, static_cast<unsigned long>(d.exponent));
+      mpz_mul(mpq_numref(q.backend().data()), mpq_numref(q.backend().data()), scale.backend().data());
     }
-    mpz_set_ui(q.get_den_mpz_t(), 1);
+    mpz_set_ui(mpq_denref(q.backend().data()), 1);
   } else {
     // num / (2^k 5^k): cancel the common factors 2 and 5 of num.
     int twos = 0, fives = 0;
@@ -184,63 +192,63 @@ void assign_short_decimal(mpq_class& q, const ShortDecimal& d) {
     std::uint64_t den = 1;
     for (int j = twos; j < k; ++j) den *= 2;
     for (int j = fives; j < k; ++j) den *= 5;
-    mpz_set_ui(q.get_num_mpz_t(), num);
-    mpz_set_ui(q.get_den_mpz_t(), den);
+    mpz_set_ui(mpq_numref(q.backend().data()), num);
+    mpz_set_ui(mpq_denref(q.backend().data()), den);
   }
-  if (d.negative) mpz_neg(q.get_num_mpz_t(), q.get_num_mpz_t());
+  if (d.negative) mpz_neg(mpq_numref(q.backend().data()), mpq_numref(q.backend().data()));
 }
 
-std::string to_rational_string(const mpq_class& x) {
-  if (x.get_den() == 1) return x.get_num().get_str();
-  return x.get_num().get_str() + "/" + x.get_den().get_str();
+std::string to_rational_string(const Rational& x) {
+  if (denominator(x) == 1) return numerator(x).str();
+  return numerator(x).str() + "/" + denominator(x).str();
 }
 
-mpq_class abs_q(const mpq_class& x) { return x < 0 ? mpq_class(-x) : x; }
+Rational abs_q(const Rational& x) { return x < 0 ? Rational(-x) : x; }
 
-mpq_class round_to_decimal(const mpq_class& x, int significant_digits, Rounding direction) {
+Rational round_to_decimal(const Rational& x, int significant_digits, Rounding direction) {
   if (x == 0) return x;
   // k with 10^(k-1) <= |x| < 10^k: start from the digit counts, then correct exactly.
-  const mpq_class a = abs_q(x);
-  long k = static_cast<long>(mpz_sizeinbase(a.get_num().get_mpz_t(), 10)) -
-           static_cast<long>(mpz_sizeinbase(a.get_den().get_mpz_t(), 10));
+  const Rational a = abs_q(x);
+  long k = static_cast<long>(mpz_sizeinbase(mpq_numref(a.backend().data()), 10)) -
+           static_cast<long>(mpz_sizeinbase(mpq_denref(a.backend().data()), 10));
   auto power = [](long e) {
-    return e >= 0 ? mpq_class(pow10(static_cast<unsigned long>(e))) : mpq_class(1, pow10(static_cast<unsigned long>(-e)));
+    return e >= 0 ? Rational(pow10(static_cast<unsigned long>(e))) : Rational(1, pow10(static_cast<unsigned long>(-e)));
   };
   while (a >= power(k)) ++k;
   while (a < power(k - 1)) --k;
   long shift = significant_digits - k;  // scale x by 10^shift to get ~sig digits
-  mpq_class scaled = x;
+  Rational scaled = x;
   if (shift >= 0)
-    scaled *= mpq_class(pow10(static_cast<unsigned long>(shift)));
+    scaled *= Rational(pow10(static_cast<unsigned long>(shift)));
   else
-    scaled /= mpq_class(pow10(static_cast<unsigned long>(-shift)));
-  mpz_class n;
+    scaled /= Rational(pow10(static_cast<unsigned long>(-shift)));
+  Integer n;
   switch (direction) {
-    case Rounding::down: mpz_fdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t()); break;
-    case Rounding::up: mpz_cdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t()); break;
+    case Rounding::down: mpz_fdiv_q(n.backend().data(), mpq_numref(scaled.backend().data()), mpq_denref(scaled.backend().data())); break;
+    case Rounding::up: mpz_cdiv_q(n.backend().data(), mpq_numref(scaled.backend().data()), mpq_denref(scaled.backend().data())); break;
     case Rounding::nearest: {
-      mpq_class half_up = scaled + mpq_class(1, 2);
-      mpz_fdiv_q(n.get_mpz_t(), half_up.get_num_mpz_t(), half_up.get_den_mpz_t());
+      Rational half_up = scaled + Rational(1, 2);
+      mpz_fdiv_q(n.backend().data(), mpq_numref(half_up.backend().data()), mpq_denref(half_up.backend().data()));
       break;
     }
   }
-  mpq_class r(n);
+  Rational r(n);
   if (shift >= 0)
-    r /= mpq_class(pow10(static_cast<unsigned long>(shift)));
+    r /= Rational(pow10(static_cast<unsigned long>(shift)));
   else
-    r *= mpq_class(pow10(static_cast<unsigned long>(-shift)));
+    r *= Rational(pow10(static_cast<unsigned long>(-shift)));
   return r;
 }
 
-std::string to_decimal_string(const mpq_class& x) {
-  mpz_class den = x.get_den();
-  unsigned long twos = mpz_remove(den.get_mpz_t(), den.get_mpz_t(), mpz_class(2).get_mpz_t());
-  unsigned long fives = mpz_remove(den.get_mpz_t(), den.get_mpz_t(), mpz_class(5).get_mpz_t());
+std::string to_decimal_string(const Rational& x) {
+  Integer den = denominator(x);
+  unsigned long twos = mpz_remove(den.backend().data(), den.backend().data(), Integer(2).backend().data());
+  unsigned long fives = mpz_remove(den.backend().data(), den.backend().data(), Integer(5).backend().data());
   TTQL_EXPECT(den == 1, "not a decimal rational");
   unsigned long places = std::max(twos, fives);
-  mpz_class scaled = x.get_num() * pow10(places) / x.get_den();  // exact
+  Integer scaled = numerator(x) * pow10(places) / denominator(x);  // exact
   bool negative = scaled < 0;
-  std::string digits = (negative ? mpz_class(-scaled) : scaled).get_str();
+  std::string digits = (negative ? Integer(-scaled) : scaled).str();
   if (places > 0) {
     if (digits.size() <= places) digits.insert(0, places - digits.size() + 1, '0');
     digits.insert(digits.size() - places, ".");

@@ -26,7 +26,7 @@ Real::Real(unsigned precision) {
   mpfi_set_prec(data(), precision);
   mpfi_set_ui(data(), 0);
 }
-Real::Real(const mpq_class& x, unsigned precision) : Real(precision) { mpfi_set_q(data(), x.get_mpq_t()); }
+Real::Real(const Rational& x, unsigned precision) : Real(precision) { mpfi_set_q(data(), x.backend().data()); }
 Real Real::from_endpoints(mpfr_srcptr lo, mpfr_srcptr hi, unsigned precision) {
   Real r(precision);
   mpfi_interv_fr(r.data(), lo, hi);
@@ -36,8 +36,8 @@ Real Real::from_endpoints(mpfr_srcptr lo, mpfr_srcptr hi, unsigned precision) {
 RatInterval Real::to_rational() const {
   if (!mpfr_number_p(lo()) || !mpfr_number_p(hi())) throw std::overflow_error("interval endpoint is not finite");
   RatInterval r;
-  mpfr_get_q(r.lo.get_mpq_t(), lo());
-  mpfr_get_q(r.hi.get_mpq_t(), hi());
+  mpfr_get_q(r.lo.backend().data(), lo());
+  mpfr_get_q(r.hi.backend().data(), hi());
   return r;
 }
 bool Real::is_positive() const { return mpfr_sgn(lo()) > 0; }
@@ -75,8 +75,8 @@ Real& Real::square() {
   mpfi_sqr(data(), data());
   return *this;
 }
-Real& Real::assign(const mpq_class& x) {
-  mpfi_set_q(data(), x.get_mpq_t());
+Real& Real::assign(const Rational& x) {
+  mpfi_set_q(data(), x.backend().data());
   return *this;
 }
 Real& Real::assign_integer(unsigned long k) {
@@ -122,7 +122,7 @@ Real pow(const Real& base, const Real& e) {
   if (mpfr_zero_p(base.lo()) && mpfr_zero_p(base.hi())) {
     if (!e.is_nonnegative()) throw std::domain_error("0 to a negative power");
     if (e.is_positive()) return Real(base.precision());                       // 0^e = 0
-    if (mpfr_zero_p(e.hi())) return Real(mpq_class(1), base.precision());     // 0^0 = 1
+    if (mpfr_zero_p(e.hi())) return Real(Rational(1), base.precision());     // 0^0 = 1
     throw std::domain_error("0^e with e straddling 0");
   }
   return exp(e * log(base));
@@ -137,12 +137,12 @@ Real lngamma(const Real& x) {
   mpfr_clear(one);
   if (!ok) throw std::domain_error("lngamma needs x >= 1");
   Real r(x.precision());
-  const mpq_class x0_lo(14616, 10000), x0_hi(14617, 10000);  // brackets the minimiser
+  const Rational x0_lo(14616, 10000), x0_hi(14617, 10000);  // brackets the minimiser
   int sign;
-  if (mpfr_cmp_q(x.lo(), x0_hi.get_mpq_t()) >= 0) {  // increasing part
+  if (mpfr_cmp_q(x.lo(), x0_hi.backend().data()) >= 0) {  // increasing part
     mpfr_lgamma(RealOps::lo(r), &sign, x.lo(), MPFR_RNDD);
     mpfr_lgamma(RealOps::hi(r), &sign, x.hi(), MPFR_RNDU);
-  } else if (mpfr_cmp_q(x.hi(), x0_lo.get_mpq_t()) <= 0) {  // decreasing part
+  } else if (mpfr_cmp_q(x.hi(), x0_lo.backend().data()) <= 0) {  // decreasing part
     mpfr_lgamma(RealOps::lo(r), &sign, x.hi(), MPFR_RNDD);
     mpfr_lgamma(RealOps::hi(r), &sign, x.lo(), MPFR_RNDU);
   } else {  // straddles the minimum -0.1214862905...: bound below by -0.1215
@@ -152,7 +152,7 @@ Real lngamma(const Real& x) {
     mpfr_lgamma(t, &sign, x.hi(), MPFR_RNDU);
     mpfr_max(RealOps::hi(r), r.hi(), t, MPFR_RNDU);
     mpfr_clear(t);
-    mpfr_set_q(RealOps::lo(r), mpq_class(-1215, 10000).get_mpq_t(), MPFR_RNDD);
+    mpfr_set_q(RealOps::lo(r), Rational(-1215, 10000).backend().data(), MPFR_RNDD);
   }
   return r;
 }

@@ -5,10 +5,10 @@
 
 namespace ttql {
 namespace {
-double to_double(const mpq_class& x, long scale, mpfr_rnd_t direction) {
+double to_double(const Rational& x, long scale, mpfr_rnd_t direction) {
   mpfr_t f;
   mpfr_init2(f, 53);
-  mpfr_set_q(f, x.get_mpq_t(), direction);
+  mpfr_set_q(f, x.backend().data(), direction);
   mpfr_div_2si(f, f, scale, direction);  // exact within MPFR's exponent range
   // get_d rounds again only in the subnormal range; the same direction keeps the bound.
   double d = mpfr_get_d(f, direction);
@@ -17,28 +17,28 @@ double to_double(const mpq_class& x, long scale, mpfr_rnd_t direction) {
 }
 }  // namespace
 
-bool exact_double_parts(const mpq_class& x, double& num, double& den) {
-  if (mpz_sizeinbase(x.get_num_mpz_t(), 2) > 53 || mpz_sizeinbase(x.get_den_mpz_t(), 2) > 53) return false;
-  num = mpz_get_d(x.get_num_mpz_t());  // exact: at most 53 bits
-  den = mpz_get_d(x.get_den_mpz_t());
+bool exact_double_parts(const Rational& x, double& num, double& den) {
+  if (mpz_sizeinbase(mpq_numref(x.backend().data()), 2) > 53 || mpz_sizeinbase(mpq_denref(x.backend().data()), 2) > 53) return false;
+  num = mpz_get_d(mpq_numref(x.backend().data()));  // exact: at most 53 bits
+  den = mpz_get_d(mpq_denref(x.backend().data()));
   return true;
 }
 
 // Fast path: IEEE division is correctly rounded in the current direction, so one
 // directed division of the exact parts is the directed rounding of x.
-double to_double_down(const mpq_class& x, long scale) {
+double to_double_down(const Rational& x, long scale) {
   double n, d;
   if (scale != 0 || !exact_double_parts(x, n, d)) return to_double(x, scale, MPFR_RNDD);
   UpwardRoundingScope up;
   return -((-n) / d);
 }
-double to_double_up(const mpq_class& x, long scale) {
+double to_double_up(const Rational& x, long scale) {
   double n, d;
   if (scale != 0 || !exact_double_parts(x, n, d)) return to_double(x, scale, MPFR_RNDU);
   UpwardRoundingScope up;
   return n / d;
 }
-double to_double_nearest(const mpq_class& x, long scale) {
+double to_double_nearest(const Rational& x, long scale) {
   double n, d;
   if (scale != 0 || !exact_double_parts(x, n, d)) return to_double(x, scale, MPFR_RNDN);
   const int saved = std::fegetround();
@@ -52,20 +52,20 @@ double to_double_nearest(const mpq_class& x, long scale) {
 UpwardRoundingScope::UpwardRoundingScope() : saved_(std::fegetround()) { std::fesetround(FE_UPWARD); }
 UpwardRoundingScope::~UpwardRoundingScope() { std::fesetround(saved_); }
 
-long binary_exponent(const mpq_class& x) {
+long binary_exponent(const Rational& x) {
   if (x == 0) return 0;
   mpfr_t f;
   mpfr_init2(f, 53);
-  mpfr_set_q(f, x.get_mpq_t(), MPFR_RNDN);
+  mpfr_set_q(f, x.backend().data(), MPFR_RNDN);
   const long e = mpfr_get_exp(f);
   mpfr_clear(f);
   return e;
 }
 
-std::string scientific_up(const mpq_class& x) {
+std::string scientific_up(const Rational& x) {
   mpfr_t f;
   mpfr_init2(f, 64);
-  mpfr_set_q(f, x.get_mpq_t(), MPFR_RNDU);
+  mpfr_set_q(f, x.backend().data(), MPFR_RNDU);
   char buf[64];
   mpfr_snprintf(buf, sizeof buf, "%.1RUe", f);  // MPFR rounds the decimal digits up as well
   mpfr_clear(f);

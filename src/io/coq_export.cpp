@@ -23,7 +23,7 @@ std::string header(const std::string& json_file, const std::string& what) {
          "   coqc -R <ttql-certify>/proofs TTQL <this file> (docs/coq.md). *)\n";
 }
 
-mpq_class rational_of(const std::string& text) {
+Rational rational_of(const std::string& text) {
   std::string why;
   auto q = parse_rational(text, why);
   if (!q) throw std::logic_error("coq export: not a rational: " + text);
@@ -43,13 +43,13 @@ std::string all_rows(const std::vector<std::string>& names) {
 
 }  // namespace
 
-std::string coq_q(const mpq_class& x) {
-  return "(" + x.get_num().get_str(10) + " # " + x.get_den().get_str(10) + ")";
+std::string coq_q(const Rational& x) {
+  return "(" + numerator(x).str() + " # " + denominator(x).str() + ")";
 }
 
-std::string coq_r(const mpq_class& x) {
-  if (x.get_den() == 1) return "(" + x.get_num().get_str(10) + ")";
-  return "(" + x.get_num().get_str(10) + " / " + x.get_den().get_str(10) + ")";
+std::string coq_r(const Rational& x) {
+  if (denominator(x) == 1) return "(" + numerator(x).str() + ")";
+  return "(" + numerator(x).str() + " / " + denominator(x).str() + ")";
 }
 
 std::string coq_rates_why_none(const RateSeries& s) {
@@ -66,9 +66,9 @@ std::string coq_rates_why_none(const RateSeries& s) {
 
 std::optional<CoqScript> coq_rates(const RateSeries& s, const std::string& json_file) {
   if (s.theorem != "thm1" || s.ratio == "sequence") return std::nullopt;
-  const mpq_class c = rational_of(s.ratio);
-  const mpq_class e1 = rational_of(s.extra_params.at("e1").get<std::string>());
-  const mpq_class delta = rational_of(s.extra_params.at("delta").get<std::string>());
+  const Rational c = rational_of(s.ratio);
+  const Rational e1 = rational_of(s.extra_params.at("e1").get<std::string>());
+  const Rational delta = rational_of(s.extra_params.at("delta").get<std::string>());
   std::ostringstream body;
   std::vector<std::string> names;
   std::vector<std::pair<std::uint64_t, std::string>> skipped;  // (n, why), merged into runs below

@@ -91,7 +91,7 @@ class Writer {
     if (!share_r) {
       v_ << "Definition r" << k << " : list row := [";
       for (std::size_t s = 0; s < m.states; ++s) {
-        std::vector<mpq_class> row(m.reward.begin() + static_cast<long>(s * m.actions),
+        std::vector<Rational> row(m.reward.begin() + static_cast<long>(s * m.actions),
                                    m.reward.begin() + static_cast<long>((s + 1) * m.actions));
         v_ << (s ? ";\n  " : "\n  ") << row_text(row);
       }
@@ -112,20 +112,20 @@ class Writer {
     c.exact = in.details.at("witness").at("kind").get<std::string>() == "exact";
     c.file = in.file;
     // q_hat = the midpoint of each certified enclosure (Q* itself when exact), over one denominator.
-    std::vector<std::vector<mpq_class>> q;
-    mpz_class d = 1;
+    std::vector<std::vector<Rational>> q;
+    Integer d = 1;
     for (const auto& row : in.details.at("q")) {
       q.emplace_back();
       for (const auto& e : row) {
         q.back().push_back((rational_at(e.at("lo")) + rational_at(e.at("hi"))) / 2);
-        q.back().back().canonicalize();
-        mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), q.back().back().get_den().get_mpz_t());
+        canonicalize(q.back().back());
+        mpz_lcm(d.backend().data(), d.backend().data(), mpq_denref(q.back().back().backend().data()));
       }
     }
-    std::string t = "{| t_den := " + d.get_str() + "; t_rows := [";
+    std::string t = "{| t_den := " + d.str() + "; t_rows := [";
     for (std::size_t s = 0; s < q.size(); ++s) {
       t += s ? ";\n  [" : "\n  [";
-      for (std::size_t a = 0; a < q[s].size(); ++a) t += (a ? "; " : "") + mpz_class(q[s][a].get_num() * (d / q[s][a].get_den())).get_str();
+      for (std::size_t a = 0; a < q[s].size(); ++a) t += (a ? "; " : "") + Integer(numerator(q[s][a]) * (d / denominator(q[s][a]))).str();
       t += "]";
     }
     c.table = t + "] |}";

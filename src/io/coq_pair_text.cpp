@@ -8,7 +8,7 @@
 
 namespace ttql::coq_text {
 
-mpq_class rational_at(const Json& j) {
+Rational rational_at(const Json& j) {
   std::string why;
   auto q = parse_rational(j.get<std::string>(), why);
   if (!q) throw std::logic_error("coq pair: not a rational in a certificate: " + j.dump());
@@ -16,19 +16,19 @@ mpq_class rational_at(const Json& j) {
 }
 
 // [x0; x1; ...] as integers over their least common denominator: "mkrow d [z0; z1; ...]".
-std::string row_text(const std::vector<mpq_class>& xs) {
-  mpz_class d = 1;
-  for (const auto& x : xs) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), x.get_den().get_mpz_t());
-  std::string s = "mkrow " + d.get_str() + " [";
+std::string row_text(const std::vector<Rational>& xs) {
+  Integer d = 1;
+  for (const auto& x : xs) mpz_lcm(d.backend().data(), d.backend().data(), mpq_denref(x.backend().data()));
+  std::string s = "mkrow " + d.str() + " [";
   for (std::size_t j = 0; j < xs.size(); ++j) {
-    const mpz_class z = xs[j].get_num() * (d / xs[j].get_den());
-    s += (j ? "; " : "") + z.get_str();
+    const Integer z = numerator(xs[j]) * (d / denominator(xs[j]));
+    s += (j ? "; " : "") + z.str();
   }
   return s + "]";
 }
 
-std::vector<mpq_class> dense_row(const Mdp& m, std::size_t s, std::size_t a) {
-  std::vector<mpq_class> row(m.states, 0);
+std::vector<Rational> dense_row(const Mdp& m, std::size_t s, std::size_t a) {
+  std::vector<Rational> row(m.states, 0);
   for (const auto& t : m.rows[s * m.actions + a]) row[t.next] = t.probability;
   return row;
 }

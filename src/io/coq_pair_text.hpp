@@ -1,6 +1,6 @@
 // How pair.v writes the pair's data and names (coq_pair.cpp). Private to src/io/.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <string>
 #include <vector>
@@ -13,13 +13,13 @@ namespace ttql::coq_text {
 inline const std::string kSourceLabel = "P1,r1,g1", kTargetLabel = "P2,r2,g2";
 
 // A certificate's rational text ("3/5") as an exact rational; throws std::logic_error if not one.
-mpq_class rational_at(const Json& j);
+Rational rational_at(const Json& j);
 
 // [x0; x1; ...] as integers over their least common denominator: "mkrow d [z0; z1; ...]".
-std::string row_text(const std::vector<mpq_class>& xs);
+std::string row_text(const std::vector<Rational>& xs);
 
 // Row (s, a) of m's transitions with every successor listed (zeros included).
-std::vector<mpq_class> dense_row(const Mdp& m, std::size_t s, std::size_t a);
+std::vector<Rational> dense_row(const Mdp& m, std::size_t s, std::size_t a);
 
 // Whether x and y have the same transition rows, exactly.
 bool same_transitions(const Mdp& x, const Mdp& y);

@@ -11,7 +11,7 @@
 namespace ttql {
 namespace {
 
-std::string display_bound(const mpq_class& x, int digits, Rounding direction) {
+std::string display_bound(const Rational& x, int digits, Rounding direction) {
   return to_decimal_string(round_to_decimal(x, digits, direction));
 }
 
@@ -40,13 +40,13 @@ bool is_power_of_ten(std::uint64_t n, int& k) {
 
 std::string display_interval(const RatInterval& x, int digits) {
   if (x.is_point()) {
-    mpq_class r = round_to_decimal(x.lo, digits, Rounding::nearest);
+    Rational r = round_to_decimal(x.lo, digits, Rounding::nearest);
     return (r == x.lo ? "" : "~") + to_decimal_string(r);
   }
   return "[" + display_bound(x.lo, digits, Rounding::down) + ", " + display_bound(x.hi, digits, Rounding::up) + "]";
 }
 
-std::string display_upper_scientific(const mpq_class& x) { return scientific_up(x); }
+std::string display_upper_scientific(const Rational& x) { return scientific_up(x); }
 
 std::string display_n_points(const std::vector<std::uint64_t>& ns) {
   std::string out;

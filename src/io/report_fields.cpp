@@ -1,6 +1,6 @@
 #include "ttql/io/report_fields.hpp"
 
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cmath>
 
@@ -24,11 +24,9 @@ std::string text_field(const RunDirectory& run, const std::string& file, const J
 }
 
 double to_double(const std::string& rational) {
-  try {
-    return mpq_class(rational, 10).get_d();
-  } catch (const std::exception&) {
-    return NAN;
-  }
+  std::string why;
+  const auto q = parse_rational(rational, why);
+  return q ? q->convert_to<double>() : NAN;
 }
 double mid(const Json& enclosure) {
   return (to_double(enclosure.value("lo", "")) + to_double(enclosure.value("hi", ""))) / 2;

@@ -1,6 +1,6 @@
 #include "ttql/io/report_model.hpp"
 
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -24,17 +24,17 @@ bool Mdp::operator==(const Mdp& o) const {
   return true;
 }
 
-mpq_class reward_sup_norm(const Mdp& m) {
-  mpq_class best = 0;
+Rational reward_sup_norm(const Mdp& m) {
+  Rational best = 0;
   for (const auto& r : m.reward) best = std::max(best, abs_q(r));
   return best;
 }
 
 bool rewards_in_unit_interval(const Mdp& m) {
-  return std::all_of(m.reward.begin(), m.reward.end(), [](const mpq_class& r) { return r >= 0 && r <= 1; });
+  return std::all_of(m.reward.begin(), m.reward.end(), [](const Rational& r) { return r >= 0 && r <= 1; });
 }
 
-mpq_class read_rational(const JsonValue& v, const std::string& ptr) {
+Rational read_rational(const JsonValue& v, const std::string& ptr) {
   if (v.kind != JsonValue::Kind::number && v.kind != JsonValue::Kind::string)
     throw InputError(ptr, std::string("expected a number or a numeric string, found ") + kind_name(v.kind));
   std::string why;
@@ -64,12 +64,12 @@ std::size_t parse_state_key(const std::string& key, std::size_t states, const st
 }
 
 std::vector<Transition> read_row(const JsonValue& v, const std::string& ptr, std::size_t states, bool normalize) {
-  std::map<std::size_t, mpq_class> entries;
+  std::map<std::size_t, Rational> entries;
   if (v.kind == JsonValue::Kind::array) {
     array_of_size(v, ptr, states, "probabilities (one per next state)");
     for (std::size_t s = 0; s < states; ++s) {
       std::string p_ptr = pointer_append(ptr, s);
-      mpq_class p = read_rational(v.items[s], p_ptr);
+      Rational p = read_rational(v.items[s], p_ptr);
       if (p < 0) throw InputError(p_ptr, "negative probability " + to_rational_string(p));
       if (p != 0) entries[s] = p;
     }
@@ -78,7 +78,7 @@ std::vector<Transition> read_row(const JsonValue& v, const std::string& ptr, std
       std::string p_ptr = pointer_append(ptr, k);
       std::size_t s = parse_state_key(k, states, p_ptr);
       if (entries.count(s)) throw InputError(p_ptr, "state " + std::to_string(s) + " given twice");
-      mpq_class p = read_rational(pv, p_ptr);
+      Rational p = read_rational(pv, p_ptr);
       if (p < 0) throw InputError(p_ptr, "negative probability " + to_rational_string(p));
       if (p != 0) entries[s] = p;
     }
@@ -86,7 +86,7 @@ std::vector<Transition> read_row(const JsonValue& v, const std::string& ptr, std
     throw InputError(ptr, std::string("a transition row must be an array (dense) or an object (sparse), found ") +
                               kind_name(v.kind));
   }
-  mpq_class sum = 0;
+  Rational sum = 0;
   for (const auto& [s, p] : entries) sum += p;
   if (normalize) {
     if (sum == 0) throw InputError(ptr, "row has no positive probability, so it cannot be normalized");
@@ -95,7 +95,7 @@ std::vector<Transition> read_row(const JsonValue& v, const std::string& ptr, std
   }
   std::vector<Transition> row;
   row.reserve(entries.size());
-  for (auto& [s, p] : entries) row.push_back(Transition{s, sum == 1 ? p : mpq_class(p / sum)});
+  for (auto& [s, p] : entries) row.push_back(Transition{s, sum == 1 ? p : Rational(p / sum)});
   return row;
 }
 

@@ -63,7 +63,7 @@ class PairParser {
   JsonCursor c_;
   std::string scratch_;
   RowSum sum_;
-  // Rows are reserved at the last row's size: a vector of mpq_class grows by copying (its
+  // Rows are reserved at the last row's size: a vector of Rational grows by copying (its
   // move constructor is not noexcept), two allocations per entry.
   std::size_t row_hint_ = 0;
 
@@ -82,7 +82,7 @@ class PairParser {
 
   // Reads the next value as read_rational does. On a fault returns false and sets `reason`;
   // the value is consumed either way. `fast` is set when the number was a ShortDecimal.
-  bool read_number(mpq_class& q, ShortDecimal& d, bool& fast, std::string& reason) {
+  bool read_number(Rational& q, ShortDecimal& d, bool& fast, std::string& reason) {
     const Kind kind = c_.peek();
     std::string_view text;
     if (kind == Kind::number) text = c_.number();
@@ -185,18 +185,18 @@ class PairParser {
     // fault stays, for the range check of its key, which the DOM reader makes first.
     auto entry = [&](std::size_t next, std::size_t at, auto&& place) {
       if (fault) return c_.skip();
-      Transition& t = row.emplace_back();  // in place: moving an mpq_class allocates
+      Transition& t = row.emplace_back();  // in place: moving an Rational allocates
       t.next = next;
       ShortDecimal d;
       bool fast;
       std::string reason;
       if (!read_number(t.probability, d, fast, reason)) {
         fault = PlacedFault{at, Fault{place(), reason}};
-      } else if (sgn(t.probability) < 0) {
+      } else if (sign(t.probability) < 0) {
         fault = PlacedFault{at, Fault{place(), "negative probability " + to_rational_string(t.probability)}};
       } else {
         sum_.add(t.probability, fast ? &d : nullptr);
-        if (kind == Kind::array && sgn(t.probability) == 0) row.pop_back();  // a dense zero is no transition
+        if (kind == Kind::array && sign(t.probability) == 0) row.pop_back();  // a dense zero is no transition
         return;
       }
       if (kind == Kind::array) row.pop_back();

@@ -28,8 +28,8 @@ void check_mdp_keys(const RawMdp& m, const std::string& ptr) {
     if (!present) throw InputError(pointer_append(ptr, name), std::string("missing required key \"") + name + "\"");
 }
 
-mpq_class exact_sum(const std::vector<Transition>& row) {
-  mpq_class sum = 0;
+Rational exact_sum(const std::vector<Transition>& row) {
+  Rational sum = 0;
   for (const auto& t : row) sum += t.probability;
   return sum;
 }
@@ -48,12 +48,12 @@ void finish_row(std::vector<Transition>& row, const RowShape& shape, const Place
   }
   if (fault) raise(fault->fault);
   if (shape.form == RowForm::sparse) {
-    std::erase_if(row, [](const Transition& t) { return sgn(t.probability) == 0; });
+    std::erase_if(row, [](const Transition& t) { return sign(t.probability) == 0; });
     if (!std::is_sorted(row.begin(), row.end(), [](const Transition& x, const Transition& y) { return x.next < y.next; }))
       std::sort(row.begin(), row.end(), [](const Transition& x, const Transition& y) { return x.next < y.next; });
   }
   if (shape.sums_to_one) return;
-  const mpq_class sum = exact_sum(row);
+  const Rational sum = exact_sum(row);
   if (!normalize) throw InputError(ptr, "probabilities sum to " + to_rational_string(sum) + ", not exactly 1 (see --normalize)");
   if (sum == 0) throw InputError(ptr, "row has no positive probability, so it cannot be normalized");
   if (sum != 1)

@@ -63,7 +63,7 @@ class PrismFile {
   }
 
   // An exact rational field, in PRISM's (Java's) spelling: ".5" and "5." are decimals too.
-  mpq_class number(const Line& line, std::size_t i, const char* what) const {
+  Rational number(const Line& line, std::size_t i, const char* what) const {
     std::string text = line.fields[i];
     auto digit = [&](std::size_t j) { return j < text.size() && std::isdigit(static_cast<unsigned char>(text[j])); };
     const std::size_t sign = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
@@ -103,7 +103,7 @@ void check_count(const PrismFile& f, std::size_t declared, std::size_t found, co
 struct Choice {
   std::size_t line;  // first line of this choice
   std::string label;
-  std::map<std::size_t, mpq_class> row;
+  std::map<std::size_t, Rational> row;
 };
 
 struct PrismMdp {
@@ -130,7 +130,7 @@ std::map<std::pair<std::size_t, std::size_t>, Choice> read_transitions(const Pri
     const std::size_t s = f.index(line, 0, states, "state");
     const std::size_t k = f.index(line, 1, std::max<std::size_t>(choices_declared, 1), "choice");
     const std::size_t next = f.index(line, 2, states, "state");
-    const mpq_class p = f.number(line, 3, "probability");
+    const Rational p = f.number(line, 3, "probability");
     if (p < 0) f.fail(line.number, "negative probability " + to_rational_string(p));
     const std::string label = line.fields.size() == 5 ? line.fields[4] : "";
     auto [it, fresh] = choices.try_emplace({s, k}, Choice{line.number, label, {}});
@@ -150,12 +150,12 @@ std::map<std::pair<std::size_t, std::size_t>, Choice> read_transitions(const Pri
 }
 
 // r(s) from a .srew file; absent states have reward 0.
-std::vector<mpq_class> read_state_rewards(const PrismFile& srew, std::size_t states, const std::string& tra_path) {
+std::vector<Rational> read_state_rewards(const PrismFile& srew, std::size_t states, const std::string& tra_path) {
   const auto h = header(srew, 2, "states nonzeros");
   if (h[0] != states)
     srew.fail(srew.lines().front().number, "the header declares " + std::to_string(h[0]) + " states, but " + tra_path +
                                                " has " + std::to_string(states));
-  std::vector<mpq_class> reward(states, 0);
+  std::vector<Rational> reward(states, 0);
   std::vector<std::size_t> reward_line(states, 0);
   for (std::size_t i = 1; i < srew.lines().size(); ++i) {
     const Line& line = srew.lines()[i];
@@ -170,7 +170,7 @@ std::vector<mpq_class> read_state_rewards(const PrismFile& srew, std::size_t sta
   return reward;
 }
 
-PrismMdp read_prism(const PrismFiles& files, const mpq_class& gamma, const PrismImportOptions& options) {
+PrismMdp read_prism(const PrismFiles& files, const Rational& gamma, const PrismImportOptions& options) {
   if (gamma < 0 || gamma >= 1) throw std::invalid_argument("gamma must be in [0, 1)");
   const PrismFile tra(files.transitions, options.max_bytes);
   std::size_t states = 0, declared = 0;
@@ -211,7 +211,7 @@ PrismMdp read_prism(const PrismFiles& files, const mpq_class& gamma, const Prism
   m.actions = actions;
   m.gamma = gamma;
   for (auto& [key, c] : choices) {
-    mpq_class sum = 0;
+    Rational sum = 0;
     for (const auto& [next, p] : c.row) sum += p;
     const std::string where = "state " + std::to_string(key.first) + " choice " + std::to_string(key.second);
     if (options.normalize ? sum == 0 : sum != 1)
@@ -219,23 +219,23 @@ PrismMdp read_prism(const PrismFiles& files, const mpq_class& gamma, const Prism
                            (options.normalize ? ", so the row cannot be normalized" : ", not exactly 1 (see --normalize)"));
     std::vector<Transition> row;
     for (const auto& [next, p] : c.row)
-      if (p != 0) row.push_back(Transition{next, sum == 1 ? p : mpq_class(p / sum)});
+      if (p != 0) row.push_back(Transition{next, sum == 1 ? p : Rational(p / sum)});
     m.rows.push_back(std::move(row));  // std::map order is (s, k): index s * actions + k
     c.row.clear();
     out.choices.push_back(std::move(c));
   }
 
   // State rewards: r(s) for every action of s.
-  const std::vector<mpq_class> reward = read_state_rewards(PrismFile(files.state_rewards, options.max_bytes), states, tra.path());
+  const std::vector<Rational> reward = read_state_rewards(PrismFile(files.state_rewards, options.max_bytes), states, tra.path());
   for (std::size_t s = 0; s < states; ++s)
     for (std::size_t a = 0; a < actions; ++a) m.reward.push_back(reward[s]);
   return out;
 }
 
-std::string number_text(const mpq_class& q) {
-  mpz_class d = q.get_den();
-  while (mpz_divisible_ui_p(d.get_mpz_t(), 2)) d /= 2;
-  while (mpz_divisible_ui_p(d.get_mpz_t(), 5)) d /= 5;
+std::string number_text(const Rational& q) {
+  Integer d = denominator(q);
+  while (mpz_divisible_ui_p(d.backend().data(), 2)) d /= 2;
+  while (mpz_divisible_ui_p(d.backend().data(), 5)) d /= 5;
   return d == 1 ? to_decimal_string(q) : "\"" + to_rational_string(q) + "\"";
 }
 
@@ -265,12 +265,12 @@ void write_mdp(std::ostringstream& o, const Mdp& m) {
 
 }  // namespace
 
-Mdp read_prism_mdp(const PrismFiles& files, const mpq_class& gamma, const PrismImportOptions& options) {
+Mdp read_prism_mdp(const PrismFiles& files, const Rational& gamma, const PrismImportOptions& options) {
   return read_prism(files, gamma, options).mdp;
 }
 
-std::string import_prism_pair(const PrismFiles& source, const PrismFiles& target, const mpq_class& gamma_source,
-                              const mpq_class& gamma_target, const PrismImportOptions& options) {
+std::string import_prism_pair(const PrismFiles& source, const PrismFiles& target, const Rational& gamma_source,
+                              const Rational& gamma_target, const PrismImportOptions& options) {
   const PrismMdp s = read_prism(source, gamma_source, options);
   const PrismMdp t = read_prism(target, gamma_target, options);
   if (s.mdp.states != t.mdp.states || s.mdp.actions != t.mdp.actions)

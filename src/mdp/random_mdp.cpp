@@ -13,8 +13,8 @@ namespace ttql {
 namespace random_parts {
 
 void check_spec(const RandomPairSpec& spec) {
-  const mpq_class& g = spec.gamma;
-  const mpq_class& d = spec.distance;
+  const Rational& g = spec.gamma;
+  const Rational& d = spec.distance;
   if (g < 0 || g >= 1) throw std::invalid_argument("gamma must be in [0, 1)");
   if (d < 0 || d > 1) throw std::invalid_argument("the distance must be in [0, 1]");
   const bool all = spec.differ == "all";
@@ -30,7 +30,7 @@ namespace {
 
 using namespace random_parts;
 
-using DenseRow = std::vector<mpq_class>;
+using DenseRow = std::vector<Rational>;
 
 // canonical = false reproduces the committed examples byte for byte: their P perturbation
 // mixed in rows of non-canonical fractions, and GMP's arithmetic on those keeps a common
@@ -45,13 +45,14 @@ DenseRow random_row(Rng& rng, std::size_t states, bool canonical = true) {
   for (std::size_t j = 0; used < kProbabilityUnits; j = (j + 1) % states, ++used) ++units[j];
   DenseRow p(states);
   for (std::size_t j = 0; j < states; ++j) {
-    p[j] = mpq_class(static_cast<unsigned long>(units[j]), kProbabilityUnits);
-    if (canonical) p[j].canonicalize();
+    // Set directly: Boost's two-argument constructor would canonicalize.
+    mpq_set_ui(p[j].backend().data(), static_cast<unsigned long>(units[j]), kProbabilityUnits);
+    if (canonical) canonicalize(p[j]);
   }
   return p;
 }
 
-Mdp to_mdp(const mpq_class& gamma, std::vector<mpq_class> reward, const std::vector<DenseRow>& rows, std::size_t S,
+Mdp to_mdp(const Rational& gamma, std::vector<Rational> reward, const std::vector<DenseRow>& rows, std::size_t S,
            std::size_t A) {
   Mdp m;
   m.states = S;
@@ -61,8 +62,8 @@ Mdp to_mdp(const mpq_class& gamma, std::vector<mpq_class> reward, const std::vec
   for (const auto& dense : rows) {
     std::vector<Transition> row;
     for (std::size_t j = 0; j < S; ++j) {
-      mpq_class p = dense[j];
-      p.canonicalize();
+      Rational p = dense[j];
+      canonicalize(p);
       if (p != 0) row.push_back(Transition{j, p});
     }
     m.rows.push_back(std::move(row));
@@ -71,8 +72,8 @@ Mdp to_mdp(const mpq_class& gamma, std::vector<mpq_class> reward, const std::vec
 }
 
 struct Dense {
-  mpq_class gamma;
-  std::vector<mpq_class> reward;
+  Rational gamma;
+  std::vector<Rational> reward;
   std::vector<DenseRow> rows;
 };
 
@@ -101,22 +102,22 @@ void write_mdp(std::ostringstream& o, const Dense& m, std::size_t S, std::size_t
 // The target and the source exactly as drawn.
 std::pair<Dense, Dense> generate(const RandomPairSpec& spec) {
   check_spec(spec);
-  const mpq_class& g = spec.gamma;
-  const mpq_class& d = spec.distance;
+  const Rational& g = spec.gamma;
+  const Rational& d = spec.distance;
   const bool all = spec.differ == "all";
   const std::size_t S = spec.states, A = spec.actions;
   Rng rng(spec.seed);
   Dense target{g, {}, {}};
   for (std::size_t i = 0; i < S * A; ++i) {
     target.reward.emplace_back(static_cast<unsigned long>(rng.uniform(0, kRewardUnits)), kRewardUnits);
-    target.reward.back().canonicalize();
+    canonicalize(target.reward.back());
     target.rows.push_back(random_row(rng, S));
   }
   Dense source = target;
   if (spec.differ == "gamma" || all) source.gamma = g - d;
   if (spec.differ == "r" || all)
     for (auto& r : source.reward) {
-      r += rng.uniform(0, 1) ? d : mpq_class(-d);
+      r += rng.uniform(0, 1) ? d : Rational(-d);
       if (r < 0) r = 0;
       if (r > 1) r = 1;
     }
@@ -161,7 +162,7 @@ std::string random_pair_document(const RandomPairSpec& spec) {
   return doc.str();
 }
 
-MdpPair coin_flip_pair(std::size_t states, std::size_t actions, const mpq_class& gamma) {
+MdpPair coin_flip_pair(std::size_t states, std::size_t actions, const Rational& gamma) {
   TTQL_EXPECT(states >= 3 && actions >= 1 && gamma >= 0 && gamma < 1, "coin-flip pair: bad size or gamma");
   Mdp m;
   m.states = states;
@@ -173,8 +174,8 @@ MdpPair coin_flip_pair(std::size_t states, std::size_t actions, const mpq_class&
         m.reward.push_back(s == 1 ? 1 : 0);
         m.rows.push_back({Transition{s, 1}});
       } else {
-        m.reward.push_back(mpq_class(1, 2));
-        m.rows.push_back({Transition{0, mpq_class(1, 2)}, Transition{1, mpq_class(1, 2)}});
+        m.reward.push_back(Rational(1, 2));
+        m.rows.push_back({Transition{0, Rational(1, 2)}, Transition{1, Rational(1, 2)}});
       }
     }
   MdpPair p;

@@ -12,15 +12,15 @@
 namespace ttql::random_parts {
 namespace {
 
-bool is_decimal(const mpq_class& x) {
-  mpz_class den = x.get_den();
-  mpz_remove(den.get_mpz_t(), den.get_mpz_t(), mpz_class(2).get_mpz_t());
-  mpz_remove(den.get_mpz_t(), den.get_mpz_t(), mpz_class(5).get_mpz_t());
+bool is_decimal(const Rational& x) {
+  Integer den = denominator(x);
+  mpz_remove(den.backend().data(), den.backend().data(), Integer(2).backend().data());
+  mpz_remove(den.backend().data(), den.backend().data(), Integer(5).backend().data());
   return den == 1;
 }
 
 // x as JSON: a decimal number when it has one, else the string "P/Q".
-std::string number_text(const mpq_class& x) {
+std::string number_text(const Rational& x) {
   return is_decimal(x) ? to_decimal_string(x) : "\"" + to_rational_string(x) + "\"";
 }
 
@@ -44,13 +44,13 @@ struct ShortDistance {
   std::uint64_t numerator = 0, scale = 1;
   int places = 0;
 };
-ShortDistance short_distance(const mpq_class& d) {
+ShortDistance short_distance(const Rational& d) {
   ShortDistance r;
   for (int k = 0; k <= 9; ++k, r.scale *= 10) {
-    if (mpz_divisible_p(mpz_class(d.get_num() * r.scale).get_mpz_t(), d.get_den_mpz_t())) {
+    if (mpz_divisible_p(Integer(numerator(d) * r.scale).backend().data(), mpq_denref(d.backend().data()))) {
       r.usable = true;
       r.places = k;
-      r.numerator = mpz_class(d.get_num() * r.scale / d.get_den()).get_ui();
+      r.numerator = Integer(numerator(d) * r.scale / denominator(d)).convert_to<unsigned long>();
       return r;
     }
   }
@@ -94,7 +94,7 @@ class SparseWriter {
   void write() {
     out_ << "{\"format\": \"ttql-mdp-pair/1\", \"name\": \"" << spec_.name << "\",\n \"source\": ";
     const bool all = spec_.differ == "all";
-    mdp(spec_.differ == "gamma" || all ? mpq_class(spec_.gamma - spec_.distance) : spec_.gamma, true);
+    mdp(spec_.differ == "gamma" || all ? Rational(spec_.gamma - spec_.distance) : spec_.gamma, true);
     out_ << ",\n \"target\": ";
     mdp(spec_.gamma, false);
     out_ << "}\n";
@@ -112,7 +112,7 @@ class SparseWriter {
   }
 
   // Rewards and rows of one MDP: two passes over the draws, each from fresh engines.
-  void mdp(const mpq_class& gamma, bool source) {
+  void mdp(const Rational& gamma, bool source) {
     const bool all = spec_.differ == "all";
     const bool move_r = source && (spec_.differ == "r" || all), move_p = source && (spec_.differ == "P" || all);
     const std::size_t S = spec_.states, A = spec_.actions, K = spec_.successors;
@@ -167,8 +167,8 @@ class SparseWriter {
       append_decimal(text_, static_cast<std::uint64_t>(x), 3 + d_.places);
       return;
     }
-    mpq_class r(static_cast<unsigned long>(units), kRewardUnits);
-    r += up ? spec_.distance : mpq_class(-spec_.distance);
+    Rational r(static_cast<unsigned long>(units), kRewardUnits);
+    r += up ? spec_.distance : Rational(-spec_.distance);
     if (r < 0) r = 0;
     if (r > 1) r = 1;
     text_ += number_text(r);
@@ -180,8 +180,8 @@ class SparseWriter {
       append_decimal(text_, (d_.scale - d_.numerator) * p + d_.numerator * q, 4 + d_.places);
       return;
     }
-    const mpq_class x = (1 - spec_.distance) * mpq_class(static_cast<unsigned long>(p), kProbabilityUnits) +
-                        spec_.distance * mpq_class(static_cast<unsigned long>(q), kProbabilityUnits);
+    const Rational x = (1 - spec_.distance) * Rational(static_cast<unsigned long>(p), kProbabilityUnits) +
+                        spec_.distance * Rational(static_cast<unsigned long>(q), kProbabilityUnits);
     text_ += number_text(x);
   }
 };

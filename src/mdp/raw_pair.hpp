@@ -2,7 +2,7 @@
 // shapes, kinds, values in document order and the first fault of each row. The rules are
 // then checked on it in the DOM reader's order (pair_rules.cpp). Private to src/mdp/.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <map>
 #include <optional>
@@ -32,7 +32,7 @@ class RowSum {
     fast_ = 0;
     slow_ = false;
   }
-  void add(const mpq_class& p, const ShortDecimal* d) {
+  void add(const Rational& p, const ShortDecimal* d) {
     if (!slow_ && d && !d->negative && d->exponent <= 0) {
       const unsigned __int128 scaled = static_cast<unsigned __int128>(d->mantissa) * kPow10[19 + d->exponent];
       if (scaled <= kFastLimit - fast_) {
@@ -57,17 +57,17 @@ class RowSum {
   }();
   unsigned __int128 fast_ = 0;
   bool slow_ = false;
-  mpq_class sum_;
+  Rational sum_;
 
-  static mpq_class to_rational(unsigned __int128 x) {
-    mpz_class hi(static_cast<unsigned long>(x >> 64)), lo(static_cast<unsigned long>(x));
-    mpz_class n = hi;
-    mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), 64);
+  static Rational to_rational(unsigned __int128 x) {
+    Integer hi(static_cast<unsigned long>(x >> 64)), lo(static_cast<unsigned long>(x));
+    Integer n = hi;
+    mpz_mul_2exp(n.backend().data(), n.backend().data(), 64);
     n += lo;
-    mpz_class den;
-    mpz_ui_pow_ui(den.get_mpz_t(), 10, 19);
-    mpq_class q(n, den);
-    q.canonicalize();
+    Integer den;
+    mpz_ui_pow_ui(den.backend().data(), 10, 19);
+    Rational q(n, den);
+    canonicalize(q);
     return q;
   }
 };
@@ -91,12 +91,12 @@ struct RawMdp {
   Kind kind = Kind::null;
   std::optional<Fault> unknown_key;
   bool has_gamma = false, has_reward = false, has_transition = false;
-  mpq_class gamma;
+  Rational gamma;
   std::optional<Fault> gamma_fault;
   Kind reward_kind = Kind::null, transition_kind = Kind::null;
   std::vector<Kind> reward_row_kind, block_kind;       // per state
   std::vector<std::size_t> reward_row_size, block_size;  // per state
-  std::vector<mpq_class> rewards;                      // in document order
+  std::vector<Rational> rewards;                      // in document order
   std::map<std::size_t, PlacedFault> reward_faults;    // state -> first fault of its reward row
   std::vector<std::vector<Transition>> rows;           // in document order
   std::vector<RowShape> shapes;

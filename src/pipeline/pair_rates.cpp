@@ -8,12 +8,12 @@ namespace ttql {
 
 std::vector<PairRates> decide_pair_rates(const MdpPair& pair, const CubeMdp& target, const RatInterval& delta,
                                          const CertifyOptions& options, Json& skipped, std::ostream* progress) {
-  std::vector<std::pair<mpq_class, std::string>> betas{{1, "1"}};
+  std::vector<std::pair<Rational, std::string>> betas{{1, "1"}};
   // MNE(Q_0 = 0) = max |Q2*|; beta* = Delta / MNE, rounded up (a larger beta* is a weaker hypothesis).
-  mpq_class mne_lo = 0;
+  Rational mne_lo = 0;
   for (std::size_t i = 0; i < target.cert.size(); ++i) {
     const RatInterval e = target.cert.enclosure(i);
-    mne_lo = std::max(mne_lo, e.lo > 0 ? e.lo : e.hi < 0 ? mpq_class(-e.hi) : mpq_class(0));
+    mne_lo = std::max(mne_lo, e.lo > 0 ? e.lo : e.hi < 0 ? Rational(-e.hi) : Rational(0));
   }
   if (mne_lo > 0) betas.emplace_back(round_to_decimal(delta.hi / mne_lo, 3, Rounding::up), "delta/mne(0)");
   for (const auto& b : options.extra_betas) betas.emplace_back(b, "given");
@@ -21,9 +21,9 @@ std::vector<PairRates> decide_pair_rates(const MdpPair& pair, const CubeMdp& tar
   RatesOptions ro;
   ro.precision = options.rates_precision;
   std::vector<PairRates> out;
-  std::vector<mpq_class> seen;
+  std::vector<Rational> seen;
   for (const auto& [beta, origin] : betas) {
-    const mpq_class c = pair.target.gamma * beta;
+    const Rational c = pair.target.gamma * beta;
     if (std::find(seen.begin(), seen.end(), c) != seen.end()) continue;  // same c, same instances
     seen.push_back(c);
     if (c > rational_from_u64(kMaxRatesC)) {  // the rates certificates' range (docs/rates.md)

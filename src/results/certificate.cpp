@@ -4,7 +4,7 @@
 
 namespace ttql {
 
-Json rational_json(const mpq_class& x) { return to_rational_string(x); }
+Json rational_json(const Rational& x) { return to_rational_string(x); }
 
 Json interval_json(const RatInterval& x) { return Json{{"lo", rational_json(x.lo)}, {"hi", rational_json(x.hi)}}; }
 

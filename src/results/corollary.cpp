@@ -4,17 +4,17 @@ namespace ttql {
 
 CorollarySeries::CorollarySeries(const RateContext& k)
     : constant(new_rate_series(k, "corollary", "constant",
-                               k.c < mpq_class(1, 2)    ? "n S_n <= e^(2c)/(1-2c)   [from Theorem 2, c < 0.5]"
-                               : k.c == mpq_class(1, 2) ? "n S_n / (1 + ln n) <= e   [from Theorem 2, c = 0.5]"
+                               k.c < Rational(1, 2)    ? "n S_n <= e^(2c)/(1-2c)   [from Theorem 2, c < 0.5]"
+                               : k.c == Rational(1, 2) ? "n S_n / (1 + ln n) <= e   [from Theorem 2, c = 0.5]"
                                                         : "n^(2-2c) S_n <= e^(2c) 2c/(2c-1)   [from Theorem 2, 0.5 < c]")) {}
 
 void CorollarySeries::add(const RateContext& k, const RatePoint& p) {
-  const mpq_class& c = k.c;
+  const Rational& c = k.c;
   Quantity scaled = Quantity::of(p.nn * p.s.real), K = k.point(1);
-  if (c < mpq_class(1, 2)) {
+  if (c < Rational(1, 2)) {
     if (p.s.exact) scaled = k.point(*p.s.exact * rational_from_u64(p.n));
     if (c != 0) K = Quantity::of(k.e2c / k.q(1 - 2 * c));
-  } else if (c == mpq_class(1, 2)) {
+  } else if (c == Rational(1, 2)) {
     scaled = Quantity::of(p.nn * p.s.real / (k.q(1) + log(p.nn)));
     K = Quantity::of(exp(k.q(1)));
   } else {

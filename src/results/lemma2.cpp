@@ -21,7 +21,7 @@ RateSeries decide_lemma2(const std::vector<std::pair<std::uint64_t, std::uint64_
     s.lemma_pairs.emplace_back(a, b);
     Quantity l = Quantity::of(harmonic_range(a, b, precision));
     if (b - a <= 200) {  // exact sum: small ranges are decided exactly (while the sum stays small)
-      mpq_class exact = 0;
+      Rational exact = 0;
       for (std::uint64_t i = a; i <= b; ++i) exact += 1 / rational_from_u64(i);
       l.exact = exact;
     }

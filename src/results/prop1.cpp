@@ -17,15 +17,15 @@ const char* component_name(Component c) {
   return "?";
 }
 
-mpq_class reward_distance(const Mdp& a, const Mdp& b) {
-  mpq_class best = 0;
+Rational reward_distance(const Mdp& a, const Mdp& b) {
+  Rational best = 0;
   for (std::size_t i = 0; i < a.pairs(); ++i) best = std::max(best, abs_q(a.reward[i] - b.reward[i]));
   return best;
 }
 
-mpq_class transition_distance(const Mdp& a, const Mdp& b, PNorm norm) {
-  mpq_class best = 0, row, d;
-  auto accumulate = [&](const mpq_class& x) {
+Rational transition_distance(const Mdp& a, const Mdp& b, PNorm norm) {
+  Rational best = 0, row, d;
+  auto accumulate = [&](const Rational& x) {
     d = abs_q(x);
     if (norm == PNorm::induced) row += d;
     else if (d > row) row = d;
@@ -68,8 +68,8 @@ Mdp make_corner(const MdpPair& pair, Corner c) {
 }
 
 Prop1Bound prop1_rhs(const MdpPair& pair, const PairDistances& d, Side gamma_p, Side gamma_pp, Side r_p, Side r_pp, PNorm norm) {
-  const mpq_class g1 = pair.source.gamma, g2 = pair.target.gamma;
-  const mpq_class gp = side(pair, gamma_p).gamma, gpp = side(pair, gamma_pp).gamma;
+  const Rational g1 = pair.source.gamma, g2 = pair.target.gamma;
+  const Rational gp = side(pair, gamma_p).gamma, gpp = side(pair, gamma_pp).gamma;
   Prop1Bound b;
   b.reward_term = d.reward / (1 - gp);
   b.transition_term = gpp * reward_sup_norm(side(pair, r_p)) / ((1 - gpp) * (1 - gpp)) * d.transition(norm);
@@ -78,14 +78,14 @@ Prop1Bound prop1_rhs(const MdpPair& pair, const PairDistances& d, Side gamma_p, 
   return b;
 }
 
-mpq_class step_bound(const MdpPair& pair, const PairDistances& d, Corner from, Component changed, PNorm norm) {
-  const mpq_class g = side(pair, from.gamma).gamma;
+Rational step_bound(const MdpPair& pair, const PairDistances& d, Corner from, Component changed, PNorm norm) {
+  const Rational g = side(pair, from.gamma).gamma;
   switch (changed) {
     case Component::r: return d.reward / (1 - g);
     case Component::P:
       return g * reward_sup_norm(side(pair, from.r)) / ((1 - g) * (1 - g)) * d.transition(norm);
     case Component::gamma: {
-      const mpq_class g1 = pair.source.gamma, g2 = pair.target.gamma;
+      const Rational g1 = pair.source.gamma, g2 = pair.target.gamma;
       return abs_q(g1 - g2) / ((1 - g1) * (1 - g2)) * reward_sup_norm(side(pair, from.r));
     }
   }

@@ -9,11 +9,11 @@ std::vector<Instance> prop1_chain_instances(const MdpPair& pair, const PairDista
   for (PNorm norm : {PNorm::induced, PNorm::entrywise})
     for (const auto& order : all_orders()) {
       Corner at = kSourceCorner;
-      mpq_class total = 0;
+      Rational total = 0;
       Json steps = Json::array();
       for (Component c : order) {
         const Corner next = flip(at, c);
-        const mpq_class bound = step_bound(pair, distances, at, c, norm);
+        const Rational bound = step_bound(pair, distances, at, c, norm);
         total += bound;
         steps.push_back(Json{{"component", component_name(c)}, {"from", at.label()}, {"to", next.label()},
                              {"bound", rational_json(bound)}});

@@ -46,8 +46,8 @@ std::vector<std::uint64_t> parse_n_range(const std::string& text) {
   return out;
 }
 
-std::vector<mpq_class> parse_nonnegative_rationals(const std::string& text, const std::string& option) {
-  std::vector<mpq_class> out;
+std::vector<Rational> parse_nonnegative_rationals(const std::string& text, const std::string& option) {
+  std::vector<Rational> out;
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());

@@ -10,17 +10,17 @@ namespace ttql {
 namespace {
 
 Real integer(std::uint64_t n, unsigned precision) { return Real(rational_from_u64(n), precision); }
-Real rational(const mpq_class& q, unsigned precision) { return Real(q, precision); }
+Real rational(const Rational& q, unsigned precision) { return Real(q, precision); }
 
 // t^(-s) for integer t >= 1 and rational s >= 0.
-Real inverse_power(std::uint64_t t, const mpq_class& s, unsigned precision) {
+Real inverse_power(std::uint64_t t, const Rational& s, unsigned precision) {
   if (t == 1 || s == 0) return rational(1, precision);
   return exp(rational(-s, precision) * log(integer(t, precision)));
 }
 
 // integral_a^b x^(-s) dx for 1 <= a <= b, s >= 0 rational, as an enclosure.
-Real integral_of_power(const Real& a, const Real& b, const mpq_class& s, unsigned precision) {
-  const mpq_class t = 1 - s;  // integral = a^t ((b/a)^t - 1) / t, = ln(b/a) when t = 0
+Real integral_of_power(const Real& a, const Real& b, const Rational& s, unsigned precision) {
+  const Rational t = 1 - s;  // integral = a^t ((b/a)^t - 1) / t, = ln(b/a) when t = 0
   const Real L = log(b / a);
   if (t == 0) return L;
   const Real tr = rational(t, precision);
@@ -37,10 +37,10 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
   // Every quantity is positive (c_n >= 0), so MPFI's operations round lower ends down and
   // upper ends up, in place. Each step works from the enclosure of c_n: no rational
   // arithmetic per step.
-  Real alpha(mpq_class(1), precision), u(mpq_class(1), precision), psum(mpq_class(1), precision);  // n = 1: all 1
+  Real alpha(Rational(1), precision), u(Rational(1), precision), psum(Rational(1), precision);  // n = 1: all 1
   Real c(precision), nf(precision), n_plus_c(precision), f(precision), n_squared(precision);
   if (ratios.is_constant()) c.assign(ratios.constant);
-  const Real minus_two_c = Real(mpq_class(-2 * ratios.constant), precision);
+  const Real minus_two_c = Real(Rational(-2 * ratios.constant), precision);
   std::size_t next = 0;
   for (std::uint64_t n = 1; next < ns.size(); ++n) {
     nf.assign_integer(n);  // exact: n < 2^53 <= 2^precision
@@ -71,20 +71,20 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
   }
 }
 
-Real alpha_closed_form(std::uint64_t n, const mpq_class& c, unsigned precision) {
+Real alpha_closed_form(std::uint64_t n, const Rational& c, unsigned precision) {
   TTQL_EXPECT(c >= 0, "c < 0");
   const Real nn = integer(n, precision), cc = rational(c, precision), one = rational(1, precision);
   return exp(lngamma(nn + cc) - lngamma(one + cc) - lngamma(nn + one));
 }
 
-Real power_sum(std::uint64_t n, const mpq_class& s, unsigned precision, std::uint64_t head) {
+Real power_sum(std::uint64_t n, const Rational& s, unsigned precision, std::uint64_t head) {
   Real sum = rational(0, precision);
   const std::uint64_t direct = std::min(n, head);
   for (std::uint64_t t = 1; t <= direct; ++t) sum = sum + inverse_power(t, s, precision);
   return n <= head ? sum : sum + power_sum_tail(head, n, s, precision);
 }
 
-Real power_sum_tail(std::uint64_t head, std::uint64_t n, const mpq_class& s, unsigned precision) {
+Real power_sum_tail(std::uint64_t head, std::uint64_t n, const Rational& s, unsigned precision) {
   TTQL_EXPECT(n > head, "needs n > head");
   // x^-s is non-increasing: int_{head+1}^{n+1} <= sum_{t=head+1}^{n} <= int_{head}^{n}.
   const Real lower = integral_of_power(integer(head + 1, precision), integer(n + 1, precision), s, precision);
@@ -92,7 +92,7 @@ Real power_sum_tail(std::uint64_t head, std::uint64_t n, const mpq_class& s, uns
   return Real::from_endpoints(lower.lo(), upper.hi(), precision);
 }
 
-Real s_with_tail_bound(std::uint64_t n, const mpq_class& c, unsigned precision, std::uint64_t head) {
+Real s_with_tail_bound(std::uint64_t n, const Rational& c, unsigned precision, std::uint64_t head) {
   TTQL_EXPECT(c >= 0 && c <= 1, "needs 0 <= c <= 1");
   // sum_{m=1}^{min(n,head)} R(m)^-2 by the recurrence R(m+1) = R(m) (m + c)/m, R(1) = Gamma(1+c).
   const Real cc = rational(c, precision), one = rational(1, precision);
@@ -100,15 +100,15 @@ Real s_with_tail_bound(std::uint64_t n, const mpq_class& c, unsigned precision, 
   Real r = r1, sum = one / (r1 * r1);
   const std::uint64_t direct = std::min(n, head);
   for (std::uint64_t m = 1; m < direct; ++m) {
-    const mpq_class m_q = rational_from_u64(m);
+    const Rational m_q = rational_from_u64(m);
     r = r * rational((m_q + c) / m_q, precision);
     sum = sum + one / (r * r);
   }
   if (n > head) {
-    const mpq_class two_c = 2 * c;
+    const Rational two_c = 2 * c;
     const Real lower = integral_of_power(integer(head + 1, precision), integer(n + 1, precision), two_c, precision);
     const Real upper_plain = integral_of_power(integer(head, precision), integer(n, precision), two_c, precision);
-    const mpq_class h1 = rational_from_u64(head + 1);
+    const Rational h1 = rational_from_u64(head + 1);
     const Real factor = exp(rational(2 - 2 * c, precision) * log(rational(1 + c / h1, precision)));
     const Real upper = upper_plain * factor;
     sum = sum + Real::from_endpoints(lower.lo(), upper.hi(), precision);
@@ -128,28 +128,28 @@ Real harmonic_range(std::uint64_t a, std::uint64_t b, unsigned precision) {
   // H_m enclosure from Euler-Maclaurin with its remainder in (0, 1/(120 m^4)).
   auto H = [&](std::uint64_t m) {
     if (m == 0) return rational(0, precision);
-    const mpq_class mq = rational_from_u64(m);
+    const Rational mq = rational_from_u64(m);
     const Real base = log(integer(m, precision)) + euler_gamma(precision) +
                       rational(1 / (2 * mq) - 1 / (12 * mq * mq), precision);
-    const Real remainder = Real::from_endpoints(Real(mpq_class(0), precision).lo(),
+    const Real remainder = Real::from_endpoints(Real(Rational(0), precision).lo(),
                                                 Real(1 / (120 * mq * mq * mq * mq), precision).hi(), precision);
     return base + remainder;
   };
   return H(b) - H(a - 1);
 }
 
-mpq_class alpha_exact(std::uint64_t n, const DiscountedRatios& ratios) {
-  mpq_class alpha = 1;
+Rational alpha_exact(std::uint64_t n, const DiscountedRatios& ratios) {
+  Rational alpha = 1;
   for (std::uint64_t i = 1; i < n; ++i) alpha *= (rational_from_u64(i) + ratios.at(i)) / (i + 1);
   return alpha;
 }
 
-mpq_class s_exact(std::uint64_t n, const DiscountedRatios& ratios) {
+Rational s_exact(std::uint64_t n, const DiscountedRatios& ratios) {
   // Direct from the definition: w_0 = 1/n, w_k = w_{k-1} (n - k + c_{n-k}) / (n - k).
-  const mpq_class nq = rational_from_u64(n);
-  mpq_class w = 1 / nq, s = w * w;
+  const Rational nq = rational_from_u64(n);
+  Rational w = 1 / nq, s = w * w;
   for (std::uint64_t k = 1; k < n; ++k) {
-    const mpq_class i = rational_from_u64(n - k);
+    const Rational i = rational_from_u64(n - k);
     w *= (i + ratios.at(n - k)) / i;
     s += w * w;
   }

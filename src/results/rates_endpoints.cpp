@@ -8,19 +8,19 @@
 namespace ttql {
 namespace {
 
-mpq_class round_endpoint(mpfr_srcptr x, Rounding direction, std::uint64_t scale) {
+Rational round_endpoint(mpfr_srcptr x, Rounding direction, std::uint64_t scale) {
   return round_scaled(x, direction, scale, kPrintedBits, kEndpointRange);
 }
 
 // x itself when it fits the bound, else its outward rounding.
-mpq_class bounded(const mpq_class& x, Rounding direction) {
+Rational bounded(const Rational& x, Rounding direction) {
   return fits_endpoint_bound(x) ? x : round_rational(x, direction, kPrintedBits, kEndpointRange);
 }
 
 }  // namespace
 
-bool fits_endpoint_bound(const mpq_class& x) {
-  return mpz_sizeinbase(x.get_num_mpz_t(), 2) <= kEndpointBits && mpz_sizeinbase(x.get_den_mpz_t(), 2) <= kEndpointBits;
+bool fits_endpoint_bound(const Rational& x) {
+  return mpz_sizeinbase(mpq_numref(x.backend().data()), 2) <= kEndpointBits && mpz_sizeinbase(mpq_denref(x.backend().data()), 2) <= kEndpointBits;
 }
 
 std::uint64_t row_scale(std::initializer_list<const Quantity*> sides) {
@@ -39,8 +39,8 @@ std::uint64_t row_scale(std::initializer_list<const Quantity*> sides) {
 
 RatInterval bounded_enclosure(const Quantity& q, std::uint64_t scale) {
   if (q.exact && scale <= kEndpointBits) {
-    mpq_class t;
-    mpq_div_2exp(t.get_mpq_t(), q.exact->get_mpq_t(), static_cast<mp_bitcnt_t>(scale));
+    Rational t;
+    mpq_div_2exp(t.backend().data(), q.exact->backend().data(), static_cast<mp_bitcnt_t>(scale));
     if (fits_endpoint_bound(t)) return RatInterval::point(t);
   }
   return RatInterval{round_endpoint(q.real.lo(), Rounding::down, scale), round_endpoint(q.real.hi(), Rounding::up, scale)};
@@ -50,10 +50,10 @@ RatInterval rescale_bounded(const RatInterval& e, std::uint64_t extra) {
   if (extra == 0) return e;
   // Beyond this shift every endpoint of the bound lies below 2^-kEndpointRange.
   constexpr std::uint64_t kFlushShift = 2 * kEndpointBits + 8;
-  auto shifted = [&](const mpq_class& x, Rounding direction) {
-    if (extra > kFlushShift) return flushed_endpoint(sgn(x), direction, kEndpointRange);
-    mpq_class t;
-    mpq_div_2exp(t.get_mpq_t(), x.get_mpq_t(), static_cast<mp_bitcnt_t>(extra));
+  auto shifted = [&](const Rational& x, Rounding direction) {
+    if (extra > kFlushShift) return flushed_endpoint(sign(x), direction, kEndpointRange);
+    Rational t;
+    mpq_div_2exp(t.backend().data(), x.backend().data(), static_cast<mp_bitcnt_t>(extra));
     return bounded(t, direction);
   };
   return RatInterval{shifted(e.lo, Rounding::down), shifted(e.hi, Rounding::up)};

@@ -18,20 +18,20 @@ constexpr std::uint64_t kSweepMaxN = 10000000;
 // Terms summed exactly before the tail bounds take over in the closed forms.
 constexpr std::uint64_t kClosedFormHead = 10000;
 
-bool small_rational(const mpq_class& x) {
-  return mpz_sizeinbase(x.get_num_mpz_t(), 2) <= kExactRatioBits && mpz_sizeinbase(x.get_den_mpz_t(), 2) <= kExactRatioBits;
+bool small_rational(const Rational& x) {
+  return mpz_sizeinbase(mpq_numref(x.backend().data()), 2) <= kExactRatioBits && mpz_sizeinbase(mpq_denref(x.backend().data()), 2) <= kExactRatioBits;
 }
 
 }  // namespace
 
 std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns_all,
                                      const RatesOptions& o) {
-  const mpq_class c_max = rational_from_u64(kMaxRatesC);
-  auto too_large = [&](const mpq_class& x) { return x > c_max; };
+  const Rational c_max = rational_from_u64(kMaxRatesC);
+  auto too_large = [&](const Rational& x) { return x > c_max; };
   if (too_large(ratios.constant) || std::any_of(ratios.sequence.begin(), ratios.sequence.end(), too_large))
     throw std::invalid_argument("gamma*beta above 10^15: beyond the range of the rates certificates (docs/rates.md)");
   const WideExponentRange wide;  // (n-1)^c and e^(2c) for large c; before every Real below
-  const mpq_class c = ratios.constant;
+  const Rational c = ratios.constant;
   const bool constant = ratios.is_constant();
   const RateContext k{o.precision, c, constant, constant ? to_rational_string(c) : "sequence",
                       Real(c, o.precision), exp(Real(2 * c, o.precision))};

@@ -8,28 +8,28 @@
 namespace ttql {
 namespace {
 
-mpq_class max_abs_difference(const std::vector<mpq_class>& a, const std::vector<mpq_class>& b) {
-  mpq_class worst = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max<mpq_class>(worst, abs(a[i] - b[i]));
+Rational max_abs_difference(const std::vector<Rational>& a, const std::vector<Rational>& b) {
+  Rational worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max<Rational>(worst, abs(a[i] - b[i]));
   return worst;
 }
 
 // max_sa |q(s,a) - r(s,a) - gamma max_a' q(s'_sa, a')|.
-mpq_class sampled_residual(const Mdp& m, const std::vector<std::uint32_t>& draws, const std::vector<mpq_class>& q) {
-  mpq_class worst = 0;
+Rational sampled_residual(const Mdp& m, const std::vector<std::uint32_t>& draws, const std::vector<Rational>& q) {
+  Rational worst = 0;
   for (std::size_t sa = 0; sa < m.pairs(); ++sa) {
     const std::size_t s = draws[sa];
-    mpq_class v = q[s * m.actions];
-    for (std::size_t a = 1; a < m.actions; ++a) v = std::max<mpq_class>(v, q[s * m.actions + a]);
-    worst = std::max<mpq_class>(worst, abs(q[sa] - m.reward[sa] - m.gamma * v));
+    Rational v = q[s * m.actions];
+    for (std::size_t a = 1; a < m.actions; ++a) v = std::max<Rational>(v, q[s * m.actions + a]);
+    worst = std::max<Rational>(worst, abs(q[sa] - m.reward[sa] - m.gamma * v));
   }
   return worst;
 }
 
 }  // namespace
 
-SafeConditionResult safe_condition_exact(const Mdp& target, const std::vector<mpq_class>& q_source,
-                                         const std::vector<mpq_class>& q_current) {
+SafeConditionResult safe_condition_exact(const Mdp& target, const std::vector<Rational>& q_source,
+                                         const std::vector<Rational>& q_current) {
   if (q_source.size() != target.pairs() || q_current.size() != target.pairs())
     throw std::invalid_argument("safe condition: Q tables must have one entry per (s, a)");
   const auto rows = scale_rows(target);
@@ -40,8 +40,8 @@ SafeConditionResult safe_condition_exact(const Mdp& target, const std::vector<mp
   return r;
 }
 
-SafeConditionResult oracle_safe_condition_exact(const std::vector<mpq_class>& q_star, const std::vector<mpq_class>& q_source,
-                                                const std::vector<mpq_class>& q_current) {
+SafeConditionResult oracle_safe_condition_exact(const std::vector<Rational>& q_star, const std::vector<Rational>& q_source,
+                                                const std::vector<Rational>& q_current) {
   if (q_source.size() != q_star.size() || q_current.size() != q_star.size())
     throw std::invalid_argument("oracle safe condition: Q tables must have one entry per (s, a)");
   SafeConditionResult r;
@@ -52,8 +52,8 @@ SafeConditionResult oracle_safe_condition_exact(const std::vector<mpq_class>& q_
 }
 
 SafeConditionResult sampled_safe_condition_exact(const Mdp& target, const std::vector<std::uint32_t>& draws,
-                                                 const std::vector<mpq_class>& q_source,
-                                                 const std::vector<mpq_class>& q_current) {
+                                                 const std::vector<Rational>& q_source,
+                                                 const std::vector<Rational>& q_current) {
   if (q_source.size() != target.pairs() || q_current.size() != target.pairs() || draws.size() != target.pairs())
     throw std::invalid_argument("sampled safe condition: Q tables and draws must have one entry per (s, a)");
   for (auto s : draws)

@@ -2,7 +2,7 @@
 
 namespace ttql {
 
-Thm1Series::Thm1Series(const RateContext& k, const mpq_class& e1, const mpq_class& delta, const DiscountedRatios& ratios)
+Thm1Series::Thm1Series(const RateContext& k, const Rational& e1, const Rational& delta, const DiscountedRatios& ratios)
     : rhs(new_rate_series(k, "thm1", "rhs",
                           "enclosure of alpha_n E_1 + sqrt(ln(1/delta) S_n / 2), E_1 = " + to_rational_string(e1) +
                               ", delta = " + to_rational_string(delta))),

@@ -3,7 +3,7 @@
 namespace ttql {
 
 Real theorem3_constant(const RateContext& k) {
-  return k.q(1 + k.c) * exp((k.q(mpq_class(1, 2)) - log(k.q(2))) * k.cc);
+  return k.q(1 + k.c) * exp((k.q(Rational(1, 2)) - log(k.q(2))) * k.cc);
 }
 
 Thm3Series::Thm3Series(const RateContext& k)

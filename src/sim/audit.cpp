@@ -232,7 +232,7 @@ std::string audit_table(const AuditResult& r) {
     << "verdict\n";
   for (const auto& row : r.rows) {
     std::ostringstream ci, ratio;
-    ci << "[" << std::setprecision(4) << row.rate.lo.get_d() << ", " << row.rate.hi.get_d() << "]";
+    ci << "[" << std::setprecision(4) << row.rate.lo.convert_to<double>() << ", " << row.rate.hi.convert_to<double>() << "]";
     ratio << std::setprecision(4) << row.max_ratio;
     o << std::setw(10) << row.n << std::setw(12) << row.hypothesis_holds << std::setw(12) << row.violations << std::setw(11)
       << row.undecided << std::setw(28) << ci.str() << std::setw(14) << ratio.str() << row.verdict << "\n";

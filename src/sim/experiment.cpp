@@ -22,7 +22,7 @@ struct CurveSpec {
 // The sources of one generated target: one per (panel, distance).
 struct Source {
   std::size_t panel;
-  mpq_class distance;
+  Rational distance;
   Mdp mdp;
   std::vector<double> q;
   ErrorBounds delta{0, 0};

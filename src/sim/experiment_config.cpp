@@ -9,22 +9,22 @@
 namespace ttql {
 namespace {
 
-mpq_class q(const char* text) {
+Rational q(const char* text) {
   std::string why;
   return *parse_rational(text, why);
 }
 
-std::vector<mpq_class> qs(std::initializer_list<const char*> texts) {
-  std::vector<mpq_class> v;
+std::vector<Rational> qs(std::initializer_list<const char*> texts) {
+  std::vector<Rational> v;
   for (const char* t : texts) v.push_back(q(t));
   return v;
 }
 
 std::uint64_t read_count(const JsonValue& v, const std::string& ptr, std::uint64_t lo, std::uint64_t hi) {
-  const mpq_class x = read_rational(v, ptr);
-  if (x.get_den() != 1 || x < lo || x > hi)
+  const Rational x = read_rational(v, ptr);
+  if (denominator(x) != 1 || x < lo || x > hi)
     throw InputError(ptr, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return x.get_num().get_ui();
+  return numerator(x).convert_to<unsigned long>();
 }
 
 std::string read_string(const JsonValue& v, const std::string& ptr) {
@@ -116,7 +116,7 @@ ExperimentConfig parse_experiment_config(const JsonValue& doc) {
     require_kind(ds, JsonValue::Kind::array, p + "/distances");
     if (ds.items.empty() || ds.items.size() > 8) throw InputError(p + "/distances", "expected 1 to 8 distances");
     for (std::size_t k = 0; k < ds.items.size(); ++k) {
-      const mpq_class d = read_rational(ds.items[k], pointer_append(p + "/distances", k));
+      const Rational d = read_rational(ds.items[k], pointer_append(p + "/distances", k));
       if (d < 0 || d > 1) throw InputError(pointer_append(p + "/distances", k), "a distance must be in [0, 1]");
       panel.distances.push_back(d);
     }

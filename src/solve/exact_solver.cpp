@@ -10,11 +10,11 @@ namespace ttql {
 std::vector<ScaledRow> scale_rows(const Mdp& m) {
   std::vector<ScaledRow> out(m.pairs());
   for (std::size_t i = 0; i < m.pairs(); ++i) {
-    mpz_class den = 1;
-    for (const auto& t : m.rows[i]) mpz_lcm(den.get_mpz_t(), den.get_mpz_t(), t.probability.get_den_mpz_t());
+    Integer den = 1;
+    for (const auto& t : m.rows[i]) mpz_lcm(den.backend().data(), den.backend().data(), mpq_denref(t.probability.backend().data()));
     out[i].den = den;
     out[i].num.reserve(m.rows[i].size());
-    for (const auto& t : m.rows[i]) out[i].num.emplace_back(t.next, t.probability.get_num() * (den / t.probability.get_den()));
+    for (const auto& t : m.rows[i]) out[i].num.emplace_back(t.next, numerator(t.probability) * (den / denominator(t.probability)));
   }
   return out;
 }
@@ -22,32 +22,32 @@ std::vector<ScaledRow> scale_rows(const Mdp& m) {
 namespace {
 
 // q(s,a) = r(s,a) + gamma * (sum_s' num * y_s') / (den * y_den) for state values y / y_den.
-std::vector<mpq_class> backup_from_values(const Mdp& m, const std::vector<ScaledRow>& rows,
-                                          const std::vector<mpz_class>& y, const mpz_class& y_den) {
-  std::vector<mpq_class> q(m.pairs());
-  mpz_class dot;
+std::vector<Rational> backup_from_values(const Mdp& m, const std::vector<ScaledRow>& rows,
+                                          const std::vector<Integer>& y, const Integer& y_den) {
+  std::vector<Rational> q(m.pairs());
+  Integer dot;
   for (std::size_t i = 0; i < m.pairs(); ++i) {
     dot = 0;
-    for (const auto& [s, n] : rows[i].num) mpz_addmul(dot.get_mpz_t(), n.get_mpz_t(), y[s].get_mpz_t());
-    mpq_class expectation(dot, rows[i].den * y_den);
-    expectation.canonicalize();
+    for (const auto& [s, n] : rows[i].num) mpz_addmul(dot.backend().data(), n.backend().data(), y[s].backend().data());
+    Rational expectation(dot, rows[i].den * y_den);
+    canonicalize(expectation);
     q[i] = m.reward[i] + m.gamma * expectation;
   }
   return q;
 }
 
 // max_a q(s,a) for every s, as integers over one common denominator.
-void values_over_common_denominator(const Mdp& m, const std::vector<mpq_class>& q, std::vector<mpz_class>& y, mpz_class& den) {
-  std::vector<const mpq_class*> best(m.states);
+void values_over_common_denominator(const Mdp& m, const std::vector<Rational>& q, std::vector<Integer>& y, Integer& den) {
+  std::vector<const Rational*> best(m.states);
   den = 1;
   for (std::size_t s = 0; s < m.states; ++s) {
     best[s] = &q[s * m.actions];
     for (std::size_t a = 1; a < m.actions; ++a)
       if (q[s * m.actions + a] > *best[s]) best[s] = &q[s * m.actions + a];
-    mpz_lcm(den.get_mpz_t(), den.get_mpz_t(), best[s]->get_den_mpz_t());
+    mpz_lcm(den.backend().data(), den.backend().data(), mpq_denref(best[s]->backend().data()));
   }
   y.resize(m.states);
-  for (std::size_t s = 0; s < m.states; ++s) y[s] = best[s]->get_num() * (den / best[s]->get_den());
+  for (std::size_t s = 0; s < m.states; ++s) y[s] = numerator(*best[s]) * (den / denominator(*best[s]));
 }
 
 // FLINT's integer matrices, freed on every path.
@@ -68,29 +68,29 @@ struct Fmpz {
 
 // Solves (I - gamma P_pi) v = r_pi exactly. Returns y and den > 0 with v = y / den.
 void evaluate_policy_exact(const Mdp& m, const std::vector<ScaledRow>& rows, const std::vector<std::size_t>& policy,
-                           std::vector<mpz_class>& y, mpz_class& den) {
+                           std::vector<Integer>& y, Integer& den) {
   const std::size_t n = m.states;
   const slong size = static_cast<slong>(n);
-  const mpz_class g_num = m.gamma.get_num(), g_den = m.gamma.get_den();
+  const Integer g_num = numerator(m.gamma), g_den = denominator(m.gamma);
   // Row s times (g_den * den_s * r_den) gives an integer equation M v = b.
   FmpzMat M(size, size), b(size, 1), x(size, 1);
-  mpz_class entry;
+  Integer entry;
   for (std::size_t s = 0; s < n; ++s) {
     const std::size_t i = s * m.actions + policy[s];
-    const mpq_class& r = m.reward[i];
+    const Rational& r = m.reward[i];
     const slong row = static_cast<slong>(s);
-    const mpz_class off = g_num * r.get_den();
-    entry = g_den * rows[i].den * r.get_den();
-    fmpz_set_mpz(fmpz_mat_entry(M.m, row, row), entry.get_mpz_t());
+    const Integer off = g_num * denominator(r);
+    entry = g_den * rows[i].den * denominator(r);
+    fmpz_set_mpz(fmpz_mat_entry(M.m, row, row), entry.backend().data());
     for (const auto& [t, num] : rows[i].num) {
       fmpz* e = fmpz_mat_entry(M.m, row, static_cast<slong>(t));
       entry = off * num;
       Fmpz term;
-      fmpz_set_mpz(term.z, entry.get_mpz_t());
+      fmpz_set_mpz(term.z, entry.backend().data());
       fmpz_sub(e, e, term.z);
     }
-    entry = r.get_num() * g_den * rows[i].den;
-    fmpz_set_mpz(fmpz_mat_entry(b.m, row, 0), entry.get_mpz_t());
+    entry = numerator(r) * g_den * rows[i].den;
+    fmpz_set_mpz(fmpz_mat_entry(b.m, row, 0), entry.backend().data());
   }
   // I - gamma P_pi is a nonsingular M-matrix; FLINT's p-adic (Dixon) solver gives x / d
   // exactly. A singular answer is a bug, never a verdict.
@@ -98,8 +98,8 @@ void evaluate_policy_exact(const Mdp& m, const std::vector<ScaledRow>& rows, con
   if (!fmpz_mat_solve_dixon_den(x.m, d.z, M.m, b.m) || fmpz_is_zero(d.z))
     throw std::logic_error("exact evaluation: singular system for an M-matrix");
   y.resize(n);
-  for (std::size_t s = 0; s < n; ++s) fmpz_get_mpz(y[s].get_mpz_t(), fmpz_mat_entry(x.m, static_cast<slong>(s), 0));
-  fmpz_get_mpz(den.get_mpz_t(), d.z);
+  for (std::size_t s = 0; s < n; ++s) fmpz_get_mpz(y[s].backend().data(), fmpz_mat_entry(x.m, static_cast<slong>(s), 0));
+  fmpz_get_mpz(den.backend().data(), d.z);
   if (den < 0) {
     den = -den;
     for (auto& v : y) v = -v;
@@ -108,16 +108,16 @@ void evaluate_policy_exact(const Mdp& m, const std::vector<ScaledRow>& rows, con
 
 }  // namespace
 
-std::vector<mpq_class> bellman_backup_exact(const Mdp& m, const std::vector<ScaledRow>& rows, const std::vector<mpq_class>& q) {
-  std::vector<mpz_class> y;
-  mpz_class den;
+std::vector<Rational> bellman_backup_exact(const Mdp& m, const std::vector<ScaledRow>& rows, const std::vector<Rational>& q) {
+  std::vector<Integer> y;
+  Integer den;
   values_over_common_denominator(m, q, y, den);
   return backup_from_values(m, rows, y, den);
 }
 
-mpq_class bellman_residual_exact(const Mdp& m, const std::vector<ScaledRow>& rows, const std::vector<mpq_class>& q) {
-  std::vector<mpq_class> tq = bellman_backup_exact(m, rows, q);
-  mpq_class worst = 0, d;
+Rational bellman_residual_exact(const Mdp& m, const std::vector<ScaledRow>& rows, const std::vector<Rational>& q) {
+  std::vector<Rational> tq = bellman_backup_exact(m, rows, q);
+  Rational worst = 0, d;
   for (std::size_t i = 0; i < q.size(); ++i) {
     d = tq[i] - q[i];
     if (d < 0) d = -d;
@@ -131,18 +131,18 @@ ExactSolution solve_exact(const Mdp& m, std::vector<std::size_t> policy) {
   if (policy.size() != m.states) throw std::logic_error("solve_exact: policy has the wrong size");
   const std::vector<ScaledRow> rows = scale_rows(m);
   ExactSolution sol;
-  std::vector<mpz_class> y;
-  mpz_class den;
+  std::vector<Integer> y;
+  Integer den;
   // Each round strictly improves the policy, so the loop ends (finitely many policies).
   while (true) {
     evaluate_policy_exact(m, rows, policy, y, den);
     ++sol.evaluations;
-    std::vector<mpq_class> q = backup_from_values(m, rows, y, den);
+    std::vector<Rational> q = backup_from_values(m, rows, y, den);
     bool improved = false;
     for (std::size_t s = 0; s < m.states; ++s) {
-      const mpq_class v(y[s], den);
-      mpq_class vc = v;
-      vc.canonicalize();
+      const Rational v(y[s], den);
+      Rational vc = v;
+      canonicalize(vc);
       if (q[s * m.actions + policy[s]] != vc) throw std::logic_error("exact evaluation: Q(s, pi(s)) != V(s)");
       std::size_t best = 0;
       for (std::size_t a = 1; a < m.actions; ++a)

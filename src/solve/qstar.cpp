@@ -13,9 +13,9 @@
 namespace ttql {
 namespace {
 
-std::size_t text_size(const std::vector<mpq_class>& q) {
+std::size_t text_size(const std::vector<Rational>& q) {
   std::size_t n = 0;
-  for (const auto& x : q) n += mpz_sizeinbase(x.get_num_mpz_t(), 10) + mpz_sizeinbase(x.get_den_mpz_t(), 10) + 2;
+  for (const auto& x : q) n += mpz_sizeinbase(mpq_numref(x.backend().data()), 10) + mpz_sizeinbase(mpq_denref(x.backend().data()), 10) + 2;
   return n;
 }
 
@@ -32,7 +32,7 @@ std::vector<std::size_t> greedy_policy(const Mdp& m, const std::vector<Number>& 
 // 1 (|r| beyond 2^+-900), else 0. With it the proposer's Q, at most |r| / (1 - gamma) <=
 // |r| 2^53 for its gamma, and every double of the residual bound stay finite and normal.
 long reward_scale(const Mdp& m) {
-  const mpq_class r = reward_sup_norm(m);
+  const Rational r = reward_sup_norm(m);
   if (r == 0) return 0;
   const long e = binary_exponent(r);  // r in [2^(e-1), 2^e), about
   return e > 900 || e < -900 ? e : 0;
@@ -74,8 +74,8 @@ QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_w
       // Round Q* to 20 significant digits; its exact residual is ~1e-20 |Q*|.
       c.q_hat_rational.reserve(sol.q.size());
       for (const auto& x : sol.q) c.q_hat_rational.push_back(round_to_decimal(x, 20, Rounding::nearest));
-      const mpq_class residual = bellman_residual_exact(m, scale_rows(m), c.q_hat_rational);
-      c.residual_bound = residual == 0 ? mpq_class(0) : round_to_decimal(residual, 3, Rounding::up);
+      const Rational residual = bellman_residual_exact(m, scale_rows(m), c.q_hat_rational);
+      c.residual_bound = residual == 0 ? Rational(0) : round_to_decimal(residual, 3, Rounding::up);
     }
     c.policy = greedy_policy(m, c.q_hat_rational);
     c.exact_q = std::move(sol.q);
@@ -90,9 +90,9 @@ QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_w
       bound = residual_upper_bound(*outward, c.q_hat_dyadic);
     }
     if (!std::isfinite(bound)) throw std::logic_error("enclosure mode: the residual bound of q_hat = 0 overflowed");
-    c.residual_bound = mpq_class(bound);  // exact: a double is a dyadic rational
-    if (scale > 0) mpq_mul_2exp(c.residual_bound.get_mpq_t(), c.residual_bound.get_mpq_t(), static_cast<mp_bitcnt_t>(scale));
-    if (scale < 0) mpq_div_2exp(c.residual_bound.get_mpq_t(), c.residual_bound.get_mpq_t(), static_cast<mp_bitcnt_t>(-scale));
+    c.residual_bound = Rational(bound);  // exact: a double is a dyadic rational
+    if (scale > 0) mpq_mul_2exp(c.residual_bound.backend().data(), c.residual_bound.backend().data(), static_cast<mp_bitcnt_t>(scale));
+    if (scale < 0) mpq_div_2exp(c.residual_bound.backend().data(), c.residual_bound.backend().data(), static_cast<mp_bitcnt_t>(-scale));
     c.policy = greedy_policy(m, c.q_hat_dyadic);  // a positive scale keeps the order
   }
   c.radius = c.residual_bound / (1 - m.gamma);

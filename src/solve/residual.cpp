@@ -22,18 +22,18 @@ OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
   o.p_lo.resize(m.nonzeros());
   o.p_hi.resize(m.nonzeros());
   std::vector<std::size_t> slow_rewards;                                    // left for the MPFR path
-  std::vector<std::pair<std::size_t, const mpq_class*>> slow_probabilities;  // (slot, value)
+  std::vector<std::pair<std::size_t, const Rational*>> slow_probabilities;  // (slot, value)
   {
     // One rounding-mode switch for the whole pass; entries whose numerator or denominator
     // exceed 53 bits are converted afterwards by MPFR, outside this scope.
     UpwardRoundingScope upward;
     double n, d;
-    auto power_of_two = [](const mpz_class& z) {
-      return mpz_scan1(z.get_mpz_t(), 0) + 1 == mpz_sizeinbase(z.get_mpz_t(), 2);
+    auto power_of_two = [](const Integer& z) {
+      return mpz_scan1(z.backend().data(), 0) + 1 == mpz_sizeinbase(z.backend().data(), 2);
     };
     for (std::size_t i = 0; i < m.pairs(); ++i) {
       if (reward_scale == 0 && exact_double_parts(m.reward[i], n, d)) {
-        outward_from_parts(n, d, power_of_two(m.reward[i].get_den()), o.reward_lo[i], o.reward_hi[i]);
+        outward_from_parts(n, d, power_of_two(denominator(m.reward[i])), o.reward_lo[i], o.reward_hi[i]);
       } else {
         slow_rewards.push_back(i);
       }
@@ -42,7 +42,7 @@ OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
         const std::size_t k = o.next.size();
         o.next.push_back(t.next);
         if (exact_double_parts(t.probability, n, d)) {
-          outward_from_parts(n, d, power_of_two(t.probability.get_den()), o.p_lo[k], o.p_hi[k]);
+          outward_from_parts(n, d, power_of_two(denominator(t.probability)), o.p_lo[k], o.p_hi[k]);
         } else {
           slow_probabilities.emplace_back(k, &t.probability);
         }

@@ -33,7 +33,7 @@ class MpfrVector {
 
 }  // namespace
 
-ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, const mpq_class& max_width,
+ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, const Rational& max_width,
                                           int max_iterations) {
   const std::size_t n = m.pairs();
   MpfrVector p(m.nonzeros(), precision), r(n, precision), q(n, precision), q_next(n, precision),
@@ -43,23 +43,23 @@ ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, cons
   MpfrVector v_previous(m.states, 64), heuristic(3, 64);
   std::size_t k = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    mpfr_set_q(r[i], m.reward[i].get_mpq_t(), MPFR_RNDN);
-    for (const auto& t : m.rows[i]) mpfr_set_q(p[k++], t.probability.get_mpq_t(), MPFR_RNDN);
+    mpfr_set_q(r[i], m.reward[i].backend().data(), MPFR_RNDN);
+    for (const auto& t : m.rows[i]) mpfr_set_q(p[k++], t.probability.backend().data(), MPFR_RNDN);
   }
   mpfr_ptr gamma = scratch[0];
   mpfr_ptr acc = scratch[1];
   mpfr_ptr product = scratch[2];
-  mpfr_set_q(gamma, m.gamma.get_mpq_t(), MPFR_RNDN);
+  mpfr_set_q(gamma, m.gamma.backend().data(), MPFR_RNDN);
   mpfr_ptr change = heuristic[0], difference = heuristic[1], threshold = heuristic[2];
   // looks converged once gamma * change <= width (1 - gamma) / 4, change = gamma max |v_k - v_{k-1}|
-  const mpq_class threshold_q = m.gamma == 0 ? mpq_class(0) : max_width * (1 - m.gamma) / (4 * m.gamma * m.gamma);
-  mpfr_set_q(threshold, threshold_q.get_mpq_t(), MPFR_RNDN);
+  const Rational threshold_q = m.gamma == 0 ? Rational(0) : max_width * (1 - m.gamma) / (4 * m.gamma * m.gamma);
+  mpfr_set_q(threshold, threshold_q.backend().data(), MPFR_RNDN);
   const std::vector<ScaledRow> rows = scale_rows(m);
-  const mpq_class one_minus_gamma = 1 - m.gamma;
+  const Rational one_minus_gamma = 1 - m.gamma;
 
   ValueIterationResult result;
   int last_check = -1000;
-  std::vector<mpq_class> q_hat(n);
+  std::vector<Rational> q_hat(n);
   for (result.iterations = 1; result.iterations <= max_iterations; ++result.iterations) {
     // The heuristic convergence test watches v = max_a q: ||Q_{k+1} - Q_k|| <= gamma ||v_k - v_{k-1}||.
     mpfr_set_zero(change, 1);
@@ -84,7 +84,7 @@ ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, cons
     const bool looks_done = mpfr_lessequal_p(change, threshold) || result.iterations == max_iterations;
     if (!looks_done || result.iterations - last_check < 10) continue;
     last_check = result.iterations;
-    for (std::size_t i = 0; i < n; ++i) mpfr_get_q(q_hat[i].get_mpq_t(), q[i]);
+    for (std::size_t i = 0; i < n; ++i) mpfr_get_q(q_hat[i].backend().data(), q[i]);
     result.radius = bellman_residual_exact(m, rows, q_hat) / one_minus_gamma;
     if (2 * result.radius <= max_width) {
       result.width_reached = true;
@@ -92,7 +92,7 @@ ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, cons
     }
   }
   if (last_check != result.iterations && !result.width_reached) {
-    for (std::size_t i = 0; i < n; ++i) mpfr_get_q(q_hat[i].get_mpq_t(), q[i]);
+    for (std::size_t i = 0; i < n; ++i) mpfr_get_q(q_hat[i].backend().data(), q[i]);
     result.radius = bellman_residual_exact(m, rows, q_hat) / one_minus_gamma;
   }
   result.iterations = std::min(result.iterations, max_iterations);
@@ -101,8 +101,8 @@ ValueIterationResult value_iteration_mpfr(const Mdp& m, unsigned precision, cons
   return result;
 }
 
-std::uint64_t value_iteration_iterations_needed(const Mdp& m, unsigned precision, const mpq_class& max_width) {
-  const mpq_class r = reward_sup_norm(m);
+std::uint64_t value_iteration_iterations_needed(const Mdp& m, unsigned precision, const Rational& max_width) {
+  const Rational r = reward_sup_norm(m);
   if (r == 0 || m.gamma == 0) return 1;
   std::size_t longest = 0;
   for (const auto& row : m.rows) longest = std::max(longest, row.size());
@@ -110,9 +110,9 @@ std::uint64_t value_iteration_iterations_needed(const Mdp& m, unsigned precision
   // (L + 2) 2^-p / (1 - gamma), whichever is larger; then k = ln(target) / ln gamma.
   mpfr_t target, floor, one_minus_gamma, log_gamma;
   mpfr_inits2(64, target, floor, one_minus_gamma, log_gamma, nullptr);
-  const mpq_class width_target = max_width * (1 - m.gamma) / 2 / r;
-  mpfr_set_q(target, width_target.get_mpq_t(), MPFR_RNDN);
-  mpfr_set_q(one_minus_gamma, mpq_class(1 - m.gamma).get_mpq_t(), MPFR_RNDN);
+  const Rational width_target = max_width * (1 - m.gamma) / 2 / r;
+  mpfr_set_q(target, width_target.backend().data(), MPFR_RNDN);
+  mpfr_set_q(one_minus_gamma, Rational(1 - m.gamma).backend().data(), MPFR_RNDN);
   mpfr_set_ui_2exp(floor, static_cast<unsigned long>(longest + 2), -static_cast<mpfr_exp_t>(precision), MPFR_RNDN);
   mpfr_div(floor, floor, one_minus_gamma, MPFR_RNDN);
   mpfr_max(target, target, floor, MPFR_RNDN);

@@ -1,6 +1,6 @@
 // Enclosures with exact rational endpoints, and three-valued verdicts derived from them.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <string>
 
@@ -8,9 +8,9 @@ namespace ttql {
 
 // The closed interval [lo, hi]. Invariant: lo <= hi.
 struct RatInterval {
-  mpq_class lo, hi;
-  static RatInterval point(const mpq_class& x) { return {x, x}; }
-  bool contains(const mpq_class& x) const { return lo <= x && x <= hi; }
+  Rational lo, hi;
+  static RatInterval point(const Rational& x) { return {x, x}; }
+  bool contains(const Rational& x) const { return lo <= x && x <= hi; }
   bool intersects(const RatInterval& o) const { return lo <= o.hi && o.lo <= hi; }
   bool is_point() const { return lo == hi; }
 };

@@ -1,6 +1,7 @@
-// Exact rationals (GMP) read from decimal text and printed back without loss.
+// Exact rationals (Boost.Multiprecision over GMP) read from decimal text and printed back
+// without loss.
 #pragma once
-#include <gmpxx.h>
+#include <boost/multiprecision/gmp.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -9,9 +10,22 @@
 
 namespace ttql {
 
-// The exact rational type of the producer. New code names it, not the library's type, so
-// that the type can move to Boost.Multiprecision's mpq_rational in one place.
-using Rational = mpq_class;
+// The producer's exact types: Boost.Multiprecision's mpq_rational and mpz_int (GMP backends)
+// with expression templates off. With them on, `auto x = a + b;` holds an unevaluated
+// expression referring to its operands, a dangling reference once they change or die; the
+// checker stays on the plain GMP C API, a second implementation on purpose.
+using Rational = boost::multiprecision::number<boost::multiprecision::gmp_rational, boost::multiprecision::et_off>;
+using Integer = boost::multiprecision::number<boost::multiprecision::gmp_int, boost::multiprecision::et_off>;
+
+// Brings x to lowest terms with a positive denominator. Needed only after writing its GMP
+// representation directly or constructing it from "P/Q" text, which Boost (like GMP) keeps
+// as written; arithmetic results are always canonical.
+inline void canonicalize(Rational& x) { mpq_canonicalize(x.backend().data()); }
+
+// The integer whose base-10 digits are `digits` (leading zeros allowed). Boost's string
+// constructor reads "010" as octal 8 and "0x10" as 16, so decimal text goes through here.
+// Precondition (TTQL_EXPECT): `digits` is a nonempty run of 0-9.
+Integer decimal_integer(std::string_view digits);
 
 // Largest |decimal exponent| accepted in input text. Beyond it a number is rejected
 // rather than expanded into a 10^k-digit integer (docs/design.md: bound the exponent).
@@ -21,7 +35,7 @@ inline constexpr long kMaxDecimalExponent = 10000;
 // optional fraction and exponent ("-2.5e-3", "0.1", "7"), or "P/Q" with integer P, Q and
 // Q > 0. Returns nullopt and sets `why` on anything else (NaN, Inf, "1/0", empty, an
 // exponent beyond kMaxDecimalExponent, spaces). Never goes through a double.
-std::optional<mpq_class> parse_rational(std::string_view text, std::string& why);
+std::optional<Rational> parse_rational(std::string_view text, std::string& why);
 
 // A short decimal, +-mantissa * 10^exponent: the fast path of reading input, which needs no
 // big-integer arithmetic until the rational is built.
@@ -38,27 +52,27 @@ struct ShortDecimal {
 bool parse_short_decimal(std::string_view text, ShortDecimal& out);
 
 // q = d, canonical. Costs no gcd: 10^k has only the factors 2 and 5.
-void assign_short_decimal(mpq_class& q, const ShortDecimal& d);
+void assign_short_decimal(Rational& q, const ShortDecimal& d);
 
 // Canonical text of x: "P" for integers, "P/Q" otherwise (lowest terms, Q > 0).
-std::string to_rational_string(const mpq_class& x);
+std::string to_rational_string(const Rational& x);
 
 enum class Rounding { down, up, nearest };
 
 // x rounded to `significant_digits` decimal digits in the given direction. The result is
 // a decimal rational; `down` gives a value <= x and `up` a value >= x.
-mpq_class round_to_decimal(const mpq_class& x, int significant_digits, Rounding direction);
+Rational round_to_decimal(const Rational& x, int significant_digits, Rounding direction);
 
 // Decimal text ("-12.375", "0.001") of x, whose denominator must be of the form 2^a 5^b.
 // Precondition (TTQL_EXPECT): the denominator is of that form.
-std::string to_decimal_string(const mpq_class& x);
+std::string to_decimal_string(const Rational& x);
 
-mpq_class abs_q(const mpq_class& x);
+Rational abs_q(const Rational& x);
 
 // n as an exact rational (all of uint64_t: unsigned long is 64 bits on the platforms built for).
-inline mpq_class rational_from_u64(std::uint64_t n) {
+inline Rational rational_from_u64(std::uint64_t n) {
   static_assert(sizeof(unsigned long) == sizeof(std::uint64_t));
-  return mpq_class(static_cast<unsigned long>(n));
+  return Rational(static_cast<unsigned long>(n));
 }
 
 }  // namespace ttql

@@ -4,7 +4,7 @@
 // MPFI's functions are correctly rounded in each direction, unlike libm or Boost.Interval's
 // transcendental policies (docs/design.md).
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 #include <mpfi.h>
 #include <mpfr.h>
 
@@ -19,7 +19,7 @@ namespace ttql {
 class Real {
  public:
   explicit Real(unsigned precision = 128);      // [0, 0]
-  Real(const mpq_class& x, unsigned precision);  // [RD(x), RU(x)]
+  Real(const Rational& x, unsigned precision);  // [RD(x), RU(x)]
   // [RD(lo), RU(hi)]. Precondition: lo <= hi.
   static Real from_endpoints(mpfr_srcptr lo, mpfr_srcptr hi, unsigned precision);
 
@@ -37,7 +37,7 @@ class Real {
   Real& add_integer(unsigned long k);
   Real& divide_by_integer(unsigned long k);  // precondition: k > 0
   Real& square();
-  Real& assign(const mpq_class& x);  // [RD(x), RU(x)] at this precision
+  Real& assign(const Rational& x);  // [RD(x), RU(x)] at this precision
   Real& assign_integer(unsigned long k);
 
   friend Real operator+(const Real& a, const Real& b);

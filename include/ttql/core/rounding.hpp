@@ -2,7 +2,7 @@
 // needs a rigorous double bound goes through these functions; each says its direction.
 // Requires compilation with -frounding-math -ffp-contract=off (CMakeLists.txt).
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <bit>
 #include <cmath>
@@ -13,21 +13,21 @@ namespace ttql {
 
 // Largest double <= x 2^-scale, and smallest double >= x 2^-scale (overflow gives -inf /
 // +inf). A scale of 0 is x itself; a power-of-two scale keeps huge or tiny data in range.
-double to_double_down(const mpq_class& x, long scale = 0);
-double to_double_up(const mpq_class& x, long scale = 0);
+double to_double_down(const Rational& x, long scale = 0);
+double to_double_up(const Rational& x, long scale = 0);
 // The double nearest to x 2^-scale (ties to even).
-double to_double_nearest(const mpq_class& x, long scale = 0);
+double to_double_nearest(const Rational& x, long scale = 0);
 
 // e with |x| in about [2^(e-1), 2^e): the binary exponent of x rounded to a double's 53 bits
 // (0 for x = 0). For choosing scales, not for bounds.
-long binary_exponent(const mpq_class& x);
+long binary_exponent(const Rational& x);
 
 // x rounded up to 2 significant decimal digits, as "1.3e-05" (for display; never below x).
-std::string scientific_up(const mpq_class& x);
+std::string scientific_up(const Rational& x);
 
 // Sets num, den to x's numerator and denominator as exact doubles and returns true if both
 // are below 2^53 in magnitude; then num / den under a rounding mode is x rounded that way.
-bool exact_double_parts(const mpq_class& x, double& num, double& den);
+bool exact_double_parts(const Rational& x, double& num, double& den);
 
 // The largest double below x. Precondition: x finite and nonzero, |x| above the
 // smallest normal number (so its neighbour is one unit in the last place away).

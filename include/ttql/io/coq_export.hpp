@@ -7,7 +7,7 @@
 // wrong number makes coqc fail. Undecided instances get no script. The per-pair
 // development (qstar, delta, prop1*) is io/coq_pair.hpp.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <optional>
 #include <string>
@@ -24,8 +24,8 @@ struct CoqScript {
 };
 
 // Rational literals: Q_scope "(n # d)" and R_scope "(n / d)".
-std::string coq_q(const mpq_class& x);
-std::string coq_r(const mpq_class& x);
+std::string coq_q(const Rational& x);
+std::string coq_r(const Rational& x);
 
 // A thm1 rhs series with constant ratio: its rows up to n = kCoqExactMaxN enclosed in Coq
 // (interval), larger rows listed in not_covered. Every other rates series gets no script:

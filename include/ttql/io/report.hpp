@@ -16,7 +16,7 @@ namespace ttql {
 std::string display_interval(const RatInterval& x, int digits = 6);
 
 // x > 0 in scientific notation with two significant digits, rounded up: "1.1e-13".
-std::string display_upper_scientific(const mpq_class& x);
+std::string display_upper_scientific(const Rational& x);
 
 // The evaluated points, for a reader: "1, 2", "3..100, 10^3, 10^4 (100 points)".
 std::string display_n_points(const std::vector<std::uint64_t>& ns);

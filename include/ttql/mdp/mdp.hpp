@@ -1,6 +1,6 @@
 // Finite discounted MDPs with exact rational data, and the `ttql-mdp-pair/1` reader.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstddef>
 #include <string>
@@ -12,7 +12,7 @@ namespace ttql {
 
 struct Transition {
   std::size_t next;
-  mpq_class probability;  // > 0
+  Rational probability;  // > 0
 };
 
 // (S, A, P, r, gamma). Row (s, a) lives at index s * actions + a.
@@ -20,8 +20,8 @@ struct Transition {
 // row is sorted by `next`, has no zero entries and sums to exactly 1.
 struct Mdp {
   std::size_t states = 0, actions = 0;
-  mpq_class gamma;
-  std::vector<mpq_class> reward;
+  Rational gamma;
+  std::vector<Rational> reward;
   std::vector<std::vector<Transition>> rows;
 
   std::size_t pairs() const { return states * actions; }
@@ -48,10 +48,10 @@ struct ParseOptions {
 MdpPair parse_mdp_pair(const JsonValue& document, const ParseOptions& options);
 
 // Reads a number given either as a JSON number or as a string ("1/3", "2.5e-3").
-mpq_class read_rational(const JsonValue& value, const std::string& pointer);
+Rational read_rational(const JsonValue& value, const std::string& pointer);
 
 // max over (s,a) of |r(s,a)|.
-mpq_class reward_sup_norm(const Mdp& m);
+Rational reward_sup_norm(const Mdp& m);
 // true iff every reward lies in [0, 1], the paper's standing assumption.
 bool rewards_in_unit_interval(const Mdp& m);
 

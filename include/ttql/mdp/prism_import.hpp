@@ -2,7 +2,7 @@
 // exactly, and written as a ttql-mdp-pair/1 document (docs/input-format.md, "Importing from
 // numpy and PRISM").
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstddef>
 #include <string>
@@ -37,7 +37,7 @@ struct PrismImportOptions {
 // choices than another state (the pair format has the same actions in every state); and a
 // row whose exact sum is not 1 (with `normalize`: a row summing to 0).
 // Precondition: 0 <= gamma < 1 (checked: std::invalid_argument otherwise).
-Mdp read_prism_mdp(const PrismFiles& files, const mpq_class& gamma, const PrismImportOptions& options);
+Mdp read_prism_mdp(const PrismFiles& files, const Rational& gamma, const PrismImportOptions& options);
 
 // The ttql-mdp-pair/1 document of the pair (source, target) read by read_prism_mdp, with
 // sparse rows and every number exact (decimal text where it has one, else "P/Q"). Also
@@ -45,7 +45,7 @@ Mdp read_prism_mdp(const PrismFiles& files, const mpq_class& gamma, const PrismI
 // different action labels in the two files (choices are paired by index), or if
 // options.name is not a valid pair name (pointer "--name"). The document is parsed back and
 // compared with what was read before it is returned; a difference throws std::logic_error.
-std::string import_prism_pair(const PrismFiles& source, const PrismFiles& target, const mpq_class& gamma_source,
-                              const mpq_class& gamma_target, const PrismImportOptions& options);
+std::string import_prism_pair(const PrismFiles& source, const PrismFiles& target, const Rational& gamma_source,
+                              const Rational& gamma_target, const PrismImportOptions& options);
 
 }  // namespace ttql

@@ -3,7 +3,7 @@
 // "The generator"). Same arguments, same MDPs, bit for bit, on every machine: only the
 // mt19937_64 engine is used, never the standard library's distributions.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstdint>
 #include <ostream>
@@ -16,9 +16,9 @@ namespace ttql {
 struct RandomPairSpec {
   std::uint64_t seed = 1;
   std::size_t states = 50, actions = 50;
-  mpq_class gamma{9, 10};       // the target's discount factor
+  Rational gamma{9, 10};       // the target's discount factor
   std::string differ = "gamma";  // gamma | r | P | all
-  mpq_class distance{1, 20};    // d in [0, 1]
+  Rational distance{1, 20};    // d in [0, 1]
   std::string name;
   std::size_t successors = 0;   // 0: dense rows; K > 0: sparse rows of K successors each
 };
@@ -63,6 +63,6 @@ std::string pair_document(const MdpPair& pair);
 // absorbs with reward 0, state 1 absorbs with reward 1, and every action of every other
 // state pays 1/2 and moves to state 0 or 1 with probability 1/2 each. Source = target.
 // Preconditions: states >= 3, actions >= 1, 0 <= gamma < 1.
-MdpPair coin_flip_pair(std::size_t states, std::size_t actions, const mpq_class& gamma);
+MdpPair coin_flip_pair(std::size_t states, std::size_t actions, const Rational& gamma);
 
 }  // namespace ttql

@@ -1,6 +1,6 @@
 // What the main job is asked to do (ttql-certify PAIR.json and its options).
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -14,7 +14,7 @@ namespace ttql {
 struct CertifyOptions {
   SolveMode mode = SolveMode::automatic;
   unsigned vi_precision = 113;           // bits of the MPFR reference value iteration
-  mpq_class vi_width{1, 1000000};        // its certified enclosure width target
+  Rational vi_width{1, 1000000};        // its certified enclosure width target
   // Its iteration budget: an MDP whose stopping rule needs more (value_iteration_iterations_needed)
   // is not compared, and summary.json says so under "skipped".
   std::uint64_t vi_budget = 100000;
@@ -24,7 +24,7 @@ struct CertifyOptions {
   // The rates results (Theorems 1-3, Corollary) with gamma = the target's gamma and
   // beta* in {1, Delta / MNE(Q_0 = 0)} plus these, on the grid `rates_n`.
   bool rates = true;
-  std::vector<mpq_class> extra_betas;
+  std::vector<Rational> extra_betas;
   std::string rates_n = "1..100,1000,10000,100000,1000000";
   unsigned rates_precision = 128;
   // Also write a Coq proof script beside each certificate that has one (docs/coq.md).

@@ -1,7 +1,7 @@
 // The main job: certify Q* of an MDP pair and of the auxiliary MDPs of Proposition 1's
 // proof, and decide every qstar, delta, prop1, prop1.chain and prop1.step instance.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <ostream>
 #include <stdexcept>

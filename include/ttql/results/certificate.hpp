@@ -1,6 +1,6 @@
 // Theorem instances and their `ttql-cert/1` certificate documents (docs/certificate-spec.md).
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -31,7 +31,7 @@ struct CertHeader {
   bool normalized = false;
 };
 
-Json rational_json(const mpq_class& x);        // "P/Q" string
+Json rational_json(const Rational& x);        // "P/Q" string
 Json interval_json(const RatInterval& x);      // {"lo": "...", "hi": "..."}
 
 // The full certificate document of one instance.

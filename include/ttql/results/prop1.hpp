@@ -1,7 +1,7 @@
 // Proposition 1 of the paper: its right-hand side, the auxiliary MDPs of its proof, and
 // the one-component bounds the proof cites. All quantities here are exact rationals.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <array>
 #include <string>
@@ -18,13 +18,13 @@ enum class PNorm {
 };
 const char* pnorm_name(PNorm n);
 
-mpq_class reward_distance(const Mdp& a, const Mdp& b);  // ||r_a - r_b||_inf
-mpq_class transition_distance(const Mdp& a, const Mdp& b, PNorm norm);
+Rational reward_distance(const Mdp& a, const Mdp& b);  // ||r_a - r_b||_inf
+Rational transition_distance(const Mdp& a, const Mdp& b, PNorm norm);
 
 // The pair's component distances, computed once and shared by every bound below.
 struct PairDistances {
-  mpq_class reward, transition_induced, transition_entrywise;
-  const mpq_class& transition(PNorm n) const { return n == PNorm::induced ? transition_induced : transition_entrywise; }
+  Rational reward, transition_induced, transition_entrywise;
+  const Rational& transition(PNorm n) const { return n == PNorm::induced ? transition_induced : transition_entrywise; }
 };
 PairDistances measure_distances(const MdpPair& pair);
 
@@ -42,7 +42,7 @@ Mdp make_corner(const MdpPair& pair, Corner c);
 
 // Proposition 1's right-hand side for one (gamma', gamma'', r', r'') in Omega.
 struct Prop1Bound {
-  mpq_class reward_term, transition_term, gamma_term, total;
+  Rational reward_term, transition_term, gamma_term, total;
 };
 Prop1Bound prop1_rhs(const MdpPair& pair, const PairDistances& d, Side gamma_p, Side gamma_pp, Side r_p, Side r_pp, PNorm norm);
 
@@ -54,7 +54,7 @@ const char* component_name(Component c);
 //   r:     ||r1 - r2|| / (1 - gamma)
 //   P:     gamma ||r|| / (1 - gamma)^2 * ||P1 - P2||   (norm as given)
 //   gamma: |gamma1 - gamma2| / ((1 - gamma1)(1 - gamma2)) * ||r||
-mpq_class step_bound(const MdpPair& pair, const PairDistances& d, Corner from, Component changed, PNorm norm);
+Rational step_bound(const MdpPair& pair, const PairDistances& d, Corner from, Component changed, PNorm norm);
 
 // Flips one component of a corner from source to target.
 Corner flip(Corner c, Component changed);

@@ -1,6 +1,6 @@
 // The n grids of the rates results: parsed from the --n grammar and written back in it.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstdint>
 #include <string>
@@ -16,7 +16,7 @@ std::vector<std::uint64_t> parse_n_range(const std::string& text);
 
 // A comma list of exact rationals >= 0 ("1/2,0.45"). Throws std::invalid_argument naming
 // `option` and the offending item.
-std::vector<mpq_class> parse_nonnegative_rationals(const std::string& text, const std::string& option);
+std::vector<Rational> parse_nonnegative_rationals(const std::string& text, const std::string& option);
 
 // The maximal runs [first, last] of consecutive integers in `ns` (ascending).
 std::vector<std::pair<std::uint64_t, std::uint64_t>> consecutive_runs(const std::vector<std::uint64_t>& ns);

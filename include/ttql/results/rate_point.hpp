@@ -1,7 +1,7 @@
 // What the rates modules (thm1, thm2, thm3, corollary) share: the context of one ratio, one
 // point n of the sweep with alpha_n and S_n, and how a row is built from two enclosures.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -20,13 +20,13 @@ namespace ttql {
 // only Theorem 1's series is decided.
 struct RateContext {
   unsigned p;
-  mpq_class c;
+  Rational c;
   bool constant;
   std::string ratio;  // gamma_beta as written in certificates: "P/Q" or "sequence"
   Real cc, e2c;       // c and e^(2c), enclosed
-  Real q(const mpq_class& x) const { return Real(x, p); }
+  Real q(const Rational& x) const { return Real(x, p); }
   Real n(std::uint64_t v) const { return Real(rational_from_u64(v), p); }
-  Quantity point(const mpq_class& x) const { return Quantity::point(x, p); }
+  Quantity point(const Rational& x) const { return Quantity::point(x, p); }
 };
 
 // One n of the grid: the left-hand sides every theorem compares (exact where small).

@@ -7,7 +7,7 @@
 //   alpha_{n+1} = alpha_n (n + c_n) / (n + 1),   n^2 S_n =: u_n,  u_{n+1} = 1 + ((n + c_n)/n)^2 u_n,
 // which is how they are computed: no product of n terms is ever formed.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -19,10 +19,10 @@ namespace ttql {
 
 // c_n for n = 1, 2, ...: a constant, or an explicit sequence (c_1 first).
 struct DiscountedRatios {
-  mpq_class constant;
-  std::vector<mpq_class> sequence;  // empty: constant
+  Rational constant;
+  std::vector<Rational> sequence;  // empty: constant
   bool is_constant() const { return sequence.empty(); }
-  const mpq_class& at(std::uint64_t n) const { return is_constant() ? constant : sequence.at(n - 1); }
+  const Rational& at(std::uint64_t n) const { return is_constant() ? constant : sequence.at(n - 1); }
   // Largest n for which alpha_n and S_n are defined (they use c_1 .. c_{n-1}).
   std::uint64_t max_n() const { return is_constant() ? UINT64_MAX : sequence.size() + 1; }
 };
@@ -42,18 +42,18 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
 // and, for 0 <= c <= 1, S_n = R(n)^2 / n^2 * sum_{m=1}^{n} R(m)^-2 with R(x) = Gamma(x+c)/Gamma(x):
 // the sum is taken exactly up to m = head, and its tail is bounded by Wendel's inequality
 // m^-2c <= R(m)^-2 <= m^-2c (1 + c/m)^(2 - 2c) and integrals of x^-2c.
-Real alpha_closed_form(std::uint64_t n, const mpq_class& c, unsigned precision);
-Real s_with_tail_bound(std::uint64_t n, const mpq_class& c, unsigned precision, std::uint64_t head = 100000);
+Real alpha_closed_form(std::uint64_t n, const Rational& c, unsigned precision);
+Real s_with_tail_bound(std::uint64_t n, const Rational& c, unsigned precision, std::uint64_t head = 100000);
 // sum_{t=1}^{n} t^(-s) for rational s >= 0: summed up to `head`, integral bounds beyond.
-Real power_sum(std::uint64_t n, const mpq_class& s, unsigned precision, std::uint64_t head = 100000);
+Real power_sum(std::uint64_t n, const Rational& s, unsigned precision, std::uint64_t head = 100000);
 // sum_{t=head+1}^{n} t^(-s) for n > head >= 1, from the integrals on either side.
-Real power_sum_tail(std::uint64_t head, std::uint64_t n, const mpq_class& s, unsigned precision);
+Real power_sum_tail(std::uint64_t head, std::uint64_t n, const Rational& s, unsigned precision);
 // sum_{i=a}^{b} 1/i for 1 <= a <= b: summed when b - a < 10^5, else Euler-Maclaurin bounds
 // H_m = ln m + gamma_E + 1/(2m) - 1/(12 m^2) + e, 0 < e < 1/(120 m^4).
 Real harmonic_range(std::uint64_t a, std::uint64_t b, unsigned precision);
 
 // Exact values for rational c (cost grows with n: meant for n up to a few hundred).
-mpq_class alpha_exact(std::uint64_t n, const DiscountedRatios& ratios);
-mpq_class s_exact(std::uint64_t n, const DiscountedRatios& ratios);
+Rational alpha_exact(std::uint64_t n, const DiscountedRatios& ratios);
+Rational s_exact(std::uint64_t n, const DiscountedRatios& ratios);
 
 }  // namespace ttql

@@ -4,7 +4,7 @@
 // by a power of two (an exact operation that leaves the verdict unchanged), and magnitudes
 // below 2^-kEndpointRange are rounded outward to 0 or +-2^-kEndpointRange.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstdint>
 #include <initializer_list>
@@ -22,13 +22,13 @@ inline constexpr unsigned kEndpointBits = 1104;  // kEndpointRange + kPrintedBit
 // A certified enclosure of a real, and its exact value when that is known (and small).
 struct Quantity {
   Real real;
-  std::optional<mpq_class> exact;
+  std::optional<Rational> exact;
   static Quantity of(const Real& r) { return Quantity{r, std::nullopt}; }
-  static Quantity point(const mpq_class& x, unsigned precision) { return Quantity{Real(x, precision), x}; }
+  static Quantity point(const Rational& x, unsigned precision) { return Quantity{Real(x, precision), x}; }
 };
 
 // true iff x is written as it is: |numerator| and denominator below 2^kEndpointBits.
-bool fits_endpoint_bound(const mpq_class& x);
+bool fits_endpoint_bound(const Rational& x);
 
 // The scale s >= 0 of a row with these sides: 0 while every endpoint is below
 // 2^kEndpointRange in magnitude, else the one that brings the largest into [1, 2).

@@ -2,7 +2,7 @@
 // sweep of alpha_n and S_n (each theorem's rows in its own module: thm1, thm2, thm3,
 // corollary), and, for the callers, the grids, Lemma 2 and the documents of a series.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -21,8 +21,8 @@ inline constexpr std::uint64_t kMaxRatesC = 1000000000000000;  // 10^15
 
 struct RatesOptions {
   unsigned precision = 128;
-  mpq_class delta{1, 20};  // Theorem 1's confidence parameter
-  mpq_class e1{1};         // Theorem 1's E_1
+  Rational delta{1, 20};  // Theorem 1's confidence parameter
+  Rational e1{1};         // Theorem 1's E_1
   // Exact rational alpha_n, S_n up to this n, when every c_i has at most kExactRatioBits bits
   // in numerator and denominator (their size grows with n and with c's).
   std::uint64_t exact_lhs_max_n = 8;

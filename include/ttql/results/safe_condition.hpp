@@ -6,7 +6,7 @@
 //   sampled (sampled-mnbe-safe): Algorithm 2 with each Bellman error estimated from one draw
 //                             s'_sa per (s,a): max |Q(s,a) - r(s,a) - gamma max_a' Q(s'_sa, a')|.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -16,23 +16,23 @@
 namespace ttql {
 
 struct SafeConditionResult {
-  mpq_class mnbe_source, mnbe_current;  // the two quantities compared (errors for the oracle)
+  Rational mnbe_source, mnbe_current;  // the two quantities compared (errors for the oracle)
   bool transfer = false;
 };
 
 // Algorithm 2. Preconditions: both vectors have target.pairs() entries (index s*A + a).
-SafeConditionResult safe_condition_exact(const Mdp& target, const std::vector<mpq_class>& q_source,
-                                         const std::vector<mpq_class>& q_current);
+SafeConditionResult safe_condition_exact(const Mdp& target, const std::vector<Rational>& q_source,
+                                         const std::vector<Rational>& q_current);
 
 // Theorem 4's condition: compares MNE(q_source) and MNE(q_current) against q_star.
 // Throws std::invalid_argument if the sizes differ.
-SafeConditionResult oracle_safe_condition_exact(const std::vector<mpq_class>& q_star, const std::vector<mpq_class>& q_source,
-                                                const std::vector<mpq_class>& q_current);
+SafeConditionResult oracle_safe_condition_exact(const std::vector<Rational>& q_star, const std::vector<Rational>& q_source,
+                                                const std::vector<Rational>& q_current);
 
 // The sampled condition with draws[sa] = s'_sa. Throws std::invalid_argument on a size mismatch
 // or a draw outside the states.
 SafeConditionResult sampled_safe_condition_exact(const Mdp& target, const std::vector<std::uint32_t>& draws,
-                                                 const std::vector<mpq_class>& q_source,
-                                                 const std::vector<mpq_class>& q_current);
+                                                 const std::vector<Rational>& q_source,
+                                                 const std::vector<Rational>& q_current);
 
 }  // namespace ttql

@@ -10,11 +10,11 @@ struct Thm1Series {
   RateSeries rhs;
   // e1 = E_1, delta = the confidence parameter; a sequence of ratios is listed in the
   // certificate so that a checker can recompute every row.
-  Thm1Series(const RateContext& k, const mpq_class& e1, const mpq_class& delta, const DiscountedRatios& ratios);
+  Thm1Series(const RateContext& k, const Rational& e1, const Rational& delta, const DiscountedRatios& ratios);
   void add(const RateContext& k, const RatePoint& p);
 
  private:
-  mpq_class e1_;
+  Rational e1_;
   Real log_inv_delta_;
 };
 

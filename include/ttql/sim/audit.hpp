@@ -4,7 +4,7 @@
 // among the runs that satisfy the hypothesis 0 <= beta_i <= 1 (i < n). The theorem claims
 // a rate of at most delta; the verdict per n is a Clopper-Pearson test of that claim.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstdint>
 #include <ostream>
@@ -19,12 +19,12 @@ namespace ttql {
 struct AuditConfig {
   std::size_t runs = 100;
   std::vector<std::uint64_t> ns;  // ascending, >= 1
-  mpq_class delta{1, 20};
-  mpq_class alpha{1, 20};         // 1 - confidence of the Clopper-Pearson intervals
+  Rational delta{1, 20};
+  Rational alpha{1, 20};         // 1 - confidence of the Clopper-Pearson intervals
   TargetRule rule = TargetRule::q_learning;
   StepSize step_size = StepSize::analysis;
   std::uint64_t seed = 1;         // run r uses run_seed(seed, r)
-  mpq_class q0 = 0;               // Q_0(s, a) for every (s, a) ...
+  Rational q0 = 0;               // Q_0(s, a) for every (s, a) ...
   bool q0_qstar = false;          // ... or Q_0 = the target's certified Q*, rounded to doubles
   unsigned precision = 128;       // of the MPFR evaluators
 };

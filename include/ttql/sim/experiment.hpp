@@ -2,7 +2,7 @@
 // differ from it in gamma, r, P or all three at increasing distances, and TTQL runs from
 // each source next to plain Q-learning (docs/experiments.md).
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstdint>
 #include <ostream>
@@ -25,7 +25,7 @@ inline constexpr std::size_t kMaxTargetsOrSeeds = 1000;
 struct PanelConfig {
   std::string id, title;
   std::string differ;                  // gamma | r | P | all
-  std::vector<mpq_class> distances;    // one source per distance
+  std::vector<Rational> distances;    // one source per distance
   std::vector<TargetRule> rules;       // transfer rules run from each source
 };
 
@@ -33,7 +33,7 @@ struct ExperimentConfig {
   std::size_t steps = 10000;
   std::uint64_t seed = 1;              // sampling seeds seed, seed + 1, ..: one stream per seed shared by every curve
   StepSize step_size = StepSize::analysis;
-  mpq_class q0 = 0;                    // Q_0(s, a) for every (s, a)
+  Rational q0 = 0;                    // Q_0(s, a) for every (s, a)
   RandomPairSpec target;               // its differ/distance are unused
   std::vector<PanelConfig> panels;
   std::size_t targets = 1;             // generated targets: generator seeds target.seed + t, t < targets
@@ -65,7 +65,7 @@ struct Curve {
   TargetRule rule = TargetRule::q_learning;
   StepSize step_size = StepSize::analysis;
   std::string differ;
-  mpq_class distance;
+  Rational distance;
   // Per step n = 0 .. N over the runs: mean and 95% t-interval of the certified upper bounds
   // on E_n. Units: runs if there is one target, else per-target means over the seeds.
   StepStats error;

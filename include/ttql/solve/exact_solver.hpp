@@ -1,6 +1,6 @@
 // Exact rational policy evaluation, improvement and Bellman-optimality verification.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstddef>
 #include <vector>
@@ -11,22 +11,22 @@ namespace ttql {
 
 // Each transition row as integers over one common denominator: P(s,a,s') = num / den.
 struct ScaledRow {
-  mpz_class den;
-  std::vector<std::pair<std::size_t, mpz_class>> num;
+  Integer den;
+  std::vector<std::pair<std::size_t, Integer>> num;
 };
 std::vector<ScaledRow> scale_rows(const Mdp& m);
 
 // The exact Bellman optimality backup (T q)(s,a) = r(s,a) + gamma * sum_s' P max_a' q(s',a').
 // Precondition: q.size() == m.pairs(), rows == scale_rows(m).
-std::vector<mpq_class> bellman_backup_exact(const Mdp& m, const std::vector<ScaledRow>& rows,
-                                            const std::vector<mpq_class>& q);
+std::vector<Rational> bellman_backup_exact(const Mdp& m, const std::vector<ScaledRow>& rows,
+                                            const std::vector<Rational>& q);
 
 // ||T q - q||_inf, exactly.
-mpq_class bellman_residual_exact(const Mdp& m, const std::vector<ScaledRow>& rows, const std::vector<mpq_class>& q);
+Rational bellman_residual_exact(const Mdp& m, const std::vector<ScaledRow>& rows, const std::vector<Rational>& q);
 
 struct ExactSolution {
   std::vector<std::size_t> policy;  // for each s, the smallest optimal action
-  std::vector<mpq_class> q;         // Q* exactly
+  std::vector<Rational> q;         // Q* exactly
   int evaluations = 0;              // exact policy evaluations performed
 };
 

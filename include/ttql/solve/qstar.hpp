@@ -1,6 +1,6 @@
 // Certified optimal Q-functions: exact (rational) or as a residual enclosure.
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <optional>
 #include <string>
@@ -28,25 +28,25 @@ struct QStarCertificate {
   // radius = residual_bound / (1 - gamma). An exact witness has residual_bound = 0 and
   // q_hat = Q*. q_hat is held as rationals (exact mode) or as doubles times 2^q_hat_scale,
   // each exactly a dyadic rational (enclosure mode): exactly one of the two vectors is filled.
-  std::vector<mpq_class> q_hat_rational;
+  std::vector<Rational> q_hat_rational;
   std::vector<double> q_hat_dyadic;
   long q_hat_scale = 0;
-  mpq_class residual_bound, radius;
-  std::optional<std::vector<mpq_class>> exact_q;  // Q* when solved exactly (not written)
+  Rational residual_bound, radius;
+  std::optional<std::vector<Rational>> exact_q;  // Q* when solved exactly (not written)
   int double_iterations = 0, exact_evaluations = 0;
 
   bool exact_witness() const { return residual_bound == 0; }
   std::size_t size() const { return q_hat_rational.empty() ? q_hat_dyadic.size() : q_hat_rational.size(); }
-  mpq_class q_hat(std::size_t i) const {
+  Rational q_hat(std::size_t i) const {
     if (!q_hat_rational.empty()) return q_hat_rational[i];
-    mpq_class x(q_hat_dyadic[i]);
-    if (q_hat_scale > 0) mpq_mul_2exp(x.get_mpq_t(), x.get_mpq_t(), static_cast<mp_bitcnt_t>(q_hat_scale));
-    if (q_hat_scale < 0) mpq_div_2exp(x.get_mpq_t(), x.get_mpq_t(), static_cast<mp_bitcnt_t>(-q_hat_scale));
+    Rational x(q_hat_dyadic[i]);
+    if (q_hat_scale > 0) mpq_mul_2exp(x.backend().data(), x.backend().data(), static_cast<mp_bitcnt_t>(q_hat_scale));
+    if (q_hat_scale < 0) mpq_div_2exp(x.backend().data(), x.backend().data(), static_cast<mp_bitcnt_t>(-q_hat_scale));
     return x;
   }
   // The certified enclosure [q_hat - radius, q_hat + radius] of Q*(s, a), i = s*A + a.
   RatInterval enclosure(std::size_t i) const {
-    const mpq_class c = q_hat(i);
+    const Rational c = q_hat(i);
     return {c - radius, c + radius};
   }
 };
