@@ -8,6 +8,7 @@
 #include "ttql/results/binomial.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/solve/qstar.hpp"
+#include "ttql/mdp/pair_document.hpp"
 #include "ttql/mdp/random_mdp.hpp"
 #include "ttql/core/rounding.hpp"
 #include "ttql/sim/run.hpp"
@@ -157,6 +158,16 @@ TEST_CASE("the generator's document and its MDPs are the same pair") {
   CHECK(direct.source == read.source);
   CHECK(direct.target == read.target);
   CHECK_THROWS_AS(random_pair(RandomPairSpec{1, 2, 2, Q("1"), "r", Q("1/10"), ""}), std::invalid_argument);
+}
+
+TEST_CASE("the coin-flip pair's document is sparse and reads back to the same pair") {
+  const MdpPair direct = coin_flip_pair(5, 3, Q("9/10"));
+  const std::string doc = pair_document(direct);
+  const MdpPair read = parse_mdp_pair(read_json_strict(doc), ParseOptions{});
+  CHECK(direct.source == read.source);
+  CHECK(direct.target == read.target);
+  CHECK(doc.find("{\"0\": 0.5, \"1\": 0.5}") != std::string::npos);  // the coin-flip row, sparse
+  CHECK(doc.find("{\"1\": 1}") != std::string::npos);                // state 1 stays put
 }
 
 TEST_CASE("binomial tails are exact and Clopper-Pearson intervals contain the exact ends") {

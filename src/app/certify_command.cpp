@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "ttql/pipeline/certify_pair.hpp"
+#include "ttql/core/names.hpp"
 #include "ttql/solve/exact_solver.hpp"
 #include "ttql/app/command_line.hpp"
 #include "ttql/io/coq_export.hpp"
@@ -47,7 +48,7 @@ std::string name_from_path(const std::string& input) {
   if (input == "-") return "stdin";
   std::string stem = std::filesystem::path(input).stem().string();
   for (char& c : stem)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+    if (!pair_name_char(c)) c = '_';
   while (!stem.empty() && stem[0] == '.') stem.erase(0, 1);
   return stem.empty() ? "pair" : stem.substr(0, 100);
 }

@@ -5,12 +5,14 @@
 #include <sstream>
 
 #include "ttql/sim/audit.hpp"
+#include "ttql/core/names.hpp"
 #include "ttql/app/command_line.hpp"
 #include "ttql/sim/experiment.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/mdp/input_file.hpp"
 #include "ttql/mdp/pair_reader.hpp"
 #include "ttql/io/output_dir.hpp"
+#include "ttql/mdp/pair_document.hpp"
 #include "ttql/mdp/random_mdp.hpp"
 #include "ttql/core/rational.hpp"
 #include "ttql/results/rates_instances.hpp"
@@ -18,12 +20,6 @@
 
 namespace ttql {
 namespace {
-
-std::string file_token(std::string s) {
-  for (char& ch : s)
-    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return s;
-}
 
 Rational rational_option(const std::string& text, const char* option) {
   std::string why;
@@ -53,7 +49,7 @@ int run_audit_search(std::size_t runs, const OutputRequest& request, bool quiet,
           cfg.rule = rule;
           cfg.q0_qstar = q0_qstar;
           const AuditResult r = run_thm1_audit(pair, sha256_hex(doc), cfg, nullptr);
-          const std::string name = "thm1-audit-" + file_token(g) + "-" + (q0_qstar ? "qstar" : "zero") + "-" + audit_rule_name(rule) + ".json";
+          const std::string name = "thm1-audit-" + underscore_non_alnum(g) + "-" + (q0_qstar ? "qstar" : "zero") + "-" + audit_rule_name(rule) + ".json";
           const Json cert = audit_certificate_json(r, pair_file);
           files.emplace_back(name, dump_document(cert));
           std::string violated;

@@ -4,6 +4,7 @@ add_library(ttql_core STATIC
   errors.cpp
   interval.cpp
   json_reader.cpp
+  json_keys.cpp
   rational.cpp
   real_interval.cpp
   rounding.cpp

@@ -1,4 +1,5 @@
 #include "coq_pair_text.hpp"
+#include "ttql/core/names.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -60,10 +61,7 @@ std::string term_of(const std::string& label) {
 std::string side_term(const Json& j) { return j.get<std::string>() == "source" ? "Source" : "Target"; }
 std::string norm_term(const std::string& n) { return n == "induced" ? "Induced" : "Entrywise"; }
 std::string theorem_name(const std::string& json_file) {
-  std::string s = json_file.substr(0, json_file.size() - 5);
-  for (char& ch : s)
-    if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return s;
+  return underscore_non_alnum(json_file.substr(0, json_file.size() - 5));
 }
 
 }  // namespace ttql::coq_text

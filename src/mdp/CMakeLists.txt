@@ -2,7 +2,9 @@
 add_library(ttql_mdp STATIC
   input_file.cpp
   json_cursor.cpp
+  json_cursor_strings.cpp
   mdp.cpp
+  pair_document.cpp
   pair_reader.cpp
   pair_rules.cpp
   prism_import.cpp

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "ttql/mdp/mdp.hpp"
+#include "ttql/core/names.hpp"
 #include "ttql/core/rational.hpp"
 
 namespace ttql {
@@ -144,13 +145,6 @@ std::pair<std::size_t, std::size_t> shape_of(const JsonValue& mdp, const std::st
   return {r->items.size(), r->items[0].items.size()};
 }
 
-bool valid_name(const std::string& name) {
-  return !name.empty() && name.size() <= 100 && name[0] != '.' &&
-         std::all_of(name.begin(), name.end(), [](char c) {
-           return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-         });
-}
-
 }  // namespace
 
 MdpPair parse_mdp_pair(const JsonValue& doc, const ParseOptions& options) {
@@ -167,9 +161,9 @@ MdpPair parse_mdp_pair(const JsonValue& doc, const ParseOptions& options) {
     require_kind(*n, JsonValue::Kind::string, "/name");
     pair.name = n->text;
   }
-  if (!valid_name(pair.name))
+  if (!valid_pair_name(pair.name))
     throw InputError(doc.find("name") ? "/name" : "",
-                     "name \"" + pair.name + "\" must be 1-100 characters of [A-Za-z0-9._-], not starting with '.'");
+                     "name \"" + pair.name + "\" " + kPairNameRule);
   auto [states, actions] = shape_of(*doc.find("source"), "/source");
   pair.source = read_mdp(*doc.find("source"), "/source", states, actions, options.normalize);
   pair.target = read_mdp(*doc.find("target"), "/target", states, actions, options.normalize);

@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "raw_pair.hpp"
+#include "ttql/core/names.hpp"
 
 namespace ttql::raw {
 namespace {
@@ -100,12 +101,6 @@ Mdp build_mdp(RawMdp& raw, const std::string& ptr, std::size_t states, std::size
   return m;
 }
 
-bool valid_name(const std::string& name) {
-  return !name.empty() && name.size() <= 100 && name[0] != '.' && std::all_of(name.begin(), name.end(), [](char c) {
-           return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-         });
-}
-
 }  // namespace
 
 MdpPair checked_pair(RawPair& raw, const ParseOptions& options) {
@@ -125,9 +120,9 @@ MdpPair checked_pair(RawPair& raw, const ParseOptions& options) {
     require(raw.name_kind, Kind::string, "/name");
     pair.name = raw.name;
   }
-  if (!valid_name(pair.name))
+  if (!valid_pair_name(pair.name))
     throw InputError(raw.has_name ? "/name" : "",
-                     "name \"" + pair.name + "\" must be 1-100 characters of [A-Za-z0-9._-], not starting with '.'");
+                     "name \"" + pair.name + "\" " + kPairNameRule);
   // S and A come from /source/reward.
   check_mdp_keys(raw.source, "/source");
   require(raw.source.reward_kind, Kind::array, "/source/reward");

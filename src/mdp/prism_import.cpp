@@ -12,6 +12,7 @@
 #include "ttql/core/input_error.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/core/rational.hpp"
+#include "ttql/mdp/pair_document.hpp"
 #include "ttql/mdp/pair_reader.hpp"
 
 namespace ttql {
@@ -232,37 +233,6 @@ PrismMdp read_prism(const PrismFiles& files, const Rational& gamma, const PrismI
   return out;
 }
 
-std::string number_text(const Rational& q) {
-  Integer d = denominator(q);
-  while (mpz_divisible_ui_p(d.backend().data(), 2)) d /= 2;
-  while (mpz_divisible_ui_p(d.backend().data(), 5)) d /= 5;
-  return d == 1 ? to_decimal_string(q) : "\"" + to_rational_string(q) + "\"";
-}
-
-void write_mdp(std::ostringstream& o, const Mdp& m) {
-  o << "{\"gamma\": " << number_text(m.gamma) << ",\n  \"reward\": [";
-  for (std::size_t s = 0; s < m.states; ++s) {
-    o << (s ? ",\n   [" : "\n   [");
-    for (std::size_t a = 0; a < m.actions; ++a) o << (a ? ", " : "") << number_text(m.reward[s * m.actions + a]);
-    o << "]";
-  }
-  o << "],\n  \"transition\": [";
-  for (std::size_t s = 0; s < m.states; ++s) {
-    o << (s ? ",\n   [" : "\n   [");
-    for (std::size_t a = 0; a < m.actions; ++a) {
-      o << (a ? ", {" : "{");
-      bool first = true;
-      for (const auto& t : m.rows[s * m.actions + a]) {
-        o << (first ? "" : ", ") << "\"" << t.next << "\": " << number_text(t.probability);
-        first = false;
-      }
-      o << "}";
-    }
-    o << "]";
-  }
-  o << "]}";
-}
-
 }  // namespace
 
 Mdp read_prism_mdp(const PrismFiles& files, const Rational& gamma, const PrismImportOptions& options) {
@@ -285,39 +255,22 @@ std::string import_prism_pair(const PrismFiles& source, const PrismFiles& target
                            " is labelled '" + b.label + "' here but '" + a.label + "' in " + s.tra + ":" +
                            std::to_string(a.line) + "; choices are paired by index, so list them in the same order");
   }
-  std::ostringstream doc;
-  doc << "{\"format\": \"ttql-mdp-pair/1\"";
-  if (!options.name.empty()) {
-    // An invalid name is rejected when the document is read back; escaping every byte
-    // outside printable ASCII keeps the JSON well-formed until then.
-    std::string escaped;
-    for (unsigned char c : options.name) {
-      if (c >= 0x20 && c < 0x7f && c != '"' && c != '\\') {
-        escaped += static_cast<char>(c);
-      } else {
-        char buf[8];
-        std::snprintf(buf, sizeof buf, "\\u%04x", c);
-        escaped += buf;
-      }
-    }
-    doc << ", \"name\": \"" << escaped << "\"";
-  }
-  doc << ",\n \"source\": ";
-  write_mdp(doc, s.mdp);
-  doc << ",\n \"target\": ";
-  write_mdp(doc, t.mdp);
-  doc << "\n}\n";
+  MdpPair pair;
+  pair.name = options.name;
+  pair.source = s.mdp;
+  pair.target = t.mdp;
+  const std::string doc = pair_document(pair);
 
   MdpPair back;
   try {
-    back = read_mdp_pair(doc.str(), ParseOptions{false, "imported"});
+    back = read_mdp_pair(doc, ParseOptions{false, "imported"});
   } catch (const InputError& e) {
     if (e.pointer == "/name") throw InputError::at("--name", e.reason);
     throw std::logic_error("the written pair does not parse: " + std::string(e.what()));
   }
   if (!(back.source == s.mdp) || !(back.target == t.mdp))
     throw std::logic_error("the written pair reads back as a different pair");
-  return doc.str();
+  return doc;
 }
 
 }  // namespace ttql

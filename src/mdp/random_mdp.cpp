@@ -185,23 +185,4 @@ MdpPair coin_flip_pair(std::size_t states, std::size_t actions, const Rational& 
   return p;
 }
 
-std::string pair_document(const MdpPair& pair) {
-  auto dense = [](const Mdp& m) {
-    Dense d{m.gamma, m.reward, {}};
-    for (const auto& row : m.rows) {
-      DenseRow r(m.states, 0);
-      for (const auto& t : row) r[t.next] = t.probability;
-      d.rows.push_back(std::move(r));
-    }
-    return d;
-  };
-  std::ostringstream doc;
-  doc << "{\"format\": \"ttql-mdp-pair/1\", \"name\": \"" << pair.name << "\",\n \"source\": ";
-  write_mdp(doc, dense(pair.source), pair.source.states, pair.source.actions);
-  doc << ",\n \"target\": ";
-  write_mdp(doc, dense(pair.target), pair.target.states, pair.target.actions);
-  doc << "}\n";
-  return doc.str();
-}
-
 }  // namespace ttql

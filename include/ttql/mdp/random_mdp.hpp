@@ -56,9 +56,6 @@ std::string random_pair_document(const RandomPairSpec& spec);
 // std::invalid_argument as random_pair does, and for K out of range.
 void write_random_pair(std::ostream& out, const RandomPairSpec& spec);
 
-// Any pair as a ttql-mdp-pair/1 document (dense rows, exact decimal text).
-std::string pair_document(const MdpPair& pair);
-
 // The audit's high-variance family (docs/experiments.md, "Where Theorem 1 fails"): state 0
 // absorbs with reward 0, state 1 absorbs with reward 1, and every action of every other
 // state pays 1/2 and moves to state 0 or 1 with probability 1/2 each. Source = target.
