@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "raw_pair.hpp"
+#include "ttql/core/names.hpp"
 
 namespace ttql::raw {
 namespace {
@@ -28,8 +29,8 @@ void check_mdp_keys(const RawMdp& m, const std::string& ptr) {
     if (!present) throw InputError(pointer_append(ptr, name), std::string("missing required key \"") + name + "\"");
 }
 
-mpq_class exact_sum(const std::vector<Transition>& row) {
-  mpq_class sum = 0;
+Rational exact_sum(const std::vector<Transition>& row) {
+  Rational sum = 0;
   for (const auto& t : row) sum += t.probability;
   return sum;
 }
@@ -48,12 +49,12 @@ void finish_row(std::vector<Transition>& row, const RowShape& shape, const Place
   }
   if (fault) raise(fault->fault);
   if (shape.form == RowForm::sparse) {
-    std::erase_if(row, [](const Transition& t) { return sgn(t.probability) == 0; });
+    std::erase_if(row, [](const Transition& t) { return sign(t.probability) == 0; });
     if (!std::is_sorted(row.begin(), row.end(), [](const Transition& x, const Transition& y) { return x.next < y.next; }))
       std::sort(row.begin(), row.end(), [](const Transition& x, const Transition& y) { return x.next < y.next; });
   }
   if (shape.sums_to_one) return;
-  const mpq_class sum = exact_sum(row);
+  const Rational sum = exact_sum(row);
   if (!normalize) throw InputError(ptr, "probabilities sum to " + to_rational_string(sum) + ", not exactly 1 (see --normalize)");
   if (sum == 0) throw InputError(ptr, "row has no positive probability, so it cannot be normalized");
   if (sum != 1)
@@ -100,12 +101,6 @@ Mdp build_mdp(RawMdp& raw, const std::string& ptr, std::size_t states, std::size
   return m;
 }
 
-bool valid_name(const std::string& name) {
-  return !name.empty() && name.size() <= 100 && name[0] != '.' && std::all_of(name.begin(), name.end(), [](char c) {
-           return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-         });
-}
-
 }  // namespace
 
 MdpPair checked_pair(RawPair& raw, const ParseOptions& options) {
@@ -125,9 +120,9 @@ MdpPair checked_pair(RawPair& raw, const ParseOptions& options) {
     require(raw.name_kind, Kind::string, "/name");
     pair.name = raw.name;
   }
-  if (!valid_name(pair.name))
+  if (!valid_pair_name(pair.name))
     throw InputError(raw.has_name ? "/name" : "",
-                     "name \"" + pair.name + "\" must be 1-100 characters of [A-Za-z0-9._-], not starting with '.'");
+                     "name \"" + pair.name + "\" " + kPairNameRule);
   // S and A come from /source/reward.
   check_mdp_keys(raw.source, "/source");
   require(raw.source.reward_kind, Kind::array, "/source/reward");

@@ -20,9 +20,9 @@ std::vector<bool> holm_rejects(const std::vector<Rational>& p, const Rational& a
 }
 
 Rational p_value_floor() {
-  mpz_class ten60;
-  mpz_ui_pow_ui(ten60.get_mpz_t(), 10, 60);
-  return Rational(mpz_class(1), ten60);
+  Integer ten60;
+  mpz_ui_pow_ui(ten60.backend().data(), 10, 60);
+  return Rational(Integer(1), ten60);
 }
 
 RatInterval p_value_bracket(const Rational& p) {
@@ -32,14 +32,14 @@ RatInterval p_value_bracket(const Rational& p) {
   if (p < floor_value) return RatInterval{0, floor_value};
   // scale = 10^(15 - e) with 10^e <= p < 10^(e+1): p * scale has 16 digits before the point.
   Rational scale = 1;
-  while (p * scale < Rational(mpz_class("1000000000000000"))) scale *= 10;
+  while (p * scale < Rational(Integer("1000000000000000"))) scale *= 10;
   const Rational scaled = p * scale;
-  mpz_class down = scaled.get_num() / scaled.get_den();  // floor, scaled > 0
-  mpz_class up = down + 1;
+  Integer down = numerator(scaled) / denominator(scaled);  // floor, scaled > 0
+  Integer up = down + 1;
   if (Rational(down) == scaled) down -= 1;  // strictly outward
   RatInterval r{Rational(down) / scale, Rational(up) / scale};
-  r.lo.canonicalize();
-  r.hi.canonicalize();
+  canonicalize(r.lo);
+  canonicalize(r.hi);
   return r;
 }
 

@@ -76,7 +76,7 @@ namespace {
 
 std::string ucl_text(const BoundTest& t) {
   std::ostringstream o;
-  o << std::setprecision(3) << t.rate.hi.get_d();
+  o << std::setprecision(3) << t.rate.hi.convert_to<double>();
   return o.str();
 }
 
@@ -85,8 +85,8 @@ std::string short_p(const BoundTest& t) {
   std::ostringstream o;
   o << std::setprecision(3);
   if (t.p_value.lo == 0) o << "<1e-60";
-  else if (t.p_value.hi / t.p_value.lo > Rational(1001, 1000)) o << t.p_value.lo.get_d() << ".." << t.p_value.hi.get_d();
-  else o << t.p_value.hi.get_d();
+  else if (t.p_value.hi / t.p_value.lo > Rational(1001, 1000)) o << t.p_value.lo.convert_to<double>() << ".." << t.p_value.hi.convert_to<double>();
+  else o << t.p_value.hi.convert_to<double>();
   return o.str();
 }
 

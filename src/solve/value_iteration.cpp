@@ -122,8 +122,8 @@ std::uint64_t value_iteration_iterations_needed(const Mdp& m, unsigned precision
   // (L + 2) 2^-p / (1 - gamma), whichever is larger; then k = ln(target) / ln gamma.
   const Rational one_minus_gamma_q = 1 - m.gamma, width_target_q = max_width * one_minus_gamma_q / 2 / r;
   Number one_minus_gamma, target;
-  one_minus_gamma.backend() = one_minus_gamma_q.get_mpq_t();
-  target.backend() = width_target_q.get_mpq_t();
+  one_minus_gamma.backend() = one_minus_gamma_q.backend().data();
+  target.backend() = width_target_q.backend().data();
   Number floor = ldexp(Number(longest + 2), -static_cast<int>(std::min(precision, 1u << 30))) / one_minus_gamma;
   if (floor > target) target = floor;
   if (target >= 1) return 1;

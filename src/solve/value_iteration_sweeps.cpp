@@ -66,17 +66,17 @@ MpfrSweeps::Number MpfrSweeps::make() const {
 MpfrSweeps::MpfrSweeps(const Mdp& m, unsigned bits) : bits_(bits), states_(m.states), actions_(m.actions) {
   TTQL_EXPECT(bits >= 2, "MPFR needs at least 2 bits");
   for (Number* x : {&gamma_, &threshold_, &change_, &difference_, &sum_, &product_}) *x = make();
-  gamma_.backend() = m.gamma.get_mpq_t();
+  gamma_.backend() = m.gamma.backend().data();
   const Number zero = make();
   reward_.assign(m.pairs(), zero);
   probability_.assign(m.nonzeros(), zero);
   next_.reserve(m.nonzeros());
   row_start_.reserve(m.pairs() + 1);
   for (std::size_t i = 0; i < m.pairs(); ++i) {
-    reward_[i].backend() = m.reward[i].get_mpq_t();
+    reward_[i].backend() = m.reward[i].backend().data();
     row_start_.push_back(next_.size());
     for (const auto& t : m.rows[i]) {
-      probability_[next_.size()].backend() = t.probability.get_mpq_t();
+      probability_[next_.size()].backend() = t.probability.backend().data();
       next_.push_back(t.next);
     }
   }
@@ -97,7 +97,7 @@ void MpfrSweeps::start_from(const std::vector<double>& q) {
 }
 
 bool MpfrSweeps::sweep_and_compare(const Rational& threshold) {
-  threshold_.backend() = threshold.get_mpq_t();
+  threshold_.backend() = threshold.backend().data();
   change_.backend() = 0ul;
   for (std::size_t s = 0; s < states_; ++s) {
     const Number* best = &q_[s * actions_];
@@ -124,7 +124,7 @@ bool MpfrSweeps::sweep_and_compare(const Rational& threshold) {
 
 std::vector<Rational> MpfrSweeps::exact_q() const {
   std::vector<Rational> out(q_.size());
-  for (std::size_t i = 0; i < q_.size(); ++i) mpfr_get_q(out[i].get_mpq_t(), q_[i].backend().data());
+  for (std::size_t i = 0; i < q_.size(); ++i) mpfr_get_q(out[i].backend().data(), q_[i].backend().data());
   return out;
 }
 

@@ -3,7 +3,7 @@
 // corollary), and, for the callers, the grids, Lemma 2 and the documents of a series.
 #pragma once
 #include "ttql/core/rational.hpp"
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -22,8 +22,8 @@ inline constexpr std::uint64_t kMaxRatesC = 1000000000000000;  // 10^15
 
 struct RatesOptions {
   unsigned precision = 128;
-  mpq_class delta{1, 20};  // Theorem 1's confidence parameter
-  mpq_class e1{1};         // Theorem 1's E_1
+  Rational delta{1, 20};  // Theorem 1's confidence parameter
+  Rational e1{1};         // Theorem 1's E_1
   // The corrected Theorem 1 (docs/experiments.md): written only when pairs > 0, with
   // pairs = |S||A| and range = b - a = gamma (r_max - r_min) / (1 - gamma).
   std::uint64_t pairs = 0;

@@ -6,7 +6,7 @@
 // 0 <= beta_i <= 1 (i < n). Each bound claims a rate of at most delta; the verdicts are
 // exact binomial tests with Holm's correction across the rows (audit_verdicts.hpp).
 #pragma once
-#include <gmpxx.h>
+#include "ttql/core/rational.hpp"
 
 #include <cstdint>
 #include <ostream>
@@ -22,12 +22,12 @@ namespace ttql {
 struct AuditConfig {
   std::size_t runs = 100;
   std::vector<std::uint64_t> ns;  // ascending, >= 1
-  mpq_class delta{1, 20};
-  mpq_class alpha{1, 20};         // Holm's family-wise level; 1 - confidence of the Clopper-Pearson intervals
+  Rational delta{1, 20};
+  Rational alpha{1, 20};         // Holm's family-wise level; 1 - confidence of the Clopper-Pearson intervals
   TargetRule rule = TargetRule::q_learning;
   StepSize step_size = StepSize::analysis;
   std::uint64_t seed = 1;         // run r uses run_seed(seed, r)
-  mpq_class q0 = 0;               // Q_0(s, a) for every (s, a) ...
+  Rational q0 = 0;               // Q_0(s, a) for every (s, a) ...
   bool q0_qstar = false;          // ... or Q_0 = the target's certified Q*, rounded to doubles
   unsigned precision = 128;       // of the MPFR evaluators
 };
