@@ -13,11 +13,13 @@ inline constexpr std::size_t kMaxRationalDigits = 80000;            // numerator
 inline constexpr std::size_t kMaxCommonDenominatorBits = 1u << 18;  // of one qstar certificate's q
 inline constexpr std::uint64_t kMaxPrecisionBits = 1024;
 inline constexpr std::size_t kMaxRows = 100000;        // rows, outside_domain
+inline constexpr std::uint64_t kMaxGridN = 10000000;   // the n of one rates grid (range rows expanded)
 inline constexpr std::size_t kMaxSequence = 10000000;  // c_sequence
-inline constexpr std::uint64_t kMaxN = 1000000000000;  // 10^12
+inline constexpr std::uint64_t kMaxN = 1000000000000000000;  // 10^18
 // A rates certificate's work (docs/certificate-spec.md gives the formula), in units of about a
 // microsecond: at most this, or kRatesWorkPerByte per byte of the file if that is more.
-inline constexpr double kMaxRatesWork = 4e6, kRatesWorkPerByte = 4;
+// A range row is a few bytes for up to 10^7 n: the floor covers a sweep of 10^6 n (about 30 s).
+inline constexpr double kMaxRatesWork = 4e7, kRatesWorkPerByte = 4;
 inline constexpr std::uint64_t kMaxSweptN = 10000000;  // the producer's own sweep stops there
 inline constexpr std::uint64_t kMaxRuns = 100000;
 inline constexpr std::uint64_t kMaxAuditN = 10000000;

@@ -26,16 +26,16 @@ Node instance(const std::string& theorem, std::initializer_list<std::pair<const 
 
 using CertLookup = std::function<const Node&(const std::string& file, const std::string& ptr)>;
 
-// A rates certificate's rows by n, or by (a, b, part) for lemma2 (the certificate is verified:
-// n strictly increasing, (a, b, part) unique).
+// A rates certificate's rows by their n ranges, or by (a, b, part) for lemma2 (the
+// certificate is verified: ranges ascending and disjoint, (a, b, part) unique).
 struct RowIndex {
-  std::vector<std::uint64_t> n;
+  NRanges n;
   std::map<std::string, std::size_t> lemma;
   explicit RowIndex(const Node& cert) {
     const auto& rows = at(cert, "", "rows").items;
     for (std::size_t k = 0; k < rows.size(); ++k)
-      if (find(rows[k], "n"))
-        n.push_back(std::stoull(find(rows[k], "n")->text));
+      if (!find(rows[k], "a"))
+        n.push_back(row_range(rows[k], ""));
       else
         lemma[key(rows[k])] = k;
   }
@@ -44,41 +44,50 @@ struct RowIndex {
   }
 };
 
-// The producer's form of a list of n (the --n grammar): "a..b" for three or more consecutive n.
-std::string canonical(const std::vector<std::uint64_t>& ns) {
+}  // namespace
+
+std::string canonical_ranges(const NRanges& ranges) {
   std::string out;
   auto add = [&](const std::string& t) { out += (out.empty() ? "" : ",") + t; };
-  for (std::size_t i = 0, j = 0; i < ns.size(); i = j + 1) {
-    for (j = i; j + 1 < ns.size() && ns[j + 1] == ns[j] + 1;) ++j;
-    if (j >= i + 2) add(std::to_string(ns[i]) + ".." + std::to_string(ns[j]));
-    else for (std::size_t k = i; k <= j; ++k) add(std::to_string(ns[k]));
+  for (std::size_t i = 0; i < ranges.size();) {
+    std::uint64_t first = ranges[i].first, last = ranges[i].second;
+    for (++i; i < ranges.size() && ranges[i].first == last + 1; ++i) last = ranges[i].second;
+    if (last >= first + 2) add(std::to_string(first) + ".." + std::to_string(last));
+    else for (std::uint64_t v = first; v <= last; ++v) add(std::to_string(v));
   }
   return out;
 }
 
-// A list of n: an integer, or a text of a..b and integers, ascending and canonical, at most
-// `most` points (before any is expanded beyond that).
-std::vector<std::uint64_t> point_list(const Node& n, const std::string& ptr, std::size_t most) {
-  if (n.kind != Node::string) return {index(n, ptr, kMaxN + 1)};
-  std::vector<std::uint64_t> out;
+NRanges n_ranges(const Node& n, const std::string& ptr) {
+  if (n.kind != Node::string) {
+    const std::uint64_t v = index(n, ptr, kMaxN + 1);
+    if (v < 1) reject(ptr, "n >= 1");
+    return {{v, v}};
+  }
+  NRanges out;
+  std::uint64_t count = 0;
   auto number = [&](const std::string& t) { return index(Node{Node::number, t, {}, {}}, ptr, kMaxN + 1); };
   for (std::size_t start = 0; start <= n.text.size();) {
     const std::size_t comma = std::min(n.text.find(',', start), n.text.size());
     const std::string part = n.text.substr(start, comma - start);
     const auto dots = part.find("..");
     const std::uint64_t a = number(part.substr(0, dots)), b = dots == std::string::npos ? a : number(part.substr(dots + 2));
-    if (b < a || (!out.empty() && a <= out.back())) reject(ptr, "not an ascending list of n");
-    if (b - a >= most - out.size()) reject(ptr, "lists more than " + std::to_string(most) + " n, more than any grid has");
-    for (std::uint64_t v = a; v <= b; ++v) out.push_back(v);
+    if (a < 1 || b < a || (!out.empty() && a <= out.back().second)) reject(ptr, "not an ascending list of n >= 1");
+    if (b - a >= kMaxGridN - count) beyond_limit(ptr, "at most " + std::to_string(kMaxGridN) + " n in a grid");
+    count += b - a + 1;
+    if (!out.empty() && out.back().second + 1 == a) out.back().second = b;
+    else out.emplace_back(a, b);
     start = comma + 1;
   }
-  if (canonical(out) != n.text) reject(ptr, "not in the canonical form " + canonical(out).substr(0, 100));
+  if (canonical_ranges(out) != n.text) reject(ptr, "not in the canonical form " + canonical_ranges(out).substr(0, 100));
   return out;
 }
 
-// Which rows of a rates certificate a summary row claims, as [first, last]: the rows of the n
-// it lists (an integer, or a list of at least two), consecutive rows of the certificate, each
-// present (a listed n without a row is refused); a lemma2 row claims its (a, b, part) row.
+namespace {
+
+// Which rows of a rates certificate a summary row claims, as [first, last]: consecutive rows
+// of the certificate whose n together are exactly the n it lists (an integer, or a list of at
+// least two); a lemma2 row claims its (a, b, part) row.
 std::pair<std::size_t, std::size_t> claimed_rows(const Node& params, const std::string& pp, const RowIndex& rows,
                                                  const std::string& file) {
   if (!find(params, "n")) {
@@ -90,18 +99,22 @@ std::pair<std::size_t, std::size_t> claimed_rows(const Node& params, const std::
     return {it->second, it->second};
   }
   const Node& n = at(params, pp, "n");
-  const std::vector<std::uint64_t> points = point_list(n, child(pp, "n"), 2 * kMaxRows);
-  if (n.kind == Node::string && points.size() < 2) reject(child(pp, "n"), "a single n is written as an integer");
-  if (index(at(params, pp, "points"), child(pp, "points"), kMaxN) != points.size())
+  const NRanges listed = n_ranges(n, child(pp, "n"));
+  std::uint64_t points = 0;
+  for (const auto& [a, b] : listed) points += b - a + 1;
+  if (n.kind == Node::string && points < 2) reject(child(pp, "n"), "a single n is written as an integer");
+  if (index(at(params, pp, "points"), child(pp, "points"), kMaxN) != points)
     reject(child(pp, "points"), "not the number of n listed");
-  const std::size_t first =
-      static_cast<std::size_t>(std::lower_bound(rows.n.begin(), rows.n.end(), points[0]) - rows.n.begin());
-  for (std::size_t k = 0; k < points.size(); ++k)
-    if (first + k >= rows.n.size() || rows.n[first + k] != points[k])
-      reject(child(pp, "n"), std::binary_search(rows.n.begin(), rows.n.end(), points[k])
-                                 ? "lists n = " + std::to_string(points[k]) + ", not the next row of " + file
-                                 : file + " has no row n = " + std::to_string(points[k]));
-  return {first, first + points.size() - 1};
+  const auto start = std::lower_bound(rows.n.begin(), rows.n.end(), std::pair{listed[0].first, std::uint64_t{0}});
+  if (start == rows.n.end() || start->first != listed[0].first)
+    reject(child(pp, "n"), file + " has no row starting at n = " + std::to_string(listed[0].first));
+  const std::size_t first = static_cast<std::size_t>(start - rows.n.begin());
+  std::size_t last = first;
+  while (last + 1 < rows.n.size() && rows.n[last].second < listed.back().second) ++last;
+  if (canonical_ranges(NRanges(rows.n.begin() + static_cast<std::ptrdiff_t>(first),
+                               rows.n.begin() + static_cast<std::ptrdiff_t>(last) + 1)) != canonical_ranges(listed))
+    reject(child(pp, "n"), "the n listed are not those of consecutive rows of " + file);
+  return {first, last};
 }
 
 // Summary rows of rates series: theorem and params as in the certificate, verdict that of
@@ -145,7 +158,8 @@ void bind_rate_rows(const Node& rows, const std::string& ptr, const CertLookup& 
       flags[k] = true;
       if (!same_tree(at(crows[k], "", "verdict"), at(row, rp, "verdict")))
         reject(child(rp, "verdict"), "differs from a row it claims in " + file);
-      if (const std::string& v = str_at(crows[k], "", "verdict"); v != "value") ++counts[v];
+      if (const std::string& v = str_at(crows[k], "", "verdict"); v != "value")  // every n of a range row
+        counts[v] += find(crows[k], "a") ? 1 : row_range(crows[k], "").second - row_range(crows[k], "").first + 1;
       const Interval lk = interval(at(crows[k], "", "lhs"), ""), rk = interval(at(crows[k], "", "rhs"), "");
       const std::uint64_t extra = scale - scale_of(crows[k], "");
       rescaled = rescaled || extra;
@@ -313,9 +327,9 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
   // The rates series: with rates_n_evaluated, six for every beta* origin's c (re-derived; a c
   // above 10^15 listed as skipped instead) and every given beta*'s, all on exactly that n grid.
   std::vector<std::string> cs;
-  std::vector<std::uint64_t> grid;
+  std::string grid;
   if (const Node* g = find(doc, "rates_n_evaluated")) {
-    grid = point_list(*g, "/rates_n_evaluated", 2 * kMaxRows);
+    grid = canonical_ranges(n_ranges(*g, "/rates_n_evaluated"));
     Context ctx = context(dir, p);
     const mpq_class c_max(mpz_class("1000000000000000"));
     for (const auto& [value, origin] : rate_origins(ctx)) {
@@ -335,11 +349,9 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
     if (!find(doc, "rates_n_evaluated")) reject("/rates_n_evaluated", "missing field: " + f + " is a rates certificate");
     if (str_at(at(c, "", "params"), "/params", "beta_star") == "given")
       cs.push_back(str_at(at(c, "", "params"), "/params", "gamma_beta"));
-    std::vector<std::uint64_t> g;
-    for (const Node& row : at(c, "", "rows").items) g.push_back(std::stoull(at(row, "", "n").text));
-    for (const Node& n : at(c, "", "outside_domain").items) g.push_back(std::stoull(n.text));
-    std::sort(g.begin(), g.end());
-    if (g != grid) reject("/rates_n_evaluated", f + " is not evaluated on exactly this n grid");
+    // The certificate's rows and outside_domain cover exactly its params.n (rule 13).
+    if (str_at(at(c, "", "params"), "/params", "n") != grid)
+      reject("/rates_n_evaluated", f + " is not evaluated on exactly this n grid");
   }
   for (const auto& c : cs)
     for (const auto& [theorem, form] : {std::pair{"thm3", "middle"},

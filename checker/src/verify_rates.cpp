@@ -35,11 +35,6 @@ struct Iv {  // [lo, hi] with lo rounded down and hi up
     mpfr_mul_z(lo, lo, num.get_mpz_t(), MPFR_RNDD), mpfr_div_z(lo, lo, den.get_mpz_t(), MPFR_RNDD);
     mpfr_mul_z(hi, hi, num.get_mpz_t(), MPFR_RNDU), mpfr_div_z(hi, hi, den.get_mpz_t(), MPFR_RNDU);
   }
-  void add_power(std::uint64_t t, const Iv& e, mpfr_ptr scratch) {  // += t^e: increasing in e for t >= 1
-    const Iv base(Q(t), prec());                                    // exact: t < 2^64 fits the precision
-    mpfr_pow(scratch, base.lo, e.lo, MPFR_RNDD), mpfr_add(lo, lo, scratch, MPFR_RNDD);
-    mpfr_pow(scratch, base.lo, e.hi, MPFR_RNDU), mpfr_add(hi, hi, scratch, MPFR_RNDU);
-  }
 };
 using Op = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t);
 Iv corners(const Iv& a, const Iv& b, Op op) {  // min and max over the four endpoint pairs
@@ -74,6 +69,25 @@ Iv lgam(const Iv& x) {  // increasing for x >= 2
 }
 Iv pw(const Iv& x, const mpq_class& y, mpfr_prec_t p) {  // x^y, x >= 0: 0^y = 0 (y > 0), 0^0 = 1
   return mpfr_zero_p(x.hi) || y == 0 ? Iv(mpq_class(y == 0 ? 1 : 0), p) : ex(Iv(y, p) * ln(x));
+}
+// n^y for an integer n >= 0 and rational y = a/b >= 0: the b-th root of n^a (both increasing,
+// so rounding each step down bounds it from below) when a, b <= 64, else exp(y ln n).
+Iv npow(std::uint64_t n, const mpq_class& y, mpfr_prec_t p) {
+  if (n <= 1 || y == 0 || mpz_cmp_ui(y.get_num_mpz_t(), 64) > 0 || mpz_cmp_ui(y.get_den_mpz_t(), 64) > 0)
+    return pw(Iv(Q(n), p), y, p);
+  Iv r(p);
+  for (auto [x, rnd] : {std::pair{r.lo, MPFR_RNDD}, {r.hi, MPFR_RNDU}}) {
+    mpfr_set_ui(x, static_cast<unsigned long>(n), rnd);
+    mpfr_pow_ui(x, x, mpz_get_ui(y.get_num_mpz_t()), rnd);
+    mpfr_rootn_ui(x, x, mpz_get_ui(y.get_den_mpz_t()), rnd);
+  }
+  return r;
+}
+// sum += t^(-2c) = 1 / (t^c)^2, in place (every term is positive).
+void add_inverse_square(Iv& sum, std::uint64_t t, const mpq_class& c, mpfr_ptr scratch) {
+  const Iv x = npow(t, c, sum.prec());
+  mpfr_sqr(scratch, x.hi, MPFR_RNDU), mpfr_ui_div(scratch, 1, scratch, MPFR_RNDD), mpfr_add(sum.lo, sum.lo, scratch, MPFR_RNDD);
+  mpfr_sqr(scratch, x.lo, MPFR_RNDD), mpfr_ui_div(scratch, 1, scratch, MPFR_RNDU), mpfr_add(sum.hi, sum.hi, scratch, MPFR_RNDU);
 }
 Iv integral(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p) {  // of x^(-e) over [a, b], a >= 1
   const Iv A(Q(a), p), B(Q(b), p);
@@ -123,8 +137,9 @@ int compare_scaled(const mpq_class& x, std::uint64_t scale, const mpq_class& y) 
 namespace {
 // Rule 13: the checker's exact value, or else its enclosure, times 2^-scale, lies inside the
 // certificate's (compared in MPFR: an enclosure may be far beyond any rational's size).
-void inside(const Interval& cert, const Value& own, std::uint64_t scale, const std::string& ptr) {
-  const std::string scaled = scale ? " times 2^-scale" : "";
+void inside(const Interval& cert, const Value& own, std::uint64_t scale, const std::string& ptr,
+            const std::string& where = "") {
+  const std::string scaled = (scale ? " times 2^-scale" : "") + where;
   if (own.exact) {
     if (compare_scaled(*own.exact, scale, cert.lo) < 0 || compare_scaled(*own.exact, scale, cert.hi) > 0)
       reject(ptr, "does not contain the exact value " + show(*own.exact).substr(0, 80) + scaled);
@@ -151,6 +166,19 @@ Interval bounded(const Interval& i, const std::string& ptr) {
       reject(ptr, "an endpoint's numerator or denominator is not below 2^1104");
   return i;
 }
+std::pair<std::uint64_t, std::uint64_t> row_range(const Node& row, const std::string& ptr) {
+  if (!find(row, "n_from") && !find(row, "n_to")) {
+    const std::uint64_t n = index(at(row, ptr, "n"), child(ptr, "n"), kMaxN + 1);
+    if (n < 1) reject(child(ptr, "n"), "n >= 1");
+    return {n, n};
+  }
+  if (find(row, "n")) reject(child(ptr, "n"), "a row has n, or n_from and n_to");
+  const std::uint64_t a = index(at(row, ptr, "n_from"), child(ptr, "n_from"), kMaxN + 1),
+                      b = index(at(row, ptr, "n_to"), child(ptr, "n_to"), kMaxN + 1);
+  if (a < 1 || b <= a) reject(child(ptr, "n_to"), "a range row has 1 <= n_from < n_to (one n is written n)");
+  return {a, b};
+}
+
 // A row's optional "scale" (absent: 0; present: at least 1).
 std::uint64_t scale_of(const Node& x, const std::string& ptr) {
   const Node* s = find(x, "scale");
@@ -185,7 +213,10 @@ class Rates {
   // The power sum is summed term by term up to here; beyond, its tail lies between integrals.
   std::uint64_t psum_limit() const { return std::max(sweep_limit_, kHead); }
 
-  const At& at(std::uint64_t n) {  // memoized: a pair's series of one c share one Rates
+  // Memoized where it is dear (closed forms) or exact (n <= 8): a pair's series of one c share
+  // one Rates. A swept n is recomputed (a range row's n stream through the sweep); the
+  // reference stays valid until the next call.
+  const At& at(std::uint64_t n) {
     if (auto it = memo_.find(n); it != memo_.end()) return it->second;
     if (!constant_ && n > c_.size() + 1) reject("/rows", "row n = " + std::to_string(n) + " needs more c values");
     At q{{Iv(p_), {}}, {Iv(p_), {}}, Iv(p_)};
@@ -202,6 +233,8 @@ class Rates {
       for (std::uint64_t k = 1; k < n; ++k) w *= (Q(n - k) + c(n - k)) / Q(n - k), sum += w * w;
       q.alpha = exactly(a, p_), q.s = exactly(sum, p_);
     }
+    if (n > 8 && !closed_form(n)) return scratch_ = q, scratch_;
+    if (memo_.size() >= 100000) memo_.clear();  // bounded memory over many certificates
     return memo_.emplace(n, q).first->second;
   }
 
@@ -214,8 +247,9 @@ class Rates {
   std::uint64_t sweep_limit_;
   bool psum_;
   std::uint64_t n_ = 1;
-  Iv a_{mpq_class(1), p_}, u_{mpq_class(1), p_}, ps_{mpq_class(1), p_}, minus_2c_{-2 * c_bound_, p_};
+  Iv a_{mpq_class(1), p_}, u_{mpq_class(1), p_}, ps_{mpq_class(1), p_};
   std::map<std::uint64_t, At> memo_;
+  At scratch_{{Iv(p_), {}}, {Iv(p_), {}}, Iv(p_)};
 
   // alpha_{m+1} = alpha_m (m + c_m)/(m + 1), u_{m+1} = 1 + ((m + c_m)/m)^2 u_m, S_n = u_n / n^2,
   // in place (every factor is positive), from outward roundings [c_lo, c_hi] of c_m.
@@ -229,7 +263,7 @@ class Rates {
         mpfr_add_ui(t, x, n_, rnd), mpfr_div_ui(f, t, n_ + 1, rnd), mpfr_mul(a, a, f, rnd);
         mpfr_div_ui(f, t, n_, rnd), mpfr_sqr(f, f, rnd), mpfr_mul(u, u, f, rnd), mpfr_add_ui(u, u, 1, rnd);
       }
-      if (psum_ && n_ + 1 <= psum_limit()) ps_.add_power(n_ + 1, minus_2c_, t);
+      if (psum_ && n_ + 1 <= psum_limit()) add_inverse_square(ps_, n_ + 1, c_bound_, t);
     }
     mpfr_clears(t, f, c_lo, c_hi, nullptr);
     q.alpha.iv = a_, q.s.iv = u_ / Iv(Q(n) * Q(n), p_), q.psum = ps_;
@@ -250,7 +284,7 @@ class Rates {
       mpfr_sqr(t.lo, r.hi, MPFR_RNDU), mpfr_ui_div(t.lo, 1, t.lo, MPFR_RNDD);  // lower end of 1/r^2 from the upper of r
       mpfr_sqr(t.hi, r.lo, MPFR_RNDD), mpfr_ui_div(t.hi, 1, t.hi, MPFR_RNDU);
       mpfr_add(sum.lo, sum.lo, t.lo, MPFR_RNDD), mpfr_add(sum.hi, sum.hi, t.hi, MPFR_RNDU);
-      if (psum_) ps.add_power(m + 1, minus_2c_, t.lo);
+      if (psum_) add_inverse_square(ps, m + 1, c, t.lo);
     }
     if (cache.size() >= 16) cache.clear();  // bounded memory over many directories
     return cache.emplace(key, std::make_pair(sum, ps)).first->second;
@@ -396,9 +430,9 @@ void verify_rates(const Node& doc, std::size_t bytes) {
   if (theorem == "lemma2") return verify_lemma2(params, rows, outside, p);
 
   if (theorem == "thm1")
-    expect_keys(params, "/params", {"gamma_beta", "form", "e1", "delta"}, {"beta_star", "c_sequence"});
+    expect_keys(params, "/params", {"gamma_beta", "form", "e1", "delta", "n"}, {"beta_star", "c_sequence"});
   else
-    expect_keys(params, "/params", {"gamma_beta", "form"}, {"beta_star", "c_sequence"});
+    expect_keys(params, "/params", {"gamma_beta", "form", "n"}, {"beta_star", "c_sequence"});
   const std::string& form = str_at(params, "/params", "form");
   const bool constant = str_at(params, "/params", "gamma_beta") != "sequence";
   if (constant == (find(params, "c_sequence") != nullptr))
@@ -417,26 +451,55 @@ void verify_rates(const Node& doc, std::size_t bytes) {
   const mpq_class c = *std::max_element(cs.begin(), cs.end());
   // (n-2)^(2c) at n = 1 is (-1)^(2c): defined only as an integer power.
   const bool integer_2c = mpq_class(2 * c).get_den() == 1, undefined_at_1 = form == "intermediate" && !integer_2c;
-  std::vector<std::uint64_t> ns, undefined;
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    ns.push_back(row_n(at(rows[i], child("/rows", i), "n"), child(child("/rows", i), "n"), ns.empty() ? 0 : ns.back()));
+  // Rows: single n or range rows, ascending and disjoint; with outside_domain, exactly the
+  // grid params.n (so a range's ends cannot move without leaving an n out or in twice).
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
+  std::vector<std::uint64_t> undefined;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ranges.push_back(row_range(rows[i], child("/rows", i)));
+    if (i && ranges[i].first <= ranges[i - 1].second)
+      reject(child("/rows", i), "rows' n ascending and disjoint (a range row's n_from above the previous row's n)");
+  }
   for (std::size_t i = 0; i < outside.size(); ++i) {
     undefined.push_back(row_n(outside[i], child("/outside_domain", i), undefined.empty() ? 0 : undefined.back()));
     if (!(undefined.back() == 1 && undefined_at_1))
       reject(child("/outside_domain", i), "the formula is defined at this n");
   }
+  {
+    NRanges covered = ranges;
+    for (std::uint64_t n : undefined) covered.emplace_back(n, n);
+    std::sort(covered.begin(), covered.end());
+    for (std::size_t i = 1; i < covered.size(); ++i)
+      if (covered[i].first <= covered[i - 1].second)
+        reject("/outside_domain", "n = " + std::to_string(covered[i].first) + " is both a row and outside the domain");
+    const NRanges grid = n_ranges(at(params, "/params", "n"), "/params/n");
+    if (canonical_ranges(covered) != canonical_ranges(grid))
+      reject("/params/n", "the rows and outside_domain cover " + canonical_ranges(covered).substr(0, 80) +
+                              ", not exactly this grid (an n missing, added or in two rows)");
+  }
+  std::uint64_t grid_n = undefined.size();
+  for (const auto& [a, b] : ranges) grid_n += b - a + 1;
   const WideExponents wide;
-  Rates& rates = shared_rates(cs, constant, c, p, std::max<std::uint64_t>(1000, 10 * (rows.size() + outside.size())),
-                              form == "intermediate");
-  {  // the work limit (docs/certificate-spec.md, "Limits")
+  Rates& rates = shared_rates(cs, constant, c, p, std::max<std::uint64_t>(1000, 10 * grid_n), form == "intermediate");
+  {  // the work limit (docs/certificate-spec.md, "Limits"), before any n is evaluated
     const double P = static_cast<double>(p) / 160, f = std::sqrt(P);
-    std::uint64_t swept = 0, swept_rows = 0, closed = 0;
-    for (std::uint64_t n : ns) rates.closed_form(n) ? ++closed : (++swept_rows, swept = n);
+    std::uint64_t swept = 0, swept_n = 0, closed = 0;
+    for (const auto& [a, b] : ranges) {  // closed_form(n) holds exactly from some n on
+      std::uint64_t lo = a, hi = b;  // the first closed-form n of [a, b] by bisection
+      if (!rates.closed_form(b)) lo = b + 1;
+      else
+        while (lo < hi) {
+          const std::uint64_t mid = lo + (hi - lo) / 2;
+          rates.closed_form(mid) ? hi = mid : lo = mid + 1;
+        }
+      closed += b + 1 - lo;
+      if (lo > a) swept_n += lo - a, swept = lo - 1;
+    }
     if (swept > kMaxSweptN)
       beyond_limit("/rows", "n above " + std::to_string(kMaxSweptN) + " needs a constant 0 <= c <= 1");
     const double steps = static_cast<double>(swept + (closed ? kHead : 0)) +
                          (form == "intermediate" ? 2.0 * static_cast<double>(std::min(swept, rates.psum_limit())) : 0);
-    const double work = f * (steps + 30.0 * static_cast<double>(swept_rows)) + 500 * P * static_cast<double>(closed);
+    const double work = f * (steps + 30.0 * static_cast<double>(swept_n)) + 500 * P * static_cast<double>(closed);
     const double budget = std::max(kMaxRatesWork, kRatesWorkPerByte * static_cast<double>(bytes));
     if (work > budget)
       beyond_limit("/rows", "these rows need " + std::to_string(static_cast<std::uint64_t>(work)) +
@@ -444,64 +507,90 @@ void verify_rates(const Node& doc, std::size_t bytes) {
   }
   const Iv C(c, p), one(mpq_class(1), p),
       e2c = ex(Iv(2 * c, p)), C1 = Iv(1 + c, p) * ex((Iv(mpq_class(1, 2), p) - ln(Iv(mpq_class(2), p))) * C);
+  const bool is_thm1 = theorem == "thm1" && form == "rhs";
+  mpq_class e1, delta;
+  if (is_thm1) {
+    e1 = rational(at(params, "/params", "e1"), "/params/e1"), delta = rational(at(params, "/params", "delta"), "/params/delta");
+    if (e1 < 0 || delta <= 0 || delta >= 1) reject("/params", "needs e1 >= 0 and 0 < delta < 1");
+  }
+  // The two sides at n: the checker's own enclosures (or exact values).
+  auto sides = [&](std::uint64_t n) -> std::pair<Value, Value> {
+    const Rates::At& q = rates.at(n);
+    const Value &A = q.alpha, &S = q.s;
+    const Iv N(Q(n), p);
+    auto bound = [&](const Iv& own) { return c == 0 ? exactly(1 / Q(n), p) : Value{own, {}}; };  // 1/n at c = 0
+    // n^c once; every power of n below is formed from it ((n-1)^c and (n-2)^c where named).
+    const Iv P = c == 0 ? one : npow(n, c, p), P2 = P * P;
+    if (theorem == "thm3" && form == "middle") return {A, bound(npow(n - 1, c, p) / N * C1)};
+    if (theorem == "thm3" && form == "final") return {A, bound(C1 * P / N)};  // C1 / n^(1-c)
+    if (theorem == "thm2" && form == "intermediate") {
+      // (n-2)^(2c); at n = 1 the integer power (-1)^(2c) (2c an integer there).
+      const Iv base = n >= 2 ? npow(n - 2, c, p) * npow(n - 2, c, p)
+                             : Iv(mpq_class(mpz_even_p(mpq_class(2 * c).get_num_mpz_t()) ? 1 : -1), p);
+      return {S, bound(base / (N * N) * e2c * q.psum)};
+    }
+    if (theorem == "thm2" && form == "printed") {
+      if (c == mpq_class(1, 2)) return {S, bound(Iv(Q(n) - 2, p) / (N * N) * e2c * (one + ln(N)))};
+      // e^(2c) / n^(2-2c) * ((n^(1-2c) - 1)/(1-2c) + 1), with n^(2-2c) = n^2/P^2, n^(1-2c) = n/P^2
+      return {S, bound(e2c * P2 / (N * N) * ((N / P2 - one) / Iv(1 - 2 * c, p) + one))};
+    }
+    if (theorem == "corollary" && form == "constant") {
+      if (c < mpq_class(1, 2))
+        return {S.exact ? exactly(Q(n) * *S.exact, p) : Value{N * S.iv, {}},
+                c == 0 ? exactly(1, p) : Value{e2c / Iv(1 - 2 * c, p), {}}};
+      if (c == mpq_class(1, 2)) return {{N * S.iv / (one + ln(N)), {}}, {ex(one), {}}};
+      return {{N * N / P2 * S.iv, {}}, {e2c * Iv(2 * c / (2 * c - 1), p), {}}};  // n^(2-2c) S_n
+    }
+    if (is_thm1) {
+      const Value v{A.iv * Iv(e1, p) + up(ln(Iv(1 / delta, p)) * S.iv / Iv(mpq_class(2), p), mpfr_sqrt), {}};
+      return {v, v};
+    }
+    reject("/params/form", "unknown theorem/form " + theorem + "/" + form);
+  };
+  // A verdict at one n from the checker's own values: exact when both are, else the enclosures.
+  auto own_verdict = [](const Value& l, const Value& r) -> std::string {
+    if (l.exact && r.exact) return *l.exact <= *r.exact ? "holds" : "violated";
+    if (mpfr_lessequal_p(l.iv.hi, r.iv.lo)) return "holds";
+    return mpfr_greater_p(l.iv.lo, r.iv.hi) ? "violated" : "undecided";
+  };
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string rp = child("/rows", i), lp = child(rp, "lhs"), hp = child(rp, "rhs");
     const Node& row = rows[i];
-    const std::uint64_t n = ns[i];
-    expect_keys(row, rp, {"n", "lhs", "rhs", "verdict"}, {"scale", "terms"});
+    const auto [n_from, n_to] = ranges[i];
+    const bool range = n_to != n_from;
+    if (range) expect_keys(row, rp, {"n_from", "n_to", "lhs", "rhs", "verdict"}, {"scale"});
+    else expect_keys(row, rp, {"n", "lhs", "rhs", "verdict"}, {"scale", "terms"});
     if (const Node* terms = find(row, "terms"))  // informational: typed and bounded only
       for (const auto& m : terms->members) {
         const std::string tp = child(child(rp, "terms"), m.key);
         expect_keys(m.value, tp, {"lo", "hi"}, {"scale"}), scale_of(m.value, tp);
         bounded(Interval{rational(at(m.value, tp, "lo"), child(tp, "lo")), rational(at(m.value, tp, "hi"), child(tp, "hi"))}, tp);
       }
-    // lhs and rhs enclose the two sides times 2^-scale (a positive factor: the verdict is the same).
+    // lhs and rhs enclose the two sides times 2^-scale (a positive factor: the verdict is the
+    // same) at every n of the row: for a range row, their hull.
     const std::uint64_t scale = scale_of(row, rp);
     const Interval l = bounded(interval(at(row, rp, "lhs"), lp), lp), r = bounded(interval(at(row, rp, "rhs"), hp), hp);
-    if (n == 1 && undefined_at_1) reject(child(rp, "n"), "outside the formula's domain");
-    const Rates::At& q = rates.at(n);
-    const Value &A = q.alpha, &S = q.s;
-    auto inside = [scale](const Interval& cert, const Value& own, const std::string& ptr) { chk::inside(cert, own, scale, ptr); };
-    // (n-2)^e, at n = 1 the integer power (-1)^e (e = 2c, an integer there).
-    auto base_power = [&](const mpq_class& e) {
-      return n >= 2 ? pw(Iv(Q(n - 2), p), e, p) : Iv(mpq_class(mpz_even_p(e.get_num_mpz_t()) ? 1 : -1), p);
-    };
-    const Iv N(Q(n), p);
-    auto bound = [&](const Iv& own) {
-      return c == 0 ? exactly(1 / Q(n), p) : Value{own, {}};
-    };  // every bound is 1/n at c = 0
-    if (theorem == "thm3" && (form == "middle" || form == "final")) {
-      inside(l, A, lp),
-          inside(r, bound(form == "middle" ? pw(Iv(Q(n - 1), p), c, p) / N * C1 : C1 / pw(N, 1 - c, p)), hp);
-    } else if (theorem == "thm2" && form == "intermediate") {
-      inside(l, S, lp), inside(r, bound(base_power(2 * c) / (N * N) * e2c * q.psum), hp);
-    } else if (theorem == "thm2" && form == "printed") {
-      inside(l, S, lp);
-      if (c == mpq_class(1, 2))
-        inside(r, bound(Iv(Q(n) - 2, p) / (N * N) * e2c * (one + ln(N))), hp);
-      else
-        inside(r, bound(e2c / pw(N, 2 - 2 * c, p) * ((pw(N, 1 - 2 * c, p) - one) / Iv(1 - 2 * c, p) + one)), hp);
-    } else if (theorem == "corollary" && form == "constant") {
-      if (c < mpq_class(1, 2)) {
-        inside(l, S.exact ? exactly(Q(n) * *S.exact, p) : Value{N * S.iv, {}}, lp);
-        inside(r, c == 0 ? exactly(1, p) : Value{e2c / Iv(1 - 2 * c, p), {}}, hp);
-      } else if (c == mpq_class(1, 2)) {
-        inside(l, {N * S.iv / (one + ln(N)), {}}, lp), inside(r, {ex(one), {}}, hp);
-      } else {
-        inside(l, {pw(N, 2 - 2 * c, p) * S.iv, {}}, lp), inside(r, {e2c * Iv(2 * c / (2 * c - 1), p), {}}, hp);
-      }
-    } else if (theorem == "thm1" && form == "rhs") {
-      const mpq_class e1 = rational(at(params, "/params", "e1"), "/params/e1"),
-                      delta = rational(at(params, "/params", "delta"), "/params/delta");
-      if (e1 < 0 || delta <= 0 || delta >= 1) reject("/params", "needs e1 >= 0 and 0 < delta < 1");
-      inside(l, {A.iv * Iv(e1, p) + up(ln(Iv(1 / delta, p)) * S.iv / Iv(mpq_class(2), p), mpfr_sqrt), {}}, lp);
+    if (n_from == 1 && undefined_at_1) reject(child(rp, range ? "n_from" : "n"), "outside the formula's domain");
+    const std::string& claimed = str_at(row, rp, "verdict");
+    if (is_thm1) {
       if (!(l == r)) reject(hp, "an enclosure row has rhs = lhs");
-      if (str_at(row, rp, "verdict") != "value") reject(child(rp, "verdict"), "an enclosure is a value");
-      continue;
-    } else {
-      reject("/params/form", "unknown theorem/form " + theorem + "/" + form);
+      if (claimed != "value") reject(child(rp, "verdict"), "an enclosure is a value");
+    } else if (!range) {
+      expect_verdict(row, rp, l, r);
+    } else if (claimed != "holds" && claimed != "violated" && claimed != "undecided") {
+      reject(child(rp, "verdict"), "holds, violated or undecided");
     }
-    expect_verdict(row, rp, l, r);
+    for (std::uint64_t n = n_from;; ++n) {
+      const std::string where = range ? " at n = " + std::to_string(n) : "";
+      const auto [L, R] = sides(n);
+      inside(l, L, scale, lp, where), inside(r, R, scale, hp, where);
+      // A range row's holds or violated is a claim about each of its n: re-decided here.
+      if (range && !is_thm1 && claimed != "undecided") {
+        if (const std::string v = own_verdict(L, R); v != claimed)
+          reject(child(rp, "verdict"), "at n = " + std::to_string(n) + " the checker's enclosures give '" + v + "'");
+      }
+      if (n == n_to) break;
+    }
   }
 }
 

@@ -15,15 +15,17 @@
 namespace ttql {
 namespace {
 
-// One certificate row per n: beyond this many n the files would run to gigabytes.
-constexpr std::size_t kMaxGridPoints = 100000;
+// Consecutive n with one verdict share a range row, so files stay small; beyond this many n
+// the sweep itself would take minutes.
+constexpr std::size_t kMaxGridPoints = 10000000;
 
 constexpr const char* kDescription =
     "ttql-certify rates: Theorems 1-3, the harmonic-sum lemma and the Corollary's constants of\n"
     "'Target Transfer Q-Learning and Its Convergence Analysis', decided on concrete (gamma*beta, n)\n"
     "with certified MPFR interval arithmetic (exact rationals where they decide more).\n\n"
     "RANGE is a comma list of n, a..b and logspace:a..b:k. Each theorem and form gets one certificate\n"
-    "per gamma*beta with one row per n; summary.json merges consecutive n with the same verdict.\n";
+    "per gamma*beta; consecutive n with one verdict share a range row (n_from..n_to), and summary.json\n"
+    "merges rows with the same verdict.\n";
 
 // {"gamma": g, "beta": [b_1, ...]} -> c_i = g * b_i.
 DiscountedRatios read_beta_file(const std::string& path) {
@@ -147,7 +149,7 @@ int rates(const RatesArgs& args, std::ostream& out, std::ostream& err) {
     std::optional<std::uint64_t> smallest;
     for (const auto& run : merge_runs(s)) {
       if (!s.claims || run.verdict != Verdict::violated) continue;
-      violated.push_back(format_n_grid(run.points));
+      violated.push_back(format_n_ranges(run.ranges));
       if (!smallest) smallest = run.first;
     }
     if (smallest && s.theorem != "lemma2")

@@ -71,15 +71,22 @@ std::optional<CoqScript> coq_rates(const RateSeries& s, const std::string& json_
   const mpq_class delta = rational_of(s.extra_params.at("delta").get<std::string>());
   std::ostringstream body;
   std::vector<std::string> names;
-  std::vector<std::pair<std::uint64_t, std::string>> skipped;  // (n, why), merged into runs below
+  struct Skipped {
+    std::uint64_t first, last, rows;
+    std::string why;
+  };
+  std::vector<Skipped> skipped;  // merged into runs below
   for (const RateRow& row : s.rows) {
     std::string why;
-    if (row.verdict == Verdict::undecided) why = "undecided";
+    if (row.last != row.n && row.last > kCoqExactMaxN) why = "n > " + std::to_string(kCoqExactMaxN) + ": S_n is not computed in Coq";
+    else if (row.last != row.n) why = "a range row (its hull is no value at one n)";
+    else if (row.verdict == Verdict::undecided) why = "undecided";
     else if (row.scale != 0) why = "the row is scaled by a power of two (values beyond 2^1024)";
     else if (row.n > kCoqExactMaxN) why = "n > " + std::to_string(kCoqExactMaxN) + ": S_n is not computed in Coq";
     else if (c == 0) why = "c = 0 makes the bound tight, beyond interval's reach";
     if (!why.empty()) {
-      skipped.emplace_back(row.n, why);
+      if (!skipped.empty() && skipped.back().why == why) skipped.back().last = row.last, ++skipped.back().rows;
+      else skipped.push_back(Skipped{row.n, row.last, 1, why});
       continue;
     }
     const std::string n = std::to_string(row.n), name = "thm1_rhs_n" + n;
@@ -91,13 +98,10 @@ std::optional<CoqScript> coq_rates(const RateSeries& s, const std::string& json_
     names.push_back(name);
   }
   std::vector<std::string> not_covered;
-  for (std::size_t i = 0; i < skipped.size();) {
-    std::size_t j = i;
-    while (j + 1 < skipped.size() && skipped[j + 1].second == skipped[i].second) ++j;
-    const std::string first = std::to_string(skipped[i].first), last = std::to_string(skipped[j].first);
-    not_covered.push_back("n = " + (i == j ? first : first + ".." + last + " (" + std::to_string(j - i + 1) + " rows)") +
-                          ": " + skipped[i].second);
-    i = j + 1;
+  for (const Skipped& k : skipped) {
+    const std::string first = std::to_string(k.first), last = std::to_string(k.last);
+    not_covered.push_back("n = " + (k.first == k.last ? first : first + ".." + last + " (" + std::to_string(k.rows) + " rows)") +
+                          ": " + k.why);
   }
   if (names.empty()) return std::nullopt;
   std::ostringstream v;

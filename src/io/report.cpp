@@ -48,20 +48,29 @@ std::string display_interval(const RatInterval& x, int digits) {
 
 std::string display_upper_scientific(const mpq_class& x) { return scientific_up(x); }
 
-std::string display_n_points(const std::vector<std::uint64_t>& ns) {
+std::string display_n_ranges(const std::vector<std::pair<std::uint64_t, std::uint64_t>>& ranges) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> joined;
+  std::uint64_t points = 0;
+  for (const auto& r : ranges) {
+    points += r.second - r.first + 1;
+    if (!joined.empty() && joined.back().second + 1 == r.first) joined.back().second = r.second;
+    else joined.push_back(r);
+  }
   std::string out;
   auto point = [](std::uint64_t n) {
     int k = 0;
     return is_power_of_ten(n, k) ? "10^" + std::to_string(k) : std::to_string(n);
   };
-  for (const auto& [first, last] : consecutive_runs(ns)) {
+  for (const auto& [first, last] : joined) {
     if (last >= first + 2) out += (out.empty() ? "" : ", ") + std::to_string(first) + ".." + std::to_string(last);
     else
       for (std::uint64_t v = first; v <= last; ++v) out += (out.empty() ? "" : ", ") + point(v);
   }
-  if (ns.size() > 1) out += " (" + std::to_string(ns.size()) + " points)";
+  if (points > 1) out += " (" + std::to_string(points) + " points)";
   return out;
 }
+
+std::string display_n_points(const std::vector<std::uint64_t>& ns) { return display_n_ranges(consecutive_runs(ns)); }
 
 void print_table(std::ostream& out, const std::vector<Instance>& instances) {
   std::size_t w_theorem = 7, w_params = 6, w_lhs = 3, w_rhs = 3;
@@ -103,8 +112,8 @@ void print_rates(std::ostream& out, const std::string& title, const std::vector<
     }
     for (const auto& run : merge_runs(s)) {
       out << "      ";
-      if (!s.claims) out << "values at n = " << display_n_points(run.points) << " (an enclosure, not a claim)";
-      else out << verdict_name(run.verdict) << " at n = " << display_n_points(run.points);
+      if (!s.claims) out << "values at n = " << display_n_ranges(run.ranges) << " (an enclosure, not a claim)";
+      else out << verdict_name(run.verdict) << " at n = " << display_n_ranges(run.ranges);
       if (s.claims && run.verdict == Verdict::undecided)
         out << ": enclosures at " << precision_bits << " bits overlap: rerun with a higher precision ("
             << 2 * precision_bits << " bits)";

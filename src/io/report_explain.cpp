@@ -12,7 +12,7 @@ std::string explain_result(PaperResult r, ResultStatus s, const std::vector<Repo
     if (i.verdict == "violated") {
       violated_norms.insert(i.params.value("norm", ""));
       violated_c.insert(i.params.value("gamma_beta", ""));
-      max_violated_n = std::max(max_violated_n, i.n);
+      max_violated_n = std::max({max_violated_n, i.n, i.n_last});
     }
   if (s == ResultStatus::no_instances) return "No certificate about it in the given directories.";
   if (s == ResultStatus::undecided)

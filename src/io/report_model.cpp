@@ -66,10 +66,16 @@ void collect_rates_certificate(const RunDirectory& run, std::size_t index, const
       (part == "conclusion" ? c.stated : c.info)[PaperResult::lemma2].push_back(it);
       continue;
     }
-    it.n = field(run, file, r, "n").get<std::uint64_t>();
+    const bool range = r.contains("n_from");  // a range row: every n from n_from to n_to
+    it.n = field(run, file, r, range ? "n_from" : "n").get<std::uint64_t>();
+    it.n_last = range ? field(run, file, r, "n_to").get<std::uint64_t>() : it.n;
     if (th == "thm3" && form == "middle") {
       c.stated[PaperResult::thm3_middle].push_back(it);
-      if (it.n >= 3) c.corrected[PaperResult::thm3_middle].push_back(it);
+      if (it.n_last >= 3) {  // the corrected statement is about n >= 3
+        ReportItem from3 = it;
+        from3.n = std::max<std::uint64_t>(it.n, 3);
+        c.corrected[PaperResult::thm3_middle].push_back(from3);
+      }
     } else if (th == "thm3") c.stated[PaperResult::thm3_final].push_back(it);
     else if (th == "thm2" && form == "intermediate") c.stated[PaperResult::thm2_sumw2].push_back(it);
     else if (th == "thm2") c.stated[PaperResult::thm2].push_back(it);
@@ -84,7 +90,7 @@ void collect_audit(const RunDirectory& run, std::size_t index, const std::string
                               params.value("rule", std::string("?")) + ", Q_0 = " + params.value("q0", std::string("?"));
   for (const auto& r : field(run, file, doc, "rows")) {
     ReportItem it{index, file, text_field(run, file, r, "verdict"), 0, "", Json::object()};
-    it.n = field(run, file, r, "n").get<std::uint64_t>();
+    it.n = it.n_last = field(run, file, r, "n").get<std::uint64_t>();
     it.series = setting;
     c.stated[PaperResult::thm1].push_back(it);
   }
@@ -96,14 +102,14 @@ bool is_rates_theorem(const std::string& t) {
 
 // "violated at n = 1, 2; holds at n = 3..100, 10^3 (99 points)" for the rows of one series.
 std::string series_summary(const std::vector<const ReportItem*>& rows) {
-  std::map<std::string, std::vector<std::uint64_t>> by;
-  for (const ReportItem* r : rows) by[r->verdict].push_back(r->n);
+  std::map<std::string, std::vector<std::pair<std::uint64_t, std::uint64_t>>> by;
+  for (const ReportItem* r : rows) by[r->verdict].emplace_back(r->n, std::max(r->n, r->n_last));
   std::string out;
   for (const char* v : {"violated", "undecided", "holds", "consistent", "no-runs", "value"}) {
     auto it = by.find(v);
     if (it == by.end()) continue;
     std::sort(it->second.begin(), it->second.end());
-    out += (out.empty() ? "" : "; ") + std::string(v == std::string("value") ? "values" : v) + " at n = " + display_n_points(it->second);
+    out += (out.empty() ? "" : "; ") + std::string(v == std::string("value") ? "values" : v) + " at n = " + display_n_ranges(it->second);
   }
   return out;
 }

@@ -43,6 +43,7 @@ void rates_plots(const std::vector<RunDirectory>& runs, ReportModel& m) {
         PlotSeries s;
         s.name = "c = " + params.value("gamma_beta", std::string("?")) + (runs.size() > 1 ? " (" + short_name(run) + ")" : "");
         for (const auto& r : doc.at("rows")) {
+          if (!r.contains("n")) continue;  // a range row's hull is no ratio at one n: single rows only
           const double lhs = mid(r.value("lhs", Json::object())), rhs = mid(r.value("rhs", Json::object()));
           if (!(lhs > 0) || !std::isfinite(rhs)) continue;
           if (r.value("verdict", "") == "violated") s.highlighted.push_back(s.points.size());

@@ -15,6 +15,7 @@ add_library(ttql_results STATIC
   rate_documents.cpp
   rate_grid.cpp
   rate_point.cpp
+  rate_ranges.cpp
   rates.cpp
   rates_endpoints.cpp
   rates_instances.cpp

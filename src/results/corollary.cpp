@@ -1,27 +1,39 @@
 #include "ttql/results/corollary.hpp"
 
+#include "ttql/results/rate_ranges.hpp"
+
 namespace ttql {
+namespace {
+
+// The Corollary's constant K, the same at every n.
+Quantity corollary_constant(const RateContext& k) {
+  const mpq_class& c = k.c;
+  if (c == 0) return k.point(1);
+  if (c < mpq_class(1, 2)) return Quantity::of(k.e2c / k.q(1 - 2 * c));
+  if (c == mpq_class(1, 2)) return Quantity::of(exp(k.q(1)));
+  return Quantity::of(k.e2c * k.q(2 * c / (2 * c - 1)));
+}
+
+}  // namespace
 
 CorollarySeries::CorollarySeries(const RateContext& k)
     : constant(new_rate_series(k, "corollary", "constant",
                                k.c < mpq_class(1, 2)    ? "n S_n <= e^(2c)/(1-2c)   [from Theorem 2, c < 0.5]"
                                : k.c == mpq_class(1, 2) ? "n S_n / (1 + ln n) <= e   [from Theorem 2, c = 0.5]"
-                                                        : "n^(2-2c) S_n <= e^(2c) 2c/(2c-1)   [from Theorem 2, 0.5 < c]")) {}
+                                                        : "n^(2-2c) S_n <= e^(2c) 2c/(2c-1)   [from Theorem 2, 0.5 < c]")),
+      K_(corollary_constant(k)) {}
 
 void CorollarySeries::add(const RateContext& k, const RatePoint& p) {
   const mpq_class& c = k.c;
-  Quantity scaled = Quantity::of(p.nn * p.s.real), K = k.point(1);
+  Quantity scaled = Quantity::of(p.nn * p.s.real);
   if (c < mpq_class(1, 2)) {
     if (p.s.exact) scaled = k.point(*p.s.exact * rational_from_u64(p.n));
-    if (c != 0) K = Quantity::of(k.e2c / k.q(1 - 2 * c));
   } else if (c == mpq_class(1, 2)) {
     scaled = Quantity::of(p.nn * p.s.real / (k.q(1) + log(p.nn)));
-    K = Quantity::of(exp(k.q(1)));
   } else {
-    scaled = Quantity::of(pow(p.nn, k.q(2 - 2 * c)) * p.s.real);
-    K = Quantity::of(k.e2c * k.q(2 * c / (2 * c - 1)));
+    scaled = Quantity::of(p.nn * p.nn / (p.power * p.power) * p.s.real);  // n^(2-2c) S_n
   }
-  constant.rows.push_back(make_rate_row(p.n, scaled, K, RateTerms{{"S", p.s}}));
+  add_rate_point(constant, p.n, scaled, K_, keeps_terms(p.n) ? RateTerms{{"S", p.s}} : RateTerms{});
 }
 
 }  // namespace ttql

@@ -17,12 +17,12 @@ std::string paper_result_name(const std::string& theorem, const std::string& for
 }
 
 namespace {
-void count(std::vector<ResultTally>& tallies, const std::string& result, Verdict v) {
+void count(std::vector<ResultTally>& tallies, const std::string& result, Verdict v, std::uint64_t times = 1) {
   ResultTally* t = nullptr;
   for (auto& x : tallies)
     if (x.result == result) t = &x;
   if (!t) t = &tallies.emplace_back(ResultTally{result});
-  (v == Verdict::holds ? t->holds : v == Verdict::violated ? t->violated : t->undecided)++;
+  (v == Verdict::holds ? t->holds : v == Verdict::violated ? t->violated : t->undecided) += times;
 }
 }  // namespace
 
@@ -31,7 +31,7 @@ std::vector<ResultTally> tally_results(const std::vector<Instance>& instances, c
   for (const auto& in : instances) count(tallies, paper_result_name(in.theorem), in.verdict);
   for (const auto& s : rates) {
     if (!s.claims) continue;
-    for (const auto& r : s.rows) count(tallies, paper_result_name(s.theorem, s.form), r.verdict);
+    for (const auto& r : s.rows) count(tallies, paper_result_name(s.theorem, s.form), r.verdict, r.last - r.n + 1);
   }
   return tallies;
 }

@@ -32,11 +32,15 @@ const char* row_verdict_name(const RateSeries& s, Verdict v) { return s.claims ?
 
 std::vector<VerdictRun> merge_runs(const RateSeries& s) {
   std::vector<VerdictRun> runs;
-  for (const auto& r : s.rows) {
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    const RateRow& r = s.rows[i];
     const bool extends = !runs.empty() && s.theorem != "lemma2" && (!s.claims || runs.back().verdict == r.verdict);
-    if (!extends) runs.push_back(VerdictRun{r.n, r.n, r.verdict, {}});
-    runs.back().last = r.n;
-    runs.back().points.push_back(r.n);
+    if (!extends) runs.push_back(VerdictRun{r.n, r.last, r.verdict, {}, 0, i, i});
+    VerdictRun& run = runs.back();
+    run.last = r.last;
+    run.last_row = i;
+    run.ranges.emplace_back(r.n, r.last);
+    run.points += r.last - r.n + 1;
   }
   return runs;
 }
@@ -56,13 +60,18 @@ std::string rate_file_name(const RateSeries& s) {
 
 Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::string& file, bool with_terms) {
   Json rows = Json::array();
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> grid;
+  for (std::uint64_t n : s.outside_domain) grid.emplace_back(n, n);
   for (const auto& r : s.rows) {
-    Json j = s.theorem == "lemma2" ? lemma_key(s, r.n) : Json{{"n", r.n}};
+    grid.emplace_back(r.n, r.last);
+    Json j = s.theorem == "lemma2" ? lemma_key(s, r.n)
+             : r.last == r.n       ? Json{{"n", r.n}}
+                                   : Json{{"n_from", r.n}, {"n_to", r.last}};
     if (r.scale != 0) j["scale"] = r.scale;
     j["lhs"] = interval_json(r.lhs);
     j["rhs"] = interval_json(r.rhs);
     j["verdict"] = row_verdict_name(s, r.verdict);
-    if (s.theorem != "lemma2" && s.rows.size() <= kTermsMaxRows && with_terms) {
+    if (s.theorem != "lemma2" && s.rows.size() <= kTermsMaxRows && with_terms && !r.terms.empty()) {
       Json terms = Json::object();
       for (const auto& [name, value] : r.terms) terms[name] = scaled_json(value.value, value.scale);
       j["terms"] = terms;
@@ -70,6 +79,10 @@ Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::s
     rows.push_back(j);
   }
   Json params{{"gamma_beta", s.ratio}, {"form", s.form}};
+  if (s.theorem != "lemma2") {  // the grid: rows and outside_domain cover exactly these n
+    std::sort(grid.begin(), grid.end());
+    params["n"] = format_n_ranges(grid);
+  }
   for (const auto& [key, value] : s.extra_params.items()) params[key] = value;
   return Json{{"format", kCertFormat},
               {"tool", std::string("ttql-certify ") + TTQL_VERSION},
@@ -85,22 +98,21 @@ Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::s
 
 Json rate_summary_rows(const RateSeries& s, const std::string& file) {
   Json out = Json::array();
-  std::size_t i = 0;
   for (const auto& run : merge_runs(s)) {
     // The hull of the run's rows, each brought to the run's largest scale.
     std::uint64_t scale = 0;
-    for (std::size_t j = i; j < s.rows.size() && s.rows[j].n <= run.last; ++j) scale = std::max(scale, s.rows[j].scale);
+    for (std::size_t j = run.first_row; j <= run.last_row; ++j) scale = std::max(scale, s.rows[j].scale);
     std::optional<RatInterval> lhs, rhs;
     auto hull = [](std::optional<RatInterval>& h, const RatInterval& e) {
       h = h ? RatInterval{std::min(h->lo, e.lo), std::max(h->hi, e.hi)} : e;
     };
-    for (; i < s.rows.size() && s.rows[i].n <= run.last; ++i) {
-      hull(lhs, rescale_bounded(s.rows[i].lhs, scale - s.rows[i].scale));
-      hull(rhs, rescale_bounded(s.rows[i].rhs, scale - s.rows[i].scale));
+    for (std::size_t j = run.first_row; j <= run.last_row; ++j) {
+      hull(lhs, rescale_bounded(s.rows[j].lhs, scale - s.rows[j].scale));
+      hull(rhs, rescale_bounded(s.rows[j].rhs, scale - s.rows[j].scale));
     }
-    Json n = run.points.size() == 1 ? Json(run.first) : Json(format_n_grid(run.points));
-    Json params{{"gamma_beta", s.ratio}, {"n", n}, {"points", run.points.size()}, {"form", s.form}};
-    if (s.theorem == "lemma2") params = lemma_key(s, s.rows[i - 1].n);
+    Json n = run.points == 1 ? Json(run.first) : Json(format_n_ranges(run.ranges));
+    Json params{{"gamma_beta", s.ratio}, {"n", n}, {"points", run.points}, {"form", s.form}};
+    if (s.theorem == "lemma2") params = lemma_key(s, s.rows[run.last_row].n);
     Json row{{"theorem", s.theorem}, {"params", params}, {"verdict", row_verdict_name(s, run.verdict)}};
     if (scale != 0) row["scale"] = scale;
     row["lhs"] = interval_json(*lhs);

@@ -11,8 +11,10 @@ namespace ttql {
 std::vector<std::uint64_t> parse_n_range(const std::string& text) {
   std::vector<std::uint64_t> out;
   auto number = [](const std::string& s) {
-    if (s.empty() || s.size() > 12 || !std::all_of(s.begin(), s.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
-      throw std::invalid_argument("'" + s + "' is not an integer n >= 1 (at most 10^12)");
+    // At most 19 digits fit an unsigned 64-bit integer; the limit itself is checked on the value.
+    if (s.empty() || s.size() > 19 || !std::all_of(s.begin(), s.end(), [](char ch) { return ch >= '0' && ch <= '9'; }) ||
+        std::stoull(s) > kMaxRatesN)
+      throw std::invalid_argument("'" + s + "' is not an integer n with 1 <= n <= 10^18");
     const std::uint64_t v = std::stoull(s);
     if (v < 1) throw std::invalid_argument("n must be >= 1");
     return v;
@@ -71,14 +73,21 @@ std::vector<std::pair<std::uint64_t, std::uint64_t>> consecutive_runs(const std:
   return runs;
 }
 
-std::string format_n_grid(const std::vector<std::uint64_t>& ns) {
+std::string format_n_ranges(const std::vector<std::pair<std::uint64_t, std::uint64_t>>& ranges) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> joined;
+  for (const auto& r : ranges) {
+    if (!joined.empty() && joined.back().second + 1 == r.first) joined.back().second = r.second;
+    else joined.push_back(r);
+  }
   std::string out;
-  for (const auto& [first, last] : consecutive_runs(ns)) {
+  for (const auto& [first, last] : joined) {
     if (!out.empty()) out += ",";
     if (last >= first + 2) out += std::to_string(first) + ".." + std::to_string(last);
     else for (std::uint64_t v = first; v <= last; ++v) out += (v == first ? "" : ",") + std::to_string(v);
   }
   return out;
 }
+
+std::string format_n_grid(const std::vector<std::uint64_t>& ns) { return format_n_ranges(consecutive_runs(ns)); }
 
 }  // namespace ttql

@@ -4,7 +4,7 @@ namespace ttql {
 
 RateRow make_rate_row(std::uint64_t n, const Quantity& lhs, const Quantity& rhs, const RateTerms& terms) {
   RateRow r;
-  r.n = n;
+  r.n = r.last = n;
   r.scale = row_scale({&lhs, &rhs});
   r.lhs = bounded_enclosure(lhs, r.scale);
   r.rhs = bounded_enclosure(rhs, r.scale);

@@ -39,8 +39,9 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
   // arithmetic per step.
   Real alpha(mpq_class(1), precision), u(mpq_class(1), precision), psum(mpq_class(1), precision);  // n = 1: all 1
   Real c(precision), nf(precision), n_plus_c(precision), f(precision), n_squared(precision);
+  Real power(mpq_class(1), precision);  // n^c
+  const Real one(mpq_class(1), precision);
   if (ratios.is_constant()) c.assign(ratios.constant);
-  const Real minus_two_c = Real(mpq_class(-2 * ratios.constant), precision);
   std::size_t next = 0;
   for (std::uint64_t n = 1; next < ns.size(); ++n) {
     nf.assign_integer(n);  // exact: n < 2^53 <= 2^precision
@@ -49,7 +50,7 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
       n_squared.square();
       f = u;
       f /= n_squared;  // S_n = u_n / n^2
-      const RateValues v{alpha, f, psum};
+      const RateValues v{alpha, f, psum, power};
       while (next < ns.size() && ns[next] == n) ++next;
       visit(n, v);
       if (next == ns.size()) break;
@@ -63,8 +64,11 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
     f = n_plus_c;
     u *= f.divide_by_integer(n).square();
     u.add_integer(1);
-    if (with_power_sum && ratios.constant != 0) {  // += (n+1)^(-2c)
-      psum += exp(minus_two_c * log(Real(rational_from_u64(n + 1), precision)));
+    if (with_power_sum && ratios.constant != 0) {  // += (n+1)^(-2c) = 1 / ((n+1)^c)^2
+      power = integer_power(n + 1, ratios.constant, precision);
+      f = power;
+      f.square();
+      psum += one / f;
     } else if (with_power_sum) {
       psum.add_integer(1);
     }
@@ -136,6 +140,25 @@ Real harmonic_range(std::uint64_t a, std::uint64_t b, unsigned precision) {
     return base + remainder;
   };
   return H(b) - H(a - 1);
+}
+
+Real integer_power(std::uint64_t n, const mpq_class& c, unsigned precision) {
+  if (c == 0 || n == 1) return Real(mpq_class(1), precision);
+  if (n == 0) return Real(precision);
+  if (mpz_cmp_ui(c.get_num_mpz_t(), 64) > 0 || mpz_cmp_ui(c.get_den_mpz_t(), 64) > 0)
+    return exp(rational(c, precision) * log(integer(n, precision)));
+  const unsigned long a = mpz_get_ui(c.get_num_mpz_t()), b = mpz_get_ui(c.get_den_mpz_t());
+  mpfr_t lo, hi;
+  mpfr_inits2(static_cast<mpfr_prec_t>(precision), lo, hi, nullptr);
+  // Both maps are increasing, so rounding each step down (up) bounds n^(a/b) from below (above).
+  for (auto [x, rnd] : {std::pair{lo, MPFR_RNDD}, {hi, MPFR_RNDU}}) {
+    mpfr_set_ui(x, static_cast<unsigned long>(n), rnd);
+    mpfr_pow_ui(x, x, a, rnd);
+    mpfr_rootn_ui(x, x, b, rnd);
+  }
+  Real r = Real::from_endpoints(lo, hi, precision);
+  mpfr_clears(lo, hi, nullptr);
+  return r;
 }
 
 mpq_class alpha_exact(std::uint64_t n, const DiscountedRatios& ratios) {

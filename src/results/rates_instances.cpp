@@ -6,6 +6,7 @@
 #include "ttql/core/rational.hpp"
 #include "ttql/results/corollary.hpp"
 #include "ttql/results/rate_point.hpp"
+#include "ttql/results/rate_ranges.hpp"
 #include "ttql/results/thm1.hpp"
 #include "ttql/results/thm2.hpp"
 #include "ttql/results/thm3.hpp"
@@ -17,6 +18,28 @@ namespace {
 constexpr std::uint64_t kSweepMaxN = 10000000;
 // Terms summed exactly before the tail bounds take over in the closed forms.
 constexpr std::uint64_t kClosedFormHead = 10000;
+
+// n^c for the last few n asked, so that consecutive n form (n-1)^c and (n-2)^c without
+// another exp and log.
+class PowerCache {
+ public:
+  explicit PowerCache(const RateContext& k) : k_(k) {}
+  void put(std::uint64_t n, const Real& v) {
+    slots_[n % 3] = {n, v};
+  }
+  Real at(std::uint64_t n) {
+    auto& [m, v] = slots_[n % 3];
+    if (m != n || !v) {
+      v = integer_power(n, k_.c, k_.p);
+      m = n;
+    }
+    return *v;
+  }
+
+ private:
+  const RateContext& k_;
+  std::pair<std::uint64_t, std::optional<Real>> slots_[3];
+};
 
 bool small_rational(const mpq_class& x) {
   return mpz_sizeinbase(x.get_num_mpz_t(), 2) <= kExactRatioBits && mpz_sizeinbase(x.get_den_mpz_t(), 2) <= kExactRatioBits;
@@ -55,8 +78,20 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   // Exact alpha_n and S_n while they stay small: n <= exact_lhs_max_n and small c_i.
   const bool small_ratios =
       std::all_of(ratios.sequence.begin(), ratios.sequence.end(), small_rational) && small_rational(c);
-  auto decide_n = [&](std::uint64_t n, const Real& alpha, const Real& s, const std::optional<Real>& psum) {
-    RatePoint p{n, Quantity::of(alpha), Quantity::of(s), psum, k.n(n), k.point(1 / rational_from_u64(n))};
+  PowerCache powers(k);
+  auto decide_n = [&](std::uint64_t n, const Real& alpha, const Real& s, const std::optional<Real>& psum,
+                      const Real* power = nullptr) {
+    if (power) powers.put(n, *power);
+    Real nn(k.p), inverse(k.p);
+    nn.assign_integer(n);
+    inverse.assign_integer(1);
+    inverse.divide_by_integer(n);
+    const Real zero(k.p);
+    // 1/n's exact value only where a bound is 1/n (c = 0): a rational per n costs more than the rest.
+    Quantity one_over_n{inverse, c == 0 && constant ? std::optional<mpq_class>(1 / rational_from_u64(n)) : std::nullopt};
+    RatePoint p{n,  Quantity::of(alpha), Quantity::of(s), psum, nn, one_over_n,
+                constant ? powers.at(n) : zero, constant ? powers.at(n - 1) : zero,
+                constant && n >= 2 ? powers.at(n - 2) : zero};
     if (c == 0 && constant) p.alpha = p.s = p.one_over_n;  // exactly 1/n
     else if (n <= o.exact_lhs_max_n && small_ratios) {
       p.alpha = k.point(alpha_exact(n, ratios));
@@ -83,7 +118,7 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   std::vector<std::uint64_t> dense, sparse;
   for (std::uint64_t n : swept) (n <= sweep_limit ? dense : sparse).push_back(n);
   sweep_rates(ratios, dense, o.precision, need_psum, [&](std::uint64_t n, const RateValues& v) {
-    decide_n(n, v.alpha, v.s, v.power_sum);
+    decide_n(n, v.alpha, v.s, v.power_sum, c != 0 ? &v.power : nullptr);
   });
   sweep_rates(ratios, sparse, o.precision, false, [&](std::uint64_t n, const RateValues& v) {
     decide_n(n, v.alpha, v.s, need_psum ? std::optional<Real>(sparse_psum(n)) : std::nullopt);
@@ -91,8 +126,11 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   for (std::uint64_t n : big)
     decide_n(n, alpha_closed_form(n, c, o.precision), s_with_tail_bound(n, c, o.precision, kClosedFormHead),
              sparse_psum(n));
-  if (!constant) return {thm1.rhs};
-  return {thm3.middle, thm3.final_form, thm2.printed, thm2.intermediate, corollary.constant, thm1.rhs};
+  std::vector<RateSeries> out;
+  if (!constant) out = {thm1.rhs};
+  else out = {thm3.middle, thm3.final_form, thm2.printed, thm2.intermediate, corollary.constant, thm1.rhs};
+  for (RateSeries& s : out) close_rate_rows(s);
+  return out;
 }
 
 }  // namespace ttql

@@ -1,13 +1,15 @@
 #include "ttql/results/thm1.hpp"
 
+#include "ttql/results/rate_ranges.hpp"
+
 namespace ttql {
 
 Thm1Series::Thm1Series(const RateContext& k, const mpq_class& e1, const mpq_class& delta, const DiscountedRatios& ratios)
     : rhs(new_rate_series(k, "thm1", "rhs",
                           "enclosure of alpha_n E_1 + sqrt(ln(1/delta) S_n / 2), E_1 = " + to_rational_string(e1) +
                               ", delta = " + to_rational_string(delta))),
-      e1_(e1),
-      log_inv_delta_(log(k.q(1 / delta))) {
+      e1_(k.q(e1)),
+      half_log_inv_delta_(log(k.q(1 / delta)) / k.q(2)) {
   rhs.claims = false;
   rhs.extra_params = Json{{"e1", to_rational_string(e1)}, {"delta", to_rational_string(delta)}};
   if (!k.constant) {
@@ -18,10 +20,8 @@ Thm1Series::Thm1Series(const RateContext& k, const mpq_class& e1, const mpq_clas
 }
 
 void Thm1Series::add(const RateContext& k, const RatePoint& p) {
-  const Quantity value = Quantity::of(p.alpha.real * k.q(e1_) + sqrt(log_inv_delta_ * p.s.real / k.q(2)));
-  RateRow r = make_rate_row(p.n, value, value, RateTerms{{"alpha", p.alpha}, {"S", p.s}});
-  r.verdict = Verdict::holds;
-  rhs.rows.push_back(r);
+  const Quantity value = Quantity::of(p.alpha.real * e1_ + sqrt(half_log_inv_delta_ * p.s.real));
+  add_rate_point(rhs, p.n, value, value, keeps_terms(p.n) ? RateTerms{{"alpha", p.alpha}, {"S", p.s}} : RateTerms{});
 }
 
 }  // namespace ttql

@@ -1,5 +1,7 @@
 #include "ttql/results/thm2.hpp"
 
+#include "ttql/results/rate_ranges.hpp"
+
 namespace ttql {
 
 Thm2Series::Thm2Series(const RateContext& k)
@@ -7,7 +9,9 @@ Thm2Series::Thm2Series(const RateContext& k)
                               k.c == mpq_class(1, 2)
                                   ? "S_n <= (n-2)^(2c) / n^2 * e^(2c) (1 + ln n)   [c = 0.5]"
                                   : "S_n <= e^(2c) / n^(2-2c) * (n^(1-2c)/(1-2c) - 1/(1-2c) + 1)   [c != 0.5]")),
-      intermediate(new_rate_series(k, "thm2", "intermediate", "S_n <= (n-2)^(2c) / n^2 * e^(2c) * sum_{t=1}^{n} t^(-2c)")) {}
+      intermediate(new_rate_series(k, "thm2", "intermediate", "S_n <= (n-2)^(2c) / n^2 * e^(2c) * sum_{t=1}^{n} t^(-2c)")),
+      one_(k.q(1)),
+      one_minus_2c_(k.q(1 - 2 * k.c)) {}
 
 void Thm2Series::add(const RateContext& k, const RatePoint& p) {
   const mpq_class& c = k.c;
@@ -17,10 +21,12 @@ void Thm2Series::add(const RateContext& k, const RatePoint& p) {
   if (c == mpq_class(1, 2)) {
     bound = Quantity::of(k.q(rational_from_u64(p.n) - 2) / (p.nn * p.nn) * k.e2c * (k.q(1) + log(p.nn)));
   } else if (c != 0) {
-    const Real t = k.q(1 - 2 * c);
-    bound = Quantity::of(k.e2c / pow(p.nn, k.q(2 - 2 * c)) * ((pow(p.nn, t) - k.q(1)) / t + k.q(1)));
+    // n^(2-2c) = n^2 / (n^c)^2 and n^(1-2c) = n / (n^c)^2: one power of n per point.
+    const Real p2 = p.power * p.power;
+    bound = Quantity::of(k.e2c * p2 / (p.nn * p.nn) * ((p.nn / p2 - one_) / one_minus_2c_ + one_));
   }
-  printed.rows.push_back(make_rate_row(p.n, p.s, bound, RateTerms{{"S", p.s}}));
+  const bool terms = keeps_terms(p.n);
+  add_rate_point(printed, p.n, p.s, bound, terms ? RateTerms{{"S", p.s}} : RateTerms{});
 
   const mpq_class two_c = 2 * c;
   const bool integer_power = two_c.get_den() == 1;
@@ -30,11 +36,11 @@ void Thm2Series::add(const RateContext& k, const RatePoint& p) {
   }
   Quantity b = p.one_over_n;
   if (c != 0) {
-    const Real base_power = p.n >= 2 ? pow(p.n == 2 ? Real(k.p) : k.n(p.n - 2), k.q(two_c))
+    const Real base_power = p.n >= 2 ? p.power_prev2 * p.power_prev2  // (n-2)^(2c) = ((n-2)^c)^2
                                      : k.q(mpz_even_p(two_c.get_num_mpz_t()) ? 1 : -1);
     b = Quantity::of(base_power / (p.nn * p.nn) * k.e2c * *p.power_sum);
   }
-  intermediate.rows.push_back(make_rate_row(p.n, p.s, b, RateTerms{{"S", p.s}, {"power_sum", Quantity::of(*p.power_sum)}}));
+  add_rate_point(intermediate, p.n, p.s, b, terms ? RateTerms{{"S", p.s}, {"power_sum", Quantity::of(*p.power_sum)}} : RateTerms{});
 }
 
 }  // namespace ttql

@@ -1,5 +1,7 @@
 #include "ttql/results/thm3.hpp"
 
+#include "ttql/results/rate_ranges.hpp"
+
 namespace ttql {
 
 Real theorem3_constant(const RateContext& k) {
@@ -12,12 +14,13 @@ Thm3Series::Thm3Series(const RateContext& k)
       C1(theorem3_constant(k)) {}
 
 void Thm3Series::add(const RateContext& k, const RatePoint& p) {
-  // The middle form's (n-1)^c, with 0^0 = 1 at n = 1.
-  const Real power = pow(k.n(p.n - 1), k.cc);
-  middle.rows.push_back(make_rate_row(p.n, p.alpha, k.c == 0 ? p.one_over_n : Quantity::of(power / p.nn * C1),
-                                      RateTerms{{"alpha", p.alpha}, {"power", Quantity::of(power)}, {"C1", Quantity::of(C1)}}));
-  final_form.rows.push_back(make_rate_row(p.n, p.alpha, k.c == 0 ? p.one_over_n : Quantity::of(C1 / pow(p.nn, k.q(1 - k.c))),
-                                          RateTerms{{"alpha", p.alpha}, {"C1", Quantity::of(C1)}}));
+  // The middle form's (n-1)^c, with 0^0 = 1 at n = 1; the final form's n^(1-c) = n / n^c.
+  const Real& power = p.power_prev;
+  const bool terms = keeps_terms(p.n);
+  add_rate_point(middle, p.n, p.alpha, k.c == 0 ? p.one_over_n : Quantity::of(power / p.nn * C1),
+                 terms ? RateTerms{{"alpha", p.alpha}, {"power", Quantity::of(power)}, {"C1", Quantity::of(C1)}} : RateTerms{});
+  add_rate_point(final_form, p.n, p.alpha, k.c == 0 ? p.one_over_n : Quantity::of(C1 * p.power / p.nn),
+                 terms ? RateTerms{{"alpha", p.alpha}, {"C1", Quantity::of(C1)}} : RateTerms{});
 }
 
 }  // namespace ttql

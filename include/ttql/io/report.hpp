@@ -20,6 +20,8 @@ std::string display_upper_scientific(const mpq_class& x);
 
 // The evaluated points, for a reader: "1, 2", "3..100, 10^3, 10^4 (100 points)".
 std::string display_n_points(const std::vector<std::uint64_t>& ns);
+// The same for ascending, disjoint ranges [first, last] of n (a range row's n).
+std::string display_n_ranges(const std::vector<std::pair<std::uint64_t, std::uint64_t>>& ranges);
 
 // One row per instance (theorem, parameters, lhs, rhs, verdict); an undecided row says why
 // and what to rerun with.

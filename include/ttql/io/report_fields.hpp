@@ -30,6 +30,7 @@ struct ReportItem {
   std::uint64_t n = 0;    // rates and audit rows
   std::string series;     // rates: "c = 3/5", audits: the setting; "" for pair instances
   Json params;
+  std::uint64_t n_last = 0;  // a rates range row's last n (0 or n: a row of one n)
 };
 
 }  // namespace ttql

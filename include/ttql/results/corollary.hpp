@@ -9,6 +9,9 @@ struct CorollarySeries {
   RateSeries constant;
   explicit CorollarySeries(const RateContext& k);
   void add(const RateContext& k, const RatePoint& p);
+
+ private:
+  Quantity K_;  // the constant, per series
 };
 
 }  // namespace ttql

@@ -8,12 +8,14 @@
 
 namespace ttql {
 
-// Maximal runs of consecutive grid points with the same verdict (one run for a series of
-// values), with the points each run evaluated.
+// Maximal runs of consecutive rows with the same verdict (one run for a series of values):
+// the rows rows[first_row..last_row], covering the n ranges `ranges` (points n in all).
 struct VerdictRun {
-  std::uint64_t first, last;
+  std::uint64_t first, last;  // the run's smallest and largest n
   Verdict verdict;
-  std::vector<std::uint64_t> points;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
+  std::uint64_t points = 0;
+  std::size_t first_row = 0, last_row = 0;
 };
 std::vector<VerdictRun> merge_runs(const RateSeries& s);
 // "holds", "violated", "undecided", or "value" for a series that makes no claim.
@@ -26,6 +28,7 @@ std::string rate_file_name(const RateSeries& s);
 // recomputes them), for sweeps of at most 10^4 rows.
 Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::string& file, bool with_terms = true);
 // Summary rows: one per merged run, its "n" the run's points in the --n grammar.
+// The certificate's rows are single n or range rows (n_from..n_to); params.n is the grid.
 Json rate_summary_rows(const RateSeries& s, const std::string& file);
 
 }  // namespace ttql

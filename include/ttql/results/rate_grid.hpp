@@ -9,6 +9,9 @@
 
 namespace ttql {
 
+// The largest n the rates results take (the closed forms' reach; the checker's limit).
+inline constexpr std::uint64_t kMaxRatesN = 1000000000000000000;  // 10^18
+
 // Parses "1..100", "7", "logspace:a..b:k" (k values, geometric, rounded to integers)
 // and comma lists of these into an ascending, duplicate-free list of n >= 1.
 // Throws std::invalid_argument with a reason.
@@ -24,5 +27,7 @@ std::vector<std::pair<std::uint64_t, std::uint64_t>> consecutive_runs(const std:
 // The grid `ns` (ascending) in the grammar parse_n_range reads: "1..100,1000,10000" (runs
 // of three or more as a..b).
 std::string format_n_grid(const std::vector<std::uint64_t>& ns);
+// The same for a grid given as ascending, disjoint ranges [first, last] (adjacent ones join).
+std::string format_n_ranges(const std::vector<std::pair<std::uint64_t, std::uint64_t>>& ranges);
 
 }  // namespace ttql

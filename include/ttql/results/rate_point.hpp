@@ -35,7 +35,10 @@ struct RatePoint {
   Quantity alpha, s;              // alpha_n and S_n = sum_k w_k^2
   std::optional<Real> power_sum;  // sum_{t=1}^{n} t^(-2c), for a constant c
   Real nn;                        // n itself
-  Quantity one_over_n;            // 1/n exactly
+  Quantity one_over_n;            // 1/n (with its exact value when c = 0, where bounds are 1/n)
+  // n^c, (n-1)^c and (n-2)^c (0^c = 0 for c > 0, 1 for c = 0; (n-2)^c for n >= 2 only), for a
+  // constant c: every power of n the bounds use is formed from these by interval arithmetic.
+  Real power, power_prev, power_prev2;
 };
 
 // The factors a row lists beside its sides (informational).

@@ -1,6 +1,7 @@
 // The rows and series every rates result (Theorems 1-3, Corollary 1, Lemma 2) is decided in.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,13 +16,17 @@ struct ScaledInterval {
   std::uint64_t scale = 0;
 };
 
+// One n (last == n), or a range row: every n from n to last, with the hull of their sides
+// and the verdict each of them has (docs/certificate-spec.md, "Range rows").
 struct RateRow {
-  std::uint64_t n = 0;
+  std::uint64_t n = 0, last = 0;
   RatInterval lhs, rhs;  // enclosures of the two sides times 2^-scale (rates_endpoints.hpp)
   Verdict verdict = Verdict::undecided;
   std::vector<std::pair<const char*, ScaledInterval>> terms;  // enclosures of the factors, informational
   std::uint64_t scale = 0;
 };
+
+struct OpenRange;
 
 // One theorem, one printed form, one ratio (constant c or a sequence): rows for every n
 // in the formula's domain.
@@ -37,6 +42,7 @@ struct RateSeries {
   // false for a series of values (Theorem 1's right-hand side): its rows are enclosures, not
   // claims, get the verdict "value" and are not counted as holding.
   bool claims = true;
+  std::shared_ptr<OpenRange> open;  // the range row being collected (rate_ranges.hpp)
 };
 
 }  // namespace ttql

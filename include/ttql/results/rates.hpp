@@ -30,6 +30,7 @@ struct DiscountedRatios {
 struct RateValues {
   Real alpha, s;
   Real power_sum;  // sum_{t=1}^{n} t^(-2c), constant c only (Theorem 2's intermediate bound)
+  Real power;      // n^c, with the power sum (each of its terms is 1/(t^c)^2)
 };
 
 // Visits every n of `ns` (ascending, >= 1, <= ratios.max_n()) with enclosures of alpha_n,
@@ -51,6 +52,11 @@ Real power_sum_tail(std::uint64_t head, std::uint64_t n, const mpq_class& s, uns
 // sum_{i=a}^{b} 1/i for 1 <= a <= b: summed when b - a < 10^5, else Euler-Maclaurin bounds
 // H_m = ln m + gamma_E + 1/(2m) - 1/(12 m^2) + e, 0 < e < 1/(120 m^4).
 Real harmonic_range(std::uint64_t a, std::uint64_t b, unsigned precision);
+
+// n^c for an integer n >= 0 and rational c >= 0 (0^0 = 1): the b-th root of n^a for c = a/b
+// with a, b <= 64 (MPFR's correctly rounded root, some times cheaper than exp and log), else
+// exp(c ln n).
+Real integer_power(std::uint64_t n, const mpq_class& c, unsigned precision);
 
 // Exact values for rational c (cost grows with n: meant for n up to a few hundred).
 mpq_class alpha_exact(std::uint64_t n, const DiscountedRatios& ratios);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
+#include <utility>
 
 #include "ttql/core/interval.hpp"
 #include "ttql/core/real_interval.hpp"
@@ -24,6 +25,7 @@ struct Quantity {
   Real real;
   std::optional<mpq_class> exact;
   static Quantity of(const Real& r) { return Quantity{r, std::nullopt}; }
+  static Quantity of(Real&& r) { return Quantity{std::move(r), std::nullopt}; }
   static Quantity point(const mpq_class& x, unsigned precision) { return Quantity{Real(x, precision), x}; }
 };
 

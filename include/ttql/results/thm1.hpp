@@ -14,8 +14,7 @@ struct Thm1Series {
   void add(const RateContext& k, const RatePoint& p);
 
  private:
-  mpq_class e1_;
-  Real log_inv_delta_;
+  Real e1_, half_log_inv_delta_;  // E_1 and ln(1/delta)/2, enclosed once
 };
 
 }  // namespace ttql

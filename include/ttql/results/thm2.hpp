@@ -11,6 +11,9 @@ struct Thm2Series {
   // One row of each form; at n = 1 the intermediate form's (n-2)^(2c) = (-1)^(2c) is defined
   // only when 2c is an integer, else n = 1 is listed outside its domain.
   void add(const RateContext& k, const RatePoint& p);
+
+ private:
+  Real one_, one_minus_2c_;  // per series, not per n
 };
 
 }  // namespace ttql
