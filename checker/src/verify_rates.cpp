@@ -26,7 +26,7 @@ struct Iv {  // [lo, hi] with lo rounded down and hi up
     mpfr_inits2(p, lo, hi, nullptr);
     mpfr_set_q(lo, x.get_mpq_t(), MPFR_RNDD), mpfr_set_q(hi, x.get_mpq_t(), MPFR_RNDU);
   }
-  explicit Iv(mpfr_prec_t p) : Iv(mpq_class(0), p) {}
+  explicit Iv(mpfr_prec_t p) { mpfr_inits2(p, lo, hi, nullptr), mpfr_set_zero(lo, 1), mpfr_set_zero(hi, 1); }
   Iv(const Iv& o) : Iv(mpfr_get_prec(o.lo)) { *this = o; }
   Iv& operator=(const Iv& o) { return mpfr_set(lo, o.lo, MPFR_RNDD), mpfr_set(hi, o.hi, MPFR_RNDU), *this; }
   ~Iv() { mpfr_clears(lo, hi, nullptr); }
@@ -38,6 +38,12 @@ struct Iv {  // [lo, hi] with lo rounded down and hi up
 };
 using Op = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t);
 Iv corners(const Iv& a, const Iv& b, Op op) {  // min and max over the four endpoint pairs
+  // Nonnegative factors (every quantity of a range row's sweep): the extremes are known.
+  if ((op == mpfr_mul || op == mpfr_div) && mpfr_sgn(a.lo) >= 0 && mpfr_sgn(b.lo) > 0) {
+    Iv r(a.prec());
+    const bool mul = op == mpfr_mul;
+    return op(r.lo, a.lo, mul ? b.lo : b.hi, MPFR_RNDD), op(r.hi, a.hi, mul ? b.hi : b.lo, MPFR_RNDU), r;
+  }
   Iv r(a.prec()), t(a.prec());
   bool first = true;
   for (mpfr_srcptr x : {a.lo, a.hi})
@@ -137,16 +143,21 @@ int compare_scaled(const mpq_class& x, std::uint64_t scale, const mpq_class& y) 
 namespace {
 // Rule 13: the checker's exact value, or else its enclosure, times 2^-scale, lies inside the
 // certificate's (compared in MPFR: an enclosure may be far beyond any rational's size).
-void inside(const Interval& cert, const Value& own, std::uint64_t scale, const std::string& ptr,
-            const std::string& where = "") {
-  const std::string scaled = (scale ? " times 2^-scale" : "") + where;
+// `inner`, if given, is [RU(cert.lo), RD(cert.hi)] in MPFR: inside it is inside cert, without
+// comparing with rationals; `n` (if not 0) is named in the message.
+void inside(const Interval& cert, const Value& own, std::uint64_t scale, const std::string& ptr, std::uint64_t n = 0,
+            const Iv* inner = nullptr) {
+  auto scaled_text = [&] { return std::string(scale ? " times 2^-scale" : "") + (n ? " at n = " + std::to_string(n) : ""); };
   if (own.exact) {
     if (compare_scaled(*own.exact, scale, cert.lo) < 0 || compare_scaled(*own.exact, scale, cert.hi) > 0)
-      reject(ptr, "does not contain the exact value " + show(*own.exact).substr(0, 80) + scaled);
+      reject(ptr, "does not contain the exact value " + show(*own.exact).substr(0, 80) + scaled_text());
     return;
   }
   Iv t(own.iv.prec());
   mpfr_div_2ui(t.lo, own.iv.lo, scale, MPFR_RNDD), mpfr_div_2ui(t.hi, own.iv.hi, scale, MPFR_RNDU);
+  if (inner && mpfr_number_p(t.lo) && mpfr_number_p(t.hi) && mpfr_greaterequal_p(t.lo, inner->lo) &&
+      mpfr_lessequal_p(t.hi, inner->hi))
+    return;
   if (mpfr_number_p(t.lo) && mpfr_number_p(t.hi) && mpfr_cmp_q(t.lo, cert.lo.get_mpq_t()) >= 0 &&
       mpfr_cmp_q(t.hi, cert.hi.get_mpq_t()) <= 0)
     return;
@@ -154,7 +165,7 @@ void inside(const Interval& cert, const Value& own, std::uint64_t scale, const s
   mpfr_asprintf(&text, "[%.30Rg, %.30Rg]", t.lo, t.hi);
   const std::string shown = text ? text : "?";
   mpfr_free_str(text);
-  reject(ptr, "does not contain the checker's enclosure " + shown + scaled);
+  reject(ptr, "does not contain the checker's enclosure " + shown + scaled_text());
 }
 
 }  // namespace
@@ -247,26 +258,25 @@ class Rates {
   std::uint64_t sweep_limit_;
   bool psum_;
   std::uint64_t n_ = 1;
-  Iv a_{mpq_class(1), p_}, u_{mpq_class(1), p_}, ps_{mpq_class(1), p_};
+  Iv a_{mpq_class(1), p_}, u_{mpq_class(1), p_}, ps_{mpq_class(1), p_}, t_{p_}, c_iv_{constant_ ? c_[0] : mpq_class(0), p_};
   std::map<std::uint64_t, At> memo_;
   At scratch_{{Iv(p_), {}}, {Iv(p_), {}}, Iv(p_)};
 
   // alpha_{m+1} = alpha_m (m + c_m)/(m + 1), u_{m+1} = 1 + ((m + c_m)/m)^2 u_m, S_n = u_n / n^2,
   // in place (every factor is positive), from outward roundings [c_lo, c_hi] of c_m.
   void sweep(std::uint64_t n, At& q) {
-    mpfr_t t, f, c_lo, c_hi;
-    mpfr_inits2(p_, t, f, c_lo, c_hi, nullptr);
-    for (bool loaded = false; n_ < n; ++n_) {
-      if (!constant_ || !loaded)
-        mpfr_set_q(c_lo, c(n_).get_mpq_t(), MPFR_RNDD), mpfr_set_q(c_hi, c(n_).get_mpq_t(), MPFR_RNDU), loaded = true;
+    mpfr_ptr t = t_.lo, f = t_.hi, c_lo = c_iv_.lo, c_hi = c_iv_.hi;  // c_iv_ holds a constant c throughout
+    for (; n_ < n; ++n_) {
+      if (!constant_) mpfr_set_q(c_lo, c(n_).get_mpq_t(), MPFR_RNDD), mpfr_set_q(c_hi, c(n_).get_mpq_t(), MPFR_RNDU);
       for (auto [x, rnd, a, u] : {std::tuple{c_lo, MPFR_RNDD, a_.lo, u_.lo}, {c_hi, MPFR_RNDU, a_.hi, u_.hi}}) {
         mpfr_add_ui(t, x, n_, rnd), mpfr_div_ui(f, t, n_ + 1, rnd), mpfr_mul(a, a, f, rnd);
         mpfr_div_ui(f, t, n_, rnd), mpfr_sqr(f, f, rnd), mpfr_mul(u, u, f, rnd), mpfr_add_ui(u, u, 1, rnd);
       }
       if (psum_ && n_ + 1 <= psum_limit()) add_inverse_square(ps_, n_ + 1, c_bound_, t);
     }
-    mpfr_clears(t, f, c_lo, c_hi, nullptr);
-    q.alpha.iv = a_, q.s.iv = u_ / Iv(Q(n) * Q(n), p_), q.psum = ps_;
+    q.alpha.iv = a_, q.psum = ps_;
+    mpfr_div_ui(q.s.iv.lo, u_.lo, static_cast<unsigned long>(n), MPFR_RNDD), mpfr_div_ui(q.s.iv.lo, q.s.iv.lo, static_cast<unsigned long>(n), MPFR_RNDD);
+    mpfr_div_ui(q.s.iv.hi, u_.hi, static_cast<unsigned long>(n), MPFR_RNDU), mpfr_div_ui(q.s.iv.hi, q.s.iv.hi, static_cast<unsigned long>(n), MPFR_RNDU);
     if (n > psum_limit()) {  // terms decrease: the tail from B+1 to n lies between the integrals from B+1 and B
       const Iv lower = integral(psum_limit() + 1, n + 1, 2 * c_bound_, p_), upper = integral(psum_limit(), n, 2 * c_bound_, p_);
       mpfr_add(q.psum.lo, q.psum.lo, lower.lo, MPFR_RNDD), mpfr_add(q.psum.hi, q.psum.hi, upper.hi, MPFR_RNDU);
@@ -514,10 +524,13 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     if (e1 < 0 || delta <= 0 || delta >= 1) reject("/params", "needs e1 >= 0 and 0 < delta < 1");
   }
   // The two sides at n: the checker's own enclosures (or exact values).
+  const Iv one_minus_2c(1 - 2 * c, p), corollary_k = e2c * Iv(c > mpq_class(1, 2) ? 2 * c / (2 * c - 1) : mpq_class(1), p),
+      half_log_inv_delta = is_thm1 ? ln(Iv(1 / delta, p)) / Iv(mpq_class(2), p) : one, E1(e1, p);
   auto sides = [&](std::uint64_t n) -> std::pair<Value, Value> {
     const Rates::At& q = rates.at(n);
     const Value &A = q.alpha, &S = q.s;
-    const Iv N(Q(n), p);
+    Iv N(p);
+    mpfr_set_ui(N.lo, static_cast<unsigned long>(n), MPFR_RNDD), mpfr_set_ui(N.hi, static_cast<unsigned long>(n), MPFR_RNDU);
     auto bound = [&](const Iv& own) { return c == 0 ? exactly(1 / Q(n), p) : Value{own, {}}; };  // 1/n at c = 0
     // n^c once; every power of n below is formed from it ((n-1)^c and (n-2)^c where named).
     const Iv P = c == 0 ? one : npow(n, c, p), P2 = P * P;
@@ -525,24 +538,24 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     if (theorem == "thm3" && form == "final") return {A, bound(C1 * P / N)};  // C1 / n^(1-c)
     if (theorem == "thm2" && form == "intermediate") {
       // (n-2)^(2c); at n = 1 the integer power (-1)^(2c) (2c an integer there).
-      const Iv base = n >= 2 ? npow(n - 2, c, p) * npow(n - 2, c, p)
+      const Iv base = n >= 2 ? up(npow(n - 2, c, p), mpfr_sqr)
                              : Iv(mpq_class(mpz_even_p(mpq_class(2 * c).get_num_mpz_t()) ? 1 : -1), p);
       return {S, bound(base / (N * N) * e2c * q.psum)};
     }
     if (theorem == "thm2" && form == "printed") {
       if (c == mpq_class(1, 2)) return {S, bound(Iv(Q(n) - 2, p) / (N * N) * e2c * (one + ln(N)))};
       // e^(2c) / n^(2-2c) * ((n^(1-2c) - 1)/(1-2c) + 1), with n^(2-2c) = n^2/P^2, n^(1-2c) = n/P^2
-      return {S, bound(e2c * P2 / (N * N) * ((N / P2 - one) / Iv(1 - 2 * c, p) + one))};
+      return {S, bound(e2c * P2 / (N * N) * ((N / P2 - one) / one_minus_2c + one))};
     }
     if (theorem == "corollary" && form == "constant") {
       if (c < mpq_class(1, 2))
         return {S.exact ? exactly(Q(n) * *S.exact, p) : Value{N * S.iv, {}},
-                c == 0 ? exactly(1, p) : Value{e2c / Iv(1 - 2 * c, p), {}}};
+                c == 0 ? exactly(1, p) : Value{e2c / one_minus_2c, {}}};
       if (c == mpq_class(1, 2)) return {{N * S.iv / (one + ln(N)), {}}, {ex(one), {}}};
-      return {{N * N / P2 * S.iv, {}}, {e2c * Iv(2 * c / (2 * c - 1), p), {}}};  // n^(2-2c) S_n
+      return {{N * N / P2 * S.iv, {}}, {corollary_k, {}}};  // n^(2-2c) S_n
     }
     if (is_thm1) {
-      const Value v{A.iv * Iv(e1, p) + up(ln(Iv(1 / delta, p)) * S.iv / Iv(mpq_class(2), p), mpfr_sqrt), {}};
+      const Value v{A.iv * E1 + up(half_log_inv_delta * S.iv, mpfr_sqrt), {}};
       return {v, v};
     }
     reject("/params/form", "unknown theorem/form " + theorem + "/" + form);
@@ -580,10 +593,12 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     } else if (claimed != "holds" && claimed != "violated" && claimed != "undecided") {
       reject(child(rp, "verdict"), "holds, violated or undecided");
     }
+    Iv inner_l(p + 64), inner_r(p + 64);  // the rows' enclosures rounded inward, for quick comparisons
+    for (auto [inner, cert] : {std::pair{&inner_l, &l}, {&inner_r, &r}})
+      mpfr_set_q(inner->lo, cert->lo.get_mpq_t(), MPFR_RNDU), mpfr_set_q(inner->hi, cert->hi.get_mpq_t(), MPFR_RNDD);
     for (std::uint64_t n = n_from;; ++n) {
-      const std::string where = range ? " at n = " + std::to_string(n) : "";
       const auto [L, R] = sides(n);
-      inside(l, L, scale, lp, where), inside(r, R, scale, hp, where);
+      inside(l, L, scale, lp, range ? n : 0, &inner_l), inside(r, R, scale, hp, range ? n : 0, &inner_r);
       // A range row's holds or violated is a claim about each of its n: re-decided here.
       if (range && !is_thm1 && claimed != "undecided") {
         if (const std::string v = own_verdict(L, R); v != claimed)
