@@ -28,9 +28,9 @@ RateSeries thm1_series(std::vector<RateRow> rows) {
 }
 
 TEST_CASE("thm1 coq: undecided rows and rows beyond the exact range are reported and not scripted") {
-  auto script = coq_rates(thm1_series({RateRow{3, {Q("1/2"), Q("3/4")}, {}, Verdict::holds, {}},
-                                       RateRow{4, {}, {}, Verdict::undecided, {}}, RateRow{100, {}, {}, Verdict::holds, {}},
-                                       RateRow{1000, {}, {}, Verdict::holds, {}}}),
+  auto script = coq_rates(thm1_series({RateRow{3, 3, {Q("1/2"), Q("3/4")}, {}, Verdict::holds, {}},
+                                       RateRow{4, 4, {}, {}, Verdict::undecided, {}}, RateRow{100, 100, {}, {}, Verdict::holds, {}},
+                                       RateRow{1000, 1000, {}, {}, Verdict::holds, {}}}),
                           "thm1-rhs-c3_5.json");
   REQUIRE(script);
   CHECK(script->file == "thm1_rhs_c3_5.v");
@@ -43,18 +43,31 @@ TEST_CASE("thm1 coq: undecided rows and rows beyond the exact range are reported
   CHECK(script->not_covered[1].rfind("n = 100..1000 (2 rows): n > 8", 0) == 0);
 }
 
+TEST_CASE("thm1 coq: a range row gets no script, even within n <= 8, and is reported with its n") {
+  auto script = coq_rates(thm1_series({RateRow{2, 2, {Q("1/2"), Q("3/4")}, {}, Verdict::holds, {}},
+                                       RateRow{3, 5, {Q("1/2"), Q("3/4")}, {}, Verdict::holds, {}},
+                                       RateRow{9, 2000, {}, {}, Verdict::holds, {}}}),
+                          "thm1-rhs-c3_5.json");
+  REQUIRE(script);
+  CHECK(script->text.find("thm1_rhs_n2 ") != std::string::npos);
+  CHECK(script->text.find("thm1_rhs_n3") == std::string::npos);
+  REQUIRE(script->not_covered.size() == 2);
+  CHECK(script->not_covered[0] == "n = 3..5 (1 rows): a range row (its hull is no value at one n)");
+  CHECK(script->not_covered[1].rfind("n = 9..2000 (1 rows): n > 8", 0) == 0);
+}
+
 TEST_CASE("rates coq: results that Paper.v proves for every n get no per-certificate script, and say why") {
   for (const char* theorem : {"thm3", "thm2", "lemma2"}) {
     RateSeries s;
     s.theorem = theorem;
     s.form = std::string(theorem) == "thm3" ? "middle" : "printed";
     s.ratio = "1/2";
-    s.rows = {RateRow{3, {}, {}, Verdict::holds, {}}};
+    s.rows = {RateRow{3, 3, {}, {}, Verdict::holds, {}}};
     CHECK_FALSE(coq_rates(s, "x.json").has_value());
     CHECK_THAT(coq_rates_why_none(s), Catch::Contains("Paper."));
   }
   // A thm1 series whose every row is out of reach gets no script either, with its reason.
-  const RateSeries far = thm1_series({RateRow{100, {}, {}, Verdict::holds, {}}});
+  const RateSeries far = thm1_series({RateRow{100, 100, {}, {}, Verdict::holds, {}}});
   CHECK_FALSE(coq_rates(far, "x.json").has_value());
   CHECK(coq_rates_why_none(far) == "no row has a Coq proof");
 }

@@ -36,7 +36,8 @@ TEST_CASE("rates: bad input exits 2 with a reason and writes nothing") {
       {{"--gamma-beta", "-1/2"}, "rational >= 0"},
       {{"--gamma-beta", "1/2", "--n", "0"}, "n must be >= 1"},
       {{"--gamma-beta", "1/2", "--delta", "1"}, "--delta"},
-      {{"--gamma-beta", "1/2", "--n", "1..200000"}, "at most 100000"},
+      {{"--gamma-beta", "1/2", "--n", "1..10000000,20000000..20000001"}, "at most 10000000"},
+      {{"--gamma-beta", "1/2", "--n", "1000000000000000001"}, "1 <= n <= 10^18"},
       {{"--beta-file", beta.string()}, "/gamma"},
       {{}, "give --gamma-beta"},
   };

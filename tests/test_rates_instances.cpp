@@ -2,8 +2,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "ttql/results/rate_ranges.hpp"
 #include "ttql/results/rates_endpoints.hpp"
 #include "ttql/results/rates_instances.hpp"
+#include "ttql/core/errors.hpp"
 #include "ttql/core/rational.hpp"
 
 using namespace ttql;
@@ -14,11 +16,12 @@ const RateSeries& find(const std::vector<RateSeries>& all, const std::string& th
     if (s.theorem == theorem && s.form == form) return s;
   throw std::logic_error("no series " + theorem + "/" + form);
 }
-Verdict at(const RateSeries& s, std::uint64_t n) {
+const RateRow& row_of(const RateSeries& s, std::uint64_t n) {  // the row (single or range) holding n
   for (const auto& r : s.rows)
-    if (r.n == n) return r.verdict;
+    if (r.n <= n && n <= r.last) return r;
   throw std::logic_error("no row n = " + std::to_string(n));
 }
+Verdict at(const RateSeries& s, std::uint64_t n) { return row_of(s, n).verdict; }
 }  // namespace
 
 TEST_CASE("n ranges parse and reject bad text") {
@@ -173,4 +176,78 @@ TEST_CASE("summary rows of scaled runs bring every row to the run's largest scal
   CHECK(rows[0]["scale"] == largest);
   // the hull's upper end is the last row's (the largest), brought to the same scale
   CHECK(rows[0]["rhs"]["hi"] == to_rational_string(final_form.rows.back().rhs.hi));
+}
+
+TEST_CASE("the n limit and its message agree: 10^18 is taken, 10^18 + 1 refused") {
+  CHECK(parse_n_range("1000000000000") == std::vector<std::uint64_t>{1000000000000});  // 10^12, once refused
+  CHECK(parse_n_range("1000000000000000000") == std::vector<std::uint64_t>{kMaxRatesN});
+  for (const char* bad : {"1000000000000000001", "99999999999999999999", "18446744073709551616"}) {
+    try {
+      parse_n_range(bad);
+      FAIL("accepted " << bad);
+    } catch (const std::invalid_argument& e) {
+      CHECK(std::string(e.what()).find("n <= 10^18") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("range rows: every n of a range has the verdict the per-n path gives, and lies in its hull") {
+  for (const mpq_class& c : {mpq_class(1, 2), mpq_class(9, 10), mpq_class(3, 2)}) {
+    std::vector<std::uint64_t> all, odd, even;
+    for (std::uint64_t n = 1; n <= 2000; ++n) all.push_back(n), (n % 2 ? odd : even).push_back(n);
+    const DiscountedRatios ratios{c, {}};
+    const auto ranged = decide_rates(ratios, all, RatesOptions{});
+    // Isolated points: every n a row of its own, decided from its own enclosures.
+    const auto per_odd = decide_rates(ratios, odd, RatesOptions{}), per_even = decide_rates(ratios, even, RatesOptions{});
+    std::size_t changes = 0;
+    for (std::size_t k = 0; k < ranged.size(); ++k) {
+      const RateSeries& s = ranged[k];
+      CHECK(s.rows.size() < (s.claims ? 16u : 1000u));  // claims: a handful of rows; values: cut at 2^-8
+      for (std::uint64_t n = 1; n <= 2000; ++n) {
+        if (std::find(s.outside_domain.begin(), s.outside_domain.end(), n) != s.outside_domain.end()) continue;
+        const RateRow& single = row_of((n % 2 ? per_odd : per_even)[k], n);
+        const RateRow& range = row_of(s, n);
+        REQUIRE(single.n == single.last);
+        if (s.claims && single.verdict != Verdict::undecided) CHECK(range.verdict == single.verdict);
+        if (n > 1 && !s.rows.empty() && s.rows.front().n < n && at(s, n - 1) != range.verdict) ++changes;
+        if (range.scale == 0 && single.scale == 0) {  // the range's hull holds n's own enclosure
+          CHECK(range.lhs.lo <= single.lhs.lo);
+          CHECK(single.lhs.hi <= range.lhs.hi);
+          CHECK(range.rhs.lo <= single.rhs.lo);
+          CHECK(single.rhs.hi <= range.rhs.hi);
+        }
+      }
+    }
+    CHECK(changes > 0);  // the sweep crosses verdict changes (n = 2 to 3 and 3 to 4)
+  }
+}
+
+TEST_CASE("add_rate_point: a verdict change or a gap closes a range, n <= 8 keep rows of their own") {
+  RateSeries s;
+  s.theorem = "thm3";
+  const Quantity one = Quantity::point(1, 128), two = Quantity::point(2, 128), half = Quantity::point(mpq_class(1, 2), 128);
+  for (std::uint64_t n = 7; n <= 20; ++n) add_rate_point(s, n, one, n < 15 ? two : half, {});
+  add_rate_point(s, 22, one, two, {});
+  add_rate_point(s, 23, one, two, {});
+  close_rate_rows(s);
+  REQUIRE(s.rows.size() == 5);
+  CHECK((s.rows[0].n == 7 && s.rows[0].last == 7 && s.rows[1].n == 8 && s.rows[1].last == 8));
+  CHECK((s.rows[2].n == 9 && s.rows[2].last == 14 && s.rows[2].verdict == Verdict::holds));
+  CHECK((s.rows[3].n == 15 && s.rows[3].last == 20 && s.rows[3].verdict == Verdict::violated));
+  CHECK((s.rows[4].n == 22 && s.rows[4].last == 23));
+  CHECK((s.rows[2].rhs.lo == 2 && s.rows[2].rhs.hi == 2 && s.rows[3].rhs.hi == mpq_class(1, 2)));
+  CHECK_THROWS_AS(add_rate_point(s, 23, one, two, {}), PreconditionError);  // n must increase
+}
+
+TEST_CASE("add_rate_point: a series of values closes its range before the hull passes 2^-8 of its size") {
+  RateSeries s;
+  s.theorem = "thm1";
+  s.claims = false;
+  for (std::uint64_t n = 9; n <= 600; ++n) {
+    const Quantity v = Quantity::point(mpq_class(1000 + static_cast<long>(n), 1000), 128);  // grows by 0.1% per n
+    add_rate_point(s, n, v, v, {});
+  }
+  close_rate_rows(s);
+  REQUIRE(s.rows.size() > 2);
+  for (const auto& r : s.rows) CHECK(r.lhs.hi - r.lhs.lo <= r.lhs.hi / 255);  // 2^-8, and the outward rounding
 }
