@@ -588,9 +588,7 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     if (is_thm1) {
       if (!(l == r)) reject(hp, "an enclosure row has rhs = lhs");
       if (claimed != "value") reject(child(rp, "verdict"), "an enclosure is a value");
-    } else if (!range) {
-      expect_verdict(row, rp, l, r);
-    } else if (claimed != "holds" && claimed != "violated" && claimed != "undecided") {
+    } else if (range && claimed != "holds" && claimed != "violated" && claimed != "undecided") {
       reject(child(rp, "verdict"), "holds, violated or undecided");
     }
     Iv inner_l(p + 64), inner_r(p + 64);  // the rows' enclosures rounded inward, for quick comparisons
@@ -606,6 +604,7 @@ void verify_rates(const Node& doc, std::size_t bytes) {
       }
       if (n == n_to) break;
     }
+    if (!range && !is_thm1) expect_verdict(row, rp, l, r);  // after the sides: a wrong side is named first
   }
 }
 

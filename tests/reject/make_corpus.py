@@ -239,18 +239,42 @@ add("r13-rates-verdict-wrong", HAND, R, 4, "the enclosures give", edit(HAND, R, 
 add("r13-rates-exact-lhs-wrong", HAND, "thm3-middle-c3_5.json", 4, "does not contain the exact value",
     edit(HAND, "thm3-middle-c3_5.json", lambda d: d["rows"][1]["lhs"].update(lo="3/5", hi="3/5")))
 add("r13-rates-rhs-wrong", HAND, R, 4, "does not contain the checker's enclosure",
-    edit(HAND, R, lambda d: d["rows"][20]["rhs"].update(lo=d["rows"][20]["rhs"]["hi"])))
+    edit(HAND, R, lambda d: d["rows"][8]["rhs"].update(lo=d["rows"][8]["rhs"]["hi"])))
 add("r13-rates-outside-domain-wrong", HAND, "thm2-intermediate-c3_5.json", 4, "defined at this n",
     edit(HAND, "thm2-intermediate-c3_5.json", lambda d: d.update(outside_domain=[1, 2])))
 # the endpoint bound: a valid but wider enclosure whose lower end has a 1200-bit denominator
 add("r13-rates-endpoint-beyond-bound", HAND, R, 4, "not below 2^1104",
-    edit(HAND, R, lambda d: d["rows"][20]["lhs"].update(lo=rat(Fraction(d["rows"][20]["lhs"]["lo"]) - Fraction(1, 2**1200)))))
+    edit(HAND, R, lambda d: d["rows"][8]["lhs"].update(lo=rat(Fraction(d["rows"][8]["lhs"]["lo"]) - Fraction(1, 2**1200)))))
 # a row scale the sides were not divided by
-add("r13-rates-scale-wrong", HAND, R, 4, "does not contain the checker's enclosure", edit(HAND, R, lambda d: d["rows"][20].update(scale=1)))
+add("r13-rates-scale-wrong", HAND, R, 4, "does not contain the checker's enclosure", edit(HAND, R, lambda d: d["rows"][8].update(scale=1)))
+
+
+# ... range rows (n_from..n_to): every n re-derived; the rows and outside_domain cover params.n
+M = "thm3-middle-c3_5.json"  # rows n = 1, ..., 8, then 9..100, then 1000, 10000, ...
+def range_row(d):
+    return next(r for r in d["rows"] if r.get("n_from") == 9)
+add("r13-range-end-moved", HAND, M, 4, "not exactly this grid", edit(HAND, M, lambda d: range_row(d).update(n_to=99)))
+add("r13-range-end-moved-past-next-row", HAND, M, 4, "ascending and disjoint", edit(HAND, M, lambda d: range_row(d).update(n_to=1000)))
+add("r13-range-overlaps-previous-row", HAND, M, 4, "ascending and disjoint", edit(HAND, M, lambda d: range_row(d).update(n_from=8)))
+add("r13-range-of-one-n", HAND, M, 4, "n_from < n_to", edit(HAND, M, lambda d: range_row(d).update(n_from=100)))
+add("r13-range-with-n-too", HAND, M, 4, "n, or n_from and n_to", edit(HAND, M, lambda d: range_row(d).update(n=9)))
+add("r13-range-hull-misses-an-n", HAND, M, 4, "does not contain the checker's enclosure",
+    edit(HAND, M, lambda d: range_row(d)["lhs"].update(hi=rat((Fraction(range_row(d)["lhs"]["lo"]) + Fraction(range_row(d)["lhs"]["hi"])) / 2))))
+add("r13-range-grid-not-covered", HAND, M, 4, "not exactly this grid", edit(HAND, M, lambda d: d["params"].update(n="1..100,1000,10000,100000,1000001")))
+
+
+def violated_inside_a_range(d):  # n = 1, 2 (violated) folded into a "holds" range whose hull holds them
+    d["rows"] = [r for r in d["rows"] if "n_from" in r or r["n"] > 8]
+    d["rows"][0].update(n_from=1, lhs={"lo": "0", "hi": "2"}, rhs={"lo": "0", "hi": "2"})
+
+
+add("r13-range-verdict-change-inside", HAND, M, 4, "at n = 1 the checker's enclosures give 'violated'", edit(HAND, M, violated_inside_a_range))
+add("r13-range-holds-relabelled-violated", HAND, M, 4, "at n = 9 the checker's enclosures give 'holds'",
+    edit(HAND, M, lambda d: range_row(d).update(verdict="violated")))
 
 
 def half_n1_outside(d):  # (n-2)^(2c) = (n-2)^1 at c = 1/2 is an integer power, defined at n = 1
-    d["rows"] = [r for r in d["rows"] if r["n"] != 1]
+    d["rows"] = [r for r in d["rows"] if r.get("n") != 1]
     d["outside_domain"] = [1]
 
 
@@ -264,14 +288,15 @@ add("r13-rates-integer-power-outside-domain", RATES, "thm2-printed-c1_2.json", 4
 add("r13-rates-summary-run-wrong", HAND, "summary.json", 4, "differs from a row it claims", target=".",
     doc=edit(HAND, "summary.json", lambda d: d["rates"][0].update(verdict="holds")))
 # ... binding: a summary run claims exactly rows of its certificate, field for field
-add("r13-summary-claims-unevaluated-n", HAND, "summary.json", 4, "lists more than 200000 n", target=".",
-    doc=edit(HAND, "summary.json", lambda d: d["rates"].insert(0, dict(copy.deepcopy(d["rates"][1]), params=dict(d["rates"][1]["params"], n="1..1000000")))))
+add("r13-summary-claims-unevaluated-n", HAND, "summary.json", 4, "not those of consecutive rows", target=".",
+    doc=edit(HAND, "summary.json", lambda d: d["rates"].insert(0, dict(copy.deepcopy(d["rates"][1]), params=dict(d["rates"][1]["params"], n="1..1000000", points=1000000)))))
 add("r13-summary-violated-run-relabelled-final", HAND, "summary.json", 4, "differs from", target=".",
     doc=edit(HAND, "summary.json", lambda d: d["rates"][0]["params"].update(form="final")))
 
 
-def drop_violated_rows(d):
-    d["rows"] = [r for r in d["rows"] if r["n"] > 2]
+def drop_violated_rows(d):  # the certificate itself stays valid: its grid loses n = 1, 2
+    d["rows"] = [r for r in d["rows"] if r.get("n", r.get("n_from")) > 2]
+    d["params"]["n"] = "3..100,1000,10000,100000,1000000"
 
 
 def widen_first_run(d):  # "1,2 violated" and "3..100,1000,... holds" become "1..100,1000,... holds"
@@ -281,14 +306,14 @@ def widen_first_run(d):  # "1,2 violated" and "3..100,1000,... holds" become "1.
     recount(d)
 
 
-overlay("r13-rows-dropped-run-widened", HAND, 4, "has no row n = 1",
+overlay("r13-rows-dropped-run-widened", HAND, 4, "has no row starting at n = 1",
         {"thm3-middle-c3_5.json": dump(edit(HAND, "thm3-middle-c3_5.json", drop_violated_rows)), "summary.json": dump(edit(HAND, "summary.json", widen_first_run))})
 def summary_run(d, n):  # the summary row of thm3-middle-c3_5.json that lists n
     return next(r for r in d["rates"] if r["file"] == "thm3-middle-c3_5.json" and str(n) in str(r["params"]["n"]).split(","))
 
 
 # ... point lists: every listed n is a row, listed once, in the producer's canonical form
-add("r13-summary-lists-unevaluated-n", HAND, "summary.json", 4, "has no row n = 5000", target=".",
+add("r13-summary-lists-unevaluated-n", HAND, "summary.json", 4, "not those of consecutive rows", target=".",
     doc=edit(HAND, "summary.json", lambda d: summary_run(d, 1000)["params"].update(n="3..100,1000,5000,10000,100000,1000000", points=103)))
 add("r13-summary-lists-n-twice", HAND, "summary.json", 4, "that another summary row claims", target=".",
     doc=edit(HAND, "summary.json", lambda d: (d["rates"].append(copy.deepcopy(summary_run(d, 1))), recount(d))))
@@ -354,7 +379,7 @@ def alpha(n):  # alpha_n = prod_{i<n} (i + c_i) / prod_{2..n} i
 
 
 middle = edit(RATES, "thm3-middle-c1_2.json", lambda d: d.update(
-    params={"gamma_beta": "sequence", "form": "middle", "c_sequence": [rat(c) for c in seq]}, outside_domain=[],
+    params={"gamma_beta": "sequence", "form": "middle", "n": "3..5", "c_sequence": [rat(c) for c in seq]}, outside_domain=[],
     file="thm3-middle-csequence.json",
     rows=[{"n": n, "lhs": {"lo": rat(alpha(n)), "hi": rat(alpha(n))}, "rhs": {"lo": rat(Fraction(1, n)), "hi": rat(Fraction(1, n))},
            "verdict": "violated"} for n in (3, 4, 5)]))  # the bound at c_1 = 0 is 1/n
@@ -393,11 +418,17 @@ add("r14-audit-no-runs-any-rate", SMALL_AUDIT, SA, 4, "the rate is [0, 1]", edit
 # Limits (docs/certificate-spec.md): beyond them exit 2 with the limit named, at once
 add("r15-limit-precision-bits", RATES, "thm2-printed-c1_2.json", 2, "limit: at most 1024",
     edit(RATES, "thm2-printed-c1_2.json", lambda d: d.update(precision_bits=100000)))
-sweep = lambda n: {"format": "ttql-cert/1", "tool": "ttql-certify 0.1.0", "theorem": "thm3", "params": {"gamma_beta": "3/2", "form": "middle"},
-                   "statement": "", "definitions": "", "precision_bits": 128, "outside_domain": [], "file": "thm3-middle-c3_2.json",
-                   "rows": [{"n": n, "lhs": {"lo": "0", "hi": "1"}, "rhs": {"lo": "0", "hi": "1"}, "verdict": "undecided"}]}
-add("r15-limit-rates-work", RATES, "thm3-middle-c3_2.json", 2, "work units", sweep(9000000))
+def sweep(n, first=None):  # one row n, or a range row first..n: tiny files that ask for long sweeps
+    row = {"n": n} if first is None else {"n_from": first, "n_to": n}
+    return {"format": "ttql-cert/1", "tool": "ttql-certify 0.1.0", "theorem": "thm3",
+            "params": {"gamma_beta": "3/2", "form": "middle", "n": str(n) if first is None else f"{first}..{n}"},
+            "statement": "", "definitions": "", "precision_bits": 128, "outside_domain": [], "file": "thm3-middle-c3_2.json",
+            "rows": [dict(row, lhs={"lo": "0", "hi": "1"}, rhs={"lo": "0", "hi": "1"}, verdict="undecided")]}
+
+
+add("r15-limit-rates-work", RATES, "thm3-middle-c3_2.json", 2, "work units", sweep(9000000, 2))
 add("r15-limit-swept-n", RATES, "thm3-middle-c3_2.json", 2, "limit: n above 10000000", sweep(20000000))
+add("r15-limit-range-grid-n", RATES, "thm3-middle-c3_2.json", 2, "limit: at most 10000000 n in a grid", sweep(20000000, 2))
 add("r15-limit-rational-digits", HAND, "delta.json", 2, "limit: this rational has at most", edit(HAND, "delta.json", lambda d: d["lhs"].update(lo="1" * 100001)))
 
 
