@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "ttql/app/command_line.hpp"
+#include "ttql/core/comma_list.hpp"
 #include "ttql/io/coq_export.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/mdp/mdp.hpp"
@@ -15,8 +16,9 @@
 namespace ttql {
 namespace {
 
-// One certificate row per n: beyond this many n the files would run to gigabytes.
-constexpr std::size_t kMaxGridPoints = 100000;
+// Consecutive n with one verdict share a range row, so files stay small; beyond this many n
+// the sweep itself would take minutes.
+constexpr std::size_t kMaxGridPoints = 10000000;
 // The corrected Theorem 1's |S||A| from --pairs: an MDP the tool can read has far fewer.
 constexpr std::uint64_t kMaxCorrectedPairs = 1000000000000;
 
@@ -25,7 +27,8 @@ constexpr const char* kDescription =
     "'Target Transfer Q-Learning and Its Convergence Analysis', decided on concrete (gamma*beta, n)\n"
     "with certified MPFR interval arithmetic (exact rationals where they decide more).\n\n"
     "RANGE is a comma list of n, a..b and logspace:a..b:k. Each theorem and form gets one certificate\n"
-    "per gamma*beta with one row per n; summary.json merges consecutive n with the same verdict.\n";
+    "per gamma*beta; consecutive n with one verdict share a range row (n_from..n_to), and summary.json\n"
+    "merges rows with the same verdict.\n";
 
 // {"gamma": g, "beta": [b_1, ...]} -> c_i = g * b_i.
 DiscountedRatios read_beta_file(const std::string& path) {
@@ -58,17 +61,12 @@ struct RatesArgs {
 // "a:b,c:d" -> the pairs (a, b) of the harmonic-sum lemma.
 std::vector<std::pair<std::uint64_t, std::uint64_t>> parse_lemma_pairs(const std::string& text) {
   std::vector<std::pair<std::uint64_t, std::uint64_t>> lemma;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string part = text.substr(start, comma - start);
+  for (const std::string& part : split_commas(text)) {
     const auto colon = part.find(':');
     if (colon == std::string::npos) throw UsageError("--lemma2 needs a:b pairs");
     auto a = parse_n_range(part.substr(0, colon)), b = parse_n_range(part.substr(colon + 1));
     if (a.size() != 1 || b.size() != 1) throw UsageError("--lemma2 needs single integers a:b");
     lemma.emplace_back(a[0], b[0]);
-    if (comma == text.size()) break;
-    start = comma + 1;
   }
   return lemma;
 }
@@ -159,7 +157,7 @@ int rates(const RatesArgs& args, std::ostream& out, std::ostream& err) {
     std::optional<std::uint64_t> smallest;
     for (const auto& run : merge_runs(s)) {
       if (!s.claims || run.verdict != Verdict::violated) continue;
-      violated.push_back(format_n_grid(run.points));
+      violated.push_back(format_n_ranges(run.ranges));
       if (!smallest) smallest = run.first;
     }
     if (smallest && s.theorem != "lemma2")

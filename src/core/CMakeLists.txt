@@ -6,6 +6,7 @@ add_library(ttql_core STATIC
   json_reader.cpp
   json_keys.cpp
   rational.cpp
+  real_hull.cpp
   real_interval.cpp
   rounding.cpp
   sha256.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ttql/core/comma_list.hpp"
 #include "ttql/core/rational.hpp"
 
 namespace ttql {
@@ -11,17 +12,15 @@ namespace ttql {
 std::vector<std::uint64_t> parse_n_range(const std::string& text) {
   std::vector<std::uint64_t> out;
   auto number = [](const std::string& s) {
-    if (s.empty() || s.size() > 12 || !std::all_of(s.begin(), s.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
-      throw std::invalid_argument("'" + s + "' is not an integer n >= 1 (at most 10^12)");
+    // At most 19 digits fit an unsigned 64-bit integer; the limit itself is checked on the value.
+    if (s.empty() || s.size() > 19 || !std::all_of(s.begin(), s.end(), [](char ch) { return ch >= '0' && ch <= '9'; }) ||
+        std::stoull(s) > kMaxRatesN)
+      throw std::invalid_argument("'" + s + "' is not an integer n with 1 <= n <= 10^18");
     const std::uint64_t v = std::stoull(s);
     if (v < 1) throw std::invalid_argument("n must be >= 1");
     return v;
   };
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string part = text.substr(start, comma - start);
-    start = comma + 1;
+  for (const std::string& part : split_commas(text)) {
     if (part.rfind("logspace:", 0) == 0) {
       const std::string spec = part.substr(9);
       const auto dots = spec.find(".."), colon = spec.rfind(':');
@@ -39,7 +38,6 @@ std::vector<std::uint64_t> parse_n_range(const std::string& text) {
     } else {
       out.push_back(number(part));
     }
-    if (comma == text.size()) break;
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -48,16 +46,12 @@ std::vector<std::uint64_t> parse_n_range(const std::string& text) {
 
 std::vector<Rational> parse_nonnegative_rationals(const std::string& text, const std::string& option) {
   std::vector<Rational> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, comma - start);
+  for (const std::string& item : split_commas(text)) {
     std::string why;
     auto q = parse_rational(item, why);
     if (!q || *q < 0)
       throw std::invalid_argument(option + ": '" + item + "' is not a rational >= 0" + (why.empty() ? "" : ": " + why));
     out.push_back(*q);
-    start = comma + 1;
   }
   return out;
 }
@@ -71,14 +65,21 @@ std::vector<std::pair<std::uint64_t, std::uint64_t>> consecutive_runs(const std:
   return runs;
 }
 
-std::string format_n_grid(const std::vector<std::uint64_t>& ns) {
+std::string format_n_ranges(const std::vector<std::pair<std::uint64_t, std::uint64_t>>& ranges) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> joined;
+  for (const auto& r : ranges) {
+    if (!joined.empty() && joined.back().second + 1 == r.first) joined.back().second = r.second;
+    else joined.push_back(r);
+  }
   std::string out;
-  for (const auto& [first, last] : consecutive_runs(ns)) {
+  for (const auto& [first, last] : joined) {
     if (!out.empty()) out += ",";
     if (last >= first + 2) out += std::to_string(first) + ".." + std::to_string(last);
     else for (std::uint64_t v = first; v <= last; ++v) out += (v == first ? "" : ",") + std::to_string(v);
   }
   return out;
 }
+
+std::string format_n_grid(const std::vector<std::uint64_t>& ns) { return format_n_ranges(consecutive_runs(ns)); }
 
 }  // namespace ttql

@@ -1,5 +1,7 @@
 #include "ttql/results/rates.hpp"
 
+#include "ttql/core/real_hull.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -39,8 +41,9 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
   // arithmetic per step.
   Real alpha(Rational(1), precision), u(Rational(1), precision), psum(Rational(1), precision);  // n = 1: all 1
   Real c(precision), nf(precision), n_plus_c(precision), f(precision), n_squared(precision);
+  Real power(Rational(1), precision);  // n^c
+  const Real one(Rational(1), precision);
   if (ratios.is_constant()) c.assign(ratios.constant);
-  const Real minus_two_c = Real(Rational(-2 * ratios.constant), precision);
   std::size_t next = 0;
   for (std::uint64_t n = 1; next < ns.size(); ++n) {
     nf.assign_integer(n);  // exact: n < 2^53 <= 2^precision
@@ -49,7 +52,7 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
       n_squared.square();
       f = u;
       f /= n_squared;  // S_n = u_n / n^2
-      const RateValues v{alpha, f, psum};
+      const RateValues v{alpha, f, psum, power};
       while (next < ns.size() && ns[next] == n) ++next;
       visit(n, v);
       if (next == ns.size()) break;
@@ -63,8 +66,11 @@ void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t
     f = n_plus_c;
     u *= f.divide_by_integer(n).square();
     u.add_integer(1);
-    if (with_power_sum && ratios.constant != 0) {  // += (n+1)^(-2c)
-      psum += exp(minus_two_c * log(Real(rational_from_u64(n + 1), precision)));
+    if (with_power_sum && ratios.constant != 0) {  // += (n+1)^(-2c) = 1 / ((n+1)^c)^2
+      power = integer_power(n + 1, ratios.constant, precision);
+      f = power;
+      f.square();
+      psum += one / f;
     } else if (with_power_sum) {
       psum.add_integer(1);
     }
@@ -136,6 +142,15 @@ Real harmonic_range(std::uint64_t a, std::uint64_t b, unsigned precision) {
     return base + remainder;
   };
   return H(b) - H(a - 1);
+}
+
+Real integer_power(std::uint64_t n, const Rational& c, unsigned precision) {
+  if (c == 0 || n == 1) return Real(Rational(1), precision);
+  if (n == 0) return Real(precision);
+  if (mpz_cmp_ui(mpq_numref(c.backend().data()), 64) > 0 || mpz_cmp_ui(mpq_denref(c.backend().data()), 64) > 0)
+    return exp(rational(c, precision) * log(integer(n, precision)));
+  return root_of_power(static_cast<unsigned long>(n), mpz_get_ui(mpq_numref(c.backend().data())),
+                       mpz_get_ui(mpq_denref(c.backend().data())), precision);
 }
 
 Rational alpha_exact(std::uint64_t n, const DiscountedRatios& ratios) {

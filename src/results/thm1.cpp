@@ -1,5 +1,7 @@
 #include "ttql/results/thm1.hpp"
 
+#include "ttql/results/rate_ranges.hpp"
+
 namespace ttql {
 
 Thm1Series::Thm1Series(const RateContext& k, const Rational& e1, const Rational& delta, std::uint64_t pairs,
@@ -7,10 +9,10 @@ Thm1Series::Thm1Series(const RateContext& k, const Rational& e1, const Rational&
     : rhs(new_rate_series(k, "thm1", "rhs",
                           "enclosure of alpha_n E_1 + sqrt(ln(1/delta) S_n / 2), E_1 = " + to_rational_string(e1) +
                               ", delta = " + to_rational_string(delta))),
-      e1_(e1),
-      range_(range),
-      log_inv_delta_(log(k.q(1 / delta))),
-      log_union_(log(k.q(2 * rational_from_u64(pairs > 0 ? pairs : 1) / delta))) {
+      e1_(k.q(e1)),
+      half_log_inv_delta_(log(k.q(1 / delta)) / k.q(2)),
+      range_(k.q(range)),
+      half_log_union_(log(k.q(2 * rational_from_u64(pairs > 0 ? pairs : 1) / delta)) / k.q(2)) {
   rhs.claims = false;
   rhs.extra_params = Json{{"e1", to_rational_string(e1)}, {"delta", to_rational_string(delta)}};
   if (!k.constant) {
@@ -31,16 +33,13 @@ Thm1Series::Thm1Series(const RateContext& k, const Rational& e1, const Rational&
 }
 
 void Thm1Series::add(const RateContext& k, const RatePoint& p) {
-  const Real initial = p.alpha.real * k.q(e1_);
-  const Quantity value = Quantity::of(initial + sqrt(log_inv_delta_ * p.s.real / k.q(2)));
-  RateRow r = make_rate_row(p.n, value, value, RateTerms{{"alpha", p.alpha}, {"S", p.s}});
-  r.verdict = Verdict::holds;
-  rhs.rows.push_back(r);
+  const Real initial = p.alpha.real * e1_;
+  const RateTerms terms = keeps_terms(p.n) ? RateTerms{{"alpha", p.alpha}, {"S", p.s}} : RateTerms{};
+  const Quantity value = Quantity::of(initial + sqrt(half_log_inv_delta_ * p.s.real));
+  add_rate_point(rhs, p.n, value, value, terms);
   if (!corrected) return;
-  const Quantity fixed = Quantity::of(initial + k.q(range_) * sqrt(log_union_ * p.s.real / k.q(2)));
-  RateRow c = make_rate_row(p.n, fixed, fixed, RateTerms{{"alpha", p.alpha}, {"S", p.s}});
-  c.verdict = Verdict::holds;
-  corrected->rows.push_back(c);
+  const Quantity fixed = Quantity::of(initial + range_ * sqrt(half_log_union_ * p.s.real));
+  add_rate_point(*corrected, p.n, fixed, fixed, terms);
 }
 
 }  // namespace ttql

@@ -22,8 +22,8 @@ struct Thm1Series {
   void add(const RateContext& k, const RatePoint& p);
 
  private:
-  Rational e1_, range_;
-  Real log_inv_delta_, log_union_;
+  // E_1, ln(1/delta)/2, the corrected bound's range and ln(2 pairs/delta)/2, enclosed once.
+  Real e1_, half_log_inv_delta_, range_, half_log_union_;
 };
 
 }  // namespace ttql

@@ -1,0 +1,70 @@
+#include "ttql/results/rate_ranges.hpp"
+
+#include "ttql/core/errors.hpp"
+#include "ttql/core/real_hull.hpp"
+
+namespace ttql {
+
+// The hull of the open range's enclosures, unscaled (no rational per n).
+struct OpenRange {
+  std::uint64_t first, last;
+  Verdict verdict;
+  Quantity first_lhs, first_rhs;  // a range that stays one n is written from these
+  RealHull lhs, rhs;
+  OpenRange(std::uint64_t n, Verdict v, const Quantity& l, const Quantity& r)
+      : first(n), last(n), verdict(v), first_lhs(l), first_rhs(r), lhs(l.real), rhs(r.real) {}
+};
+
+Verdict point_verdict(const Quantity& lhs, const Quantity& rhs) {
+  if (lhs.exact && rhs.exact) return *lhs.exact <= *rhs.exact ? Verdict::holds : Verdict::violated;
+  if (mpfr_lessequal_p(lhs.real.hi(), rhs.real.lo())) return Verdict::holds;
+  if (mpfr_greater_p(lhs.real.lo(), rhs.real.hi())) return Verdict::violated;
+  return Verdict::undecided;
+}
+
+void add_rate_point(RateSeries& s, std::uint64_t n, const Quantity& lhs, const Quantity& rhs, const RateTerms& terms) {
+  TTQL_EXPECT((s.rows.empty() || s.rows.back().last < n) && (!s.open || s.open->last < n), "n must increase");
+  if (n <= kSingleRowMaxN) {
+    close_rate_rows(s);
+    RateRow r = make_rate_row(n, lhs, rhs, terms);
+    if (!s.claims) r.verdict = Verdict::holds;  // a value: written "value"
+    s.rows.push_back(std::move(r));
+    return;
+  }
+  const Verdict v = s.claims ? point_verdict(lhs, rhs) : Verdict::holds;
+  OpenRange* o = s.open.get();
+  // A series of values closes its range before the hull grows wider than 2^-8 of its largest
+  // magnitude: a choice of where rows end, not a claim (every n's value lies in its row's hull).
+  if (o && o->last + 1 == n && o->verdict == v && (s.claims || o->lhs.stays_narrow_with(lhs.real, 8))) {
+    o->lhs.include(lhs.real);
+    o->rhs.include(rhs.real);
+    o->last = n;
+    return;
+  }
+  close_rate_rows(s);
+  s.open = std::make_shared<OpenRange>(n, v, lhs, rhs);
+}
+
+void close_rate_rows(RateSeries& s) {
+  if (!s.open) return;
+  const OpenRange& o = *s.open;
+  RateRow r;
+  if (o.first == o.last) {
+    r = make_rate_row(o.first, o.first_lhs, o.first_rhs, {});
+  } else {
+    const unsigned p = o.first_lhs.real.precision();
+    const Quantity l = Quantity::of(o.lhs.value(p));
+    const Quantity h = Quantity::of(o.rhs.value(p));
+    r.n = o.first;
+    r.last = o.last;
+    r.scale = row_scale({&l, &h});
+    r.lhs = bounded_enclosure(l, r.scale);
+    r.rhs = bounded_enclosure(h, r.scale);
+    r.verdict = o.verdict;
+  }
+  if (!s.claims) r.verdict = Verdict::holds;
+  s.rows.push_back(std::move(r));
+  s.open.reset();
+}
+
+}  // namespace ttql
