@@ -80,4 +80,12 @@ expect 0 "audit --rerun" -- "$work/audit" --mdp "$hand" --rerun
 expect 3 "audit without --rerun (unchecked, not verified)" -- "$work/audit" --mdp "$hand"
 produce audit-q -- audit "$hand" --runs 25 --n 1,5,50 --rule q-learning --step-size constant --seed 3 --out "$work/audit-q"
 expect 0 "audit q-learning --rerun" -- "$work/audit-q" --mdp "$hand" --rerun
+# Rules and a step size the checker's re-simulation does not repeat: unchecked, never rejected
+# (the certificate is the producer's honest output) and never verified.
+produce audit-oracle -- audit "$hand" --runs 10 --n 1,5 --rule oracle-safe --out "$work/audit-oracle"
+expect 3 "audit oracle-safe --rerun (not re-simulated)" -- "$work/audit-oracle" --mdp "$hand" --rerun
+produce audit-sampled -- audit "$hand" --runs 10 --n 1,5 --rule sampled-mnbe-safe --out "$work/audit-sampled"
+expect 3 "audit sampled-mnbe-safe --rerun (not re-simulated)" -- "$work/audit-sampled" --mdp "$hand" --rerun
+produce audit-rescaled -- audit "$hand" --runs 10 --n 1,5 --rule q-learning --step-size rescaled-linear --out "$work/audit-rescaled"
+expect 3 "audit rescaled-linear --rerun (not re-simulated)" -- "$work/audit-rescaled" --mdp "$hand" --rerun
 exit $status

@@ -299,6 +299,11 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
     reject("/params/pairs", "the target has |S||A| = " + std::to_string(pairs));
   if (rational(at(params, "", "range"), "") != range)
     reject("/params/range", "the target's gamma (r_max - r_min) / (1 - gamma) is " + range.get_str());
+  // Rules and step sizes the producer has but this re-simulation does not repeat: the
+  // certificate is well-formed (verify_audit), its counts unchecked, never taken as verified.
+  if (rule == "oracle-safe" || rule == "sampled-mnbe-safe" || step == "rescaled-linear")
+    unchecked("--rerun re-simulates the rules q-learning, ttql and ttql-safe with the step sizes analysis, "
+              "algorithm1 and constant; this audit's " + rule + " / " + step + " counts stay unchecked");
   const mpq_class delta = rational(at(params, "", "delta"), "");
   // Per bound (printed, corrected): the factor in front of the square root and the logarithm.
   const Bounds scale[2] = {{1, 1}, {to_double(range, MPFR_RNDD), to_double(range, MPFR_RNDU)}};

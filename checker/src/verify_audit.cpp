@@ -117,10 +117,10 @@ void verify_audit(const Node& doc) {
   if (str_at(params, "/params", "holm_family") != "per bound: the rows of this certificate with hypothesis_holds > 0")
     reject("/params/holm_family", "not the family of docs/certificate-spec.md");
   const std::string &rule = str_at(params, "/params", "rule"), &step = str_at(params, "/params", "step_size");
-  if (rule != "q-learning" && rule != "ttql" && rule != "ttql-safe")
-    reject("/params/rule", "expected q-learning, ttql or ttql-safe");
-  if (step != "analysis" && step != "algorithm1" && step != "constant")
-    reject("/params/step_size", "expected analysis, algorithm1 or constant");
+  if (rule != "q-learning" && rule != "ttql" && rule != "ttql-safe" && rule != "oracle-safe" && rule != "sampled-mnbe-safe")
+    reject("/params/rule", "expected q-learning, ttql, ttql-safe, oracle-safe or sampled-mnbe-safe");
+  if (step != "analysis" && step != "algorithm1" && step != "constant" && step != "rescaled-linear")
+    reject("/params/step_size", "expected analysis, algorithm1, constant or rescaled-linear");
   const Node& seed = at(params, "/params", "seed");
   bool seed_ok = seed.kind == Node::number && !seed.text.empty() && seed.text.size() <= 20 &&
                  (seed.text == "0" || seed.text[0] != '0');
