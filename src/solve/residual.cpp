@@ -28,12 +28,11 @@ OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
     // exceed 53 bits are converted afterwards by MPFR, outside this scope.
     UpwardRoundingScope upward;
     double n, d;
-    auto power_of_two = [](const Integer& z) {
-      return mpz_scan1(z.backend().data(), 0) + 1 == mpz_sizeinbase(z.backend().data(), 2);
-    };
+    // Reads the denominator in place: numerator()/denominator() would copy it per transition.
+    auto power_of_two = [](mpz_srcptr z) { return mpz_scan1(z, 0) + 1 == mpz_sizeinbase(z, 2); };
     for (std::size_t i = 0; i < m.pairs(); ++i) {
       if (reward_scale == 0 && exact_double_parts(m.reward[i], n, d)) {
-        outward_from_parts(n, d, power_of_two(denominator(m.reward[i])), o.reward_lo[i], o.reward_hi[i]);
+        outward_from_parts(n, d, power_of_two(mpq_denref(m.reward[i].backend().data())), o.reward_lo[i], o.reward_hi[i]);
       } else {
         slow_rewards.push_back(i);
       }
@@ -42,7 +41,7 @@ OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
         const std::size_t k = o.next.size();
         o.next.push_back(t.next);
         if (exact_double_parts(t.probability, n, d)) {
-          outward_from_parts(n, d, power_of_two(denominator(t.probability)), o.p_lo[k], o.p_hi[k]);
+          outward_from_parts(n, d, power_of_two(mpq_denref(t.probability.backend().data())), o.p_lo[k], o.p_hi[k]);
         } else {
           slow_probabilities.emplace_back(k, &t.probability);
         }
