@@ -35,8 +35,7 @@ Mdp random_mdp(std::uint64_t seed, std::size_t S, std::size_t A, std::size_t suc
   m.actions = A;
   m.gamma = gamma;
   for (std::size_t i = 0; i < S * A; ++i) {
-    m.reward.emplace_back(static_cast<long>(rng() % 1001), 1000);
-    canonicalize(m.reward.back());
+    canonicalize(m.reward.emplace_back(static_cast<long>(rng() % 1001), 1000));
     std::vector<std::size_t> next;
     if (successors >= S) {
       for (std::size_t s = 0; s < S; ++s) next.push_back(s);

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "test_support.hpp"
+#include "ttql/results/corner_cube.hpp"
 #include "ttql/results/prop1.hpp"
 
 using namespace ttql;
@@ -55,6 +56,41 @@ TEST_CASE("auxiliary corners take each component from the named side") {
   CHECK(m.reward == p.source.reward);
   CHECK(m.rows[3][0].probability == Q("3/5"));
   CHECK(Corner{Side::target, Side::source, Side::target}.label() == "P2,r1,g2");
+}
+
+TEST_CASE("corner MDPs share the pair's rows, and a change to one reaches no other") {
+  MdpPair p = hand_pair();
+  CornerCube cube = build_corner_cube(p);
+  REQUIRE(cube.distinct.size() == 8);  // P, r and gamma all differ
+  for (std::size_t k = 0; k < 8; ++k) {
+    const Mdp& side = kCorners[k].p == Side::source ? p.source : p.target;
+    const Mdp& rewards = kCorners[k].r == Side::source ? p.source : p.target;
+    CHECK(cube.distinct[cube.of_corner[k]].mdp.rows.shares_with(side.rows));
+    CHECK(cube.distinct[cube.of_corner[k]].mdp.reward.shares_with(rewards.reward));
+  }
+  Mdp copy = p.source;
+  REQUIRE(copy.rows.shares_with(p.source.rows));
+  copy.rows.edit()[3][0].probability = Q("1/4");
+  copy.rows.edit()[3][1].probability = Q("3/4");
+  CHECK_FALSE(copy.rows.shares_with(p.source.rows));
+  CHECK(p.source.rows[3][0].probability == Q("1/2"));
+  CHECK(cube.distinct[cube.source].mdp.rows[3][0].probability == Q("1/2"));
+  CHECK_FALSE(copy == p.source);
+}
+
+TEST_CASE("a pair whose P or r is the same holds it once") {
+  MdpPair p = hand_pair();
+  p.target.rows = TransitionRows(std::vector<std::vector<Transition>>(p.source.rows.begin(), p.source.rows.end()));
+  REQUIRE_FALSE(p.target.rows.shares_with(p.source.rows));
+  share_equal_components(p);
+  CHECK(p.target.rows.shares_with(p.source.rows));
+  CHECK_FALSE(p.target.reward.shares_with(p.source.reward));  // r(0, 0) differs
+  MdpPair q = hand_pair();
+  q.target.reward = std::vector<Rational>(q.source.reward.begin(), q.source.reward.end());
+  share_equal_components(q);  // rows (3, *) differ
+  CHECK_FALSE(q.target.rows.shares_with(q.source.rows));
+  CHECK(q.target.rows[3][0].probability == Q("3/5"));
+  CHECK(q.target.reward.shares_with(q.source.reward));
 }
 
 TEST_CASE("step bounds and chains by hand") {

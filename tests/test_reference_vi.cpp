@@ -72,7 +72,7 @@ TEST_CASE("a width below the double rounding floor continues in MPFR from the do
 TEST_CASE("where doubles cannot hold the iterates, the reference runs in MPFR only and still encloses Q*") {
   SECTION("rewards beyond double range") {
     Mdp m = hand_target();
-    for (auto& r : m.reward) r *= Rational("1" + std::string(400, '0'));
+    for (auto& r : m.reward.edit()) r *= Rational("1" + std::string(400, '0'));
     std::vector<Rational> exact = kHandTargetQ;
     for (auto& q : exact) q *= Rational("1" + std::string(400, '0'));
     const ValueIterationResult vi = value_iteration_reference(m, 113, Rational("1" + std::string(380, '0')), 2000);

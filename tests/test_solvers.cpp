@@ -107,7 +107,7 @@ TEST_CASE("rewards far outside double range: enclosure mode scales them exactly 
     for (int trial = 0; trial < 10; ++trial) {
       Mdp m = test::random_mdp(rng, 1 + rng() % 6, 1 + rng() % 3, trial % 2 == 0);
       std::string why;
-      for (auto& r : m.reward) r *= test::Q(factor == std::string("9e307") ? "9" + std::string(307, '0')
+      for (auto& r : m.reward.edit()) r *= test::Q(factor == std::string("9e307") ? "9" + std::string(307, '0')
                                              : factor == std::string("1e400") ? "1" + std::string(400, '0')
                                              : factor == std::string("1e-400") ? "1/1" + std::string(400, '0')
                                                                                : "1/1" + std::string(320, '0'));

@@ -15,14 +15,12 @@ std::size_t Mdp::nonzeros() const {
 }
 
 bool Mdp::operator==(const Mdp& o) const {
-  if (states != o.states || actions != o.actions || gamma != o.gamma || reward != o.reward) return false;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].size() != o.rows[i].size()) return false;
-    for (std::size_t j = 0; j < rows[i].size(); ++j)
-      if (rows[i][j].next != o.rows[i][j].next || rows[i][j].probability != o.rows[i][j].probability)
-        return false;
-  }
-  return true;
+  return states == o.states && actions == o.actions && gamma == o.gamma && reward == o.reward && rows == o.rows;
+}
+
+void share_equal_components(MdpPair& pair) {
+  if (pair.target.rows == pair.source.rows) pair.target.rows = pair.source.rows;
+  if (pair.target.reward == pair.source.reward) pair.target.reward = pair.source.reward;
 }
 
 Rational reward_sup_norm(const Mdp& m) {
@@ -167,6 +165,7 @@ MdpPair parse_mdp_pair(const JsonValue& doc, const ParseOptions& options) {
   auto [states, actions] = shape_of(*doc.find("source"), "/source");
   pair.source = read_mdp(*doc.find("source"), "/source", states, actions, options.normalize);
   pair.target = read_mdp(*doc.find("target"), "/target", states, actions, options.normalize);
+  share_equal_components(pair);
   return pair;
 }
 

@@ -132,6 +132,7 @@ MdpPair checked_pair(RawPair& raw, const ParseOptions& options) {
   const std::size_t states = raw.source.reward_row_kind.size(), actions = raw.source.reward_row_size[0];
   pair.source = build_mdp(raw.source, "/source", states, actions, options.normalize);
   pair.target = build_mdp(raw.target, "/target", states, actions, options.normalize);
+  share_equal_components(pair);
   return pair;
 }
 

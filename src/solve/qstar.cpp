@@ -19,8 +19,9 @@ std::size_t text_size(const std::vector<Rational>& q) {
   return n;
 }
 
-template <class Number>
-std::vector<std::size_t> greedy_policy(const Mdp& m, const std::vector<Number>& q) {
+// q: any vector-like of numbers indexed s * actions + a.
+template <class Values>
+std::vector<std::size_t> greedy_policy(const Mdp& m, const Values& q) {
   std::vector<std::size_t> policy(m.states, 0);
   for (std::size_t s = 0; s < m.states; ++s)
     for (std::size_t a = 1; a < m.actions; ++a)

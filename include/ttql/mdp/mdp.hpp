@@ -7,13 +7,18 @@
 #include <vector>
 
 #include "ttql/core/json_reader.hpp"
+#include "ttql/core/shared_vector.hpp"
 
 namespace ttql {
 
 struct Transition {
   std::size_t next;
   Rational probability;  // > 0
+  bool operator==(const Transition&) const = default;
 };
+
+// The rows of a transition function, shared by the Mdp copies made from it (corner MDPs).
+using TransitionRows = SharedVector<std::vector<Transition>>;
 
 // (S, A, P, r, gamma). Row (s, a) lives at index s * actions + a.
 // Invariants (established by the reader, assumed by every solver): 0 <= gamma < 1, every
@@ -21,8 +26,8 @@ struct Transition {
 struct Mdp {
   std::size_t states = 0, actions = 0;
   Rational gamma;
-  std::vector<Rational> reward;
-  std::vector<std::vector<Transition>> rows;
+  SharedVector<Rational> reward;  // r(s, a) at s * actions + a
+  TransitionRows rows;
 
   std::size_t pairs() const { return states * actions; }
   std::size_t nonzeros() const;
@@ -34,6 +39,10 @@ struct MdpPair {
   bool normalized = false;  // rows were rescaled by --normalize
   Mdp source, target;
 };
+
+// Lets the target hold the source's rows and rewards where they are equal (a pair differing
+// in r or gamma only then keeps one copy of P).
+void share_equal_components(MdpPair& pair);
 
 struct ParseOptions {
   bool normalize = false;     // rescale rows to sum 1 instead of rejecting them
