@@ -2,6 +2,7 @@
 add_library(ttql_core STATIC
   dyadic_rounding.cpp
   errors.cpp
+  free_memory.cpp
   interval.cpp
   json_reader.cpp
   json_keys.cpp

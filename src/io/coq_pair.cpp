@@ -12,7 +12,6 @@
 namespace ttql {
 namespace {
 
-
 using namespace coq_text;
 
 // One distinct MDP (data) of the cube with its Q-table.
@@ -114,7 +113,8 @@ class Writer {
     // q_hat = the midpoint of each certified enclosure (Q* itself when exact), over one denominator.
     std::vector<std::vector<Rational>> q;
     Integer d = 1;
-    for (const auto& row : in.details.at("q")) {
+    const Json details = instance_details(in);  // named: a range-for over a temporary's member dangles
+    for (const auto& row : details.at("q")) {
       q.emplace_back();
       for (const auto& e : row) {
         q.back().push_back((rational_at(e.at("lo")) + rational_at(e.at("hi"))) / 2);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "ttql/core/free_memory.hpp"
 #include "ttql/core/parallel.hpp"
 #include "ttql/pipeline/pair_documents.hpp"
 #include "ttql/pipeline/reference_checks.hpp"
@@ -42,8 +43,10 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
                         std::ostream* progress) {
   CornerCube cube = build_corner_cube(pair);
   certify_cube(cube, options, progress);
+  release_free_memory();  // the workers' solver memory, before the next phase's peak
   Json skipped = Json::array();  // checks not made, and why (summary.json)
   const std::vector<Json> references = reference_checks(cube, options, skipped, progress);
+  release_free_memory();
 
   PairResult result;
   // qstar: source, target, then the auxiliary MDPs that are neither.

@@ -14,6 +14,12 @@ Json header_json(const CertHeader& h) {
 }
 }  // namespace
 
+Json instance_details(const Instance& in) {
+  Json d = in.details;
+  if (in.large_details) in.large_details(d);
+  return d;
+}
+
 Json certificate_json(const CertHeader& header, const Instance& in) {
   Json j;
   j["format"] = kCertFormat;
@@ -26,6 +32,7 @@ Json certificate_json(const CertHeader& header, const Instance& in) {
   j["rhs"] = interval_json(in.rhs);
   j["verdict"] = verdict_name(in.verdict);
   for (const auto& [k, v] : in.details.items()) j[k] = v;
+  if (in.large_details) in.large_details(j);
   return j;
 }
 

@@ -1,13 +1,15 @@
 #include "ttql/results/qstar_instances.hpp"
 
+#include <memory>
+
 namespace ttql {
 namespace {
 
-Json q_grid(const Mdp& m, const QStarCertificate& c) {
+Json q_grid(std::size_t states, std::size_t actions, const QStarCertificate& c) {
   Json grid = Json::array();
-  for (std::size_t s = 0; s < m.states; ++s) {
+  for (std::size_t s = 0; s < states; ++s) {
     Json row = Json::array();
-    for (std::size_t a = 0; a < m.actions; ++a) row.push_back(interval_json(c.enclosure(s * m.actions + a)));
+    for (std::size_t a = 0; a < actions; ++a) row.push_back(interval_json(c.enclosure(s * actions + a)));
     grid.push_back(row);
   }
   return grid;
@@ -43,9 +45,14 @@ Instance qstar_instance(const CornerCube& cube, std::size_t j, const std::string
                     {"gamma", rational_json(s.mdp.gamma)},
                     {"method", s.cert.method},
                     {"policy", s.cert.policy},
-                    {"q", q_grid(s.mdp, s.cert)},
+                    {"q", nullptr},  // large_details
                     {"witness", witness}};
   if (!reference.is_null()) in.details["reference"] = reference;
+  // The grid is built only while its document is: shared, so the instance may outlive the cube.
+  auto cert = std::make_shared<const QStarCertificate>(s.cert);
+  in.large_details = [cert, states = s.mdp.states, actions = s.mdp.actions](Json& j) {
+    j["q"] = q_grid(states, actions, *cert);
+  };
   in.file = role == "source" ? "qstar-source.json" : role == "target" ? "qstar-target.json" : s.file;
   return in;
 }

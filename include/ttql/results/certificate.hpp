@@ -2,6 +2,7 @@
 #pragma once
 #include "ttql/core/rational.hpp"
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -22,6 +23,10 @@ struct Instance {
   RatInterval lhs, rhs;
   Verdict verdict = Verdict::undecided;
   Json details;          // object: terms and witness a checker needs
+  // Members of `details` too large to hold for every instance at once (a 10^6 x 4 Q* grid
+  // is about 1 GB as JSON): `details` holds each under its key as null, and this fills them
+  // in when a document is built (certificate_json, instance_details).
+  std::function<void(Json&)> large_details;
   std::string file;      // certificate file name within the output directory
 };
 
@@ -33,6 +38,9 @@ struct CertHeader {
 
 Json rational_json(const Rational& x);        // "P/Q" string
 Json interval_json(const RatInterval& x);      // {"lo": "...", "hi": "..."}
+
+// in.details with its large members filled in.
+Json instance_details(const Instance& in);
 
 // The full certificate document of one instance.
 Json certificate_json(const CertHeader& header, const Instance& instance);
