@@ -1,17 +1,19 @@
 // The reference value iteration's cost, in CPU seconds, beside the certification it checks:
 // for each MDP of a pair file, the certified Q* (certify_qstar), the whole reference
 // (value_iteration_reference at the default width 1e-6 and 113 bits), its parts (the double
-// sweeps alone, one exact residual), and the MPFR-only iteration it replaced (the same
-// sweeps in 113-bit MPFR from Q_0 = 0, plus the exact residual). docs/benchmarks.md.
+// sweeps alone, the exact rows' setup, one exact residual range), and the same sweeps in
+// 113-bit MPFR from Q_0 = 0 plus the exact residual range (what an MPFR-only reference would
+// cost). docs/benchmarks.md.
 // Usage: bench-reference [--no-mpfr] PAIR.json...
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "cpu_time.hpp"
 #include "ttql/mdp/input_file.hpp"
 #include "ttql/mdp/pair_reader.hpp"
-#include "ttql/solve/exact_solver.hpp"
+#include "ttql/solve/reference_residual.hpp"
 #include "ttql/solve/qstar.hpp"
 #include "ttql/solve/value_iteration.hpp"
 #include "ttql/solve/value_iteration_sweeps.hpp"
@@ -41,18 +43,19 @@ void bench(const std::string& label, const Mdp& m, bool mpfr_only_too) {
   });
   std::vector<Rational> q;
   for (double x : doubles.q()) q.emplace_back(x);
-  const std::vector<ScaledRow> rows = scale_rows(m);
-  const double residual = timed([&] { bellman_residual_exact(m, rows, q); });
+  std::optional<ExactResidualRows> rows;
+  const double setup = timed([&] { rows.emplace(m); });
+  const double residual = timed([&] { rows->residual_range(q); });
   std::string mpfr = "not run";
   if (mpfr_only_too) {
     mpfr = std::to_string(timed([&] {
       MpfrSweeps precise(m, 113);
       for (int k = 0; k < vi.iterations; ++k) precise.sweep_and_compare(0);
-      bellman_residual_exact(m, rows, precise.exact_q());
+      rows->residual_range(precise.exact_q());
     }));
   }
   std::cout << "| " << label << " | " << certify << " | " << reference << " | " << vi.method() << ", " << vi.iterations
-            << " sweeps | " << sweeps << " | " << residual << " | " << mpfr << " |" << std::endl;
+            << " sweeps | " << sweeps << " | " << setup << " | " << residual << " | " << mpfr << " |" << std::endl;
 }
 
 }  // namespace
@@ -68,8 +71,8 @@ int main(int argc, char** argv) {
     std::cerr << "usage: bench-reference [--no-mpfr] PAIR.json...\n";
     return 2;
   }
-  std::cout << std::setprecision(3) << "| MDP | certified Q* (auto) | reference | how | its double sweeps | its exact residual "
-            << "| MPFR-only, 113 bits (before) |\n|---|---|---|---|---|---|---|\n";
+  std::cout << std::setprecision(3) << "| MDP | certified Q* (auto) | reference | how | its double sweeps | its exact rows "
+            << "| one exact residual range | MPFR sweeps, 113 bits |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& path : files) {
     ParseOptions options;
     options.default_name = "bench";

@@ -11,6 +11,7 @@ add_executable(ttql-tests
   test_rounding.cpp
   test_solvers.cpp
   test_reference_vi.cpp
+  test_reference_residual.cpp
   test_prop1.cpp
   test_coq_export.cpp
   test_coq_pair.cpp

@@ -21,25 +21,22 @@ Mdp hand_target() {  // Q* = [[9/4, 393/380], [393/380, 131/76]]
 }
 const std::vector<Rational> kHandTargetQ{Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")};
 
-// ||T q - q|| by the naive exact Bellman operator of the tests (not the solver's).
-Rational naive_residual(const Mdp& m, const std::vector<Rational>& q) {
-  const std::vector<Rational> tq = test::naive_bellman(m, q);
-  Rational worst = 0;
-  for (std::size_t i = 0; i < q.size(); ++i) worst = std::max(worst, Rational(abs(tq[i] - q[i])));
-  return worst;
-}
-
-// Every enclosure is centre +- radius, contains Q*, and the radius is the centre's exact residual over 1 - gamma.
+// Every enclosure is Q_k + [lower, upper], contains Q*, and [lower, upper] is the range of
+// T Q_k - Q_k by the naive exact Bellman operator of the tests (not the reference's), over 1 - gamma.
 void check_claim(const Mdp& m, const ValueIterationResult& vi, const std::vector<Rational>& exact) {
-  REQUIRE(vi.q.size() == exact.size());
-  std::vector<Rational> centre;
+  REQUIRE(vi.iterate.size() == exact.size());
+  const std::vector<Rational> tq = test::naive_bellman(m, vi.iterate);
+  Rational lowest = tq[0] - vi.iterate[0], highest = lowest;
   for (std::size_t i = 0; i < exact.size(); ++i) {
     INFO("entry " << i);
-    CHECK(vi.q[i].contains(exact[i]));
-    CHECK(vi.q[i].hi - vi.q[i].lo == 2 * vi.radius);
-    centre.push_back((vi.q[i].lo + vi.q[i].hi) / 2);
+    CHECK(vi.enclosure(i).contains(exact[i]));
+    CHECK(vi.enclosure(i).hi - vi.enclosure(i).lo == 2 * vi.radius);
+    lowest = std::min(lowest, Rational(tq[i] - vi.iterate[i]));
+    highest = std::max(highest, Rational(tq[i] - vi.iterate[i]));
   }
-  CHECK(vi.radius == naive_residual(m, centre) / (1 - m.gamma));
+  CHECK(vi.lower == lowest / (1 - m.gamma));
+  CHECK(vi.upper == highest / (1 - m.gamma));
+  CHECK(vi.radius == (highest - lowest) / (2 * (1 - m.gamma)));
 }
 }  // namespace
 
@@ -53,6 +50,18 @@ TEST_CASE("the reference on a hand-solved MDP: doubles suffice, and the enclosur
   CHECK(2 * vi.radius <= Q("1/1000000"));
   CHECK(vi.radius > 0);  // 393/380 is no double: the claim is an enclosure, not a point
   check_claim(m, vi, kHandTargetQ);
+}
+
+TEST_CASE("where T Q_k - Q_k is constant, the enclosure is Q* itself, of radius 0") {
+  // one state, r = 1, gamma = 1/2: Q_k = 2 - 2^(1-k), T Q_k - Q_k = 2^-k at every entry, so
+  // Q_k + 2^-k / (1 - gamma) = 2 = Q*; the span-free bound ||T Q - Q|| / (1 - gamma) would be 2^(1-k)
+  const Mdp m = test::make_mdp(1, 1, Q("1/2"), {1}, {{{0, 1}}});
+  const ValueIterationResult vi = value_iteration_reference(m, 113, Q("1/1000000"), 1000);
+  CHECK(vi.width_reached);
+  CHECK(vi.radius == 0);
+  CHECK(vi.enclosure(0).lo == 2);
+  CHECK(vi.enclosure(0).hi == 2);
+  check_claim(m, vi, {Rational(2)});
 }
 
 TEST_CASE("a width below the double rounding floor continues in MPFR from the double iterate") {
@@ -81,11 +90,12 @@ TEST_CASE("where doubles cannot hold the iterates, the reference runs in MPFR on
     check_claim(m, vi, exact);
   }
   SECTION("gamma whose nearest double is 1") {
-    const Mdp m = test::make_mdp(1, 1, Q("19999999999999999/20000000000000000"), {1}, {{{0, 1}}});
+    // two absorbing states with rewards 1 and 0: Q* = (1 / (1 - gamma), 0)
+    const Mdp m = test::make_mdp(2, 1, Q("19999999999999999/20000000000000000"), {1, 0}, {{{0, 1}}, {{1, 1}}});
     const ValueIterationResult vi = value_iteration_reference(m, 113, Q("1/1000000"), 50);
     CHECK(vi.method() == "mpfr-value-iteration");
     CHECK_FALSE(vi.width_reached);  // 50 sweeps of 2e16: far from the width, but rigorous
-    check_claim(m, vi, {1 / (1 - m.gamma)});
+    check_claim(m, vi, {1 / (1 - m.gamma), 0});
   }
 }
 

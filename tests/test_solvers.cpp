@@ -75,8 +75,8 @@ TEST_CASE("every certification route encloses the exact Q*") {
       REQUIRE(rounded.enclosure(i).contains(exact[i]));
       REQUIRE(full.enclosure(i).is_point());
       REQUIRE(full.enclosure(i).lo == exact[i]);
-      REQUIRE(vi.q[i].contains(exact[i]));
-      REQUIRE(vi.q[i].hi - vi.q[i].lo <= Rational(1, 1000000));
+      REQUIRE(vi.enclosure(i).contains(exact[i]));
+      REQUIRE(vi.enclosure(i).hi - vi.enclosure(i).lo <= Rational(1, 1000000));
     }
     // the enclosure's radius is its residual bound over 1 - gamma, and is tight
     REQUIRE(enclose.radius == enclose.residual_bound / (1 - m.gamma));
@@ -90,7 +90,7 @@ TEST_CASE("the reference value iteration that runs out of iterations is still ri
   ValueIterationResult vi = value_iteration_reference(m, 64, Rational(1, 1000000000), 3);
   CHECK_FALSE(vi.width_reached);
   const std::vector<Rational> exact{Q("9/4"), Q("393/380"), Q("393/380"), Q("131/76")};
-  for (std::size_t i = 0; i < 4; ++i) CHECK(vi.q[i].contains(exact[i]));
+  for (std::size_t i = 0; i < 4; ++i) CHECK(vi.enclosure(i).contains(exact[i]));
 }
 
 TEST_CASE("gamma 0 makes Q* the reward") {

@@ -26,10 +26,14 @@ Json reference_check(const CubeMdp& s, const CertifyOptions& o, const std::strin
 
 void check_reference_agrees(const ValueIterationResult& vi, const QStarCertificate& cert, std::size_t actions,
                             const std::string& role) {
-  TTQL_EXPECT(vi.q.size() == cert.size() && actions > 0, "the reference and the certificate are of one MDP");
-  for (std::size_t i = 0; i < vi.q.size(); ++i) {
-    const bool agrees = cert.exact_q ? vi.q[i].contains((*cert.exact_q)[i]) : vi.q[i].intersects(cert.enclosure(i));
-    if (!agrees)
+  TTQL_EXPECT(vi.iterate.size() == cert.size() && actions > 0, "the reference and the certificate are of one MDP");
+  // The reference encloses Q* in Q_k + [lower, upper]: it contains x iff x - Q_k is in
+  // [lower, upper], and meets q_hat +- radius iff q_hat - Q_k is in [lower - radius, upper + radius].
+  const Rational low = cert.exact_q ? vi.lower : vi.lower - cert.radius, high = cert.exact_q ? vi.upper : vi.upper + cert.radius;
+  Rational offset;
+  for (std::size_t i = 0; i < vi.iterate.size(); ++i) {
+    offset = (cert.exact_q ? (*cert.exact_q)[i] : cert.q_hat(i)) - vi.iterate[i];
+    if (offset < low || offset > high)
       throw ConsistencyError("the reference value iteration disagrees with the certified Q* of the " + role +
                              " at (s,a) = (" + std::to_string(i / actions) + "," + std::to_string(i % actions) + ")");
   }
@@ -45,11 +49,11 @@ std::vector<Json> reference_checks(const CornerCube& cube, const CertifyOptions&
   for (std::size_t j : src == tgt ? std::vector<std::size_t>{src} : std::vector<std::size_t>{src, tgt}) {
     const std::uint64_t needed = value_iteration_iterations_needed(cube.distinct[j].mdp, options.vi_precision, options.vi_width);
     if (progress)
-      *progress << "ttql-certify: the reference value iteration for " << role(j) << " needs about " << needed << " iterations (budget "
+      *progress << "ttql-certify: the reference value iteration for " << role(j) << " needs at most about " << needed << " iterations (budget "
                 << options.vi_budget << ")\n";
     if (needed > options.vi_budget) {
       skipped.push_back(Json{{"check", std::string("value-iteration reference of the ") + role(j)},
-                             {"reason", "its stopping rule needs about " + std::to_string(needed) +
+                             {"reason", "its stopping rule needs at most about " + std::to_string(needed) +
                                             " iterations (gamma, ||r|| and --vi-width), above --vi-budget " +
                                             std::to_string(options.vi_budget)}});
       continue;

@@ -3,6 +3,7 @@ add_library(ttql_solve STATIC
   double_solver.cpp
   exact_solver.cpp
   qstar.cpp
+  reference_residual.cpp
   residual.cpp
   value_iteration.cpp
   value_iteration_sweeps.cpp

@@ -5,35 +5,35 @@
 
 #include "ttql/core/errors.hpp"
 #include "ttql/core/rounding.hpp"
-#include "ttql/solve/exact_solver.hpp"
+#include "ttql/solve/reference_residual.hpp"
 #include "ttql/solve/value_iteration_sweeps.hpp"
 
 namespace ttql {
 namespace {
 
 // Sweeps between two exact residuals while the iterates look converged, and the double sweeps
-// without a new smallest change after which rounding, not the contraction, sets the change.
+// without a new smallest change span after which rounding, not the contraction, sets it.
 constexpr int kCheckSpacing = 10;
 constexpr int kStallSweeps = 20;
 
-// Certifies iterates by their exact residual: radius = ||T q - q|| / (1 - gamma).
+// Certifies iterates by their exact residual range: if a <= T q - q <= b entrywise, then
+// q + a / (1 - gamma) <= Q* <= q + b / (1 - gamma) (docs/method.md, "The reference").
 class ExactCertifier {
  public:
-  ExactCertifier(const Mdp& m, const Rational& max_width)
-      : m_(m), rows_(scale_rows(m)), one_minus_gamma_(1 - m.gamma), max_width_(max_width) {}
+  ExactCertifier(const Mdp& m, const Rational& max_width) : rows_(m), one_minus_gamma_(1 - m.gamma), max_width_(max_width) {}
   // Records q's enclosure in `result`; returns whether it meets the width.
   bool certify(std::vector<Rational> q, ValueIterationResult& result) const {
-    result.radius = bellman_residual_exact(m_, rows_, q) / one_minus_gamma_;
+    const ResidualRange range = rows_.residual_range(q);
+    result.lower = range.lowest / one_minus_gamma_;
+    result.upper = range.highest / one_minus_gamma_;
+    result.radius = (result.upper - result.lower) / 2;
     result.width_reached = 2 * result.radius <= max_width_;
-    result.q.clear();
-    result.q.reserve(q.size());
-    for (auto& x : q) result.q.push_back(RatInterval{x - result.radius, x + result.radius});
+    result.iterate = std::move(q);
     return result.width_reached;
   }
 
  private:
-  const Mdp& m_;
-  std::vector<ScaledRow> rows_;
+  ExactResidualRows rows_;
   Rational one_minus_gamma_, max_width_;
 };
 
@@ -46,7 +46,7 @@ std::vector<Rational> exactly(const std::vector<double>& q) {
 
 // The double phase: sweeps until the width is certified (true), or the changes stall or the
 // budget ends (false; the last certified iterate is in `result`, or none if it went non-finite).
-// From Q_0 = 0 the first sweep's change is 0 (v_0 = v_-1 = 0): no measurement, except at
+// "change" is the span of v_k - v_{k-1} (DoubleSweeps::sweep). From Q_0 = 0 the first sweep's change is 0 (v_0 = v_-1 = 0): no measurement, except at
 // gamma = 0, where Q_1 = r = Q*.
 bool double_phase(DoubleSweeps& sweeps, const ExactCertifier& certifier, double threshold, bool gamma_is_zero,
                   int max_iterations, ValueIterationResult& result) {
@@ -82,9 +82,10 @@ ValueIterationResult value_iteration_reference(const Mdp& m, unsigned mpfr_bits,
                                                int max_iterations) {
   TTQL_EXPECT(max_iterations >= 1, "at least one sweep");
   const ExactCertifier certifier(m, max_width);
-  // Looks converged once gamma * change <= width (1 - gamma) / 4, where gamma * change bounds
-  // ||Q_{k+1} - Q_k||: the residual is then about half what the width allows.
-  const Rational threshold = m.gamma == 0 ? Rational(0) : max_width * (1 - m.gamma) / (4 * m.gamma * m.gamma);
+  // Looks converged once the span of v_k - v_{k-1} is at most width (1 - gamma) / (2 gamma^2):
+  // in exact arithmetic the next iterate's residual range is then at most gamma^2 times that
+  // span, half what the width allows.
+  const Rational threshold = m.gamma == 0 ? Rational(0) : max_width * (1 - m.gamma) / (2 * m.gamma * m.gamma);
   ValueIterationResult result;
   result.precision_bits = 53;
   DoubleSweeps doubles(m);

@@ -38,12 +38,15 @@ DoubleSweeps::DoubleSweeps(const Mdp& m)
 }
 
 double DoubleSweeps::sweep() {
-  double change = 0;
+  double lowest = HUGE_VAL, highest = -HUGE_VAL;
+  bool finite = true;
   for (std::size_t s = 0; s < states_; ++s) {
     const auto first = q_.begin() + static_cast<std::ptrdiff_t>(s * actions_);
     const double best = *std::max_element(first, first + static_cast<std::ptrdiff_t>(actions_));
-    const double difference = std::abs(best - v_previous_[s]);
-    if (!(difference <= change)) change = difference;  // keeps a NaN
+    const double difference = best - v_previous_[s];
+    finite = finite && std::isfinite(difference);
+    lowest = std::min(lowest, difference);
+    highest = std::max(highest, difference);
     v_[s] = best;
   }
   for (std::size_t i = 0; i < q_.size(); ++i) {
@@ -53,7 +56,7 @@ double DoubleSweeps::sweep() {
   }
   q_.swap(q_next_);
   v_.swap(v_previous_);
-  return change;
+  return finite ? highest - lowest : std::numeric_limits<double>::quiet_NaN();
 }
 
 MpfrSweeps::Number MpfrSweeps::make() const {
@@ -65,7 +68,7 @@ MpfrSweeps::Number MpfrSweeps::make() const {
 
 MpfrSweeps::MpfrSweeps(const Mdp& m, unsigned bits) : bits_(bits), states_(m.states), actions_(m.actions) {
   TTQL_EXPECT(bits >= 2, "MPFR needs at least 2 bits");
-  for (Number* x : {&gamma_, &threshold_, &change_, &difference_, &sum_, &product_}) *x = make();
+  for (Number* x : {&gamma_, &threshold_, &lowest_, &highest_, &difference_, &sum_, &product_}) *x = make();
   gamma_.backend() = m.gamma.backend().data();
   const Number zero = make();
   reward_.assign(m.pairs(), zero);
@@ -98,16 +101,16 @@ void MpfrSweeps::start_from(const std::vector<double>& q) {
 
 bool MpfrSweeps::sweep_and_compare(const Rational& threshold) {
   threshold_.backend() = threshold.backend().data();
-  change_.backend() = 0ul;
   for (std::size_t s = 0; s < states_; ++s) {
     const Number* best = &q_[s * actions_];
     for (std::size_t a = 1; a < actions_; ++a)
       if (q_[s * actions_ + a] > *best) best = &q_[s * actions_ + a];
     v_[s].backend() = best->backend();  // same precision: a plain copy
     eval_subtract(difference_.backend(), v_[s].backend(), v_previous_[s].backend());
-    eval_abs(difference_.backend(), difference_.backend());
-    if (difference_ > change_) change_.backend() = difference_.backend();
+    if (s == 0 || difference_ < lowest_) lowest_.backend() = difference_.backend();
+    if (s == 0 || difference_ > highest_) highest_.backend() = difference_.backend();
   }
+  eval_subtract(difference_.backend(), highest_.backend(), lowest_.backend());  // the span
   for (std::size_t i = 0; i < q_.size(); ++i) {
     sum_.backend() = 0ul;
     for (std::size_t k = row_start_[i]; k < row_start_[i + 1]; ++k) {
@@ -119,7 +122,7 @@ bool MpfrSweeps::sweep_and_compare(const Rational& threshold) {
   }
   q_.swap(q_next_);
   v_.swap(v_previous_);
-  return change_ <= threshold_;
+  return difference_ <= threshold_;
 }
 
 std::vector<Rational> MpfrSweeps::exact_q() const {

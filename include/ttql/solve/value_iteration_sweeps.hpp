@@ -20,9 +20,10 @@ class DoubleSweeps {
   // False when doubles cannot hold this MDP's iterates: a datum overflows, gamma rounds to 1,
   // or ||r|| / (1 - gamma) exceeds 2^1000 (then the caller iterates in MPFR only).
   bool usable() const { return usable_; }
-  // One sweep Q_{k+1} = T Q_k. Returns max_s |v_k(s) - v_{k-1}(s)|, v_k = max_a Q_k(s, a),
-  // v_{-1} = 0: in exact arithmetic it shrinks by at least gamma per sweep, so when it stops
-  // shrinking, rounding has taken over. NaN or inf if an iterate left double range.
+  // One sweep Q_{k+1} = T Q_k. Returns the span max_s - min_s of v_k(s) - v_{k-1}(s),
+  // v_k = max_a Q_k(s, a), v_{-1} = 0: in exact arithmetic it shrinks by at least gamma per
+  // sweep, so when it stops shrinking, rounding has taken over. NaN or inf if an iterate left
+  // double range.
   double sweep();
   const std::vector<double>& q() const { return q_; }
 
@@ -45,7 +46,8 @@ class MpfrSweeps {
   MpfrSweeps(const Mdp& m, unsigned bits);
   // Q_k := q (exact when bits >= 53), and v_{k-1} := max_a q, so the next change is that of one sweep.
   void start_from(const std::vector<double>& q);
-  // One sweep; returns whether max_s |v_k(s) - v_{k-1}(s)| <= threshold (threshold rounded to `bits`).
+  // One sweep; returns whether the span of v_k - v_{k-1} (as DoubleSweeps::sweep) is at most
+  // threshold (threshold rounded to `bits`).
   bool sweep_and_compare(const Rational& threshold);
   // Q_k, exactly (MPFR numbers are dyadic rationals).
   std::vector<Rational> exact_q() const;
@@ -57,7 +59,7 @@ class MpfrSweeps {
   Number make() const;  // 0 at bits_
   unsigned bits_;
   std::size_t states_, actions_;
-  Number gamma_, threshold_, change_, difference_, sum_, product_;
+  Number gamma_, threshold_, lowest_, highest_, difference_, sum_, product_;
   std::vector<Number> reward_, probability_;
   std::vector<std::size_t> next_, row_start_;
   std::vector<Number> q_, q_next_, v_, v_previous_;
