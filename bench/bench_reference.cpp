@@ -1,6 +1,7 @@
 // The reference value iteration's cost, in CPU seconds, beside the certification it checks:
 // for each MDP of a pair file, the certified Q* (certify_qstar), the whole reference
-// (value_iteration_reference at the default width 1e-6 and 113 bits), its parts (the double
+// (value_iteration_reference at the default width 1e-6 and 113 bits), the agreement check of
+// the two (check_reference_agrees), the reference's parts (the double
 // sweeps alone, the exact rows' setup, one exact residual range), and the same sweeps in
 // 113-bit MPFR from Q_0 = 0 plus the exact residual range (what an MPFR-only reference would
 // cost). docs/benchmarks.md.
@@ -13,6 +14,7 @@
 #include "cpu_time.hpp"
 #include "ttql/mdp/input_file.hpp"
 #include "ttql/mdp/pair_reader.hpp"
+#include "ttql/pipeline/reference_checks.hpp"
 #include "ttql/solve/reference_residual.hpp"
 #include "ttql/solve/qstar.hpp"
 #include "ttql/solve/value_iteration.hpp"
@@ -33,10 +35,12 @@ double timed(F&& f) {
 
 void bench(const std::string& label, const Mdp& m, bool mpfr_only_too) {
   const Rational width(1, 1000000);
-  const double certify = timed([&] { certify_qstar(m, SolveMode::automatic); });
+  QStarCertificate cert;
+  const double certify = timed([&] { cert = certify_qstar(m, SolveMode::automatic); });
   ValueIterationResult vi;
   const int cap = static_cast<int>(value_iteration_iterations_needed(m, 113, width) * 11 / 10 + 20);
   const double reference = timed([&] { vi = value_iteration_reference(m, 113, width, cap); });
+  const double agreement = timed([&] { check_reference_agrees(vi, cert, m.actions, "bench"); });
   DoubleSweeps doubles(m);
   const double sweeps = timed([&] {
     for (int k = 0; k < vi.iterations; ++k) doubles.sweep();
@@ -54,7 +58,7 @@ void bench(const std::string& label, const Mdp& m, bool mpfr_only_too) {
       rows->residual_range(precise.exact_q());
     }));
   }
-  std::cout << "| " << label << " | " << certify << " | " << reference << " | " << vi.method() << ", " << vi.iterations
+  std::cout << "| " << label << " | " << certify << " | " << reference << " | " << agreement << " | " << vi.method() << ", " << vi.iterations
             << " sweeps | " << sweeps << " | " << setup << " | " << residual << " | " << mpfr << " |" << std::endl;
 }
 
@@ -71,8 +75,8 @@ int main(int argc, char** argv) {
     std::cerr << "usage: bench-reference [--no-mpfr] PAIR.json...\n";
     return 2;
   }
-  std::cout << std::setprecision(3) << "| MDP | certified Q* (auto) | reference | how | its double sweeps | its exact rows "
-            << "| one exact residual range | MPFR sweeps, 113 bits |\n|---|---|---|---|---|---|---|---|\n";
+  std::cout << std::setprecision(3) << "| MDP | certified Q* (auto) | reference | agreement check | how | its double sweeps "
+            << "| its exact rows | one exact residual range | MPFR sweeps, 113 bits |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& path : files) {
     ParseOptions options;
     options.default_name = "bench";

@@ -150,3 +150,33 @@ TEST_CASE("the agreement check fails loudly when the certified Q* is wrong") {
   CHECK_THROWS_WITH(check_reference_agrees(vi, exact, m.actions, "source"),
                     Catch::Contains("the source at (s,a) = (1,1)"));
 }
+
+TEST_CASE("the agreement check is exactly interval intersection and containment, up to the touching endpoints") {
+  const Mdp m = hand_target();
+  const ValueIterationResult vi = value_iteration_reference(m, 113, Q("1/1000000"), 1000);
+  REQUIRE(vi.upper > vi.lower);
+  const Rational r = Q("1/1000000000");
+  for (int side : {-1, 1}) {
+    for (const Rational& nudge : {Rational(0), Q("1/1000000000000000000000000000000")}) {
+      // a certified enclosure q_hat +- r that touches the reference's at (1, 1), or misses it by nudge
+      QStarCertificate enclosed;
+      for (std::size_t i = 0; i < 4; ++i) enclosed.q_hat_rational.push_back(vi.iterate[i] + (vi.lower + vi.upper) / 2);
+      enclosed.radius = r;
+      const Rational edge = side > 0 ? vi.upper + r + nudge : vi.lower - r - nudge;
+      enclosed.q_hat_rational[3] = vi.iterate[3] + edge;
+      const bool meets = vi.enclosure(3).intersects(enclosed.enclosure(3));
+      INFO("side " << side << " nudge " << nudge);
+      CHECK(meets == (nudge == 0));
+      if (meets) CHECK_NOTHROW(check_reference_agrees(vi, enclosed, m.actions, "target"));
+      else CHECK_THROWS_AS(check_reference_agrees(vi, enclosed, m.actions, "target"), ConsistencyError);
+      // an exact Q* on the reference's endpoint, or just past it
+      QStarCertificate exact = enclosed;
+      exact.exact_q = enclosed.q_hat_rational;
+      for (std::size_t i = 0; i < 4; ++i) (*exact.exact_q)[i] = vi.iterate[i] + (vi.lower + vi.upper) / 2;
+      (*exact.exact_q)[3] = vi.iterate[3] + (side > 0 ? vi.upper + nudge : vi.lower - nudge);
+      CHECK(vi.enclosure(3).contains((*exact.exact_q)[3]) == (nudge == 0));
+      if (nudge == 0) CHECK_NOTHROW(check_reference_agrees(vi, exact, m.actions, "source"));
+      else CHECK_THROWS_AS(check_reference_agrees(vi, exact, m.actions, "source"), ConsistencyError);
+    }
+  }
+}
