@@ -11,7 +11,7 @@
 namespace ttql {
 namespace {
 
-// Sweeps between two exact residuals while the iterates look converged, and the double sweeps
+// Sweeps between two exact residual ranges while the iterates look converged, and the double sweeps
 // without a new smallest change span after which rounding, not the contraction, sets it.
 constexpr int kCheckSpacing = 10;
 constexpr int kStallSweeps = 20;
@@ -46,8 +46,8 @@ std::vector<Rational> exactly(const std::vector<double>& q) {
 
 // The double phase: sweeps until the width is certified (true), or the changes stall or the
 // budget ends (false; the last certified iterate is in `result`, or none if it went non-finite).
-// "change" is the span of v_k - v_{k-1} (DoubleSweeps::sweep). From Q_0 = 0 the first sweep's change is 0 (v_0 = v_-1 = 0): no measurement, except at
-// gamma = 0, where Q_1 = r = Q*.
+// "change" is the span of v_k - v_{k-1} (DoubleSweeps::sweep). From Q_0 = 0 the first sweep's
+// change is 0 (v_0 = v_-1 = 0): no measurement, except at gamma = 0, where Q_1 = r = Q*.
 bool double_phase(DoubleSweeps& sweeps, const ExactCertifier& certifier, double threshold, bool gamma_is_zero,
                   int max_iterations, ValueIterationResult& result) {
   double smallest = HUGE_VAL;

@@ -1,6 +1,6 @@
 // Jacobi value-iteration sweeps Q <- T Q in two arithmetics, doubles and Boost.Multiprecision's
 // mpfr_float, both rounded to nearest. They only propose iterates: what makes an iterate a
-// certified enclosure of Q* is its exact residual (value_iteration.hpp), so no rounding error
+// certified enclosure of Q* is its exact residual range (value_iteration.hpp), so no rounding error
 // of a sweep needs a bound here (docs/method.md, "The reference").
 #pragma once
 #include <boost/multiprecision/mpfr.hpp>
