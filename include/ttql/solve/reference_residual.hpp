@@ -25,6 +25,7 @@ struct ResidualRange {
 // fewer than 2^32 terms.
 class ExactResidualRows {
  public:
+  // Keeps a reference to m (its rewards and gamma), which must outlive this object.
   explicit ExactResidualRows(const Mdp& m);
   // The exact range of T q - q, where (T q)(s,a) = r(s,a) + gamma sum_s' P(s,a,s') max_a' q(s',a').
   // Precondition: q.size() == m.pairs() and every q[i] is dyadic (its denominator a power of
