@@ -81,7 +81,6 @@ TEST_CASE("power sums and harmonic ranges contain their exact values") {
   Rational exact = 0;
   for (int t = 1; t <= 50; ++t) exact += Rational(1, t * t);
   CHECK(encloses(power_sum(50, 2, 128), exact));
-  CHECK(power_sum(300000, Rational(3, 5), 128, 1000).to_rational().intersects(power_sum(300000, Rational(3, 5), 128).to_rational()));
   Rational h = 0;
   for (int i = 3; i <= 99; ++i) h += Rational(1, i);
   CHECK(encloses(harmonic_range(3, 99, 128), h));
@@ -89,6 +88,62 @@ TEST_CASE("power sums and harmonic ranges contain their exact values") {
   Real direct(Rational(0), 128);
   for (std::uint64_t i = 5; i <= 150004; ++i) direct = direct + Real(Rational(1, static_cast<long>(i)), 128);
   CHECK(harmonic_range(5, 150004, 128).to_rational().intersects(direct.to_rational()));
+}
+
+namespace {
+// sum_{t=1}^{n} t^-s term by term (the per-n path: one root per t), in place.
+Real summed(std::uint64_t n, const Rational& s) {
+  Real sum(128);
+  for (std::uint64_t t = 1; t <= n; ++t) sum += Real(Rational(1), 128) / integer_power(t, s, 128);
+  return sum;
+}
+double relative_width(const Real& x) {
+  const RatInterval r = x.to_rational();
+  return static_cast<double>((r.hi - r.lo) / r.lo);
+}
+}  // namespace
+
+TEST_CASE("the Euler-Maclaurin power sum meets the exact sum and the term-by-term sum") {
+  // s = 1 (the harmonic numbers, c = 1/2) and s = 2 (c = 1): exact rationals at n = 10^4.
+  Rational h = 0, z = 0;
+  for (long t = 1; t <= 10000; ++t) h += Rational(1, t), z += Rational(1, t * t);
+  const Real H = power_sum(10000, 1, 128), Z = power_sum(10000, 2, 128);
+  CHECK(encloses(H, h));
+  CHECK(encloses(Z, z));
+  CHECK(relative_width(H) < 1e-35);  // the remainder bound is far below 128 bits' rounding
+  CHECK(relative_width(Z) < 1e-35);
+  // s near 0, s = 9/10, 9/5 and above 2 against the per-n path at n = 10^5.
+  for (const Rational& s : {Rational(1, 1000), Rational(1, 10), Rational(9, 10), Rational(9, 5), Rational(7, 2)}) {
+    const Real em = power_sum(100000, s, 128), direct = summed(100000, s);
+    CHECK(em.to_rational().intersects(direct.to_rational()));
+    CHECK(relative_width(em) < 1e-30);
+  }
+  // A tail of one term, of two, and one that starts at 1.
+  CHECK(power_sum_tail(7, 7, 2, 128).to_rational().contains(Rational(1, 49)));
+  CHECK(power_sum_tail(7, 8, 2, 128).to_rational().contains(Rational(1, 49) + Rational(1, 64)));
+  CHECK(power_sum_tail(1, 3, 1, 128).to_rational().contains(Rational(11, 6)));
+  CHECK(power_sum_tail(5, 9, 0, 128).to_rational().contains(5));
+}
+
+TEST_CASE("the closed forms at moderate and huge n") {
+  for (const Rational& c : {Rational(1, 1000), Rational(1, 3), Rational(1, 2), Rational(9, 10), Rational(1)}) {
+    // n = 10^5 through the sweep against the short head plus the tail
+    auto v = swept(constant(c), {100000});
+    const Real s = s_with_tail_bound(100000, c, 128);
+    CHECK(s.to_rational().intersects(v[0].s.to_rational()));
+    CHECK(alpha_closed_form(100000, c, 128).to_rational().intersects(v[0].alpha.to_rational()));
+    // Wendel's factor costs about 2c(1-c)/head of the tail's relative width
+    CHECK(relative_width(s) < 1e-3);
+    // n = 10^18: finite, positive, and S_n below alpha_n's square root's order (a sanity bound)
+    const Real big = s_with_tail_bound(1000000000000000000, c, 128);
+    CHECK(big.is_positive());
+    CHECK(relative_width(big) < 1e-3);
+    CHECK(relative_width(alpha_closed_form(1000000000000000000, c, 128)) < 1e-15);
+  }
+  // c = 1: R(m) = m, so S_n = n^2/n^2 sum 1/m^2 exactly; with the tail from m = 11
+  Rational z = 0;
+  for (long m = 1; m <= 3000; ++m) z += Rational(1, m * m);
+  CHECK(encloses(s_with_tail_bound(3000, 1, 128, 10), z));
 }
 
 TEST_CASE("monotonicity the mathematics guarantees holds for the enclosures") {

@@ -99,6 +99,46 @@ Iv integral(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p)
   const Iv A(Q(a), p), B(Q(b), p);
   return e == 1 ? ln(B) - ln(A) : (pw(B, 1 - e, p) - pw(A, 1 - e, p)) / Iv(1 - e, p);
 }
+// B_2k / (2k)! for k = 0..kTerms, exact, from sum_{j=0}^{m} C(m+1, j) B_j = 0 (m >= 1).
+constexpr unsigned kTerms = 20;
+const std::vector<mpq_class>& bernoulli_by_factorial() {
+  static const std::vector<mpq_class> table = [] {
+    std::vector<mpq_class> b{1}, out{1};
+    mpq_class factorial = 1;
+    for (unsigned m = 1; m <= 2 * kTerms; ++m) {
+      mpq_class sum = 0;
+      mpz_class binomial;
+      for (unsigned j = 0; j < m; ++j) mpz_bin_uiui(binomial.get_mpz_t(), m + 1, j), sum += mpq_class(binomial) * b[j];
+      b.push_back(-sum / (m + 1));
+      factorial *= m;
+      if (m % 2 == 0) out.push_back(b[m] / factorial);
+    }
+    return out;
+  }();
+  return table;
+}
+// sum_{t=a}^{b} t^(-e) for 1 <= a <= b, e >= 0: Euler-Maclaurin with kTerms Bernoulli terms,
+//   int_a^b + (f(a) + f(b))/2 + sum_k B_2k/(2k)! (e)_{2k-1} (a^(-e-2k+1) - b^(-e-2k+1)) + R,
+// |R| <= the last term's magnitude (|B_2K(x)| <= |B_2K| on [0, 1] and f^(2K) = (e)_2K t^(-e-2K) > 0),
+// intersected with the integral test int_a^{b+1} <= sum <= f(a) + int_a^b.
+Iv tail_sum(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p) {
+  if (e == 0) return Iv(Q(b) - Q(a) + 1, p);
+  const Iv one(mpq_class(1), p), A = one / npow(a, e, p), B = one / npow(b, e, p);
+  if (a == b) return A;
+  Iv em = integral(a, b, e, p) + (A + B) * Iv(mpq_class(1, 2), p), da = A / Iv(Q(a), p), db = B / Iv(Q(b), p), term(p);
+  const Iv a2(Q(a) * Q(a), p), b2(Q(b) * Q(b), p);
+  mpq_class rising = e;  // (e)_{2k-1}
+  for (unsigned k = 1; k <= kTerms; ++k) {
+    term = Iv(bernoulli_by_factorial()[k] * rising, p) * (da - db), em = em + term;
+    rising *= (e + 2 * k - 1) * (e + 2 * k), da = da / a2, db = db / b2;
+  }
+  mpfr_abs(term.hi, term.hi, MPFR_RNDU), mpfr_abs(term.lo, term.lo, MPFR_RNDU);  // R in [-|term|, |term|]
+  mpfr_max(term.hi, term.hi, term.lo, MPFR_RNDU), mpfr_neg(term.lo, term.hi, MPFR_RNDD), em = em + term;
+  const Iv lower = integral(a, b + 1, e, p), upper = A + integral(a, b, e, p);
+  mpfr_max(em.lo, em.lo, lower.lo, MPFR_RNDD), mpfr_min(em.hi, em.hi, upper.hi, MPFR_RNDU);
+  if (mpfr_greater_p(em.lo, em.hi)) throw std::logic_error("checker: Euler-Maclaurin and the integral test disagree");
+  return em;
+}
 // H_m = sum_{i<=m} 1/i: summed for m <= 2000 (once per precision), else Euler-Maclaurin,
 // ln m + gamma + 1/(2m) - 1/(12m^2) + 1/(120m^4) - 1/(252m^6) + 1/(240m^8) - 1/(132m^10)
 // + (0, 691/(32760m^12)): the remainder has the sign and at most the size of the next term.
@@ -205,8 +245,7 @@ struct WideExponents {
   ~WideExponents() { mpfr_set_emin(emin), mpfr_set_emax(emax); }
 };
 
-constexpr std::uint64_t kHead =
-    20000;  // closed forms' exact head: twice the producer's, so this enclosure is the tighter
+constexpr std::uint64_t kHead = 20000;  // the closed forms take over above it (the work limit's count)
 
 // alpha_n, S_n and sum_{t<=n} t^(-2c) at the rows' n: exact for n <= 8 or c = 0, by the
 // recurrences, or by closed forms (constant 0 <= c <= 1 above the producer's sweep).
@@ -250,7 +289,10 @@ class Rates {
   }
 
  private:
-  static constexpr std::uint64_t kHead = 20000;  // the closed forms' exact head: twice the producer's
+  static constexpr std::uint64_t kHead = 20000;  // the sweep carries the power sum this far
+  // The closed forms' heads: longer than the producer's (10^4 before, now 1024, and 64 terms), so
+  // that these enclosures are the tighter.
+  static constexpr std::uint64_t kSumHead = 20000, kPowerHead = 128;
   std::vector<mpq_class> c_;
   bool constant_;
   mpq_class c_bound_;
@@ -277,41 +319,44 @@ class Rates {
     q.alpha.iv = a_, q.psum = ps_;
     mpfr_div_ui(q.s.iv.lo, u_.lo, static_cast<unsigned long>(n), MPFR_RNDD), mpfr_div_ui(q.s.iv.lo, q.s.iv.lo, static_cast<unsigned long>(n), MPFR_RNDD);
     mpfr_div_ui(q.s.iv.hi, u_.hi, static_cast<unsigned long>(n), MPFR_RNDU), mpfr_div_ui(q.s.iv.hi, q.s.iv.hi, static_cast<unsigned long>(n), MPFR_RNDU);
-    if (n > psum_limit()) {  // terms decrease: the tail from B+1 to n lies between the integrals from B+1 and B
-      const Iv lower = integral(psum_limit() + 1, n + 1, 2 * c_bound_, p_), upper = integral(psum_limit(), n, 2 * c_bound_, p_);
-      mpfr_add(q.psum.lo, q.psum.lo, lower.lo, MPFR_RNDD), mpfr_add(q.psum.hi, q.psum.hi, upper.hi, MPFR_RNDU);
+    if (n > psum_limit()) {  // the tail from B+1 to n: Euler-Maclaurin within the integral test
+      const Iv tail = tail_sum(psum_limit() + 1, n, 2 * c_bound_, p_);
+      mpfr_add(q.psum.lo, q.psum.lo, tail.lo, MPFR_RNDD), mpfr_add(q.psum.hi, q.psum.hi, tail.hi, MPFR_RNDU);
     }
   }
-  // sum_{m<=kHead} R(m)^-2 and m^-2c, R(m) = Gamma(m+c)/Gamma(m), R(1) = Gamma(1+c): once per (c, p).
+  // sum_{m<=kSumHead} R(m)^-2, R(m) = Gamma(m+c)/Gamma(m), R(1) = Gamma(1+c), and
+  // sum_{t<=kPowerHead} t^-2c: once per (c, p).
   const std::pair<Iv, Iv>& head_sums(const Iv& lg1c) {
     static std::map<std::tuple<std::string, mpfr_prec_t, bool>, std::pair<Iv, Iv>> cache;
     const mpq_class& c = c_[0];
     const auto key = std::make_tuple(show(c), p_, psum_);
     if (auto it = cache.find(key); it != cache.end()) return it->second;
     Iv r = ex(lg1c), sum = Iv(mpq_class(1), p_) / (r * r), ps(mpq_class(1), p_), t(p_);
-    for (std::uint64_t m = 1; m < kHead; ++m) {  // in place: r, 1/r^2 and the sums are positive
+    for (std::uint64_t m = 1; m < kSumHead; ++m) {  // in place: r, 1/r^2 and the sums are positive
       r.scale(c.get_den() * Z(m) + c.get_num(), c.get_den() * Z(m));
       mpfr_sqr(t.lo, r.hi, MPFR_RNDU), mpfr_ui_div(t.lo, 1, t.lo, MPFR_RNDD);  // lower end of 1/r^2 from the upper of r
       mpfr_sqr(t.hi, r.lo, MPFR_RNDD), mpfr_ui_div(t.hi, 1, t.hi, MPFR_RNDU);
       mpfr_add(sum.lo, sum.lo, t.lo, MPFR_RNDD), mpfr_add(sum.hi, sum.hi, t.hi, MPFR_RNDU);
-      if (psum_) add_inverse_square(ps, m + 1, c, t.lo);
+      if (psum_ && m < kPowerHead) add_inverse_square(ps, m + 1, c, t.lo);
     }
     if (cache.size() >= 16) cache.clear();  // bounded memory over many directories
     return cache.emplace(key, std::make_pair(sum, ps)).first->second;
   }
   // Gamma-function forms: lnGamma(1+c) = lnGamma(2+c) - ln(1+c) keeps lgamma on [2, inf);
-  // S_n = R(n)^2/n^2 sum_m R(m)^-2, the tail beyond kHead by Wendel's inequality.
+  // S_n = R(n)^2/n^2 sum_m R(m)^-2, the tail beyond kSumHead by Wendel's inequality
+  // m^-2c <= R(m)^-2 <= m^-2c (1 + c/m)^(2-2c) and the Euler-Maclaurin sum of m^-2c.
   void closed(std::uint64_t n, At& q) {
     const mpq_class& c = c_[0];
     const Iv N(Q(n), p_), C(c, p_), one(mpq_class(1), p_), lg1c = lgam(Iv(2 + c, p_)) - ln(Iv(1 + c, p_));
     q.alpha.iv = ex(lgam(N + C + one) - ln(N + C) - lg1c - lgam(N + one));  // lnGamma(n+c) via n+c+1
     const auto& [sum, ps] = head_sums(lg1c);
-    const Iv lower = integral(kHead + 1, n + 1, 2 * c, p_), upper = integral(kHead, n, 2 * c, p_);
-    const Iv upper_w = upper * pw(Iv(1 + c / Q(kHead + 1), p_), 2 - 2 * c, p_);
-    Iv tail = lower, ptail = lower;
-    mpfr_set(tail.hi, upper_w.hi, MPFR_RNDU), mpfr_set(ptail.hi, upper.hi, MPFR_RNDU);
+    const Iv plain = tail_sum(kSumHead + 1, n, 2 * c, p_);
+    const Iv widened = plain * pw(Iv(1 + c / Q(kSumHead + 1), p_), 2 - 2 * c, p_);
+    Iv tail = plain;
+    mpfr_set(tail.hi, widened.hi, MPFR_RNDU);
     const Iv rn = ex(lgam(N + C + one) - ln(N + C) - (lgam(N + one) - ln(N)));
-    q.s.iv = rn * rn * (sum + tail) / (N * N), q.psum = ps + ptail;
+    q.s.iv = rn * rn * (sum + tail) / (N * N);
+    if (psum_) q.psum = ps + tail_sum(kPowerHead + 1, n, 2 * c, p_);
   }
 };
 

@@ -165,6 +165,20 @@ WideExponentRange::~WideExponentRange() {
   mpfr_set_emax(emax_);
 }
 
+Real plus_minus(const Real& x) {
+  Real r(x.precision());
+  mpfi_mag(RealOps::hi(r), RealOps::data(x));  // rounded up
+  mpfr_neg(RealOps::lo(r), r.hi(), MPFR_RNDD);   // exact
+  return r;
+}
+Real intersect(const Real& a, const Real& b) {
+  Real r(common(a, b));
+  mpfi_intersect(RealOps::data(r), RealOps::data(a), RealOps::data(b));
+  if (mpfi_is_empty(RealOps::data(r)) || mpfi_nan_p(RealOps::data(r)))
+    throw std::logic_error("two enclosures of one quantity are disjoint");
+  return r;
+}
+
 Real euler_gamma(unsigned precision) {
   Real r(precision);
   mpfi_const_euler(RealOps::data(r));

@@ -16,8 +16,6 @@ namespace {
 
 // Beyond this n the O(n) sweep is replaced by the O(1) closed forms (constant c only).
 constexpr std::uint64_t kSweepMaxN = 10000000;
-// Terms summed exactly before the tail bounds take over in the closed forms.
-constexpr std::uint64_t kClosedFormHead = 10000;
 
 // n^c for the last few n asked, so that consecutive n form (n-1)^c and (n-2)^c without
 // another exp and log.
@@ -108,24 +106,18 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   // The sweep carries the power sum (an exp and a log per step) only up to sweep_limit; swept
   // points beyond it (c > 1) take it from power_sum's exact head and integral tail.
   const bool need_psum = constant;
-  // sum_{t<=n} t^-2c for sparse n: beyond the head, the head summed once plus the integral tail.
-  std::optional<Real> psum_head;
-  auto sparse_psum = [&](std::uint64_t n) {
-    if (n <= kClosedFormHead) return power_sum(n, 2 * c, o.precision, kClosedFormHead);
-    if (!psum_head) psum_head = power_sum(kClosedFormHead, 2 * c, o.precision, kClosedFormHead);
-    return *psum_head + power_sum_tail(kClosedFormHead, n, 2 * c, o.precision);
-  };
+  // sum_{t<=n} t^-2c for sparse n: a short head summed once plus the Euler-Maclaurin tail.
+  PowerSum sparse_psum(2 * c, o.precision);
   std::vector<std::uint64_t> dense, sparse;
   for (std::uint64_t n : swept) (n <= sweep_limit ? dense : sparse).push_back(n);
   sweep_rates(ratios, dense, o.precision, need_psum, [&](std::uint64_t n, const RateValues& v) {
     decide_n(n, v.alpha, v.s, v.power_sum, c != 0 ? &v.power : nullptr);
   });
   sweep_rates(ratios, sparse, o.precision, false, [&](std::uint64_t n, const RateValues& v) {
-    decide_n(n, v.alpha, v.s, need_psum ? std::optional<Real>(sparse_psum(n)) : std::nullopt);
+    decide_n(n, v.alpha, v.s, need_psum ? std::optional<Real>(sparse_psum.at(n)) : std::nullopt);
   });
   for (std::uint64_t n : big)
-    decide_n(n, alpha_closed_form(n, c, o.precision), s_with_tail_bound(n, c, o.precision, kClosedFormHead),
-             sparse_psum(n));
+    decide_n(n, alpha_closed_form(n, c, o.precision), s_with_tail_bound(n, c, o.precision), sparse_psum.at(n));
   std::vector<RateSeries> out;
   if (!constant) out = {thm1.rhs};
   else out = {thm3.middle, thm3.final_form, thm2.printed, thm2.intermediate, corollary.constant, thm1.rhs};

@@ -71,6 +71,11 @@ Real sqrt(const Real& x);                 // precondition: x >= 0
 Real pow(const Real& base, const Real& e);  // base > 0, or base = [0,0] with e >= 0 (0^0 = 1)
 Real lngamma(const Real& x);              // precondition: x >= 1
 Real euler_gamma(unsigned precision);     // the Euler-Mascheroni constant
+// [-m, m] with m >= max |x| (a remainder bounded by x's magnitude), at x's precision.
+Real plus_minus(const Real& x);
+// The intersection of two enclosures of one quantity; throws std::logic_error if they are
+// disjoint (then one of the two methods is wrong).
+Real intersect(const Real& a, const Real& b);
 
 // While alive, this thread's MPFR exponent range is the widest MPFR supports (binary
 // exponents up to about +-2^62), so that quantities like (n-1)^c or e^(2c) for large c

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ttql/core/real_interval.hpp"
+#include "ttql/results/rate_closed_forms.hpp"
 
 namespace ttql {
 
@@ -37,21 +38,6 @@ struct RateValues {
 // S_n (and the power sum if `with_power_sum`), by one O(max n) pass of the recurrences.
 void sweep_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns, unsigned precision,
                  bool with_power_sum, const std::function<void(std::uint64_t, const RateValues&)>& visit);
-
-// O(1) enclosures for constant c >= 0 and any n >= 1:
-//   alpha_n = Gamma(n + c) / (Gamma(1 + c) Gamma(n + 1))   (lnGamma, correctly rounded);
-// and, for 0 <= c <= 1, S_n = R(n)^2 / n^2 * sum_{m=1}^{n} R(m)^-2 with R(x) = Gamma(x+c)/Gamma(x):
-// the sum is taken exactly up to m = head, and its tail is bounded by Wendel's inequality
-// m^-2c <= R(m)^-2 <= m^-2c (1 + c/m)^(2 - 2c) and integrals of x^-2c.
-Real alpha_closed_form(std::uint64_t n, const Rational& c, unsigned precision);
-Real s_with_tail_bound(std::uint64_t n, const Rational& c, unsigned precision, std::uint64_t head = 100000);
-// sum_{t=1}^{n} t^(-s) for rational s >= 0: summed up to `head`, integral bounds beyond.
-Real power_sum(std::uint64_t n, const Rational& s, unsigned precision, std::uint64_t head = 100000);
-// sum_{t=head+1}^{n} t^(-s) for n > head >= 1, from the integrals on either side.
-Real power_sum_tail(std::uint64_t head, std::uint64_t n, const Rational& s, unsigned precision);
-// sum_{i=a}^{b} 1/i for 1 <= a <= b: summed when b - a < 10^5, else Euler-Maclaurin bounds
-// H_m = ln m + gamma_E + 1/(2m) - 1/(12 m^2) + e, 0 < e < 1/(120 m^4).
-Real harmonic_range(std::uint64_t a, std::uint64_t b, unsigned precision);
 
 // n^c for an integer n >= 0 and rational c >= 0 (0^0 = 1): the b-th root of n^a for c = a/b
 // with a, b <= 64 (MPFR's correctly rounded root, some times cheaper than exp and log), else
