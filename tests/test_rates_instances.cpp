@@ -4,8 +4,9 @@
 #include "test_support.hpp"
 #include <cmath>
 
-#include "ttql/results/rate_ranges.hpp"
 #include "ttql/results/rates_endpoints.hpp"
+#include "ttql/results/rate_blocks.hpp"
+#include "ttql/results/rate_ranges.hpp"
 #include "ttql/results/rates_instances.hpp"
 #include "ttql/core/errors.hpp"
 #include "ttql/core/comma_list.hpp"
@@ -268,6 +269,40 @@ TEST_CASE("range rows: every n of a range has the verdict the per-n path gives, 
   }
 }
 
+TEST_CASE("blocks: every n of a block-decided range has the per-n path's verdict and lies in its hull") {
+  // block_scale 1: blocks of about n values from n = 9 on (wide: many replayed n by n), 64 and
+  // the default 4096 (blocks from about n = 12288); the per-n oracle decides odd and even n apart.
+  for (const std::uint64_t scale : {1, 64, 4096}) {
+    const std::uint64_t top = scale == 4096 ? 16400 : 1500;
+    for (const Rational& c : {Rational(1, 1000), Rational(1, 2), Rational(9, 10), Rational(3, 2)}) {
+      std::vector<std::uint64_t> all, odd, even;
+      for (std::uint64_t n = 1; n <= top; ++n) all.push_back(n), (n % 2 ? odd : even).push_back(n);
+      const DiscountedRatios ratios{c, {}};
+      RatesOptions blocked;
+      blocked.block_scale = scale;
+      const auto ranged = decide_rates(ratios, all, blocked);
+      const auto per_odd = decide_rates(ratios, odd, RatesOptions{}), per_even = decide_rates(ratios, even, RatesOptions{});
+      for (std::size_t k = 0; k < ranged.size(); ++k) {
+        const RateSeries& s = ranged[k];
+        INFO(s.theorem << "-" << s.form << " c = " << c.str() << " scale " << scale);
+        CHECK(s.rows.size() < (s.claims ? 16u : 2000u));
+        for (std::uint64_t n = 1; n <= top; ++n) {
+          if (std::find(s.outside_domain.begin(), s.outside_domain.end(), n) != s.outside_domain.end()) continue;
+          const RateRow& single = row_of((n % 2 ? per_odd : per_even)[k], n);
+          const RateRow& range = row_of(s, n);
+          if (s.claims && single.verdict != Verdict::undecided) REQUIRE(range.verdict == single.verdict);
+          if (range.scale == 0 && single.scale == 0) {
+            REQUIRE(range.lhs.lo <= single.lhs.lo);
+            REQUIRE(single.lhs.hi <= range.lhs.hi);
+            REQUIRE(range.rhs.lo <= single.rhs.lo);
+            REQUIRE(single.rhs.hi <= range.rhs.hi);
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("add_rate_point: a verdict change or a gap closes a range, n <= 8 keep rows of their own") {
   RateSeries s;
   s.theorem = "thm3";
@@ -296,4 +331,36 @@ TEST_CASE("add_rate_point: a series of values closes its range before the hull p
   close_rate_rows(s);
   REQUIRE(s.rows.size() > 2);
   for (const auto& r : s.rows) CHECK(r.lhs.hi - r.lhs.lo <= r.lhs.hi / 255);  // 2^-8, and the outward rounding
+}
+
+TEST_CASE("blocks: a verdict change inside a block is decided n by n, the rest a block at a time") {
+  const unsigned p = 128;
+  const RateContext k{p, Rational(1, 2), true, "1/2", Real(Rational(1, 2), p), Real(Rational(1), p)};
+  RateSeries s;
+  s.theorem = "test";
+  // lhs 1/n against the bound 2/1999: violated up to n = 999, holds from n = 1000 on.
+  const Quantity bound = Quantity::point(Rational(2, 1999), p);
+  auto add = [&](const RatePoint& point) { add_rate_point(s, point, point.alpha, bound, {}); };
+  std::uint64_t one_by_one = 0;
+  RateBlocks blocks(
+      k, {&s},
+      [&](std::uint64_t n, const RateValues& v) {
+        ++one_by_one;
+        add(RatePoint{n, Quantity::of(v.alpha), Quantity::of(v.s), v.power_sum, Real(p), Quantity::of(v.alpha), v.power,
+                      v.power, v.power});
+      },
+      add, 8);
+  for (std::uint64_t n = 1; n <= 5000; ++n) {
+    const Real inverse = Real(Rational(1), p) / Real(rational_from_u64(n), p);
+    blocks.add(n, RateValues{inverse, inverse, Real(p), integer_power(n, k.c, p)});
+  }
+  blocks.flush();
+  close_rate_rows(s);
+  for (const RateRow& r : s.rows) UNSCOPED_INFO(r.n << ".." << r.last << " " << static_cast<int>(r.verdict));
+  REQUIRE(s.rows.size() == 10);
+  for (std::size_t i = 0; i < 8; ++i) CHECK(s.rows[i].verdict == Verdict::violated);
+  CHECK((s.rows[8].n == 9 && s.rows[8].last == 999 && s.rows[8].verdict == Verdict::violated));
+  CHECK((s.rows[9].n == 1000 && s.rows[9].last == 5000 && s.rows[9].verdict == Verdict::holds));
+  CHECK(one_by_one < 1000);  // blocks decided most n; the one across n = 1000 was replayed
+  CHECK(one_by_one > 8);
 }

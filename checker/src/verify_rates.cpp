@@ -375,6 +375,16 @@ Rates& shared_rates(const std::vector<mpq_class>& cs, bool constant, const mpq_c
   return *it->second;
 }
 
+// The hull of the first `count` values (no exact values: a block is never one n).
+Rates::At hull(const std::vector<Rates::At>& values, std::size_t count) {
+  Rates::At h = values[0];
+  h.alpha.exact.reset(), h.s.exact.reset();
+  for (std::size_t i = 1; i < count; ++i)
+    for (auto [to, from] : {std::pair{&h.alpha.iv, &values[i].alpha.iv}, {&h.s.iv, &values[i].s.iv}, {&h.psum, &values[i].psum}})
+      mpfr_min(to->lo, to->lo, from->lo, MPFR_RNDD), mpfr_max(to->hi, to->hi, from->hi, MPFR_RNDU);
+  return h;
+}
+
 // A row's n: in [1, kMaxN], above the previous row's.
 std::uint64_t row_n(const Node& n, const std::string& ptr, std::uint64_t previous) {
   const std::uint64_t v = index(n, ptr, kMaxN + 1);
@@ -591,24 +601,35 @@ void verify_rates(const Node& doc, std::size_t bytes) {
   // The two sides at n: the checker's own enclosures (or exact values).
   const Iv one_minus_2c(1 - 2 * c, p), corollary_k = e2c * Iv(c > mpq_class(1, 2) ? 2 * c / (2 * c - 1) : mpq_class(1), p),
       half_log = is_thm1 ? ln(Iv(log_argument, p)) / Iv(mpq_class(2), p) : one, E1(e1, p), Range(range_factor, p);
-  auto sides = [&](std::uint64_t n) -> std::pair<Value, Value> {
-    const Rates::At& q = rates.at(n);
+  // The two sides at every n of [n0, n1] (at n0 alone if n0 = n1), from q's enclosures of alpha,
+  // S and the power sum (for a block: their hull over its n): each formula's natural interval
+  // extension in N = [n0, n1] encloses its value at every n of the block. Exact values: one n only.
+  auto sides = [&](std::uint64_t n0, std::uint64_t n1, const Rates::At& q) -> std::pair<Value, Value> {
+    const std::uint64_t n = n0;
     const Value &A = q.alpha, &S = q.s;
     Iv N(p);
-    mpfr_set_ui(N.lo, static_cast<unsigned long>(n), MPFR_RNDD), mpfr_set_ui(N.hi, static_cast<unsigned long>(n), MPFR_RNDU);
+    mpfr_set_ui(N.lo, static_cast<unsigned long>(n0), MPFR_RNDD), mpfr_set_ui(N.hi, static_cast<unsigned long>(n1), MPFR_RNDU);
     auto bound = [&](const Iv& own) { return c == 0 ? exactly(1 / Q(n), p) : Value{own, {}}; };  // 1/n at c = 0
+    // m^c over m in [a, a + n1 - n0]: increasing in m (c >= 0), so from its two ends.
+    auto powers = [&](std::uint64_t a) {
+      Iv r = npow(a, c, p);
+      if (n1 == n0) return r;
+      const Iv top = npow(a + (n1 - n0), c, p);  // named: mpfr_set is a macro, a temporary would not outlive it
+      mpfr_set(r.hi, top.hi, MPFR_RNDU);
+      return r;
+    };
     // n^c once; every power of n below is formed from it ((n-1)^c and (n-2)^c where named).
-    const Iv P = c == 0 ? one : npow(n, c, p), P2 = P * P;
-    if (theorem == "thm3" && form == "middle") return {A, bound(npow(n - 1, c, p) / N * C1)};
+    const Iv P = c == 0 ? one : powers(n), P2 = P * P;
+    if (theorem == "thm3" && form == "middle") return {A, bound(powers(n - 1) / N * C1)};
     if (theorem == "thm3" && form == "final") return {A, bound(C1 * P / N)};  // C1 / n^(1-c)
     if (theorem == "thm2" && form == "intermediate") {
       // (n-2)^(2c); at n = 1 the integer power (-1)^(2c) (2c an integer there).
-      const Iv base = n >= 2 ? up(npow(n - 2, c, p), mpfr_sqr)
+      const Iv base = n >= 2 ? up(powers(n - 2), mpfr_sqr)
                              : Iv(mpq_class(mpz_even_p(mpq_class(2 * c).get_num_mpz_t()) ? 1 : -1), p);
       return {S, bound(base / (N * N) * e2c * q.psum)};
     }
     if (theorem == "thm2" && form == "printed") {
-      if (c == mpq_class(1, 2)) return {S, bound(Iv(Q(n) - 2, p) / (N * N) * e2c * (one + ln(N)))};
+      if (c == mpq_class(1, 2)) return {S, bound((N - Iv(mpq_class(2), p)) / (N * N) * e2c * (one + ln(N)))};
       // e^(2c) / n^(2-2c) * ((n^(1-2c) - 1)/(1-2c) + 1), with n^(2-2c) = n^2/P^2, n^(1-2c) = n/P^2
       return {S, bound(e2c * P2 / (N * N) * ((N / P2 - one) / one_minus_2c + one))};
     }
@@ -631,6 +652,14 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     if (mpfr_lessequal_p(l.iv.hi, r.iv.lo)) return "holds";
     return mpfr_greater_p(l.iv.lo, r.iv.hi) ? "violated" : "undecided";
   };
+  // Chunks of a range row: short enough that a block's interval of n widens each side by about
+  // (1 + c) 2^-14 of its size at most, so that blocks decide where the verdict is not close.
+  const std::uint64_t c_whole = c > 1024 ? 0 : mpz_class(c.get_num() / c.get_den()).get_ui() + 1;
+  auto chunk_length = [&](std::uint64_t n) -> std::uint64_t {
+    if (c == 0 || c_whole == 0) return 1;
+    return std::clamp<std::uint64_t>(n / (16384 * c_whole), 1, 4096);
+  };
+  std::vector<Rates::At> chunk;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string rp = child("/rows", i), lp = child(rp, "lhs"), hp = child(rp, "rhs");
     const Node& row = rows[i];
@@ -659,15 +688,40 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     Iv inner_l(p + 64), inner_r(p + 64);  // the rows' enclosures rounded inward, for quick comparisons
     for (auto [inner, cert] : {std::pair{&inner_l, &l}, {&inner_r, &r}})
       mpfr_set_q(inner->lo, cert->lo.get_mpq_t(), MPFR_RNDU), mpfr_set_q(inner->hi, cert->hi.get_mpq_t(), MPFR_RNDD);
-    for (std::uint64_t n = n_from;; ++n) {
-      const auto [L, R] = sides(n);
-      inside(l, L, scale, lp, range ? n : 0, &inner_l), inside(r, R, scale, hp, range ? n : 0, &inner_r);
-      // A range row's holds or violated is a claim about each of its n: re-decided here.
-      if (range && !is_thm1 && claimed != "undecided") {
-        if (const std::string v = own_verdict(L, R); v != claimed)
-          reject(child(rp, "verdict"), "at n = " + std::to_string(n) + " the checker's enclosures give '" + v + "'");
+    // A range row's n in chunks: each first as one block (fits: its enclosures times 2^-scale lie
+    // inside the row's, rounded inward, and prove the verdict), else n by n, naming the first n
+    // that fails. A block claims nothing beyond what holds at each of its n.
+    auto fits = [&](const Iv& own, const Iv& inner) {
+      Iv t(own.prec());
+      mpfr_div_2ui(t.lo, own.lo, scale, MPFR_RNDD), mpfr_div_2ui(t.hi, own.hi, scale, MPFR_RNDU);
+      return mpfr_number_p(t.lo) && mpfr_number_p(t.hi) && mpfr_greaterequal_p(t.lo, inner.lo) &&
+             mpfr_lessequal_p(t.hi, inner.hi);
+    };
+    for (std::uint64_t n = n_from; n <= n_to;) {
+      const std::uint64_t last = n + std::min(n_to - n, chunk_length(n) - 1);
+      for (std::uint64_t k = n; k <= last; ++k) {
+        const Rates::At& q = rates.at(k);
+        if (chunk.size() <= k - n) chunk.push_back(q);
+        else chunk[k - n] = q;
       }
-      if (n == n_to) break;
+      if (last > n) {
+        const Rates::At h = hull(chunk, last - n + 1);
+        const auto [L, R] = sides(n, last, h);
+        if (fits(L.iv, inner_l) && fits(R.iv, inner_r) && (is_thm1 || claimed == "undecided" || own_verdict(L, R) == claimed)) {
+          n = last + 1;
+          continue;
+        }
+      }
+      for (std::uint64_t k = n; k <= last; ++k) {
+        const auto [L, R] = sides(k, k, chunk[k - n]);
+        inside(l, L, scale, lp, range ? k : 0, &inner_l), inside(r, R, scale, hp, range ? k : 0, &inner_r);
+        // A range row's holds or violated is a claim about each of its n: re-decided here.
+        if (range && !is_thm1 && claimed != "undecided") {
+          if (const std::string v = own_verdict(L, R); v != claimed)
+            reject(child(rp, "verdict"), "at n = " + std::to_string(k) + " the checker's enclosures give '" + v + "'");
+        }
+      }
+      n = last + 1;
     }
     if (!range && !is_thm1) expect_verdict(row, rp, l, r);  // after the sides: a wrong side is named first
   }

@@ -79,6 +79,10 @@ Real& Real::assign(const Rational& x) {
   mpfi_set_q(data(), x.backend().data());
   return *this;
 }
+Real& Real::join(const Real& b) {
+  mpfi_union(data(), data(), b.data());
+  return *this;
+}
 Real& Real::assign_integer(unsigned long k) {
   mpfi_set_ui(data(), k);
   return *this;

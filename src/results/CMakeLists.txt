@@ -13,6 +13,7 @@ add_library(ttql_results STATIC
   prop1_instances.cpp
   prop1_step.cpp
   qstar_instances.cpp
+  rate_blocks.cpp
   rate_closed_forms.cpp
   rate_documents.cpp
   rate_grid.cpp

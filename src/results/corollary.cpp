@@ -33,7 +33,7 @@ void CorollarySeries::add(const RateContext& k, const RatePoint& p) {
   } else {
     scaled = Quantity::of(p.nn * p.nn / (p.power * p.power) * p.s.real);  // n^(2-2c) S_n
   }
-  add_rate_point(constant, p.n, scaled, K_, keeps_terms(p.n) ? RateTerms{{"S", p.s}} : RateTerms{});
+  add_rate_point(constant, p, scaled, K_, keeps_terms(p.n) ? RateTerms{{"S", p.s}} : RateTerms{});
 }
 
 }  // namespace ttql

@@ -11,8 +11,8 @@ struct OpenRange {
   Verdict verdict;
   Quantity first_lhs, first_rhs;  // a range that stays one n is written from these
   RealHull lhs, rhs;
-  OpenRange(std::uint64_t n, Verdict v, const Quantity& l, const Quantity& r)
-      : first(n), last(n), verdict(v), first_lhs(l), first_rhs(r), lhs(l.real), rhs(r.real) {}
+  OpenRange(std::uint64_t n, std::uint64_t end, Verdict v, const Quantity& l, const Quantity& r)
+      : first(n), last(end), verdict(v), first_lhs(l), first_rhs(r), lhs(l.real), rhs(r.real) {}
 };
 
 Verdict point_verdict(const Quantity& lhs, const Quantity& rhs) {
@@ -22,8 +22,13 @@ Verdict point_verdict(const Quantity& lhs, const Quantity& rhs) {
   return Verdict::undecided;
 }
 
-void add_rate_point(RateSeries& s, std::uint64_t n, const Quantity& lhs, const Quantity& rhs, const RateTerms& terms) {
-  TTQL_EXPECT((s.rows.empty() || s.rows.back().last < n) && (!s.open || s.open->last < n), "n must increase");
+namespace {
+// Adds n..last (a point when last = n) to the series' rows.
+void add_rows(RateSeries& s, std::uint64_t n, std::uint64_t last, const Quantity& lhs, const Quantity& rhs,
+              const RateTerms& terms) {
+  TTQL_EXPECT((s.rows.empty() || s.rows.back().last < n) && (!s.open || s.open->last < n) && last >= n,
+              "n must increase");
+  TTQL_EXPECT(last == n || n > kSingleRowMaxN, "a block starts above the single rows");
   if (n <= kSingleRowMaxN) {
     close_rate_rows(s);
     RateRow r = make_rate_row(n, lhs, rhs, terms);
@@ -38,11 +43,25 @@ void add_rate_point(RateSeries& s, std::uint64_t n, const Quantity& lhs, const Q
   if (o && o->last + 1 == n && o->verdict == v && (s.claims || o->lhs.stays_narrow_with(lhs.real, 8))) {
     o->lhs.include(lhs.real);
     o->rhs.include(rhs.real);
-    o->last = n;
+    o->last = last;
     return;
   }
   close_rate_rows(s);
-  s.open = std::make_shared<OpenRange>(n, v, lhs, rhs);
+  s.open = std::make_shared<OpenRange>(n, last, v, lhs, rhs);
+}
+}  // namespace
+
+void add_rate_point(RateSeries& s, std::uint64_t n, const Quantity& lhs, const Quantity& rhs, const RateTerms& terms) {
+  add_rows(s, n, n, lhs, rhs, terms);
+}
+
+void add_rate_point(RateSeries& s, const RatePoint& p, const Quantity& lhs, const Quantity& rhs, const RateTerms& terms) {
+  if (s.skip) return;
+  if (p.last > p.n && s.claims && point_verdict(lhs, rhs) == Verdict::undecided) {
+    s.replay = true;  // the block's enclosures overlap: its n are decided one by one
+    return;
+  }
+  add_rows(s, p.n, std::max(p.n, p.last), lhs, rhs, terms);
 }
 
 void close_rate_rows(RateSeries& s) {

@@ -5,6 +5,7 @@
 
 #include "ttql/core/rational.hpp"
 #include "ttql/results/corollary.hpp"
+#include "ttql/results/rate_blocks.hpp"
 #include "ttql/results/rate_point.hpp"
 #include "ttql/results/rate_ranges.hpp"
 #include "ttql/results/thm1.hpp"
@@ -110,9 +111,22 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   PowerSum sparse_psum(2 * c, o.precision);
   std::vector<std::uint64_t> dense, sparse;
   for (std::uint64_t n : swept) (n <= sweep_limit ? dense : sparse).push_back(n);
+  // Dense n of a constant c > 0 in blocks (rate_blocks.hpp), each series' undecided blocks n by n.
+  auto each_series = [&](const RatePoint& p) {
+    thm3.add(k, p);
+    thm2.add(k, p);
+    corollary.add(k, p);
+    thm1.add(k, p);
+  };
+  std::vector<RateSeries*> all{&thm3.middle, &thm3.final_form, &thm2.printed, &thm2.intermediate, &corollary.constant, &thm1.rhs};
+  if (thm1.corrected) all.push_back(&*thm1.corrected);
+  RateBlocks blocks(k, all, [&](std::uint64_t n, const RateValues& v) { decide_n(n, v.alpha, v.s, v.power_sum, &v.power); },
+                    each_series, o.block_scale);
   sweep_rates(ratios, dense, o.precision, need_psum, [&](std::uint64_t n, const RateValues& v) {
-    decide_n(n, v.alpha, v.s, v.power_sum, c != 0 ? &v.power : nullptr);
+    if (constant && c != 0) blocks.add(n, v);
+    else decide_n(n, v.alpha, v.s, v.power_sum, nullptr);
   });
+  blocks.flush();
   sweep_rates(ratios, sparse, o.precision, false, [&](std::uint64_t n, const RateValues& v) {
     decide_n(n, v.alpha, v.s, need_psum ? std::optional<Real>(sparse_psum.at(n)) : std::nullopt);
   });

@@ -36,10 +36,10 @@ void Thm1Series::add(const RateContext& k, const RatePoint& p) {
   const Real initial = p.alpha.real * e1_;
   const RateTerms terms = keeps_terms(p.n) ? RateTerms{{"alpha", p.alpha}, {"S", p.s}} : RateTerms{};
   const Quantity value = Quantity::of(initial + sqrt(half_log_inv_delta_ * p.s.real));
-  add_rate_point(rhs, p.n, value, value, terms);
+  add_rate_point(rhs, p, value, value, terms);
   if (!corrected) return;
   const Quantity fixed = Quantity::of(initial + range_ * sqrt(half_log_union_ * p.s.real));
-  add_rate_point(*corrected, p.n, fixed, fixed, terms);
+  add_rate_point(*corrected, p, fixed, fixed, terms);
 }
 
 }  // namespace ttql

@@ -19,14 +19,14 @@ void Thm2Series::add(const RateContext& k, const RatePoint& p) {
   // (-1, so the bound is -e there).
   Quantity bound = p.one_over_n;
   if (c == Rational(1, 2)) {
-    bound = Quantity::of(k.q(rational_from_u64(p.n) - 2) / (p.nn * p.nn) * k.e2c * (k.q(1) + log(p.nn)));
+    bound = Quantity::of((p.nn - k.q(2)) / (p.nn * p.nn) * k.e2c * (k.q(1) + log(p.nn)));
   } else if (c != 0) {
     // n^(2-2c) = n^2 / (n^c)^2 and n^(1-2c) = n / (n^c)^2: one power of n per point.
     const Real p2 = p.power * p.power;
     bound = Quantity::of(k.e2c * p2 / (p.nn * p.nn) * ((p.nn / p2 - one_) / one_minus_2c_ + one_));
   }
   const bool terms = keeps_terms(p.n);
-  add_rate_point(printed, p.n, p.s, bound, terms ? RateTerms{{"S", p.s}} : RateTerms{});
+  add_rate_point(printed, p, p.s, bound, terms ? RateTerms{{"S", p.s}} : RateTerms{});
 
   const Rational two_c = 2 * c;
   const bool integer_power = denominator(two_c) == 1;
@@ -40,7 +40,7 @@ void Thm2Series::add(const RateContext& k, const RatePoint& p) {
                                      : k.q(mpz_even_p(mpq_numref(two_c.backend().data())) ? 1 : -1);
     b = Quantity::of(base_power / (p.nn * p.nn) * k.e2c * *p.power_sum);
   }
-  add_rate_point(intermediate, p.n, p.s, b, terms ? RateTerms{{"S", p.s}, {"power_sum", Quantity::of(*p.power_sum)}} : RateTerms{});
+  add_rate_point(intermediate, p, p.s, b, terms ? RateTerms{{"S", p.s}, {"power_sum", Quantity::of(*p.power_sum)}} : RateTerms{});
 }
 
 }  // namespace ttql

@@ -17,9 +17,9 @@ void Thm3Series::add(const RateContext& k, const RatePoint& p) {
   // The middle form's (n-1)^c, with 0^0 = 1 at n = 1; the final form's n^(1-c) = n / n^c.
   const Real& power = p.power_prev;
   const bool terms = keeps_terms(p.n);
-  add_rate_point(middle, p.n, p.alpha, k.c == 0 ? p.one_over_n : Quantity::of(power / p.nn * C1),
+  add_rate_point(middle, p, p.alpha, k.c == 0 ? p.one_over_n : Quantity::of(power / p.nn * C1),
                  terms ? RateTerms{{"alpha", p.alpha}, {"power", Quantity::of(power)}, {"C1", Quantity::of(C1)}} : RateTerms{});
-  add_rate_point(final_form, p.n, p.alpha, k.c == 0 ? p.one_over_n : Quantity::of(C1 * p.power / p.nn),
+  add_rate_point(final_form, p, p.alpha, k.c == 0 ? p.one_over_n : Quantity::of(C1 * p.power / p.nn),
                  terms ? RateTerms{{"alpha", p.alpha}, {"C1", Quantity::of(C1)}} : RateTerms{});
 }
 

@@ -39,6 +39,7 @@ class Real {
   Real& square();
   Real& assign(const Rational& x);  // [RD(x), RU(x)] at this precision
   Real& assign_integer(unsigned long k);
+  Real& join(const Real& b);  // the hull of both
 
   friend Real operator+(const Real& a, const Real& b);
   friend Real operator-(const Real& a, const Real& b);

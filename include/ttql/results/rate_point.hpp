@@ -39,6 +39,9 @@ struct RatePoint {
   // n^c, (n-1)^c and (n-2)^c (0^c = 0 for c > 0, 1 for c = 0; (n-2)^c for n >= 2 only), for a
   // constant c: every power of n the bounds use is formed from these by interval arithmetic.
   Real power, power_prev, power_prev2;
+  // A block of consecutive n (n..last, last > n): every field above is then an enclosure of its
+  // values over the block (nn = [n, last]); 0 for the point n alone.
+  std::uint64_t last = 0;
 };
 
 // The factors a row lists beside its sides (informational).

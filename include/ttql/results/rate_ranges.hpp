@@ -20,6 +20,12 @@ Verdict point_verdict(const Quantity& lhs, const Quantity& rhs);
 // it closes that row and opens one. The verdict of a range row is that of each of its n.
 void add_rate_point(RateSeries& s, std::uint64_t n, const Quantity& lhs, const Quantity& rhs, const RateTerms& terms);
 
+// A point or a block (p.last > p.n) of the series, as the theorem modules add them. A block
+// joins or opens a range row like a point, with the verdict its enclosures prove for all of its
+// n; a block whose enclosures decide nothing (in a series of claims) is not added: s.replay is
+// set, and the caller adds its n one by one. Ignored while s.skip.
+void add_rate_point(RateSeries& s, const RatePoint& p, const Quantity& lhs, const Quantity& rhs, const RateTerms& terms);
+
 // Writes the open range row (if any) into s.rows: the hull of its n's enclosures, rounded
 // outward within the endpoint bound at the scale of its largest endpoint. A range of one n
 // is the row make_rate_row gives (exact when its sides are).

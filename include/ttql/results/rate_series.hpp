@@ -43,6 +43,9 @@ struct RateSeries {
   // claims, get the verdict "value" and are not counted as holding.
   bool claims = true;
   std::shared_ptr<OpenRange> open;  // the range row being collected (rate_ranges.hpp)
+  // Block evaluation (rate_ranges.hpp): a block this series could not decide as a whole asks
+  // for its n one by one (replay); while other series replay, this one ignores points (skip).
+  bool replay = false, skip = false;
 };
 
 }  // namespace ttql

@@ -31,6 +31,9 @@ struct RatesOptions {
   // Exact rational alpha_n, S_n up to this n, when every c_i has at most kExactRatioBits bits
   // in numerator and denominator (their size grows with n and with c's).
   std::uint64_t exact_lhs_max_n = 8;
+  // Consecutive n from about 3 * block_scale on are decided in blocks of n / block_scale
+  // (rate_blocks.hpp); the tests shrink it to cross verdict changes inside blocks.
+  std::uint64_t block_scale = 4096;
 };
 inline constexpr std::size_t kExactRatioBits = 128;
 
