@@ -1,4 +1,4 @@
-// Rates evaluators: the time of one instance at n = 10^9 (all theorems and forms, one
+// Rates evaluators: the time of one instance at n = 10^9, 10^12, 10^18 (all theorems and forms, one
 // gamma*beta), a full sweep n = 1..N (all series), and, side by side in one run, the
 // alpha_n / S_n recurrence on Boost.Multiprecision's mpfi_float (sweep_rates, what the tool
 // runs) against the same recurrence written on raw MPFR with hand-chosen directed rounding
@@ -63,12 +63,13 @@ double raw_mpfr_sweep(const Rational& c, std::uint64_t last, unsigned precision)
 int main(int argc, char** argv) {
   const std::uint64_t last = argc > 1 ? std::stoull(argv[1]) : 100000;
   std::cout << "| measurement | gamma*beta | value |\n|---|---|---|\n";
-  for (const Rational& c : {Rational(9, 20), Rational(1, 2), Rational(9, 10)}) {
-    const auto t0 = std::chrono::steady_clock::now();
-    auto single = decide_rates(DiscountedRatios{c, {}}, {1000000000}, RatesOptions{});
-    std::cout << "| one n = 10^9, all " << single.size() << " series (closed forms) | " << c.str() << " | "
-              << seconds_since(t0) << " s |\n";
-  }
+  for (const std::uint64_t n : {std::uint64_t(1000000000), std::uint64_t(1000000000000), std::uint64_t(1000000000000000000)})
+    for (const Rational& c : {Rational(9, 20), Rational(1, 2), Rational(9, 10)}) {
+      const auto t0 = std::chrono::steady_clock::now();
+      auto single = decide_rates(DiscountedRatios{c, {}}, {n}, RatesOptions{});
+      std::cout << "| one n = " << n << ", all " << single.size() << " series (closed forms) | " << c.str() << " | "
+                << seconds_since(t0) * 1000 << " ms |\n";
+    }
   const Rational c(9, 20);
   std::vector<std::uint64_t> ns;
   for (std::uint64_t n = 1; n <= last; ++n) ns.push_back(n);

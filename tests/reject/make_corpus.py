@@ -283,6 +283,27 @@ with tempfile.TemporaryDirectory() as t:
     run("rates", "--gamma-beta", "50000000", "--n", "1000,2000", "--out", f"{t}/big")
     add("r13-rates-scaled-row-scale-off-by-one", RATES, "thm3-middle-c50000000.json", 4, "does not contain the checker's enclosure",
         edit(f"{t}/big", "thm3-middle-c50000000.json", lambda d: d["rows"][0].update(scale=d["rows"][0]["scale"] + 1)))
+# n = 10^18 (closed forms with Euler-Maclaurin tails) and 1..40000 (blocks of consecutive n)
+def moved_above_itself(r):  # the enclosure slid up by twice its width: it misses the value
+    lo, hi = Fraction(r["lo"]), Fraction(r["hi"])
+    r.update(lo=rat(lo + 2 * (hi - lo)), hi=rat(hi + 2 * (hi - lo)))
+
+
+def last_n_left_out(d, alone):  # the range's lower end raised just above n = 40000's own enclosure (`alone`)
+    lo, hi = Fraction(alone["lo"]), Fraction(alone["hi"])
+    next(r for r in d["rows"] if r.get("n_to") == 40000)["rhs"].update(lo=rat(hi + (hi - lo)))
+
+
+with tempfile.TemporaryDirectory() as t:
+    run("rates", "--gamma-beta", "9/10", "--n", "1..40000,1000000000000000000", "--out", f"{t}/long")
+    run("rates", "--gamma-beta", "9/10", "--n", "40000", "--out", f"{t}/alone")
+    alone = load(f"{t}/alone", "thm3-final-c9_10.json")["rows"][0]["rhs"]
+    add("r13-rates-large-n-row-tampered", RATES, "thm2-intermediate-c9_10.json", 4, "does not contain the checker's enclosure",
+        edit(f"{t}/long", "thm2-intermediate-c9_10.json", lambda d: moved_above_itself(d["rows"][-1]["rhs"])))
+    add("r13-rates-large-n-lhs-tampered", RATES, "thm3-final-c9_10.json", 4, "does not contain the checker's enclosure",
+        edit(f"{t}/long", "thm3-final-c9_10.json", lambda d: moved_above_itself(d["rows"][-1]["lhs"])))
+    add("r13-range-block-hull-misses-last-n", RATES, "thm3-final-c9_10.json", 4, "at n = 40000",
+        edit(f"{t}/long", "thm3-final-c9_10.json", lambda d: last_n_left_out(d, alone)))
 add("r13-rates-integer-power-outside-domain", RATES, "thm2-printed-c1_2.json", 4, "defined at this n",
     edit(RATES, "thm2-printed-c1_2.json", half_n1_outside))
 add("r13-rates-summary-run-wrong", HAND, "summary.json", 4, "differs from a row it claims", target=".",
