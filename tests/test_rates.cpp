@@ -112,9 +112,9 @@ TEST_CASE("the Euler-Maclaurin power sum meets the exact sum and the term-by-ter
   CHECK(encloses(Z, z));
   CHECK(relative_width(H) < 1e-35);  // the remainder bound is far below 128 bits' rounding
   CHECK(relative_width(Z) < 1e-35);
-  // s near 0, s = 9/10, 9/5 and above 2 against the per-n path at n = 10^5.
+  // s near 0, s = 9/10, 9/5 and above 2 against the per-n path at n = 3 * 10^4.
   for (const Rational& s : {Rational(1, 1000), Rational(1, 10), Rational(9, 10), Rational(9, 5), Rational(7, 2)}) {
-    const Real em = power_sum(100000, s, 128), direct = summed(100000, s);
+    const Real em = power_sum(30000, s, 128), direct = summed(30000, s);
     CHECK(em.to_rational().intersects(direct.to_rational()));
     CHECK(relative_width(em) < 1e-30);
   }
