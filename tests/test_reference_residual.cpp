@@ -48,7 +48,7 @@ Mdp with_wide_rows(const Mdp& m, const Integer& first, const Integer& last) {
     const Rational p(Integer(1), *den);
     rows[i] = {{0, 1 - p}, {m.states - 1, p}};
   }
-  return test::make_mdp(m.states, m.actions, m.gamma, m.reward, rows);
+  return test::make_mdp(m.states, m.actions, m.gamma, {m.reward.begin(), m.reward.end()}, rows);
 }
 
 void check_range(const Mdp& m, const std::vector<Rational>& q) {

@@ -99,6 +99,46 @@ Iv integral(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p)
   const Iv A(Q(a), p), B(Q(b), p);
   return e == 1 ? ln(B) - ln(A) : (pw(B, 1 - e, p) - pw(A, 1 - e, p)) / Iv(1 - e, p);
 }
+// B_2k / (2k)! for k = 0..kTerms, exact, from sum_{j=0}^{m} C(m+1, j) B_j = 0 (m >= 1).
+constexpr unsigned kTerms = 20;
+const std::vector<mpq_class>& bernoulli_by_factorial() {
+  static const std::vector<mpq_class> table = [] {
+    std::vector<mpq_class> b{1}, out{1};
+    mpq_class factorial = 1;
+    for (unsigned m = 1; m <= 2 * kTerms; ++m) {
+      mpq_class sum = 0;
+      mpz_class binomial;
+      for (unsigned j = 0; j < m; ++j) mpz_bin_uiui(binomial.get_mpz_t(), m + 1, j), sum += mpq_class(binomial) * b[j];
+      b.push_back(-sum / (m + 1));
+      factorial *= m;
+      if (m % 2 == 0) out.push_back(b[m] / factorial);
+    }
+    return out;
+  }();
+  return table;
+}
+// sum_{t=a}^{b} t^(-e) for 1 <= a <= b, e >= 0: Euler-Maclaurin with kTerms Bernoulli terms,
+//   int_a^b + (f(a) + f(b))/2 + sum_k B_2k/(2k)! (e)_{2k-1} (a^(-e-2k+1) - b^(-e-2k+1)) + R,
+// |R| <= the last term's magnitude (|B_2K(x)| <= |B_2K| on [0, 1] and f^(2K) = (e)_2K t^(-e-2K) > 0),
+// intersected with the integral test int_a^{b+1} <= sum <= f(a) + int_a^b.
+Iv tail_sum(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p) {
+  if (e == 0) return Iv(Q(b) - Q(a) + 1, p);
+  const Iv one(mpq_class(1), p), A = one / npow(a, e, p), B = one / npow(b, e, p);
+  if (a == b) return A;
+  Iv em = integral(a, b, e, p) + (A + B) * Iv(mpq_class(1, 2), p), da = A / Iv(Q(a), p), db = B / Iv(Q(b), p), term(p);
+  const Iv a2(Q(a) * Q(a), p), b2(Q(b) * Q(b), p);
+  mpq_class rising = e;  // (e)_{2k-1}
+  for (unsigned k = 1; k <= kTerms; ++k) {
+    term = Iv(bernoulli_by_factorial()[k] * rising, p) * (da - db), em = em + term;
+    rising *= (e + 2 * k - 1) * (e + 2 * k), da = da / a2, db = db / b2;
+  }
+  mpfr_abs(term.hi, term.hi, MPFR_RNDU), mpfr_abs(term.lo, term.lo, MPFR_RNDU);  // R in [-|term|, |term|]
+  mpfr_max(term.hi, term.hi, term.lo, MPFR_RNDU), mpfr_neg(term.lo, term.hi, MPFR_RNDD), em = em + term;
+  const Iv lower = integral(a, b + 1, e, p), upper = A + integral(a, b, e, p);
+  mpfr_max(em.lo, em.lo, lower.lo, MPFR_RNDD), mpfr_min(em.hi, em.hi, upper.hi, MPFR_RNDU);
+  if (mpfr_greater_p(em.lo, em.hi)) throw std::logic_error("checker: Euler-Maclaurin and the integral test disagree");
+  return em;
+}
 // H_m = sum_{i<=m} 1/i: summed for m <= 2000 (once per precision), else Euler-Maclaurin,
 // ln m + gamma + 1/(2m) - 1/(12m^2) + 1/(120m^4) - 1/(252m^6) + 1/(240m^8) - 1/(132m^10)
 // + (0, 691/(32760m^12)): the remainder has the sign and at most the size of the next term.
@@ -205,8 +245,7 @@ struct WideExponents {
   ~WideExponents() { mpfr_set_emin(emin), mpfr_set_emax(emax); }
 };
 
-constexpr std::uint64_t kHead =
-    20000;  // closed forms' exact head: twice the producer's, so this enclosure is the tighter
+constexpr std::uint64_t kHead = 20000;  // the closed forms take over above it (the work limit's count)
 
 // alpha_n, S_n and sum_{t<=n} t^(-2c) at the rows' n: exact for n <= 8 or c = 0, by the
 // recurrences, or by closed forms (constant 0 <= c <= 1 above the producer's sweep).
@@ -250,7 +289,10 @@ class Rates {
   }
 
  private:
-  static constexpr std::uint64_t kHead = 20000;  // the closed forms' exact head: twice the producer's
+  static constexpr std::uint64_t kHead = 20000;  // the sweep carries the power sum this far
+  // The closed forms' heads: longer than the producer's (10^4 before, now 1024, and 64 terms), so
+  // that these enclosures are the tighter.
+  static constexpr std::uint64_t kSumHead = 20000, kPowerHead = 128;
   std::vector<mpq_class> c_;
   bool constant_;
   mpq_class c_bound_;
@@ -277,41 +319,44 @@ class Rates {
     q.alpha.iv = a_, q.psum = ps_;
     mpfr_div_ui(q.s.iv.lo, u_.lo, static_cast<unsigned long>(n), MPFR_RNDD), mpfr_div_ui(q.s.iv.lo, q.s.iv.lo, static_cast<unsigned long>(n), MPFR_RNDD);
     mpfr_div_ui(q.s.iv.hi, u_.hi, static_cast<unsigned long>(n), MPFR_RNDU), mpfr_div_ui(q.s.iv.hi, q.s.iv.hi, static_cast<unsigned long>(n), MPFR_RNDU);
-    if (n > psum_limit()) {  // terms decrease: the tail from B+1 to n lies between the integrals from B+1 and B
-      const Iv lower = integral(psum_limit() + 1, n + 1, 2 * c_bound_, p_), upper = integral(psum_limit(), n, 2 * c_bound_, p_);
-      mpfr_add(q.psum.lo, q.psum.lo, lower.lo, MPFR_RNDD), mpfr_add(q.psum.hi, q.psum.hi, upper.hi, MPFR_RNDU);
+    if (n > psum_limit()) {  // the tail from B+1 to n: Euler-Maclaurin within the integral test
+      const Iv tail = tail_sum(psum_limit() + 1, n, 2 * c_bound_, p_);
+      mpfr_add(q.psum.lo, q.psum.lo, tail.lo, MPFR_RNDD), mpfr_add(q.psum.hi, q.psum.hi, tail.hi, MPFR_RNDU);
     }
   }
-  // sum_{m<=kHead} R(m)^-2 and m^-2c, R(m) = Gamma(m+c)/Gamma(m), R(1) = Gamma(1+c): once per (c, p).
+  // sum_{m<=kSumHead} R(m)^-2, R(m) = Gamma(m+c)/Gamma(m), R(1) = Gamma(1+c), and
+  // sum_{t<=kPowerHead} t^-2c: once per (c, p).
   const std::pair<Iv, Iv>& head_sums(const Iv& lg1c) {
     static std::map<std::tuple<std::string, mpfr_prec_t, bool>, std::pair<Iv, Iv>> cache;
     const mpq_class& c = c_[0];
     const auto key = std::make_tuple(show(c), p_, psum_);
     if (auto it = cache.find(key); it != cache.end()) return it->second;
     Iv r = ex(lg1c), sum = Iv(mpq_class(1), p_) / (r * r), ps(mpq_class(1), p_), t(p_);
-    for (std::uint64_t m = 1; m < kHead; ++m) {  // in place: r, 1/r^2 and the sums are positive
+    for (std::uint64_t m = 1; m < kSumHead; ++m) {  // in place: r, 1/r^2 and the sums are positive
       r.scale(c.get_den() * Z(m) + c.get_num(), c.get_den() * Z(m));
       mpfr_sqr(t.lo, r.hi, MPFR_RNDU), mpfr_ui_div(t.lo, 1, t.lo, MPFR_RNDD);  // lower end of 1/r^2 from the upper of r
       mpfr_sqr(t.hi, r.lo, MPFR_RNDD), mpfr_ui_div(t.hi, 1, t.hi, MPFR_RNDU);
       mpfr_add(sum.lo, sum.lo, t.lo, MPFR_RNDD), mpfr_add(sum.hi, sum.hi, t.hi, MPFR_RNDU);
-      if (psum_) add_inverse_square(ps, m + 1, c, t.lo);
+      if (psum_ && m < kPowerHead) add_inverse_square(ps, m + 1, c, t.lo);
     }
     if (cache.size() >= 16) cache.clear();  // bounded memory over many directories
     return cache.emplace(key, std::make_pair(sum, ps)).first->second;
   }
   // Gamma-function forms: lnGamma(1+c) = lnGamma(2+c) - ln(1+c) keeps lgamma on [2, inf);
-  // S_n = R(n)^2/n^2 sum_m R(m)^-2, the tail beyond kHead by Wendel's inequality.
+  // S_n = R(n)^2/n^2 sum_m R(m)^-2, the tail beyond kSumHead by Wendel's inequality
+  // m^-2c <= R(m)^-2 <= m^-2c (1 + c/m)^(2-2c) and the Euler-Maclaurin sum of m^-2c.
   void closed(std::uint64_t n, At& q) {
     const mpq_class& c = c_[0];
     const Iv N(Q(n), p_), C(c, p_), one(mpq_class(1), p_), lg1c = lgam(Iv(2 + c, p_)) - ln(Iv(1 + c, p_));
     q.alpha.iv = ex(lgam(N + C + one) - ln(N + C) - lg1c - lgam(N + one));  // lnGamma(n+c) via n+c+1
     const auto& [sum, ps] = head_sums(lg1c);
-    const Iv lower = integral(kHead + 1, n + 1, 2 * c, p_), upper = integral(kHead, n, 2 * c, p_);
-    const Iv upper_w = upper * pw(Iv(1 + c / Q(kHead + 1), p_), 2 - 2 * c, p_);
-    Iv tail = lower, ptail = lower;
-    mpfr_set(tail.hi, upper_w.hi, MPFR_RNDU), mpfr_set(ptail.hi, upper.hi, MPFR_RNDU);
+    const Iv plain = tail_sum(kSumHead + 1, n, 2 * c, p_);
+    const Iv widened = plain * pw(Iv(1 + c / Q(kSumHead + 1), p_), 2 - 2 * c, p_);
+    Iv tail = plain;
+    mpfr_set(tail.hi, widened.hi, MPFR_RNDU);
     const Iv rn = ex(lgam(N + C + one) - ln(N + C) - (lgam(N + one) - ln(N)));
-    q.s.iv = rn * rn * (sum + tail) / (N * N), q.psum = ps + ptail;
+    q.s.iv = rn * rn * (sum + tail) / (N * N);
+    if (psum_) q.psum = ps + tail_sum(kPowerHead + 1, n, 2 * c, p_);
   }
 };
 
@@ -328,6 +373,16 @@ Rates& shared_rates(const std::vector<mpq_class>& cs, bool constant, const mpq_c
     it = cache.emplace(key, std::make_unique<Rates>(cs, constant, c, p, sweep_limit, psum)).first;
   }
   return *it->second;
+}
+
+// The hull of the first `count` values (no exact values: a block is never one n).
+Rates::At hull(const std::vector<Rates::At>& values, std::size_t count) {
+  Rates::At h = values[0];
+  h.alpha.exact.reset(), h.s.exact.reset();
+  for (std::size_t i = 1; i < count; ++i)
+    for (auto [to, from] : {std::pair{&h.alpha.iv, &values[i].alpha.iv}, {&h.s.iv, &values[i].s.iv}, {&h.psum, &values[i].psum}})
+      mpfr_min(to->lo, to->lo, from->lo, MPFR_RNDD), mpfr_max(to->hi, to->hi, from->hi, MPFR_RNDU);
+  return h;
 }
 
 // A row's n: in [1, kMaxN], above the previous row's.
@@ -546,24 +601,35 @@ void verify_rates(const Node& doc, std::size_t bytes) {
   // The two sides at n: the checker's own enclosures (or exact values).
   const Iv one_minus_2c(1 - 2 * c, p), corollary_k = e2c * Iv(c > mpq_class(1, 2) ? 2 * c / (2 * c - 1) : mpq_class(1), p),
       half_log = is_thm1 ? ln(Iv(log_argument, p)) / Iv(mpq_class(2), p) : one, E1(e1, p), Range(range_factor, p);
-  auto sides = [&](std::uint64_t n) -> std::pair<Value, Value> {
-    const Rates::At& q = rates.at(n);
+  // The two sides at every n of [n0, n1] (at n0 alone if n0 = n1), from q's enclosures of alpha,
+  // S and the power sum (for a block: their hull over its n): each formula's natural interval
+  // extension in N = [n0, n1] encloses its value at every n of the block. Exact values: one n only.
+  auto sides = [&](std::uint64_t n0, std::uint64_t n1, const Rates::At& q) -> std::pair<Value, Value> {
+    const std::uint64_t n = n0;
     const Value &A = q.alpha, &S = q.s;
     Iv N(p);
-    mpfr_set_ui(N.lo, static_cast<unsigned long>(n), MPFR_RNDD), mpfr_set_ui(N.hi, static_cast<unsigned long>(n), MPFR_RNDU);
+    mpfr_set_ui(N.lo, static_cast<unsigned long>(n0), MPFR_RNDD), mpfr_set_ui(N.hi, static_cast<unsigned long>(n1), MPFR_RNDU);
     auto bound = [&](const Iv& own) { return c == 0 ? exactly(1 / Q(n), p) : Value{own, {}}; };  // 1/n at c = 0
+    // m^c over m in [a, a + n1 - n0]: increasing in m (c >= 0), so from its two ends.
+    auto powers = [&](std::uint64_t a) {
+      Iv r = npow(a, c, p);
+      if (n1 == n0) return r;
+      const Iv top = npow(a + (n1 - n0), c, p);  // named: mpfr_set is a macro, a temporary would not outlive it
+      mpfr_set(r.hi, top.hi, MPFR_RNDU);
+      return r;
+    };
     // n^c once; every power of n below is formed from it ((n-1)^c and (n-2)^c where named).
-    const Iv P = c == 0 ? one : npow(n, c, p), P2 = P * P;
-    if (theorem == "thm3" && form == "middle") return {A, bound(npow(n - 1, c, p) / N * C1)};
+    const Iv P = c == 0 ? one : powers(n), P2 = P * P;
+    if (theorem == "thm3" && form == "middle") return {A, bound(powers(n - 1) / N * C1)};
     if (theorem == "thm3" && form == "final") return {A, bound(C1 * P / N)};  // C1 / n^(1-c)
     if (theorem == "thm2" && form == "intermediate") {
       // (n-2)^(2c); at n = 1 the integer power (-1)^(2c) (2c an integer there).
-      const Iv base = n >= 2 ? up(npow(n - 2, c, p), mpfr_sqr)
+      const Iv base = n >= 2 ? up(powers(n - 2), mpfr_sqr)
                              : Iv(mpq_class(mpz_even_p(mpq_class(2 * c).get_num_mpz_t()) ? 1 : -1), p);
       return {S, bound(base / (N * N) * e2c * q.psum)};
     }
     if (theorem == "thm2" && form == "printed") {
-      if (c == mpq_class(1, 2)) return {S, bound(Iv(Q(n) - 2, p) / (N * N) * e2c * (one + ln(N)))};
+      if (c == mpq_class(1, 2)) return {S, bound((N - Iv(mpq_class(2), p)) / (N * N) * e2c * (one + ln(N)))};
       // e^(2c) / n^(2-2c) * ((n^(1-2c) - 1)/(1-2c) + 1), with n^(2-2c) = n^2/P^2, n^(1-2c) = n/P^2
       return {S, bound(e2c * P2 / (N * N) * ((N / P2 - one) / one_minus_2c + one))};
     }
@@ -586,6 +652,14 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     if (mpfr_lessequal_p(l.iv.hi, r.iv.lo)) return "holds";
     return mpfr_greater_p(l.iv.lo, r.iv.hi) ? "violated" : "undecided";
   };
+  // Chunks of a range row: short enough that a block's interval of n widens each side by about
+  // (1 + c) 2^-14 of its size at most, so that blocks decide where the verdict is not close.
+  const std::uint64_t c_whole = c > 1024 ? 0 : mpz_class(c.get_num() / c.get_den()).get_ui() + 1;
+  auto chunk_length = [&](std::uint64_t n) -> std::uint64_t {
+    if (c == 0 || c_whole == 0) return 1;
+    return std::clamp<std::uint64_t>(n / (16384 * c_whole), 1, 4096);
+  };
+  std::vector<Rates::At> chunk;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string rp = child("/rows", i), lp = child(rp, "lhs"), hp = child(rp, "rhs");
     const Node& row = rows[i];
@@ -614,15 +688,40 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     Iv inner_l(p + 64), inner_r(p + 64);  // the rows' enclosures rounded inward, for quick comparisons
     for (auto [inner, cert] : {std::pair{&inner_l, &l}, {&inner_r, &r}})
       mpfr_set_q(inner->lo, cert->lo.get_mpq_t(), MPFR_RNDU), mpfr_set_q(inner->hi, cert->hi.get_mpq_t(), MPFR_RNDD);
-    for (std::uint64_t n = n_from;; ++n) {
-      const auto [L, R] = sides(n);
-      inside(l, L, scale, lp, range ? n : 0, &inner_l), inside(r, R, scale, hp, range ? n : 0, &inner_r);
-      // A range row's holds or violated is a claim about each of its n: re-decided here.
-      if (range && !is_thm1 && claimed != "undecided") {
-        if (const std::string v = own_verdict(L, R); v != claimed)
-          reject(child(rp, "verdict"), "at n = " + std::to_string(n) + " the checker's enclosures give '" + v + "'");
+    // A range row's n in chunks: each first as one block (fits: its enclosures times 2^-scale lie
+    // inside the row's, rounded inward, and prove the verdict), else n by n, naming the first n
+    // that fails. A block claims nothing beyond what holds at each of its n.
+    auto fits = [&](const Iv& own, const Iv& inner) {
+      Iv t(own.prec());
+      mpfr_div_2ui(t.lo, own.lo, scale, MPFR_RNDD), mpfr_div_2ui(t.hi, own.hi, scale, MPFR_RNDU);
+      return mpfr_number_p(t.lo) && mpfr_number_p(t.hi) && mpfr_greaterequal_p(t.lo, inner.lo) &&
+             mpfr_lessequal_p(t.hi, inner.hi);
+    };
+    for (std::uint64_t n = n_from; n <= n_to;) {
+      const std::uint64_t last = n + std::min(n_to - n, chunk_length(n) - 1);
+      for (std::uint64_t k = n; k <= last; ++k) {
+        const Rates::At& q = rates.at(k);
+        if (chunk.size() <= k - n) chunk.push_back(q);
+        else chunk[k - n] = q;
       }
-      if (n == n_to) break;
+      if (last > n) {
+        const Rates::At h = hull(chunk, last - n + 1);
+        const auto [L, R] = sides(n, last, h);
+        if (fits(L.iv, inner_l) && fits(R.iv, inner_r) && (is_thm1 || claimed == "undecided" || own_verdict(L, R) == claimed)) {
+          n = last + 1;
+          continue;
+        }
+      }
+      for (std::uint64_t k = n; k <= last; ++k) {
+        const auto [L, R] = sides(k, k, chunk[k - n]);
+        inside(l, L, scale, lp, range ? k : 0, &inner_l), inside(r, R, scale, hp, range ? k : 0, &inner_r);
+        // A range row's holds or violated is a claim about each of its n: re-decided here.
+        if (range && !is_thm1 && claimed != "undecided") {
+          if (const std::string v = own_verdict(L, R); v != claimed)
+            reject(child(rp, "verdict"), "at n = " + std::to_string(k) + " the checker's enclosures give '" + v + "'");
+        }
+      }
+      n = last + 1;
     }
     if (!range && !is_thm1) expect_verdict(row, rp, l, r);  // after the sides: a wrong side is named first
   }

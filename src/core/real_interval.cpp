@@ -79,6 +79,10 @@ Real& Real::assign(const Rational& x) {
   mpfi_set_q(data(), x.backend().data());
   return *this;
 }
+Real& Real::join(const Real& b) {
+  mpfi_union(data(), data(), b.data());
+  return *this;
+}
 Real& Real::assign_integer(unsigned long k) {
   mpfi_set_ui(data(), k);
   return *this;
@@ -163,6 +167,20 @@ WideExponentRange::WideExponentRange() : emin_(mpfr_get_emin()), emax_(mpfr_get_
 WideExponentRange::~WideExponentRange() {
   mpfr_set_emin(emin_);
   mpfr_set_emax(emax_);
+}
+
+Real plus_minus(const Real& x) {
+  Real r(x.precision());
+  mpfi_mag(RealOps::hi(r), RealOps::data(x));  // rounded up
+  mpfr_neg(RealOps::lo(r), r.hi(), MPFR_RNDD);   // exact
+  return r;
+}
+Real intersect(const Real& a, const Real& b) {
+  Real r(common(a, b));
+  mpfi_intersect(RealOps::data(r), RealOps::data(a), RealOps::data(b));
+  if (mpfi_is_empty(RealOps::data(r)) || mpfi_nan_p(RealOps::data(r)))
+    throw std::logic_error("two enclosures of one quantity are disjoint");
+  return r;
 }
 
 Real euler_gamma(unsigned precision) {
