@@ -61,6 +61,11 @@ add_test(NAME layers_and_file_sizes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/che
 add_test(NAME checker_accepts_every_option
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/false_reject.sh $<TARGET_FILE:ttql-certify> $<TARGET_FILE:ttql-check> ${PROJECT_SOURCE_DIR})
 
+# A valid pair beyond the checker's default input limits verifies under --max-input-mib.
+add_test(NAME checker_large_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checker_large_input.sh $<TARGET_FILE:ttql-certify> $<TARGET_FILE:ttql-check> $<TARGET_FILE:ttql-gen-pair>)
+set_tests_properties(checker_large_input PROPERTIES LABELS slow)
+
 # The checker includes nothing from the producer, nor its JSON library (it reads JSON with RapidJSON).
 add_test(NAME checker_is_independent
   COMMAND bash -c "! grep -rnE '#include [<\"](ttql/|\\.\\./|.*src/|nlohmann)' ${PROJECT_SOURCE_DIR}/checker/src")

@@ -137,8 +137,9 @@ std::string read_file(const std::string& path) {
   std::string data;
   char buffer[1 << 16];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
-    if (data.append(buffer, static_cast<std::size_t>(in.gcount())).size() > kMaxFileBytes)
-      beyond_limit("", path + " is larger than " + std::to_string(kMaxFileBytes) + " bytes");
+    if (data.append(buffer, static_cast<std::size_t>(in.gcount())).size() > input_limits.file_bytes)
+      beyond_limit("", path + " is larger than " + std::to_string(input_limits.file_bytes) +
+                           " bytes (see --max-input-mib)");
   if (in.bad()) malformed("", "cannot read " + path);
   return data;
 }

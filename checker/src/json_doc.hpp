@@ -36,7 +36,7 @@ struct Member {  // not std::pair: pair<string, Node> may not be instantiated wh
 
 // malformed() on bad JSON or UTF-8, a NUL byte, text after the value, a duplicate key, depth > 64.
 Node parse_json(std::string_view text);
-std::string read_file(const std::string& path);  // malformed() if unreadable; beyond_limit() above kMaxFileBytes
+std::string read_file(const std::string& path);  // malformed() if unreadable; beyond_limit() above input_limits.file_bytes
 std::string sha256_hex(std::string_view bytes);
 bool same_tree(const Node& x, const Node& y);  // equal kinds, texts, and members in order
 std::string child(const std::string& pointer, const std::string& key);

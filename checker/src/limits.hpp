@@ -6,9 +6,14 @@
 
 namespace chk {
 
-inline constexpr std::size_t kMaxFileBytes = std::size_t{256} << 20;
+// The size of a file and the digits of all numbers of an MDP pair: the defaults, or what
+// --max-input-mib N raises both to (N MiB; digits max(10^7, N MiB)), set in main before any work.
+struct InputLimits {
+  std::size_t file_bytes = std::size_t{256} << 20;
+  std::size_t pair_digits = 10000000;
+};
+inline InputLimits input_limits;
 inline constexpr std::size_t kMaxDepth = 64;
-inline constexpr std::size_t kMaxPairDigits = 10000000;             // the digits of all numbers of an MDP pair
 inline constexpr std::size_t kMaxRationalDigits = 80000;            // numerator, denominator: each
 inline constexpr std::size_t kMaxCommonDenominatorBits = 1u << 18;  // of one qstar certificate's q
 inline constexpr std::uint64_t kMaxPrecisionBits = 1024;

@@ -2,19 +2,24 @@
 #include <rapidjson/stringbuffer.h>
 #include <rapidjson/writer.h>
 
+#include <algorithm>
 #include <iostream>
+#include <string>
 
 #include "checker.hpp"
+#include "limits.hpp"
 
 namespace {
 constexpr const char* kHelp =
-    "ttql-check PATH... [--mdp PAIR.json]... [--rerun] [--json]\n\n"
+    "ttql-check PATH... [--mdp PAIR.json]... [--rerun] [--json] [--max-input-mib N]\n\n"
     "Re-derives every claim of ttql-cert/1 certificates (docs/certificate-spec.md) in exact\n"
     "rational arithmetic. PATH is a certificate, a directory with summary.json (its certificates,\n"
     "and that it holds exactly the pair's instances), or a directory of thm1-audit*.json files.\n\n"
     "  --mdp PAIR.json  an MDP pair the certificates may be about (matched by SHA-256); repeatable\n"
     "  --rerun          re-simulate each Theorem 1 audit and compare its counts\n"
     "  --json           a machine-readable report instead of one line per file\n"
+    "  --max-input-mib N  accept files up to N MiB and pairs of up to max(10^7, N MiB) digits\n"
+    "                   (default 256 and 10^7: enough for 2*10^4 sparse states; larger pairs need more)\n"
     "  --version        the version and the certificate format read\n\n"
     "Each file ends 'verified', 'UNCHECKED' (needs --mdp or --rerun), 'REJECTED' or 'MALFORMED'.\n"
     "Exit codes: 0 every file verified; 3 some file unchecked, none rejected or malformed;\n"
@@ -38,6 +43,18 @@ int main(int argc, char** argv) {
       (a == "--json" ? json : rerun) = true;
     else if (a == "--mdp" && i + 1 < argc)
       mdps.push_back(argv[++i]);
+    else if (a == "--max-input-mib" && i + 1 < argc) {
+      const std::string n = argv[++i];
+      constexpr std::size_t kMaxMib = std::size_t{1} << 20;  // 1 TiB: beyond, the shift would not be meaningful
+      const bool digits = !n.empty() && n.size() <= 7 && n.find_first_not_of("0123456789") == std::string::npos;
+      const std::size_t mib = digits ? std::stoul(n) : 0;
+      if (mib == 0 || mib > kMaxMib)
+        return std::cerr << "ttql-check: --max-input-mib needs a whole number of MiB in [1, " << kMaxMib << "], not '" << n
+                         << "'\n",
+               2;
+      chk::input_limits.file_bytes = mib << 20;
+      chk::input_limits.pair_digits = std::max<std::size_t>(10000000, mib << 20);
+    }
     else if (!a.empty() && a[0] == '-')
       return std::cerr << "ttql-check: unknown option " << a << "\n" << kHelp, 2;
     else

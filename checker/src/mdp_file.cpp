@@ -14,8 +14,9 @@ mpq_class number(const Node& n, const std::string& ptr, std::size_t& digits) {
   if (n.kind != Node::number && n.kind != Node::string) reject(ptr, "expected a number");
   auto q = parse_number(n.text);
   if (!q) reject(ptr, "not an exact rational");
-  if ((digits += mpz_sizeinbase(q->get_num_mpz_t(), 10) + mpz_sizeinbase(q->get_den_mpz_t(), 10)) > kMaxPairDigits)
-    beyond_limit(ptr, "the pair's numbers have at most " + std::to_string(kMaxPairDigits) + " digits in all");
+  if ((digits += mpz_sizeinbase(q->get_num_mpz_t(), 10) + mpz_sizeinbase(q->get_den_mpz_t(), 10)) > input_limits.pair_digits)
+    beyond_limit(ptr, "the pair's numbers have at most " + std::to_string(input_limits.pair_digits) +
+                          " digits in all (see --max-input-mib)");
   return *q;
 }
 
