@@ -13,7 +13,7 @@ minimal=(
 full=(
   catch2
   coq libcoq-interval gnuplot-nox
-  python3-numpy python3-setuptools python3-pip python3-venv
+  python3-numpy python3-scipy python3-setuptools python3-pip python3-venv
   chromium
 )
 case ${1:-} in

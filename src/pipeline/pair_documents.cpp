@@ -1,5 +1,6 @@
 #include "ttql/pipeline/pair_documents.hpp"
 
+#include "ttql/core/parallel.hpp"
 #include "ttql/io/coq_pair.hpp"
 #include "ttql/results/paper_results.hpp"
 
@@ -24,7 +25,11 @@ void add_pair_documents(PairResult& result, const MdpPair& pair, const std::stri
   if (!rewards_in_unit_interval(pair.source) || !rewards_in_unit_interval(pair.target))
     result.warnings.push_back("rewards outside [0, 1] (the paper's standing assumption, used by Theorem 1's Hoeffding step): "
                               "Theorem 1's bound is not covered for this pair");
-  for (const auto& in : result.instances) result.files.emplace_back(in.file, dump_document(certificate_json(header, in)));
+  // Rendered on every core: a 10^6-state pair's qstar documents are 400 MB of text each.
+  std::vector<std::string> texts(result.instances.size());
+  parallel_for(texts.size(), default_workers(),
+               [&](std::size_t i) { texts[i] = dump_document(certificate_json(header, result.instances[i])); });
+  for (std::size_t i = 0; i < texts.size(); ++i) result.files.emplace_back(result.instances[i].file, std::move(texts[i]));
   Json rate_rows = Json::array();
   std::vector<RateSeries> decided_series;
   for (const auto& [series, origin] : result.rates) {
