@@ -78,6 +78,21 @@ TEST_CASE("corner MDPs share the pair's rows, and a change to one reaches no oth
   CHECK_FALSE(copy == p.source);
 }
 
+TEST_CASE("a moved-from Mdp is empty and usable, and its new owner holds the data") {
+  MdpPair p = hand_pair();
+  Mdp moved = std::move(p.source);
+  CHECK(p.source.rows.empty());
+  CHECK(p.source.reward.size() == 0);
+  p.source.reward.push_back(Q("1/3"));
+  CHECK(p.source.reward[0] == Q("1/3"));
+  CHECK(moved.rows.size() == 4);
+  CHECK(moved.rows[3][1].probability == Q("1/2"));
+  Mdp assigned;
+  assigned = std::move(moved);
+  CHECK(moved.rows.empty());
+  CHECK(assigned.reward[3] == Q("1/2"));
+}
+
 TEST_CASE("a pair whose P or r is the same holds it once") {
   MdpPair p = hand_pair();
   p.target.rows = TransitionRows(std::vector<std::vector<Transition>>(p.source.rows.begin(), p.source.rows.end()));

@@ -20,6 +20,17 @@ class SharedVector {
   SharedVector() : items_(std::make_shared<std::vector<T>>()) {}
   SharedVector(std::vector<T> items) : items_(std::make_shared<std::vector<T>>(std::move(items))) {}
   SharedVector(std::initializer_list<T> items) : items_(std::make_shared<std::vector<T>>(items)) {}
+  SharedVector(const SharedVector&) = default;
+  SharedVector& operator=(const SharedVector&) = default;
+  // A moved-from SharedVector is empty, as a moved-from std::vector is in practice (never null).
+  SharedVector(SharedVector&& other) : items_(std::move(other.items_)) { other.items_ = std::make_shared<std::vector<T>>(); }
+  SharedVector& operator=(SharedVector&& other) {
+    if (this != &other) {
+      items_ = std::move(other.items_);
+      other.items_ = std::make_shared<std::vector<T>>();
+    }
+    return *this;
+  }
 
   const T& operator[](std::size_t k) const { return (*items_)[k]; }
   std::size_t size() const { return items_->size(); }
@@ -34,7 +45,9 @@ class SharedVector {
   void push_back(T item) { edit().push_back(std::move(item)); }
   template <class... Args>
   T& emplace_back(Args&&... args) { return edit().emplace_back(std::forward<Args>(args)...); }
-  // The elements for writing in place, copied first if they are shared.
+  // The elements for writing in place, copied first if they are shared. The reference is
+  // good until this SharedVector is next copied: a copy shares the storage it points into, so
+  // call edit() again after one (never keep the reference across a copy).
   std::vector<T>& edit() {
     if (items_.use_count() > 1) items_ = std::make_shared<std::vector<T>>(*items_);
     return *items_;
