@@ -30,5 +30,10 @@ for bad in 0 -3 12x 1048577 ""; do
   [[ $rc == 2 ]] || fail "--max-input-mib '$bad': exit $rc (want 2)"
   grep -q -- "--max-input-mib needs a whole number of MiB" <<< "$out" || fail "--max-input-mib '$bad': message: $out"
 done
+for opt in --max-input-mib --mdp; do
+  out=$("$check" "$work/out" $opt 2>&1); rc=$?
+  [[ $rc == 2 ]] || fail "$opt without a value: exit $rc (want 2)"
+  grep -q -- "$opt needs a value" <<< "$out" || fail "$opt without a value: message: $out"
+done
 ((status == 0)) && echo "ok: checker input limits"
 exit $status

@@ -7,7 +7,7 @@
 namespace chk {
 
 // The size of a file and the digits of all numbers of an MDP pair: the defaults, or what
-// --max-input-mib N raises both to (N MiB; digits max(10^7, N MiB)), set in main before any work.
+// --max-input-mib N sets them to (files N MiB; digits max(10^7, N MiB)), in main before any work.
 struct InputLimits {
   std::size_t file_bytes = std::size_t{256} << 20;
   std::size_t pair_digits = 10000000;

@@ -41,9 +41,11 @@ int main(int argc, char** argv) {
     }
     if (a == "--json" || a == "--rerun")
       (a == "--json" ? json : rerun) = true;
-    else if (a == "--mdp" && i + 1 < argc)
+    else if ((a == "--mdp" || a == "--max-input-mib") && i + 1 == argc)
+      return std::cerr << "ttql-check: " << a << " needs a value\n", 2;
+    else if (a == "--mdp")
       mdps.push_back(argv[++i]);
-    else if (a == "--max-input-mib" && i + 1 < argc) {
+    else if (a == "--max-input-mib") {
       const std::string n = argv[++i];
       constexpr std::size_t kMaxMib = std::size_t{1} << 20;  // 1 TiB: beyond, the shift would not be meaningful
       const bool digits = !n.empty() && n.size() <= 7 && n.find_first_not_of("0123456789") == std::string::npos;
