@@ -119,7 +119,7 @@ TEST_CASE("pair.v's table is the midpoint of each certified enclosure over one d
   std::vector<Instance> in = certify(p);
   for (auto& i : in)
     if (i.file == "qstar-source.json") {
-      i.large_details = nullptr;  // the grid below replaces the certified one
+      i.large_text = nullptr;  // the grid below replaces the certified one
       i.details["q"] = Json::array({Json::array({Json{{"lo", "1"}, {"hi", "3"}}, Json{{"lo", "1/2"}, {"hi", "1/2"}}}),
                                     Json::array({Json{{"lo", "0"}, {"hi", "1/3"}}, Json{{"lo", "-1"}, {"hi", "1"}}})});
       i.details["witness"] = Json{{"kind", "residual"}};

@@ -92,6 +92,13 @@ TEST_CASE("leading zeros are decimal, never octal or hex") {
 TEST_CASE("P/Q text comes back in lowest terms with a positive denominator") {
   const Rational q = parsed("-6/4");
   CHECK(ttql::to_rational_string(q) == "-3/2");
+  CHECK(ttql::to_rational_string(parsed("0")) == "0");
+  CHECK(ttql::to_rational_string(parsed("-7")) == "-7");
+  CHECK(ttql::to_rational_string(parsed("-999/1000")) == "-999/1000");
+  const std::string big = "1" + std::string(400, '0') + "/3";  // no rounding of the text's length
+  CHECK(ttql::to_rational_string(parsed(big.c_str())) == big);
+  const std::string tiny = "1/1" + std::string(300, '0');
+  CHECK(ttql::to_rational_string(parsed(tiny.c_str())) == tiny);
   CHECK(numerator(q) == -3);
   CHECK(denominator(q) == 2);
   CHECK(parsed("10/20") == Rational(1, 2));

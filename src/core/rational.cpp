@@ -2,6 +2,7 @@
 #include "ttql/core/errors.hpp"
 
 #include <cctype>
+#include <cstring>
 #include <stdexcept>
 
 namespace ttql {
@@ -199,8 +200,13 @@ void assign_short_decimal(Rational& q, const ShortDecimal& d) {
 }
 
 std::string to_rational_string(const Rational& x) {
-  if (denominator(x) == 1) return numerator(x).str();
-  return numerator(x).str() + "/" + denominator(x).str();
+  // GMP writes "num/den", or "num" when den = 1: the same text, straight into the string
+  // (Boost's numerator()/denominator() copy both; 3*10^7 endpoints at 10^6 states).
+  const mpq_srcptr q = x.backend().data();
+  std::string out(mpz_sizeinbase(mpq_numref(q), 10) + mpz_sizeinbase(mpq_denref(q), 10) + 3, '\0');
+  mpq_get_str(out.data(), 10, q);
+  out.resize(std::strlen(out.c_str()));
+  return out;
 }
 
 Rational abs_q(const Rational& x) { return x < 0 ? Rational(-x) : x; }

@@ -28,7 +28,7 @@ void add_pair_documents(PairResult& result, const MdpPair& pair, const std::stri
   // Rendered on every core: a 10^6-state pair's qstar documents are 400 MB of text each.
   std::vector<std::string> texts(result.instances.size());
   parallel_for(texts.size(), default_workers(),
-               [&](std::size_t i) { texts[i] = dump_document(certificate_json(header, result.instances[i])); });
+               [&](std::size_t i) { texts[i] = certificate_text(header, result.instances[i]); });
   for (std::size_t i = 0; i < texts.size(); ++i) result.files.emplace_back(result.instances[i].file, std::move(texts[i]));
   Json rate_rows = Json::array();
   std::vector<RateSeries> decided_series;

@@ -2,6 +2,8 @@
 
 #include "ttql/core/rational.hpp"
 
+#include <stdexcept>
+
 namespace ttql {
 
 Json rational_json(const Rational& x) { return to_rational_string(x); }
@@ -16,7 +18,11 @@ Json header_json(const CertHeader& h) {
 
 Json instance_details(const Instance& in) {
   Json d = in.details;
-  if (in.large_details) in.large_details(d);
+  if (in.large_text) {
+    std::string text;
+    in.large_text(text);
+    d[in.large_key] = Json::parse(text);
+  }
   return d;
 }
 
@@ -32,8 +38,20 @@ Json certificate_json(const CertHeader& header, const Instance& in) {
   j["rhs"] = interval_json(in.rhs);
   j["verdict"] = verdict_name(in.verdict);
   for (const auto& [k, v] : in.details.items()) j[k] = v;
-  if (in.large_details) in.large_details(j);
   return j;
+}
+
+std::string certificate_text(const CertHeader& header, const Instance& in) {
+  std::string doc = dump_document(certificate_json(header, in));
+  if (!in.large_text) return doc;
+  const std::string slot = "\n \"" + in.large_key + "\": null";  // 1-space indent: a top-level member
+  const std::size_t at = doc.find(slot);
+  if (at == std::string::npos) throw std::logic_error("certificate_text: no member \"" + in.large_key + "\" to fill");
+  const std::size_t value = at + slot.size() - 4;  // where "null" starts
+  std::string out(doc, 0, value);
+  in.large_text(out);
+  out.append(doc, value + 4, std::string::npos);
+  return out;
 }
 
 Json summary_json(const CertHeader& header, const std::vector<Instance>& instances, const Json& extra) {

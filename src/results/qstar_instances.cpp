@@ -5,14 +5,24 @@
 namespace ttql {
 namespace {
 
-Json q_grid(std::size_t states, std::size_t actions, const QStarCertificate& c) {
-  Json grid = Json::array();
+// The grid [[{"lo": .., "hi": ..} per action] per state] exactly as dump_document prints a
+// top-level member's value (1-space indent), written straight to text: as an nlohmann value a
+// 10^6 x 4 grid is about 1 GB (tests/test_certificates.cpp compares it with the library's own).
+void write_q_grid(std::string& out, std::size_t states, std::size_t actions, const QStarCertificate& c) {
+  out += "[\n";
   for (std::size_t s = 0; s < states; ++s) {
-    Json row = Json::array();
-    for (std::size_t a = 0; a < actions; ++a) row.push_back(interval_json(c.enclosure(s * actions + a)));
-    grid.push_back(row);
+    out += "  [\n";
+    for (std::size_t a = 0; a < actions; ++a) {
+      const RatInterval e = c.enclosure(s * actions + a);
+      out += "   {\n    \"lo\": \"";
+      out += to_rational_string(e.lo);  // digits, '-' and '/': nothing to escape
+      out += "\",\n    \"hi\": \"";
+      out += to_rational_string(e.hi);
+      out += a + 1 < actions ? "\"\n   },\n" : "\"\n   }\n";
+    }
+    out += s + 1 < states ? "  ],\n" : "  ]\n";
   }
-  return grid;
+  out += " ]";
 }
 
 Json corner_json(Corner c) {
@@ -45,13 +55,14 @@ Instance qstar_instance(const CornerCube& cube, std::size_t j, const std::string
                     {"gamma", rational_json(s.mdp.gamma)},
                     {"method", s.cert.method},
                     {"policy", s.cert.policy},
-                    {"q", nullptr},  // large_details
+                    {"q", nullptr},  // large_text
                     {"witness", witness}};
   if (!reference.is_null()) in.details["reference"] = reference;
   // The grid is built only while its document is: shared, so the instance may outlive the cube.
   auto cert = std::make_shared<const QStarCertificate>(s.cert);
-  in.large_details = [cert, states = s.mdp.states, actions = s.mdp.actions](Json& j) {
-    j["q"] = q_grid(states, actions, *cert);
+  in.large_key = "q";
+  in.large_text = [cert, states = s.mdp.states, actions = s.mdp.actions](std::string& out) {
+    write_q_grid(out, states, actions, *cert);
   };
   in.file = role == "source" ? "qstar-source.json" : role == "target" ? "qstar-target.json" : s.file;
   return in;

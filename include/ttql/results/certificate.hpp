@@ -23,10 +23,11 @@ struct Instance {
   RatInterval lhs, rhs;
   Verdict verdict = Verdict::undecided;
   Json details;          // object: terms and witness a checker needs
-  // Members of `details` too large to hold for every instance at once (a 10^6 x 4 Q* grid
-  // is about 1 GB as JSON): `details` holds each under its key as null, and this fills them
-  // in when a document is built (certificate_json, instance_details).
-  std::function<void(Json&)> large_details;
+  // A member of `details` too large to hold for every instance at once (a 10^6 x 4 Q* grid is
+  // about 1 GB as JSON, 400 MB as text): `details` holds it as null under `large_key`, and
+  // `large_text` appends its value as dump_document prints a certificate's top-level member.
+  std::string large_key;
+  std::function<void(std::string&)> large_text;
   std::string file;      // certificate file name within the output directory
 };
 
@@ -39,11 +40,15 @@ struct CertHeader {
 Json rational_json(const Rational& x);        // "P/Q" string
 Json interval_json(const RatInterval& x);      // {"lo": "...", "hi": "..."}
 
-// in.details with its large members filled in.
+// in.details with its large member filled in (parsed from its text: for small instances).
 Json instance_details(const Instance& in);
 
-// The full certificate document of one instance.
+// The certificate document of one instance, its large member left null.
 Json certificate_json(const CertHeader& header, const Instance& instance);
+
+// The certificate file's text: dump_document(certificate_json(...)) with the large member's
+// text in place of its null.
+std::string certificate_text(const CertHeader& header, const Instance& instance);
 
 // summary.json: header, `extra` members (e.g. assumptions), counts and one row per instance.
 Json summary_json(const CertHeader& header, const std::vector<Instance>& instances, const Json& extra);
