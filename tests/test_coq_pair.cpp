@@ -14,15 +14,7 @@ using test::Q;
 
 namespace {
 
-// examples/hand-pair.json, built by hand.
-MdpPair hand_pair() {
-  MdpPair p;
-  p.name = "hand-pair";
-  p.source = test::make_mdp(2, 2, Q("1/2"), {1, 0, 0, Q("1/2")}, {{{0, 1}}, {{1, 1}}, {{1, 1}}, {{0, Q("1/2")}, {1, Q("1/2")}}});
-  p.target = test::make_mdp(2, 2, Q("3/5"), {Q("9/10"), 0, 0, Q("1/2")},
-                            {{{0, 1}}, {{1, 1}}, {{1, 1}}, {{0, Q("3/5")}, {1, Q("2/5")}}});
-  return p;
-}
+using test::hand_pair;
 
 std::vector<Instance> certify(const MdpPair& p) {
   CertifyOptions o;

@@ -78,4 +78,14 @@ inline std::vector<Rational> naive_bellman(const Mdp& m, const std::vector<Ratio
   return out;
 }
 
+// examples/hand-pair.json, built by hand (its source's Q* is 2, 2/3; 2/3, 4/3).
+inline MdpPair hand_pair() {
+  MdpPair p;
+  p.name = "hand-pair";
+  p.source = make_mdp(2, 2, Q("1/2"), {1, 0, 0, Q("1/2")}, {{{0, 1}}, {{1, 1}}, {{1, 1}}, {{0, Q("1/2")}, {1, Q("1/2")}}});
+  p.target = make_mdp(2, 2, Q("3/5"), {Q("9/10"), 0, 0, Q("1/2")},
+                      {{{0, 1}}, {{1, 1}}, {{1, 1}}, {{0, Q("3/5")}, {1, Q("2/5")}}});
+  return p;
+}
+
 }  // namespace ttql::test
