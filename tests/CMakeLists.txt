@@ -3,6 +3,7 @@ find_package(Catch2 2.13 REQUIRED)
 add_executable(ttql-tests
   test_main.cpp
   test_rational.cpp
+  test_compact_rational.cpp
   test_json_reader.cpp
   test_mdp_parse.cpp
   test_pair_reader.cpp

@@ -56,7 +56,7 @@ bool canonical(const Mdp& m) {
     if (!is_canonical(r)) return false;
   for (const auto& row : m.rows)
     for (std::size_t k = 0; k < row.size(); ++k)
-      if (!is_canonical(row[k].probability) || sign(row[k].probability) <= 0 || (k && row[k - 1].next >= row[k].next))
+      if (!is_canonical(row[k].probability.value()) || sign(row[k].probability) <= 0 || (k && row[k - 1].next >= row[k].next))
         return false;
   return true;
 }

@@ -42,7 +42,7 @@ Mdp with_wide_rows(const Mdp& m, const Integer& first, const Integer& last) {
   std::vector<std::vector<std::pair<std::size_t, Rational>>> rows;
   for (std::size_t i = 0; i < m.pairs(); ++i) {
     rows.emplace_back();
-    for (const auto& t : m.rows[i]) rows.back().emplace_back(t.next, t.probability);
+    for (const auto& t : m.rows[i]) rows.back().emplace_back(t.next, t.probability.value());
   }
   for (auto [i, den] : {std::pair{std::size_t{0}, &first}, std::pair{m.pairs() - 1, &last}}) {
     const Rational p(Integer(1), *den);

@@ -48,7 +48,7 @@ TEST_CASE("the sampler's frequencies match P within 5.5 standard deviations per 
     std::vector<int> count(6, 0);
     for (int i = 0; i < draws; ++i) ++count[sim.sample(sa, rng)];
     for (const auto& t : m.rows[sa]) {
-      const double p = t.probability.convert_to<double>(), mean = draws * p, sd = std::sqrt(draws * p * (1 - p));
+      const double p = t.probability.value().convert_to<double>(), mean = draws * p, sd = std::sqrt(draws * p * (1 - p));
       CHECK(std::fabs(count[t.next] - mean) <= 5.5 * sd);
     }
     int outside = 0;

@@ -43,8 +43,8 @@ void check_rows(const Mdp& m, std::size_t k) {
     for (std::size_t j = 0; j < row.size(); ++j) {
       if (j) CHECK(row[j - 1].next < row[j].next);
       CHECK(row[j].next < m.states);
-      CHECK(row[j].probability >= Rational(1, 10000));
-      sum += row[j].probability;
+      CHECK(row[j].probability.value() >= Rational(1, 10000));
+      sum += row[j].probability.value();
     }
     CHECK(sum == 1);
   }
@@ -90,7 +90,7 @@ TEST_CASE("the sparse source differs from the target as documented") {
     for (std::size_t i = 0; i < p.source.rows.size(); ++i)
       for (std::size_t j = 0; j < 8; ++j) {
         CHECK(p.source.rows[i][j].next == p.target.rows[i][j].next);
-        const Rational gap = p.source.rows[i][j].probability - p.target.rows[i][j].probability;
+        const Rational gap = p.source.rows[i][j].probability.value() - p.target.rows[i][j].probability.value();
         CHECK(abs(gap) <= d);
         changed += gap != 0;
       }

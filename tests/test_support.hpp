@@ -72,7 +72,7 @@ inline std::vector<Rational> naive_bellman(const Mdp& m, const std::vector<Ratio
   std::vector<Rational> out(m.pairs());
   for (std::size_t i = 0; i < m.pairs(); ++i) {
     Rational e = 0;
-    for (const auto& t : m.rows[i]) e += t.probability * v[t.next];
+    for (const auto& t : m.rows[i]) e += t.probability.value() * v[t.next];
     out[i] = m.reward[i] + m.gamma * e;
   }
   return out;

@@ -1,5 +1,6 @@
 # Exact rationals, intervals, directed rounding, strict JSON, errors: no other layer below.
 add_library(ttql_core STATIC
+  compact_rational.cpp
   dyadic_rounding.cpp
   errors.cpp
   free_memory.cpp

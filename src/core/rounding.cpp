@@ -41,6 +41,10 @@ double to_double_up(const Rational& x, long scale) {
 double to_double_nearest(const Rational& x, long scale) {
   double n, d;
   if (scale != 0 || !exact_double_parts(x, n, d)) return to_double(x, scale, MPFR_RNDN);
+  return divide_nearest(n, d);
+}
+
+double divide_nearest(double n, double d) {
   const int saved = std::fegetround();
   if (saved == FE_TONEAREST) return n / d;
   std::fesetround(FE_TONEAREST);

@@ -30,7 +30,7 @@ std::string row_text(const std::vector<Rational>& xs) {
 
 std::vector<Rational> dense_row(const Mdp& m, std::size_t s, std::size_t a) {
   std::vector<Rational> row(m.states, 0);
-  for (const auto& t : m.rows[s * m.actions + a]) row[t.next] = t.probability;
+  for (const auto& t : m.rows[s * m.actions + a]) row[t.next] = t.probability.value();
   return row;
 }
 

@@ -45,7 +45,7 @@ void write_mdp_object(std::ostream& o, const Mdp& m) {
       o << (a ? ", {" : "{");
       bool first = true;
       for (const auto& t : m.rows[s * m.actions + a]) {
-        o << (first ? "" : ", ") << "\"" << t.next << "\": " << number_text(t.probability);
+        o << (first ? "" : ", ") << "\"" << t.next << "\": " << number_text(t.probability.value());
         first = false;
       }
       o << "}";

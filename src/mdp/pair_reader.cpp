@@ -63,8 +63,7 @@ class PairParser {
   JsonCursor c_;
   std::string scratch_;
   RowSum sum_;
-  // Rows are reserved at the last row's size: a vector of Rational grows by copying (its
-  // move constructor is not noexcept), two allocations per entry.
+  // Rows are reserved at the last row's size, so a row is one allocation.
   std::size_t row_hint_ = 0;
 
   void unknown(std::optional<Fault>& slot, const std::string& ptr, std::string_view key,
@@ -80,11 +79,10 @@ class PairParser {
     else c_.skip();
   }
 
-  // Reads the next value as read_rational does. On a fault returns false and sets `reason`;
-  // the value is consumed either way. `fast` is set when the number was a ShortDecimal.
-  bool read_number(Rational& q, ShortDecimal& d, bool& fast, std::string& reason) {
+  // The next value's text if it is a number or a string; on another kind returns false with
+  // `reason`. The value is consumed either way.
+  bool number_text(std::string_view& text, std::string& reason) {
     const Kind kind = c_.peek();
-    std::string_view text;
     if (kind == Kind::number) text = c_.number();
     else if (kind == Kind::string) text = c_.string(scratch_);
     else {
@@ -92,10 +90,10 @@ class PairParser {
       c_.skip();
       return false;
     }
-    if ((fast = parse_short_decimal(text, d))) {
-      assign_short_decimal(q, d);
-      return true;
-    }
+    return true;
+  }
+
+  static bool exact_value(std::string_view text, Rational& q, std::string& reason) {
     std::string why;
     auto exact = parse_rational(text, why);
     if (!exact) {
@@ -103,6 +101,33 @@ class PairParser {
       return false;
     }
     q = std::move(*exact);
+    return true;
+  }
+
+  // Reads the next value as read_rational does. On a fault returns false and sets `reason`;
+  // the value is consumed either way. `fast` is set when the number was a ShortDecimal.
+  bool read_number(Rational& q, ShortDecimal& d, bool& fast, std::string& reason) {
+    std::string_view text;
+    if (!number_text(text, reason)) return false;
+    if ((fast = parse_short_decimal(text, d))) {
+      assign_short_decimal(q, d);
+      return true;
+    }
+    return exact_value(text, q, reason);
+  }
+
+  // read_number into a probability: a short decimal (every generated file) is held in
+  // machine words and never becomes a GMP rational.
+  bool read_probability(CompactRational& p, ShortDecimal& d, bool& fast, std::string& reason) {
+    std::string_view text;
+    if (!number_text(text, reason)) return false;
+    if ((fast = parse_short_decimal(text, d))) {
+      p = CompactRational::from_short_decimal(d);
+      return true;
+    }
+    Rational q;
+    if (!exact_value(text, q, reason)) return false;
+    p = q;
     return true;
   }
 
@@ -185,15 +210,15 @@ class PairParser {
     // fault stays, for the range check of its key, which the DOM reader makes first.
     auto entry = [&](std::size_t next, std::size_t at, auto&& place) {
       if (fault) return c_.skip();
-      Transition& t = row.emplace_back();  // in place: moving an Rational allocates
+      Transition& t = row.emplace_back();
       t.next = next;
       ShortDecimal d;
       bool fast;
       std::string reason;
-      if (!read_number(t.probability, d, fast, reason)) {
+      if (!read_probability(t.probability, d, fast, reason)) {
         fault = PlacedFault{at, Fault{place(), reason}};
       } else if (sign(t.probability) < 0) {
-        fault = PlacedFault{at, Fault{place(), "negative probability " + to_rational_string(t.probability)}};
+        fault = PlacedFault{at, Fault{place(), "negative probability " + to_rational_string(t.probability.value())}};
       } else {
         sum_.add(t.probability, fast ? &d : nullptr);
         if (kind == Kind::array && sign(t.probability) == 0) row.pop_back();  // a dense zero is no transition

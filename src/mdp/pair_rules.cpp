@@ -31,7 +31,7 @@ void check_mdp_keys(const RawMdp& m, const std::string& ptr) {
 
 Rational exact_sum(const std::vector<Transition>& row) {
   Rational sum = 0;
-  for (const auto& t : row) sum += t.probability;
+  for (const auto& t : row) sum += t.probability.value();
   return sum;
 }
 
@@ -58,7 +58,7 @@ void finish_row(std::vector<Transition>& row, const RowShape& shape, const Place
   if (!normalize) throw InputError(ptr, "probabilities sum to " + to_rational_string(sum) + ", not exactly 1 (see --normalize)");
   if (sum == 0) throw InputError(ptr, "row has no positive probability, so it cannot be normalized");
   if (sum != 1)
-    for (auto& t : row) t.probability /= sum;
+    for (auto& t : row) t.probability = t.probability.value() / sum;
 }
 
 const PlacedFault* fault_at(const std::map<std::size_t, PlacedFault>& faults, std::size_t key) {

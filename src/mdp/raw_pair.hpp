@@ -32,7 +32,7 @@ class RowSum {
     fast_ = 0;
     slow_ = false;
   }
-  void add(const Rational& p, const ShortDecimal* d) {
+  void add(const CompactRational& p, const ShortDecimal* d) {
     if (!slow_ && d && !d->negative && d->exponent <= 0) {
       const unsigned __int128 scaled = static_cast<unsigned __int128>(d->mantissa) * kPow10[19 + d->exponent];
       if (scaled <= kFastLimit - fast_) {
@@ -44,7 +44,7 @@ class RowSum {
       slow_ = true;
       sum_ = to_rational(fast_);
     }
-    sum_ += p;
+    sum_ += p.value();
   }
   bool is_one() const { return slow_ ? sum_ == 1 : fast_ == kPow10[19]; }
 

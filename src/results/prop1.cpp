@@ -36,9 +36,9 @@ Rational transition_distance(const Mdp& a, const Mdp& b, PNorm norm) {
     std::size_t j = 0, k = 0;
     row = 0;
     while (j < ra.size() || k < rb.size()) {
-      if (k == rb.size() || (j < ra.size() && ra[j].next < rb[k].next)) accumulate(ra[j++].probability);
-      else if (j == ra.size() || rb[k].next < ra[j].next) accumulate(rb[k++].probability);
-      else accumulate(ra[j++].probability - rb[k++].probability);
+      if (k == rb.size() || (j < ra.size() && ra[j].next < rb[k].next)) accumulate(ra[j++].probability.value());
+      else if (j == ra.size() || rb[k].next < ra[j].next) accumulate(rb[k++].probability.value());
+      else accumulate(ra[j++].probability.value() - rb[k++].probability.value());
     }
     if (row > best) best = row;
   }

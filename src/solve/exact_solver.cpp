@@ -11,10 +11,16 @@ std::vector<ScaledRow> scale_rows(const Mdp& m) {
   std::vector<ScaledRow> out(m.pairs());
   for (std::size_t i = 0; i < m.pairs(); ++i) {
     Integer den = 1;
-    for (const auto& t : m.rows[i]) mpz_lcm(den.backend().data(), den.backend().data(), mpq_denref(t.probability.backend().data()));
+    std::vector<Rational> p;
+    p.reserve(m.rows[i].size());
+    for (const auto& t : m.rows[i]) {
+      p.push_back(t.probability.value());
+      mpz_lcm(den.backend().data(), den.backend().data(), mpq_denref(p.back().backend().data()));
+    }
     out[i].den = den;
     out[i].num.reserve(m.rows[i].size());
-    for (const auto& t : m.rows[i]) out[i].num.emplace_back(t.next, numerator(t.probability) * (den / denominator(t.probability)));
+    for (std::size_t k = 0; k < p.size(); ++k)
+      out[i].num.emplace_back(m.rows[i][k].next, numerator(p[k]) * (den / denominator(p[k])));
   }
   return out;
 }

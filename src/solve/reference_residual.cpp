@@ -30,15 +30,11 @@ void set_int128(mpz_ptr out, __int128 x) {
 template <class Row>
 bool scale_row_64(const Row& row, std::uint64_t& den, std::vector<std::uint64_t>& num) {
   den = 1;
+  for (const auto& t : row)
+    if (!t.probability.is_small() || !lcm_fits(den, t.probability.small_denominator(), den)) return false;
   for (const auto& t : row) {
-    mpz_srcptr d = mpq_denref(t.probability.backend().data());
-    if (!mpz_fits_ulong_p(d) || !lcm_fits(den, mpz_get_ui(d), den)) return false;
-  }
-  for (const auto& t : row) {
-    mpz_srcptr n = mpq_numref(t.probability.backend().data());
     std::uint64_t scaled = 0;
-    if (mpz_sgn(n) < 0 || !mpz_fits_ulong_p(n) ||
-        __builtin_mul_overflow(mpz_get_ui(n), den / mpz_get_ui(mpq_denref(t.probability.backend().data())), &scaled))
+    if (__builtin_mul_overflow(t.probability.small_numerator(), den / t.probability.small_denominator(), &scaled))
       return false;
     num.push_back(scaled);
   }
@@ -68,12 +64,15 @@ ExactResidualRows::ExactResidualRows(const Mdp& m) : m_(m) {
     big_slot_[i] = big_.size();
     BigRow& big = big_.emplace_back();
     big.den = 1;
-    for (const auto& t : m.rows[i])
-      mpz_lcm(big.den.backend().data(), big.den.backend().data(), mpq_denref(t.probability.backend().data()));
+    std::vector<Rational> p;
     for (const auto& t : m.rows[i]) {
+      p.push_back(t.probability.value());
+      mpz_lcm(big.den.backend().data(), big.den.backend().data(), mpq_denref(p.back().backend().data()));
+    }
+    for (const Rational& x : p) {
       Integer& n = big.num.emplace_back();
-      mpz_divexact(n.backend().data(), big.den.backend().data(), mpq_denref(t.probability.backend().data()));
-      mpz_mul(n.backend().data(), n.backend().data(), mpq_numref(t.probability.backend().data()));
+      mpz_divexact(n.backend().data(), big.den.backend().data(), mpq_denref(x.backend().data()));
+      mpz_mul(n.backend().data(), n.backend().data(), mpq_numref(x.backend().data()));
     }
   }
   row_start_.push_back(next_.size());

@@ -22,7 +22,7 @@ OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
   o.p_lo.resize(m.nonzeros());
   o.p_hi.resize(m.nonzeros());
   std::vector<std::size_t> slow_rewards;                                    // left for the MPFR path
-  std::vector<std::pair<std::size_t, const Rational*>> slow_probabilities;  // (slot, value)
+  std::vector<std::pair<std::size_t, const CompactRational*>> slow_probabilities;  // (slot, value)
   {
     // One rounding-mode switch for the whole pass; entries whose numerator or denominator
     // exceed 53 bits are converted afterwards by MPFR, outside this scope.
@@ -41,7 +41,7 @@ OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
         const std::size_t k = o.next.size();
         o.next.push_back(t.next);
         if (exact_double_parts(t.probability, n, d)) {
-          outward_from_parts(n, d, power_of_two(mpq_denref(t.probability.backend().data())), o.p_lo[k], o.p_hi[k]);
+          outward_from_parts(n, d, denominator_is_power_of_two(t.probability), o.p_lo[k], o.p_hi[k]);
         } else {
           slow_probabilities.emplace_back(k, &t.probability);
         }
@@ -54,8 +54,9 @@ OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
     o.reward_hi[i] = to_double_up(m.reward[i], reward_scale);
   }
   for (const auto& [k, x] : slow_probabilities) {
-    o.p_lo[k] = to_double_down(*x);
-    o.p_hi[k] = to_double_up(*x);
+    const Rational value = x->value();
+    o.p_lo[k] = to_double_down(value);
+    o.p_hi[k] = to_double_up(value);
   }
   o.gamma_lo = to_double_down(m.gamma);
   o.gamma_hi = to_double_up(m.gamma);

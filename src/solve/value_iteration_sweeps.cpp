@@ -79,7 +79,8 @@ MpfrSweeps::MpfrSweeps(const Mdp& m, unsigned bits) : bits_(bits), states_(m.sta
     reward_[i].backend() = m.reward[i].backend().data();
     row_start_.push_back(next_.size());
     for (const auto& t : m.rows[i]) {
-      probability_[next_.size()].backend() = t.probability.backend().data();
+      const Rational p = t.probability.value();
+      probability_[next_.size()].backend() = p.backend().data();
       next_.push_back(t.next);
     }
   }

@@ -17,6 +17,8 @@ double to_double_down(const Rational& x, long scale = 0);
 double to_double_up(const Rational& x, long scale = 0);
 // The double nearest to x 2^-scale (ties to even).
 double to_double_nearest(const Rational& x, long scale = 0);
+// n / d rounded to nearest (ties to even) whatever the current rounding mode.
+double divide_nearest(double n, double d);
 
 // e with |x| in about [2^(e-1), 2^e): the binary exponent of x rounded to a double's 53 bits
 // (0 for x = 0). For choosing scales, not for bounds.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ttql/core/compact_rational.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/core/shared_vector.hpp"
 
@@ -13,7 +14,7 @@ namespace ttql {
 
 struct Transition {
   std::size_t next;
-  Rational probability;  // > 0
+  CompactRational probability;  // > 0; 16 bytes, no allocation for a short decimal
   bool operator==(const Transition&) const = default;
 };
 
