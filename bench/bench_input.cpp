@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cpu_time.hpp"
+#include "ttql/core/huge_pages.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/mdp/input_file.hpp"
 #include "ttql/mdp/pair_reader.hpp"
@@ -46,6 +47,7 @@ std::string fixed(double x, int places) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ttql::reexec_with_huge_pages(argv);  // as ttql-certify does, so that timings compare
   std::string only;
   int repeats = 3;
   bool solve = false;

@@ -4,6 +4,7 @@ add_executable(ttql-tests
   test_main.cpp
   test_rational.cpp
   test_compact_rational.cpp
+  test_huge_pages.cpp
   test_json_reader.cpp
   test_mdp_parse.cpp
   test_pair_reader.cpp

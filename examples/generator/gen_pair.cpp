@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "ttql/core/huge_pages.hpp"
 #include "ttql/app/command_line.hpp"
 #include "ttql/io/output_dir.hpp"
 #include "ttql/mdp/random_mdp.hpp"
@@ -39,6 +40,7 @@ void write_pair_file(const std::filesystem::path& out, const ttql::RandomPairSpe
 }  // namespace
 
 int main(int argc, char** argv) {
+  ttql::reexec_with_huge_pages(argv);
   CLI::App app{"ttql-gen-pair: seeded random MDP pair (target M0, source differing by a distance)", "ttql-gen-pair"};
   app.set_version_flag("--version", ttql::version_text("ttql-gen-pair"));
   std::uint64_t seed = 1;

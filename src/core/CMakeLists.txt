@@ -4,6 +4,7 @@ add_library(ttql_core STATIC
   dyadic_rounding.cpp
   errors.cpp
   free_memory.cpp
+  huge_pages.cpp
   interval.cpp
   json_reader.cpp
   json_keys.cpp
