@@ -15,6 +15,7 @@ add_executable(ttql-tests
   test_reference_vi.cpp
   test_reference_residual.cpp
   test_prop1.cpp
+  test_distances.cpp
   test_coq_export.cpp
   test_coq_pair.cpp
   test_qstar_document.cpp

@@ -1,6 +1,7 @@
 #include "ttql/results/prop1.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "ttql/core/rational.hpp"
 
@@ -23,32 +24,73 @@ Rational reward_distance(const Mdp& a, const Mdp& b) {
   return best;
 }
 
-Rational transition_distance(const Mdp& a, const Mdp& b, PNorm norm) {
-  Rational best = 0, row, d;
-  auto accumulate = [&](const Rational& x) {
-    d = abs_q(x);
+namespace {
+
+// Calls visit(x, y) for each next state of rows ra, rb (sorted by next state) with the two
+// probabilities there (a missing entry is null).
+template <class Visit>
+void merge_rows(const std::vector<Transition>& ra, const std::vector<Transition>& rb, Visit&& visit) {
+  std::size_t j = 0, k = 0;
+  while (j < ra.size() || k < rb.size()) {
+    if (k == rb.size() || (j < ra.size() && ra[j].next < rb[k].next)) visit(&ra[j++].probability, nullptr);
+    else if (j == ra.size() || rb[k].next < ra[j].next) visit(nullptr, &rb[k++].probability);
+    else visit(&ra[j++].probability, &rb[k++].probability), void();
+  }
+}
+
+// Row i's sum (induced) or max (entrywise) of |P_a - P_b|, exactly.
+Rational row_distance(const std::vector<Transition>& ra, const std::vector<Transition>& rb, PNorm norm) {
+  Rational row = 0, d;
+  merge_rows(ra, rb, [&](const CompactRational* x, const CompactRational* y) {
+    d = abs_q((x ? x->value() : Rational(0)) - (y ? y->value() : Rational(0)));
     if (norm == PNorm::induced) row += d;
     else if (d > row) row = d;
-  };
+  });
+  return row;
+}
+
+// The same in doubles. Each probability is rounded once and each difference and addition
+// once more, with relative error at most 2u (u = 2^-53, any rounding mode), and each row
+// sums to exactly 1 on both sides; so for rows of at most K entries in all, the result is
+// within (4K + 9) 2u of the exact value, plus K 2^-1074 per row for underflow.
+double row_distance_approx(const std::vector<Transition>& ra, const std::vector<Transition>& rb, PNorm norm) {
+  double row = 0;
+  merge_rows(ra, rb, [&](const CompactRational* x, const CompactRational* y) {
+    const double d = std::abs((x ? to_double_nearest(*x) : 0.0) - (y ? to_double_nearest(*y) : 0.0));
+    row = norm == PNorm::induced ? row + d : std::max(row, d);
+  });
+  return row;
+}
+
+}  // namespace
+
+// The exact maximum over rows, computed exactly only for the rows whose double value is
+// within the error bound of the largest: a row below that cannot attain the maximum.
+Rational transition_distance(const Mdp& a, const Mdp& b, PNorm norm) {
+  if (a.rows.shares_with(b.rows)) return 0;
+  std::vector<double> approx(a.pairs());
+  double largest = 0;
+  std::size_t entries = 0;  // K
   for (std::size_t i = 0; i < a.pairs(); ++i) {
-    // Rows are sorted by next state: merge them.
-    const auto &ra = a.rows[i], &rb = b.rows[i];
-    std::size_t j = 0, k = 0;
-    row = 0;
-    while (j < ra.size() || k < rb.size()) {
-      if (k == rb.size() || (j < ra.size() && ra[j].next < rb[k].next)) accumulate(ra[j++].probability.value());
-      else if (j == ra.size() || rb[k].next < ra[j].next) accumulate(rb[k++].probability.value());
-      else accumulate(ra[j++].probability.value() - rb[k++].probability.value());
-    }
-    if (row > best) best = row;
+    approx[i] = row_distance_approx(a.rows[i], b.rows[i], norm);
+    largest = std::max(largest, approx[i]);
+    entries = std::max(entries, a.rows[i].size() + b.rows[i].size());
   }
+  // margin m >= 20u bounds each row's error; the true maximiser has approx >= largest - 2m, and
+  // largest - 3m rounded (error <= 2u * 2 < m) stays below that.
+  const double k = static_cast<double>(entries), margin = (4 * k + 10) * 0x1p-52 + k * 0x1p-1074;
+  const double threshold = largest - 3 * margin;
+  Rational best = 0;
+  for (std::size_t i = 0; i < a.pairs(); ++i)
+    if (approx[i] >= threshold) best = std::max(best, row_distance(a.rows[i], b.rows[i], norm));
   return best;
 }
 
 PairDistances measure_distances(const MdpPair& pair) {
   return PairDistances{reward_distance(pair.source, pair.target),
                        transition_distance(pair.source, pair.target, PNorm::induced),
-                       transition_distance(pair.source, pair.target, PNorm::entrywise)};
+                       transition_distance(pair.source, pair.target, PNorm::entrywise),
+                       reward_sup_norm(pair.source), reward_sup_norm(pair.target)};
 }
 
 namespace {
@@ -72,8 +114,8 @@ Prop1Bound prop1_rhs(const MdpPair& pair, const PairDistances& d, Side gamma_p, 
   const Rational gp = side(pair, gamma_p).gamma, gpp = side(pair, gamma_pp).gamma;
   Prop1Bound b;
   b.reward_term = d.reward / (1 - gp);
-  b.transition_term = gpp * reward_sup_norm(side(pair, r_p)) / ((1 - gpp) * (1 - gpp)) * d.transition(norm);
-  b.gamma_term = abs_q(g1 - g2) / ((1 - g1) * (1 - g2)) * reward_sup_norm(side(pair, r_pp));
+  b.transition_term = gpp * d.reward_norm(r_p) / ((1 - gpp) * (1 - gpp)) * d.transition(norm);
+  b.gamma_term = abs_q(g1 - g2) / ((1 - g1) * (1 - g2)) * d.reward_norm(r_pp);
   b.total = b.reward_term + b.transition_term + b.gamma_term;
   return b;
 }
@@ -83,10 +125,10 @@ Rational step_bound(const MdpPair& pair, const PairDistances& d, Corner from, Co
   switch (changed) {
     case Component::r: return d.reward / (1 - g);
     case Component::P:
-      return g * reward_sup_norm(side(pair, from.r)) / ((1 - g) * (1 - g)) * d.transition(norm);
+      return g * d.reward_norm(from.r) / ((1 - g) * (1 - g)) * d.transition(norm);
     case Component::gamma: {
       const Rational g1 = pair.source.gamma, g2 = pair.target.gamma;
-      return abs_q(g1 - g2) / ((1 - g1) * (1 - g2)) * reward_sup_norm(side(pair, from.r));
+      return abs_q(g1 - g2) / ((1 - g1) * (1 - g2)) * d.reward_norm(from.r);
     }
   }
   return 0;

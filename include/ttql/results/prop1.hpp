@@ -21,16 +21,19 @@ const char* pnorm_name(PNorm n);
 Rational reward_distance(const Mdp& a, const Mdp& b);  // ||r_a - r_b||_inf
 Rational transition_distance(const Mdp& a, const Mdp& b, PNorm norm);
 
-// The pair's component distances, computed once and shared by every bound below.
-struct PairDistances {
-  Rational reward, transition_induced, transition_entrywise;
-  const Rational& transition(PNorm n) const { return n == PNorm::induced ? transition_induced : transition_entrywise; }
-};
-PairDistances measure_distances(const MdpPair& pair);
-
 // Which MDP of the pair a component is taken from.
 enum class Side { source = 0, target = 1 };
 const char* side_name(Side s);
+
+// The pair's component distances and reward norms, computed once (each is a pass over the
+// whole model) and shared by every bound below.
+struct PairDistances {
+  Rational reward, transition_induced, transition_entrywise;
+  Rational source_reward_norm, target_reward_norm;  // ||r||_inf of each MDP
+  const Rational& transition(PNorm n) const { return n == PNorm::induced ? transition_induced : transition_entrywise; }
+  const Rational& reward_norm(Side s) const { return s == Side::source ? source_reward_norm : target_reward_norm; }
+};
+PairDistances measure_distances(const MdpPair& pair);
 
 // A corner of the cube of auxiliary MDPs (P_i, r_j, gamma_k), i, j, k in {source, target}.
 struct Corner {
