@@ -19,6 +19,7 @@ add_executable(ttql-tests
   test_coq_export.cpp
   test_coq_pair.cpp
   test_qstar_document.cpp
+  test_enclosure_text.cpp
   test_runs.cpp
   test_audit_stats.cpp
   test_runs_cli.cpp

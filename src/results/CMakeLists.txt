@@ -12,6 +12,7 @@ add_library(ttql_results STATIC
   prop1_chain.cpp
   prop1_instances.cpp
   prop1_step.cpp
+  enclosure_text.cpp
   qstar_instances.cpp
   rate_blocks.cpp
   rate_closed_forms.cpp

@@ -2,6 +2,8 @@
 
 #include <memory>
 
+#include "ttql/results/enclosure_text.hpp"
+
 namespace ttql {
 namespace {
 
@@ -9,15 +11,21 @@ namespace {
 // top-level member's value (1-space indent), written straight to text: as an nlohmann value a
 // 10^6 x 4 grid is about 1 GB (tests/test_certificates.cpp compares it with the library's own).
 void write_q_grid(std::string& out, std::size_t states, std::size_t actions, const QStarCertificate& c) {
+  const bool dyadic = c.q_hat_rational.empty();
+  EnclosureText text(c.radius);
+  auto endpoint = [&](std::size_t i, bool upper) {  // digits, '-' and '/': nothing to escape
+    if (dyadic) return text.append(out, c.q_hat_dyadic[i], c.q_hat_scale, upper);
+    const RatInterval e = c.enclosure(i);
+    out += to_rational_string(upper ? e.hi : e.lo);
+  };
   out += "[\n";
   for (std::size_t s = 0; s < states; ++s) {
     out += "  [\n";
     for (std::size_t a = 0; a < actions; ++a) {
-      const RatInterval e = c.enclosure(s * actions + a);
       out += "   {\n    \"lo\": \"";
-      out += to_rational_string(e.lo);  // digits, '-' and '/': nothing to escape
+      endpoint(s * actions + a, false);
       out += "\",\n    \"hi\": \"";
-      out += to_rational_string(e.hi);
+      endpoint(s * actions + a, true);
       out += a + 1 < actions ? "\"\n   },\n" : "\"\n   }\n";
     }
     out += s + 1 < states ? "  ],\n" : "  ]\n";
