@@ -3,7 +3,8 @@
 // per file; docs/benchmarks.md records the results. Times are CPU seconds of the reading
 // alone (not of reading the file from disk, nor of freeing the pair). Peak memory: run one reader alone under /usr/bin/time -v.
 // --solve adds, for the source MDP, plain double policy iteration (reading the rationals into
-// doubles included) and enclosure mode (certify_qstar: double PI + one outward-rounded backup).
+// doubles included) and enclosure mode (certify_qstar: double PI + one outward-rounded backup),
+// each the best of the repeats.
 // Usage: bench-input [--only new|old] [--repeats N] [--solve] FILE...
 #include <cstring>
 #include <iomanip>
@@ -89,15 +90,21 @@ int main(int argc, char** argv) {
               << " | " << (dom > 0 ? fixed(dom, 3) : "-") << " | " << rate(dom) << " | "
               << (fresh > 0 && dom > 0 ? fixed(dom / fresh, 1) + "x" : "-") << " |";
     if (solve) {
+      // best of `repeats` each, alternating, so that neither gets the other's warm memory alone
       const Mdp& m = pair.source;
-      const double t0 = cpu_seconds();
-      policy_iteration_double(to_double_model(m));
-      const double t1 = cpu_seconds();
-      const QStarCertificate c = certify_qstar(m, SolveMode::enclose);
-      const double t2 = cpu_seconds();
+      double plain = 1e300, enclosure = 1e300;
+      QStarCertificate c;
+      for (int r = 0; r < repeats; ++r) {
+        const double t0 = cpu_seconds();
+        policy_iteration_double(to_double_model(m));
+        const double t1 = cpu_seconds();
+        c = certify_qstar(m, SolveMode::enclose);
+        const double t2 = cpu_seconds();
+        plain = std::min(plain, t1 - t0), enclosure = std::min(enclosure, t2 - t1);
+      }
       std::ostringstream radius;
       radius << std::scientific << std::setprecision(2) << c.radius.convert_to<double>();
-      std::cout << " " << fixed(t1 - t0, 2) << " | " << fixed(t2 - t1, 2) << " | " << radius.str() << " |";
+      std::cout << " " << fixed(plain, 2) << " | " << fixed(enclosure, 2) << " | " << radius.str() << " |";
     }
     std::cout << std::endl;
   }

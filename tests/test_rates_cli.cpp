@@ -59,6 +59,22 @@ TEST_CASE("rates: bad input exits 2 with a reason and writes nothing") {
   }
 }
 
+TEST_CASE("rates: a request whose last series is out of reach fails before the first is computed") {
+  const test::TempDir out_tmp("rates-fail-fast");
+  const fs::path out = out_tmp / "out";
+  const std::vector<std::string> args = {"ttql-certify", "rates", "--gamma-beta", "1/2,5/2", "--n", "1..100000,100000000",
+                                         "--out", out.string()};
+  std::vector<const char*> argv;
+  for (auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream stdout_text, stderr_text;
+  const int code = ttql::run_cli(static_cast<int>(argv.size()), argv.data(), stdout_text, stderr_text);
+  INFO(stderr_text.str());
+  CHECK(code == 2);
+  CHECK_THAT(stderr_text.str(), Catch::Contains("n above 10^7 needs a constant 0 <= gamma*beta <= 1"));
+  CHECK_THAT(stderr_text.str(), !Catch::Contains("gamma*beta = 1/2 (1/2)"));  // no progress: nothing was computed
+  CHECK_FALSE(fs::exists(out));
+}
+
 TEST_CASE("rates: a small grid reports the printed bounds' violations and merges runs") {
   const test::TempDir out_tmp("rates-grid");
   const fs::path out = out_tmp / "out";

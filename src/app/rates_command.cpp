@@ -110,6 +110,7 @@ std::vector<RateSeries> decide_requested(const RatesArgs& a, std::ostream& err) 
     if (ratios.empty() && a.beta_file.empty() && lemma.empty())
       throw UsageError("give --gamma-beta, --beta-file, --lemma2 or --search");
   }
+  for (const Rational& c : ratios) check_rates_request(DiscountedRatios{c, {}}, ns);  // fail before any work
   std::vector<RateSeries> all;
   for (std::size_t i = 0; i < ratios.size(); ++i) {
     if (!a.quiet)

@@ -46,12 +46,22 @@ bool small_rational(const Rational& x) {
 
 }  // namespace
 
-std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns_all,
-                                     const RatesOptions& o) {
+void check_rates_request(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns) {
   const Rational c_max = rational_from_u64(kMaxRatesC);
   auto too_large = [&](const Rational& x) { return x > c_max; };
   if (too_large(ratios.constant) || std::any_of(ratios.sequence.begin(), ratios.sequence.end(), too_large))
     throw std::invalid_argument("gamma*beta above 10^15: beyond the range of the rates certificates (docs/rates.md)");
+  const bool closed_forms = ratios.is_constant() && ratios.constant <= 1;
+  for (std::uint64_t n : ns) {
+    if (n > ratios.max_n()) throw std::invalid_argument("n = " + std::to_string(n) + " needs more beta values than given");
+    if (n > kSweepMaxN && !closed_forms)
+      throw std::invalid_argument("n above 10^7 needs a constant 0 <= gamma*beta <= 1 (the O(1) tail bound)");
+  }
+}
+
+std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns_all,
+                                     const RatesOptions& o) {
+  check_rates_request(ratios, ns_all);
   const WideExponentRange wide;  // (n-1)^c and e^(2c) for large c; before every Real below
   const Rational c = ratios.constant;
   const bool constant = ratios.is_constant();
@@ -67,12 +77,7 @@ std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::
   const std::uint64_t sweep_limit = std::max<std::uint64_t>(1000, 10 * ns_all.size());
   const bool closed_forms = constant && c <= 1;
   std::vector<std::uint64_t> swept, big;
-  for (std::uint64_t n : ns_all) {
-    if (n > ratios.max_n()) throw std::invalid_argument("n = " + std::to_string(n) + " needs more beta values than given");
-    if (n > kSweepMaxN && !closed_forms)
-      throw std::invalid_argument("n above 10^7 needs a constant 0 <= gamma*beta <= 1 (the O(1) tail bound)");
-    (n <= sweep_limit || !closed_forms ? swept : big).push_back(n);
-  }
+  for (std::uint64_t n : ns_all) (n <= sweep_limit || !closed_forms ? swept : big).push_back(n);
 
   // Exact alpha_n and S_n while they stay small: n <= exact_lhs_max_n and small c_i.
   const bool small_ratios =

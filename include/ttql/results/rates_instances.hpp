@@ -37,8 +37,12 @@ struct RatesOptions {
 };
 inline constexpr std::size_t kExactRatioBits = 128;
 
-// Decides every theorem and form for the ratios and the (ascending) n grid. Throws
-// std::invalid_argument if some c_i exceeds kMaxRatesC or n is out of reach.
+// Throws std::invalid_argument if some c_i exceeds kMaxRatesC or an n is out of reach (beyond
+// the ratios given, or above kSweepMaxN without a constant c <= 1); cheap, so that a request
+// of several series fails before the first is computed.
+void check_rates_request(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns);
+
+// Decides every theorem and form for the ratios and the (ascending) n grid; check_rates_request first.
 std::vector<RateSeries> decide_rates(const DiscountedRatios& ratios, const std::vector<std::uint64_t>& ns,
                                      const RatesOptions& options);
 
