@@ -18,6 +18,7 @@
 #include "ttql/mdp/pair_reader.hpp"
 #include "ttql/mdp/random_mdp.hpp"
 #include "ttql/solve/double_solver.hpp"
+#include "ttql/solve/residual.hpp"
 #include "ttql/solve/exact_solver.hpp"
 #include "ttql/solve/qstar.hpp"
 #include "ttql/solve/value_iteration.hpp"

@@ -33,24 +33,6 @@ DoubleModel to_double_model(const Mdp& m, long reward_scale) {
   return d;
 }
 
-DoubleModel to_double_model(const OutwardModel& o) {
-  DoubleModel d;
-  d.states = o.states;
-  d.actions = o.actions;
-  d.gamma = o.gamma_hi < 1 ? o.gamma_hi : o.gamma_lo;  // gamma_lo < 1: the exact gamma is
-  d.reward = Eigen::Map<const Eigen::VectorXd>(o.reward_hi.data(), static_cast<Eigen::Index>(o.reward_hi.size()));
-  const std::size_t pairs = o.states * o.actions;
-  d.P.resize(static_cast<Eigen::Index>(pairs), static_cast<Eigen::Index>(o.states));
-  d.P.reserve(static_cast<Eigen::Index>(o.next.size()));
-  for (std::size_t i = 0; i < pairs; ++i) {
-    d.P.startVec(static_cast<Eigen::Index>(i));
-    for (std::size_t k = o.row_start[i]; k < o.row_start[i + 1]; ++k)
-      d.P.insertBack(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(o.next[k])) = o.p_hi[k];
-  }
-  d.P.finalize();
-  return d;
-}
-
 namespace {
 
 // Solves (I - gamma P_pi) v = r_pi.

@@ -56,12 +56,12 @@ QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_w
   if (exact && m.states > kExactMaxStates)
     throw std::invalid_argument("exact mode supports at most " + std::to_string(kExactMaxStates) +
                                 " states; use --mode enclose");
-  // Enclosure mode reads the rationals once, into the outward-rounded model, and derives
-  // the proposer's doubles from it.
+  // Enclosure mode reads the rationals once, into the outward-rounded model, whose upper
+  // bounds are the proposer's model.
   const long scale = reward_scale(m);
   std::optional<OutwardModel> outward;
   if (!exact) outward = to_outward_model(m, scale);
-  const std::optional<DoubleSolution> proposal = propose(exact ? to_double_model(m, scale) : to_double_model(*outward));
+  const std::optional<DoubleSolution> proposal = exact ? propose(to_double_model(m, scale)) : propose(outward->upper);  // not `propose(exact ? .. : ..)`: a copy
   QStarCertificate c;
   c.double_iterations = proposal ? proposal->iterations : 0;
   if (exact) {

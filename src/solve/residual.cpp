@@ -12,73 +12,79 @@ namespace ttql {
 
 OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
   OutwardModel o;
+  DoubleModel& up = o.upper;
   o.reward_scale = reward_scale;
-  o.states = m.states;
-  o.actions = m.actions;
+  up.states = m.states;
+  up.actions = m.actions;
   o.reward_lo.resize(m.pairs());
-  o.reward_hi.resize(m.pairs());
-  o.row_start.reserve(m.pairs() + 1);
-  o.next.reserve(m.nonzeros());
+  up.reward.resize(static_cast<Eigen::Index>(m.pairs()));
+  up.P.resize(static_cast<Eigen::Index>(m.pairs()), static_cast<Eigen::Index>(m.states));
+  up.P.reserve(static_cast<Eigen::Index>(m.nonzeros()));
   o.p_lo.resize(m.nonzeros());
-  o.p_hi.resize(m.nonzeros());
-  std::vector<std::size_t> slow_rewards;                                    // left for the MPFR path
+  std::vector<std::size_t> slow_rewards;                                           // left for the MPFR path
   std::vector<std::pair<std::size_t, const CompactRational*>> slow_probabilities;  // (slot, value)
   {
     // One rounding-mode switch for the whole pass; entries whose numerator or denominator
     // exceed 53 bits are converted afterwards by MPFR, outside this scope.
     UpwardRoundingScope upward;
     double n, d;
-    // Reads the denominator in place: numerator()/denominator() would copy it per transition.
-    auto power_of_two = [](mpz_srcptr z) { return mpz_scan1(z, 0) + 1 == mpz_sizeinbase(z, 2); };
+    std::size_t k = 0;  // the slot of the next stored value: rows are sorted, inserted in order
     for (std::size_t i = 0; i < m.pairs(); ++i) {
+      const auto row = static_cast<Eigen::Index>(i);
       if (reward_scale == 0 && exact_double_parts(m.reward[i], n, d)) {
-        outward_from_parts(n, d, power_of_two(mpq_denref(m.reward[i].backend().data())), o.reward_lo[i], o.reward_hi[i]);
+        // Reads the denominator in place: denominator() would copy it.
+        mpz_srcptr den = mpq_denref(m.reward[i].backend().data());
+        outward_from_parts(n, d, mpz_scan1(den, 0) + 1 == mpz_sizeinbase(den, 2), o.reward_lo[i], up.reward[row]);
       } else {
         slow_rewards.push_back(i);
       }
-      o.row_start.push_back(o.next.size());
+      up.P.startVec(row);
       for (const auto& t : m.rows[i]) {
-        const std::size_t k = o.next.size();
-        o.next.push_back(t.next);
-        if (exact_double_parts(t.probability, n, d)) {
-          outward_from_parts(n, d, denominator_is_power_of_two(t.probability), o.p_lo[k], o.p_hi[k]);
-        } else {
-          slow_probabilities.emplace_back(k, &t.probability);
-        }
+        double& hi = up.P.insertBack(row, static_cast<Eigen::Index>(t.next));
+        if (exact_double_parts(t.probability, n, d)) outward_from_parts(n, d, denominator_is_power_of_two(t.probability), o.p_lo[k], hi);
+        else slow_probabilities.emplace_back(k, &t.probability);
+        ++k;
       }
     }
   }
-  o.row_start.push_back(o.next.size());
+  up.P.finalize();
   for (std::size_t i : slow_rewards) {
     o.reward_lo[i] = to_double_down(m.reward[i], reward_scale);
-    o.reward_hi[i] = to_double_up(m.reward[i], reward_scale);
+    up.reward[static_cast<Eigen::Index>(i)] = to_double_up(m.reward[i], reward_scale);
   }
+  double* p_hi = up.P.valuePtr();
   for (const auto& [k, x] : slow_probabilities) {
     const Rational value = x->value();
     o.p_lo[k] = to_double_down(value);
-    o.p_hi[k] = to_double_up(value);
+    p_hi[k] = to_double_up(value);
   }
   o.gamma_lo = to_double_down(m.gamma);
   o.gamma_hi = to_double_up(m.gamma);
+  up.gamma = o.gamma_hi < 1 ? o.gamma_hi : o.gamma_lo;  // gamma_lo < 1: the exact gamma is
   return o;
 }
 
 double residual_upper_bound(const OutwardModel& o, const std::vector<double>& q) {
-  TTQL_EXPECT(q.size() == o.states * o.actions, "one Q entry per (s, a)");
+  const DoubleModel& up = o.upper;
+  TTQL_EXPECT(q.size() == up.states * up.actions, "one Q entry per (s, a)");
   for (double x : q)
     if (!std::isfinite(x)) throw std::domain_error("residual_upper_bound: non-finite Q entry");
   // max is exact in floating point, so v needs no rounding.
-  std::vector<double> v(o.states);
-  for (std::size_t s = 0; s < o.states; ++s)
-    v[s] = *std::max_element(q.begin() + static_cast<std::ptrdiff_t>(s * o.actions),
-                             q.begin() + static_cast<std::ptrdiff_t>((s + 1) * o.actions));
+  std::vector<double> v(up.states);
+  for (std::size_t s = 0; s < up.states; ++s)
+    v[s] = *std::max_element(q.begin() + static_cast<std::ptrdiff_t>(s * up.actions),
+                             q.begin() + static_cast<std::ptrdiff_t>((s + 1) * up.actions));
+  const int* row_start = up.P.outerIndexPtr();
+  const int* next = up.P.innerIndexPtr();
+  const double* p_hi = up.P.valuePtr();
   const DoubleIntervalScope upward;
   const DoubleInterval gamma(o.gamma_lo, o.gamma_hi);
   double worst = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
     DoubleInterval sum(0.0);
-    for (std::size_t k = o.row_start[i]; k < o.row_start[i + 1]; ++k) sum += DoubleInterval(o.p_lo[k], o.p_hi[k]) * v[o.next[k]];
-    const DoubleInterval tq = DoubleInterval(o.reward_lo[i], o.reward_hi[i]) + gamma * sum;
+    for (auto k = static_cast<std::size_t>(row_start[i]); k < static_cast<std::size_t>(row_start[i + 1]); ++k)
+      sum += DoubleInterval(o.p_lo[k], p_hi[k]) * v[static_cast<std::size_t>(next[k])];
+    const DoubleInterval tq = DoubleInterval(o.reward_lo[i], up.reward[static_cast<Eigen::Index>(i)]) + gamma * sum;
     worst = std::max({worst, (tq - q[i]).upper(), (q[i] - tq).upper()});
   }
   return worst;

@@ -6,24 +6,14 @@
 #include <vector>
 
 #include "ttql/mdp/mdp.hpp"
-#include "ttql/solve/residual.hpp"
+#include "ttql/solve/double_model.hpp"
 
 namespace ttql {
 
-// The MDP rounded to nearest doubles, rewards times 2^-reward_scale: P as a (S*A) x S
-// row-major sparse matrix. gamma is below 1 even where the exact gamma's nearest double
-// is 1 (then it is the largest double below 1): the proposer only needs some gamma < 1.
-struct DoubleModel {
-  std::size_t states = 0, actions = 0;
-  double gamma = 0;
-  Eigen::VectorXd reward;                            // size S*A
-  Eigen::SparseMatrix<double, Eigen::RowMajor> P;    // (S*A) x S
-};
+// The MDP rounded to nearest doubles, rewards times 2^-reward_scale. gamma is below 1 even
+// where the exact gamma's nearest double is 1 (then it is the largest double below 1): the
+// proposer only needs some gamma < 1. (Enclosure mode proposes from OutwardModel::upper.)
 DoubleModel to_double_model(const Mdp& m, long reward_scale = 0);
-// The same from an outward-rounded model, taking the upper bounds (gamma's lower one when
-// its upper one is 1): any values near the exact data serve the proposer, and this avoids
-// a second pass over the rationals.
-DoubleModel to_double_model(const OutwardModel& o);
 
 struct DoubleSolution {
   std::vector<std::size_t> policy;  // size S

@@ -4,19 +4,21 @@
 #include <vector>
 
 #include "ttql/mdp/mdp.hpp"
+#include "ttql/solve/double_model.hpp"
 
 namespace ttql {
 
 // The MDP's data rounded outward to doubles: every exact value x has lo <= x <= hi, where
 // the rewards are those of the MDP times 2^-reward_scale (an exact change of units: Q* and
-// every Bellman residual scale by the same power of two).
+// every Bellman residual scale by the same power of two). The upper bounds are held as the
+// proposer's model, so that one pass over the rationals serves both: upper.P holds p_hi
+// (with the next states), upper.reward reward_hi, and upper.gamma is gamma_hi, or gamma_lo
+// when gamma_hi is 1 (any values near the exact data serve the proposer).
 struct OutwardModel {
-  std::size_t states = 0, actions = 0;
+  DoubleModel upper;
   double gamma_lo = 0, gamma_hi = 0;
-  std::vector<double> reward_lo, reward_hi;  // size S*A
-  std::vector<std::size_t> row_start;        // size S*A + 1, into next / p_*
-  std::vector<std::size_t> next;
-  std::vector<double> p_lo, p_hi;
+  std::vector<double> reward_lo;  // size S*A
+  std::vector<double> p_lo;       // aligned with upper.P's stored values
   long reward_scale = 0;
 };
 OutwardModel to_outward_model(const Mdp& m, long reward_scale = 0);
