@@ -31,6 +31,12 @@ TEST_CASE("component distances by hand") {
   Mdp b = test::make_mdp(2, 1, 0, {0, 0}, {{{1, 1}}, {{1, 1}}});
   CHECK(transition_distance(a, b, PNorm::induced) == 2);
   CHECK(transition_distance(a, b, PNorm::entrywise) == 1);
+  // reward norms: the largest |r|, whether it is the largest or the smallest reward
+  CHECK(d.source_reward_norm == 1);
+  CHECK(d.target_reward_norm == Q("9/10"));
+  CHECK(reward_sup_norm(test::make_mdp(3, 1, 0, {Q("1/2"), Q("-3/4"), 0}, {{{0, 1}}, {{0, 1}}, {{0, 1}}})) == Q("3/4"));
+  CHECK(reward_sup_norm(test::make_mdp(2, 1, 0, {Q("-1/5"), Q("-1/5")}, {{{0, 1}}, {{0, 1}}})) == Q("1/5"));
+  CHECK(reward_sup_norm(test::make_mdp(2, 1, 0, {2, -1}, {{{0, 1}}, {{0, 1}}})) == 2);
 }
 
 TEST_CASE("Proposition 1's right-hand side by hand") {

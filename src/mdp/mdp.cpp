@@ -24,9 +24,15 @@ void share_equal_components(MdpPair& pair) {
 }
 
 Rational reward_sup_norm(const Mdp& m) {
-  Rational best = 0;
-  for (const auto& r : m.reward) best = std::max(best, abs_q(r));
-  return best;
+  // The largest and the smallest reward, compared in place: abs_q and copies allocate, and
+  // this runs once per Q* certificate over all S*A rewards.
+  if (m.reward.empty()) return 0;
+  const Rational *highest = &m.reward[0], *lowest = highest;
+  for (const Rational& r : m.reward) {
+    if (r > *highest) highest = &r;
+    else if (r < *lowest) lowest = &r;
+  }
+  return std::max(abs_q(*highest), abs_q(*lowest));
 }
 
 bool rewards_in_unit_interval(const Mdp& m) {
