@@ -81,9 +81,17 @@ double residual_upper_bound(const OutwardModel& o, const std::vector<double>& q)
   const DoubleInterval gamma(o.gamma_lo, o.gamma_hi);
   double worst = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
-    DoubleInterval sum(0.0);
-    for (auto k = static_cast<std::size_t>(row_start[i]); k < static_cast<std::size_t>(row_start[i + 1]); ++k)
-      sum += DoubleInterval(o.p_lo[k], p_hi[k]) * v[static_cast<std::size_t>(next[k])];
+    // sum_k P v[next] lies in [-negative_lo, hi]: with 0 <= p_lo <= P <= p_hi, P v is between
+    // p_lo v and p_hi v in the order of v's sign; both ends rounded up (the lower by negation).
+    // The interval type's products would test every sign: this is its innermost loop.
+    double hi = 0, negative_lo = 0;
+    for (auto k = static_cast<std::size_t>(row_start[i]); k < static_cast<std::size_t>(row_start[i + 1]); ++k) {
+      const double x = v[static_cast<std::size_t>(next[k])];
+      const bool nonnegative = x >= 0;
+      hi += (nonnegative ? p_hi[k] : o.p_lo[k]) * x;
+      negative_lo += -(nonnegative ? o.p_lo[k] : p_hi[k]) * x;
+    }
+    const DoubleInterval sum(-negative_lo, hi);
     const DoubleInterval tq = DoubleInterval(o.reward_lo[i], up.reward[static_cast<Eigen::Index>(i)]) + gamma * sum;
     worst = std::max({worst, (tq - q[i]).upper(), (q[i] - tq).upper()});
   }

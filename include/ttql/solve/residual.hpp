@@ -18,7 +18,7 @@ struct OutwardModel {
   DoubleModel upper;
   double gamma_lo = 0, gamma_hi = 0;
   std::vector<double> reward_lo;  // size S*A
-  std::vector<double> p_lo;       // aligned with upper.P's stored values
+  std::vector<double> p_lo;       // aligned with upper.P's stored values; >= 0
   long reward_scale = 0;
 };
 OutwardModel to_outward_model(const Mdp& m, long reward_scale = 0);
