@@ -4,6 +4,10 @@
 find_package(RapidJSON REQUIRED)
 add_library(ttql_check_core STATIC
   src/json_doc.cpp
+  src/json_parse.cpp
+  src/rationals.cpp
+  src/pair_rows.cpp
+  src/qstar_rows.cpp
   src/exact.cpp
   src/mdp_file.cpp
   src/verify_qstar.cpp

@@ -75,7 +75,8 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
 
   Loaded l;
   const std::string text = read_file(file.string());
-  const Node& doc = l.doc = parse_json(text);
+  QStarStreams streamed;  // a qstar certificate's grid and policy, read without a tree
+  const Node& doc = l.doc = parse_json(text, streamed.sinks());
   expect_format(doc);
   const std::string& theorem = str_at(doc, "", "theorem");
   const fs::path dir = file.parent_path();
@@ -118,7 +119,7 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
     l.lhs = check_sides_and_verdict(doc);
     Context ctx = context(dir, *l.pair);
     if (theorem == "qstar")
-      l.qstar = verify_qstar(doc, *l.pair);
+      l.qstar = verify_qstar(doc, *l.pair, streamed);
     else if (theorem == "delta")
       verify_delta(doc, ctx);
     else if (theorem == "prop1")

@@ -8,6 +8,7 @@
 
 #include "json_doc.hpp"
 #include "mdp_file.hpp"
+#include "qstar_rows.hpp"
 
 namespace chk {
 
@@ -20,12 +21,12 @@ std::string label(Corner c);                             // "P1,r2,g1"
 const std::array<Corner, 8>& all_corners();              // P outermost, gamma innermost
 const std::array<const char*, 6>& all_orders();          // the chain orders, "r,P,gamma" first
 Corner flipped(Corner c, const std::string& component);  // that component switched to the target's
-Mdp corner_mdp(const PairFile& pair, Corner c);
+MdpRef corner_mdp(const PairFile& pair, Corner c);  // refers into pair
 bool same_mdp(const PairFile& pair, Corner a, Corner b);  // equal as data, component by component
 
 struct QStar {
   std::vector<Corner> same;  // corners whose MDP this certificate solves
-  std::vector<Interval> q;   // S*A enclosures
+  QGrid q;                   // S*A enclosures
 };
 // What a certificate may use of the others: the verified Q* and Delta certificates it names.
 struct Context {
@@ -37,7 +38,8 @@ struct Context {
 // Each rejects (code 4) on the first rule it finds broken; returning means verified.
 void expect_format(const Node& doc);                // rules 1-2: an object of ttql-cert/1 written by ttql-certify
 Interval check_sides_and_verdict(const Node& doc);  // rule 5; returns lhs
-QStar verify_qstar(const Node& doc, const PairFile& pair);
+// doc read with streamed.sinks(): its /q and /policy are in `streamed` (moved from).
+QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed);
 void verify_delta(const Node& doc, Context& ctx);
 void verify_prop1(const Node& doc, Context& ctx);
 void verify_chain(const Node& doc, Context& ctx);

@@ -42,8 +42,10 @@ std::optional<mpq_class> parse_number(const std::string& t) {
   return t[0] == '-' ? mpq_class(-q) : q;
 }
 
-void bellman_residuals(const Mdp& m, const std::vector<mpq_class>& q, const std::string& ptr,
+void bellman_residuals(MdpRef m, const std::vector<mpq_class>& q, const std::string& ptr,
                        const std::function<void(std::size_t, const mpz_class&, const mpz_class&)>& visit) {
+  const Mdp& P = m.transitions;
+  const std::size_t S = P.S, A = P.A;
   mpz_class D = 1;  // q(i) = Q[i] / D
   for (const auto& x : q) {
     if (mpz_divisible_p(D.get_mpz_t(), x.get_den_mpz_t())) continue;
@@ -58,27 +60,41 @@ void bellman_residuals(const Mdp& m, const std::vector<mpq_class>& q, const std:
     mpz_divexact(Q[i].get_mpz_t(), D.get_mpz_t(), q[i].get_den_mpz_t());
     Q[i] *= q[i].get_num();
   }
-  std::vector<const mpz_class*> V(m.S);  // max_a Q(s, a)
-  for (std::size_t s = 0; s < m.S; ++s) {
-    V[s] = &Q[s * m.A];
-    for (std::size_t a = 1; a < m.A; ++a) V[s] = Q[s * m.A + a] > *V[s] ? &Q[s * m.A + a] : V[s];
+  std::vector<const mpz_class*> V(S);  // max_a Q(s, a)
+  for (std::size_t s = 0; s < S; ++s) {
+    V[s] = &Q[s * A];
+    for (std::size_t a = 1; a < A; ++a) V[s] = Q[s * A + a] > *V[s] ? &Q[s * A + a] : V[s];
   }
-  const mpz_class &gn = m.gamma.get_num(), &gd = m.gamma.get_den();
-  mpz_class B, E, t, num, den;
+  mpz_srcptr gn = m.gamma.get_num_mpz_t(), gd = m.gamma.get_den_mpz_t();
+  mpz_class B, E, t, u, num, den;
+  RationalView p, r;  // read in place: no rational of the MDP is copied
   for (std::size_t i = 0; i < q.size(); ++i) {
     B = 1;  // the row's common denominator: P(s,a,j) = B * p_j / B
-    for (const auto& [j, p] : m.P[i]) mpz_lcm(B.get_mpz_t(), B.get_mpz_t(), p.get_den_mpz_t());
+    for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k)
+      P.p.view(k, p), mpz_lcm(B.get_mpz_t(), B.get_mpz_t(), p.den);
     E = 0;
-    for (const auto& [j, p] : m.P[i]) {
-      mpz_divexact(t.get_mpz_t(), B.get_mpz_t(), p.get_den_mpz_t());
-      E += t * p.get_num() * *V[j];
+    for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k) {
+      P.p.view(k, p);
+      mpz_divexact(t.get_mpz_t(), B.get_mpz_t(), p.den);
+      mpz_mul(t.get_mpz_t(), t.get_mpz_t(), p.num);
+      mpz_addmul(E.get_mpz_t(), t.get_mpz_t(), V[P.col[k]]->get_mpz_t());
     }
     // T q - q = r + gamma E / (B D) - Q / D, with r = rn/rd and gamma = gn/gd, over rd gd B D
-    const mpz_class &rn = m.r[i].get_num(), &rd = m.r[i].get_den();
-    num = rn * gd * B * D + rd * gn * E - rd * gd * B * Q[i];
-    den = rd * gd * B * D;
+    m.r.view(i, r);
+    mpz_mul(u.get_mpz_t(), r.num, gd), mpz_mul(u.get_mpz_t(), u.get_mpz_t(), B.get_mpz_t());
+    mpz_mul(num.get_mpz_t(), u.get_mpz_t(), D.get_mpz_t());  // rn gd B D
+    mpz_mul(u.get_mpz_t(), r.den, gn), mpz_addmul(num.get_mpz_t(), u.get_mpz_t(), E.get_mpz_t());
+    mpz_mul(u.get_mpz_t(), r.den, gd), mpz_mul(u.get_mpz_t(), u.get_mpz_t(), B.get_mpz_t());  // rd gd B
+    mpz_submul(num.get_mpz_t(), u.get_mpz_t(), Q[i].get_mpz_t());
+    mpz_mul(den.get_mpz_t(), u.get_mpz_t(), D.get_mpz_t());
     visit(i, num, den);
   }
+}
+
+std::vector<std::pair<std::size_t, mpq_class>> Mdp::row(std::size_t i) const {
+  std::vector<std::pair<std::size_t, mpq_class>> out;
+  for (std::uint64_t k = row_start[i]; k < row_start[i + 1]; ++k) out.emplace_back(col[k], p[k]);
+  return out;
 }
 
 mpq_class abs_of(const mpq_class& x) { return x < 0 ? mpq_class(-x) : x; }

@@ -1,13 +1,8 @@
 #include "json_doc.hpp"
 
 #include <openssl/evp.h>
-#include <rapidjson/error/en.h>
-#include <rapidjson/memorystream.h>
-#include <rapidjson/reader.h>
 
-#include <cstring>
 #include <fstream>
-#include <set>
 
 #include "limits.hpp"
 
@@ -24,112 +19,6 @@ std::string child(const std::string& p, const std::string& key) {
   return out;
 }
 std::string child(const std::string& p, std::size_t i) { return p + "/" + std::to_string(i); }
-
-namespace {
-// RapidJSON refuses numbers beyond double range ("Number too big") although only their text is
-// used. So every number token outside strings (a run of [-+.0-9eE] from '-' or a digit) must be
-// of JSON's grammar, and is replaced, in a copy, by "0" and spaces (same length); the builder
-// takes its text back by its index: RapidJSON checks the structure, this each number.
-bool json_number(std::string_view t) {
-  std::size_t i = !t.empty() && t[0] == '-';
-  auto digits = [&] {
-    const std::size_t s = i;
-    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
-    return i > s;
-  };
-  if (i < t.size() && t[i] == '0') ++i;
-  else if (!digits()) return false;
-  if (i < t.size() && t[i] == '.' && (++i, !digits())) return false;
-  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
-    if (++i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
-    if (!digits()) return false;
-  }
-  return i == t.size();
-}
-std::vector<std::string> take_numbers(std::string& text) {
-  std::vector<std::string> numbers;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '"') {
-      for (++i; i < text.size() && text[i] != '"'; ++i) i += text[i] == '\\';
-      continue;
-    }
-    if (text[i] != '-' && (text[i] < '0' || text[i] > '9')) continue;
-    std::size_t end = i;
-    while (end < text.size() && text[end] && std::strchr("0123456789+-.eE", text[end])) ++end;
-    numbers.push_back(text.substr(i, end - i));  // outside strings, a run of these is a number
-    if (!json_number(numbers.back()))
-      malformed("", "not valid JSON at byte " + std::to_string(i) + ": '" + numbers.back().substr(0, 40) + "' is not a number");
-    text.replace(i, end - i, "0" + std::string(end - i - 1, ' '));
-    i = end - 1;
-  }
-  return numbers;
-}
-
-// A RapidJSON SAX handler building the Node tree. Numbers arrive as their text
-// (kParseNumbersAsStringsFlag): no number is ever rounded to a double.
-struct Builder : rapidjson::BaseReaderHandler<rapidjson::UTF8<>, Builder> {
-  struct Frame {
-    Node* node;
-    std::string ptr;
-    std::set<std::string> keys;
-  };
-  Node root;
-  std::vector<std::string> numbers;  // the number tokens' text, in document order
-  std::size_t next_number = 0;
-  std::vector<Frame> stack;
-  std::string key;
-  std::string here() const {
-    if (stack.empty()) return "";
-    const Frame& f = stack.back();
-    return f.node->kind == Node::object ? child(f.ptr, key) : child(f.ptr, f.node->items.size());
-  }
-  Node* put(Node n) {
-    if (stack.empty()) return &(root = std::move(n));
-    Node* p = stack.back().node;
-    if (p->kind == Node::array) return &p->items.emplace_back(std::move(n));
-    return &p->members.emplace_back(Member{key, std::move(n)}).value;
-  }
-  bool Null() { return put({Node::null, "null", {}, {}}); }
-  bool Bool(bool b) { return put({Node::boolean, b ? "true" : "false", {}, {}}); }
-  bool RawNumber(const char*, rapidjson::SizeType, bool) {
-    if (next_number >= numbers.size()) malformed(here(), "not valid JSON: a number out of place");
-    return put({Node::number, std::move(numbers[next_number++]), {}, {}});
-  }
-  bool String(const char* s, rapidjson::SizeType n, bool) { return put({Node::string, std::string(s, n), {}, {}}); }
-  bool Key(const char* s, rapidjson::SizeType n, bool) {
-    if (!stack.back().keys.insert(key.assign(s, n)).second) malformed(child(stack.back().ptr, key), "duplicate key");
-    return true;
-  }
-  bool open(Node::Kind k) {
-    if (stack.size() >= kMaxDepth) malformed(here(), "nested deeper than " + std::to_string(kMaxDepth));
-    std::string ptr = here();
-    stack.push_back({put({k, {}, {}, {}}), ptr, {}});
-    return true;
-  }
-  bool StartObject() { return open(Node::object); }
-  bool StartArray() { return open(Node::array); }
-  bool EndObject(rapidjson::SizeType) { return stack.pop_back(), true; }
-  bool EndArray(rapidjson::SizeType) { return stack.pop_back(), true; }
-};
-}  // namespace
-
-Node parse_json(std::string_view text) {
-  // RapidJSON reads a NUL as the end of the text: one inside it must not end the document early.
-  if (const auto nul = text.find('\0'); nul != std::string_view::npos)
-    malformed("", "not valid JSON: a NUL byte at byte " + std::to_string(nul));
-  Builder b;
-  std::string lexed(text);
-  b.numbers = take_numbers(lexed);
-  rapidjson::MemoryStream in(lexed.data(), lexed.size());
-  rapidjson::Reader reader;
-  constexpr unsigned flags =
-      rapidjson::kParseValidateEncodingFlag | rapidjson::kParseNumbersAsStringsFlag | rapidjson::kParseIterativeFlag;
-  if (!reader.Parse<flags>(in, b))
-    malformed("", "not valid JSON at byte " + std::to_string(reader.GetErrorOffset()) + ": " +
-                      rapidjson::GetParseError_En(reader.GetParseErrorCode()));
-  if (in.Tell() != text.size()) malformed("", "not valid JSON: text after the value");
-  return std::move(b.root);
-}
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -212,9 +101,12 @@ const std::vector<Node>& array(const Node& n, const std::string& ptr) {
   return expect_kind(n, ptr, Node::array), n.items;
 }
 const std::vector<Node>& array(const Node& n, const std::string& ptr, std::size_t expected) {
-  if (array(n, ptr).size() != expected)
-    reject(ptr, "expected " + std::to_string(expected) + " entries, found " + std::to_string(n.items.size()));
+  expect_size(ptr, array(n, ptr).size(), expected);
   return n.items;
+}
+void expect_size(const std::string& ptr, std::size_t found, std::size_t expected) {
+  if (found != expected)
+    reject(ptr, "expected " + std::to_string(expected) + " entries, found " + std::to_string(found));
 }
 
 mpq_class rational(const Node& n, const std::string& ptr, std::size_t max_digits) {

@@ -4,6 +4,8 @@
 #pragma once
 #include <gmpxx.h>
 
+#include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,8 +36,13 @@ struct Member {  // not std::pair: pair<string, Node> may not be instantiated wh
   Node value;
 };
 
+// Receives the items of a streamed array one at a time, in order, each complete (with its index).
+using ItemSink = std::function<void(std::size_t index, Node&& item)>;
+using Streams = std::map<std::string, ItemSink>;  // by the JSON pointer of the array
 // malformed() on bad JSON or UTF-8, a NUL byte, text after the value, a duplicate key, depth > 64.
-Node parse_json(std::string_view text);
+// An array at a pointer of `streams` keeps its kind but no items: they go to its sink, so the
+// reader never holds a tree of it. Every rule above still applies to them.
+Node parse_json(std::string_view text, const Streams& streams = {});
 std::string read_file(const std::string& path);  // malformed() if unreadable; beyond_limit() above input_limits.file_bytes
 std::string sha256_hex(std::string_view bytes);
 bool same_tree(const Node& x, const Node& y);  // equal kinds, texts, and members in order
@@ -54,6 +61,8 @@ bool boolean(const Node& n, const std::string& ptr);
 std::uint64_t index(const Node& n, const std::string& ptr, std::uint64_t limit);  // integer in [0, limit)
 const std::vector<Node>& array(const Node& n, const std::string& ptr);
 const std::vector<Node>& array(const Node& n, const std::string& ptr, std::size_t expected_size);
+// The size rule of array(n, ptr, expected), for an array whose items were streamed: reject(ptr).
+void expect_size(const std::string& ptr, std::size_t found, std::size_t expected);
 // "P" or "P/Q" (Q > 1, lowest terms), each part at most max_digits digits (else beyond_limit).
 mpq_class rational(const Node& n, const std::string& ptr, std::size_t max_digits = 0);  // 0: kMaxRationalDigits
 

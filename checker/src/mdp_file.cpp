@@ -1,67 +1,146 @@
 #include "mdp_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
-#include <map>
 
 #include "json_doc.hpp"
 #include "limits.hpp"
+#include "pair_rows.hpp"
 
 namespace chk {
 namespace {
+
+// Counts an input number's digits (numerator and denominator, canonical) against the pair's limit.
+void count_digits(std::size_t more, const std::string& ptr, std::size_t& digits) {
+  if ((digits += more) > input_limits.pair_digits)
+    beyond_limit(ptr, "the pair's numbers have at most " + std::to_string(input_limits.pair_digits) +
+                          " digits in all (see --max-input-mib)");
+}
 
 // An input number as an exact rational; `digits` counts the digits of all of them so far.
 mpq_class number(const Node& n, const std::string& ptr, std::size_t& digits) {
   if (n.kind != Node::number && n.kind != Node::string) reject(ptr, "expected a number");
   auto q = parse_number(n.text);
   if (!q) reject(ptr, "not an exact rational");
-  if ((digits += mpz_sizeinbase(q->get_num_mpz_t(), 10) + mpz_sizeinbase(q->get_den_mpz_t(), 10)) > input_limits.pair_digits)
-    beyond_limit(ptr, "the pair's numbers have at most " + std::to_string(input_limits.pair_digits) +
-                          " digits in all (see --max-input-mib)");
+  count_digits(mpz_sizeinbase(q->get_num_mpz_t(), 10) + mpz_sizeinbase(q->get_den_mpz_t(), 10), ptr, digits);
   return *q;
 }
 
-Mdp read_mdp(const Node& n, const std::string& ptr, std::size_t S, std::size_t A, bool normalize, std::size_t& digits) {
+// A row's entries (column, index into `values`) in document order: no probability negative
+// (the first by column reported), the sum 1 (or, normalizing, not 0); appends the row to m.
+void finish_row(const std::string& row_ptr, const Rationals& values, std::vector<std::pair<std::uint32_t, std::uint64_t>>& entries,
+                bool normalize, Mdp& m) {
+  std::sort(entries.begin(), entries.end());  // columns are distinct
+  mpq_class sum = 0, p;
+  for (const auto& [j, k] : entries) {
+    if (values.sign(k) < 0) reject(child(row_ptr, j), "negative probability");
+    values.get(k, p), sum += p;
+  }
+  if (normalize ? sum == 0 : sum != 1) reject(row_ptr, "row does not sum to 1");
+  for (const auto& [j, k] : entries) {
+    if (values.sign(k) == 0) continue;
+    m.col.push_back(j);
+    if (sum == 1) {
+      m.p.push_copy(values, k);
+    } else {
+      values.get(k, p);
+      m.p.push(p / sum);
+    }
+  }
+  m.row_start.push_back(m.col.size());
+}
+
+Mdp read_mdp(const Node& n, const std::string& ptr, std::size_t S, std::size_t A, bool normalize, std::size_t& digits,
+             const StreamedRewards& rewards, const StreamedTransitions& rows) {
   expect_keys(n, ptr, {"gamma", "reward", "transition"});
-  Mdp m{S, A, number(at(n, ptr, "gamma"), child(ptr, "gamma"), digits), {}, {}};
+  Mdp m{S, A, number(at(n, ptr, "gamma"), child(ptr, "gamma"), digits), {}, {0}, {}, {}};
   if (m.gamma < 0 || m.gamma >= 1) reject(child(ptr, "gamma"), "gamma outside [0,1)");
-  const auto &rew = array(at(n, ptr, "reward"), child(ptr, "reward"), S),
-             &tr = array(at(n, ptr, "transition"), child(ptr, "transition"), S);
+  const std::string rew_ptr = child(ptr, "reward"), tr_ptr = child(ptr, "transition");
+  array(at(n, ptr, "reward"), rew_ptr), expect_size(rew_ptr, rewards.end.size(), S);
+  array(at(n, ptr, "transition"), tr_ptr), expect_size(tr_ptr, rows.state_end.size(), S);
+  m.row_start.reserve(S * A + 1), m.r.reserve(S * A);
+  m.col.reserve(rows.values.size()), m.p.reserve(rows.values.size());
+  Rationals kept_values;  // the numbers of a kept row, read by the tree rules
+  std::vector<std::pair<std::uint32_t, std::uint64_t>> entries;
   for (std::size_t s = 0; s < S; ++s) {
-    const std::string rp = child(child(ptr, "reward"), s), tp = child(child(ptr, "transition"), s);
-    const auto &rs = array(rew[s], rp, A), &ts = array(tr[s], tp, A);
+    const std::string rp = child(rew_ptr, s), tp = child(tr_ptr, s);
+    const auto kept_r = rewards.kept.find(s), kept_t = rows.kept.find(s);
+    const Node* rs = kept_r == rewards.kept.end() ? nullptr : array(kept_r->second, rp, A).data();
+    const std::uint64_t r0 = s ? rewards.end[s - 1] : 0;
+    if (!rs) expect_size(rp, rewards.end[s] - r0, A);
+    const Node* ts = kept_t == rows.kept.end() ? nullptr : array(kept_t->second, tp, A).data();
+    const std::uint64_t row0 = s ? rows.state_end[s - 1] : 0;
+    if (!ts) expect_size(tp, rows.state_end[s] - row0, A);
     for (std::size_t a = 0; a < A; ++a) {
-      m.r.push_back(number(rs[a], child(rp, a), digits));
-      const std::string row_ptr = child(tp, a);
-      std::map<std::size_t, mpq_class> row;
-      if (ts[a].kind == Node::array) {
-        const auto& dense = array(ts[a], row_ptr, S);
-        for (std::size_t j = 0; j < S; ++j) row[j] = number(dense[j], child(row_ptr, j), digits);
-      } else if (ts[a].kind == Node::object) {
-        for (const auto& [k, v] : ts[a].members)
-          row[index(Node{Node::number, k, {}, {}}, child(row_ptr, k), S)] = number(v, child(row_ptr, k), digits);
+      if (rs) {
+        m.r.push(number(rs[a], child(rp, a), digits));
       } else {
-        reject(row_ptr, "a row must be an array or an object");
+        count_digits(rewards.values.digits(r0 + a), child(rp, a), digits);
+        m.r.push_copy(rewards.values, r0 + a);
       }
-      mpq_class sum = 0;
-      for (auto& [j, p] : row) {
-        if (p < 0) reject(child(row_ptr, j), "negative probability");
-        sum += p;
+      const std::string row_ptr = child(tp, a);
+      entries.clear();
+      if (ts) {  // the tree rules
+        kept_values.release();
+        if (ts[a].kind == Node::array) {
+          const auto& dense = array(ts[a], row_ptr, S);
+          for (std::size_t j = 0; j < S; ++j)
+            kept_values.push(number(dense[j], child(row_ptr, j), digits)), entries.emplace_back(static_cast<std::uint32_t>(j), j);
+        } else if (ts[a].kind == Node::object) {
+          for (const auto& [k, v] : ts[a].members) {
+            const auto j = index(Node{Node::number, k, {}, {}}, child(row_ptr, k), S);
+            kept_values.push(number(v, child(row_ptr, k), digits));
+            entries.emplace_back(static_cast<std::uint32_t>(j), kept_values.size() - 1);
+          }
+        } else {
+          reject(row_ptr, "a row must be an array or an object");
+        }
+        finish_row(row_ptr, kept_values, entries, normalize, m);
+        continue;
       }
-      if (normalize ? sum == 0 : sum != 1) reject(row_ptr, "row does not sum to 1");
-      std::vector<std::pair<std::size_t, mpq_class>> out;
-      for (auto& [j, p] : row)
-        if (p != 0) out.emplace_back(j, mpq_class(p / sum));
-      m.P.push_back(std::move(out));
+      const std::size_t row = row0 + a;
+      const std::uint64_t first = row ? rows.row_end[row - 1] : 0, last = rows.row_end[row];
+      if (rows.dense[row]) expect_size(row_ptr, last - first, S);
+      for (std::uint64_t k = first; k < last; ++k) {
+        const std::string entry_ptr = child(row_ptr, rows.col[k]);  // a key is canonical: its index
+        if (rows.col[k] >= S) reject(entry_ptr, "expected an integer in [0, " + std::to_string(S) + ")");
+        count_digits(rows.values.digits(k), entry_ptr, digits);
+        entries.emplace_back(rows.col[k], k);
+      }
+      finish_row(row_ptr, rows.values, entries, normalize, m);
     }
   }
   return m;
+}
+
+// max_i |r1 - r2|, and over rows the sum and the largest of |P1 - P2|, merging sorted rows.
+void distances(PairFile& p) {
+  const Mdp &x = p.source, &y = p.target;
+  mpq_class a, b, d, row;
+  for (std::size_t i = 0; i < x.r.size(); ++i) {
+    x.r.get(i, a), y.r.get(i, b), d = a - b;
+    p.reward_distance = std::max(p.reward_distance, abs_of(d));
+    row = 0;
+    std::uint64_t k = x.row_start[i], l = y.row_start[i];
+    while (k < x.row_start[i + 1] || l < y.row_start[i + 1]) {
+      const bool take_x = k < x.row_start[i + 1] && (l == y.row_start[i + 1] || x.col[k] <= y.col[l]);
+      const bool take_y = l < y.row_start[i + 1] && (k == x.row_start[i + 1] || y.col[l] <= x.col[k]);
+      a = 0, b = 0;
+      if (take_x) x.p.get(k++, a);
+      if (take_y) y.p.get(l++, b);
+      d = abs_of(a - b), row += d;
+      p.entrywise_distance = std::max(p.entrywise_distance, d);
+    }
+    p.induced_distance = std::max(p.induced_distance, row);
+  }
 }
 
 }  // namespace
 
 PairFile load_pair(const std::string& bytes, const std::string& path, bool normalize) {
   try {
-    const Node doc = parse_json(bytes);
+    PairStreams streams;
+    const Node doc = parse_json(bytes, streams.sinks());
     expect_keys(doc, "", {"source", "target"}, {"format", "name"});
     if (const Node* f = find(doc, "format"); f && str(*f, "/format") != "ttql-mdp-pair/1")
       reject("/format", "unsupported format");
@@ -69,24 +148,24 @@ PairFile load_pair(const std::string& bytes, const std::string& path, bool norma
     p.sha256 = sha256_hex(bytes);
     p.name = find(doc, "name") ? str(*find(doc, "name"), "/name") : std::filesystem::path(path).stem().string();
     const Node& r = at(at(doc, "", "source"), "/source", "reward");
-    if (r.kind != Node::array || r.items.empty() || r.items[0].kind != Node::array || r.items[0].items.empty())
+    const StreamedRewards& first = streams.reward[0];
+    const auto kept0 = first.kept.find(0);
+    const bool empty_row0 = first.end.empty() || (kept0 != first.kept.end() ? kept0->second.kind != Node::array ||
+                                                                                  kept0->second.items.empty()
+                                                                            : first.end[0] == 0);
+    if (r.kind != Node::array || empty_row0)
       reject("/source/reward", "expected a non-empty array of non-empty arrays");
-    const std::size_t S = r.items.size(), A = r.items[0].items.size();
+    const std::size_t S = first.end.size(), A = kept0 != first.kept.end() ? kept0->second.items.size() : first.end[0];
     std::size_t digits = 0;
-    p.source = read_mdp(at(doc, "", "source"), "/source", S, A, normalize, digits);
-    p.target = read_mdp(at(doc, "", "target"), "/target", S, A, normalize, digits);
-    p.same_P = p.source.P == p.target.P, p.same_r = p.source.r == p.target.r,
+    p.source = read_mdp(at(doc, "", "source"), "/source", S, A, normalize, digits, streams.reward[0],
+                        streams.transition[0]);
+    streams.reward[0].release(), streams.transition[0].release();
+    p.target = read_mdp(at(doc, "", "target"), "/target", S, A, normalize, digits, streams.reward[1],
+                        streams.transition[1]);
+    streams.reward[1].release(), streams.transition[1].release();
+    p.same_P = p.source.same_transitions(p.target), p.same_r = p.source.r == p.target.r,
     p.same_gamma = p.source.gamma == p.target.gamma;
-    for (std::size_t i = 0; i < p.source.r.size(); ++i) {
-      p.reward_distance = std::max(p.reward_distance, abs_of(p.source.r[i] - p.target.r[i]));
-      std::map<std::size_t, mpq_class> diff;
-      for (const auto& [s, x] : p.source.P[i]) diff[s] += x;
-      for (const auto& [s, x] : p.target.P[i]) diff[s] -= x;
-      mpq_class row = 0;
-      for (const auto& [s, x] : diff)
-        row += abs_of(x), p.entrywise_distance = std::max(p.entrywise_distance, abs_of(x));
-      p.induced_distance = std::max(p.induced_distance, row);
-    }
+    distances(p);
     return p;
   } catch (const Failure& e) {  // errors of the checker's input: exit code 2, not a rejection
     malformed("(MDP file)" + e.pointer, e.reason);

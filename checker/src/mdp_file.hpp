@@ -1,5 +1,5 @@
 // The checker's own reading of a ttql-mdp-pair/1 file (docs/input-format.md): exact numbers
-// (decimals and fractions), the MDPs, and exact Bellman arithmetic on them.
+// (decimals and fractions), the MDPs held compactly, and exact Bellman arithmetic on them.
 #pragma once
 #include <gmpxx.h>
 
@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "rationals.hpp"
 
 namespace chk {
 
@@ -18,9 +20,21 @@ mpq_class abs_of(const mpq_class& x);
 struct Mdp {
   std::size_t S = 0, A = 0;
   mpq_class gamma;
-  std::vector<mpq_class> r;                                       // S*A
-  std::vector<std::vector<std::pair<std::size_t, mpq_class>>> P;  // S*A rows, sorted, no zeros
-  bool operator==(const Mdp&) const = default;
+  Rationals r;  // S*A
+  // P in compressed rows: row i (= s*A + a) is entries row_start[i] .. row_start[i+1] - 1,
+  // columns ascending, no zero probability.
+  std::vector<std::uint64_t> row_start{0};
+  std::vector<std::uint32_t> col;
+  Rationals p;
+  std::vector<std::pair<std::size_t, mpq_class>> row(std::size_t i) const;  // a copy of row i
+  bool same_transitions(const Mdp& o) const { return row_start == o.row_start && col == o.col && p == o.p; }
+};
+
+// An MDP of the auxiliary cube: the transitions, rewards and gamma of possibly different MDPs.
+struct MdpRef {
+  const Mdp& transitions;
+  const Rationals& r;
+  const mpq_class& gamma;
 };
 
 struct PairFile {
@@ -40,7 +54,7 @@ PairFile load_pair(const std::string& bytes, const std::string& path, bool norma
 // denominator D of q: the cost is linear in the size of D, not quadratic as a sum of reduced
 // fractions. beyond_limit(ptr) if D has more than kMaxCommonDenominatorBits bits or
 // bits(D) * S * A exceeds 2^30.
-void bellman_residuals(const Mdp& m, const std::vector<mpq_class>& q, const std::string& ptr,
+void bellman_residuals(MdpRef m, const std::vector<mpq_class>& q, const std::string& ptr,
                        const std::function<void(std::size_t, const mpz_class& num, const mpz_class& den)>& visit);
 
 }  // namespace chk

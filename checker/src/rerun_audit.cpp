@@ -69,8 +69,9 @@ struct Model {
   std::vector<Row> rows;
 
   explicit Model(const Mdp& m) : S(m.S), A(m.A), gamma(to_double(m.gamma, MPFR_RNDN)) {
-    for (const auto& x : m.r) r.push_back(to_double(x, MPFR_RNDN));
-    for (const auto& entries : m.P) {
+    for (std::size_t i = 0; i < m.r.size(); ++i) r.push_back(to_double(m.r[i], MPFR_RNDN));
+    for (std::size_t i = 0; i + 1 < m.row_start.size(); ++i) {
+      const auto entries = m.row(i);
       Row row;
       const std::size_t k = entries.size();
       std::vector<double> scaled;
@@ -145,7 +146,7 @@ std::vector<mpq_class> exact_qstar(const Mdp& m) {
     for (std::size_t s = 0; s < S; ++s) {
       const std::size_t i = s * A + policy[s];
       M[s * S + s] = 1;
-      for (const auto& [j, p] : m.P[i]) M[s * S + j] -= m.gamma * p;
+      for (const auto& [j, p] : m.row(i)) M[s * S + j] -= m.gamma * p;
       x[s] = m.r[i];
     }
     for (std::size_t c = 0; c < S; ++c) {  // nonsingular: I - gamma P with gamma < 1
@@ -163,7 +164,7 @@ std::vector<mpq_class> exact_qstar(const Mdp& m) {
     for (std::size_t s = 0; s < S; ++s) x[s] /= M[s * S + s];
     for (std::size_t i = 0; i < S * A; ++i) {
       mpq_class e = 0;
-      for (const auto& [j, p] : m.P[i]) e += p * x[j];
+      for (const auto& [j, p] : m.row(i)) e += p * x[j];
       Q[i] = m.r[i] + m.gamma * e;
     }
     improved = false;
@@ -171,7 +172,7 @@ std::vector<mpq_class> exact_qstar(const Mdp& m) {
       for (std::size_t a = 0; a < A; ++a)
         if (Q[s * A + a] > Q[s * A + policy[s]]) policy[s] = a, improved = true;
   }
-  bellman_residuals(m, Q, "", [](std::size_t, const mpz_class& num, const mpz_class&) {
+  bellman_residuals({m, m.r, m.gamma}, Q, "", [](std::size_t, const mpz_class& num, const mpz_class&) {
     if (num != 0) throw std::logic_error("rerun: exact policy iteration did not reach a fixed point");
   });
   return Q;
@@ -291,9 +292,8 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
   }
   const Bounds gamma{to_double(target.gamma, MPFR_RNDD), to_double(target.gamma, MPFR_RNDU)};
   // The corrected bound's constants: |S||A| and the range gamma (r_max - r_min) / (1 - gamma).
-  const mpq_class r_min = *std::min_element(target.r.begin(), target.r.end()),
-                  r_max = *std::max_element(target.r.begin(), target.r.end()),
-                  range = target.gamma * (r_max - r_min) / (1 - target.gamma);
+  const auto [r_min, r_max] = min_max(target.r);
+  const mpq_class range = target.gamma * (r_max - r_min) / (1 - target.gamma);
   const std::uint64_t pairs = target.S * target.A;
   if (std::stoull(at(params, "", "pairs").text) != pairs)
     reject("/params/pairs", "the target has |S||A| = " + std::to_string(pairs));

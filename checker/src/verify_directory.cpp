@@ -301,7 +301,7 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
   expect_keys(at(as, "/assumptions", "rewards_in_unit_interval"), up, {"source", "target"});
   for (const auto& [side, m] : {std::pair{"source", &p.source}, {"target", &p.target}})
     if (boolean(at(at(as, "", "rewards_in_unit_interval"), up, side), child(up, side)) !=
-        std::all_of(m->r.begin(), m->r.end(), [](auto& x) { return x >= 0 && x <= 1; }))
+        (min_max(m->r).first >= 0 && min_max(m->r).second <= 1))
       reject(child(up, side), "wrong");
 
   std::set<std::string> expected = pair_instances(p), skipped, explained;  // skipped: checks not made

@@ -6,11 +6,7 @@
 namespace chk {
 namespace {
 
-mpq_class sup_norm(const std::vector<mpq_class>& r) {
-  mpq_class m = 0;
-  for (const auto& x : r) m = std::max(m, abs_of(x));
-  return m;
-}
+mpq_class sup_norm(const Rationals& r) { return max_abs(r); }
 
 const Mdp& side(const PairFile& p, const Node& params, const char* key) {  // params[key]: "source" or "target"
   const std::string& v = str_at(params, "/params", key);
@@ -78,10 +74,15 @@ void check_distance(const Node& doc, const QStar& a, const QStar& b, bool same, 
 std::pair<Interval, std::size_t> sup_distance(const QStar& a, const QStar& b) {
   Interval d{0, 0};
   std::size_t arg = 0;
+  mpq_class xl, xh, yl, yh, t, u;  // reused: no allocation per entry once grown
   for (std::size_t i = 0; i < a.q.size(); ++i) {
-    const Interval &x = a.q[i], &y = b.q[i];
-    d.lo = std::max({d.lo, mpq_class(x.lo - y.hi), mpq_class(y.lo - x.hi)});
-    if (const mpq_class hi = std::max(mpq_class(x.hi - y.lo), mpq_class(y.hi - x.lo)); hi > d.hi) d.hi = hi, arg = i;
+    a.q.lo.get(i, xl), a.q.hi.get(i, xh), b.q.lo.get(i, yl), b.q.hi.get(i, yh);
+    mpq_sub(t.get_mpq_t(), xl.get_mpq_t(), yh.get_mpq_t()), mpq_sub(u.get_mpq_t(), yl.get_mpq_t(), xh.get_mpq_t());
+    if (t > d.lo) d.lo = t;
+    if (u > d.lo) d.lo = u;
+    mpq_sub(t.get_mpq_t(), xh.get_mpq_t(), yl.get_mpq_t()), mpq_sub(u.get_mpq_t(), yh.get_mpq_t(), xl.get_mpq_t());
+    if (u > t) mpq_swap(t.get_mpq_t(), u.get_mpq_t());
+    if (t > d.hi) d.hi = t, arg = i;
   }
   return {d, arg};
 }

@@ -1,5 +1,6 @@
 // The auxiliary-MDP cube, and rules 6-8: a qstar certificate's MDP, policy and witness.
 #include <algorithm>
+#include <stdexcept>
 
 #include "checker.hpp"
 
@@ -22,11 +23,9 @@ Corner flipped(Corner c, const std::string& component) {
   (component == "r" ? c.r : component == "P" ? c.p : c.g) = 1;
   return c;
 }
-Mdp corner_mdp(const PairFile& pair, Corner c) {
+MdpRef corner_mdp(const PairFile& pair, Corner c) {
   const Mdp* side[2] = {&pair.source, &pair.target};
-  Mdp m = *side[c.p];
-  m.r = side[c.r]->r, m.gamma = side[c.g]->gamma;
-  return m;
+  return {*side[c.p], side[c.r]->r, side[c.g]->gamma};
 }
 bool same_mdp(const PairFile& pair, Corner a, Corner b) {
   return (a.p == b.p || pair.same_P) && (a.r == b.r || pair.same_r) && (a.g == b.g || pair.same_gamma);
@@ -41,7 +40,35 @@ Interval check_sides_and_verdict(const Node& doc) {
   return lhs;
 }
 
-QStar verify_qstar(const Node& doc, const PairFile& pair) {
+namespace {
+
+// Rule 7's shape of /q, entry by entry in document order; returns the enclosures.
+QGrid read_grid(const Node& doc, StreamedQ& streamed, std::size_t S, std::size_t A) {
+  array(at(doc, "", "q"), "/q");
+  expect_size("/q", streamed.end.size(), S);
+  for (std::size_t s = 0; s < S; ++s) {
+    const std::string ptr = child("/q", s);
+    if (const auto kept = streamed.kept.find(s); kept != streamed.kept.end()) {
+      const auto& row = array(kept->second, ptr, A);  // rejects: kept rows break a rule
+      for (std::size_t a = 0; a < A; ++a) interval(row[a], child(ptr, a));
+      throw std::logic_error("a row of /q was set aside but passes");
+    }
+    expect_size(ptr, streamed.end[s] - (s ? streamed.end[s - 1] : 0), A);
+  }
+  return std::move(streamed.grid);
+}
+
+// The action of /policy at s, with index()'s rule below A.
+std::uint64_t action(const StreamedPolicy& policy, std::size_t s, std::size_t A) {
+  const std::string ptr = child("/policy", s);
+  if (const auto kept = policy.kept.find(s); kept != policy.kept.end()) return index(kept->second, ptr, A);
+  if (policy.action[s] >= A) reject(ptr, "expected an integer in [0, " + std::to_string(A) + ")");
+  return policy.action[s];
+}
+
+}  // namespace
+
+QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed) {
   const Node &params = at(doc, "", "params"), &src = at(doc, "", "mdp");
   expect_keys(params, "/params", {"mdp", "corner"});
   expect_keys(src, "/mdp", {"P", "r", "gamma"});
@@ -51,7 +78,8 @@ QStar verify_qstar(const Node& doc, const PairFile& pair) {
     return v == "target" ? 1 : 0;
   };
   const Corner corner{side("P"), side("r"), side("gamma")};
-  const Mdp m = corner_mdp(pair, corner);
+  const MdpRef m = corner_mdp(pair, corner);
+  const std::size_t S = m.transitions.S, A = m.transitions.A;
   QStar out;
   for (Corner c : all_corners())
     if (same_mdp(pair, c, corner)) out.same.push_back(c);
@@ -67,26 +95,23 @@ QStar verify_qstar(const Node& doc, const PairFile& pair) {
   if (!((role == "source" && is_source) || (role == "target" && is_target) ||
         (role == "auxiliary" && !is_source && !is_target)))
     reject("/params/mdp", "role '" + role + "' does not fit the MDP " + label(corner));
-  if (index(at(doc, "", "states"), "/states", m.S + 1) != m.S) reject("/states", "wrong state count");
-  if (index(at(doc, "", "actions"), "/actions", m.A + 1) != m.A) reject("/actions", "wrong action count");
+  if (index(at(doc, "", "states"), "/states", S + 1) != S) reject("/states", "wrong state count");
+  if (index(at(doc, "", "actions"), "/actions", A + 1) != A) reject("/actions", "wrong action count");
   if (rational(at(doc, "", "gamma"), "/gamma") != m.gamma) reject("/gamma", "not this MDP's gamma");
   if (const std::string& method = str_at(doc, "", "method"); method != "exact" && method != "enclose")
     reject("/method", "expected exact or enclose");
 
-  auto entry = [&](std::size_t i) { return child(child("/q", i / m.A), i % m.A); };
-  const auto& rows = array(at(doc, "", "q"), "/q", m.S);
-  std::vector<mpq_class> q_hat;  // the centres
-  for (std::size_t s = 0; s < m.S; ++s)
-    for (const Node& e : array(rows[s], child("/q", s), m.A)) {
-      out.q.push_back(interval(e, entry(out.q.size())));
-      q_hat.push_back((out.q.back().lo + out.q.back().hi) / 2);
-    }
-  const auto& policy = array(at(doc, "", "policy"), "/policy", m.S);
-  for (std::size_t s = 0; s < m.S; ++s) {
+  auto entry = [&](std::size_t i) { return child(child("/q", i / A), i % A); };
+  out.q = read_grid(doc, streamed.q, S, A);
+  std::vector<mpq_class> q_hat(out.q.size());  // the centres
+  mpq_class lo, hi;
+  for (std::size_t i = 0; i < q_hat.size(); ++i) out.q.lo.get(i, lo), out.q.hi.get(i, hi), q_hat[i] = (lo + hi) / 2;
+  array(at(doc, "", "policy"), "/policy");
+  expect_size("/policy", streamed.policy.action.size(), S);
+  for (std::size_t s = 0; s < S; ++s) {
     std::size_t best = 0;
-    for (std::size_t a = 1; a < m.A; ++a) best = q_hat[s * m.A + a] > q_hat[s * m.A + best] ? a : best;
-    if (index(policy[s], child("/policy", s), m.A) != best)
-      reject(child("/policy", s), "not the smallest greedy action");
+    for (std::size_t a = 1; a < A; ++a) best = q_hat[s * A + a] > q_hat[s * A + best] ? a : best;
+    if (action(streamed.policy, s, A) != best) reject(child("/policy", s), "not the smallest greedy action");
   }
 
   // the witness and the claim ||T q_hat - q_hat|| <= eps
@@ -96,14 +121,15 @@ QStar verify_qstar(const Node& doc, const PairFile& pair) {
   if (kind == "exact") {
     expect_keys(w, "/witness", {"kind"});
     for (std::size_t i = 0; i < q_hat.size(); ++i)
-      if (out.q[i].lo != out.q[i].hi) reject(entry(i), "an exact witness has lo = hi");
+      if (!out.q.lo.equal(i, out.q.hi, i)) reject(entry(i), "an exact witness has lo = hi");
   } else if (kind == "residual") {
     expect_keys(w, "/witness", {"kind", "residual_bound", "radius"});
     eps = rational(at(w, "/witness", "residual_bound"), "/witness/residual_bound");
     if (eps < 0 || rational(at(w, "/witness", "radius"), "/witness/radius") != eps / (1 - m.gamma))
       reject("/witness/radius", "radius must be residual_bound / (1 - gamma)");
+    const mpq_class width = 2 * eps / (1 - m.gamma);
     for (std::size_t i = 0; i < q_hat.size(); ++i)
-      if (out.q[i].hi - out.q[i].lo != 2 * eps / (1 - m.gamma)) reject(entry(i), "width is not 2 * radius");
+      if (out.q.lo.get(i, lo), out.q.hi.get(i, hi), hi - lo != width) reject(entry(i), "width is not 2 * radius");
   } else {
     reject("/witness/kind", "expected exact or residual");
   }

@@ -457,8 +457,9 @@ std::vector<std::pair<mpq_class, std::string>> rate_origins(Context& ctx) {
   const mpq_class& gamma = ctx.pair.target.gamma;
   std::vector<std::pair<mpq_class, std::string>> out{{gamma, "1"}};
   mpq_class mne = 0;  // a lower bound on MNE(Q_0 = 0) = max |Q2*|
-  for (const Interval& e : ctx.qstar("qstar-target.json", "/params/beta_star").q)
-    mne = std::max(mne, e.lo > 0 ? e.lo : e.hi < 0 ? mpq_class(-e.hi) : mpq_class(0));
+  const QGrid& q = ctx.qstar("qstar-target.json", "/params/beta_star").q;
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (q.lo.sign(i) > 0 || q.hi.sign(i) < 0) mne = std::max(mne, q.lo.sign(i) > 0 ? q.lo[i] : mpq_class(-q.hi[i]));
   if (mne == 0) return out;
   const mpq_class c = gamma * round_up_3_digits(ctx.delta("/params/beta_star").hi / mne);
   if (c != gamma) out.emplace_back(c, "delta/mne(0)");
@@ -481,8 +482,7 @@ void verify_rates_origin(const Node& doc, Context& ctx) {
     reject("/params", "the pair job's Theorem 1 rows have e1 = 1 and delta = 1/20");
   if (str_at(doc, "", "theorem") == "thm1" && str_at(params, "/params", "form") == "corrected") {
     const Mdp& target = ctx.pair.target;
-    const mpq_class r_min = *std::min_element(target.r.begin(), target.r.end()),
-                    r_max = *std::max_element(target.r.begin(), target.r.end());
+    const auto [r_min, r_max] = min_max(target.r);
     if (std::stoull(at(params, "/params", "pairs").text) != target.S * target.A)
       reject("/params/pairs", "the target has |S||A| = " + std::to_string(target.S * target.A));
     if (rational(at(params, "/params", "range"), "/params/range") != target.gamma * (r_max - r_min) / (1 - target.gamma))
