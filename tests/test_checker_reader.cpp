@@ -169,6 +169,15 @@ TEST_CASE("every input rule of a pair file keeps its pointer and reason when str
                               "[0.5, 0.5]", "[0.5]")) == P{src + "/transition/0/1/01", "expected an integer in [0, 2)"});
   CHECK(pair_failure(replaced(replaced(kHand, "[0.5, 0.5]", "[0.5]"), "[[1, 0], [0, 0.5]]", R"([[1, 0], [0, "y"]])")) ==
         P{src + "/reward/1/1", "not an exact rational"});
+  // Row sums: by 64-bit words where the common denominator fits, else in GMP, alike.
+  CHECK(pair_failure(replaced(kHand, "[0.5, 0.5]", R"(["1/4294967311", "1/4294967357"])")) ==
+        P{src + "/transition/1/1", "row does not sum to 1"});  // lcm beyond 2^64
+  CHECK(pair_failure(replaced(kHand, "[0.5, 0.5]", R"(["1/18446744073709551629", "18446744073709551628/18446744073709551629"])")) ==
+        P{"", ""});  // denominators beyond 64 bits
+  CHECK(pair_failure(replaced(kHand, "[0.5, 0.5]", R"(["9223372036854775807/9223372036854775808", "1/9223372036854775808"])")) ==
+        P{"", ""});
+  CHECK(pair_failure(replaced(kHand, "[0.5, 0.5]", R"(["9223372036854775807/9223372036854775808", "2/9223372036854775808"])")) ==
+        P{src + "/transition/1/1", "row does not sum to 1"});
   // A JSON number beyond double range is read exactly, like its text in a string.
   const chk::PairFile big = chk::load_pair(replaced(kHand, "[[0.9, 0]", "[[1e400, 0]"), "t.json", false);
   CHECK(big.target.r[0] == mpq_class(mpz_class("1" + std::string(400, '0'))));
@@ -226,6 +235,24 @@ TEST_CASE("a qstar certificate's streamed /q and /policy keep every rule's point
   CHECK(result(with(q_at, "\"q\"", R"({"0": 1})")) == P{"/q", "expected an array, found an object"});
   CHECK(result(with(q_at, "\"q\"", replaced(q, R"([{"lo": "2/3", "hi": "2/3"}, {"lo": "4/3", "hi": "4/3"}])", "7"))) ==
         P{"/q/1", "expected an array, found a number"});
+  // rational()'s text rules on an endpoint, whether the 64-bit path or rational() itself reads it
+  const std::pair<const char*, const char*> endpoints[] = {
+      {"-0", "'-0' is not a canonical rational P or P/Q"}, {"+1", "'+1' is not a canonical rational P or P/Q"},
+      {"0/5", "rational not in lowest terms"},            {"-2/4", "rational not in lowest terms"},
+      {"0/1", "denominator must exceed 1"},               {"1/1", "denominator must exceed 1"},
+      {"4/0", "denominator must exceed 1"},               {"1/-3", "'1/-3' is not a canonical rational P or P/Q"},
+      {"13/9", "lo > hi"},                                 {"12345678901234567891/3", "lo > hi"}};
+  for (const auto& [text, reason] : endpoints) {
+    const std::string edited = replaced(q, R"("lo": "4/3")", std::string(R"("lo": ")") + text + "\"");
+    CHECK(result(with(q_at, "\"q\"", edited)) == P{reason == std::string("lo > hi") ? "/q/1/1" : "/q/1/1/lo", reason});
+  }
+  // valid endpoints in (0, 4/3), the policy still greedy: inline, by rational() (19 digits) and
+  // held inline, and beyond 64 bits: then the exact witness fails there
+  for (const char* text : {"1/2", "1234567890123456789/1234567890123456790", "9223372036854775807/9223372036854775808",
+                           "92233720368547758071/92233720368547758080"}) {
+    CHECK(result(with(q_at, "\"q\"", replaced(q, R"("lo": "4/3")", std::string(R"("lo": ")") + text + "\""))) ==
+          P{"/q/1/1", "an exact witness has lo = hi"});
+  }
   // a row set aside (row 0: "02") is reported before a streamed row's error (row 1's count)
   CHECK(result(with(q_at, "\"q\"", replaced(replaced(q, R"({"lo": "2", "hi": "2"})", R"({"lo": "02", "hi": "2"})"),
                                             R"(, {"lo": "4/3", "hi": "4/3"})", ""))) ==

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <numeric>
 
 #include "json_doc.hpp"
 #include "limits.hpp"
@@ -26,17 +27,39 @@ mpq_class number(const Node& n, const std::string& ptr, std::size_t& digits) {
   return *q;
 }
 
+// Whether the entries sum to exactly 1, in 128-bit integers over their common denominator;
+// nullopt if an entry is not inline, or that denominator or a partial sum does not fit.
+std::optional<bool> sums_to_one(const Rationals& values, const std::vector<std::pair<std::uint32_t, std::uint64_t>>& entries) {
+  std::uint64_t L = 1;
+  for (const auto& e : entries) {
+    const auto x = values.small(e.second);
+    if (!x) return std::nullopt;
+    const std::uint64_t step = x->den / std::gcd(L, x->den);
+    if (__builtin_mul_overflow(L, step, &L)) return std::nullopt;
+  }
+  __int128 total = 0;
+  for (const auto& e : entries) {
+    const auto x = values.small(e.second);  // |num| < 2^63, L / den < 2^64: each term below 2^127
+    if (__builtin_add_overflow(total, static_cast<__int128>(x->num) * static_cast<__int128>(L / x->den), &total))
+      return std::nullopt;
+  }
+  return total == static_cast<__int128>(L);
+}
+
 // A row's entries (column, index into `values`) in document order: no probability negative
 // (the first by column reported), the sum 1 (or, normalizing, not 0); appends the row to m.
 void finish_row(const std::string& row_ptr, const Rationals& values, std::vector<std::pair<std::uint32_t, std::uint64_t>>& entries,
                 bool normalize, Mdp& m) {
   std::sort(entries.begin(), entries.end());  // columns are distinct
-  mpq_class sum = 0, p;
-  for (const auto& [j, k] : entries) {
+  for (const auto& [j, k] : entries)
     if (values.sign(k) < 0) reject(child(row_ptr, j), "negative probability");
-    values.get(k, p), sum += p;
+  mpq_class sum = 1, p;
+  const auto one = normalize ? std::nullopt : sums_to_one(values, entries);
+  if (!one) {
+    sum = 0;
+    for (const auto& [j, k] : entries) values.get(k, p), sum += p;
   }
-  if (normalize ? sum == 0 : sum != 1) reject(row_ptr, "row does not sum to 1");
+  if (one ? !*one : normalize ? sum == 0 : sum != 1) reject(row_ptr, "row does not sum to 1");
   for (const auto& [j, k] : entries) {
     if (values.sign(k) == 0) continue;
     m.col.push_back(j);

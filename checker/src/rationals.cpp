@@ -127,6 +127,11 @@ mpq_class Rationals::operator[](std::size_t i) const {
   return q;
 }
 
+std::optional<SmallRational> Rationals::small(std::size_t i) const {
+  if (const Entry& e = entries_[i]; e.den) return SmallRational{e.num, e.den};
+  return std::nullopt;
+}
+
 int Rationals::sign(std::size_t i) const {
   const Entry& e = entries_[i];
   if (e.den == 0) return sgn(big_[static_cast<std::size_t>(e.num)]);
@@ -152,6 +157,8 @@ std::size_t Rationals::digits(std::size_t i) const {
   view(i, v);
   return mpz_sizeinbase(v.num, 10) + mpz_sizeinbase(v.den, 10);
 }
+
+void Rationals::push_small(SmallRational q) { entries_.push_back({q.num, q.den}); }
 
 void Rationals::push_copy(const Rationals& from, std::size_t i) {
   const Entry& e = from.entries_[i];

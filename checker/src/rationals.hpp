@@ -14,6 +14,11 @@ namespace chk {
 
 static_assert(sizeof(mp_limb_t) == 8 && sizeof(long) == 8, "an inline rational is one 64-bit limb above and below");
 
+struct SmallRational {
+  std::int64_t num;
+  std::uint64_t den;
+};
+
 // A read-only GMP view of one stored rational, valid while the store and this object live and
 // the object is not copied (it may point into itself).
 struct RationalView {
@@ -25,6 +30,7 @@ struct RationalView {
 class Rationals {
  public:
   void push(const mpq_class& q);  // q canonical
+  void push_small(SmallRational q);                       // q canonical
   void push_copy(const Rationals& from, std::size_t i);  // from[i], in the same form
   void truncate(std::size_t n);                          // keeps the first n
   // Pushes the exact value of an input number's text ("0.1", "-2.5e-3", "1/3"); false (and
@@ -37,6 +43,7 @@ class Rationals {
   void get(std::size_t i, mpq_class& out) const;  // into out, reusing its limbs
   void view(std::size_t i, RationalView& out) const;
   int sign(std::size_t i) const;
+  std::optional<SmallRational> small(std::size_t i) const;  // the inline form, if held inline
   bool equal(std::size_t i, const Rationals& other, std::size_t j) const;
   bool operator==(const Rationals& other) const;
   // mpz_sizeinbase(num, 10) + mpz_sizeinbase(den, 10): the digits the pair's limit counts.
@@ -57,10 +64,6 @@ mpq_class max_abs(const Rationals& x);                        // 0 if empty
 // The inline form of a number's text, by a 64-bit fast path: nullopt when the path cannot
 // decide (more than 19 significant digits, a large exponent, a result beyond 64 bits, or
 // anything malformed); then parse_number decides. When it answers, it equals parse_number.
-struct SmallRational {
-  std::int64_t num;
-  std::uint64_t den;
-};
 std::optional<SmallRational> small_number(std::string_view text);
 
 }  // namespace chk
