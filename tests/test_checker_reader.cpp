@@ -267,3 +267,29 @@ TEST_CASE("a qstar certificate's streamed /q and /policy keep every rule's point
   CHECK(result(with(policy_at, "\"policy\"", "[1, 1]")) == P{"/policy/0", "not the smallest greedy action"});
   fs::remove_all(tmpl);
 }
+
+TEST_CASE("the pair's text is dropped once loaded, read again for the other normalization, and must not change", "[reader]") {
+  std::string tmpl = (fs::temp_directory_path() / "ttql-reader-XXXXXX").string();
+  REQUIRE(mkdtemp(tmpl.data()) != nullptr);
+  const fs::path dir = fs::path(tmpl) / "hand-pair", pair = fs::path(tmpl) / "hand-pair.json";
+  fs::copy(std::string(TTQL_SOURCE_DIR) + "/certs/hand-pair", dir);
+  fs::copy(std::string(TTQL_SOURCE_DIR) + "/examples/hand-pair.json", pair);
+  auto normalized = [&](const char* name) {  // the certificate claims a normalized reading (its rows sum to 1: the same MDPs)
+    std::ifstream in(dir / name, std::ios::binary);
+    std::string text(std::istreambuf_iterator<char>(in), {});
+    std::ofstream(dir / name, std::ios::binary | std::ios::trunc) << replaced(text, R"("normalized": false)", R"("normalized": true)");
+  };
+  normalized("qstar-target.json");
+  {
+    chk::Checker checker({pair.string()}, false);
+    CHECK(checker.check(dir / "qstar-source.json").verified);
+    CHECK(checker.check(dir / "qstar-target.json").verified);  // the text read again
+  }
+  chk::Checker checker({pair.string()}, false);
+  CHECK(checker.check(dir / "qstar-source.json").verified);
+  std::ofstream(pair, std::ios::app) << " ";
+  const chk::Result r = checker.check(dir / "qstar-target.json");
+  CHECK(r.code == 2);
+  CHECK(r.reason.find("changed while the checker was reading it") != std::string::npos);
+  fs::remove_all(tmpl);
+}

@@ -15,8 +15,9 @@ void expect_format(const Node& doc) {
 
 Checker::Checker(const std::vector<std::string>& mdp_paths, bool rerun) : rerun_(rerun) {
   for (const auto& path : mdp_paths) {
-    const std::string bytes = read_file(path);
-    pairs_.push_back(PairSource{path, bytes, sha256_hex(bytes), {}});
+    std::string bytes = read_file(path);
+    const std::string sha = sha256_hex(bytes);
+    pairs_.push_back(PairSource{path, std::move(bytes), sha, {}});
   }
 }
 
@@ -34,8 +35,12 @@ const PairFile& Checker::pair(const Node& input, const std::string& ptr, bool wi
     given += (given.empty() ? "" : ", ") + src.sha256;
     if (src.sha256 != sha) continue;
     auto it = src.by_normalized.find(normalized);
-    if (it == src.by_normalized.end())
+    if (it == src.by_normalized.end()) {
+      if (src.bytes.empty() && sha256_hex(src.bytes = read_file(src.path)) != src.sha256)
+        malformed("(MDP file)", src.path + " changed while the checker was reading it");
       it = src.by_normalized.emplace(normalized, load_pair(src.bytes, src.path, normalized)).first;
+      std::string().swap(src.bytes);  // held as the MDPs now (a 10^6-state text is 1.3 GB); read again if need be
+    }
     if (name != it->second.name) reject(child(ptr, "name"), "not the pair's name");
     return it->second;
   }

@@ -95,7 +95,7 @@ class Checker {
     const PairFile* pair = nullptr;  // the --mdp pair its input names, if any
   };
   struct PairSource {
-    std::string path, bytes, sha256;
+    std::string path, bytes, sha256;  // bytes: until the pair is loaded
     std::map<bool, PairFile> by_normalized;
   };
   std::vector<PairSource> pairs_;
