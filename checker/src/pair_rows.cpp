@@ -3,8 +3,8 @@
 namespace chk {
 namespace {
 bool is_number(const Node& n) { return n.kind == Node::number || n.kind == Node::string; }
-}  // namespace
 
+// A sparse row's key as its index: canonical decimal ("0", "17"), below 2^32; else nullopt.
 std::optional<std::uint32_t> sparse_key(const std::string& key) {
   if (key.empty() || key.size() > 10 || (key[0] == '0' && key.size() > 1)) return std::nullopt;
   std::uint64_t v = 0;
@@ -15,6 +15,8 @@ std::optional<std::uint32_t> sparse_key(const std::string& key) {
   if (v > UINT32_MAX) return std::nullopt;
   return static_cast<std::uint32_t>(v);
 }
+
+}  // namespace
 
 void StreamedRewards::take(std::size_t s, Node&& row) {
   const std::size_t before = values.size();

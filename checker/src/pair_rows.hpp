@@ -36,7 +36,4 @@ struct PairStreams {  // [0] source, [1] target
   Streams sinks();
 };
 
-// A sparse row's key as its index: canonical decimal ("0", "17"), below 2^32; else nullopt.
-std::optional<std::uint32_t> sparse_key(const std::string& key);
-
 }  // namespace chk
