@@ -2,7 +2,11 @@
 #include <rapidjson/stringbuffer.h>
 #include <rapidjson/writer.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <string>
 
@@ -30,7 +34,31 @@ const char* status(const chk::Result& r) {
 }
 }  // namespace
 
+namespace {
+
+// A 10^6-state directory is gigabytes of fresh memory, and where the kernel gives transparent
+// huge pages only on request each 4 KiB page is a costly fault; glibc asks for them when its
+// tunable glibc.malloc.hugetlb is set at start. So run once more with it, unless it is set
+// already (the user's choice, or this is that run), TTQL_HUGE_PAGES=0, or exec fails.
+void rerun_with_huge_pages(char** argv) {
+#if defined(__GLIBC__) && defined(__linux__)
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  const char* opt_out = std::getenv("TTQL_HUGE_PAGES");
+  if ((tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) || (opt_out && std::string(opt_out) == "0")) return;
+  const std::string saved = tunables ? tunables : "";
+  const std::string wanted = saved.empty() ? "glibc.malloc.hugetlb=1" : saved + ":glibc.malloc.hugetlb=1";
+  if (setenv("GLIBC_TUNABLES", wanted.c_str(), 1) == 0) execv("/proc/self/exe", argv);
+  if (tunables) setenv("GLIBC_TUNABLES", saved.c_str(), 1);
+  else unsetenv("GLIBC_TUNABLES");
+#else
+  (void)argv;
+#endif
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  rerun_with_huge_pages(argv);
   std::vector<std::string> paths, mdps;
   bool json = false, rerun = false;
   for (int i = 1; i < argc; ++i) {
