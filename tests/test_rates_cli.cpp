@@ -73,6 +73,21 @@ TEST_CASE("rates: a request whose last series is out of reach fails before the f
   CHECK_THAT(stderr_text.str(), Catch::Contains("n above 10^7 needs a constant 0 <= gamma*beta <= 1"));
   CHECK_THAT(stderr_text.str(), !Catch::Contains("gamma*beta = 1/2 (1/2)"));  // no progress: nothing was computed
   CHECK_FALSE(fs::exists(out));
+
+  // a beta file is read and checked before the --gamma-beta series too
+  const fs::path beta = out_tmp / "beta.json";
+  for (const char* values : {R"(["1", "x"])", R"(["1", "1e30"])"}) {
+    std::ofstream(beta) << R"({"gamma": "1/2", "beta": )" << values << "}";
+    const std::vector<std::string> with_file = {"ttql-certify", "rates", "--gamma-beta", "1/2", "--n", "1..100000",
+                                                "--beta-file", beta.string(), "--out", out.string()};
+    std::vector<const char*> v;
+    for (auto& a : with_file) v.push_back(a.c_str());
+    std::ostringstream o2, e2;
+    INFO(values);
+    CHECK(ttql::run_cli(static_cast<int>(v.size()), v.data(), o2, e2) == 2);
+    CHECK_THAT(e2.str(), !Catch::Contains("gamma*beta = 1/2 (1/1)"));
+    CHECK_FALSE(fs::exists(out));
+  }
 }
 
 TEST_CASE("rates: a small grid reports the printed bounds' violations and merges runs") {

@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "ttql/app/command_line.hpp"
 #include "ttql/core/comma_list.hpp"
@@ -110,7 +111,16 @@ std::vector<RateSeries> decide_requested(const RatesArgs& a, std::ostream& err) 
     if (ratios.empty() && a.beta_file.empty() && lemma.empty())
       throw UsageError("give --gamma-beta, --beta-file, --lemma2 or --search");
   }
-  for (const Rational& c : ratios) check_rates_request(DiscountedRatios{c, {}}, ns);  // fail before any work
+  // Every input is read and checked before any series is computed.
+  for (const Rational& c : ratios) check_rates_request(DiscountedRatios{c, {}}, ns);
+  std::optional<DiscountedRatios> sequence;
+  std::vector<std::uint64_t> within;  // the n the beta file reaches
+  if (!a.beta_file.empty()) {
+    sequence = read_beta_file(a.beta_file);
+    for (std::uint64_t n : ns)
+      if (n <= sequence->max_n()) within.push_back(n);
+    check_rates_request(*sequence, within);
+  }
   std::vector<RateSeries> all;
   for (std::size_t i = 0; i < ratios.size(); ++i) {
     if (!a.quiet)
@@ -118,12 +128,8 @@ std::vector<RateSeries> decide_requested(const RatesArgs& a, std::ostream& err) 
     auto s = decide_rates(DiscountedRatios{ratios[i], {}}, ns, o);
     all.insert(all.end(), s.begin(), s.end());
   }
-  if (!a.beta_file.empty()) {
-    const DiscountedRatios seq = read_beta_file(a.beta_file);
-    std::vector<std::uint64_t> within;
-    for (std::uint64_t n : ns)
-      if (n <= seq.max_n()) within.push_back(n);
-    auto s = decide_rates(seq, within, o);
+  if (sequence) {
+    auto s = decide_rates(*sequence, within, o);
     all.insert(all.end(), s.begin(), s.end());
   }
   if (!lemma.empty()) all.push_back(decide_lemma2(lemma, a.precision));
