@@ -3,6 +3,8 @@
 // next run accepts.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <sys/wait.h>
 
@@ -47,6 +49,16 @@ void user_files_survive(const fs::path& dir) {
 }
 
 }  // namespace
+
+TEST_CASE("a standard output that cannot be written is an error, not success") {
+  const test::TempDir tmp("safety-stdout");
+  const std::string out = (tmp / "out").string();
+  CHECK(shell(kTool + " " + kHand + " --no-rates --json --out '" + out + "' > /dev/full 2> '" + (tmp / "err").string() + "'") == 2);
+  std::ifstream err(tmp / "err");
+  const std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  CHECK_THAT(text, Catch::Contains("could not write to standard output"));
+  CHECK(shell(kTool + " " + kHand + " --no-rates --out '" + out + "' > /dev/null 2>&1") == 0);  // the same run, readable
+}
 
 TEST_CASE("a directory holding the user's files is refused, and nothing in it changes") {
   const test::TempDir tmp("safety-foreign");
