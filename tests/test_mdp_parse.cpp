@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "ttql/mdp/mdp.hpp"
+#include "ttql/mdp/pair_reader.hpp"
 
 using namespace ttql;
 
@@ -105,6 +106,22 @@ TEST_CASE("negative probabilities are rejected") {
 TEST_CASE("rows whose exact sum is not 1 are rejected") {
   rejected(replaced(kValid, R"({"0": 0.6, "1": 0.4})", R"({"0": 0.6, "1": 0.4000000000000000000001})"),
            "/target/transition/1/1", "not exactly 1");
+}
+
+TEST_CASE("a row sum of 10^4 digits is named by an excerpt, by both readers") {
+  // 0.5 + (0.5 + 10^-9000): the sum (10^9000 + 1) / 10^9000 has 18003 characters
+  const std::string long_sum = replaced(kValid, "[0.5, 0.5]", "[0.5, \"0.5" + std::string(8998, '0') + "1\"]");
+  for (bool one_pass : {false, true}) {
+    try {
+      if (one_pass) read_mdp_pair(long_sum, ParseOptions{});
+      else parse(long_sum);
+      FAIL("accepted a row summing to 1 + 10^-9000");
+    } catch (const InputError& e) {
+      CHECK(e.pointer == "/source/transition/1/1");
+      CHECK_THAT(e.reason, Catch::StartsWith("probabilities sum to 1000") && Catch::Contains("... (18003 characters)"));
+      CHECK(e.reason.size() < 200);
+    }
+  }
 }
 
 TEST_CASE("sums are exact so 0.1 + 0.2 + 0.7 is 1") {

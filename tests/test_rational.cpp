@@ -103,3 +103,12 @@ TEST_CASE("P/Q text comes back in lowest terms with a positive denominator") {
   CHECK(denominator(q) == 2);
   CHECK(parsed("10/20") == Rational(1, 2));
 }
+
+TEST_CASE("a rational in a message is cut to an excerpt with its length") {
+  CHECK(ttql::rational_excerpt(Rational(1, 3)) == "1/3");
+  ttql::Integer big;
+  mpz_ui_pow_ui(big.backend().data(), 10, 100);
+  const Rational sum = Rational(1) + Rational(1) / Rational(big);  // 101 + 1 + 101 characters
+  CHECK(ttql::rational_excerpt(sum) == ttql::to_rational_string(sum).substr(0, 60) + "... (203 characters)");
+  CHECK(ttql::rational_excerpt(sum, 1000) == ttql::to_rational_string(sum));
+}

@@ -209,6 +209,12 @@ std::string to_rational_string(const Rational& x) {
   return out;
 }
 
+std::string rational_excerpt(const Rational& x, std::size_t max_chars) {
+  const std::string text = to_rational_string(x);
+  if (text.size() <= max_chars) return text;
+  return text.substr(0, max_chars) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 Rational abs_q(const Rational& x) { return x < 0 ? Rational(-x) : x; }
 
 Rational round_to_decimal(const Rational& x, int significant_digits, Rounding direction) {

@@ -96,7 +96,7 @@ std::vector<Transition> read_row(const JsonValue& v, const std::string& ptr, std
   if (normalize) {
     if (sum == 0) throw InputError(ptr, "row has no positive probability, so it cannot be normalized");
   } else if (sum != 1) {
-    throw InputError(ptr, "probabilities sum to " + to_rational_string(sum) + ", not exactly 1 (see --normalize)");
+    throw InputError(ptr, "probabilities sum to " + rational_excerpt(sum) + ", not exactly 1 (see --normalize)");
   }
   std::vector<Transition> row;
   row.reserve(entries.size());

@@ -55,7 +55,7 @@ void finish_row(std::vector<Transition>& row, const RowShape& shape, const Place
   }
   if (shape.sums_to_one) return;
   const Rational sum = exact_sum(row);
-  if (!normalize) throw InputError(ptr, "probabilities sum to " + to_rational_string(sum) + ", not exactly 1 (see --normalize)");
+  if (!normalize) throw InputError(ptr, "probabilities sum to " + rational_excerpt(sum) + ", not exactly 1 (see --normalize)");
   if (sum == 0) throw InputError(ptr, "row has no positive probability, so it cannot be normalized");
   if (sum != 1)
     for (auto& t : row) t.probability = t.probability.value() / sum;

@@ -216,7 +216,7 @@ PrismMdp read_prism(const PrismFiles& files, const Rational& gamma, const PrismI
     for (const auto& [next, p] : c.row) sum += p;
     const std::string where = "state " + std::to_string(key.first) + " choice " + std::to_string(key.second);
     if (options.normalize ? sum == 0 : sum != 1)
-      tra.fail(c.line, where + ": probabilities sum to " + to_rational_string(sum) +
+      tra.fail(c.line, where + ": probabilities sum to " + rational_excerpt(sum) +
                            (options.normalize ? ", so the row cannot be normalized" : ", not exactly 1 (see --normalize)"));
     std::vector<Transition> row;
     for (const auto& [next, p] : c.row)
