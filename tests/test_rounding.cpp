@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <random>
 
 #include "test_support.hpp"
@@ -7,6 +8,7 @@
 #include "ttql/core/rounding.hpp"
 
 using namespace ttql;
+using test::Q;
 
 TEST_CASE("to_double_down/up bracket the exact rational") {
   std::mt19937_64 rng(11);
@@ -50,6 +52,31 @@ TEST_CASE("the outward-rounded residual bounds the exact residual of a double Q"
     REQUIRE(Rational(bound) <= exact * (1 + Rational(1, 1000000)) + Rational(1, 1000000000));  // and is tight
     REQUIRE(bellman_residual_exact(m, scale_rows(m), q_exact) == exact);
   }
+}
+
+TEST_CASE("the outward model brackets every probability, and p_lo equals p_hi exactly where p is a double") {
+  // Short decimals, dyadic values, a 70-bit denominator and a probability far below the
+  // smallest double (both through MPFR), in one row each; each row sums to 1.
+  const Rational big_den = Rational(1) / (Rational(3) * Rational(pow(Integer(2), 68)));
+  const Rational tiny = Rational(1) / Rational(pow(Integer(10), 400));
+  const Mdp m = test::make_mdp(2, 1, Q("1/2"), {0, 1},
+                               {{{0, Q("1/10")}, {1, Q("9/10")}}, {{0, big_den + tiny}, {1, 1 - big_den - tiny}}});
+  const Mdp halves = test::make_mdp(2, 1, Q("1/2"), {0, 1}, {{{0, Q("1/4")}, {1, Q("3/4")}}, {{0, tiny}, {1, 1 - tiny}}});
+  for (const Mdp* mdp : {&m, &halves}) {
+    const OutwardModel o = to_outward_model(*mdp);
+    std::size_t k = 0;
+    for (const auto& row : mdp->rows)
+      for (const auto& t : row) {
+        const Rational p = t.probability.value();
+        const double lo = o.p_lo(k), hi = o.upper.P.valuePtr()[k];
+        REQUIRE(Rational(lo) <= p);
+        REQUIRE(Rational(hi) >= p);
+        CHECK((lo == hi) == (Rational(hi) == p));
+        CHECK((lo == hi || std::nextafter(lo, 1.0) == hi));
+        ++k;
+      }
+  }
+  CHECK(to_outward_model(halves).p_lo(2) == 0.0);  // 10^-400 rounds down to 0 and up to the least subnormal
 }
 
 TEST_CASE("outward_from_parts gives adjacent bounds that bracket the rational") {

@@ -1,6 +1,8 @@
 #include "ttql/solve/residual.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,7 +22,7 @@ OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
   up.reward.resize(static_cast<Eigen::Index>(m.pairs()));
   up.P.resize(static_cast<Eigen::Index>(m.pairs()), static_cast<Eigen::Index>(m.states));
   up.P.reserve(static_cast<Eigen::Index>(m.nonzeros()));
-  o.p_lo.resize(m.nonzeros());
+  o.p_inexact.assign((m.nonzeros() + 63) / 64, 0);
   std::vector<std::size_t> slow_rewards;                                           // left for the MPFR path
   std::vector<std::pair<std::size_t, const CompactRational*>> slow_probabilities;  // (slot, value)
   {
@@ -41,8 +43,12 @@ OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
       up.P.startVec(row);
       for (const auto& t : m.rows[i]) {
         double& hi = up.P.insertBack(row, static_cast<Eigen::Index>(t.next));
-        if (exact_double_parts(t.probability, n, d)) outward_from_parts(n, d, denominator_is_power_of_two(t.probability), o.p_lo[k], hi);
-        else slow_probabilities.emplace_back(k, &t.probability);
+        if (exact_double_parts(t.probability, n, d)) {
+          hi = n / d;  // rounded up; exact iff the reduced denominator is a power of two
+          if (!denominator_is_power_of_two(t.probability)) o.p_inexact[k / 64] |= std::uint64_t{1} << (k % 64);
+        } else {
+          slow_probabilities.emplace_back(k, &t.probability);
+        }
         ++k;
       }
     }
@@ -55,8 +61,13 @@ OutwardModel to_outward_model(const Mdp& m, long reward_scale) {
   double* p_hi = up.P.valuePtr();
   for (const auto& [k, x] : slow_probabilities) {
     const Rational value = x->value();
-    o.p_lo[k] = to_double_down(value);
-    p_hi[k] = to_double_up(value);
+    const double lo = to_double_down(value), hi = to_double_up(value);  // both correctly rounded, >= 0
+    if (lo != hi) {
+      if (std::bit_cast<std::uint64_t>(hi) - 1 != std::bit_cast<std::uint64_t>(lo))
+        throw std::logic_error("to_outward_model: a probability's outward doubles are not neighbours");
+      o.p_inexact[k / 64] |= std::uint64_t{1} << (k % 64);
+    }
+    p_hi[k] = hi;
   }
   o.gamma_lo = to_double_down(m.gamma);
   o.gamma_hi = to_double_up(m.gamma);
@@ -88,8 +99,9 @@ double residual_upper_bound(const OutwardModel& o, const std::vector<double>& q)
     for (auto k = static_cast<std::size_t>(row_start[i]); k < static_cast<std::size_t>(row_start[i + 1]); ++k) {
       const double x = v[static_cast<std::size_t>(next[k])];
       const bool nonnegative = x >= 0;
-      hi += (nonnegative ? p_hi[k] : o.p_lo[k]) * x;
-      negative_lo += -(nonnegative ? o.p_lo[k] : p_hi[k]) * x;
+      const double lo_k = o.p_lo(k);
+      hi += (nonnegative ? p_hi[k] : lo_k) * x;
+      negative_lo += -(nonnegative ? lo_k : p_hi[k]) * x;
     }
     const DoubleInterval sum(-negative_lo, hi);
     const DoubleInterval tq = DoubleInterval(o.reward_lo[i], up.reward[static_cast<Eigen::Index>(i)]) + gamma * sum;

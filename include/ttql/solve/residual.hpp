@@ -1,6 +1,8 @@
 // Rigorous Bellman residuals of floating-point Q-functions, with outward rounding.
 #pragma once
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "ttql/mdp/mdp.hpp"
@@ -14,12 +16,23 @@ namespace ttql {
 // proposer's model, so that one pass over the rationals serves both: upper.P holds p_hi
 // (with the next states), upper.reward reward_hi, and upper.gamma is gamma_hi, or gamma_lo
 // when gamma_hi is 1 (any values near the exact data serve the proposer).
+// The lower bound of the k-th stored probability is p_lo(k): p_hi itself where p_hi is exact,
+// else p_hi's lower neighbour, which is then the probability rounded down. One bit per
+// probability instead of a second array of doubles: at 10^6 states that array was 256 MB of
+// fresh memory, most of what made this model dearer to build than the nearest-double one.
 struct OutwardModel {
   DoubleModel upper;
   double gamma_lo = 0, gamma_hi = 0;
-  std::vector<double> reward_lo;  // size S*A
-  std::vector<double> p_lo;       // aligned with upper.P's stored values; >= 0
+  std::vector<double> reward_lo;           // size S*A
+  std::vector<std::uint64_t> p_inexact;    // bit k % 64 of word k / 64: stored value k is inexact
   long reward_scale = 0;
+
+  bool p_is_inexact(std::size_t k) const { return (p_inexact[k / 64] >> (k % 64)) & 1U; }
+  // p_hi >= 0, and p_hi > 0 where inexact, so the predecessor is one less in the bits.
+  double p_lo(std::size_t k) const {
+    const double hi = upper.P.valuePtr()[k];
+    return std::bit_cast<double>(std::bit_cast<std::uint64_t>(hi) - (p_is_inexact(k) ? 1U : 0U));
+  }
 };
 OutwardModel to_outward_model(const Mdp& m, long reward_scale = 0);
 
