@@ -1,12 +1,15 @@
 // Q* solvers against exact oracles: hand-solved MDPs and the naive exact Bellman operator.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "test_support.hpp"
 #include "ttql/solve/double_solver.hpp"
 #include "ttql/solve/exact_solver.hpp"
 #include "ttql/solve/qstar.hpp"
+#include "ttql/solve/residual.hpp"
 #include "ttql/solve/value_iteration.hpp"
 
 using namespace ttql;
@@ -160,4 +163,48 @@ TEST_CASE("the predicted value-iteration count is ln(width (1-gamma) / (2 ||r||)
     INFO("trial " << trial << " needed " << needed << " ran " << vi.iterations);
     CHECK(vi.width_reached);
   }
+}
+
+TEST_CASE("policy iteration past the sparse-LU size (BiCGSTAB) has a tiny exact residual, diagonals first, last and inside rows") {
+  // 5000 states: action 0 moves to s-1, s, s+1 (wrapping, so row 0 starts with its diagonal and
+  // row S-1 ends with it), action 1 stays with 1/5 and jumps to 7s+3 with 4/5. A misassembled
+  // I - gamma P_pi would leave a residual of order 1; the oracle is the textbook backup in mpq.
+  const std::size_t S = 5000;
+  std::vector<Rational> reward;
+  std::vector<std::vector<std::pair<std::size_t, Rational>>> rows;
+  for (std::size_t s = 0; s < S; ++s) {
+    std::vector<std::pair<std::size_t, Rational>> walk{{(s + S - 1) % S, Q("1/4")}, {s, Q("1/2")}, {(s + 1) % S, Q("1/4")}};
+    std::sort(walk.begin(), walk.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::vector<std::pair<std::size_t, Rational>> jump{{s, Q("1/5")}, {(7 * s + 3) % S, Q("4/5")}};
+    std::sort(jump.begin(), jump.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    rows.push_back(walk);
+    rows.push_back(jump);
+    reward.push_back(Rational(static_cast<long>((s * 37) % 19), 7) - 1);
+    reward.push_back(Rational(static_cast<long>((s * 53 + 5) % 23), 9) - 1);
+  }
+  const Mdp m = test::make_mdp(S, 2, Q("9/10"), reward, rows);
+  const DoubleSolution sol = policy_iteration_double(to_double_model(m));
+  std::vector<Rational> q(m.pairs());
+  for (std::size_t i = 0; i < q.size(); ++i) q[i] = Rational(sol.q[static_cast<Eigen::Index>(i)]);
+  const std::vector<Rational> tq = test::naive_bellman(m, q);
+  Rational residual = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) residual = std::max(residual, Rational(abs(tq[i] - q[i])));
+  CHECK(residual < Rational(1, 1000000000));
+  CHECK(sol.iterations > 1);  // the greedy start is not optimal everywhere
+}
+
+TEST_CASE("moving a double model hands its matrix over instead of copying it") {
+  DoubleModel a = to_double_model(hand_source());
+  const double* values = a.P.valuePtr();
+  DoubleModel b(std::move(a));
+  CHECK(b.P.valuePtr() == values);
+  CHECK(b.P.nonZeros() == 5);
+  DoubleModel c;
+  c = std::move(b);
+  CHECK(c.P.valuePtr() == values);
+  OutwardModel o = to_outward_model(hand_source());
+  const double* upper = o.upper.P.valuePtr();
+  std::optional<OutwardModel> held;
+  held = std::move(o);  // as certify_qstar holds it
+  CHECK(held->upper.P.valuePtr() == upper);
 }
