@@ -121,3 +121,28 @@ TEST_CASE("rates: a small grid reports the printed bounds' violations and merges
   json lemma = json::parse(std::ifstream(out / "lemma2-hypothesis+conclusion.json"));
   CHECK(lemma["rows"][0]["verdict"] == "violated");  // 1 < 1 is false
 }
+
+TEST_CASE("rates: a beta file too short for the asked n is an error; the default grid is cut at its reach, and said") {
+  const test::TempDir tmp("rates-beta-reach");
+  const fs::path beta = tmp / "beta.json", out = tmp / "out";
+  std::ofstream(beta) << R"({"gamma": "1/2", "beta": ["1", "1", "1"]})";  // c_1..c_3: alpha_n for n <= 4
+  Run asked = rates({"--beta-file", beta.string(), "--n", "1..5", "--out", out.string()});
+  CHECK(asked.code == 2);
+  CHECK_THAT(asked.err, Catch::Contains("--n asks for n = 5, but the beta file's 3 values reach n <= 4"));
+  CHECK_FALSE(fs::exists(out));
+
+  // without -q, so that the note is printed
+  const std::vector<std::string> args = {"ttql-certify", "rates", "--beta-file", beta.string(), "--out", out.string()};
+  std::vector<const char*> argv;
+  for (auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream o, e;
+  REQUIRE(ttql::run_cli(static_cast<int>(argv.size()), argv.data(), o, e) == 0);  // values only: no claim to decide
+  CHECK_THAT(e.str(), Catch::Contains("the beta file's 3 values reach n <= 4; the default --n is cut there"));
+  const json cert = json::parse(std::ifstream(out / "thm1-rhs-csequence.json"));
+  REQUIRE(cert["rows"].size() == 4);
+  CHECK(cert["rows"][3]["n"] == 4);
+
+  Run within = rates({"--beta-file", beta.string(), "--n", "2..4", "--out", (tmp / "within").string()});
+  CHECK(within.code == 0);
+  CHECK(fs::exists(tmp / "within" / "thm1-rhs-csequence.json"));
+}

@@ -56,6 +56,7 @@ struct RatesArgs {
   std::string ratios, n = "1..100,1000,10000,100000,1000000", delta = "1/20", e1 = "1", beta_file, lemma, pairs, range,
                       out_dir = "rates-certs";
   bool search = false, json = false, quiet = false, coq = false, force = false, fail_on_violation = false;
+  bool n_given = false;  // --n was on the command line
   unsigned precision = 128;
 };
 
@@ -120,6 +121,14 @@ std::vector<RateSeries> decide_requested(const RatesArgs& a, std::ostream& err) 
     for (std::uint64_t n : ns)
       if (n <= sequence->max_n()) within.push_back(n);
     check_rates_request(*sequence, within);
+    // An n the file cannot reach is an error when the user asked for it; the default grid is
+    // cut at the file's reach, and said so.
+    if (within.size() < ns.size()) {
+      const std::string reach = "the beta file's " + std::to_string(sequence->sequence.size()) + " values reach n <= " +
+                                std::to_string(sequence->max_n());
+      if (a.n_given) throw UsageError("--n asks for n = " + std::to_string(ns.back()) + ", but " + reach);
+      if (!a.quiet) err << "ttql-certify rates: " << reach << "; the default --n is cut there for the beta file\n";
+    }
   }
   std::vector<RateSeries> all;
   for (std::size_t i = 0; i < ratios.size(); ++i) {
@@ -202,7 +211,7 @@ Command add_rates_command(CLI::App& root, std::ostream& out, std::ostream& err) 
   app->footer(std::string("\n") + kDescription + "\nExit codes: 0 every instance decided; 1 with --fail-on-violation: some violated; 2 usage or bad\n"
               "input (nothing written); 3 some undecided; 5 internal inconsistency (a bug).");
   app->add_option("--gamma-beta", a->ratios, "comma list of exact rationals c = gamma*beta* >= 0");
-  app->add_option("--n", a->n, "the n grid (default 1..100,1000,10000,100000,1000000)");
+  CLI::Option* n_option = app->add_option("--n", a->n, "the n grid (default 1..100,1000,10000,100000,1000000; with --beta-file, cut at its reach)");
   app->add_option("--delta", a->delta, "Theorem 1's delta in (0,1) (default 1/20)");
   app->add_option("--e1", a->e1, "Theorem 1's E_1 >= 0 (default 1)");
   app->add_option("--pairs", a->pairs, "|S||A| for the corrected Theorem 1 (with --range; docs/experiments.md)");
@@ -217,7 +226,11 @@ Command add_rates_command(CLI::App& root, std::ostream& out, std::ostream& err) 
   app->add_flag("--coq", a->coq, "also write a Coq proof script beside each certificate that has one (docs/coq.md)");
   app->add_flag("--json", a->json, "print summary.json instead of the table");
   app->add_flag("-q,--quiet", a->quiet, "no progress lines on stderr");
-  return Command{app, "ttql-certify rates", [a, &out, &err] { return rates(*a, out, err); },
+  return Command{app, "ttql-certify rates",
+                 [a, n_option, &out, &err] {
+                   a->n_given = n_option->count() > 0;
+                   return rates(*a, out, err);
+                 },
                  [a] { return a->beta_file; }};  // the only input file
 }
 
