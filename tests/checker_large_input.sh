@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The checker's input limits and --max-input-mib: a valid pair beyond the default digit limit
 # is refused with exit 2 naming the limit, and verified once the user raises it; a file over
-# the raised size limit is refused; bad values are usage errors (exit 2).
+# the raised size limit is refused; bad values and standard input ("-") are usage errors (exit 2).
 # Usage: checker_large_input.sh TTQL_CERTIFY TTQL_CHECK TTQL_GEN_PAIR
 set -uo pipefail
 certify=$1 check=$2 gen=$3
@@ -35,5 +35,11 @@ for opt in --max-input-mib --mdp; do
   [[ $rc == 2 ]] || fail "$opt without a value: exit $rc (want 2)"
   grep -q -- "$opt needs a value" <<< "$out" || fail "$opt without a value: message: $out"
 done
+out=$("$check" "$work/out" --mdp - 2>&1 < "$work/pair.json"); rc=$?
+[[ $rc == 2 ]] || fail "--mdp -: exit $rc (want 2)"
+grep -q -- "--mdp -: a pair cannot be read from standard input" <<< "$out" || fail "--mdp -: message: $out"
+out=$("$check" - 2>&1 < /dev/null); rc=$?
+[[ $rc == 2 ]] || fail "PATH -: exit $rc (want 2)"
+grep -q -- "certificates cannot be read from standard input" <<< "$out" || fail "PATH -: message: $out"
 ((status == 0)) && echo "ok: checker input limits"
 exit $status

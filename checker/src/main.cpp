@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <cstring>
 #include <iostream>
 #include <string>
 
@@ -44,8 +43,14 @@ void rerun_with_huge_pages(char** argv) {
 #if defined(__GLIBC__) && defined(__linux__)
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   const char* opt_out = std::getenv("TTQL_HUGE_PAGES");
-  if ((tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) || (opt_out && std::string(opt_out) == "0")) return;
   const std::string saved = tunables ? tunables : "";
+  // Tunables are name=value items separated by ':'; only that exact name counts as set.
+  for (std::size_t start = 0; start <= saved.size();) {
+    const std::size_t end = std::min(saved.find(':', start), saved.size());
+    if (saved.compare(start, std::min(saved.find('=', start), end) - start, "glibc.malloc.hugetlb") == 0) return;
+    start = end + 1;
+  }
+  if (opt_out && std::string(opt_out) == "0") return;
   const std::string wanted = saved.empty() ? "glibc.malloc.hugetlb=1" : saved + ":glibc.malloc.hugetlb=1";
   if (setenv("GLIBC_TUNABLES", wanted.c_str(), 1) == 0) execv("/proc/self/exe", argv);
   if (tunables) setenv("GLIBC_TUNABLES", saved.c_str(), 1);
@@ -71,6 +76,8 @@ int main(int argc, char** argv) {
       (a == "--json" ? json : rerun) = true;
     else if ((a == "--mdp" || a == "--max-input-mib") && i + 1 == argc)
       return std::cerr << "ttql-check: " << a << " needs a value\n", 2;
+    else if (a == "--mdp" && std::string(argv[i + 1]) == "-")
+      return std::cerr << "ttql-check: --mdp -: a pair cannot be read from standard input; give its file\n", 2;
     else if (a == "--mdp")
       mdps.push_back(argv[++i]);
     else if (a == "--max-input-mib") {
@@ -85,6 +92,8 @@ int main(int argc, char** argv) {
       chk::input_limits.file_bytes = mib << 20;
       chk::input_limits.pair_digits = std::max<std::size_t>(10000000, mib << 20);
     }
+    else if (a == "-")
+      return std::cerr << "ttql-check: -: certificates cannot be read from standard input; give files or directories\n", 2;
     else if (!a.empty() && a[0] == '-')
       return std::cerr << "ttql-check: unknown option " << a << "\n" << kHelp, 2;
     else
