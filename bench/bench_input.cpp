@@ -66,47 +66,54 @@ int main(int argc, char** argv) {
   std::cout << "| file | MB | states x actions | nonzeros (both MDPs) | one-pass s | MB/s | DOM s | MB/s | speed-up |"
             << (solve ? " double PI s | enclosure s | radius |" : "") << "\n|---|---|---|---|---|---|---|---|---|"
             << (solve ? "---|---|---|" : "") << "\n";
-  for (const auto& path : files) {
-    const std::string bytes = read_pair_input(path, std::size_t{1} << 40);
-    const double mb = static_cast<double>(bytes.size()) / 1e6;
-    ParseOptions options;
-    options.default_name = "bench";
-    MdpPair pair;
-    double fresh = 0, dom = 0;
-    if (only != "old") fresh = best_seconds(repeats, pair, [&] { return read_mdp_pair(bytes, options); });
-    if (only != "new") {
-      MdpPair old;
-      dom = best_seconds(only.empty() ? 1 : repeats, old, [&] { return parse_mdp_pair(read_json_strict(bytes), options); });
-      if (only.empty() && !(old.source == pair.source && old.target == pair.target)) {
-        std::cerr << "bench-input: the two readers disagree on " << path << "\n";
-        return 5;
+  std::string current;  // the file being read, for a message about it
+  try {
+    for (const auto& path : files) {
+      current = path;
+      const std::string bytes = read_pair_input(path, std::size_t{1} << 40);
+      const double mb = static_cast<double>(bytes.size()) / 1e6;
+      ParseOptions options;
+      options.default_name = "bench";
+      MdpPair pair;
+      double fresh = 0, dom = 0;
+      if (only != "old") fresh = best_seconds(repeats, pair, [&] { return read_mdp_pair(bytes, options); });
+      if (only != "new") {
+        MdpPair old;
+        dom = best_seconds(only.empty() ? 1 : repeats, old, [&] { return parse_mdp_pair(read_json_strict(bytes), options); });
+        if (only.empty() && !(old.source == pair.source && old.target == pair.target)) {
+          std::cerr << "bench-input: the two readers disagree on " << path << "\n";
+          return 5;
+        }
+        if (only == "old") pair = std::move(old);
       }
-      if (only == "old") pair = std::move(old);
-    }
-    const std::size_t nnz = pair.source.nonzeros() + pair.target.nonzeros();
-    auto rate = [&](double s) { return s > 0 ? fixed(mb / s, 1) : std::string("-"); };
-    std::cout << "| " << path.substr(path.find_last_of('/') + 1) << " | " << fixed(mb, 1) << " | " << pair.source.states << " x "
-              << pair.source.actions << " | " << nnz << " | " << (fresh > 0 ? fixed(fresh, 3) : "-") << " | " << rate(fresh)
-              << " | " << (dom > 0 ? fixed(dom, 3) : "-") << " | " << rate(dom) << " | "
-              << (fresh > 0 && dom > 0 ? fixed(dom / fresh, 1) + "x" : "-") << " |";
-    if (solve) {
-      // best of `repeats` each, alternating, so that neither gets the other's warm memory alone
-      const Mdp& m = pair.source;
-      double plain = 1e300, enclosure = 1e300;
-      QStarCertificate c;
-      for (int r = 0; r < repeats; ++r) {
-        const double t0 = cpu_seconds();
-        policy_iteration_double(to_double_model(m));
-        const double t1 = cpu_seconds();
-        c = certify_qstar(m, SolveMode::enclose);
-        const double t2 = cpu_seconds();
-        plain = std::min(plain, t1 - t0), enclosure = std::min(enclosure, t2 - t1);
+      const std::size_t nnz = pair.source.nonzeros() + pair.target.nonzeros();
+      auto rate = [&](double s) { return s > 0 ? fixed(mb / s, 1) : std::string("-"); };
+      std::cout << "| " << path.substr(path.find_last_of('/') + 1) << " | " << fixed(mb, 1) << " | " << pair.source.states << " x "
+                << pair.source.actions << " | " << nnz << " | " << (fresh > 0 ? fixed(fresh, 3) : "-") << " | " << rate(fresh)
+                << " | " << (dom > 0 ? fixed(dom, 3) : "-") << " | " << rate(dom) << " | "
+                << (fresh > 0 && dom > 0 ? fixed(dom / fresh, 1) + "x" : "-") << " |";
+      if (solve) {
+        // best of `repeats` each, alternating, so that neither gets the other's warm memory alone
+        const Mdp& m = pair.source;
+        double plain = 1e300, enclosure = 1e300;
+        QStarCertificate c;
+        for (int r = 0; r < repeats; ++r) {
+          const double t0 = cpu_seconds();
+          policy_iteration_double(to_double_model(m));
+          const double t1 = cpu_seconds();
+          c = certify_qstar(m, SolveMode::enclose);
+          const double t2 = cpu_seconds();
+          plain = std::min(plain, t1 - t0), enclosure = std::min(enclosure, t2 - t1);
+        }
+        std::ostringstream radius;
+        radius << std::scientific << std::setprecision(2) << c.radius.convert_to<double>();
+        std::cout << " " << fixed(plain, 2) << " | " << fixed(enclosure, 2) << " | " << radius.str() << " |";
       }
-      std::ostringstream radius;
-      radius << std::scientific << std::setprecision(2) << c.radius.convert_to<double>();
-      std::cout << " " << fixed(plain, 2) << " | " << fixed(enclosure, 2) << " | " << radius.str() << " |";
+      std::cout << std::endl;
     }
-    std::cout << std::endl;
+  } catch (const UsageError& e) {  // a missing or invalid file
+    std::cerr << "bench-input: " << current << ": " << e.what() << "\n";
+    return 2;
   }
   return 0;
 }

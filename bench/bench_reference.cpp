@@ -80,7 +80,13 @@ int main(int argc, char** argv) {
   for (const auto& path : files) {
     ParseOptions options;
     options.default_name = "bench";
-    const MdpPair pair = read_mdp_pair(read_pair_input(path, std::size_t{1} << 40), options);
+    MdpPair pair;
+    try {
+      pair = read_mdp_pair(read_pair_input(path, std::size_t{1} << 40), options);
+    } catch (const UsageError& e) {
+      std::cerr << "bench-reference: " << path << ": " << e.what() << "\n";
+      return 2;
+    }
     const std::string name = path.substr(path.find_last_of('/') + 1);
     bench(name + " source (" + std::to_string(pair.source.states) + "x" + std::to_string(pair.source.actions) + ")",
           pair.source, mpfr_only_too);

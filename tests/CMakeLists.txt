@@ -157,3 +157,6 @@ set_tests_properties(installed_library_consumer PROPERTIES TIMEOUT 600)
 # message, table and plots visible. Four browser loads and three small runs: slow.
 add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_in_browser PROPERTIES LABELS slow TIMEOUT 600)
+
+add_test(NAME bench_bad_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_bad_input.sh $<TARGET_FILE:bench-input> $<TARGET_FILE:bench-reference>)
