@@ -11,6 +11,7 @@ add_executable(ttql-tests
   test_sparse_generator.cpp
   test_interval.cpp
   test_rounding.cpp
+  test_outward_probability_bounds.cpp
   test_solvers.cpp
   test_reference_vi.cpp
   test_reference_residual.cpp
