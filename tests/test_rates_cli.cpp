@@ -146,3 +146,21 @@ TEST_CASE("rates: a beta file too short for the asked n is an error; the default
   CHECK(within.code == 0);
   CHECK(fs::exists(tmp / "within" / "thm1-rhs-csequence.json"));
 }
+
+TEST_CASE("rates: --search has its own grid, ratios and lemma pairs; --n, --gamma-beta, --lemma2 beside it are errors") {
+  // They used to be ignored in silence; with a beta file, --n then named n = 10^6 of the
+  // search grid as what "--n asks for".
+  const test::TempDir tmp("rates-search-excludes");
+  const fs::path beta = tmp / "beta.json", out = tmp / "out";
+  std::ofstream(beta) << R"({"gamma": "1/2", "beta": ["1", "1", "1"]})";
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--n", "5"}, {"--gamma-beta", "1/2"}, {"--lemma2", "1:2"}, {"--n", "2", "--beta-file", beta.string()}}) {
+    std::vector<std::string> args{"--search", "--out", out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Run r = rates(args);
+    INFO(extra[0] << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains(extra[0] + " excludes --search"));
+    CHECK_FALSE(fs::exists(out));
+  }
+}

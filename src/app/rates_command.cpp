@@ -127,7 +127,8 @@ std::vector<RateSeries> decide_requested(const RatesArgs& a, std::ostream& err) 
       const std::string reach = "the beta file's " + std::to_string(sequence->sequence.size()) + " values reach n <= " +
                                 std::to_string(sequence->max_n());
       if (a.n_given) throw UsageError("--n asks for n = " + std::to_string(ns.back()) + ", but " + reach);
-      if (!a.quiet) err << "ttql-certify rates: " << reach << "; the default --n is cut there for the beta file\n";
+      if (!a.quiet)
+        err << "ttql-certify rates: " << reach << "; the " << (a.search ? "--search grid" : "default --n") << " is cut there for the beta file\n";
     }
   }
   std::vector<RateSeries> all;
@@ -218,7 +219,11 @@ Command add_rates_command(CLI::App& root, std::ostream& out, std::ostream& err) 
   app->add_option("--range", a->range, "b - a = gamma (r_max - r_min)/(1 - gamma) >= 0 for the corrected Theorem 1 (with --pairs)");
   app->add_option("--beta-file", a->beta_file, "a sequence {\"gamma\": g, \"beta\": [b_1, ...]}: c_i = g b_i (Theorem 1 only)");
   app->add_option("--lemma2", a->lemma, "comma list of a:b pairs for the harmonic-sum lemma");
-  app->add_flag("--search", a->search, "counterexample search over the documented grid (docs/rates.md)");
+  // The search has its own grid, ratios and lemma pairs: these options would be ignored.
+  app->add_flag("--search", a->search, "counterexample search over the documented grid (docs/rates.md)")
+      ->excludes(n_option)
+      ->excludes("--gamma-beta")
+      ->excludes("--lemma2");
   app->add_option("--precision", a->precision, "MPFR bits (default 128)")->check(CLI::Range(53u, 100000u));
   app->add_option("--out", a->out_dir, "output directory (default ./rates-certs; only files ttql-certify wrote there are replaced)");
   app->add_flag("--force", a->force, "write into an output directory that holds other files too (they are kept)");
