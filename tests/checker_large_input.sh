@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The checker's input limits and --max-input-mib: a valid pair beyond the default digit limit
 # is refused with exit 2 naming the limit, and verified once the user raises it; a file over
-# the raised size limit is refused; bad values and standard input ("-") are usage errors (exit 2).
+# the raised size limit is refused; bad values and standard input ("-") are usage errors (exit 2),
+# and so is an --mdp file that cannot be opened.
 # Usage: checker_large_input.sh TTQL_CERTIFY TTQL_CHECK TTQL_GEN_PAIR
 set -uo pipefail
 certify=$1 check=$2 gen=$3
@@ -41,5 +42,8 @@ grep -q -- "--mdp -: a pair cannot be read from standard input" <<< "$out" || fa
 out=$("$check" - 2>&1 < /dev/null); rc=$?
 [[ $rc == 2 ]] || fail "PATH -: exit $rc (want 2)"
 grep -q -- "certificates cannot be read from standard input" <<< "$out" || fail "PATH -: message: $out"
+out=$("$check" "$work/out" --mdp "$work/absent.json" 2>&1); rc=$?
+[[ $rc == 2 ]] || fail "--mdp ABSENT: exit $rc (want 2)"
+[[ $out == "ttql-check: cannot open $work/absent.json" ]] || fail "--mdp ABSENT: message: $out"
 ((status == 0)) && echo "ok: checker input limits"
 exit $status

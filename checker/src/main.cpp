@@ -139,6 +139,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return std::cerr << "ttql-check: " << e.what() << "\n", 2;
   } catch (const chk::Failure& f) {
-    return std::cerr << "ttql-check: " << f.pointer << ": " << f.reason << "\n", 2;
+    // A file that cannot be opened has no place inside it: the reason names the file.
+    return std::cerr << "ttql-check: " << (f.pointer.empty() ? "" : f.pointer + ": ") << f.reason << "\n", 2;
   }
 }
