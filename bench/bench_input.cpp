@@ -55,7 +55,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
-    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) {
+      // 1..9999 in plain digits; 0 timed nothing and then reported the readers as disagreeing
+      // (exit 5), and std::stoi aborted on text.
+      const std::string text = argv[++i];
+      const bool digits = !text.empty() && text.size() <= 4 && text.find_first_not_of("0123456789") == std::string::npos;
+      repeats = digits ? std::stoi(text) : 0;
+      if (repeats < 1) return std::cerr << "bench-input: --repeats needs a whole number in [1, 9999], not '" << text << "'\n", 2;
+    }
     else if (!std::strcmp(argv[i], "--solve")) solve = true;
     else files.emplace_back(argv[i]);
   }
