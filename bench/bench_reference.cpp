@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "cpu_time.hpp"
+#include "ttql/core/huge_pages.hpp"
 #include "ttql/mdp/input_file.hpp"
 #include "ttql/mdp/pair_reader.hpp"
 #include "ttql/pipeline/reference_checks.hpp"
@@ -65,6 +66,7 @@ void bench(const std::string& label, const Mdp& m, bool mpfr_only_too) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ttql::reexec_with_huge_pages(argv);  // as ttql-certify does, so that timings compare
   bool mpfr_only_too = true;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
