@@ -30,9 +30,13 @@ void check_reference_agrees(const ValueIterationResult& vi, const QStarCertifica
   // The reference encloses Q* in Q_k + [lower, upper]: it contains x iff x - Q_k is in
   // [lower, upper], and meets q_hat +- radius iff q_hat - Q_k is in [lower - radius, upper + radius].
   const Rational low = cert.exact_q ? vi.lower : vi.lower - cert.radius, high = cert.exact_q ? vi.upper : vi.upper + cert.radius;
-  Rational offset;
+  Rational q, offset;  // reused: no allocation per entry
   for (std::size_t i = 0; i < vi.iterate.size(); ++i) {
-    offset = (cert.exact_q ? (*cert.exact_q)[i] : cert.q_hat(i)) - vi.iterate[i];
+    if (cert.exact_q) mpq_sub(offset.backend().data(), (*cert.exact_q)[i].backend().data(), vi.iterate[i].backend().data());
+    else {
+      cert.q_hat(i, q);
+      mpq_sub(offset.backend().data(), q.backend().data(), vi.iterate[i].backend().data());
+    }
     if (offset < low || offset > high)
       throw ConsistencyError("the reference value iteration disagrees with the certified Q* of the " + role +
                              " at (s,a) = (" + std::to_string(i / actions) + "," + std::to_string(i % actions) + ")");

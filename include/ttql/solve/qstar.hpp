@@ -38,11 +38,19 @@ struct QStarCertificate {
   bool exact_witness() const { return residual_bound == 0; }
   std::size_t size() const { return q_hat_rational.empty() ? q_hat_dyadic.size() : q_hat_rational.size(); }
   Rational q_hat(std::size_t i) const {
-    if (!q_hat_rational.empty()) return q_hat_rational[i];
-    Rational x(q_hat_dyadic[i]);
-    if (q_hat_scale > 0) mpq_mul_2exp(x.backend().data(), x.backend().data(), static_cast<mp_bitcnt_t>(q_hat_scale));
-    if (q_hat_scale < 0) mpq_div_2exp(x.backend().data(), x.backend().data(), static_cast<mp_bitcnt_t>(-q_hat_scale));
+    Rational x;
+    q_hat(i, x);
     return x;
+  }
+  // The same into `out`, reusing its storage (for loops over every entry).
+  void q_hat(std::size_t i, Rational& out) const {
+    if (!q_hat_rational.empty()) {
+      out = q_hat_rational[i];
+      return;
+    }
+    mpq_set_d(out.backend().data(), q_hat_dyadic[i]);  // exact: a double is a dyadic rational
+    if (q_hat_scale > 0) mpq_mul_2exp(out.backend().data(), out.backend().data(), static_cast<mp_bitcnt_t>(q_hat_scale));
+    if (q_hat_scale < 0) mpq_div_2exp(out.backend().data(), out.backend().data(), static_cast<mp_bitcnt_t>(-q_hat_scale));
   }
   // The certified enclosure [q_hat - radius, q_hat + radius] of Q*(s, a), i = s*A + a.
   RatInterval enclosure(std::size_t i) const {
