@@ -32,6 +32,7 @@ add_executable(ttql-tests
   test_rates_cli.cpp
   test_errors.cpp
   test_output_safety.cpp
+  test_output_rule.cpp
   test_prism_import.cpp
   test_valid_input.cpp
   test_report_parts.cpp

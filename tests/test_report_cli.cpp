@@ -82,7 +82,7 @@ TEST_CASE("report --format md: the same content as Markdown, exact values as foo
   CHECK_THAT(r.out, Catch::Contains("\n<svg "));
   // --out FILE.md picks Markdown by itself.
   REQUIRE(report({kHandCerts, "--mdp", kHand, "--out", (tmp / "r.md").string()}).code == 0);
-  CHECK(slurp(tmp / "r.md").rfind("# ", 0) == 0);
+  CHECK(slurp(tmp / "r.md").rfind("<!-- generator: ttql-certify report -->\n# ", 0) == 0);
 }
 
 TEST_CASE("report refuses a pair run without its pair file, and writes nothing") {
@@ -108,12 +108,13 @@ TEST_CASE("report refuses a tampered certificate and leaves an existing report a
   cert.replace(at, std::string("\"verdict\": \"violated\"").size(), "\"verdict\": \"holds\"");
   write_file(dir / "thm3-middle-c3_5.json", cert);
   const fs::path out = tmp / "report.html";
-  write_file(out, "the previous report\n");
+  const std::string previous = "<meta name=\"generator\" content=\"ttql-certify report\">\nthe previous report\n";
+  write_file(out, previous);  // an earlier report, which a run may replace
   const test::Run r = report({dir.string(), "--mdp", kHand, "--out", out.string()});
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("did not verify it"));
   CHECK_THAT(r.err, Catch::Contains("thm3-middle-c3_5.json: REJECTED"));
-  CHECK(slurp(out) == "the previous report\n");
+  CHECK(slurp(out) == previous);
 }
 
 TEST_CASE("report refuses a checker that is not ttql-check") {

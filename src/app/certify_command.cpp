@@ -122,8 +122,10 @@ int certify(const CertifyArgs& a, std::ostream& out, std::ostream& err) {
     err << "ttql-certify: read " << pair.source.states << " states x " << pair.source.actions << " actions in "
         << elapsed_ms() << " ms\n";
   // The output directory is checked before any work: a refusal costs nothing.
-  const OutputRequest request{a.out_dir.empty() ? std::filesystem::path(pair.name + "-certs") : std::filesystem::path(a.out_dir),
-                              a.force, "ttql-certify"};
+  OutputRequest request{a.out_dir.empty() ? std::filesystem::path(pair.name + "-certs") : std::filesystem::path(a.out_dir),
+                        a.force, "ttql-certify"};
+  request.inputs.add(a.input);
+  request.progress = a.quiet ? nullptr : &err;
   check_output_directory(request);
 
   PairResult result = certify_pair(pair, sha, options, a.quiet ? nullptr : &err);

@@ -4,7 +4,7 @@
 
 #include "ttql/app/command_line.hpp"
 #include "ttql/core/input_error.hpp"
-#include "ttql/io/output_dir.hpp"
+#include "ttql/io/output_file.hpp"
 #include "ttql/mdp/input_file.hpp"
 #include "ttql/mdp/prism_import.hpp"
 #include "ttql/core/rational.hpp"
@@ -18,7 +18,8 @@ constexpr const char* kPrismHelp =
     "\"states choices transitions\" and lines \"s choice s' p [action]\"; a .srew file a header\n"
     "\"states nonzeros\" and lines \"s r\". Choice k of state s becomes action k (so every state\n"
     "needs the same number of choices), r(s) becomes r(s, a) for every a, and each row must sum\n"
-    "to exactly 1 (or use --normalize). Writes OUT (a ttql-mdp-pair/1 file) atomically.\n"
+    "to exactly 1 (or use --normalize). Writes OUT (a ttql-mdp-pair/1 file) atomically;\n"
+    "an existing OUT is replaced only with --force, and never one of the input files.\n"
     "docs/input-format.md, \"Importing from numpy and PRISM\".";
 
 constexpr const char* kFooter =
@@ -45,14 +46,18 @@ struct ImportArgs {
   std::string source, target, gamma_source, gamma_target, out_path;
   PrismImportOptions options;
   std::size_t max_mib = kDefaultMaxInputMiB;
+  bool force = false;
 };
 
 int import_prism(ImportArgs& a, std::ostream& out) {
   a.options.max_bytes = a.max_mib << 20;
-  const std::string document =
-      import_prism_pair(file_pair(a.source, "--source"), file_pair(a.target, "--target"),
-                        gamma_option(a.gamma_source, "--gamma-source"), gamma_option(a.gamma_target, "--gamma-target"), a.options);
-  write_file_atomically(a.out_path, document);
+  const PrismFiles source = file_pair(a.source, "--source"), target = file_pair(a.target, "--target");
+  FileOutputRequest output{a.out_path, a.force, "ttql-certify import", {}, ""};
+  for (const PrismFiles* f : {&source, &target}) output.inputs.add(f->transitions), output.inputs.add(f->state_rewards);
+  check_output_file(output);  // before any work
+  const std::string document = import_prism_pair(source, target, gamma_option(a.gamma_source, "--gamma-source"),
+                                                 gamma_option(a.gamma_target, "--gamma-target"), a.options);
+  write_output_file(output, document);
   out << "wrote " << a.out_path << "\n";
   return kExitDecided;
 }
@@ -70,7 +75,10 @@ Command add_import_command(CLI::App& root, std::ostream& out, std::ostream&) {
   prism->add_option("--target", a->target, "T.tra,T.srew: the target MDP M2")->required();
   prism->add_option("--gamma-source", a->gamma_source, "the source's discount factor, an exact rational in [0, 1)")->required();
   prism->add_option("--gamma-target", a->gamma_target, "the target's discount factor")->required();
-  prism->add_option("--out", a->out_path, "the pair file to write")->required();
+  prism->add_option("--out", a->out_path,
+                    "the pair file to write; an existing file is replaced only with --force, and never an input")
+      ->required();
+  prism->add_flag("--force", a->force, "replace an existing --out file");
   prism->add_option("--name", a->options.name, "the pair's name (default: none, so ttql-certify uses OUT's stem)");
   prism->add_flag("--normalize", a->options.normalize, "divide each row by its exact sum instead of rejecting it");
   prism->add_option("--max-input-mib", a->max_mib,

@@ -147,7 +147,9 @@ std::vector<RateSeries> decide_requested(const RatesArgs& a, std::ostream& err) 
 }
 
 int rates(const RatesArgs& args, std::ostream& out, std::ostream& err) {
-  const OutputRequest request{args.out_dir, args.force, "ttql-certify rates"};
+  OutputRequest request{args.out_dir, args.force, "ttql-certify rates"};
+  if (!args.beta_file.empty()) request.inputs.add(args.beta_file);
+  request.progress = args.quiet ? nullptr : &err;
   check_output_directory(request);
   const std::vector<RateSeries> all = decide_requested(args, err);
   const unsigned precision = args.precision;

@@ -8,7 +8,7 @@
 #include "ttql/core/json_reader.hpp"
 #include "ttql/core/sha256.hpp"
 #include "ttql/io/checker_run.hpp"
-#include "ttql/io/output_dir.hpp"
+#include "ttql/io/output_file.hpp"
 #include "ttql/io/report_model.hpp"
 #include "ttql/io/report_render.hpp"
 
@@ -59,16 +59,22 @@ bool inside(const fs::path& file, const fs::path& dir) {
 struct ReportArgs {
   std::vector<std::string> dirs, mdps;
   std::string out_file = "-", format, checker_path, proofs_dir;
+  bool force = false;
 };
 
 int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
-  auto& [dirs, mdps, out_file, format, checker_path, proofs_dir] = a;
+  auto& [dirs, mdps, out_file, format, checker_path, proofs_dir, force] = a;
   if (format.empty()) format = out_file.size() > 3 && out_file.ends_with(".md") ? "md" : "html";
   const bool to_stdout = out_file == "-";
+  FileOutputRequest output{out_file, force, "ttql-certify report", {}, format == "md" ? kReportMarkdownMark : kReportHtmlMark};
   if (!to_stdout) {
     if (fs::is_directory(out_file)) throw UsageError("--out " + out_file + ": a directory; name the report file");
-    for (const auto& d : dirs)
+    for (const auto& d : dirs) {
       if (inside(out_file, d)) throw UsageError("--out " + out_file + " is inside " + d + ", a directory the report reads: write it elsewhere");
+      output.inputs.add_directory_entries(d);
+    }
+    for (const auto& m : mdps) output.inputs.add(m);
+    check_output_file(output);  // before any work
   }
   std::map<fs::path, std::string> mdp_sha;
   for (const auto& m : mdps) {
@@ -114,7 +120,7 @@ int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
   const std::string text = format == "md" ? render_report_markdown(model) : render_report_html(model);
   if (to_stdout) out << text;
   else {
-    write_file_atomically(out_file, text);
+    write_output_file(output, text);
     err << "ttql-certify report: wrote " << out_file << " (" << runs.size() << " director" << (runs.size() == 1 ? "y" : "ies")
         << ", every certificate verified by ttql-check)\n";
   }
@@ -133,7 +139,10 @@ Command add_report_command(CLI::App& root, std::ostream& out, std::ostream& err)
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  app->add_option("--out", a->out_file, "the report file, written atomically ('-', the default: standard output)");
+  app->add_option("--out", a->out_file,
+                  "the report file, written atomically ('-', the default: standard output); an existing file is "
+                  "replaced only if it is an earlier report (or with --force), never an input");
+  app->add_flag("--force", a->force, "replace an existing --out file that is not an earlier report");
   app->add_option("--format", a->format, "html or md (default: from --out's extension, else html)")
       ->check(CLI::IsMember({"html", "md"}));
   app->add_option("--checker", a->checker_path, "the ttql-check to verify with (default: next to ttql-certify)");

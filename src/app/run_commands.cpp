@@ -91,7 +91,9 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   if (a.steps) config.steps = a.steps;
   if (a.targets) config.targets = a.targets;
   if (a.seeds) config.seeds = a.seeds;
-  const OutputRequest request{a.out_dir, a.force, "ttql-certify experiment"};
+  OutputRequest request{a.out_dir, a.force, "ttql-certify experiment"};
+  if (!a.config_file.empty()) request.inputs.add(a.config_file);
+  request.progress = a.quiet ? nullptr : &err;
   check_output_directory(request);
   const ExperimentResult result = run_experiment(config, a.quiet ? nullptr : &err);
   if (const std::string n = removed_notice(write_output_directory(request, experiment_files(result, !a.no_plots))); !n.empty())
@@ -109,7 +111,9 @@ struct AuditArgs {
 
 int audit(AuditArgs& a, std::ostream& out, std::ostream& err) {
   if (a.search == !a.input.empty()) throw UsageError("give PAIR.json or --search, not both or neither");
-  const OutputRequest request{a.out_dir, a.force, "ttql-certify audit"};
+  OutputRequest request{a.out_dir, a.force, "ttql-certify audit"};
+  if (!a.input.empty()) request.inputs.add(a.input);
+  request.progress = a.quiet ? nullptr : &err;
   if (a.search) return run_audit_search(a.runs_given ? a.config.runs : 200, request, a.quiet, out, err);
   AuditConfig cfg = a.config;
   cfg.ns = parse_n_range(a.n);

@@ -6,6 +6,9 @@ add_library(ttql_io STATIC
   experiment_figures.cpp
   experiment_output.cpp
   output_dir.cpp
+  output_file.cpp
+  output_guard.cpp
+  output_manifest.cpp
   report.cpp
   report_text.cpp
   svg_plot.cpp

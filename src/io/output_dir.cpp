@@ -4,163 +4,82 @@
 
 #include <csignal>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <system_error>
 
-#include "ttql/results/certificate.hpp"
+#include "output_guard.hpp"
+#include "output_manifest.hpp"
 #include "ttql/core/input_error.hpp"
-#include "ttql/core/json_reader.hpp"
 #include "ttql/core/sha256.hpp"
 
 namespace ttql {
 namespace fs = std::filesystem;
+using namespace output;
 namespace {
 
-constexpr const char* kManifestTemp = ".ttql-manifest.json.tmp";
-
-struct Manifest {
-  std::map<std::string, std::string> files;    // name -> sha256 of the content the tool wrote
-  std::map<std::string, std::string> pending;  // during a write: the new files' hashes
-  std::string staging;                         // during a write: the staging directory's name
-};
+constexpr std::size_t kMaxManifestBytes = std::size_t{64} << 20;
 
 // What is in the directory, split into the tool's own entries and the user's.
 struct Inventory {
-  bool exists = false;
   std::optional<Manifest> manifest;
   std::map<std::string, std::string> own_files;  // verified own regular files -> their hash
-  std::vector<std::string> own_other;            // reserved names, leftover staging directory
+  bool own_staging = false;                      // the manifest's staging directory, with its marker
   std::vector<std::pair<std::string, std::string>> foreign;  // name, why it is the user's
+  std::vector<std::string> own_inputs;                       // own files that are this command's inputs
 };
 
-[[noreturn]] void fail(const std::string& what, const std::error_code& ec) {
-  throw UsageError(what + ": " + ec.message());
-}
-
-bool plain_name(const std::string& n) {
-  return !n.empty() && n.find('/') == std::string::npos && n.find('\0') == std::string::npos && n != "." && n != "..";
-}
-
-std::string read_whole(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (!in && !in.eof()) throw UsageError("cannot read " + p.string());
-  return s.str();
-}
-
-// A manifest that does not parse is no manifest: then every entry counts as the user's.
-std::optional<Manifest> read_manifest(const fs::path& file) {
+// A staging directory is the tool's only if the manifest names it and it carries the marker
+// with the manifest's nonce: a manifest is untrusted input, and may name any directory.
+bool is_own_staging(const DirHandle& dir, const Manifest& m, const std::string& name) {
+  if (m.staging.empty() || name != m.staging || entry_kind(dir, name) != EntryKind::directory) return false;
   try {
-    const JsonValue doc = read_json_strict(read_file_limited(file.string(), std::size_t{64} << 20));
-    check_keys(doc, "", {"format", "tool", "files", "pending", "staging"}, {"format", "files"});
-    const JsonValue* format = doc.find("format");
-    if (format->kind != JsonValue::Kind::string || format->text != kManifestFormat) return std::nullopt;
-    Manifest m;
-    auto read_map = [](const JsonValue* v, std::map<std::string, std::string>& out) {
-      if (!v) return true;
-      if (v->kind != JsonValue::Kind::object) return false;
-      for (const auto& [name, hash] : v->members) {
-        if (!plain_name(name) || hash.kind != JsonValue::Kind::string) return false;
-        out[name] = hash.text;
-      }
-      return true;
-    };
-    if (!read_map(doc.find("files"), m.files) || !read_map(doc.find("pending"), m.pending)) return std::nullopt;
-    if (const JsonValue* s = doc.find("staging")) {
-      if (s->kind != JsonValue::Kind::string || s->text.rfind(".ttql-staging-", 0) != 0 || !plain_name(s->text))
-        return std::nullopt;
-      m.staging = s->text;
-    }
-    return m;
-  } catch (const InputError&) {
-    return std::nullopt;
+    const DirHandle staging(dir, name);
+    struct stat st {};
+    return entry_kind(staging, kStagingMarker, &st) == EntryKind::regular && st.st_size < 4096 &&
+           read_file_at(staging, kStagingMarker) == staging_marker_text(m.nonce);
+  } catch (const UsageError&) {
+    return false;
   }
 }
 
-Inventory take_inventory(const fs::path& dir) {
+Inventory take_inventory(const DirHandle& dir, const InputFiles& inputs) {
   Inventory inv;
-  std::error_code ec;
-  const fs::file_status st = fs::status(dir, ec);
-  if (ec && ec != std::errc::no_such_file_or_directory) fail("cannot use output directory " + dir.string(), ec);
-  if (!fs::exists(st)) return inv;
-  if (!fs::is_directory(st))
-    throw UsageError("output path " + dir.string() + " exists and is not a directory: give a directory with --out");
-  inv.exists = true;
-  const fs::path manifest_path = dir / kManifestName;
-  if (fs::is_regular_file(fs::symlink_status(manifest_path, ec))) inv.manifest = read_manifest(manifest_path);
-  fs::directory_iterator it(dir, ec);
-  if (ec) fail("cannot list output directory " + dir.string(), ec);
-  for (const auto& entry : it) {
-    const std::string name = entry.path().filename().string();
-    const fs::file_status s = entry.symlink_status(ec);
-    if (ec) fail("cannot inspect " + entry.path().string(), ec);
-    const Manifest* m = inv.manifest ? &*inv.manifest : nullptr;
-    if ((name == kManifestName && m) || (name == kManifestTemp && fs::is_regular_file(s))) {
-      inv.own_other.push_back(name);
+  struct stat st {};
+  if (entry_kind(dir, kManifestName, &st) == EntryKind::regular && static_cast<std::size_t>(st.st_size) <= kMaxManifestBytes)
+    inv.manifest = parse_manifest(read_file_at(dir, kManifestName));
+  const Manifest* m = inv.manifest ? &*inv.manifest : nullptr;
+  for (const std::string& name : list_entries(dir)) {
+    const EntryKind kind = entry_kind(dir, name, &st);
+    if (name == kManifestName && m) continue;
+    if (m && is_own_staging(dir, *m, name)) {
+      inv.own_staging = true;
       continue;
     }
-    if (m && !m->staging.empty() && name == m->staging && fs::is_directory(s)) {
-      inv.own_other.push_back(name);
+    if (kind != EntryKind::regular) {
+      inv.foreign.emplace_back(name, describe(kind) +
+                                         (name.rfind(kStagingPrefix, 0) == 0 ? ", not a staging directory of a run here" : ""));
       continue;
     }
-    if (fs::is_symlink(s)) {
-      inv.foreign.emplace_back(name, "a symbolic link");
-      continue;
-    }
-    if (!fs::is_regular_file(s)) {
-      inv.foreign.emplace_back(name, fs::is_directory(s) ? "a directory" : "not a regular file");
-      continue;
-    }
-    const bool listed = m && (m->files.count(name) || m->pending.count(name));
-    if (!listed) {
+    const auto f = m ? m->files.find(name) : decltype(m->files.find(name)){};
+    const auto p = m ? m->pending.find(name) : decltype(m->pending.find(name)){};
+    if (!m || (f == m->files.end() && p == m->pending.end())) {
       inv.foreign.emplace_back(name, m ? "not written by ttql-certify" : "no ttql-certify manifest here");
       continue;
     }
-    const std::string hash = sha256_hex(read_whole(entry.path()));
-    const auto f = m->files.find(name), p = m->pending.find(name);
-    if ((f != m->files.end() && f->second == hash) || (p != m->pending.end() && p->second == hash))
+    const std::string hash = sha256_hex(read_file_at(dir, name));
+    if ((f != m->files.end() && f->second == hash) || (p != m->pending.end() && p->second == hash)) {
       inv.own_files[name] = hash;
-    else
+      if (inputs.contains(st.st_dev, st.st_ino)) inv.own_inputs.push_back(name);
+    } else {
       inv.foreign.emplace_back(name, "changed since ttql-certify wrote it");
+    }
   }
   return inv;
 }
 
-std::string manifest_text(const std::map<std::string, std::string>& files, const Manifest* pending) {
-  auto object = [](const std::map<std::string, std::string>& m) {
-    Json o = Json::object();
-    for (const auto& [k, v] : m) o[k] = v;
-    return o;
-  };
-  Json j{{"format", kManifestFormat}, {"tool", std::string("ttql-certify ") + TTQL_VERSION}, {"files", object(files)}};
-  if (pending) {
-    j["pending"] = object(pending->pending);
-    j["staging"] = pending->staging;
-  }
-  return dump_document(j);
-}
-
-void write_file(const fs::path& p, const std::string& content) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out.write(content.data(), static_cast<std::streamsize>(content.size()));
-  out.close();
-  if (!out) throw UsageError("cannot write " + p.string() + ": " + std::error_code(errno, std::generic_category()).message());
-}
-
-// The manifest is replaced by a rename, so a reader sees the old one or the new one.
-void write_manifest(const fs::path& dir, const std::string& text) {
-  write_file(dir / kManifestTemp, text);
-  std::error_code ec;
-  fs::rename(dir / kManifestTemp, dir / kManifestName, ec);
-  if (ec) fail("cannot write " + (dir / kManifestName).string(), ec);
-}
-
-// Test hook (tests/test_output_dir.cpp): TTQL_TEST_KILL_AT=<phase>:<k> makes the process
-// kill itself with SIGKILL after k steps of a phase ("staged" files or "renamed" files).
+// Test hook (tests/test_output_safety.cpp): TTQL_TEST_KILL_AT=<phase>:<k> makes the process
+// kill itself with SIGKILL after k steps of a phase ("staged" or "renamed" files).
 void maybe_die(const char* phase, std::size_t done) {
   static const char* spec = std::getenv("TTQL_TEST_KILL_AT");
   if (!spec) return;
@@ -168,39 +87,190 @@ void maybe_die(const char* phase, std::size_t done) {
   if (s.rfind(p + ":", 0) == 0 && std::to_string(done) == s.substr(p.size() + 1)) std::raise(SIGKILL);
 }
 
-std::string refusal(const OutputRequest& r, const Inventory& inv) {
+void refuse_unusable(const OutputRequest& r, const Inventory& inv) {
+  if (!inv.own_inputs.empty())
+    throw UsageError((r.dir / inv.own_inputs.front()).string() + " is an input of this command, and " + r.program +
+                     " would replace or remove it as a file of its earlier run: nothing was written. "
+                     "Copy it elsewhere first, or give another --out.");
+  if (inv.foreign.empty() || r.force) return;
   const auto& [name, why] = inv.foreign.front();
   std::string msg = "output directory " + r.dir.string() + " holds files that ttql-certify did not write, e.g. " +
                     (r.dir / name).string() + " (" + why + ")";
   if (inv.foreign.size() > 1) msg += " and " + std::to_string(inv.foreign.size() - 1) + " more";
-  return msg + "; nothing was written. Give another --out, or --force to write beside them "
-               "(only ttql-certify's own files are ever replaced).";
+  throw UsageError(msg + "; nothing was written. Give another --out, or --force to write beside them "
+                         "(only ttql-certify's own files are ever replaced).");
+}
+
+// The output path itself, before any work: a directory (not a link to one), or missing with
+// an existing, writable ancestor. Returns whether it exists.
+bool check_dir_path(const fs::path& dir) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) fail_errno("cannot use output directory", dir, ec.value());
+  if (fs::is_symlink(st))
+    throw UsageError("output path " + dir.string() + " is a symbolic link" + (fs::exists(dir, ec) ? "" : " to nothing") +
+                     ": ttql-certify never writes through one; give the directory itself with --out");
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw UsageError("output path " + dir.string() + " exists and is not a directory: give a directory with --out");
+  fs::path probe = fs::exists(st) ? dir : fs::absolute(dir).parent_path();
+  while (!fs::exists(probe, ec) && probe.has_parent_path() && probe != probe.parent_path()) probe = probe.parent_path();
+  if (!fs::is_directory(probe, ec))
+    throw UsageError("cannot create output directory " + dir.string() + ": " + probe.string() + " is not a directory");
+  if (::access(probe.c_str(), W_OK | X_OK) != 0) fail_errno("cannot write in", probe, errno);
+  return fs::exists(st);
+}
+
+// "out/" and "out" are one path; the last component is what must not be a link.
+fs::path without_trailing_slash(fs::path p) {
+  while (p.has_relative_path() && p.filename().empty()) p = p.parent_path();
+  return p.empty() ? fs::path(".") : p;
+}
+
+// Moves `name` from one directory to another, or says what failed.
+void move(const DirHandle& from, const std::string& name, const DirHandle& to, const std::string& to_name, bool replace) {
+  if (const int err = rename_entry(from, name, to, to_name, replace)) fail_errno("cannot move " + name + " into", to.path(), err);
+}
+
+// One write, in the order that keeps every state on disk valid (output_dir.hpp). `staging`
+// holds new/ (the files to move in), old/ (the previous files moved out, kept for a
+// rollback) and the manifests kept for a rollback or renamed into place.
+class Writer {
+ public:
+  Writer(const OutputRequest& r, const DirHandle& dir, Inventory inv, const OutputFiles& files)
+      : r_(r), dir_(dir), inv_(std::move(inv)), files_(files) {}
+
+  std::vector<std::string> run() {
+    Manifest final_manifest, next;
+    for (const auto& [name, content] : files_) final_manifest.files[name] = sha256_hex(content);
+    const std::string final_text = manifest_text(final_manifest);
+    // The final manifest waits in the directory under a fresh name that the announcement lists.
+    const std::string final_name = ".ttql-manifest-" + random_token() + ".tmp";
+    next.files = inv_.own_files;
+    next.pending = final_manifest.files;
+    next.pending[final_name] = sha256_hex(final_text);
+    next.staging = kStagingPrefix + random_token();
+    next.nonce = random_token() + random_token();
+    if (inv_.own_staging) remove_own_tree(dir_, inv_.manifest->staging);
+    try {
+      // 1. A staging directory that carries its marker, and the previous manifest, kept for a rollback.
+      if (::mkdirat(dir_.fd(), next.staging.c_str(), 0700) != 0) fail_errno("cannot create", dir_ / next.staging, errno);
+      staging_.emplace(dir_, next.staging);
+      create_file(*staging_, kStagingMarker, staging_marker_text(next.nonce));
+      for (const char* sub : {"new", "old"})
+        if (::mkdirat(staging_->fd(), sub, 0700) != 0) fail_errno("cannot create", *staging_ / sub, errno);
+      new_.emplace(*staging_, "new");
+      old_.emplace(*staging_, "old");
+      Manifest before;
+      before.files = inv_.own_files;
+      if (inv_.manifest) create_file(*staging_, "manifest.before", manifest_text(before));
+      // 2. Announce: every file that may exist from now on is listed as the tool's own.
+      create_file(*staging_, "manifest.announce", manifest_text(next));
+      move(*staging_, "manifest.announce", dir_, kManifestName, true);
+      announced_ = true;
+      // 3. Write every file and the final manifest: a full disk stops us here, before any move.
+      std::size_t staged = 0;
+      for (const auto& [name, content] : files_) {
+        create_file(*new_, name, content);
+        maybe_die("staged", ++staged);
+      }
+      create_file(dir_, final_name, final_text);
+      final_written_ = final_name;
+      // 4. Move the previous files out and the new ones in.
+      std::size_t renamed = 0;
+      for (const auto& [name, content] : files_) {
+        if (inv_.own_files.count(name)) move_out(name);
+        move(*new_, name, dir_, name, false);
+        moved_in_.push_back(name);
+        maybe_die("renamed", ++renamed);
+      }
+      for (const auto& [name, hash] : inv_.own_files)
+        if (!final_manifest.files.count(name)) {
+          move_out(name);
+          if (name.rfind(".ttql-manifest-", 0) != 0) removed_.push_back(name);  // a killed run's manifest goes silently
+        }
+    } catch (const UsageError& e) {
+      throw UsageError(std::string(e.what()) + "; " + roll_back());
+    }
+    // 5. Past the point of no return: the previous files go, and the final manifest lands.
+    remove_own_tree(dir_, next.staging);
+    if (const int err = rename_entry(dir_, final_name, dir_, kManifestName, true))
+      throw UsageError("every file of this run is in " + r_.dir.string() + ", but its final manifest could not be put in place (" +
+                       std::error_code(err, std::generic_category()).message() +
+                       "): the manifest there still lists the previous run's files too; rerun to tidy it");
+    return removed_;
+  }
+
+ private:
+  void move_out(const std::string& name) {
+    move(dir_, name, *old_, name, false);
+    moved_out_.push_back(name);
+  }
+
+  // Puts the directory back as it was; says so, or says exactly what is left.
+  std::string roll_back() noexcept {
+    bool whole = true;
+    for (auto it = moved_in_.rbegin(); it != moved_in_.rend(); ++it) whole &= rename_entry(dir_, *it, *new_, *it, false) == 0;
+    for (auto it = moved_out_.rbegin(); it != moved_out_.rend(); ++it) whole &= rename_entry(*old_, *it, dir_, *it, false) == 0;
+    if (!final_written_.empty()) whole &= ::unlinkat(dir_.fd(), final_written_.c_str(), 0) == 0;
+    if (announced_) {
+      if (inv_.manifest) whole &= rename_entry(*staging_, "manifest.before", dir_, kManifestName, true) == 0;
+      else whole &= ::unlinkat(dir_.fd(), kManifestName, 0) == 0;
+    }
+    if (!whole)
+      return "the directory could not be restored whole: its manifest lists every file the run wrote or moved, so "
+             "the next run into it accepts it; rerun";
+    if (staging_) remove_own_tree(dir_, staging_->path().filename().string());
+    return "nothing was written: " + r_.dir.string() + " is as it was";
+  }
+
+  const OutputRequest& r_;
+  const DirHandle& dir_;
+  Inventory inv_;
+  const OutputFiles& files_;
+  std::optional<DirHandle> staging_, new_, old_;
+  std::vector<std::string> moved_in_, moved_out_, removed_;
+  std::string final_written_;
+  bool announced_ = false;
+};
+
+void check_file_names(const OutputFiles& files) {
+  std::map<std::string, int> seen;
+  for (const auto& [name, content] : files) {
+    if (!plain_name(name) || name == kManifestName || name.rfind(kStagingPrefix, 0) == 0)
+      throw std::logic_error("write_output_directory: invalid output file name '" + name + "'");
+    if (seen[name]++) throw std::logic_error("write_output_directory: duplicate output file name '" + name + "'");
+  }
 }
 
 }  // namespace
 
-void check_output_directory(const OutputRequest& r) {
-  const Inventory inv = take_inventory(r.dir);
-  if (!inv.foreign.empty() && !r.force) throw UsageError(refusal(r, inv));
-  // The nearest existing ancestor of a missing directory must be a directory we may write in.
-  fs::path probe = inv.exists ? r.dir : fs::absolute(r.dir).parent_path();
-  std::error_code ec;
-  while (!fs::exists(probe, ec) && probe.has_parent_path() && probe != probe.parent_path()) probe = probe.parent_path();
-  if (!fs::is_directory(probe, ec))
-    throw UsageError("cannot create output directory " + r.dir.string() + ": " + probe.string() + " is not a directory");
-  if (::access(probe.c_str(), W_OK | X_OK) != 0)
-    throw UsageError("cannot write in " + probe.string() + ": " + std::error_code(errno, std::generic_category()).message());
+void check_output_directory(const OutputRequest& request) {
+  const fs::path dir = without_trailing_slash(request.dir);
+  if (!check_dir_path(dir)) return;
+  const DirHandle handle(dir);
+  const DirLock lock(handle, request.progress, request.program);
+  refuse_unusable(request, take_inventory(handle, request.inputs));
 }
 
-void write_file_atomically(const fs::path& path, const std::string& content) {
-  const fs::path target = fs::absolute(path);
-  const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
+std::vector<std::string> write_output_directory(const OutputRequest& request, const OutputFiles& files) {
+  check_file_names(files);
+  const fs::path dir = without_trailing_slash(request.dir);
+  const bool existed = check_dir_path(dir);
   std::error_code ec;
+  if (!existed && (fs::create_directories(dir, ec), ec)) fail_errno("cannot create output directory", dir, ec.value());
   try {
-    write_file(temp, content);
-    if (fs::rename(temp, target, ec); ec) fail("cannot write " + target.string(), ec);
+    const DirHandle handle(dir);
+    const DirLock lock(handle, request.progress, request.program);
+    Inventory inv = take_inventory(handle, request.inputs);
+    refuse_unusable(request, inv);
+    for (const auto& [name, why] : inv.foreign)
+      for (const auto& file : files)
+        if (file.first == name || name == kManifestName)
+          throw UsageError((dir / name).string() + " exists and is the user's (" + why + "): " + request.program +
+                           " would overwrite it, so nothing was written. Move it away or give another --out.");
+    return Writer(request, handle, std::move(inv), files).run();
   } catch (...) {
-    fs::remove(temp, ec);
+    if (!existed) fs::remove(dir, ec);  // only succeeds if empty
     throw;
   }
 }
@@ -211,64 +281,6 @@ std::string removed_notice(const std::vector<std::string>& removed) {
   for (std::size_t i = 0; i < removed.size() && i < 3; ++i) names += (i ? ", " : "") + removed[i];
   return "removed " + std::to_string(removed.size()) + " file" + (removed.size() == 1 ? "" : "s") +
          " of its previous run that this run does not write (" + names + (removed.size() > 3 ? ", ..." : "") + ")";
-}
-
-std::vector<std::string> write_output_directory(const OutputRequest& r, const OutputFiles& files) {
-  Inventory inv = take_inventory(r.dir);
-  if (!inv.foreign.empty() && !r.force) throw UsageError(refusal(r, inv));
-  Manifest next;
-  for (const auto& [name, content] : files) {
-    if (!plain_name(name) || name == kManifestName || name == kManifestTemp)
-      throw std::logic_error("write_output_directory: invalid output file name '" + name + "'");
-    next.pending[name] = sha256_hex(content);
-  }
-  if (next.pending.size() != files.size()) throw std::logic_error("write_output_directory: duplicate output file name");
-  for (const auto& [name, why] : inv.foreign)
-    if (next.pending.count(name) || name == kManifestName)
-      throw UsageError((r.dir / name).string() + " exists and is the user's (" + why +
-                       "): ttql-certify would overwrite it, so nothing was written. Move it away or give another --out.");
-
-  std::error_code ec;
-  const bool created = !inv.exists;
-  if (created && (fs::create_directories(r.dir, ec), ec)) fail("cannot create output directory " + r.dir.string(), ec);
-  // A staging directory left by a killed run is the tool's own: remove it before the
-  // manifest that names it is replaced.
-  if (inv.manifest && !inv.manifest->staging.empty()) fs::remove_all(r.dir / inv.manifest->staging, ec);
-  const std::string old_manifest = inv.manifest ? manifest_text(inv.own_files, nullptr) : "";
-  next.staging = ".ttql-staging-" + std::to_string(::getpid());
-  for (int k = 1; fs::exists(fs::symlink_status(r.dir / next.staging, ec)); ++k)  // never reuse a user's name
-    next.staging = ".ttql-staging-" + std::to_string(::getpid()) + "-" + std::to_string(k);
-  const fs::path staging = r.dir / next.staging;
-  try {
-    // 1. Announce: every file that may exist from now on is listed as the tool's own.
-    write_manifest(r.dir, manifest_text(inv.own_files, &next));
-    // 2. Stage every file.
-    if (fs::create_directory(staging, ec); ec) fail("cannot create " + staging.string(), ec);
-    std::size_t staged = 0;
-    for (const auto& [name, content] : files) {
-      write_file(staging / name, content);
-      maybe_die("staged", ++staged);
-    }
-  } catch (...) {
-    fs::remove_all(staging, ec);
-    if (old_manifest.empty()) fs::remove(r.dir / kManifestName, ec);
-    else write_manifest(r.dir, old_manifest);
-    if (created) fs::remove(r.dir, ec);  // only succeeds if empty
-    throw;
-  }
-  // 3. Move into place (a rename replaces a file whole), then drop what the new set lacks.
-  std::size_t renamed = 0;
-  for (const auto& [name, content] : files) {
-    if (fs::rename(staging / name, r.dir / name, ec); ec) fail("cannot move " + name + " into " + r.dir.string(), ec);
-    maybe_die("renamed", ++renamed);
-  }
-  std::vector<std::string> removed;
-  for (const auto& [name, hash] : inv.own_files)
-    if (!next.pending.count(name) && fs::remove(r.dir / name, ec)) removed.push_back(name);
-  fs::remove_all(staging, ec);
-  // 4. The final manifest: exactly the new files.
-  write_manifest(r.dir, manifest_text(next.pending, nullptr));
-  return removed;
 }
 
 }  // namespace ttql

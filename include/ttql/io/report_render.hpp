@@ -7,6 +7,11 @@
 
 namespace ttql {
 
+// Every page carries its mark near its start, so that a later `report --out` knows the file
+// for an earlier report, and replaces it without --force (ttql/io/output_file.hpp).
+inline constexpr const char* kReportHtmlMark = "<meta name=\"generator\" content=\"ttql-certify report\">";
+inline constexpr const char* kReportMarkdownMark = "<!-- generator: ttql-certify report -->";
+
 std::string render_report_html(const ReportModel& m);
 std::string render_report_markdown(const ReportModel& m);
 
