@@ -163,7 +163,12 @@ void distances(PairFile& p) {
 PairFile load_pair(const std::string& bytes, const std::string& path, bool normalize) {
   try {
     PairStreams streams;
-    const Node doc = parse_json(bytes, streams.sinks());
+    std::string_view text = bytes;  // the producer skips a UTF-8 byte-order mark, and only a whole one
+    if (!text.empty() && text[0] == '\xef') {
+      if (text.substr(0, 3) != "\xef\xbb\xbf") malformed("", "invalid byte-order mark; must be EF BB BF if given");
+      text.remove_prefix(3);
+    }
+    const Node doc = parse_json(text, streams.sinks());
     expect_keys(doc, "", {"source", "target"}, {"format", "name"});
     if (const Node* f = find(doc, "format"); f && str(*f, "/format") != "ttql-mdp-pair/1")
       reject("/format", "unsupported format");
