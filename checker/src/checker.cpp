@@ -17,7 +17,8 @@ Checker::Checker(const std::vector<std::string>& mdp_paths, bool rerun) : rerun_
   for (const auto& path : mdp_paths) {
     std::string bytes = read_file(path);
     const std::string sha = sha256_hex(bytes);
-    pairs_.push_back(PairSource{path, std::move(bytes), sha, {}});
+    const std::size_t size = bytes.size();
+    pairs_.push_back(PairSource{path, std::move(bytes), sha, size, {}, {}});
   }
 }
 
@@ -36,9 +37,16 @@ const PairFile& Checker::pair(const Node& input, const std::string& ptr, bool wi
     if (src.sha256 != sha) continue;
     auto it = src.by_normalized.find(normalized);
     if (it == src.by_normalized.end()) {
-      if (src.bytes.empty() && sha256_hex(src.bytes = read_file(src.path)) != src.sha256)
-        malformed("(MDP file)", src.path + " changed while the checker was reading it");
-      it = src.by_normalized.emplace(normalized, load_pair(src.bytes, src.path, normalized)).first;
+      // Read once: a pair that breaks the input rules fails every certificate alike, with the
+      // same message, without being parsed again for each (a 200 MB pair: 10 s and 1 GB each).
+      if (const auto f = src.failed.find(normalized); f != src.failed.end()) throw f->second;
+      try {
+        if (src.bytes.empty() && sha256_hex(src.bytes = read_file(src.path)) != src.sha256)
+          malformed("(MDP file)", src.path + " changed while the checker was reading it");
+        it = src.by_normalized.emplace(normalized, load_pair(src.bytes, src.path, normalized)).first;
+      } catch (const Failure& f) {
+        throw src.failed.emplace(normalized, f).first->second;
+      }
       std::string().swap(src.bytes);  // held as the MDPs now (a 10^6-state text is 1.3 GB); read again if need be
     }
     if (name != it->second.name) reject(child(ptr, "name"), "not the pair's name");
@@ -169,14 +177,41 @@ Result Checker::check(const fs::path& file) {
   return result;
 }
 
+// Whether a file beside a run's certificates (ttql-certify --force) is shown to be none, so is
+// not the run's (docs/certificate-spec.md, "Files"): an --mdp pair, byte for byte, or a JSON
+// document that is not an object with "theorem", "input" or a ttql-cert "format". A file that
+// cannot be read as JSON is not shown to be none. The manifest is not consulted: anyone can edit it.
+bool Checker::not_a_certificate(const fs::path& file) {
+  std::error_code ec;
+  for (const PairSource& src : pairs_)
+    if (fs::equivalent(file, src.path, ec) ||
+        (fs::file_size(file, ec) == src.size && !ec && sha256_hex(read_file(file.string())) == src.sha256))
+      return true;
+  try {
+    const Node doc = parse_json(read_file(file.string()));
+    const Node* format = doc.kind == Node::object ? find(doc, "format") : nullptr;
+    return doc.kind != Node::object || (!find(doc, "theorem") && !find(doc, "input") &&
+                                        !(format && format->text.rfind("ttql-cert", 0) == 0));
+  } catch (const Failure&) {
+    return false;
+  }
+}
+
 std::vector<std::pair<std::string, Result>> Checker::check_directory(const fs::path& dir) {
-  std::vector<std::string> present;  // the certificates: every *.json but summary.json and the
-  for (const auto& e : fs::directory_iterator(dir))  // producer's record of its files (not a claim)
-    if (e.path().extension() == ".json" && e.path().filename() != "summary.json" &&
-        e.path().filename() != "ttql-manifest.json")
-      present.push_back(e.path().filename().string());
-  std::sort(present.begin(), present.end());
   const bool audits = !fs::exists(dir / "summary.json");  // ttql-certify audit writes no summary
+  std::vector<std::string> present;  // the certificates: every *.json but summary.json, the
+  for (const auto& e : fs::directory_iterator(dir)) {  // producer's record of its files (not a claim)
+    const std::string name = e.path().filename().string();  // and, in a pair run, what is shown to be no certificate
+    if (e.path().extension() != ".json" || name == "summary.json" || name == "ttql-manifest.json") continue;
+    static const char* const kTheorems[] = {"qstar", "delta", "prop1", "thm", "corollary", "lemma2"};
+    const bool certificate_name = std::any_of(std::begin(kTheorems), std::end(kTheorems),
+                                              [&](const char* t) { return name.rfind(t, 0) == 0; });
+    if (!audits && !certificate_name && not_a_certificate(e.path()))
+      ignored.push_back(e.path().string());
+    else
+      present.push_back(name);
+  }
+  std::sort(present.begin(), present.end()), std::sort(ignored.begin(), ignored.end());
   std::vector<std::pair<std::string, Result>> out;
   for (const auto& name : present)
     if (!audits || name.rfind("thm1-audit", 0) == 0) out.emplace_back((dir / name).string(), check(dir / name));

@@ -86,6 +86,8 @@ class Checker {
   // A directory with summary.json: its certificates, then the summary's rules, completeness
   // included (summary.json last). Without summary.json: its thm1-audit*.json certificates.
   std::vector<std::pair<std::string, Result>> check_directory(const std::filesystem::path& dir);
+  std::vector<std::string> ignored;  // files of a pair run's directory shown to be no certificate
+
 
  private:
   struct Loaded {
@@ -96,7 +98,9 @@ class Checker {
   };
   struct PairSource {
     std::string path, bytes, sha256;  // bytes: until the pair is loaded
+    std::uintmax_t size;
     std::map<bool, PairFile> by_normalized;
+    std::map<bool, Failure> failed;  // why it could not be loaded
   };
   std::vector<PairSource> pairs_;
   bool rerun_;
@@ -110,6 +114,7 @@ class Checker {
   Context context(const std::filesystem::path& dir, const PairFile& p);
   const Loaded& verified(const std::filesystem::path& file);  // throws Failure
   const Loaded& dependency(const std::filesystem::path& dir, const std::string& name, const std::string& ptr);
+  bool not_a_certificate(const std::filesystem::path& file);
   void verify_summary(const std::filesystem::path& dir, const std::vector<std::string>& present);
 };
 

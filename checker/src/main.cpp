@@ -130,6 +130,7 @@ int main(int argc, char** argv) {
     }
     w.EndArray(), w.Key("verified"), w.Bool(code == 0), w.EndObject();
     if (json) std::cout << buffer.GetString() << "\n";
+    for (const auto& f : checker.ignored) std::cerr << "ttql-check: " << f << ": not a certificate (ignored)\n";
     std::cerr << "ttql-check: " << results.size() << " files, "
               << (code == 0   ? "all verified"
                   : code == 3 ? "not all checked"
