@@ -58,6 +58,30 @@ sed -e 's/"gamma": 0.6/"gamma": "1\/2"/' -e 's/\[0.9, 0\]/[1, 0]/' -e 's/{"0": 0
 produce same -- "$work/same.json" --out "$work/same"
 expect 0 "source = target" -- "$work/same" --mdp "$work/same.json"
 
+# A pair file that starts with a UTF-8 byte-order mark: both read it (the hash covers the mark);
+# a partial mark is refused by both (the checker's refusal needs a certificate naming that file).
+{ printf '\xef\xbb\xbf'; cat "$hand"; } > "$work/bom.json"
+produce bom -- "$work/bom.json" --out "$work/bom"
+expect 0 "a pair with a byte-order mark" -- "$work/bom" --mdp "$work/bom.json"
+{ printf '\xef\xbb'; cat "$hand"; } > "$work/partial-bom.json"
+"$certify" "$work/partial-bom.json" --out "$work/partial-bom" -q > /dev/null 2>&1
+if (($? == 2)) && [[ ! -e $work/partial-bom ]]; then echo "ok: ttql-certify refuses a partial byte-order mark"; else echo "FAIL: ttql-certify accepts a partial byte-order mark"; status=1; fi
+sha=$(sha256sum "$work/partial-bom.json" | cut -d' ' -f1)
+sed "s/$(sha256sum "$work/bom.json" | cut -d' ' -f1)/$sha/" "$work/bom/qstar-source.json" > "$work/qstar-source.json"
+expect 2 "a partial byte-order mark" -- "$work/qstar-source.json" --mdp "$work/partial-bom.json"
+out=$("$check" "$work/qstar-source.json" --mdp "$work/partial-bom.json" 2>&1)
+if grep -q 'MALFORMED at (MDP file): invalid byte-order mark' <<< "$out"; then echo "ok: its message"; else echo "FAIL: the partial mark's message"; status=1; fi
+
+# --force beside files that are no certificate: the pair itself, another pair, a JSON file of
+# the user's and a text file. The checker skips them (docs/certificate-spec.md, "Files").
+mkdir "$work/beside"
+cp "$hand" "$src/examples/small10x5.json" "$work/beside/"
+echo '{"note": "not a certificate"}' > "$work/beside/notes.json"
+echo "notes" > "$work/beside/README.txt"
+(cd "$work/beside" && produce force -- hand-pair.json --out . --force &&
+  expect 0 "--force beside the pair and other files" -- . --mdp hand-pair.json; exit $status) || status=1
+expect 0 "--force beside the pair, its copy given as --mdp" -- "$work/beside" --mdp "$hand"
+
 # ttql-certify rates: constant c on both sides of 1/2 and 1, a beta sequence, the lemma.
 printf '{"gamma": "9/10", "beta": ["1", "1/2", "0", "1", "2", "1/3"]}\n' > "$work/beta.json"
 produce rates -- rates --gamma-beta 0,1/2,3/2 --n 1..12,1000,30000 --lemma2 1:1,2:10,5:400,3:200000 --out "$work/rates"

@@ -126,6 +126,16 @@ TEST_CASE("the streamed pair reader gives the worked pair's exact MDPs and dista
         std::vector<std::pair<std::size_t, mpq_class>>{{0, Q("1/4")}, {1, Q("3/4")}});  // normalized
 }
 
+TEST_CASE("a pair file may start with a whole UTF-8 byte-order mark, as for the producer", "[reader]") {
+  const chk::PairFile p = chk::load_pair("\xef\xbb\xbf" + kHand, "t.json", false);
+  CHECK(p.target.same_transitions(chk::load_pair(kHand, "t.json", false).target));
+  CHECK(p.sha256 == chk::sha256_hex("\xef\xbb\xbf" + kHand));  // the hash is of the file's bytes, mark included
+  const std::pair<std::string, std::string> partial{"(MDP file)", "invalid byte-order mark; must be EF BB BF if given"};
+  CHECK(pair_failure("\xef\xbb" + kHand) == partial);
+  CHECK(pair_failure("\xef" + kHand) == partial);
+  CHECK(pair_failure("\xef\xbb\xbf\xef\xbb\xbf" + kHand).second.find("not valid JSON") == 0);  // one mark only
+}
+
 TEST_CASE("every input rule of a pair file keeps its pointer and reason when streamed", "[reader]") {
   using P = std::pair<std::string, std::string>;
   const std::string src = "(MDP file)/source";

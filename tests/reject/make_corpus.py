@@ -233,6 +233,19 @@ overlay("r12-extra-copy-of-a-certificate", HAND, 4, "misnamed",
          "summary.json": dump(recount(edit(HAND, "summary.json", lambda d: d["instances"].append(
              dict(next(r for r in d["instances"] if r["file"] == "delta.json"), file="delta-copy.json")))))})
 
+# Files beside a run that no manifest lists (ttql-certify --force): only one shown to be no
+# certificate is skipped (docs/certificate-spec.md, "Files"); the pair beside them is.
+hand_pair_text = open("examples/hand-pair.json").read()
+overlay("r12-unlisted-copy-of-a-certificate", HAND, 4, "not listed: notes.json",
+        {"hand-pair.json": hand_pair_text, "notes.json": delta_text})
+overlay("r12-unlisted-certificate-escaped-format", HAND, 4, "not listed: proof.json",
+        {"proof.json": delta_text.replace('"ttql-cert/1"', '"\\u0074tql-cert/1"', 1)})
+overlay("r12-unlisted-theorem-without-format", HAND, 2, "unsupported certificate format",
+        {"x.json": json.dumps({"theorem": "delta", "lhs": {"lo": "0", "hi": "0"}}) + "\n"})
+overlay("r12-unlisted-file-not-json", HAND, 2, "not valid JSON", {"notes.json": delta_text[:100]})
+overlay("r12-unlisted-file-named-like-a-certificate", HAND, 2, "unsupported certificate format",
+        {"qstar-extra.json": json.dumps({"note": "mine"}) + "\n"})
+
 # rule 13: rates certificates (thm1-3, corollary, lemma2): each side must contain the checker's value
 R = "thm2-printed-c3_5.json"
 add("r13-rates-verdict-wrong", HAND, R, 4, "the enclosures give", edit(HAND, R, lambda d: d["rows"][0].update(verdict="violated")))
