@@ -3,6 +3,7 @@ add_library(ttql_core STATIC
   compact_rational.cpp
   dyadic_rounding.cpp
   errors.cpp
+  excerpt.cpp
   free_memory.cpp
   huge_pages.cpp
   interval.cpp

@@ -8,7 +8,7 @@ int report_current_exception(std::ostream& err, const std::string& program, cons
   try {
     throw;
   } catch (const InputError& e) {
-    err << program << ": " << (input.empty() ? "" : input + ": ") << e.what() << "\n";
+    err << program << ": " << (input.empty() ? "" : excerpt(input) + ": ") << e.what() << "\n";
     return kExitBadInput;
   } catch (const UsageError& e) {
     err << program << ": " << e.what() << "\n";

@@ -45,7 +45,7 @@ void check_keys(const JsonValue& obj, const std::string& ptr, std::initializer_l
     bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; });
     if (!known) {
       const std::string near = nearest_key(k, allowed);
-      throw InputError(pointer_append(ptr, k), "unknown key \"" + printable(k) + "\"" +
+      throw InputError(pointer_append(ptr, k), "unknown key " + quote_text(k) +
                                                    (near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
     }
   }

@@ -11,23 +11,9 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "ttql/core/excerpt.hpp"
+
 namespace ttql {
-
-std::string printable(std::string_view text, std::size_t max_chars) {
-  std::string out;
-  for (unsigned char c : text) {
-    if (out.size() >= max_chars) return out + "...";
-    if (c >= 0x20 && c < 0x7f) {
-      out += static_cast<char>(c);
-    } else {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
-    }
-  }
-  return out;
-}
-
 
 std::string pointer_append(const std::string& base, const std::string& token) {
   std::string out = base + "/";
@@ -140,7 +126,7 @@ class TreeBuilder {
   bool key(std::string& k) {
     Frame& f = stack_.back();
     if (!f.keys.insert(k).second)
-      throw InputError(pointer_append(f.pointer, k), "duplicate key \"" + k + "\"");
+      throw InputError(pointer_append(f.pointer, k), "duplicate key " + quote_text(k));
     pending_key_ = k;
     return true;
   }
@@ -159,7 +145,7 @@ class TreeBuilder {
       if (auto p = what.find(last_token); p != std::string::npos) what.replace(p, last_token.size(), near);
     }
     throw InputError(current_pointer(), "malformed JSON at byte " + std::to_string(position) +
-                                            " near '" + printable(near) + "': " + printable(what, 200));
+                                            " near " + quote_text(near, '\'', 40) + ": " + excerpt(what));
   }
 
  private:

@@ -1,5 +1,6 @@
 #include "ttql/core/rational.hpp"
 #include "ttql/core/errors.hpp"
+#include "ttql/core/excerpt.hpp"
 
 #include <cctype>
 #include <cstring>
@@ -210,9 +211,7 @@ std::string to_rational_string(const Rational& x) {
 }
 
 std::string rational_excerpt(const Rational& x, std::size_t max_chars) {
-  const std::string text = to_rational_string(x);
-  if (text.size() <= max_chars) return text;
-  return text.substr(0, max_chars) + "... (" + std::to_string(text.size()) + " characters)";
+  return excerpt(to_rational_string(x), max_chars);
 }
 
 Rational abs_q(const Rational& x) { return x < 0 ? Rational(-x) : x; }

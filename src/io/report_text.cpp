@@ -67,9 +67,9 @@ std::string exact_text(const RatInterval& x) {
 RatInterval interval_from_text(const std::string& lo, const std::string& hi) {
   std::string why;
   const auto a = parse_rational(lo, why);
-  if (!a) throw std::invalid_argument("not a rational: '" + lo + "' (" + why + ")");
+  if (!a) throw std::invalid_argument("not a rational: " + quote_text(lo, '\'', 60) + " (" + why + ")");
   const auto b = parse_rational(hi, why);
-  if (!b) throw std::invalid_argument("not a rational: '" + hi + "' (" + why + ")");
+  if (!b) throw std::invalid_argument("not a rational: " + quote_text(hi, '\'', 60) + " (" + why + ")");
   if (*a > *b) throw std::invalid_argument("an enclosure with lo > hi");
   return {*a, *b};
 }

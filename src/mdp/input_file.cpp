@@ -37,9 +37,9 @@ void reject_wrong_kind(std::string_view bytes) {
     if (bytes[k] == '\0') throw InputError::file("the file holds binary data (a NUL byte at offset " + std::to_string(k) + "): " + kExpected);
   if (bytes[i] != '{') {
     const std::size_t eol = bytes.find('\n', i);
-    throw InputError::file("the file does not start with '{' (its first line is '" +
-                             printable(bytes.substr(i, eol == std::string_view::npos ? eol : eol - i)) +
-                             "'; a CSV or other text file?): " + kExpected);
+    throw InputError::file("the file does not start with '{' (its first line is " +
+                             quote_text(bytes.substr(i, eol == std::string_view::npos ? eol : eol - i), '\'', 40) +
+                             "; a CSV or other text file?): " + kExpected);
   }
 }
 

@@ -42,8 +42,8 @@ std::string JsonCursor::pointer() const {
 }
 
 void JsonCursor::fail(const std::string& reason) const {
-  throw InputError(pointer(), "malformed JSON at byte " + std::to_string(pos_) + " near '" +
-                                  printable(text_.substr(pos_, 16), 16) + "': " + reason);
+  throw InputError(pointer(), "malformed JSON at byte " + std::to_string(pos_) + " near " +
+                                  quote_text(text_.substr(pos_, 16), '\'', 16) + ": " + reason);
 }
 
 JsonValue::Kind JsonCursor::peek() {
@@ -148,7 +148,7 @@ void JsonCursor::remember_key(Frame& f, std::string_view key) {
       if (f.keys.size() > kLinearKeyCheck) f.key_set.insert(f.keys.begin(), f.keys.end());
     }
   }
-  if (seen) throw InputError(pointer_append(frame_pointer(depth_), std::string(key)), "duplicate key \"" + std::string(key) + "\"");
+  if (seen) throw InputError(pointer_append(frame_pointer(depth_), std::string(key)), "duplicate key " + quote_text(key));
 }
 
 bool JsonCursor::next_member(std::string_view& key) {

@@ -44,7 +44,7 @@ Rational read_rational(const JsonValue& v, const std::string& ptr) {
     throw InputError(ptr, std::string("expected a number or a numeric string, found ") + kind_name(v.kind));
   std::string why;
   auto q = parse_rational(v.text, why);
-  if (!q) throw InputError(ptr, "'" + v.text.substr(0, 60) + "' is not an exact rational: " + why);
+  if (!q) throw InputError(ptr, quote_text(v.text, '\'', 60) + " is not an exact rational: " + why);
   return *q;
 }
 
@@ -61,7 +61,7 @@ const JsonValue& array_of_size(const JsonValue& v, const std::string& ptr, std::
 std::size_t parse_state_key(const std::string& key, std::size_t states, const std::string& ptr) {
   bool canonical = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }) &&
                    (key == "0" || key[0] != '0') && key.size() <= 18;
-  if (!canonical) throw InputError(ptr, "state key \"" + key + "\" is not a state index (a decimal integer)");
+  if (!canonical) throw InputError(ptr, "state key " + quote_text(key) + " is not a state index (a decimal integer)");
   std::size_t s = std::stoull(key);
   if (s >= states)
     throw InputError(ptr, "state index " + key + " is out of range [0, " + std::to_string(states) + ")");
@@ -156,7 +156,7 @@ MdpPair parse_mdp_pair(const JsonValue& doc, const ParseOptions& options) {
   if (const JsonValue* f = doc.find("format")) {
     require_kind(*f, JsonValue::Kind::string, "/format");
     if (f->text != "ttql-mdp-pair/1")
-      throw InputError("/format", "unsupported format \"" + f->text + "\" (this tool reads ttql-mdp-pair/1)");
+      throw InputError("/format", "unsupported format " + quote_text(f->text) + " (this tool reads ttql-mdp-pair/1)");
   }
   MdpPair pair;
   pair.normalized = options.normalize;
@@ -167,7 +167,7 @@ MdpPair parse_mdp_pair(const JsonValue& doc, const ParseOptions& options) {
   }
   if (!valid_pair_name(pair.name))
     throw InputError(doc.find("name") ? "/name" : "",
-                     "name \"" + pair.name + "\" " + kPairNameRule);
+                     "name " + quote_text(pair.name) + " " + kPairNameRule);
   auto [states, actions] = shape_of(*doc.find("source"), "/source");
   pair.source = read_mdp(*doc.find("source"), "/source", states, actions, options.normalize);
   pair.target = read_mdp(*doc.find("target"), "/target", states, actions, options.normalize);

@@ -21,7 +21,7 @@ using namespace raw;
 
 std::string unknown_key_reason(std::string_view key, std::initializer_list<const char*> allowed) {
   const std::string near = nearest_key(key, allowed);
-  return "unknown key \"" + printable(key) + "\"" + (near.empty() ? "" : " (did you mean \"" + near + "\"?)");
+  return "unknown key " + quote_text(key) + (near.empty() ? "" : " (did you mean \"" + near + "\"?)");
 }
 
 // A state key in canonical decimal, below 10^18 (parse_state_key in mdp.cpp).
@@ -97,7 +97,7 @@ class PairParser {
     std::string why;
     auto exact = parse_rational(text, why);
     if (!exact) {
-      reason = "'" + std::string(text.substr(0, 60)) + "' is not an exact rational: " + why;
+      reason = quote_text(text, '\'', 60) + " is not an exact rational: " + why;
       return false;
     }
     q = std::move(*exact);
@@ -244,7 +244,7 @@ class PairParser {
           c_.skip();
         } else if (!canonical_state_key(key, next)) {
           fault = PlacedFault{member, Fault{pointer_append(row_pointer(ptr, s, a), std::string(key)),
-                                            "state key \"" + std::string(key) + "\" is not a state index (a decimal integer)"}};
+                                            "state key " + quote_text(key) + " is not a state index (a decimal integer)"}};
           c_.skip();
         } else {
           // A canonical key is the decimal text of its index.

@@ -111,7 +111,7 @@ MdpPair checked_pair(RawPair& raw, const ParseOptions& options) {
   if (raw.has_format) {
     require(raw.format_kind, Kind::string, "/format");
     if (raw.format != "ttql-mdp-pair/1")
-      throw InputError("/format", "unsupported format \"" + raw.format + "\" (this tool reads ttql-mdp-pair/1)");
+      throw InputError("/format", "unsupported format " + quote_text(raw.format) + " (this tool reads ttql-mdp-pair/1)");
   }
   MdpPair pair;
   pair.normalized = options.normalize;
@@ -122,7 +122,7 @@ MdpPair checked_pair(RawPair& raw, const ParseOptions& options) {
   }
   if (!valid_pair_name(pair.name))
     throw InputError(raw.has_name ? "/name" : "",
-                     "name \"" + pair.name + "\" " + kPairNameRule);
+                     "name " + quote_text(pair.name) + " " + kPairNameRule);
   // S and A come from /source/reward.
   check_mdp_keys(raw.source, "/source");
   require(raw.source.reward_kind, Kind::array, "/source/reward");

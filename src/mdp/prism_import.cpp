@@ -57,7 +57,7 @@ class PrismFile {
   std::size_t index(const Line& line, std::size_t i, std::size_t limit, const char* what) const {
     const std::string& f = line.fields[i];
     if (f.empty() || f.size() > 18 || !std::all_of(f.begin(), f.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
-      fail(line.number, std::string(what) + " '" + f.substr(0, 40) + "' is not a non-negative integer");
+      fail(line.number, std::string(what) + " " + quote_text(f, '\'', 40) + " is not a non-negative integer");
     const std::size_t v = std::stoull(f);
     if (v >= limit) fail(line.number, std::string(what) + " " + f + " is out of range [0, " + std::to_string(limit) + ")");
     return v;
@@ -73,7 +73,7 @@ class PrismFile {
       text.insert(dot + 1, "0");
     std::string why;
     auto q = parse_rational(text, why);
-    if (!q) fail(line.number, std::string(what) + " '" + line.fields[i].substr(0, 60) + "' is not an exact rational: " + why);
+    if (!q) fail(line.number, std::string(what) + " " + quote_text(line.fields[i], '\'', 60) + " is not an exact rational: " + why);
     return *q;
   }
 
@@ -137,8 +137,8 @@ std::map<std::pair<std::size_t, std::size_t>, Choice> read_transitions(const Pri
     auto [it, fresh] = choices.try_emplace({s, k}, Choice{line.number, label, {}});
     Choice& c = it->second;
     if (c.label != label)
-      f.fail(line.number, "state " + std::to_string(s) + " choice " + std::to_string(k) + " is labelled '" + c.label +
-                              "' on line " + std::to_string(c.line) + " and '" + label + "' here");
+      f.fail(line.number, "state " + std::to_string(s) + " choice " + std::to_string(k) + " is labelled " + quote_text(c.label, '\'') +
+                              " on line " + std::to_string(c.line) + " and " + quote_text(label, '\'') + " here");
     if (c.row.count(next))
       f.fail(line.number, "the transition " + std::to_string(s) + " " + std::to_string(k) + " " + std::to_string(next) +
                               " is given twice");
@@ -154,7 +154,7 @@ std::map<std::pair<std::size_t, std::size_t>, Choice> read_transitions(const Pri
 std::vector<Rational> read_state_rewards(const PrismFile& srew, std::size_t states, const std::string& tra_path) {
   const auto h = header(srew, 2, "states nonzeros");
   if (h[0] != states)
-    srew.fail(srew.lines().front().number, "the header declares " + std::to_string(h[0]) + " states, but " + tra_path +
+    srew.fail(srew.lines().front().number, "the header declares " + std::to_string(h[0]) + " states, but " + excerpt(tra_path) +
                                                " has " + std::to_string(states));
   std::vector<Rational> reward(states, 0);
   std::vector<std::size_t> reward_line(states, 0);
@@ -245,14 +245,14 @@ std::string import_prism_pair(const PrismFiles& source, const PrismFiles& target
   const PrismMdp t = read_prism(target, gamma_target, options);
   if (s.mdp.states != t.mdp.states || s.mdp.actions != t.mdp.actions)
     throw InputError::at(t.tra, "has " + std::to_string(t.mdp.states) + " states x " + std::to_string(t.mdp.actions) +
-                                " actions, but " + s.tra + " has " + std::to_string(s.mdp.states) + " x " +
+                                " actions, but " + excerpt(s.tra) + " has " + std::to_string(s.mdp.states) + " x " +
                                 std::to_string(s.mdp.actions) + "; a pair shares its states and actions");
   for (std::size_t i = 0; i < s.choices.size(); ++i) {
     const Choice &a = s.choices[i], &b = t.choices[i];
     if (!a.label.empty() && !b.label.empty() && a.label != b.label)
       throw InputError::at(t.tra + ":" + std::to_string(b.line),
                        "state " + std::to_string(i / s.mdp.actions) + " choice " + std::to_string(i % s.mdp.actions) +
-                           " is labelled '" + b.label + "' here but '" + a.label + "' in " + s.tra + ":" +
+                           " is labelled " + quote_text(b.label, '\'') + " here but " + quote_text(a.label, '\'') + " in " + excerpt(s.tra) + ":" +
                            std::to_string(a.line) + "; choices are paired by index, so list them in the same order");
   }
   MdpPair pair;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ttql/core/excerpt.hpp"
 #include "ttql/core/rounding.hpp"
 
 namespace ttql {
@@ -34,7 +35,7 @@ StepSize parse_step_size(const std::string& t) {
   if (t == "algorithm1") return StepSize::algorithm1;
   if (t == "constant") return StepSize::constant;
   if (t == "rescaled-linear") return StepSize::rescaled_linear;
-  throw std::invalid_argument("step size must be analysis, algorithm1, constant or rescaled-linear, not \"" + t + "\"");
+  throw std::invalid_argument("step size must be analysis, algorithm1, constant or rescaled-linear, not " + quote_text(t));
 }
 
 TargetRule parse_rule(const std::string& t) {
@@ -43,8 +44,7 @@ TargetRule parse_rule(const std::string& t) {
   if (t == "mnbe-safe" || t == "ttql-safe") return TargetRule::mnbe_safe;
   if (t == "oracle-safe") return TargetRule::oracle_safe;
   if (t == "sampled-mnbe-safe") return TargetRule::sampled_mnbe_safe;
-  throw std::invalid_argument("rule must be q-learning, no-safe, mnbe-safe, oracle-safe or sampled-mnbe-safe, not \"" + t +
-                              "\"");
+  throw std::invalid_argument("rule must be q-learning, no-safe, mnbe-safe, oracle-safe or sampled-mnbe-safe, not " + quote_text(t));
 }
 
 QStarBounds qstar_bounds(const QStarCertificate& cert) {

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "ttql/core/excerpt.hpp"
+
 namespace ttql {
 
 // A bad option, or an output path that cannot be used: the user's side, exit 2.
@@ -30,8 +32,9 @@ struct InputError : UsageError {
  private:
   static std::string describe(const std::string& ptr, const std::string& reason, Place place) {
     if (place == Place::whole_file) return reason;
-    if (place == Place::text_location) return ptr + ": " + reason;
-    return "at " + (ptr.empty() ? std::string("/") : ptr) + ": " + reason;
+    // A pointer holds the document's keys and a location its file name: both are user text.
+    if (place == Place::text_location) return excerpt(ptr) + ": " + reason;
+    return "at " + (ptr.empty() ? std::string("/") : excerpt(ptr)) + ": " + reason;
   }
 };
 

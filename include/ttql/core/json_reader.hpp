@@ -31,10 +31,6 @@ struct JsonMember {
 
 const char* kind_name(JsonValue::Kind kind);
 
-// `text` with every byte outside printable ASCII shown as \xNN, cut to `max_chars`: for
-// quoting input in messages without writing raw bytes to a terminal.
-std::string printable(std::string_view text, std::size_t max_chars = 40);
-
 inline constexpr std::size_t kMaxJsonDepth = 64;
 
 // Parses a whole document. Throws InputError naming the JSON pointer of the enclosing

@@ -56,7 +56,8 @@ void assign_short_decimal(Rational& q, const ShortDecimal& d);
 
 // Canonical text of x: "P" for integers, "P/Q" otherwise (lowest terms, Q > 0).
 std::string to_rational_string(const Rational& x);
-// The same for a message: its first max_chars characters and "... (N characters)" when longer.
+// The same for a message: its first max_chars characters and "... (N characters)" when longer
+// (core/excerpt.hpp, the rule of every message quoting user data).
 std::string rational_excerpt(const Rational& x, std::size_t max_chars = 60);
 
 enum class Rounding { down, up, nearest };
