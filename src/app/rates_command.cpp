@@ -57,6 +57,7 @@ struct RatesArgs {
                       out_dir = "rates-certs";
   bool search = false, json = false, quiet = false, coq = false, force = false, fail_on_violation = false;
   bool n_given = false;  // --n was on the command line
+  std::vector<std::string> empty_given;  // options given with an empty value ("--gamma-beta ''")
   unsigned precision = 128;
 };
 
@@ -65,16 +66,26 @@ std::vector<std::pair<std::uint64_t, std::uint64_t>> parse_lemma_pairs(const std
   std::vector<std::pair<std::uint64_t, std::uint64_t>> lemma;
   for (const std::string& part : split_commas(text)) {
     const auto colon = part.find(':');
-    if (colon == std::string::npos) throw UsageError("--lemma2 needs a:b pairs");
-    auto a = parse_n_range(part.substr(0, colon)), b = parse_n_range(part.substr(colon + 1));
-    if (a.size() != 1 || b.size() != 1) throw UsageError("--lemma2 needs single integers a:b");
-    lemma.emplace_back(a[0], b[0]);
+    const std::string item = "--lemma2 " + (part.empty() ? std::string("has an empty item") : quote_text(part, '\''));
+    if (colon == std::string::npos) throw UsageError(item + ": each item is a:b, two integers with 1 <= a <= b");
+    std::uint64_t a = 0, b = 0;
+    try {
+      a = parse_grid_integer(part.substr(0, colon), "a", 0);
+      b = parse_grid_integer(part.substr(colon + 1), "b", 0);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(item + ": " + e.what());
+    }
+    if (a < 1) throw UsageError(item + ": a = 0, but Lemma 2 needs 1 <= a <= b");
+    if (b < a) throw UsageError(item + ": b = " + std::to_string(b) + " < a = " + std::to_string(a) + ", but Lemma 2 needs 1 <= a <= b");
+    lemma.emplace_back(a, b);
   }
   return lemma;
 }
 
 // Every series the options ask for.
 std::vector<RateSeries> decide_requested(const RatesArgs& a, std::ostream& err) {
+  // An option given with an empty value (a shell variable that was not set) is not "not given".
+  if (!a.empty_given.empty()) throw UsageError(a.empty_given.front() + " is empty: give it a value, or leave it out");
   std::string why;
   auto delta = parse_rational(a.delta, why), e1 = parse_rational(a.e1, why);
   if (!delta || *delta <= 0 || *delta >= 1) throw UsageError("--delta must be a rational in (0, 1)");
@@ -232,8 +243,11 @@ Command add_rates_command(CLI::App& root, std::ostream& out, std::ostream& err) 
   app->add_flag("--json", a->json, "print summary.json instead of the table");
   app->add_flag("-q,--quiet", a->quiet, "no progress lines on stderr");
   return Command{app, "ttql-certify rates",
-                 [a, n_option, &out, &err] {
+                 [a, app, n_option, &out, &err] {
                    a->n_given = n_option->count() > 0;
+                   for (const CLI::Option* o : app->get_options())
+                     if (o->get_expected_min() > 0 && o->count() > 0 && o->as<std::string>().empty())
+                       a->empty_given.push_back(o->get_name());
                    return rates(*a, out, err);
                  },
                  [a] { return a->beta_file; }};  // the only input file

@@ -12,6 +12,9 @@ namespace ttql {
 // The largest n the rates results take (the closed forms' reach; the checker's limit).
 inline constexpr std::uint64_t kMaxRatesN = 1000000000000000000;  // 10^18
 
+// The integer s in [lo, 10^18], or std::invalid_argument naming it `what` ("n", "k").
+std::uint64_t parse_grid_integer(const std::string& s, const std::string& what, std::uint64_t lo);
+
 // Parses "1..100", "7", "logspace:a..b:k" (k values, geometric, rounded to integers)
 // and comma lists of these into an ascending, duplicate-free list of n >= 1.
 // Throws std::invalid_argument with a reason.
