@@ -29,7 +29,7 @@ const PairFile& Checker::pair(const Node& input, const std::string& ptr, bool wi
   const std::string &sha = str_at(input, ptr, "sha256"), &name = str_at(input, ptr, "name");
   const bool normalized = with_normalized && boolean(at(input, ptr, "normalized"), child(ptr, "normalized"));
   if (pairs_.empty())
-    unchecked("needs the MDP pair '" + name.substr(0, 100) + "' (SHA-256 " + sha.substr(0, 64) + "): pass --mdp");
+    unchecked("needs the MDP pair '" + shown(name, 100) + "' (SHA-256 " + sha.substr(0, 64) + "): pass --mdp");
   std::string given;
   for (PairSource& src : pairs_) {
     given += (given.empty() ? "" : ", ") + src.sha256;
@@ -114,7 +114,7 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
         {"prop1.chain", {"steps", "lhs_from"}},
         {"prop1.step", {"lhs_from", "same_mdp", "argmax", "orders"}}};
     const auto it = extra.find(theorem);
-    if (it == extra.end()) reject("/theorem", "unknown theorem '" + theorem.substr(0, 100) + "'");
+    if (it == extra.end()) reject("/theorem", "unknown theorem '" + shown(theorem, 100) + "'");
     std::vector<const char*> keys = {"format",    "tool", "input", "theorem", "params",
                                      "statement", "lhs",  "rhs",   "verdict"};
     keys.insert(keys.end(), it->second.begin(), it->second.end());
@@ -136,7 +136,7 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
   }
   const std::string name = file_name_for(doc);
   if (!name.empty() && name != file.filename().string())
-    reject("", "misnamed: a " + theorem + " certificate with these params is " + name.substr(0, 100));
+    reject("", "misnamed: a " + shown(theorem, 100) + " certificate with these params is " + shown(name, 100));
   return loaded_.emplace(key, std::move(l)).first->second;
 }
 
@@ -146,7 +146,7 @@ const Checker::Loaded& Checker::dependency(const fs::path& dir, const std::strin
     return verified(dir / name);
   } catch (const Failure& f) {
     throw Failure{f.code, ptr,
-                  "depends on " + name.substr(0, 100) + ": " + (f.pointer.empty() ? "" : f.pointer + ": ") + f.reason};
+                  shown("depends on " + shown(name, 100) + ": " + (f.pointer.empty() ? "" : f.pointer + ": ") + f.reason, 1000)};
   }
 }
 
@@ -157,7 +157,7 @@ Result Checker::run(const std::function<void()>& rules) {
   } catch (const Failure& f) {
     return Result{false, f.code, f.pointer, f.reason};
   } catch (const std::exception& e) {
-    return Result{false, 2, "", std::string("unreadable: ") + e.what()};
+    return Result{false, 2, "", "unreadable: " + shown(e.what())};
   }
 }
 

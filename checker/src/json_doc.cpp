@@ -2,16 +2,38 @@
 
 #include <openssl/evp.h>
 
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "limits.hpp"
 
 namespace chk {
 
-void reject(const std::string& pointer, const std::string& reason) { throw Failure{4, pointer, reason}; }
-void malformed(const std::string& pointer, const std::string& reason) { throw Failure{2, pointer, reason}; }
-void unchecked(const std::string& reason) { throw Failure{3, "", reason}; }
-void beyond_limit(const std::string& pointer, const std::string& what) { throw Failure{2, pointer, "limit: " + what}; }
+std::string shown(std::string_view text, std::size_t max_chars) {
+  std::string out;
+  std::size_t i = 0;
+  for (char buf[8]; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) buf[0] = static_cast<char>(c), buf[1] = '\0';
+    else std::snprintf(buf, sizeof buf, c < 0x20 || c == 0x7f ? "\\u%04x" : "\\x%02x", c);
+    if (out.size() + std::strlen(buf) > max_chars) break;
+    out += buf;
+  }
+  return i == text.size() ? out : out + "... (" + std::to_string(text.size()) + " bytes)";
+}
+
+namespace {
+constexpr std::size_t kReasonChars = 600;  // the checker's words and at most a few excerpts
+[[noreturn]] void fail(int code, const std::string& pointer, const std::string& reason) {
+  throw Failure{code, shown(pointer), shown(reason, kReasonChars)};
+}
+}  // namespace
+
+void reject(const std::string& pointer, const std::string& reason) { fail(4, pointer, reason); }
+void malformed(const std::string& pointer, const std::string& reason) { fail(2, pointer, reason); }
+void unchecked(const std::string& reason) { fail(3, "", reason); }
+void beyond_limit(const std::string& pointer, const std::string& what) { fail(2, pointer, "limit: " + what); }
 
 std::string child(const std::string& p, const std::string& key) {
   std::string out = p + "/";
@@ -124,7 +146,7 @@ mpq_class rational(const Node& n, const std::string& ptr, std::size_t max_digits
     return true;
   };
   if (!canonical(num, true) || !canonical(den, false))
-    reject(ptr, "'" + t.substr(0, 40) + "' is not a canonical rational P or P/Q");
+    reject(ptr, "'" + shown(t, 40) + "' is not a canonical rational P or P/Q");
   mpq_class q{mpz_class(num, 10), mpz_class(den, 10)}, c;
   if (q.get_den() == 0 || (slash != std::string::npos && den == "1")) reject(ptr, "denominator must exceed 1");
   (c = q).canonicalize();

@@ -19,6 +19,12 @@ struct Failure {
   int code;
   std::string pointer, reason;
 };
+// Text from a certificate or the command line, fit for a message: bytes outside printable
+// ASCII as \u0000 (controls) or \xff (the rest: the JSON report stays valid UTF-8), at most
+// about max_chars characters, then "... (N bytes)". A 200 MB string is no 200 MB message.
+std::string shown(std::string_view text, std::size_t max_chars = 200);
+// reject, malformed, unchecked and beyond_limit pass the pointer and the reason through shown
+// (the reason with a longer limit: it is the checker's sentence with excerpts in it).
 [[noreturn]] void reject(const std::string& pointer, const std::string& reason);
 [[noreturn]] void malformed(const std::string& pointer, const std::string& reason);
 [[noreturn]] void unchecked(const std::string& reason);

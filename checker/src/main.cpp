@@ -86,8 +86,8 @@ int main(int argc, char** argv) {
       const bool digits = !n.empty() && n.size() <= 7 && n.find_first_not_of("0123456789") == std::string::npos;
       const std::size_t mib = digits ? std::stoul(n) : 0;
       if (mib == 0 || mib > kMaxMib)
-        return std::cerr << "ttql-check: --max-input-mib needs a whole number of MiB in [1, " << kMaxMib << "], not '" << n
-                         << "'\n",
+        return std::cerr << "ttql-check: --max-input-mib needs a whole number of MiB in [1, " << kMaxMib << "], not '"
+                         << chk::shown(n) << "'\n",
                2;
       chk::input_limits.file_bytes = mib << 20;
       chk::input_limits.pair_digits = std::max<std::size_t>(10000000, mib << 20);
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     else if (a == "-")
       return std::cerr << "ttql-check: -: certificates cannot be read from standard input; give files or directories\n", 2;
     else if (!a.empty() && a[0] == '-')
-      return std::cerr << "ttql-check: unknown option " << a << "\n" << kHelp, 2;
+      return std::cerr << "ttql-check: unknown option " << chk::shown(a) << "\n" << kHelp, 2;
     else
       paths.push_back(a);
   }
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     w.StartObject(), w.Key("format"), w.String("ttql-check-report/1"), w.Key("files"), w.StartArray();
     for (const auto& [file, r] : results) {
       if (!json)
-        std::cout << file << ": " << status(r)
+        std::cout << chk::shown(file, 4096) << ": " << status(r)
                   << (r.verified    ? ""
                       : r.code == 3 ? ": "
                                     : " at " + (r.pointer.empty() ? "/" : r.pointer) + ": ")
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
               << "\n";
     return code;
   } catch (const std::exception& e) {
-    return std::cerr << "ttql-check: " << e.what() << "\n", 2;
+    return std::cerr << "ttql-check: " << chk::shown(e.what()) << "\n", 2;
   } catch (const chk::Failure& f) {
     // A file that cannot be opened has no place inside it: the reason names the file.
     return std::cerr << "ttql-check: " << (f.pointer.empty() ? "" : f.pointer + ": ") << f.reason << "\n", 2;

@@ -190,7 +190,7 @@ std::string difference(const std::set<std::string>& want, const std::set<std::st
   std::string out;
   std::size_t count = 0;
   for (const auto& f : want)
-    if (!have.count(f) && ++count <= 5) out += (out.empty() ? "" : ", ") + f.substr(0, 100);
+    if (!have.count(f) && ++count <= 5) out += (out.empty() ? "" : ", ") + shown(f, 100);
   return count > 5 ? out + " and " + std::to_string(count - 5) + " more" : count ? out : "none";
 }
 
@@ -366,7 +366,7 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
     reject("", "not the complete set of the pair's instances: missing " + difference(expected, files) + "; extra " +
                    difference(files, expected));
   for (const auto& check : skipped)
-    if (!explained.count(check)) reject("/skipped", "'" + check.substr(0, 100) + "' is no check of this pair run");
+    if (!explained.count(check)) reject("/skipped", "'" + shown(check, 100) + "' is no check of this pair run");
 }
 
 }  // namespace chk
