@@ -66,7 +66,7 @@ void print_pair_report(std::ostream& out, const PairResult& result, const std::s
   print_rates(out,
               "rates results (they depend only on c = gamma*beta*, not on the pair; gamma = the target's gamma = " +
                   mdp_gamma + "):",
-              lines, rates_precision);
+              lines, rates_precision, "--rates-precision");
   for (const auto& w : result.warnings) out << "* " << w << "\n";
 }
 // The main job's options, bound by CLI11 and read by its action.

@@ -1,5 +1,6 @@
 #include "ttql/io/report.hpp"
 
+#include <algorithm>
 #include <array>
 #include <iomanip>
 #include <sstream>
@@ -7,6 +8,8 @@
 #include "ttql/results/paper_results.hpp"
 #include "ttql/core/rational.hpp"
 #include "ttql/core/rounding.hpp"
+#include "ttql/results/rate_documents.hpp"
+#include "ttql/results/rates_endpoints.hpp"
 
 namespace ttql {
 namespace {
@@ -31,9 +34,33 @@ std::string undecided_hint(const Instance& in) {
          " too wide for this comparison: rerun with --mode exact --witness exact";
 }
 
+// |hi - lo| <= 2^-(kPrintedBits - 4) max(|lo|, |hi|): an endpoint pair the rounding made.
+bool narrow_as_printed(const RatInterval& x) {
+  const Rational width = x.hi - x.lo, size = std::max(abs_q(x.lo), abs_q(x.hi));
+  Rational bound = size;
+  mpq_div_2exp(bound.backend().data(), size.backend().data(), kPrintedBits - 4);
+  return width <= bound;
+}
+
 bool is_power_of_ten(std::uint64_t n, int& k) {
   for (k = 0; n % 10 == 0 && n > 1; ++k) n /= 10;
   return n == 1 && k >= 3;
+}
+
+// An undecided run: the rows more precision can decide, with the precision to rerun with, and
+// those no precision decides (often both: the rows of n <= 8 and isolated n are single rows).
+void print_undecided(std::ostream& out, const RateSeries& s, const VerdictRun& run, unsigned precision_bits,
+                     const std::string& option) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> stuck, open;
+  for (std::size_t j = run.first_row; j <= run.last_row; ++j)
+    (undecided_at_any_precision(s.rows[j]) ? stuck : open).emplace_back(s.rows[j].n, s.rows[j].last);
+  if (!open.empty())
+    out << "      undecided at n = " << display_n_ranges(open) << ": enclosures at " << precision_bits
+        << " bits overlap: rerun with " << option << " " << rates_precision_advice(s, open.back().second, precision_bits)
+        << "\n";
+  if (!stuck.empty())
+    out << "      undecided at n = " << display_n_ranges(stuck) << ": the two sides agree to within the "
+        << kPrintedBits << "-bit endpoints a certificate writes: no precision decides them\n";
 }
 
 }  // namespace
@@ -70,6 +97,25 @@ std::string display_n_ranges(const std::vector<std::pair<std::uint64_t, std::uin
   return out;
 }
 
+bool undecided_at_any_precision(const RateRow& row) {
+  return row.verdict == Verdict::undecided && row.n == row.last && narrow_as_printed(row.lhs) && narrow_as_printed(row.rhs);
+}
+
+unsigned rates_precision_advice(const RateSeries& s, std::uint64_t last_n, unsigned precision_bits) {
+  unsigned bits = 2 * precision_bits;
+  std::string why;
+  const auto c = s.ratio == "sequence" || s.ratio == "-" ? std::nullopt : parse_rational(s.ratio, why);
+  if (c && *c > 0 && *c < 1) {
+    const auto size = [](mpz_srcptr z) { return static_cast<long>(mpz_sizeinbase(z, 2)); };
+    const long log_inverse_c = size(mpq_denref(c->backend().data())) - size(mpq_numref(c->backend().data())) + 1;
+    long log_n = 0;
+    while ((std::uint64_t{1} << log_n) < last_n && log_n < 63) ++log_n;
+    const long needed = (log_inverse_c + log_n + 32 + 63) / 64 * 64;
+    bits = std::max<unsigned>(bits, static_cast<unsigned>(std::min<long>(needed, 100000)));
+  }
+  return std::min(bits, 100000u);  // the options' upper bound
+}
+
 std::string display_n_points(const std::vector<std::uint64_t>& ns) { return display_n_ranges(consecutive_runs(ns)); }
 
 void print_table(std::ostream& out, const std::vector<Instance>& instances) {
@@ -93,7 +139,7 @@ void print_table(std::ostream& out, const std::vector<Instance>& instances) {
 }
 
 void print_rates(std::ostream& out, const std::string& title, const std::vector<RatesLine>& lines,
-                 unsigned precision_bits) {
+                 unsigned precision_bits, const std::string& precision_option) {
   if (lines.empty()) return;
   out << "\n" << title << "\n";
   for (const auto& l : lines) {
@@ -111,12 +157,13 @@ void print_rates(std::ostream& out, const std::string& title, const std::vector<
       continue;
     }
     for (const auto& run : merge_runs(s)) {
+      if (s.claims && run.verdict == Verdict::undecided) {
+        print_undecided(out, s, run, precision_bits, precision_option);
+        continue;
+      }
       out << "      ";
       if (!s.claims) out << "values at n = " << display_n_ranges(run.ranges) << " (an enclosure, not a claim)";
       else out << verdict_name(run.verdict) << " at n = " << display_n_ranges(run.ranges);
-      if (s.claims && run.verdict == Verdict::undecided)
-        out << ": enclosures at " << precision_bits << " bits overlap: rerun with a higher precision ("
-            << 2 * precision_bits << " bits)";
       out << "\n";
     }
   }
