@@ -30,6 +30,7 @@ add_executable(ttql-tests
   test_rates.cpp
   test_rates_instances.cpp
   test_rates_cli.cpp
+  test_messages.cpp
   test_errors.cpp
   test_output_safety.cpp
   test_prism_import.cpp
