@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "ttql/app/command_line.hpp"
+#include "ttql/core/excerpt.hpp"
 
 namespace ttql {
 
@@ -27,7 +28,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     }
     std::string name = "ttql-certify";
     for (const auto* sub : root.get_subcommands()) name += " " + sub->get_name();
-    err << name << ": " << e.what() << "\n(run " << name << " --help)\n";
+    // CLI11's message quotes the value it refused (a 1 MB --precision, say): an excerpt of it.
+    err << name << ": " << excerpt(e.what(), 2 * kExcerptChars) << "\n(run " << name << " --help)\n";
     return kExitBadInput;
   }
   const Command* chosen = &commands.front();
