@@ -11,6 +11,7 @@
 #include "ttql/results/prop1_instances.hpp"
 #include "ttql/results/prop1_step.hpp"
 #include "ttql/results/qstar_instances.hpp"
+#include "ttql/solve/exact_cost.hpp"
 
 namespace ttql {
 namespace {
@@ -19,6 +20,8 @@ namespace {
 void certify_cube(CornerCube& cube, const CertifyOptions& options, std::ostream* progress) {
   using clock = std::chrono::steady_clock;
   std::vector<double> ms(cube.distinct.size());
+  if (options.mode == SolveMode::exact)  // refused before any corner's work
+    for (const CubeMdp& s : cube.distinct) check_exact_feasible(s.mdp);
   parallel_for(cube.distinct.size(), default_workers(), [&](std::size_t j) {
     const auto t0 = clock::now();
     cube.distinct[j].cert = certify_qstar(cube.distinct[j].mdp, options.mode, options.exact_witness_max_chars);
@@ -28,7 +31,8 @@ void certify_cube(CornerCube& cube, const CertifyOptions& options, std::ostream*
     for (std::size_t j = 0; j < cube.distinct.size(); ++j) {
       const CubeMdp& s = cube.distinct[j];
       *progress << "ttql-certify: Q* of " << s.corners[0].label() << " (" << s.mdp.states << "x" << s.mdp.actions << ", "
-                << s.cert.method << ") certified in " << static_cast<long>(ms[j]) << " ms\n";
+                << s.cert.method << (s.cert.method_reason.empty() ? "" : ", " + s.cert.method_reason) << ") certified in "
+                << static_cast<long>(ms[j]) << " ms\n";
     }
 }
 

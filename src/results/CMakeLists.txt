@@ -1,6 +1,7 @@
 # One module per result of the paper: instances decided from certified quantities.
 add_library(ttql_results STATIC
   binomial.cpp
+  binomial_tail.cpp
   holm.cpp
   certificate.cpp
   corner_cube.cpp

@@ -1,26 +1,24 @@
 #include "ttql/results/binomial.hpp"
 #include "ttql/core/errors.hpp"
+#include "ttql/results/binomial_tail.hpp"
 
 #include <stdexcept>
-#include <vector>
 
 namespace ttql {
 
 Rational binomial_tail_at_least(std::uint64_t trials, std::uint64_t k, const Rational& p) {
   TTQL_EXPECT(p >= 0 && p <= 1 && k <= trials, "needs 0 <= p <= 1 and k <= trials");
   if (k == 0) return 1;
-  // p = a/b: P(X >= k) = sum_{j >= k} C(n, j) a^j (b - a)^(n - j) / b^n, in integers.
+  // p = a/b: P(X >= k) = sum_{j >= k} C(n, j) a^j c^(n - j) / b^n with c = b - a, in
+  // integers, by Horner's rule in c (term j is multiplied by c once for each later j).
   const Integer a = numerator(p), b = denominator(p), c = b - a;
-  std::vector<Integer> c_pow(trials - k + 1);  // c^(n-j) for j = k..n, built from j = n down
-  c_pow[trials - k] = 1;
-  for (std::uint64_t j = trials; j > k; --j) c_pow[j - 1 - k] = c_pow[j - k] * c;
   Integer binom = 1, a_pow = 1, sum = 0;
   for (std::uint64_t j = 1; j <= k; ++j) {
     binom = binom * (trials - j + 1) / j;  // C(n, j), exact at every step
     a_pow *= a;
   }
   for (std::uint64_t j = k;; ++j) {
-    sum += binom * a_pow * c_pow[j - k];
+    sum = sum * c + binom * a_pow;
     if (j == trials) break;
     binom = binom * (trials - j) / (j + 1);
     a_pow *= a;
@@ -47,12 +45,12 @@ RatInterval clopper_pearson(std::uint64_t k, std::uint64_t trials, const Rationa
   RatInterval r{0, 1};
   if (k > 0) {
     // L solves P(X >= k | L) = alpha/2; the predicate "P(X >= k | p) >= alpha/2" is monotone.
-    auto [lo, hi] = search([&](const Rational& p) { return binomial_tail_at_least(trials, k, p) >= half; });
+    auto [lo, hi] = search([&](const Rational& p) { return BinomialTail(trials, k, p).compare(half) >= 0; });
     r.lo = Rational(lo) / scale;  // P(X >= k | lo) < alpha/2 or lo = 0: L >= lo
   }
   if (k < trials) {
     // U solves P(X <= k | U) = alpha/2, i.e. P(X >= k+1 | U) = 1 - alpha/2.
-    auto [lo, hi] = search([&](const Rational& p) { return binomial_tail_at_least(trials, k + 1, p) > 1 - half; });
+    auto [lo, hi] = search([&](const Rational& p) { return BinomialTail(trials, k + 1, p).compare(1 - half) > 0; });
     r.hi = Rational(hi) / scale;  // P(X >= k+1 | hi) > 1 - alpha/2: U <= hi
   }
   canonicalize(r.lo);

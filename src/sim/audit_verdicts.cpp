@@ -1,6 +1,7 @@
 #include "ttql/sim/audit_verdicts.hpp"
 
 #include "ttql/results/binomial.hpp"
+#include "ttql/results/binomial_tail.hpp"
 #include "ttql/results/holm.hpp"
 
 namespace ttql {
@@ -8,7 +9,7 @@ namespace ttql {
 void decide_audit_verdicts(std::vector<AuditRow>& rows, BoundTest AuditRow::*which, const Rational& delta,
                            const Rational& alpha) {
   std::vector<std::size_t> family;  // rows with runs to test
-  std::vector<Rational> p_certain, p_possible;
+  std::vector<BinomialTail> p_certain, p_possible;  // enclosures, decided exactly on demand
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::uint64_t m = rows[i].hypothesis_holds;
     BoundTest& t = rows[i].*which;
@@ -20,8 +21,8 @@ void decide_audit_verdicts(std::vector<AuditRow>& rows, BoundTest AuditRow::*whi
     }
     const std::uint64_t k_lo = t.violations, k_hi = t.violations + t.undecided;
     family.push_back(i);
-    p_certain.push_back(binomial_tail_at_least(m, k_lo, delta));
-    p_possible.push_back(binomial_tail_at_least(m, k_hi, delta));
+    p_certain.emplace_back(m, k_lo, delta);
+    p_possible.emplace_back(m, k_hi, delta);
     t.p_value = RatInterval{p_value_bracket(p_possible.back()).lo, p_value_bracket(p_certain.back()).hi};
     t.rate = RatInterval{clopper_pearson(k_lo, m, alpha).lo, clopper_pearson(k_hi, m, alpha).hi};
   }
@@ -31,7 +32,7 @@ void decide_audit_verdicts(std::vector<AuditRow>& rows, BoundTest AuditRow::*whi
     BoundTest& t = rows[family[j]].*which;
     const std::uint64_t m = row.hypothesis_holds, k_hi = t.violations + t.undecided;
     // Clopper-Pearson's upper limit U for k_hi is <= delta iff P(X <= k_hi | delta) <= alpha/2.
-    const bool ucl_at_most_delta = k_hi < m && binomial_tail_at_least(m, k_hi + 1, delta) >= 1 - alpha / 2;
+    const bool ucl_at_most_delta = k_hi < m && BinomialTail(m, k_hi + 1, delta).compare(1 - alpha / 2) >= 0;
     t.verdict = rejected[j]         ? "violated"
                 : possibly[j]       ? "undecided"
                 : ucl_at_most_delta ? "supported"

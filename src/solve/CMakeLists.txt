@@ -1,6 +1,7 @@
 # Q* solvers: the untrusted double proposer, exact policy iteration, the residual enclosure, the reference value iteration (doubles, then MPFR).
 add_library(ttql_solve STATIC
   double_solver.cpp
+  exact_cost.cpp
   exact_solver.cpp
   qstar.cpp
   reference_residual.cpp

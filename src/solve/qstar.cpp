@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "ttql/solve/double_solver.hpp"
+#include "ttql/solve/exact_cost.hpp"
 #include "ttql/solve/exact_solver.hpp"
 #include "ttql/core/rational.hpp"
 #include "ttql/core/rounding.hpp"
@@ -52,10 +53,9 @@ std::optional<DoubleSolution> propose(const DoubleModel& model) {
 }  // namespace
 
 QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_witness_max_chars) {
-  const bool exact = mode == SolveMode::exact || (mode == SolveMode::automatic && m.states <= kAutoExactMaxStates);
-  if (exact && m.states > kExactMaxStates)
-    throw std::invalid_argument("exact mode supports at most " + std::to_string(kExactMaxStates) +
-                                " states; use --mode enclose");
+  if (mode == SolveMode::exact) check_exact_feasible(m);
+  const std::string auto_reason = mode == SolveMode::automatic ? auto_enclosure_reason(m, kAutoExactMaxStates) : "";
+  const bool exact = mode == SolveMode::exact || (mode == SolveMode::automatic && auto_reason.empty());
   // Enclosure mode reads the rationals once, into the outward-rounded model, whose upper
   // bounds are the proposer's model.
   const long scale = reward_scale(m);
@@ -82,6 +82,7 @@ QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_w
     c.exact_q = std::move(sol.q);
   } else {
     c.method = "enclose";
+    if (!auto_reason.empty()) c.method_reason = "auto: " + auto_reason;
     c.q_hat_scale = scale;
     if (proposal) c.q_hat_dyadic.assign(proposal->q.data(), proposal->q.data() + proposal->q.size());
     else c.q_hat_dyadic.assign(m.pairs(), 0.0);

@@ -13,7 +13,8 @@ namespace ttql {
 
 enum class SolveMode { automatic, exact, enclose };
 
-// Largest state count that `automatic` solves exactly; beyond it, enclosure mode. At 200
+// Largest state count that `automatic` solves exactly; beyond it, or where exact mode's
+// predicted cost is above kAutoExactMaxWork (exact_cost.hpp), enclosure mode. At 200
 // states an exact Q* costs 0.15 s with FLINT (docs/benchmarks.md), what it cost at 100
 // states with the elimination it replaced.
 inline constexpr std::size_t kAutoExactMaxStates = 200;
@@ -23,6 +24,7 @@ inline constexpr std::size_t kExactWitnessMaxChars = 65536;
 
 struct QStarCertificate {
   std::string method;                // "exact" or "enclose": how Q* was certified
+  std::string method_reason;         // why `automatic` chose enclosure mode ("" otherwise)
   std::vector<std::size_t> policy;   // for each s the smallest a maximising q_hat(s, a)
   // The witness: q_hat with residual_bound >= ||T q_hat - q_hat||_inf and
   // radius = residual_bound / (1 - gamma). An exact witness has residual_bound = 0 and
@@ -59,7 +61,9 @@ struct QStarCertificate {
   }
 };
 
-// Certifies Q* of m. Exact mode (automatic for m.states <= kAutoExactMaxStates):
+// Certifies Q* of m. Exact mode (automatic for m.states <= kAutoExactMaxStates and a
+// predicted cost within kAutoExactMaxWork; explicit exact mode refused by
+// check_exact_feasible, std::invalid_argument):
 // double policy iteration proposes a policy, solve_exact verifies optimality exactly.
 // Enclosure mode: q_hat = the double solution, residual_bound from one outward-rounded
 // backup. Rewards far outside double range are scaled by a power of two for both (exact),
