@@ -24,6 +24,7 @@ add_executable(ttql-tests
   test_runs.cpp
   test_audit_stats.cpp
   test_binomial_tail.cpp
+  test_exact_cost.cpp
   test_runs_cli.cpp
   test_safe_rules.cpp
   test_bands.cpp

@@ -11,7 +11,7 @@
 using namespace ttql;
 using test::Q;
 
-TEST_CASE("binomial tail enclosures contain the exact tail, tightly, on both sides of the mode") {
+TEST_CASE("binomial tail enclosures contain the exact tail, tightly, on both sides of the mode", "[audit]") {
   for (std::uint64_t n : {1u, 2u, 7u, 40u, 300u})
     for (const char* p : {"1/20", "1/2", "19/20", "12345/65536"})
       for (std::uint64_t k = 0; k <= n; k += n > 40 ? 13 : 1) {
@@ -26,7 +26,7 @@ TEST_CASE("binomial tail enclosures contain the exact tail, tightly, on both sid
   CHECK(binomial_tail_enclosure(5, 3, 1, 128).lo == 1);
 }
 
-TEST_CASE("binomial tails of 10^5 trials stay enclosed and are quick") {
+TEST_CASE("binomial tails of 10^5 trials stay enclosed and are quick", "[audit]") {
   // The exact sum here has 10^5 terms of up to 10^5 digits (minutes); the enclosure sums a few
   // thousand terms near the mode.
   const Rational delta = Q("1/20");
@@ -39,7 +39,7 @@ TEST_CASE("binomial tails of 10^5 trials stay enclosed and are quick") {
   CHECK(above.hi - above.lo < above.lo * Rational(Integer(1), Integer(1) << 100));
 }
 
-TEST_CASE("a tail compared with its own exact value is a tie, decided exactly") {
+TEST_CASE("a tail compared with its own exact value is a tie, decided exactly", "[audit]") {
   BinomialTail t(4, 2, Q("1/2"));  // 11/16
   CHECK(t.compare(Q("11/16")) == 0);
   CHECK(t.enclosure().lo == Q("11/16"));
@@ -50,7 +50,7 @@ TEST_CASE("a tail compared with its own exact value is a tie, decided exactly") 
   CHECK(u.compare(Q("7/10")) == -1);
 }
 
-TEST_CASE("p-value brackets and Holm's procedure from tails equal those from exact values") {
+TEST_CASE("p-value brackets and Holm's procedure from tails equal those from exact values", "[audit]") {
   const Rational delta = Q("1/20"), alpha = Q("1/20");
   std::vector<BinomialTail> tails;
   std::vector<Rational> exact;
