@@ -40,14 +40,15 @@ TEST_CASE("binomial tails of 10^5 trials stay enclosed and are quick", "[audit]"
 }
 
 TEST_CASE("a tail compared with its own exact value is a tie, decided exactly", "[audit]") {
-  BinomialTail t(4, 2, Q("1/2"));  // 11/16
-  CHECK(t.compare(Q("11/16")) == 0);
-  CHECK(t.enclosure().lo == Q("11/16"));
-  BinomialTail u(4, 2, Q("1/2"));
-  CHECK(u.compare(Q("11/16") - Rational(Integer(1), Integer(1) << 200)) == 1);  // by 1024 bits
+  BinomialTail t(4, 2, Q("1/3"));  // 1 - 16/81 - 32/81 = 11/27, not a dyadic rational
+  CHECK(t.enclosure().lo < t.enclosure().hi);
+  CHECK(t.compare(Q("11/27")) == 0);
+  CHECK(t.enclosure().lo == Q("11/27"));
+  BinomialTail u(4, 2, Q("1/3"));
+  CHECK(u.compare(Q("11/27") - Rational(Integer(1), Integer(1) << 200)) == 1);  // by 1024 bits
   CHECK(u.enclosure().lo < u.enclosure().hi);
-  CHECK(u.compare(Q("2/3")) == 1);
-  CHECK(u.compare(Q("7/10")) == -1);
+  CHECK(u.compare(Q("2/5")) == 1);
+  CHECK(u.compare(Q("1/2")) == -1);
 }
 
 TEST_CASE("p-value brackets and Holm's procedure from tails equal those from exact values", "[audit]") {
@@ -65,8 +66,8 @@ TEST_CASE("p-value brackets and Holm's procedure from tails equal those from exa
   }
   for (const char* level : {"1/20", "1/1000", "1/10", "1/2"})
     CHECK(holm_rejects(tails, Q(level)) == holm_rejects(exact, Q(level)));
-  // A tie at a threshold: 11/16 <= alpha / 1 with alpha = 11/16 is rejected, as exactly.
-  std::vector<BinomialTail> tie{BinomialTail(4, 2, Q("1/2"))};
-  CHECK(holm_rejects(tie, Q("11/16")) == std::vector<bool>{true});
-  CHECK(holm_rejects(tie, Q("11/16") - Rational(Integer(1), Integer(1) << 300)) == std::vector<bool>{false});
+  // A tie at a threshold: 11/27 <= alpha / 1 with alpha = 11/27 is rejected, as exactly.
+  std::vector<BinomialTail> tie{BinomialTail(4, 2, Q("1/3"))};
+  CHECK(holm_rejects(tie, Q("11/27")) == std::vector<bool>{true});
+  CHECK(holm_rejects(tie, Q("11/27") - Rational(Integer(1), Integer(1) << 300)) == std::vector<bool>{false});
 }

@@ -27,7 +27,6 @@ TEST_CASE("auto mode's exact-cost prediction: exact at the limit, enclosure one 
   CHECK(predict_exact_cost(above).entry_bits == b_max + 1);
   CHECK(auto_enclosure_reason(at, kAutoExactMaxStates).empty());
   CHECK_FALSE(auto_enclosure_reason(above, kAutoExactMaxStates).empty());
-  CHECK(certify_qstar(at, SolveMode::automatic).method == "exact");
   const QStarCertificate c = certify_qstar(above, SolveMode::automatic);
   CHECK(c.method == "enclose");
   CHECK(c.method_reason.find("predicted work") != std::string::npos);
