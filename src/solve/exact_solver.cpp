@@ -3,6 +3,7 @@
 #include <flint/fmpz.h>
 #include <flint/fmpz_mat.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace ttql {
@@ -26,6 +27,10 @@ std::vector<ScaledRow> scale_rows(const Mdp& m) {
 }
 
 namespace {
+
+// Fraction-free LU instead of Dixon's solver above this many bits of the system's largest
+// integer per state (docs/benchmarks.md).
+constexpr std::size_t kFfluBitsPerState = 1200;
 
 // q(s,a) = r(s,a) + gamma * (sum_s' num * y_s') / (den * y_den) for state values y / y_den.
 std::vector<Rational> backup_from_values(const Mdp& m, const std::vector<ScaledRow>& rows,
@@ -98,10 +103,21 @@ void evaluate_policy_exact(const Mdp& m, const std::vector<ScaledRow>& rows, con
     entry = numerator(r) * g_den * rows[i].den;
     fmpz_set_mpz(fmpz_mat_entry(b.m, row, 0), entry.backend().data());
   }
-  // I - gamma P_pi is a nonsingular M-matrix; FLINT's p-adic (Dixon) solver gives x / d
-  // exactly. A singular answer is a bug, never a verdict.
+  // I - gamma P_pi is a nonsingular M-matrix; FLINT's p-adic (Dixon) solver, or its
+  // fraction-free LU, gives x / d exactly. A singular answer is a bug, never a verdict.
+  // Dixon lifts one word per step over entries of B bits: about n^3 B^2 word operations,
+  // quadratic in the data's digits (a 2x2 with a 10^6-digit reward: minutes). Fraction-free
+  // LU does n^3 products of up to n B bits with GMP's fast multiplication: better once B
+  // is large against n.
+  std::size_t bits = 0;
+  for (slong r = 0; r < size; ++r) {
+    for (slong c = 0; c < size; ++c) bits = std::max<std::size_t>(bits, fmpz_bits(fmpz_mat_entry(M.m, r, c)));
+    bits = std::max<std::size_t>(bits, fmpz_bits(fmpz_mat_entry(b.m, r, 0)));
+  }
   Fmpz d;
-  if (!fmpz_mat_solve_dixon_den(x.m, d.z, M.m, b.m) || fmpz_is_zero(d.z))
+  const bool fflu = bits > kFfluBitsPerState * n;
+  if (!(fflu ? fmpz_mat_solve_fflu(x.m, d.z, M.m, b.m) : fmpz_mat_solve_dixon_den(x.m, d.z, M.m, b.m)) ||
+      fmpz_is_zero(d.z))
     throw std::logic_error("exact evaluation: singular system for an M-matrix");
   y.resize(n);
   for (std::size_t s = 0; s < n; ++s) fmpz_get_mpz(y[s].backend().data(), fmpz_mat_entry(x.m, static_cast<slong>(s), 0));

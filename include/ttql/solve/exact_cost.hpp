@@ -16,7 +16,8 @@ struct ExactCost {
   // n^2 (n + T/n) B^1.5 for n states and T transitions: the p-adic solve's lifting steps and
   // the backups' products both grow with n (the solution's size, about n B bits) times n^2
   // (n + T/n) word operations, and GMP's products of such numbers are superlinear. Measured
-  // (docs/benchmarks.md) at about 2.4e10 per second on this machine.
+  // (docs/benchmarks.md) at about 10^10 per second on the 2 shared cores of the build machine
+  // (200x4 at gamma = 9/10: 9.4e9, 0.7 s; at 1e-30: 6.2e10, 6.5 s).
   double work = 0;
 };
 
@@ -24,10 +25,10 @@ struct ExactCost {
 ExactCost predict_exact_cost(const Mdp& m);
 
 // `--mode auto` solves exactly iff m.states <= kAutoExactMaxStates (qstar.hpp) and the
-// predicted work is at most this (about 2 s); else enclosure mode.
+// predicted work is at most this (about 5 s); else enclosure mode.
 inline constexpr double kAutoExactMaxWork = 5e10;
 // `--mode exact` is refused (exit 2) above this predicted work (about 10 minutes).
-inline constexpr double kExactMaxWork = 1.5e13;
+inline constexpr double kExactMaxWork = 6e12;
 
 // The reason auto does not solve m exactly, or "" if it does (for stderr).
 std::string auto_enclosure_reason(const Mdp& m, std::size_t auto_max_states);
