@@ -158,8 +158,9 @@ Command add_certify_command(CLI::App& app, std::ostream& out, std::ostream& err)
   app.add_option("--out", a->out_dir, "output directory (default ./<name>-certs)");
   app.add_flag("--force", a->force, "write into an output directory that holds other files too (they are kept)");
   app.add_option("--mode", a->mode,
-                 "auto: exact for <= " + std::to_string(kAutoExactMaxStates) + " states, else enclose; exact (<= " +
-                     std::to_string(kExactMaxStates) + " states); enclose")
+                 "auto: exact for <= " + std::to_string(kAutoExactMaxStates) +
+                     " states where its predicted cost is small (docs/method.md), else enclose; exact (<= " +
+                     std::to_string(kExactMaxStates) + " states, refused where predicted above about 10 minutes); enclose")
       ->check(CLI::IsMember({"auto", "exact", "enclose"}));
   app.add_option("--witness", a->witness,
                  "exact mode's witness: auto (exact Q* while its text is under 64 KiB, else rounded); "
