@@ -43,3 +43,21 @@ TEST_CASE("checker: binomial tails enclose the exact values", "[stats]") {
   CHECK(oracle.sign(4, 2, half, mpq_class(7, 10), "/rows") < 0);
   CHECK(oracle.sign(4, 0, half, mpq_class(1), "/rows") == 0);  // exactly 1
 }
+
+TEST_CASE("checker: tails of 10^5 runs, near 1 or near 0, are enclosed and decided", "[stats]") {
+  chk::TailOracle oracle(0);  // no retries: each decision from the first enclosure or the (0, 1) bounds
+  const mpq_class half(1, 2), twentieth(1, 20);
+  // P(X >= 818), X ~ Bin(10^5, 1/2): 1 - 10^-(about 27000). Its p-value bracket ends at 1.
+  const Tail near_one = oracle.tail(100000, 818, half, "/rows");
+  CHECK(near_one.hi == 1);
+  CHECK(oracle.sign(near_one, 100000, 818, half, mpq_class(1), "/rows") == -1);
+  CHECK(oracle.sign(near_one, 100000, 818, half, mpq_class(99999, 100000), "/rows") == 1);
+  // Above the mode, at delta = 1/20: P(X >= 6000) of Bin(10^5, 1/20) is below 10^-20, above 0.
+  const Tail far = oracle.tail(100000, 6000, twentieth, "/rows");
+  CHECK(far.lo > 0);
+  CHECK(far.hi < mpq_class(1, mpz_class("100000000000000000000")));
+  CHECK(oracle.sign(far, 100000, 6000, twentieth, mpq_class(0), "/rows") == 1);
+  // Below the mode: P(X >= 4000) is within 10^-6 of 1.
+  const Tail below = oracle.tail(100000, 4000, twentieth, "/rows");
+  CHECK(below.lo > mpq_class(999999, 1000000));
+}

@@ -38,8 +38,8 @@ void walk(std::uint64_t m, std::uint64_t from, std::uint64_t last, int step, con
   }
   for (std::uint64_t j = from, count = 0; j != last; j += step, ++count) {
     if (count % 16 == 15) {
-      const mpq_class rho = step > 0 ? mpq_class(mpz_class(static_cast<unsigned long>(m - j)) * p / (mpz_class(static_cast<unsigned long>(j + 1)) * q))
-                                     : mpq_class(mpz_class(static_cast<unsigned long>(j)) * q / (mpz_class(static_cast<unsigned long>(m - j + 1)) * p));
+      auto z = [](std::uint64_t v) { return mpz_class(static_cast<unsigned long>(v)); };
+      const mpq_class rho = step > 0 ? mpq_class(z(m - j) * p / (z(j + 1) * q)) : mpq_class(z(j) * q / (z(m - j + 1) * p));
       const mpq_class factor = rho / (1 - rho);
       mpfr_mul_q(x, t[1], factor.get_mpq_t(), MPFR_RNDU);  // bounds the terms after t_j
       if (mpfr_zero_p(x) || (mpfr_regular_p(s[0]) && mpfr_get_exp(x) < mpfr_get_exp(s[0]) - bits - 2)) {
@@ -95,6 +95,10 @@ int TailOracle::sign(const Tail& t, std::uint64_t m, std::uint64_t k, const mpq_
                      const std::string& ptr) {
   if (const int s = compare(t, bound)) return s;
   if (k == 0) return 0;  // the tail is exactly 1, the bound
+  // 0 < p < 1 and 1 <= k <= m: p^m <= P(X >= k) <= 1 - q^m, strictly inside (0, 1). A tail
+  // within 10^-16 of 1 has the p-value bracket's upper end 1, which no precision could separate.
+  if (bound >= 1) return -1;
+  if (bound <= 0) return 1;
   for (mpfr_prec_t bits = 2048; bits <= 16384 && bits * m <= (std::uint64_t{1} << 26) && retries_-- > 0; bits *= 8)
     if (const int s = compare(enclose(m, k, p, bits), bound)) return s;
   beyond_limit(ptr, "a binomial tail too close to its bound to decide (docs/certificate-spec.md, Limits)");

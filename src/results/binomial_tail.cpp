@@ -82,6 +82,11 @@ BinomialTail::BinomialTail(std::uint64_t trials, std::uint64_t k, Rational p)
     : trials_(trials), k_(k), p_(std::move(p)), bits_(128), enclosure_(binomial_tail_enclosure(trials, k, p_, 128)) {}
 
 int BinomialTail::compare(const Rational& bound) {
+  // 0 < p < 1 and 1 <= k <= n: p^n <= P(X >= k) <= 1 - q^n, strictly inside (0, 1).
+  if (k_ > 0 && p_ > 0 && p_ < 1) {
+    if (bound >= 1) return -1;
+    if (bound <= 0) return 1;
+  }
   while (true) {
     if (enclosure_.hi < bound) return -1;
     if (enclosure_.lo > bound) return 1;
