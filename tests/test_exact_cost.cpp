@@ -64,3 +64,17 @@ TEST_CASE("explicit exact mode is refused before any work above its limit, namin
     CHECK(std::string(e.what()).find("above the limit") != std::string::npos);
   }
 }
+
+TEST_CASE("exact mode with many-digit data (fraction-free LU) solves T q = q exactly", "[exact-cost]") {
+  // A reward of 3000 digits: about 20000 bits per integer of the system, above 1200 per state.
+  std::string digits = "1";
+  for (int i = 0; i < 3000; ++i) digits += static_cast<char>('0' + (i * 7 + 3) % 10);
+  Rational reward(Integer(digits), Integer("1" + std::string(3000, '0')) * 3);
+  canonicalize(reward);
+  const Mdp m = test::make_mdp(2, 2, Q("9/10"), {reward, Q("0"), Q("0"), Q("1/2")},
+                               {{{0, Q("1/2")}, {1, Q("1/2")}}, {{1, 1}}, {{1, 1}}, {{0, Q("3/10")}, {1, Q("7/10")}}});
+  CHECK(predict_exact_cost(m).entry_bits > 2400 * 2);
+  const QStarCertificate c = certify_qstar(m, SolveMode::exact);
+  REQUIRE(c.exact_q);
+  CHECK(test::naive_bellman(m, *c.exact_q) == *c.exact_q);
+}
