@@ -80,7 +80,7 @@ TEST_CASE("import --out replaces only with --force, and never a link, a device, 
   const PrismFiles prism(tmp.path());
   const std::string tra = slurp(tmp / "s.tra");
   write_file(tmp / "notes.txt", "mine\n");
-  expect_refused(prism.import(tmp / "notes.txt"), "exists and was not written by ttql-certify import");
+  expect_refused(prism.import(tmp / "notes.txt"), "exists and is not an unchanged file of ttql-certify import");
   CHECK(slurp(tmp / "notes.txt") == "mine\n");
   CHECK(prism.import(tmp / "notes.txt", true).code == 0);  // --force: the user asked for it
   CHECK(slurp(tmp / "notes.txt").rfind("{", 0) == 0);
@@ -121,9 +121,15 @@ TEST_CASE("report --out replaces an earlier report, and nothing else without --f
   };
   fs::copy_file(kHand, tmp / "pair.json");
   REQUIRE(report(tmp / "r.html", false).code == 0);
-  CHECK(report(tmp / "r.html", false).code == 0);  // an earlier report is the tool's own
+  CHECK(report(tmp / "r.html", false).code == 0);  // an earlier report, unchanged, is the tool's own
+  write_file(tmp / "r.html", slurp(tmp / "r.html") + "<!-- my notes -->\n");  // annotated: the user's now
+  expect_refused(report(tmp / "r.html", false), "is not an unchanged file of ttql-certify report");
+  CHECK_THAT(slurp(tmp / "r.html"), Catch::EndsWith("<!-- my notes -->\n"));
+  fs::create_symlink(tmp / "loop", tmp / "loop");
+  expect_refused(report(tmp / "loop", true), "a symbolic link");
+  expect_refused(report("/dev/stdout", true), "a symbolic link");  // exit 2, not an internal error
   write_file(tmp / "page.html", "<html>mine</html>");
-  expect_refused(report(tmp / "page.html", false), "exists and was not written by ttql-certify report");
+  expect_refused(report(tmp / "page.html", false), "is not an unchanged file of ttql-certify report");
   CHECK(slurp(tmp / "page.html") == "<html>mine</html>");
   expect_refused(report(tmp / "pair.json", true), "is an input of this command");
   CHECK(slurp(tmp / "pair.json") == slurp(kHand));
@@ -274,4 +280,72 @@ TEST_CASE("a full disk at any point leaves the directory as it was, or the run c
   expect_refused(prism.import(mnt / "pair.json", true), "No space left on device");
   CHECK(slurp(mnt / "pair.json") == pair);
   CHECK_FALSE(has_temporary(mnt));
+  // Directories a refused run created are removed again.
+  CHECK(shell(kTool + " " + kHand + " --out " + q(mnt / "a" / "b" / "c") + " --no-rates -q >/dev/null 2>&1") == 2);
+  CHECK_FALSE(fs::exists(mnt / "a"));
+}
+
+TEST_CASE("a run killed while removing its staging directory, or stalled while a user edits, loses nothing") {
+  const test::TempDir tmp("rule-tidy");
+  const fs::path out = tmp / "out";
+  const std::string run = kTool + " " + kHand + " --out " + q(out) + " --no-rates -q";
+  for (const char* at : {"tidied:1", "tidied:2", "tidied:30", "tidied:69"}) {
+    INFO(at);
+    REQUIRE(shell(run + " --coq >/dev/null 2>&1") == 0);
+    CHECK(shell("TTQL_TEST_KILL_AT=" + std::string(at) + " " + run + " >/dev/null 2>&1") != 0);
+    CHECK(shell(run + " >/dev/null 2>&1") == 0);  // the next run recognises the leftover and tidies it
+    CHECK_FALSE(has_temporary(out));
+    CHECK(test::checker_exit(out, kHand) == 0);
+  }
+  // A user's file replaced while the run waits between staging and moving: the run gives up.
+  const fs::path flag = tmp / "stalled";
+  const std::string stalled = "TTQL_TEST_STALL_AT=staged:3:" + flag.string() + " " + run + " --coq 2>" + q(tmp / "err");
+  std::system(("(" + stalled + "; echo $? > " + q(tmp / "code") + ") &").c_str());
+  for (int i = 0; i < 6000 && !fs::exists(flag); ++i) ::usleep(10000);
+  REQUIRE(fs::exists(flag));
+  write_file(tmp / "mine", "USER EDIT\n");
+  fs::rename(tmp / "mine", out / "delta.json");
+  fs::remove(flag);
+  for (int i = 0; i < 6000 && !fs::exists(tmp / "code"); ++i) ::usleep(10000);
+  ::usleep(100000);
+  CHECK(slurp(tmp / "code") == "2\n");
+  CHECK_THAT(slurp(tmp / "err"), Catch::Contains("changed while"));
+  CHECK(slurp(out / "delta.json") == "USER EDIT\n");
+  CHECK_FALSE(has_temporary(out));
+}
+
+TEST_CASE("a leftover staging directory holding anything a run does not put there is the user's") {
+  const test::TempDir tmp("rule-leftover");
+  const fs::path out = tmp / "out";
+  const std::string run = kTool + " " + kHand + " --out " + q(out) + " --no-rates -q";
+  REQUIRE(shell(run + " >/dev/null 2>&1") == 0);
+  CHECK(shell("TTQL_TEST_KILL_AT=renamed:5 " + run + " --coq >/dev/null 2>&1") != 0);
+  fs::path staging;
+  for (const auto& e : fs::directory_iterator(out))
+    if (e.path().filename().string().rfind(".ttql-staging-", 0) == 0) staging = e.path();
+  REQUIRE(!staging.empty());
+  write_file(staging / "user-notes.txt", "precious\n");
+  expect_refused(test::run({kHand, "--out", out.string(), "--no-rates", "-q"}), "not a staging directory of a run here");
+  CHECK(test::run({kHand, "--out", out.string(), "--no-rates", "-q", "--force"}).code == 0);
+  CHECK(slurp(staging / "user-notes.txt") == "precious\n");
+}
+
+TEST_CASE("a subcommand never replaces another's directory; odd --out values are refused clearly") {
+  const test::TempDir tmp("rule-subcommands");
+  const fs::path out = tmp / "out";
+  REQUIRE(test::run({kHand, "--out", out.string(), "--no-rates", "-q"}).code == 0);
+  const auto before = snapshot(out);
+  const test::Run rates = test::run({"rates", "--gamma-beta", "1/2", "--n", "1..3", "--out", out.string(), "-q"});
+  expect_refused(rates, "the manifest of a run of ttql-certify,");
+  CHECK(snapshot(out) == before);
+  write_file(out / ttql::kManifestName, "not json");
+  expect_refused(test::run({kHand, "--out", out.string(), "--no-rates", "-q"}), "ttql-manifest.json (not a readable");
+  expect_refused(test::run({kHand, "--out", "", "--no-rates"}), "is empty");
+  fs::create_directories(tmp / "real");
+  fs::create_symlink(tmp / "real", tmp / "lnk");
+  for (const char* through : {"lnk/.", "lnk/.."})
+    expect_refused(test::run({kHand, "--out", (tmp / through).string(), "--no-rates"}), "goes through the symbolic link");
+  const PrismFiles prism(tmp.path());
+  expect_refused(prism.import("-"), "standard output is not supported");
+  CHECK_FALSE(fs::exists("-"));
 }

@@ -82,7 +82,7 @@ TEST_CASE("report --format md: the same content as Markdown, exact values as foo
   CHECK_THAT(r.out, Catch::Contains("\n<svg "));
   // --out FILE.md picks Markdown by itself.
   REQUIRE(report({kHandCerts, "--mdp", kHand, "--out", (tmp / "r.md").string()}).code == 0);
-  CHECK(slurp(tmp / "r.md").rfind("<!-- generator: ttql-certify report -->\n# ", 0) == 0);
+  CHECK(std::regex_search(slurp(tmp / "r.md"), std::regex("^<!-- generator: ttql-certify report sha256=[0-9a-f]{64} -->\n# ")));
 }
 
 TEST_CASE("report refuses a pair run without its pair file, and writes nothing") {
@@ -108,9 +108,9 @@ TEST_CASE("report refuses a tampered certificate and leaves an existing report a
   cert.replace(at, std::string("\"verdict\": \"violated\"").size(), "\"verdict\": \"holds\"");
   write_file(dir / "thm3-middle-c3_5.json", cert);
   const fs::path out = tmp / "report.html";
-  const std::string previous = "<meta name=\"generator\" content=\"ttql-certify report\">\nthe previous report\n";
-  write_file(out, previous);  // an earlier report, which a run may replace
-  const test::Run r = report({dir.string(), "--mdp", kHand, "--out", out.string()});
+  const std::string previous = "the previous report\n";
+  write_file(out, previous);
+  const test::Run r = report({dir.string(), "--mdp", kHand, "--out", out.string(), "--force"});
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("did not verify it"));
   CHECK_THAT(r.err, Catch::Contains("thm3-middle-c3_5.json: REJECTED"));
@@ -165,9 +165,11 @@ TEST_CASE("report refuses an --out inside a directory it reads, or naming a dire
   copy_dir(kHandCerts, dir);
   test::Run r = report({dir.string(), "--mdp", kHand, "--out", (dir / "summary.json").string()});
   CHECK(r.code == 2);
-  CHECK_THAT(r.err, Catch::Contains("inside"));
+  CHECK_THAT(r.err, Catch::Contains("is an input of this command"));
   CHECK(slurp(dir / "summary.json") == slurp(fs::path(kHandCerts) / "summary.json"));
-  CHECK(report({dir.string(), "--mdp", kHand, "--out", (dir / "report.html").string()}).code == 2);
+  r = report({dir.string(), "--mdp", kHand, "--out", (dir / "report.html").string()});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("inside"));
   CHECK_FALSE(fs::exists(dir / "report.html"));
   r = report({dir.string(), "--mdp", kHand, "--out", tmp.string()});
   CHECK(r.code == 2);

@@ -157,7 +157,7 @@ Command add_certify_command(CLI::App& app, std::ostream& out, std::ostream& err)
   app.description(kDescription);
   app.footer(kFooter);
   app.add_option("PAIR.json", a->input, "the MDP pair to certify ('-': standard input)");
-  app.add_option("--out", a->out_dir, "output directory (default ./<name>-certs)");
+  app.add_option("--out", a->out_dir, "output directory (default ./<name>-certs)")->check(kNonEmptyPath);
   app.add_flag("--force", a->force, "write into an output directory that holds other files too (they are kept)");
   app.add_option("--mode", a->mode,
                  "auto: exact for <= " + std::to_string(kAutoExactMaxStates) +

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "ttql/app/command_line.hpp"
+#include "ttql/core/excerpt.hpp"
 #include "ttql/core/input_error.hpp"
 #include "ttql/io/output_file.hpp"
 #include "ttql/mdp/input_file.hpp"
@@ -52,13 +53,15 @@ struct ImportArgs {
 int import_prism(ImportArgs& a, std::ostream& out) {
   a.options.max_bytes = a.max_mib << 20;
   const PrismFiles source = file_pair(a.source, "--source"), target = file_pair(a.target, "--target");
+  if (a.out_path.empty() || a.out_path == "-")
+    throw UsageError("--out must name the pair file to write ('" + a.out_path + "' is not one; standard output is not supported)");
   FileOutputRequest output{a.out_path, a.force, "ttql-certify import", {}, ""};
   for (const PrismFiles* f : {&source, &target}) output.inputs.add(f->transitions), output.inputs.add(f->state_rewards);
   check_output_file(output);  // before any work
   const std::string document = import_prism_pair(source, target, gamma_option(a.gamma_source, "--gamma-source"),
                                                  gamma_option(a.gamma_target, "--gamma-target"), a.options);
   write_output_file(output, document);
-  out << "wrote " << a.out_path << "\n";
+  out << "wrote " << excerpt(a.out_path) << "\n";
   return kExitDecided;
 }
 

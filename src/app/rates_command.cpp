@@ -238,7 +238,7 @@ Command add_rates_command(CLI::App& root, std::ostream& out, std::ostream& err) 
       ->excludes("--gamma-beta")
       ->excludes("--lemma2");
   app->add_option("--precision", a->precision, "MPFR bits (default 128)")->check(CLI::Range(53u, 100000u));
-  app->add_option("--out", a->out_dir, "output directory (default ./rates-certs; only files ttql-certify wrote there are replaced)");
+  app->add_option("--out", a->out_dir, "output directory (default ./rates-certs; only files ttql-certify wrote there are replaced)")->check(kNonEmptyPath);
   app->add_flag("--force", a->force, "write into an output directory that holds other files too (they are kept)");
   app->add_flag("--fail-on-violation", a->fail_on_violation, "exit 1 when every instance is decided but some is violated");
   app->add_flag("--coq", a->coq, "also write a Coq proof script beside each certificate that has one (docs/coq.md)");

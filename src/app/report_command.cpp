@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "ttql/app/command_line.hpp"
+#include "ttql/core/excerpt.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/core/sha256.hpp"
 #include "ttql/io/checker_run.hpp"
@@ -51,7 +52,9 @@ fs::path find_coq_file(const std::string& proofs_dir) {
 }
 
 bool inside(const fs::path& file, const fs::path& dir) {
-  const fs::path f = fs::weakly_canonical(fs::absolute(file)), d = fs::weakly_canonical(fs::absolute(dir));
+  std::error_code ec, ed;
+  const fs::path f = fs::weakly_canonical(fs::absolute(file), ec), d = fs::weakly_canonical(fs::absolute(dir), ed);
+  if (ec || ed) return false;  // a path that cannot be resolved is refused by check_output_file or the reader
   const auto rel = f.lexically_relative(d);
   return !rel.empty() && *rel.begin() != "..";
 }
@@ -66,22 +69,24 @@ int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
   auto& [dirs, mdps, out_file, format, checker_path, proofs_dir, force] = a;
   if (format.empty()) format = out_file.size() > 3 && out_file.ends_with(".md") ? "md" : "html";
   const bool to_stdout = out_file == "-";
-  FileOutputRequest output{out_file, force, "ttql-certify report", {}, format == "md" ? kReportMarkdownMark : kReportHtmlMark};
+  FileOutputRequest output{out_file, force, "ttql-certify report", {}, kReportMark};
   if (!to_stdout) {
-    if (fs::is_directory(out_file)) throw UsageError("--out " + out_file + ": a directory; name the report file");
-    for (const auto& d : dirs) {
-      if (inside(out_file, d)) throw UsageError("--out " + out_file + " is inside " + d + ", a directory the report reads: write it elsewhere");
-      output.inputs.add_directory_entries(d);
-    }
+    for (const auto& d : dirs) output.inputs.add_directory_entries(d);
     for (const auto& m : mdps) output.inputs.add(m);
-    check_output_file(output);  // before any work
+    if (!checker_path.empty()) output.inputs.add(checker_path);
+    output.inputs.add("/proc/self/exe");
+    check_output_file(output);  // before any work: a link, a device or an input is refused here
+    for (const auto& d : dirs)
+      if (inside(out_file, d))
+        throw UsageError("--out " + excerpt(out_file) + " is inside " + excerpt(d) +
+                         ", a directory the report reads: write it elsewhere");
   }
   std::map<fs::path, std::string> mdp_sha;
   for (const auto& m : mdps) {
     try {
       mdp_sha[m] = sha256_hex(read_file_limited(m, std::size_t{256} << 20));
     } catch (const InputError& e) {
-      throw UsageError("--mdp " + m + ": " + std::string(e.what()));
+      throw UsageError("--mdp " + excerpt(m) + ": " + std::string(e.what()));
     }
   }
   std::vector<RunDirectory> runs;
@@ -107,7 +112,7 @@ int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
     for (const auto& [name, sha] : needed) {
       const auto mdp = pair_file_for(sha, mdp_sha);
       if (!mdp)
-        throw UsageError(run.path.string() + " holds certificates of the pair '" + name + "' (input SHA-256 " + sha +
+        throw UsageError(excerpt(run.path.string()) + " holds certificates of the pair '" + excerpt(name) + "' (input SHA-256 " + sha +
                          "): ttql-check needs that pair file to verify them: pass --mdp PAIR.json");
       if (std::find(pair_files.begin(), pair_files.end(), *mdp) == pair_files.end()) pair_files.push_back(*mdp);
     }
@@ -118,7 +123,7 @@ int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
   ctx.coq_file = find_coq_file(proofs_dir);
   const ReportModel model = build_report(runs, checks, ctx);
   const std::string text = format == "md" ? render_report_markdown(model) : render_report_html(model);
-  if (to_stdout) out << text;
+  if (to_stdout) out << stamp_self_hash(text, kReportMark);
   else {
     write_output_file(output, text);
     err << "ttql-certify report: wrote " << out_file << " (" << runs.size() << " director" << (runs.size() == 1 ? "y" : "ies")

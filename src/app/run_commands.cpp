@@ -156,7 +156,7 @@ Command add_experiment_command(CLI::App& root, std::ostream& out, std::ostream& 
       "delta-sweep.svg) with figure1.gp and its .dat files to DIR. docs/experiments.md describes the\n"
       "default configuration and the config file format (ttql-experiment/1).");
   app->add_option("--config", a->config_file, "a ttql-experiment/1 file (default: the paper's setting, docs/experiments.md)");
-  app->add_option("--out", a->out_dir, "output directory (default ./experiment; only files ttql-certify wrote there are replaced)");
+  app->add_option("--out", a->out_dir, "output directory (default ./experiment; only files ttql-certify wrote there are replaced)")->check(kNonEmptyPath);
   app->add_flag("--force", a->force, "write into an output directory that holds other files too (they are kept)");
   app->add_option("--steps", a->steps, "override the number of steps N")->check(CLI::Range(std::size_t{1}, std::size_t{10000000}));
   app->add_option("--targets", a->targets, "number T of generated target MDPs (generator seeds target.seed + t; default 1)")
@@ -196,7 +196,7 @@ Command add_audit_command(CLI::App& root, std::ostream& out, std::ostream& err) 
   app->add_flag("--search", a->search,
                 "instead of PAIR.json: search gamma, Q_0, rule and n on the coin-flip MDP family "
                 "for where the stated bound fails (docs/experiments.md)");
-  app->add_option("--out", a->out_dir, "output directory (default ./audit; only files ttql-certify wrote there are replaced)");
+  app->add_option("--out", a->out_dir, "output directory (default ./audit; only files ttql-certify wrote there are replaced)")->check(kNonEmptyPath);
   app->add_flag("--force", a->force, "write into an output directory that holds other files too (they are kept)");
   app->add_flag("--json", a->json, "print the certificate instead of the table");
   app->add_flag("-q,--quiet", a->quiet, "no progress lines on stderr");

@@ -9,6 +9,7 @@ add_library(ttql_io STATIC
   output_file.cpp
   output_guard.cpp
   output_manifest.cpp
+  output_staging.cpp
   report.cpp
   report_text.cpp
   svg_plot.cpp

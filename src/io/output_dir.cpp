@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdlib>
 #include <map>
 #include <optional>
@@ -10,6 +9,7 @@
 
 #include "output_guard.hpp"
 #include "output_manifest.hpp"
+#include "output_staging.hpp"
 #include "ttql/core/input_error.hpp"
 #include "ttql/core/sha256.hpp"
 
@@ -24,34 +24,28 @@ constexpr std::size_t kMaxManifestBytes = std::size_t{64} << 20;
 struct Inventory {
   std::optional<Manifest> manifest;
   std::map<std::string, std::string> own_files;  // verified own regular files -> their hash
+  std::map<std::string, FileStamp> own_stamps;   // and what they were when hashed
+  std::string manifest_text;                     // the manifest's bytes, kept for a rollback
   bool own_staging = false;                      // the manifest's staging directory, with its marker
   std::vector<std::pair<std::string, std::string>> foreign;  // name, why it is the user's
   std::vector<std::string> own_inputs;                       // own files that are this command's inputs
 };
 
-// A staging directory is the tool's only if the manifest names it and it carries the marker
-// with the manifest's nonce: a manifest is untrusted input, and may name any directory.
-bool is_own_staging(const DirHandle& dir, const Manifest& m, const std::string& name) {
-  if (m.staging.empty() || name != m.staging || entry_kind(dir, name) != EntryKind::directory) return false;
-  try {
-    const DirHandle staging(dir, name);
-    struct stat st {};
-    return entry_kind(staging, kStagingMarker, &st) == EntryKind::regular && st.st_size < 4096 &&
-           read_file_at(staging, kStagingMarker) == staging_marker_text(m.nonce);
-  } catch (const UsageError&) {
-    return false;
-  }
-}
-
-Inventory take_inventory(const DirHandle& dir, const InputFiles& inputs) {
+Inventory take_inventory(const DirHandle& dir, const InputFiles& inputs, const std::string& program) {
   Inventory inv;
   struct stat st {};
-  if (entry_kind(dir, kManifestName, &st) == EntryKind::regular && static_cast<std::size_t>(st.st_size) <= kMaxManifestBytes)
-    inv.manifest = parse_manifest(read_file_at(dir, kManifestName));
-  const Manifest* m = inv.manifest ? &*inv.manifest : nullptr;
+  const EntryKind manifest_kind = entry_kind(dir, kManifestName, &st);
+  if (manifest_kind == EntryKind::regular && static_cast<std::size_t>(st.st_size) <= kMaxManifestBytes)
+    inv.manifest = parse_manifest(inv.manifest_text = read_file_at(dir, kManifestName));
+  if (inv.manifest && !inv.manifest->program.empty() && inv.manifest->program != program)
+    inv.foreign.emplace_back(kManifestName, "the manifest of a run of " + inv.manifest->program +
+                                                ", whose files are not this subcommand's to replace");
+  else if (manifest_kind != EntryKind::missing && !inv.manifest)
+    inv.foreign.emplace_back(kManifestName, "not a readable ttql-manifest/1 document, so no file here counts as the tool's");
+  const Manifest* m = inv.foreign.empty() && inv.manifest ? &*inv.manifest : nullptr;
   for (const std::string& name : list_entries(dir)) {
     const EntryKind kind = entry_kind(dir, name, &st);
-    if (name == kManifestName && m) continue;
+    if (name == kManifestName) continue;
     if (m && is_own_staging(dir, *m, name)) {
       inv.own_staging = true;
       continue;
@@ -70,6 +64,7 @@ Inventory take_inventory(const DirHandle& dir, const InputFiles& inputs) {
     const std::string hash = sha256_hex(read_file_at(dir, name));
     if ((f != m->files.end() && f->second == hash) || (p != m->pending.end() && p->second == hash)) {
       inv.own_files[name] = hash;
+      inv.own_stamps[name] = stamp(st);
       if (inputs.contains(st.st_dev, st.st_ino)) inv.own_inputs.push_back(name);
     } else {
       inv.foreign.emplace_back(name, "changed since ttql-certify wrote it");
@@ -78,52 +73,18 @@ Inventory take_inventory(const DirHandle& dir, const InputFiles& inputs) {
   return inv;
 }
 
-// Test hook (tests/test_output_safety.cpp): TTQL_TEST_KILL_AT=<phase>:<k> makes the process
-// kill itself with SIGKILL after k steps of a phase ("staged" or "renamed" files).
-void maybe_die(const char* phase, std::size_t done) {
-  static const char* spec = std::getenv("TTQL_TEST_KILL_AT");
-  if (!spec) return;
-  const std::string s(spec), p(phase);
-  if (s.rfind(p + ":", 0) == 0 && std::to_string(done) == s.substr(p.size() + 1)) std::raise(SIGKILL);
-}
-
 void refuse_unusable(const OutputRequest& r, const Inventory& inv) {
   if (!inv.own_inputs.empty())
-    throw UsageError((r.dir / inv.own_inputs.front()).string() + " is an input of this command, and " + r.program +
+    throw UsageError(shown(r.dir / inv.own_inputs.front()) + " is an input of this command, and " + r.program +
                      " would replace or remove it as a file of its earlier run: nothing was written. "
                      "Copy it elsewhere first, or give another --out.");
   if (inv.foreign.empty() || r.force) return;
   const auto& [name, why] = inv.foreign.front();
-  std::string msg = "output directory " + r.dir.string() + " holds files that ttql-certify did not write, e.g. " +
-                    (r.dir / name).string() + " (" + why + ")";
+  std::string msg = "output directory " + shown(r.dir) + " holds files that ttql-certify did not write, e.g. " +
+                    shown(r.dir / name) + " (" + why + ")";
   if (inv.foreign.size() > 1) msg += " and " + std::to_string(inv.foreign.size() - 1) + " more";
   throw UsageError(msg + "; nothing was written. Give another --out, or --force to write beside them "
                          "(only ttql-certify's own files are ever replaced).");
-}
-
-// The output path itself, before any work: a directory (not a link to one), or missing with
-// an existing, writable ancestor. Returns whether it exists.
-bool check_dir_path(const fs::path& dir) {
-  std::error_code ec;
-  const fs::file_status st = fs::symlink_status(dir, ec);
-  if (ec && ec != std::errc::no_such_file_or_directory) fail_errno("cannot use output directory", dir, ec.value());
-  if (fs::is_symlink(st))
-    throw UsageError("output path " + dir.string() + " is a symbolic link" + (fs::exists(dir, ec) ? "" : " to nothing") +
-                     ": ttql-certify never writes through one; give the directory itself with --out");
-  if (fs::exists(st) && !fs::is_directory(st))
-    throw UsageError("output path " + dir.string() + " exists and is not a directory: give a directory with --out");
-  fs::path probe = fs::exists(st) ? dir : fs::absolute(dir).parent_path();
-  while (!fs::exists(probe, ec) && probe.has_parent_path() && probe != probe.parent_path()) probe = probe.parent_path();
-  if (!fs::is_directory(probe, ec))
-    throw UsageError("cannot create output directory " + dir.string() + ": " + probe.string() + " is not a directory");
-  if (::access(probe.c_str(), W_OK | X_OK) != 0) fail_errno("cannot write in", probe, errno);
-  return fs::exists(st);
-}
-
-// "out/" and "out" are one path; the last component is what must not be a link.
-fs::path without_trailing_slash(fs::path p) {
-  while (p.has_relative_path() && p.filename().empty()) p = p.parent_path();
-  return p.empty() ? fs::path(".") : p;
 }
 
 // Moves `name` from one directory to another, or says what failed.
@@ -141,6 +102,7 @@ class Writer {
 
   std::vector<std::string> run() {
     Manifest final_manifest, next;
+    final_manifest.program = next.program = r_.program;
     for (const auto& [name, content] : files_) final_manifest.files[name] = sha256_hex(content);
     const std::string final_text = manifest_text(final_manifest);
     // The final manifest waits in the directory under a fresh name that the announcement lists.
@@ -150,7 +112,7 @@ class Writer {
     next.pending[final_name] = sha256_hex(final_text);
     next.staging = kStagingPrefix + random_token();
     next.nonce = random_token() + random_token();
-    if (inv_.own_staging) remove_own_tree(dir_, inv_.manifest->staging);
+    if (inv_.own_staging) remove_staging(dir_, inv_.manifest->staging);
     try {
       // 1. A staging directory that carries its marker, and the previous manifest, kept for a rollback.
       if (::mkdirat(dir_.fd(), next.staging.c_str(), 0700) != 0) fail_errno("cannot create", dir_ / next.staging, errno);
@@ -160,9 +122,7 @@ class Writer {
         if (::mkdirat(staging_->fd(), sub, 0700) != 0) fail_errno("cannot create", *staging_ / sub, errno);
       new_.emplace(*staging_, "new");
       old_.emplace(*staging_, "old");
-      Manifest before;
-      before.files = inv_.own_files;
-      if (inv_.manifest) create_file(*staging_, "manifest.before", manifest_text(before));
+      if (inv_.manifest) create_file(*staging_, "manifest.before", inv_.manifest_text);
       // 2. Announce: every file that may exist from now on is listed as the tool's own.
       create_file(*staging_, "manifest.announce", manifest_text(next));
       move(*staging_, "manifest.announce", dir_, kManifestName, true);
@@ -171,9 +131,10 @@ class Writer {
       std::size_t staged = 0;
       for (const auto& [name, content] : files_) {
         create_file(*new_, name, content);
-        maybe_die("staged", ++staged);
+        test_hook("staged", ++staged);
       }
-      create_file(dir_, final_name, final_text);
+      create_file(*staging_, "manifest.final", final_text);
+      move(*staging_, "manifest.final", dir_, final_name, false);  // whole, under the name announced
       final_written_ = final_name;
       // 4. Move the previous files out and the new ones in.
       std::size_t renamed = 0;
@@ -181,7 +142,7 @@ class Writer {
         if (inv_.own_files.count(name)) move_out(name);
         move(*new_, name, dir_, name, false);
         moved_in_.push_back(name);
-        maybe_die("renamed", ++renamed);
+        test_hook("renamed", ++renamed);
       }
       for (const auto& [name, hash] : inv_.own_files)
         if (!final_manifest.files.count(name)) {
@@ -192,18 +153,23 @@ class Writer {
       throw UsageError(std::string(e.what()) + "; " + roll_back());
     }
     // 5. Past the point of no return: the previous files go, and the final manifest lands.
-    remove_own_tree(dir_, next.staging);
+    remove_staging(dir_, next.staging);
     if (const int err = rename_entry(dir_, final_name, dir_, kManifestName, true))
-      throw UsageError("every file of this run is in " + r_.dir.string() + ", but its final manifest could not be put in place (" +
+      throw UsageError("every file of this run is in " + shown(r_.dir) + ", but its final manifest could not be put in place (" +
                        std::error_code(err, std::generic_category()).message() +
                        "): the manifest there still lists the previous run's files too; rerun to tidy it");
     return removed_;
   }
 
  private:
+  // Moves a previous file out, then makes sure it is the file that was hashed: one that the
+  // user replaced or edited meanwhile is the user's, and the whole write is rolled back.
   void move_out(const std::string& name) {
     move(dir_, name, *old_, name, false);
     moved_out_.push_back(name);
+    struct stat st {};
+    if (entry_kind(*old_, name, &st) != EntryKind::regular || !(stamp(st) == inv_.own_stamps.at(name)))
+      throw UsageError(shown(r_.dir / name) + " changed while " + r_.program + " was writing: it is the user's now");
   }
 
   // Puts the directory back as it was; says so, or says exactly what is left.
@@ -212,15 +178,18 @@ class Writer {
     for (auto it = moved_in_.rbegin(); it != moved_in_.rend(); ++it) whole &= rename_entry(dir_, *it, *new_, *it, false) == 0;
     for (auto it = moved_out_.rbegin(); it != moved_out_.rend(); ++it) whole &= rename_entry(*old_, *it, dir_, *it, false) == 0;
     if (!final_written_.empty()) whole &= ::unlinkat(dir_.fd(), final_written_.c_str(), 0) == 0;
+    // Short of a whole rollback, the announcement stays: it lists every file the run wrote or
+    // moved, and names the staging directory that holds the rest.
+    if (!whole)
+      return "the directory could not be restored whole: its manifest lists every file the run wrote or moved, so "
+             "the next run into it accepts it and tidies up; rerun";
     if (announced_) {
       if (inv_.manifest) whole &= rename_entry(*staging_, "manifest.before", dir_, kManifestName, true) == 0;
       else whole &= ::unlinkat(dir_.fd(), kManifestName, 0) == 0;
     }
-    if (!whole)
-      return "the directory could not be restored whole: its manifest lists every file the run wrote or moved, so "
-             "the next run into it accepts it; rerun";
-    if (staging_) remove_own_tree(dir_, staging_->path().filename().string());
-    return "nothing was written: " + r_.dir.string() + " is as it was";
+    if (!whole) return "the previous manifest could not be put back: the next run into it accepts it and tidies up; rerun";
+    if (staging_) remove_staging(dir_, staging_->path().filename().string());
+    return "nothing was written: " + shown(r_.dir) + " is as it was";
   }
 
   const OutputRequest& r_;
@@ -249,7 +218,7 @@ void check_output_directory(const OutputRequest& request) {
   if (!check_dir_path(dir)) return;
   const DirHandle handle(dir);
   const DirLock lock(handle, request.progress, request.program);
-  refuse_unusable(request, take_inventory(handle, request.inputs));
+  refuse_unusable(request, take_inventory(handle, request.inputs, request.program));
 }
 
 std::vector<std::string> write_output_directory(const OutputRequest& request, const OutputFiles& files) {
@@ -257,20 +226,24 @@ std::vector<std::string> write_output_directory(const OutputRequest& request, co
   const fs::path dir = without_trailing_slash(request.dir);
   const bool existed = check_dir_path(dir);
   std::error_code ec;
-  if (!existed && (fs::create_directories(dir, ec), ec)) fail_errno("cannot create output directory", dir, ec.value());
+  std::vector<fs::path> created;  // the directories this run makes, deepest first: removed again on failure
+  for (fs::path p = fs::absolute(dir); !existed && !fs::exists(fs::symlink_status(p, ec)) && p.has_relative_path();
+       p = p.parent_path())
+    created.push_back(p);
   try {
+    if (!existed && (fs::create_directories(dir, ec), ec)) fail_errno("cannot create output directory", dir, ec.value());
     const DirHandle handle(dir);
     const DirLock lock(handle, request.progress, request.program);
-    Inventory inv = take_inventory(handle, request.inputs);
+    Inventory inv = take_inventory(handle, request.inputs, request.program);
     refuse_unusable(request, inv);
     for (const auto& [name, why] : inv.foreign)
       for (const auto& file : files)
         if (file.first == name || name == kManifestName)
-          throw UsageError((dir / name).string() + " exists and is the user's (" + why + "): " + request.program +
+          throw UsageError(shown(dir / name) + " exists and is the user's (" + why + "): " + request.program +
                            " would overwrite it, so nothing was written. Move it away or give another --out.");
     return Writer(request, handle, std::move(inv), files).run();
   } catch (...) {
-    if (!existed) fs::remove(dir, ec);  // only succeeds if empty
+    for (const auto& p : created) fs::remove(p, ec);  // each only if empty
     throw;
   }
 }

@@ -8,10 +8,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
 #include <cstring>
 #include <system_error>
 #include <vector>
 
+#include "ttql/core/excerpt.hpp"
 #include "ttql/core/input_error.hpp"
 
 namespace ttql {
@@ -35,12 +39,25 @@ bool InputFiles::contains(dev_t dev, ino_t ino) const {
 
 namespace output {
 
-[[noreturn]] void fail_errno(const std::string& what, const fs::path& p, int err) {
-  throw UsageError(what + " " + p.string() + ": " + std::error_code(err, std::generic_category()).message());
+void test_hook(const char* phase, std::size_t done) {
+  static const char* kill = std::getenv("TTQL_TEST_KILL_AT");
+  static const char* stall = std::getenv("TTQL_TEST_STALL_AT");
+  const std::string at = std::string(phase) + ":" + std::to_string(done);
+  if (kill && at == kill) std::raise(SIGKILL);
+  if (!stall || std::string(stall).rfind(at + ":", 0) != 0) return;
+  const std::string flag = std::string(stall).substr(at.size() + 1);
+  if (const int fd = ::open(flag.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644); fd >= 0) ::close(fd);
+  for (int i = 0; i < 6000 && ::access(flag.c_str(), F_OK) == 0; ++i) ::usleep(10000);
 }
 
-DirHandle::DirHandle(const fs::path& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+std::string shown(const fs::path& p) { return excerpt(p.string()); }
+
+[[noreturn]] void fail_errno(const std::string& what, const fs::path& p, int err) {
+  throw UsageError(what + " " + shown(p) + ": " + std::error_code(err, std::generic_category()).message());
+}
+
+DirHandle::DirHandle(const fs::path& path, bool follow) : path_(path) {
+  fd_ = ::open(path.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC | (follow ? 0 : O_NOFOLLOW));
   if (fd_ < 0) fail_errno("cannot open the directory", path, errno);
 }
 
@@ -58,7 +75,7 @@ DirLock::DirLock(const DirHandle& dir, std::ostream* progress, const std::string
   if (fd_ < 0) fail_errno("cannot lock", dir.path(), errno);
   if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
   if (errno == EWOULDBLOCK) {
-    if (progress) *progress << program << ": waiting for another run that is writing " << dir.path().string() << "\n";
+    if (progress) *progress << program << ": waiting for another run that is writing " << shown(dir.path()) << "\n";
     int rc;
     while ((rc = ::flock(fd_, LOCK_EX)) != 0 && errno == EINTR) {
     }
@@ -66,7 +83,7 @@ DirLock::DirLock(const DirHandle& dir, std::ostream* progress, const std::string
   }
   const int err = errno;  // e.g. ENOLCK or EBADF on a network file system: go on, unlocked
   if (progress)
-    *progress << program << ": warning: cannot lock " << dir.path().string() << " ("
+    *progress << program << ": warning: cannot lock " << shown(dir.path()) << " ("
               << std::error_code(err, std::generic_category()).message() << "): do not run two writers into it at once\n";
   ::close(fd_);
   fd_ = -1;
@@ -181,17 +198,36 @@ std::vector<std::string> list_entries(const DirHandle& dir) {
   return out;
 }
 
-void remove_own_tree(const DirHandle& parent, const std::string& name) noexcept {
-  try {
-    if (entry_kind(parent, name) == EntryKind::directory) {
-      const DirHandle self(parent, name);
-      for (const auto& e : list_entries(self)) remove_own_tree(self, e);
-      ::unlinkat(parent.fd(), name.c_str(), AT_REMOVEDIR);
-      return;
-    }
-  } catch (...) {
+// The output path itself, before any work: a directory (not a link to one), or missing with
+// an existing, writable ancestor. Returns whether it exists.
+bool check_dir_path(const fs::path& dir) {
+  std::error_code ec;
+  // "link/." and "link/.." reach a directory through the link as well.
+  for (fs::path p = dir; p.filename() == "." || p.filename() == "..";) {
+    p = p.parent_path();
+    if (!p.empty() && fs::is_symlink(fs::symlink_status(p, ec)))
+      throw UsageError("output path " + shown(dir) + " goes through the symbolic link " + shown(p) +
+                       ": ttql-certify never writes through one; give the directory itself with --out");
   }
-  ::unlinkat(parent.fd(), name.c_str(), 0);
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) fail_errno("cannot use output directory", dir, ec.value());
+  if (fs::is_symlink(st))
+    throw UsageError("output path " + shown(dir) + " is a symbolic link" + (fs::exists(dir, ec) ? "" : " to nothing") +
+                     ": ttql-certify never writes through one; give the directory itself with --out");
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw UsageError("output path " + shown(dir) + " exists and is not a directory: give a directory with --out");
+  fs::path probe = fs::exists(st) ? dir : fs::absolute(dir).parent_path();
+  while (!fs::exists(probe, ec) && probe.has_parent_path() && probe != probe.parent_path()) probe = probe.parent_path();
+  if (!fs::is_directory(probe, ec))
+    throw UsageError("cannot create output directory " + shown(dir) + ": " + shown(probe) + " is not a directory");
+  if (::access(probe.c_str(), W_OK | X_OK) != 0) fail_errno("cannot write in", probe, errno);
+  return fs::exists(st);
+}
+
+// "out/" and "out" are one path; the last component is what must not be a link.
+fs::path without_trailing_slash(fs::path p) {
+  while (p.has_relative_path() && p.filename().empty()) p = p.parent_path();
+  return p.empty() ? fs::path(".") : p;
 }
 
 }  // namespace output

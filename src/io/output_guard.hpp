@@ -19,8 +19,9 @@ namespace ttql::output {
 // redirect what is written. `shown` names it in messages.
 class DirHandle {
  public:
-  // Opens `path` (O_DIRECTORY, following no link at its last component). Throws UsageError.
-  explicit DirHandle(const std::filesystem::path& path);
+  // Opens `path` (O_DIRECTORY; following no link at its last component unless `follow`).
+  // Throws UsageError.
+  explicit DirHandle(const std::filesystem::path& path, bool follow = false);
   // Opens the subdirectory `name` of `parent` (not following a link).
   DirHandle(const DirHandle& parent, const std::string& name);
   ~DirHandle();
@@ -51,6 +52,17 @@ class DirLock {
 
 enum class EntryKind { missing, regular, directory, symlink, other };
 
+// What a file was when looked at: a rename keeps it, a replacement or an edit changes it.
+struct FileStamp {
+  ino_t ino = 0;
+  off_t size = 0;
+  long long mtime_ns = 0;
+  bool operator==(const FileStamp&) const = default;
+};
+inline FileStamp stamp(const struct stat& st) {
+  return {st.st_ino, st.st_size, static_cast<long long>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec};
+}
+
 // What `name` in `dir` is, without following a link; `st` receives lstat's data if given.
 // Throws UsageError if it cannot be inspected.
 EntryKind entry_kind(const DirHandle& dir, const std::string& name, struct stat* st = nullptr);
@@ -76,8 +88,23 @@ int rename_entry(const DirHandle& from, const std::string& from_name, const DirH
 // The names in `dir`, without "." and "..". Throws UsageError.
 std::vector<std::string> list_entries(const DirHandle& dir);
 
-// Removes a directory tree that this run created, entry by entry, following no link.
-void remove_own_tree(const DirHandle& parent, const std::string& name) noexcept;
+
+// The output directory's path, before any work: a directory (not a link to one, nor reached
+// through one by a final "." or ".."), or missing with an existing, writable ancestor.
+// Returns whether it exists. Throws UsageError naming the path and the reason.
+bool check_dir_path(const std::filesystem::path& dir);
+
+// "out/" and "out" are one path; the last component is what must not be a link.
+std::filesystem::path without_trailing_slash(std::filesystem::path p);
+
+// Test hooks (tests/test_output_safety.cpp, test_output_rule.cpp), after the k-th step of a
+// phase ("staged", "renamed" or "tidied" files): TTQL_TEST_KILL_AT=<phase>:<k> kills the
+// process with SIGKILL; TTQL_TEST_STALL_AT=<phase>:<k>:<file> creates <file> and waits
+// (up to a minute) until the test removes it.
+void test_hook(const char* phase, std::size_t done);
+
+// A path as messages quote it: user data, so cut to an excerpt (core/excerpt).
+std::string shown(const std::filesystem::path& p);
 
 // "cannot write P: reason" from an errno value.
 [[noreturn]] void fail_errno(const std::string& what, const std::filesystem::path& p, int err);

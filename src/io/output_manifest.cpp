@@ -14,7 +14,7 @@ bool plain_name(const std::string& n) {
 std::optional<Manifest> parse_manifest(const std::string& text) {
   try {
     const JsonValue doc = read_json_strict(text);
-    check_keys(doc, "", {"format", "tool", "files", "pending", "staging", "nonce"}, {"format", "files"});
+    check_keys(doc, "", {"format", "tool", "program", "files", "pending", "staging", "nonce"}, {"format", "files"});
     const JsonValue* format = doc.find("format");
     if (format->kind != JsonValue::Kind::string || format->text != kManifestFormat) return std::nullopt;
     Manifest m;
@@ -28,6 +28,10 @@ std::optional<Manifest> parse_manifest(const std::string& text) {
       return true;
     };
     if (!read_map(doc.find("files"), m.files) || !read_map(doc.find("pending"), m.pending)) return std::nullopt;
+    if (const JsonValue* program = doc.find("program")) {
+      if (program->kind != JsonValue::Kind::string) return std::nullopt;
+      m.program = program->text;
+    }
     const JsonValue* staging = doc.find("staging");
     const JsonValue* nonce = doc.find("nonce");
     if (!staging != !nonce) return std::nullopt;
@@ -51,6 +55,7 @@ std::string manifest_text(const Manifest& m) {
     return o;
   };
   Json j{{"format", kManifestFormat}, {"tool", std::string("ttql-certify ") + TTQL_VERSION}, {"files", object(m.files)}};
+  if (!m.program.empty()) j["program"] = m.program;
   if (!m.pending.empty()) j["pending"] = object(m.pending);
   if (!m.staging.empty()) {
     j["staging"] = m.staging;

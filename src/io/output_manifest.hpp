@@ -12,6 +12,7 @@ struct Manifest {
   std::map<std::string, std::string> pending;  // during a write: the new files' hashes
   std::string staging;                         // the run's staging directory (may be gone)
   std::string nonce;                           // the marker its staging directory carries
+  std::string program;                         // the subcommand that wrote it ("": before it was recorded)
 };
 
 inline constexpr const char* kStagingPrefix = ".ttql-staging-";

@@ -1,5 +1,7 @@
 #include "ttql/io/report_render.hpp"
 
+#include "ttql/io/output_file.hpp"
+
 #include "ttql/io/report_text.hpp"
 
 namespace ttql {
@@ -72,7 +74,8 @@ std::string policy_text(const std::vector<long>& policy) {
 }  // namespace
 
 std::string render_report_html(const ReportModel& m) {
-  std::string o = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n" + std::string(kReportHtmlMark) + "\n<title>" + html_escape(m.title) +
+  std::string o = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"generator\" content=\"" +
+                  std::string(kReportMark) + kSelfHashPlaceholder + "\">\n<title>" + html_escape(m.title) +
                   "</title>\n<style>\n" + kCss + "\n</style>\n</head>\n<body>\n<h1>" + html_escape(m.title) + "</h1>\n";
   // Verification first: what the reader may trust.
   bool all_certified = true;
@@ -156,7 +159,7 @@ std::string render_report_html(const ReportModel& m) {
 
 std::string render_report_markdown(const ReportModel& m) {
   Footnotes fn;
-  std::string o = std::string(kReportMarkdownMark) + "\n# " + markdown_escape(m.title) + "\n\n";
+  std::string o = "<!-- generator: " + std::string(kReportMark) + kSelfHashPlaceholder + " -->\n# " + markdown_escape(m.title) + "\n\n";
   o += "**Verified.** Every certificate this report shows was re-checked by the independent checker ttql-check before the report "
        "was written; a directory it did not verify is refused, not shown.\n\n";
   std::vector<std::vector<std::string>> rows;

@@ -25,6 +25,11 @@ struct Command {
 };
 
 // Each adds its command to `root` (the main job: to root itself) and writes to out and err.
+// For --out: an empty path is a mistake, not "the default" (`--out "$DIR"` with DIR unset).
+inline const CLI::Validator kNonEmptyPath(
+    [](std::string& s) { return s.empty() ? std::string("is empty: give a path, or leave --out out") : std::string(); },
+    "PATH");
+
 Command add_certify_command(CLI::App& root, std::ostream& out, std::ostream& err);
 Command add_rates_command(CLI::App& root, std::ostream& out, std::ostream& err);
 Command add_experiment_command(CLI::App& root, std::ostream& out, std::ostream& err);

@@ -7,10 +7,9 @@
 
 namespace ttql {
 
-// Every page carries its mark near its start, so that a later `report --out` knows the file
-// for an earlier report, and replaces it without --force (ttql/io/output_file.hpp).
-inline constexpr const char* kReportHtmlMark = "<meta name=\"generator\" content=\"ttql-certify report\">";
-inline constexpr const char* kReportMarkdownMark = "<!-- generator: ttql-certify report -->";
+// Every page carries this mark near its start, followed by its own SHA-256 (io/output_file.hpp),
+// so that a later `report --out` knows an earlier, unchanged report and replaces it without --force.
+inline constexpr const char* kReportMark = "ttql-certify report sha256=";
 
 std::string render_report_html(const ReportModel& m);
 std::string render_report_markdown(const ReportModel& m);
