@@ -324,10 +324,23 @@ TEST_CASE("a leftover staging directory holding anything a run does not put ther
   for (const auto& e : fs::directory_iterator(out))
     if (e.path().filename().string().rfind(".ttql-staging-", 0) == 0) staging = e.path();
   REQUIRE(!staging.empty());
+  fs::create_directories(staging / "old");
+  write_file(staging / "old" / "delta.json", "the user's, under one of the run's names\n");
+  expect_refused(test::run({kHand, "--out", out.string(), "--no-rates", "-q"}), "not a staging directory of a run here");
+  fs::rename(staging / "old" / "delta.json", tmp / "kept.json");
   write_file(staging / "user-notes.txt", "precious\n");
   expect_refused(test::run({kHand, "--out", out.string(), "--no-rates", "-q"}), "not a staging directory of a run here");
   CHECK(test::run({kHand, "--out", out.string(), "--no-rates", "-q", "--force"}).code == 0);
   CHECK(slurp(staging / "user-notes.txt") == "precious\n");
+  // An empty staging directory that the manifest names holds nothing to lose: it is tidied.
+  const fs::path out2 = tmp / "out2";
+  REQUIRE(test::run({kHand, "--out", out2.string(), "--no-rates", "-q"}).code == 0);
+  std::string manifest = slurp(out2 / ttql::kManifestName);
+  manifest.insert(manifest.rfind('}'), ", \"staging\": \".ttql-staging-0123456789abcdef\", \"nonce\": \"0123456789abcdef0123\"");
+  write_file(out2 / ttql::kManifestName, manifest);
+  fs::create_directories(out2 / ".ttql-staging-0123456789abcdef");
+  CHECK(test::run({kHand, "--out", out2.string(), "--no-rates", "-q"}).code == 0);
+  CHECK_FALSE(fs::exists(out2 / ".ttql-staging-0123456789abcdef"));
 }
 
 TEST_CASE("a subcommand never replaces another's directory; odd --out values are refused clearly") {
@@ -338,12 +351,18 @@ TEST_CASE("a subcommand never replaces another's directory; odd --out values are
   const test::Run rates = test::run({"rates", "--gamma-beta", "1/2", "--n", "1..3", "--out", out.string(), "-q"});
   expect_refused(rates, "the manifest of a run of ttql-certify,");
   CHECK(snapshot(out) == before);
+  std::string manifest = slurp(out / ttql::kManifestName);  // as written before the subcommand was recorded
+  manifest.erase(manifest.find(",\n \"program\""), std::string(",\n \"program\": \"ttql-certify\"").size());
+  write_file(out / ttql::kManifestName, manifest);
+  expect_refused(test::run({"rates", "--gamma-beta", "1/2", "--n", "1..3", "--out", out.string(), "-q", "--force"}),
+                 "the manifest of a run of ttql-certify,");
+  CHECK(test::run({kHand, "--out", out.string(), "--no-rates", "-q"}).code == 0);  // the main job's own
   write_file(out / ttql::kManifestName, "not json");
   expect_refused(test::run({kHand, "--out", out.string(), "--no-rates", "-q"}), "ttql-manifest.json (not a readable");
   expect_refused(test::run({kHand, "--out", "", "--no-rates"}), "is empty");
-  fs::create_directories(tmp / "real");
+  fs::create_directories(tmp / "real" / "sub");
   fs::create_symlink(tmp / "real", tmp / "lnk");
-  for (const char* through : {"lnk/.", "lnk/.."})
+  for (const char* through : {"lnk/.", "lnk/..", "lnk/sub/.."})
     expect_refused(test::run({kHand, "--out", (tmp / through).string(), "--no-rates"}), "goes through the symbolic link");
   const PrismFiles prism(tmp.path());
   expect_refused(prism.import("-"), "standard output is not supported");

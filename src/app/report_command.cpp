@@ -75,6 +75,8 @@ int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
     for (const auto& m : mdps) output.inputs.add(m);
     if (!checker_path.empty()) output.inputs.add(checker_path);
     output.inputs.add("/proc/self/exe");
+    const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path();  // where find_checker looks
+    output.inputs.add((bin / "ttql-check").string()), output.inputs.add((bin / "checker" / "ttql-check").string());
     check_output_file(output);  // before any work: a link, a device or an input is refused here
     for (const auto& d : dirs)
       if (inside(out_file, d))

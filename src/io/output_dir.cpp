@@ -37,8 +37,10 @@ Inventory take_inventory(const DirHandle& dir, const InputFiles& inputs, const s
   const EntryKind manifest_kind = entry_kind(dir, kManifestName, &st);
   if (manifest_kind == EntryKind::regular && static_cast<std::size_t>(st.st_size) <= kMaxManifestBytes)
     inv.manifest = parse_manifest(inv.manifest_text = read_file_at(dir, kManifestName));
-  if (inv.manifest && !inv.manifest->program.empty() && inv.manifest->program != program)
-    inv.foreign.emplace_back(kManifestName, "the manifest of a run of " + inv.manifest->program +
+  // A manifest of before the subcommand was recorded is taken as the main job's.
+  const std::string writer = inv.manifest && !inv.manifest->program.empty() ? inv.manifest->program : "ttql-certify";
+  if (inv.manifest && writer != program)
+    inv.foreign.emplace_back(kManifestName, "the manifest of a run of " + writer +
                                                 ", whose files are not this subcommand's to replace");
   else if (manifest_kind != EntryKind::missing && !inv.manifest)
     inv.foreign.emplace_back(kManifestName, "not a readable ttql-manifest/1 document, so no file here counts as the tool's");
@@ -80,6 +82,8 @@ void refuse_unusable(const OutputRequest& r, const Inventory& inv) {
                      "Copy it elsewhere first, or give another --out.");
   if (inv.foreign.empty() || r.force) return;
   const auto& [name, why] = inv.foreign.front();
+  if (name == kManifestName && why.rfind("the manifest of a run of ", 0) == 0)
+    throw UsageError("output directory " + shown(r.dir) + " holds " + why + ": nothing was written. Give another --out.");
   std::string msg = "output directory " + shown(r.dir) + " holds files that ttql-certify did not write, e.g. " +
                     shown(r.dir / name) + " (" + why + ")";
   if (inv.foreign.size() > 1) msg += " and " + std::to_string(inv.foreign.size() - 1) + " more";

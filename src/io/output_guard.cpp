@@ -202,7 +202,18 @@ std::vector<std::string> list_entries(const DirHandle& dir) {
 // an existing, writable ancestor. Returns whether it exists.
 bool check_dir_path(const fs::path& dir) {
   std::error_code ec;
-  // "link/." and "link/.." reach a directory through the link as well.
+  // "lnk/sub/.." is lnk's target: a ".." is refused where any name before it is a link.
+  fs::path prefix;
+  std::vector<fs::path> prefixes;
+  for (const auto& part : dir) {
+    if (part == "..")
+      for (const auto& p : prefixes)
+        if (fs::is_symlink(fs::symlink_status(p, ec)))
+          throw UsageError("output path " + shown(dir) + " goes through the symbolic link " + shown(p) +
+                           " before a '..': ttql-certify never writes through one; give the directory itself with --out");
+    prefixes.push_back(prefix /= part);
+  }
+  // "link/." reaches a directory through the link as well.
   for (fs::path p = dir; p.filename() == "." || p.filename() == "..";) {
     p = p.parent_path();
     if (!p.empty() && fs::is_symlink(fs::symlink_status(p, ec)))

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <optional>
 
 #include "ttql/core/input_error.hpp"
+#include "ttql/core/sha256.hpp"
 
 namespace ttql::output {
 namespace {
@@ -17,11 +19,14 @@ bool known_manifest(const std::string& name) {
                      [&](const char* m) { return name == m; });
 }
 
-// A subdirectory of regular files only, on device `dev`.
-bool plain_files_only(const DirHandle& sub, dev_t dev) {
+// A subdirectory of regular files on device `dev`, each one of `hashes` with that content:
+// what a run moved or staged there, never a file the user put in its place.
+bool own_files_only(const DirHandle& sub, dev_t dev, const std::map<std::string, std::string>& hashes) {
   for (const std::string& e : list_entries(sub)) {
     struct stat st {};
     if (entry_kind(sub, e, &st) != EntryKind::regular || st.st_dev != dev) return false;
+    const auto h = hashes.find(e);
+    if (h == hashes.end() || sha256_hex(read_file_at(sub, e)) != h->second) return false;
   }
   return true;
 }
@@ -35,7 +40,8 @@ bool is_own_staging(const DirHandle& dir, const Manifest& m, const std::string& 
     if (::fstat(dir.fd(), &st) != 0 || st.st_dev != top.st_dev) return false;
     const DirHandle staging(dir, name);
     bool marked = false;
-    for (const std::string& e : list_entries(staging)) {
+    const std::vector<std::string> entries = list_entries(staging);
+    for (const std::string& e : entries) {
       struct stat es {};
       const EntryKind kind = entry_kind(staging, e, &es);
       if (es.st_dev != top.st_dev) return false;
@@ -44,12 +50,14 @@ bool is_own_staging(const DirHandle& dir, const Manifest& m, const std::string& 
                  read_file_at(staging, kStagingMarker) == staging_marker_text(m.nonce);
         if (!marked) return false;
       } else if (e == "new" || e == "old") {
-        if (kind != EntryKind::directory || !plain_files_only(DirHandle(staging, e), top.st_dev)) return false;
-      } else if (!known_manifest(e) || kind != EntryKind::regular) {
+        if (kind != EntryKind::directory || !own_files_only(DirHandle(staging, e), top.st_dev, e == "new" ? m.pending : m.files))
+          return false;
+      } else if (!known_manifest(e) || kind != EntryKind::regular || es.st_size > (off_t{64} << 20) ||
+                 !parse_manifest(read_file_at(staging, e))) {
         return false;
       }
     }
-    return marked;
+    return marked || entries.empty();  // empty: a run killed as it removed the directory, nothing to lose
   } catch (const UsageError&) {
     return false;
   }

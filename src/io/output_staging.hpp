@@ -13,9 +13,10 @@ namespace ttql::output {
 inline constexpr const char* kStagingManifests[] = {"manifest.before", "manifest.announce", "manifest.final"};
 
 // Whether `name` in `dir` is the staging directory `m` names and holds nothing a run does not
-// put there: the marker with m's nonce, the manifests above, and new/ and old/ holding only
-// regular files, all on dir's file system and none a link. A manifest is untrusted input: it
-// may name any directory, and so may a user's directory be named like one.
+// put there: the marker with m's nonce, the manifests above, new/ holding only files of m's
+// pending list and old/ only files of its files list (each with its hash), all on dir's file
+// system and none a link; or nothing at all. A manifest is untrusted input: it may name any
+// directory, and so may a user's directory be named like one.
 bool is_own_staging(const DirHandle& dir, const Manifest& m, const std::string& name);
 
 // Removes the staging directory `name` of `dir`: the regular files of new/ and old/, the
