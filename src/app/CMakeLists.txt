@@ -2,6 +2,7 @@
 add_library(ttql_app STATIC
   certify_command.cpp
   cli.cpp
+  coq_command.cpp
   import_command.cpp
   rates_command.cpp
   report_command.cpp

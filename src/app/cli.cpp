@@ -12,7 +12,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   root.require_subcommand(0, 1);
   std::vector<Command> commands{add_certify_command(root, out, err), add_rates_command(root, out, err),
                                 add_experiment_command(root, out, err), add_audit_command(root, out, err),
-                                add_import_command(root, out, err), add_report_command(root, out, err)};
+                                add_import_command(root, out, err), add_report_command(root, out, err),
+                                add_coq_command(root, out, err)};
   for (auto& c : commands)
     if (c.app != &root) c.app->set_version_flag("--version", version_text());
   try {

@@ -3,6 +3,7 @@ add_library(ttql_io STATIC
   coq_export.cpp
   coq_pair.cpp
   coq_pair_text.cpp
+  coq_regenerate.cpp
   experiment_figures.cpp
   experiment_output.cpp
   output_dir.cpp

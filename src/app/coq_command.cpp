@@ -1,0 +1,63 @@
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <memory>
+
+#include "ttql/app/command_line.hpp"
+#include "ttql/core/sha256.hpp"
+#include "ttql/io/coq_regenerate.hpp"
+#include "ttql/io/output_dir.hpp"
+#include "ttql/mdp/input_file.hpp"
+#include "ttql/mdp/pair_reader.hpp"
+
+namespace ttql {
+namespace {
+
+constexpr const char* kDescription =
+    "\nRegenerates the Coq scripts of a ttql-certify PAIR --coq output directory DIR: the .v files\n"
+    "and coq-report.txt that the tool's generator writes from PAIR.json (--mdp, matched by SHA-256\n"
+    "against DIR/summary.json) and DIR's own certificates, written to --out. scripts/check-coq.sh\n"
+    "DIR --mdp PAIR.json runs this and accepts DIR's scripts only if each is byte-equal to its\n"
+    "regenerated copy (docs/coq.md): a directory's scripts are never trusted as text.\n";
+
+struct CoqArgs {
+  std::string dir, mdp, out;
+  bool force = false;
+  std::size_t max_mib = kDefaultMaxInputMiB;
+};
+
+int regenerate(const CoqArgs& a, std::ostream& out) {
+  if (a.dir.empty() || a.mdp.empty() || a.out.empty()) throw UsageError("give DIR, --mdp PAIR.json and --out OUT; see --help");
+  const CoqRunInput run = coq_run_input(a.dir);
+  const std::string bytes = read_pair_input(a.mdp, a.max_mib << 20);
+  const std::string sha = sha256_hex(bytes);
+  if (sha != run.sha256)
+    throw UsageError(a.mdp + " is not the pair file of " + a.dir + " (its SHA-256 is not summary.json's input.sha256)");
+  ParseOptions po;
+  po.normalize = run.normalized;
+  po.default_name = "pair";
+  const MdpPair pair = read_mdp_pair(bytes, po);
+  const OutputRequest request{a.out, a.force, "ttql-certify coq"};
+  check_output_directory(request);
+  const auto files = regenerate_coq_scripts(pair, sha, a.dir);
+  write_output_directory(request, files);
+  out << "coq: regenerated " << files.size() << " files from " << a.mdp << " and the certificates of " << a.dir << " into "
+      << a.out << "/\n";
+  return kExitDecided;
+}
+
+}  // namespace
+
+Command add_coq_command(CLI::App& root, std::ostream& out, std::ostream&) {
+  auto a = std::make_shared<CoqArgs>();
+  CLI::App* app = root.add_subcommand("coq", "regenerate the Coq scripts of an output directory (check-coq.sh compares them)");
+  app->description(kDescription);
+  app->add_option("DIR", a->dir, "a ttql-certify PAIR --coq output directory")->required();
+  app->add_option("--mdp", a->mdp, "the run's pair file")->required();
+  app->add_option("--out", a->out, "where the regenerated files go")->required();
+  app->add_flag("--force", a->force, "write into an output directory that holds other files too (they are kept)");
+  app->add_option("--max-input-mib", a->max_mib, "reject pair files larger than this")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{65536}));
+  return Command{app, "ttql-certify coq", [a, &out] { return regenerate(*a, out); }, [a] { return a->mdp; }};
+}
+
+}  // namespace ttql
