@@ -1,178 +1,156 @@
 #!/usr/bin/env bash
-# Builds the Coq library proofs/ and compiles every .v file under the given directories
-# (default: certs/, the per-pair developments pair.v and the scripts) against it.  Fails on any error.
-# - Words that let a file assume instead of prove (Admitted, admit, Axiom, Parameter,
-#   Hypothesis, Variable, Context, Conjecture, Abort, ...) are rejected anywhere in proofs/ and
-#   in every script, comments included.  Scripts may not use the commands that would escape
-#   the batch wrapper or change what Print Assumptions prints either (Module, Section, Set, ...).
-# - Print Assumptions covers every named declaration: each theorem of the library (one call
-#   per name) and every Theorem, Lemma, Definition, ... of every script (one call per batch,
-#   over a term that mentions them all).  Only proofs/assumptions-allowlist.txt may appear.
-# Usage: check-coq.sh [--separate] [--library-only | --scripts-only] [DIR...]
-#   --separate      compile every script on its own instead of in batches
-#   --library-only  build and check proofs/ only
-#   --scripts-only  build proofs/ but skip its checks (the tests check it once, then many script sets)
-# Times per kind go to stdout (docs/benchmarks.md).
+# Checks the Coq library proofs/ and every .v file under the given directories (default:
+# certs/). The kernel and a regeneration decide what a script proves, not a text scan
+# (docs/coq.md, "How CI checks the scripts"):
+# 1. proofs/ is built, and coqchk (the kernel's independent checker) checks every .vo of it,
+#    the standard library with it; what it lists as assumed must be the allowlist's [reals]
+#    (proofs/assumptions-allowlist.txt). The verdict is cached for the same .vo files.
+# 2. A directory that is a ttql-certify run (it has summary.json) is regenerated:
+#    `ttql-certify coq DIR --mdp PAIR.json` writes what the tool's generator makes of the pair
+#    file and DIR's certificates, and each .v of DIR must be byte-equal to it (none missing, none
+#    extra). PAIR.json is the --mdp file, or the examples/*.json, whose SHA-256 is the run's. A
+#    pair.v outside such a directory is refused: it cannot be regenerated.
+# 3. A forbidden-word scan (Admitted, Axiom, Module, ...) is a quick filter before compiling.
+# 4. Each script is compiled on its own in a scratch directory, as a library with a logical
+#    name, and checked by coqchk -norec: only the allowlist's [reals] and [sealed] may be
+#    assumed ([interval] too for thm1_rhs_*.v). Coq's printed output is never parsed.
+# Usage: check-coq.sh [--mdp PAIR.json]... [--tool TTQL_CERTIFY] [--library-only] [--no-word-filter] [DIR...]
+#   --tool            the ttql-certify that regenerates (default $TTQL_CERTIFY, else build/ttql-certify)
+#   --no-word-filter  skip step 3 (the tests show that steps 2 and 4 alone reject each cheat)
+# CPU seconds and peak memory of each script's coqc and coqchk go to stdout (docs/coq.md).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 proofs=$root/proofs
 # shellcheck source=scripts/coq-common.sh
 source "$root/scripts/coq-common.sh"
-separate=0 library_only=0 scripts_only=0
+library_only=0 word_filter=1 tool=${TTQL_CERTIFY:-$root/build/ttql-certify} mdps=()
 while [[ ${1:-} == --* ]]; do
   case $1 in
-    --separate) separate=1 ;;
+    --mdp) mdps+=("$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"); shift ;;
+    --tool) tool=$2; shift ;;
     --library-only) library_only=1 ;;
-    --scripts-only) scripts_only=1 ;;
+    --no-word-filter) word_filter=0 ;;
     *) echo "check-coq: unknown option $1" >&2; exit 2 ;;
   esac
   shift
 done
 dirs=("$@")
 ((${#dirs[@]})) || dirs=("$root/certs")
-command -v coqc >/dev/null || { echo "check-coq: coqc not found (run scripts/setup.sh)" >&2; exit 1; }
-command -v perl >/dev/null || { echo "check-coq: perl not found" >&2; exit 1; }
+for c in coqc coqchk perl; do command -v $c >/dev/null || { echo "check-coq: $c not found (run scripts/setup.sh)" >&2; exit 1; }; done
+chk=(coqchk -bytecode-compiler yes -silent -o)  # vm_compute proofs are re-run by the checker's own VM
 
 assume_words='Admitted|admit|Admit|Abort|Axiom|Axioms|Parameter|Parameters|Conjecture|Conjectures|Hypothesis|Hypotheses|Variable|Variables|Context|Primitive|Declare|Unset|Load|bypass_check'
-script_words='Module|End|Section|Set|Local|Global|Export|Redirect|Drop|Goal|Program|Obligation|Extract'
+script_words='Module|End|Section|Set|Local|Global|Export|Redirect|Drop|Goal|Program|Obligation|Extract|Include|Notation|Infix|Reserved'
 check_words() {  # regex file...
   local re=$1; shift
   if grep -nwE "$re" "$@"; then echo "check-coq: forbidden word above" >&2; exit 1; fi
 }
-# Scripts have no string literals: a string could hide a declaration from the name scan below.
-check_no_strings() {  # file...
-  if grep -n '"' "$@"; then echo "check-coq: string literal above (not allowed in scripts)" >&2; exit 1; fi
-}
-
 elapsed() { awk -v a="$1" -v b="$(date +%s.%N)" 'BEGIN { print b - a }'; }
-
-# 1. The library: build, then Print Assumptions on every declaration of every file.
-check_words "$assume_words" "$proofs"/*.v
-start=$(date +%s.%N)
-# flock: two checks started at once (ctest -j) must not build the library together.
-(cd "$proofs" && flock .build-lock sh -c 'coq_makefile -f _CoqProject -o CoqMakefile >/dev/null && make -s -f CoqMakefile -j "$(nproc)" >/dev/null')
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-check_library() {  # Print Assumptions over every declaration of proofs/
-  mapfile -t modules < <(sed -n 's/^\([A-Za-z0-9_]*\)\.v$/\1/p' "$proofs/_CoqProject")
-  for mod in "${modules[@]}"; do declared_names "$proofs/$mod.v" | sed "s/^/TTQL.$mod./"; done >"$work/library.names"
-  # One Print Assumptions over a term that mentions every declaration (each call walks the reals
-  # library again, about half a second); if it fails, one call per name says which.
-  { echo "From TTQL Require ${modules[*]}."
-    printf 'Definition library_checked : True :=%s I.\nPrint Assumptions library_checked.\n' \
-      "$(sed 's/^/ let _ := @/; s/$/ in/' "$work/library.names" | tr -d '\n')"; } >"$work/Library.v"
-  (cd "$work" && coqc -R "$proofs" TTQL -q Library.v) >"$work/library.out" 2>&1 ||
-    { head -20 "$work/library.out" >&2; echo "check-coq: FAILED (Print Assumptions of proofs/)" >&2; exit 1; }
-  if ! check_assumptions "$work/library.out" "proofs/" 2>/dev/null; then
-    { echo "From TTQL Require ${modules[*]}."; sed 's/^/Print Assumptions /; s/$/./' "$work/library.names"; } >"$work/Each.v"
-    (cd "$work" && coqc -R "$proofs" TTQL -q Each.v) >"$work/each.out"
-    check_assumptions "$work/each.out" "proofs/" || true
-    echo "check-coq: FAILED (proofs/)" >&2; exit 1
+
+# 1. The library: build, then coqchk over every .vo (under the build lock: ctest -j).
+check_words "$assume_words" "$proofs"/*.v
+start=$(date +%s.%N)
+mapfile -t modules < <(sed -n 's/^\([A-Za-z0-9_]*\)\.v$/TTQL.\1/p' "$proofs/_CoqProject")
+(
+  flock 9
+  cd "$proofs"
+  coq_makefile -f _CoqProject -o CoqMakefile >/dev/null && make -s -f CoqMakefile -j "$(nproc)" >/dev/null
+  stamp=$(cat ./*.vo "$ALLOWLIST" "$root/scripts/coq-common.sh" | sha256sum | cut -d' ' -f1)
+  if [[ -f .coqchk-ok && $(cat .coqchk-ok) == "$stamp" ]]; then
+    printf 'proofs/: built; coqchk of these %d .vo files passed before (proofs/.coqchk-ok)\n' "${#modules[@]}"; exit 0
   fi
-  printf 'proofs/: built, %d declarations checked in %.1f s\n' "$(wc -l <"$work/library.names")" "$(elapsed "$start")"
-}
-((scripts_only)) || check_library
+  rm -f .coqchk-ok
+  "${chk[@]}" -R . TTQL "${modules[@]}" >"$work/library.chk" 2>&1 ||
+    { tail -20 "$work/library.chk" >&2; echo "check-coq: FAILED (coqchk of proofs/)" >&2; exit 1; }
+  check_context "$work/library.chk" "proofs/" reals || { echo "check-coq: FAILED (proofs/)" >&2; exit 1; }
+  echo "$stamp" >.coqchk-ok
+  printf 'proofs/: built, %d libraries checked by coqchk in %.1f s\n' "${#modules[@]}" "$(elapsed "$start")"
+) 9>"$proofs/.build-lock"
 ((library_only)) && exit 0
 
-# 2. Per-instance scripts, compiled in a scratch directory so that the checked directories stay clean.
-# Default: one batch file per directory and set of imports, each script's body inside its
-# own Module, the imports hoisted once: the same Coq text without paying coqc's start-up
-# (about a second) per file.  A failing batch is re-run file by file to name the culprit.
-mapfile -t files < <(find "${dirs[@]}" -name '*.v' | sort)
-((${#files[@]})) || { echo "check-coq: no .v files under ${dirs[*]}"; exit 0; }
-check_words "$assume_words|$script_words" "${files[@]}"
-check_no_strings "${files[@]}"
-# kind = file name without its parameters: pair, thm1_rhs, ...
-kind_of() { basename "$1" .v | sed -E 's/_(c[0-9].*|g[12]_.*|P[12]_.*|source|target)$//'; }
-# The leading imports of a file (before anything else but comments and blank lines) are
-# hoisted to the batch head; an import further down stays where it is, so that the batch
-# reads every line as the file alone does.
-header_of() {  # file: its leading import lines
-  awk '/^[ \t]*$/ { next } incomment { if (/\*\)/) incomment = 0; next }
-       /^\(\*/ { if (!/\*\)/) incomment = 1; next }
-       /^(From|Import|Require|Open Scope) / { print; next } { exit }' "$1"
+# 2. Regeneration: a run directory's scripts must be what the generator writes.
+mapfile -t places < <(find "${dirs[@]}" -name '*.v' -printf '%h\n' | sort -u)
+((${#places[@]})) || { echo "check-coq: no .v files under ${dirs[*]}"; exit 0; }
+pair_of() {  # run directory: the pair file whose SHA-256 its summary.json names
+  local want f
+  want=$(sed -n 's/^  "sha256": "\([0-9a-f]*\)",*$/\1/p' "$1/summary.json" | head -1)
+  for f in "${mdps[@]}" "$root"/examples/*.json; do
+    [[ -f $f && $(sha256sum <"$f" | cut -d' ' -f1) == "$want" ]] && { echo "$f"; return 0; }
+  done
+  return 1
 }
-body_of() {  # file: everything but its leading import lines
-  awk 'done { print; next } /^[ \t]*$/ { print; next } incomment { print; if (/\*\)/) incomment = 0; next }
-       /^\(\*/ { print; if (!/\*\)/) incomment = 1; next }
-       /^(From|Import|Require|Open Scope) / { next } { done = 1; print }' "$1"
-}
-# wrap FILE MODULE: the file's body inside Module MODULE, then a term naming every declaration.
-wrap() {
-  local f=$1 mod=$2 line
-  echo "Module $mod."
-  body_of "$f"
-  echo "End $mod."
-  { printf 'Definition %s_checked : True :=' "$mod"
-    declared_names "$f" | sed "s/^/ let _ := @$mod./; s/\$/ in/" | tr -d '\n'
-    echo ' I.'
-  } 
-}
-declare -A batch_of
-nb=0
-for f in "${files[@]}"; do
-  key="$(dirname "$f")|$(header_of "$f" | md5sum)"
-  if ((separate)) || [[ -z ${batch_of[$key]:-} ]]; then
-    batch_of[$key]=$nb; mkdir -p "$work/$nb"; : >"$work/$nb/members"; nb=$((nb + 1))
-  fi
-  echo "$f" >>"$work/${batch_of[$key]}/members"
-done
-for ((b = 0; b < nb; b++)); do
-  m=0; : >"$work/$b/head"; : >"$work/$b/body"; : >"$work/$b/checked"
-  while read -r f; do
-    while IFS= read -r line; do
-      grep -qxF "$line" "$work/$b/head" || echo "$line" >>"$work/$b/head"
-    done < <(header_of "$f")
-    wrap "$f" "F$m" >>"$work/$b/body"
-    echo " let _ := F${m}_checked in" >>"$work/$b/checked"
-    m=$((m + 1))
-  done <"$work/$b/members"
-  # One Print Assumptions per batch, over one term that mentions every declaration of every file.
-  { cat "$work/$b/head" "$work/$b/body"
-    printf 'Definition batch_checked : True :=%s I.\nPrint Assumptions batch_checked.\n' "$(tr -d '\n' <"$work/$b/checked")"
-  } >"$work/$b/Batch.v"
-done
-compile_one() {  # batch directory
-  local d=$1 t0
-  t0=$(date +%s.%N)
-  if (cd "$d" && coqc -R "$PROOFS" TTQL -q Batch.v >output 2>&1); then
-    echo "ok $(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')" >"$d/status"
-  else
-    echo FAIL >"$d/status"
-  fi
-}
-export -f compile_one
-export PROOFS=$proofs
-start=$(date +%s.%N)
-find "$work" -mindepth 1 -maxdepth 1 -type d | xargs -P "$(nproc)" -I{} bash -c 'compile_one {}'
-status=0
-declare -A ktime kcount
-# name_culprits BATCH: compile each member on its own, with its own Print Assumptions.
-name_culprits() {
-  local f d
-  while read -r f; do
-    d=$(mktemp -d -p "$work")
-    { header_of "$f"; wrap "$f" F0; echo "Print Assumptions F0_checked."; } >"$d/Instance.v"
-    if ! (cd "$d" && coqc -R "$proofs" TTQL -q Instance.v >output 2>&1); then
-      echo "FAIL: coqc $f"; sed 's/^/  /' "$d/output" | head -20
+status=0 n=0
+for d in "${places[@]}"; do
+  if [[ ! -f $d/summary.json ]]; then
+    if [[ -f $d/pair.v ]]; then
+      echo "check-coq: $d/pair.v is a per-pair development outside a ttql-certify run (no summary.json): it cannot be regenerated, so it is not accepted" >&2
+      status=1
     else
-      check_assumptions "$d/output" "$f" || true
+      echo "check-coq: $d is no ttql-certify run: its scripts are checked by the kernel only, not regenerated"
     fi
-  done <"$work/$1/members"
-}
-for ((b = 0; b < nb; b++)); do
-  read -r st secs <"$work/$b/status"
-  if [[ $st != ok ]]; then status=1; name_culprits "$b"; continue; fi
-  if ! check_assumptions "$work/$b/output" "batch of $(head -1 "$work/$b/members")" 2>/dev/null; then
-    status=1; name_culprits "$b"; continue
+    continue
   fi
-  k=$(while read -r f; do kind_of "$f"; done <"$work/$b/members" | sort -u | paste -sd+)
-  ktime[$k]=$(awk -v a="${ktime[$k]:-0}" -v b="$secs" 'BEGIN { print a + b }')
-  kcount[$k]=$((${kcount[$k]:-0} + $(wc -l <"$work/$b/members")))
+  if ! pair=$(pair_of "$d"); then
+    echo "check-coq: $d is a ttql-certify run: give its pair file with --mdp PAIR.json (its scripts are regenerated, never trusted as text)" >&2
+    status=1; continue
+  fi
+  [[ -x $tool ]] || { echo "check-coq: $tool not found: build ttql-certify or give --tool (it regenerates $d)" >&2; exit 1; }
+  regen=$work/regen/$((n++)); mkdir -p "$work/regen"
+  if ! "$tool" coq "$d" --mdp "$pair" --out "$regen" >"$regen.log" 2>&1; then
+    echo "check-coq: ttql-certify coq could not regenerate $d from $pair:" >&2; sed 's/^/  /' "$regen.log" >&2; status=1; continue
+  fi
+  while read -r f; do
+    [[ -f $regen/$f ]] || { echo "check-coq: $d/$f is no script the generator writes from $pair and $d's certificates" >&2; status=1; continue; }
+    if ! cmp -s "$d/$f" "$regen/$f"; then
+      line=$(cmp "$d/$f" "$regen/$f" 2>&1 | sed -n 's/.* line \([0-9]*\).*/\1/p')
+      echo "check-coq: $d/$f differs from what ttql-certify regenerates from $pair and $d's certificates (first difference: line ${line:-?}); a directory's scripts are never trusted as text" >&2
+      status=1
+    fi
+  done < <(cd "$d" && ls -- *.v)
+  while read -r f; do
+    [[ -f $d/$f ]] || { echo "check-coq: $d lacks $f, which the generator writes from $pair and $d's certificates" >&2; status=1; }
+  done < <(cd "$regen" && ls -- *.v)
+  ((status)) || echo "check-coq: $d: every script byte-equal to its regeneration from $(basename "$pair")"
 done
-for k in $(printf '%s\n' "${!kcount[@]}" | sort); do
-  printf 'coqc %-44s %3d files, %6.2f s in all, %5.2f s per file\n' "$k" "${kcount[$k]}" "${ktime[$k]}" "$(awk -v a="${ktime[$k]}" -v b="${kcount[$k]}" 'BEGIN { print a / b }')"
+((status == 0)) || { echo "check-coq: FAILED" >&2; exit 1; }
+
+# 3. The quick filter.
+mapfile -t files < <(find "${places[@]}" -maxdepth 1 -name '*.v' | sort)
+if ((word_filter)); then
+  check_words "$assume_words|$script_words" "${files[@]}"
+  if grep -n '"' "${files[@]}"; then echo "check-coq: string literal above (not allowed in scripts)" >&2; exit 1; fi
+fi
+
+# 4. Compile each script as library DevN.NAME in its own scratch directory, then coqchk it.
+check_one() {  # index file
+  local i=$1 f=$2 d=$work/c/$1 name sections=(reals sealed)
+  name=$(basename "$f" .v)
+  [[ $name == thm1_rhs_* ]] && sections+=(interval)
+  mkdir -p "$d" && cp "$f" "$d/"
+  if ! (cd "$d" && /usr/bin/time -o coqc.time -f '%U %S %M' coqc -R "$PROOFS" TTQL -R . "Dev$i" -q "$name.v" >coqc.out 2>&1); then
+    { echo "FAIL: coqc $f"; sed 's/^/  /' "$d/coqc.out" | tail -20; } >"$d/result"; return
+  fi
+  if ! (cd "$d" && /usr/bin/time -o chk.time -f '%U %S %M' "${CHK[@]}" -R "$PROOFS" TTQL -R . "Dev$i" -norec "Dev$i.$name" >chk.out 2>&1); then
+    { echo "FAIL: coqchk $f"; sed 's/^/  /' "$d/chk.out" | tail -20; } >"$d/result"; return
+  fi
+  if ! check_context "$d/chk.out" "$f" "${sections[@]}" 2>"$d/result"; then return; fi
+  read -r u1 s1 m1 <"$d/coqc.time"; read -r u2 s2 m2 <"$d/chk.time"
+  printf 'ok %s: coqc %.1f s CPU %d MB, coqchk %.1f s CPU %d MB\n' "$f" "$(awk -v a="$u1" -v b="$s1" 'BEGIN{print a+b}')" \
+    $((m1 / 1024)) "$(awk -v a="$u2" -v b="$s2" 'BEGIN{print a+b}')" $((m2 / 1024)) >"$d/result"
+}
+export -f check_one check_context allowlist_names
+export PROOFS=$proofs ALLOWLIST work
+export CHK="${chk[*]}"
+start=$(date +%s.%N)
+for i in "${!files[@]}"; do printf '%s\0%s\0' "$i" "${files[$i]}"; done |
+  xargs -0 -n 2 -P "$(nproc)" bash -c 'CHK=($CHK); check_one "$@"' _
+for i in "${!files[@]}"; do
+  r=$work/c/$i/result
+  if [[ -f $r ]] && head -1 "$r" | grep -q '^ok '; then cat "$r"
+  else status=1; if [[ -s $r ]]; then cat "$r" >&2; else echo "check-coq: ${files[$i]}: not checked" >&2; fi; fi
 done
-printf 'coqc: %d scripts in %d batches, %.1f s wall time (%d workers)\n' "${#files[@]}" "$nb" "$(elapsed "$start")" "$(nproc)"
+printf 'coqc + coqchk: %d scripts, %.1f s wall time (%d workers)\n' "${#files[@]}" "$(elapsed "$start")" "$(nproc)"
 ((status == 0)) || { echo "check-coq: FAILED" >&2; exit 1; }
 echo "check-coq: all proofs and scripts checked"

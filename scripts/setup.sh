@@ -12,7 +12,7 @@ minimal=(
 )
 full=(
   catch2
-  coq libcoq-interval gnuplot-nox
+  coq libcoq-interval time gnuplot-nox
   python3-numpy python3-scipy python3-setuptools python3-pip python3-venv
   chromium
 )
