@@ -104,7 +104,7 @@ for d in "${places[@]}"; do
   while read -r f; do
     [[ -f $regen/$f ]] || { echo "check-coq: $d/$f is no script the generator writes from $pair and $d's certificates" >&2; status=1; continue; }
     if ! cmp -s "$d/$f" "$regen/$f"; then
-      line=$(cmp "$d/$f" "$regen/$f" 2>&1 | sed -n 's/.* line \([0-9]*\).*/\1/p')
+      line=$(cmp "$d/$f" "$regen/$f" 2>&1 | sed -n 's/.* line \([0-9]*\).*/\1/p' || true)
       echo "check-coq: $d/$f differs from what ttql-certify regenerates from $pair and $d's certificates (first difference: line ${line:-?}); a directory's scripts are never trusted as text" >&2
       status=1
     fi

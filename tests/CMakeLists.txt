@@ -101,10 +101,11 @@ if(TTQL_FUZZ)
   set_tests_properties(checker_fuzz PROPERTIES LABELS fuzz TIMEOUT 900)
 endif()
 
-# The Coq library builds with no Admitted and no axiom outside its allowlist, and every
-# committed per-pair development and per-instance script (certs/**/*.v, the 50x50 pairs
-# included) compiles against it, with Print Assumptions over every declaration.
-add_test(NAME coq_proofs_and_certificates COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-coq.sh ${PROJECT_SOURCE_DIR}/certs)
+# The Coq library builds and coqchk finds no axiom outside its allowlist in any of its .vo; every
+# committed run directory of certs/ (the 50x50 pair included) regenerates byte for byte from its
+# examples/*.json and certificates, and each script compiles and passes coqchk (docs/coq.md).
+add_test(NAME coq_proofs_and_certificates
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-coq.sh --tool $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR}/certs)
 # The script check accepts tests/coq/accept/ (shape checks that fail on an extra column) and
 # rejects each cheat of tests/coq/reject/ (a Hypothesis, a Section Variable, an imported axiom, ...).
 add_test(NAME coq_script_check_rejects_cheats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_scripts.sh ${PROJECT_SOURCE_DIR})
@@ -117,11 +118,16 @@ add_test(NAME coq_pair_data_matches_json
     hand-pair omega-counterexample entrywise-counterexample small10x5)
 add_test(NAME coq_pair_data_matches_json_50x50
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_pair_data.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR} paper50-r)
+# Issue 27's attacks on a generated pair.v (a module inclusion, an unscanned keyword, a glued or
+# non-ASCII name, a stdlib axiom, notation shadowing, a looser literal, data unlike the JSON):
+# regeneration rejects each, coqchk alone those resting on an assumption; printed output passes.
+add_test(NAME coq_attacks_rejected
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_attacks.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
 # Editing a number in a generated script makes coqc fail.
 add_test(NAME coq_scripts_fail_when_edited
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coq_mutations.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
 set_tests_properties(coq_proofs_and_certificates coq_scripts_fail_when_edited coq_script_check_rejects_cheats
-  coq_paper_names coq_pair_data_matches_json coq_pair_data_matches_json_50x50 PROPERTIES LABELS "coq;slow" TIMEOUT 1200)
+  coq_attacks_rejected coq_paper_names coq_pair_data_matches_json coq_pair_data_matches_json_50x50 PROPERTIES LABELS "coq;slow" TIMEOUT 1200)
 # Three 50x50 developments: about 5 min of CPU, more on a loaded machine.
 set_tests_properties(coq_proofs_and_certificates PROPERTIES TIMEOUT 2400)
 

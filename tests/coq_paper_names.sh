@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
 # proofs/Paper.v, the file a reviewer reads, defines exactly the theorems issue 12 names (as
-# Coq sees the compiled module, not as grep sees the text), and Print Assumptions of each
-# lists only axioms of proofs/assumptions-allowlist.txt.
+# Coq sees the compiled module, not as grep sees the text). That they rest only on the
+# allowlist's [reals] axioms is coqchk's verdict on every .vo of proofs/, Paper.vo included,
+# which check-coq.sh --library-only below requires (issue 27: no Print Assumptions is parsed).
 # Usage: coq_paper_names.sh SOURCE_DIR
 set -euo pipefail
 src=$(cd "$1" && pwd)
-# shellcheck source=scripts/coq-common.sh
-source "$src/scripts/coq-common.sh"
 bash "$src/scripts/check-coq.sh" --library-only >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -25,15 +24,4 @@ if ! diff -u "$work/expected" "$work/actual"; then
 else
   echo "ok: Paper.v defines exactly the ${#expected[@]} theorems"
 fi
-# print_assumptions NAME...: one coqc run, its output checked against the allowlist.
-print_assumptions() {
-  { echo 'From TTQL Require Paper.'; printf 'Print Assumptions TTQL.Paper.%s.\n' "$@"; } >"$work/A.v"
-  (cd "$work" && coqc -R "$src/proofs" TTQL -q A.v) >"$work/a.out" 2>&1 || { sed 's/^/  /' "$work/a.out" | head; return 1; }
-  check_assumptions "$work/a.out" "Paper.$*"
-}
-if ! print_assumptions "${expected[@]}" 2>/dev/null; then  # then one name at a time, to say which
-  status=1
-  for name in "${expected[@]}"; do print_assumptions "$name" || echo "FAIL: Print Assumptions $name"; done
-fi
-((status == 0)) && echo "ok: Print Assumptions of each lists only allowlisted axioms"
 exit $status
