@@ -130,11 +130,11 @@ TEST_CASE("the coq files of a pair: pair.v, and none for a pair too large for co
   CHECK(files[0].first == "pair.v");
   CHECK(notes.empty());
   MdpPair big;  // only the sizes matter: the limit is checked before anything is read
-  big.source.states = big.target.states = 64;
-  big.source.actions = big.target.actions = 62;  // 64 * 62 * 64 = 253,952 entries
+  big.source.states = big.target.states = 51;
+  big.source.actions = big.target.actions = 50;  // 51 * 50 * 51 = 130,050 entries, just above 50x50's 125,000
   files.clear();
   add_pair_coq_scripts(big, {}, {}, files, notes);
   CHECK(files.empty());
   REQUIRE(notes.size() == 1);
-  CHECK_THAT(notes[0], Catch::StartsWith("pair.v: not written: |S| |A| |S| = 253952 transition entries"));
+  CHECK_THAT(notes[0], Catch::StartsWith("pair.v: not written: |S| |A| |S| = 130050 transition entries, above the 125000"));
 }

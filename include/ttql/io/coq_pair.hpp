@@ -23,9 +23,9 @@ namespace ttql {
 CoqScript coq_pair_development(const MdpPair& pair, const std::vector<Instance>& instances);
 
 // The largest pair.v written: |S| * |A| * |S| transition entries per MDP. The 50x50 pairs have
-// 125,000 and compile in about a minute and 1.5 GB (docs/coq.md); coqc's time and memory
-// grow linearly with the data beyond that.
-inline constexpr std::size_t kCoqPairMaxEntries = 250000;
+// 125,000, the largest measured: up to 2.6 min of CPU and 2.1 GB when r, P and gamma all differ
+// (8 Q-tables; docs/coq.md, "Measured"). coqc's time and memory grow linearly with the data.
+inline constexpr std::size_t kCoqPairMaxEntries = 125000;
 
 // Everything `ttql-certify PAIR --coq` writes: pair.v (unless the pair has more than
 // kCoqPairMaxEntries transition entries), then the script of each rates series that has one
