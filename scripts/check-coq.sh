@@ -7,7 +7,7 @@
 #    (proofs/assumptions-allowlist.txt). The verdict is cached for the same .vo files.
 # 2. A directory that is a ttql-certify run (it has summary.json) is regenerated:
 #    `ttql-certify coq DIR --mdp PAIR.json` writes what the tool's generator makes of the pair
-#    file and DIR's certificates, and each .v of DIR must be byte-equal to it (none missing, none
+#    file and DIR's certificates (a `ttql-certify rates` run: of its certificates alone), and each .v of DIR must be byte-equal to it (none missing, none
 #    extra). PAIR.json is the --mdp file, or the examples/*.json, whose SHA-256 is the run's. A
 #    pair.v outside such a directory is refused: it cannot be regenerated.
 # 3. A forbidden-word scan (Admitted, Axiom, Module, ...) is a quick filter before compiling.
@@ -92,27 +92,31 @@ for d in "${places[@]}"; do
     fi
     continue
   fi
-  if ! pair=$(pair_of "$d"); then
-    echo "check-coq: $d is a ttql-certify run: give its pair file with --mdp PAIR.json (its scripts are regenerated, never trusted as text)" >&2
-    status=1; continue
+  pair=() from="$d's certificates"
+  if grep -q '^ "input": {' "$d/summary.json"; then  # a pair's run (a rates run has no input)
+    if ! p=$(pair_of "$d"); then
+      echo "check-coq: $d is a ttql-certify run: give its pair file with --mdp PAIR.json (its scripts are regenerated, never trusted as text)" >&2
+      status=1; continue
+    fi
+    pair=(--mdp "$p") from="$p and $from"
   fi
   [[ -x $tool ]] || { echo "check-coq: $tool not found: build ttql-certify or give --tool (it regenerates $d)" >&2; exit 1; }
   regen=$work/regen/$((n++)); mkdir -p "$work/regen"
-  if ! "$tool" coq "$d" --mdp "$pair" --out "$regen" >"$regen.log" 2>&1; then
-    echo "check-coq: ttql-certify coq could not regenerate $d from $pair:" >&2; sed 's/^/  /' "$regen.log" >&2; status=1; continue
+  if ! "$tool" coq "$d" "${pair[@]}" --out "$regen" >"$regen.log" 2>&1; then
+    echo "check-coq: ttql-certify coq could not regenerate $d from $from:" >&2; sed 's/^/  /' "$regen.log" >&2; status=1; continue
   fi
   while read -r f; do
-    [[ -f $regen/$f ]] || { echo "check-coq: $d/$f is no script the generator writes from $pair and $d's certificates" >&2; status=1; continue; }
+    [[ -f $regen/$f ]] || { echo "check-coq: $d/$f is no script the generator writes from $from" >&2; status=1; continue; }
     if ! cmp -s "$d/$f" "$regen/$f"; then
       line=$(cmp "$d/$f" "$regen/$f" 2>&1 | sed -n 's/.* line \([0-9]*\).*/\1/p' || true)
-      echo "check-coq: $d/$f differs from what ttql-certify regenerates from $pair and $d's certificates (first difference: line ${line:-?}); a directory's scripts are never trusted as text" >&2
+      echo "check-coq: $d/$f differs from what ttql-certify regenerates from $from (first difference: line ${line:-?}); a directory's scripts are never trusted as text" >&2
       status=1
     fi
   done < <(cd "$d" && ls -- *.v)
   while read -r f; do
-    [[ -f $d/$f ]] || { echo "check-coq: $d lacks $f, which the generator writes from $pair and $d's certificates" >&2; status=1; }
+    [[ -f $d/$f ]] || { echo "check-coq: $d lacks $f, which the generator writes from $from" >&2; status=1; }
   done < <(cd "$regen" && ls -- *.v)
-  ((status)) || echo "check-coq: $d: every script byte-equal to its regeneration from $(basename "$pair")"
+  ((status)) || echo "check-coq: $d: every script byte-equal to its regeneration from $from"
 done
 ((status == 0)) || { echo "check-coq: FAILED" >&2; exit 1; }
 

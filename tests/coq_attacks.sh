@@ -7,6 +7,7 @@
 #   directory that is no run (no regeneration) with the word filter off: the kernel lists the
 #   assumption, whatever keyword, name or module declared it.
 # - The honest directory passes, and so does a script that prints (Time, Extraction, ...).
+# - A ttql-certify rates run is regenerated too (from its certificates: it has no pair file).
 # Usage: coq_attacks.sh TTQL_CERTIFY SOURCE_DIR
 set -euo pipefail
 tool=$1 src=$(cd "$2" && pwd)
@@ -63,6 +64,13 @@ for name in module_inclusion unscanned_keyword glued_name non_ascii_name stdlib_
   k=$work/kernel-$name; mkdir -p "$k"; cp "$d/pair.v" "$k/attack.v"
   expect "$name (kernel only)" "rests on an axiom outside the allowlist: ${axiom[$name]}" --no-word-filter "$k"
 done
+# A ttql-certify rates run (no pair file) is regenerated from its certificates alone.
+"$tool" rates --gamma-beta 3/5 --coq --out "$work/rates" -q >/dev/null
+cp -r "$work/rates" "$work/rates-edited"
+perl -0pi -e 's/(Open Scope R_scope\.\n)/$1Notation thm1_rhs := (fun _ _ _ _ => 1).\n/' "$work/rates-edited/thm1_rhs_c3_5.v"
+expect "a rates run's thm1 script with a notation shadowing thm1_rhs" "thm1_rhs_c3_5.v differs from what ttql-certify regenerates" "$work/rates-edited"
+run_check "$work/rates"
+if ((rc == 0)); then echo "ok: the honest rates run passes"; else echo "FAIL: the honest rates run is rejected"; sed 's/^/  /' "$work/log"; status=1; fi
 # A pair.v that is not in its run directory cannot be regenerated: refused.
 mkdir -p "$work/loose" && cp "$src/certs/hand-pair/pair.v" "$work/loose/"
 expect "a pair.v outside its run" "outside a ttql-certify run" "$work/loose"

@@ -15,7 +15,7 @@ namespace {
 constexpr const char* kDescription =
     "\nRegenerates the Coq scripts of a ttql-certify PAIR --coq output directory DIR: the .v files\n"
     "and coq-report.txt that the tool's generator writes from PAIR.json (--mdp, matched by SHA-256\n"
-    "against DIR/summary.json) and DIR's own certificates, written to --out. scripts/check-coq.sh\n"
+    "against DIR/summary.json; a rates run has none) and DIR's own certificates, written to --out. scripts/check-coq.sh\n"
     "DIR --mdp PAIR.json runs this and accepts DIR's scripts only if each is byte-equal to its\n"
     "regenerated copy (docs/coq.md): a directory's scripts are never trusted as text.\n";
 
@@ -26,8 +26,18 @@ struct CoqArgs {
 };
 
 int regenerate(const CoqArgs& a, std::ostream& out) {
-  if (a.dir.empty() || a.mdp.empty() || a.out.empty()) throw UsageError("give DIR, --mdp PAIR.json and --out OUT; see --help");
+  if (a.dir.empty() || a.out.empty()) throw UsageError("give DIR and --out OUT (and --mdp PAIR.json for a pair's run); see --help");
   const CoqRunInput run = coq_run_input(a.dir);
+  const OutputRequest request{a.out, a.force, "ttql-certify coq"};
+  if (run.sha256.empty()) {  // a rates run: no pair file
+    if (!a.mdp.empty()) throw UsageError(a.dir + " is a ttql-certify rates run: it has no pair file (drop --mdp)");
+    check_output_directory(request);
+    const auto files = regenerate_coq_scripts(nullptr, "", a.dir);
+    write_output_directory(request, files);
+    out << "coq: regenerated " << files.size() << " files from the certificates of " << a.dir << " into " << a.out << "/\n";
+    return kExitDecided;
+  }
+  if (a.mdp.empty()) throw UsageError(a.dir + " is a run on a pair file: give it with --mdp PAIR.json");
   const std::string bytes = read_pair_input(a.mdp, a.max_mib << 20);
   const std::string sha = sha256_hex(bytes);
   if (sha != run.sha256)
@@ -36,9 +46,8 @@ int regenerate(const CoqArgs& a, std::ostream& out) {
   po.normalize = run.normalized;
   po.default_name = "pair";
   const MdpPair pair = read_mdp_pair(bytes, po);
-  const OutputRequest request{a.out, a.force, "ttql-certify coq"};
   check_output_directory(request);
-  const auto files = regenerate_coq_scripts(pair, sha, a.dir);
+  const auto files = regenerate_coq_scripts(&pair, sha, a.dir);
   write_output_directory(request, files);
   out << "coq: regenerated " << files.size() << " files from " << a.mdp << " and the certificates of " << a.dir << " into "
       << a.out << "/\n";
@@ -52,7 +61,7 @@ Command add_coq_command(CLI::App& root, std::ostream& out, std::ostream&) {
   CLI::App* app = root.add_subcommand("coq", "regenerate the Coq scripts of an output directory (check-coq.sh compares them)");
   app->description(kDescription);
   app->add_option("DIR", a->dir, "a ttql-certify PAIR --coq output directory")->required();
-  app->add_option("--mdp", a->mdp, "the run's pair file")->required();
+  app->add_option("--mdp", a->mdp, "the run's pair file (none for a ttql-certify rates run)");
   app->add_option("--out", a->out, "where the regenerated files go")->required();
   app->add_flag("--force", a->force, "write into an output directory that holds other files too (they are kept)");
   app->add_option("--max-input-mib", a->max_mib, "reject pair files larger than this")

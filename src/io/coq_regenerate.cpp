@@ -9,6 +9,7 @@
 #include "ttql/io/coq_export.hpp"
 #include "ttql/io/coq_pair.hpp"
 #include "ttql/results/certificate.hpp"
+#include "ttql/results/rate_documents.hpp"
 #include "ttql/results/rate_series.hpp"
 
 namespace ttql {
@@ -55,14 +56,15 @@ Verdict verdict_of(const Json& v, const fs::path& file) {
   throw UsageError("coq: " + file.string() + ": not a verdict: " + v.dump());
 }
 
-// A certificate file named in summary.json: a plain file name of the directory, about this input.
+// A certificate file named in summary.json: a plain file name of the directory, about this input
+// (a rates run has no input: sha256 empty).
 Json certificate(const fs::path& dir, const Json& name, const std::string& sha256) {
   const std::string f = name.is_string() ? name.get<std::string>() : "";
   if (f.empty() || f.find('/') != std::string::npos || f == "." || f == "..")
     throw UsageError("coq: summary.json names a file that is not a plain file name: " + name.dump());
   const fs::path file = dir / f;
   Json doc = read_document(file);
-  if (member(member(doc, "input", file), "sha256", file) != sha256)
+  if (!sha256.empty() && member(member(doc, "input", file), "sha256", file) != sha256)
     throw UsageError("coq: " + file.string() + " is not about this pair file (its input.sha256 differs)");
   return doc;
 }
@@ -114,19 +116,21 @@ CoqRunInput coq_run_input(const fs::path& dir) {
   const fs::path file = dir / "summary.json";
   const Json summary = read_document(file);
   if (member(summary, "format", file) != kCertFormat) throw UsageError("coq: " + file.string() + " is not of format ttql-cert/1");
+  if (!summary.contains("input")) return CoqRunInput{};  // a rates run: no pair file
   const Json& input = member(summary, "input", file);
   return CoqRunInput{member(input, "sha256", file).get<std::string>(), member(input, "normalized", file).get<bool>()};
 }
 
-std::vector<std::pair<std::string, std::string>> regenerate_coq_scripts(const MdpPair& pair, const std::string& sha256,
+std::vector<std::pair<std::string, std::string>> regenerate_coq_scripts(const MdpPair* pair, const std::string& sha256,
                                                                         const fs::path& dir) {
   const fs::path file = dir / "summary.json";
   const Json summary = read_document(file);
-  if (member(member(summary, "input", file), "sha256", file) != sha256)
+  if (pair && member(member(summary, "input", file), "sha256", file) != sha256)
     throw UsageError("coq: " + dir.string() + " is not a run on this pair file (summary.json's input.sha256 differs)");
+  if (!pair && summary.contains("input")) throw UsageError("coq: " + dir.string() + " is a run on a pair file: give it (--mdp)");
   std::vector<Instance> instances;
   // pair.v is written only up to kCoqPairMaxEntries: above, its certificates are not read.
-  if (pair.source.states * pair.source.actions * pair.source.states <= kCoqPairMaxEntries)
+  if (pair && pair->source.states * pair->source.actions * pair->source.states <= kCoqPairMaxEntries)
     for (const Json& row : member(summary, "instances", file)) {
       const std::string theorem = member(row, "theorem", file).get<std::string>();
       if (theorem != "qstar" && theorem != "delta" && theorem != "prop1" && theorem != "prop1.chain" &&
@@ -137,8 +141,9 @@ std::vector<std::pair<std::string, std::string>> regenerate_coq_scripts(const Md
     }
   std::vector<RateSeries> series;
   std::set<std::string> seen;
-  if (summary.contains("rates"))
-    for (const Json& row : summary.at("rates")) {
+  const char* rates_key = pair ? "rates" : "instances";  // a rates run lists its rows as instances
+  if (summary.contains(rates_key))
+    for (const Json& row : summary.at(rates_key)) {
       const Json& name = member(row, "file", file);
       if (!seen.insert(name.dump()).second) continue;  // one summary row per verdict run of a series
       series.push_back(series_of(certificate(dir, name, sha256), dir / name.get<std::string>()));
@@ -147,7 +152,19 @@ std::vector<std::pair<std::string, std::string>> regenerate_coq_scripts(const Md
   for (const auto& s : series) rates.push_back(&s);
   std::vector<std::pair<std::string, std::string>> files;
   std::vector<std::string> notes;
-  add_pair_coq_scripts(pair, instances, rates, files, notes);
+  if (pair) {
+    add_pair_coq_scripts(*pair, instances, rates, files, notes);
+  } else {
+    for (const RateSeries& s : series) {  // what ttql-certify rates --coq writes
+      const std::string name = rate_file_name(s);
+      if (auto script = coq_rates(s, name)) {
+        for (const auto& n : script->not_covered) notes.push_back(name + ": " + n);
+        files.emplace_back(script->file, std::move(script->text));
+      } else {
+        notes.push_back(name + ": no Coq script (" + coq_rates_why_none(s) + ")");
+      }
+    }
+  }
   add_coq_report(files, notes);
   return files;
 }
