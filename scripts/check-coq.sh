@@ -57,7 +57,7 @@ mapfile -t modules < <(sed -n 's/^\([A-Za-z0-9_]*\)\.v$/TTQL.\1/p' "$proofs/_Coq
   flock 9
   cd "$proofs"
   coq_makefile -f _CoqProject -o CoqMakefile >/dev/null && make -s -f CoqMakefile -j "$(nproc)" >/dev/null
-  stamp=$(cat ./*.vo "$ALLOWLIST" "$root/scripts/coq-common.sh" | sha256sum | cut -d' ' -f1)
+  stamp=$(cat ./*.vo "$ALLOWLIST" "$root/scripts/coq-common.sh" "$root/scripts/check-coq.sh" | sha256sum | cut -d" " -f1)
   if [[ -f .coqchk-ok && $(cat .coqchk-ok) == "$stamp" ]]; then
     printf 'proofs/: built; coqchk of these %d .vo files passed before (proofs/.coqchk-ok)\n' "${#modules[@]}"; exit 0
   fi
