@@ -28,7 +28,9 @@ struct CoqArgs {
 int regenerate(const CoqArgs& a, std::ostream& out) {
   if (a.dir.empty() || a.out.empty()) throw UsageError("give DIR and --out OUT (and --mdp PAIR.json for a pair's run); see --help");
   const CoqRunInput run = coq_run_input(a.dir);
-  const OutputRequest request{a.out, a.force, "ttql-certify coq"};
+  OutputRequest request{a.out, a.force, "ttql-certify coq"};
+  request.inputs.add_directory_entries(a.dir);  // never replace what it regenerates from
+  if (!a.mdp.empty()) request.inputs.add(a.mdp);
   if (run.sha256.empty()) {  // a rates run: no pair file
     if (!a.mdp.empty()) throw UsageError(a.dir + " is a ttql-certify rates run: it has no pair file (drop --mdp)");
     check_output_directory(request);
