@@ -18,7 +18,7 @@
 // either the user's or listed as the tool's own: the next run into it works and removes the
 // leftovers. A failure before the moves finish (a full disk, say) puts the directory back as
 // it was. The one window not covered: a run killed between creating its staging directory
-// and announcing it (a few system calls) leaves a staging directory that no manifest names;
+// and announcing it (about a dozen system calls) leaves a staging directory that no manifest names;
 // it is the user's to remove (or --force writes beside it).
 #pragma once
 #include <filesystem>
