@@ -99,7 +99,7 @@ TEST_CASE("the hand pair gives the exact Delta 89/228 and is reproducible") {
   Run r = run({kExamples + "hand-pair.json", "--out", (dir / "a").string(), "--no-rates", "-q"});
   INFO(r.err);
   REQUIRE(r.code == 0);
-  CHECK_THAT(r.out, Catch::EndsWith("verdict: ALL HOLD: 69 instances\n"));
+  CHECK_THAT(r.out, Catch::EndsWith("verdict: pair: ALL HOLD (69 instances); paper: rates not evaluated (--no-rates)\n"));
   CHECK(checker_exit(dir / "a", kExamples + "hand-pair.json") == 0);
   json summary = json::parse(slurp(dir / "a" / "summary.json"));
   CHECK(summary["format"] == "ttql-cert/1");
@@ -128,9 +128,10 @@ TEST_CASE("the headline, counts and exit status cover the rates results too") {
   Run r = run({kExamples + "hand-pair.json", "--out", (dir / "a").string(), "--rates-n", "1..5", "-q"});
   INFO(r.err);
   REQUIRE(r.code == 0);  // a violation is a finding
-  CHECK_THAT(r.out, Catch::Contains("verdict: VIOLATED: Theorem 3 (middle form) at 4 of 10 instances, "
-                                    "Theorem 2's proof, bound (sumw2) at 4 of 8 instances; "
-                                    "109 of 117 instances hold, 8 violated, 0 undecided\n"));
+  // The pair apart from the paper: its 69 instances hold; the rates rows are the paper's, per c.
+  CHECK_THAT(r.out, Catch::EndsWith("verdict: pair: ALL HOLD (69 instances); paper, c = 3/5: VIOLATED Theorem 3 (middle "
+                                    "form) at n = 1,2, Theorem 2's proof, bound (sumw2) at n = 2,3; paper, c = 261/2500: "
+                                    "VIOLATED Theorem 3 (middle form) at n = 1,2, Theorem 2's proof, bound (sumw2) at n = 2,3\n"));
   CHECK_THAT(r.out, Catch::Contains("depend only on c = gamma*beta*"));
   CHECK_THAT(r.out, Catch::Contains("values at n = 1..5 (5 points) (an enclosure, not a claim)"));
   const json summary = json::parse(slurp(dir / "a" / "summary.json"));
@@ -139,8 +140,17 @@ TEST_CASE("the headline, counts and exit status cover the rates results too") {
   for (const auto& row : summary["rates"])
     if (row["theorem"] == "thm1") CHECK(row["verdict"] == "value");
   CHECK(checker_exit(dir / "a", kExamples + "hand-pair.json") == 0);
+  // --fail-on-violation is about the pair by default: the paper's findings fail a CI job only with =all.
   CHECK(run({kExamples + "hand-pair.json", "--out", (dir / "b").string(), "--rates-n", "1..5", "-q", "--fail-on-violation"})
+            .code == 0);
+  CHECK(run({kExamples + "hand-pair.json", "--out", (dir / "b").string(), "--rates-n", "1..5", "-q",
+             "--fail-on-violation=all"})
             .code == 1);
+  CHECK(run({kExamples + "omega-counterexample.json", "--out", (dir / "d").string(), "--no-rates", "-q",
+             "--fail-on-violation"})
+            .code == 1);
+  CHECK(run({kExamples + "hand-pair.json", "--out", (dir / "b").string(), "--no-rates", "-q", "--fail-on-violation=some"})
+            .code == 2);
   CHECK(run({kExamples + "hand-pair.json", "--out", (dir / "c").string(), "--no-rates", "-q", "--fail-on-violation"})
             .code == 0);
 }

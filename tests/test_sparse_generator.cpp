@@ -136,7 +136,7 @@ TEST_CASE("a generated sparse pair is certified end to end and checked") {
   test::Run r = test::run({pair, "--out", (dir / "certs").string(), "--no-rates", "-q"});
   INFO(r.err);
   REQUIRE(r.code == 0);
-  CHECK_THAT(r.out, Catch::Contains("verdict: ALL HOLD"));
+  CHECK_THAT(r.out, Catch::Contains("verdict: pair: ALL HOLD"));
   const std::string check = std::string(TTQL_CHECK_BINARY) + " '" + (dir / "certs").string() + "' --mdp '" + pair + "' > /dev/null 2>&1";
   const int status = std::system(check.c_str());
   CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));

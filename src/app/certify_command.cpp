@@ -13,6 +13,7 @@
 #include "ttql/mdp/pair_reader.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/io/output_dir.hpp"
+#include "ttql/results/pair_headline.hpp"
 #include "ttql/results/paper_results.hpp"
 #include "ttql/results/rates_instances.hpp"
 #include "ttql/core/rational.hpp"
@@ -38,7 +39,7 @@ constexpr const char* kDescription =
 constexpr const char* kFooter =
     "\nExit codes:\n"
     "  0  every instance decided (a violation is a finding, not an error)\n"
-    "  1  with --fail-on-violation: every instance decided and some violated\n"
+    "  1  with --fail-on-violation[=pair|all]: every instance decided and some in that scope violated\n"
     "  2  usage error, rejected input or unusable output directory; nothing is written\n"
     "  3  some instance undecided\n"
     "  5  internal inconsistency (two methods disagreed): a bug, please report\n";
@@ -72,7 +73,8 @@ void print_pair_report(std::ostream& out, const PairResult& result, const std::s
 // The main job's options, bound by CLI11 and read by its action.
 struct CertifyArgs {
   std::string input, out_dir, mode = "auto", witness = "auto", vi_width = "1/1000000";
-  bool json = false, normalize = false, quiet = false, force = false, fail_on_violation = false;
+  bool json = false, normalize = false, quiet = false, force = false;
+  std::string fail_on_violation;  // "" (not given), "pair" or "all"
   unsigned precision = 113, rates_precision = 128;
   std::size_t max_mib = kDefaultMaxInputMiB;
   std::uint64_t vi_budget = CertifyOptions{}.vi_budget;
@@ -143,10 +145,13 @@ int certify(const CertifyArgs& a, std::ostream& out, std::ostream& err) {
     out << dump_document(result.summary);
   } else {
     print_pair_report(out, result, to_rational_string(pair.target.gamma), a.rates_precision);
-    out << "certificates: " << request.dir.string() << "/\n" << coq_line << verdict_line(tallies) << "\n";
+    out << "certificates: " << request.dir.string() << "/\n" << coq_line
+        << pair_verdict_line(result.instances, series, options.rates) << "\n";
   }
   if (all.undecided) return kExitUndecided;
-  if (all.violated && a.fail_on_violation) return kExitViolated;
+  if (!a.fail_on_violation.empty() &&
+      violated_in_scope(a.fail_on_violation == "all" ? FailScope::all : FailScope::pair, result.instances, series))
+    return kExitViolated;
   return kExitDecided;
 }
 
@@ -186,8 +191,10 @@ Command add_certify_command(CLI::App& app, std::ostream& out, std::ostream& err)
   app.add_flag("--coq", a->coq,
                "also write a Coq proof script (.v) beside each certificate that has one, and "
                "coq-report.txt listing what has none (docs/coq.md)");
-  app.add_flag("--fail-on-violation", a->fail_on_violation,
-               "exit 1 when every instance is decided but some is violated (for CI jobs)");
+  app.add_flag("--fail-on-violation{pair}", a->fail_on_violation,
+               "exit 1 when every instance is decided but some is violated (for CI jobs); =pair (the "
+               "default): the pair's own instances; =all: the paper's rates results too")
+      ->check(CLI::IsMember({"pair", "all"}));
   app.add_flag("--json", a->json, "print summary.json on stdout instead of the table");
   app.add_flag("-q,--quiet", a->quiet, "no progress lines on stderr");
   app.add_option("--max-input-mib", a->max_mib,

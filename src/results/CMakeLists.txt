@@ -9,6 +9,7 @@ add_library(ttql_results STATIC
   delta.cpp
   lemma2.cpp
   paper_results.cpp
+  pair_headline.cpp
   prop1.cpp
   prop1_chain.cpp
   prop1_instances.cpp
