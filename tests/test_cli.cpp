@@ -193,27 +193,21 @@ TEST_CASE("the version flag and the wrong kind of file say what the tool expects
   CHECK_THAT(t.err, Catch::Contains("/source/rewards: unknown key \"rewards\" (did you mean \"reward\"?)"));
 }
 
-TEST_CASE("enclosure mode contains the exact values and leaves tight steps undecided with exit 3") {
+TEST_CASE("enclosure mode on a small pair with a tie: the tie is decided exactly, as the checker decides it") {
+  // The r step from P1,r1,g1 is tight (0.2 = 0.2): enclosures of width > 0 cannot decide it,
+  // and the checker, which solves this pair's Q* itself, would reject "undecided" as weaker
+  // (docs/certificate-spec.md, rule 5b). So the run certifies these Q* again exactly.
   const test::TempDir dir("cli-enclose");
-  Run r = run({kExamples + "hand-pair.json", "--out", dir.string(), "--mode", "enclose", "--no-rates", "-q"});
-  CHECK(r.code == 3);
+  Run r = run({kExamples + "hand-pair.json", "--out", dir.string(), "--mode", "enclose", "--no-rates"});
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err, Catch::Contains("(2x2, enclose)") && Catch::Contains("Q* again exactly"));
   CHECK(checker_exit(dir, kExamples + "hand-pair.json") == 0);
   json q = json::parse(slurp(dir / "qstar-source.json"));
-  CHECK(q["method"] == "enclose");
-  CHECK(q["witness"]["kind"] == "residual");
-  const Rational exact[2][2] = {{2, Rational(2, 3)}, {Rational(2, 3), Rational(4, 3)}};
-  for (int s = 0; s < 2; ++s)
-    for (int a = 0; a < 2; ++a) {
-      Rational lo(q["q"][s][a]["lo"].get<std::string>()), hi(q["q"][s][a]["hi"].get<std::string>());
-      ttql::canonicalize(lo);
-      ttql::canonicalize(hi);
-      CHECK(lo <= exact[s][a]);
-      CHECK(exact[s][a] <= hi);
-      CHECK(lo < hi);
-    }
-  // the r step from P1,r1,g1 is tight (0.2 = 0.2): not decidable from enclosures of width > 0
+  CHECK(q["witness"]["kind"] == "exact");
+  CHECK(q["q"][1][0]["lo"] == "2/3");
   json step = json::parse(slurp(dir / "prop1.step-r-P1-r1-g1.json"));
-  CHECK(step["verdict"] == "undecided");
+  CHECK(step["verdict"] == "holds");
+  CHECK(step["lhs"] == step["rhs"]);  // [1/5, 1/5] twice: the tie
 }
 
 TEST_CASE("the entrywise reading of the P distance is refuted by a hand-built pair") {

@@ -70,7 +70,8 @@ Context Checker::context(const fs::path& dir, const PairFile& p) {
                    const Loaded& dep = named("delta.json", ptr);
                    if (str_at(dep.doc, "", "theorem") != "delta") reject(ptr, "delta.json is not a delta certificate");
                    return *dep.lhs;
-                 }};
+                 },
+                 [named] { return named("delta.json", "/lhs_from").exact_lhs; }};
 }
 
 const Checker::Loaded& Checker::verified(const fs::path& file) {
@@ -134,7 +135,7 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
     if (theorem == "qstar")
       l.qstar = verify_qstar(doc, *l.pair, streamed);
     else if (theorem == "delta")
-      verify_delta(doc, ctx);
+      l.exact_lhs = verify_delta(doc, ctx);
     else if (theorem == "prop1")
       verify_prop1(doc, ctx);
     else if (theorem == "prop1.chain")

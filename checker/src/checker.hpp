@@ -27,12 +27,14 @@ bool same_mdp(const PairFile& pair, Corner a, Corner b);  // equal as data, comp
 struct QStar {
   std::vector<Corner> same;  // corners whose MDP this certificate solves
   QGrid q;                   // S*A enclosures
+  std::optional<std::vector<mpq_class>> exact;  // Q* itself, where the checker has it (rule 8c)
 };
 // What a certificate may use of the others: the verified Q* and Delta certificates it names.
 struct Context {
   const PairFile& pair;
   std::function<const QStar&(const std::string& file, const std::string& ptr)> qstar;
   std::function<Interval(const std::string& ptr)> delta;  // lhs of delta.json
+  std::function<std::optional<mpq_class>()> exact_delta;  // Delta itself, where the checker has it
 };
 
 // Each rejects (code 4) on the first rule it finds broken; returning means verified.
@@ -40,7 +42,7 @@ void expect_format(const Node& doc);                // rules 1-2: an object of t
 Interval check_sides_and_verdict(const Node& doc);  // rule 5; returns lhs
 // doc read with streamed.sinks(): its /q and /policy are in `streamed` (moved from).
 QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed);
-void verify_delta(const Node& doc, Context& ctx);
+std::optional<mpq_class> verify_delta(const Node& doc, Context& ctx);  // Delta, if known exactly
 void verify_prop1(const Node& doc, Context& ctx);
 void verify_chain(const Node& doc, Context& ctx);
 void verify_step(const Node& doc, Context& ctx);
@@ -94,6 +96,7 @@ class Checker {
     Node doc;
     std::optional<QStar> qstar;
     std::optional<Interval> lhs;
+    std::optional<mpq_class> exact_lhs;  // delta.json's Delta, where the checker knows it exactly
     const PairFile* pair = nullptr;  // the --mdp pair its input names, if any
   };
   struct PairSource {

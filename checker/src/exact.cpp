@@ -100,3 +100,87 @@ std::vector<std::pair<std::size_t, mpq_class>> Mdp::row(std::size_t i) const {
 mpq_class abs_of(const mpq_class& x) { return x < 0 ? mpq_class(-x) : x; }
 
 }  // namespace chk
+
+namespace chk {
+namespace {
+
+// v = (I - gamma P_pi)^-1 r_pi exactly, as integers x = det v over det, by Bareiss's
+// fraction-free elimination of the system scaled to integers (each row times its common
+// denominator) and fraction-free back substitution: no rational is reduced on the way.
+std::vector<mpz_class> evaluate(MdpRef m, const std::vector<std::size_t>& policy, mpz_class& det) {
+  const Mdp& P = m.transitions;
+  const std::size_t S = P.S;
+  std::vector<std::vector<mpz_class>> M(S, std::vector<mpz_class>(S + 1));  // [I - gamma P_pi | r_pi]
+  std::vector<mpq_class> row(S + 1);
+  mpq_class x;
+  for (std::size_t s = 0; s < S; ++s) {
+    const std::size_t i = s * P.A + policy[s];
+    for (auto& e : row) e = 0;
+    row[s] = 1;
+    for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k) P.p.get(k, x), row[P.col[k]] -= m.gamma * x;
+    m.r.get(i, row[S]);
+    mpz_class d = 1;
+    for (const auto& e : row) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), e.get_den_mpz_t());
+    for (std::size_t j = 0; j <= S; ++j) M[s][j] = row[j].get_num() * (d / row[j].get_den());
+  }
+  mpz_class previous = 1;
+  for (std::size_t k = 0; k < S; ++k) {  // I - gamma P_pi is strictly diagonally dominant: no pivoting
+    for (std::size_t i = k + 1; i < S; ++i) {
+      for (std::size_t j = k + 1; j <= S; ++j) {
+        M[i][j] = M[i][j] * M[k][k] - M[i][k] * M[k][j];
+        mpz_divexact(M[i][j].get_mpz_t(), M[i][j].get_mpz_t(), previous.get_mpz_t());
+      }
+      M[i][k] = 0;
+    }
+    previous = M[k][k];
+  }
+  det = previous;  // the last pivot: the determinant, so det v is an integer vector (Cramer)
+  std::vector<mpz_class> v(S);
+  for (std::size_t s = S; s-- > 0;) {
+    mpz_class t = det * M[s][S];
+    for (std::size_t j = s + 1; j < S; ++j) t -= M[s][j] * v[j];
+    mpz_divexact(v[s].get_mpz_t(), t.get_mpz_t(), M[s][s].get_mpz_t());
+  }
+  return v;
+}
+
+}  // namespace
+
+std::optional<std::vector<mpq_class>> exact_qstar(MdpRef m, std::vector<std::size_t> policy) {
+  const Mdp& P = m.transitions;
+  auto small = [](std::size_t digits) { return digits <= kMaxRedecideDigits; };
+  if (P.S > kMaxRedecideStates ||
+      !small(mpz_sizeinbase(m.gamma.get_num_mpz_t(), 10) + mpz_sizeinbase(m.gamma.get_den_mpz_t(), 10)))
+    return std::nullopt;
+  for (std::size_t i = 0; i < m.r.size(); ++i)
+    if (!small(m.r.digits(i))) return std::nullopt;
+  for (std::size_t k = 0; k < P.p.size(); ++k)
+    if (!small(P.p.digits(k))) return std::nullopt;
+  std::vector<mpq_class> q(P.S * P.A);
+  mpz_class det, B, E, t;
+  RationalView p;
+  for (;;) {  // policy iteration: an action changes only where another is strictly better
+    const std::vector<mpz_class> v = evaluate(m, policy, det);
+    for (std::size_t i = 0; i < q.size(); ++i) {  // q = r + gamma E / (B det), E = sum (B P) v over det
+      B = 1;
+      for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k) P.p.view(k, p), mpz_lcm(B.get_mpz_t(), B.get_mpz_t(), p.den);
+      E = 0;
+      for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k) {
+        P.p.view(k, p);
+        mpz_divexact(t.get_mpz_t(), B.get_mpz_t(), p.den), mpz_mul(t.get_mpz_t(), t.get_mpz_t(), p.num);
+        mpz_addmul(E.get_mpz_t(), t.get_mpz_t(), v[P.col[k]].get_mpz_t());
+      }
+      mpq_class term(m.gamma.get_num() * E, m.gamma.get_den() * B * det);
+      term.canonicalize();
+      m.r.get(i, q[i]);
+      q[i] += term;
+    }
+    bool stable = true;
+    for (std::size_t s = 0; s < P.S; ++s)
+      for (std::size_t a = 0; a < P.A; ++a)
+        if (q[s * P.A + a] > q[s * P.A + policy[s]]) policy[s] = a, stable = false;
+    if (stable) return q;
+  }
+}
+
+}  // namespace chk

@@ -57,4 +57,8 @@ PairFile load_pair(const std::string& bytes, const std::string& path, bool norma
 void bellman_residuals(MdpRef m, const std::vector<mpq_class>& q, const std::string& ptr,
                        const std::function<void(std::size_t, const mpz_class& num, const mpz_class& den)>& visit);
 
+// Q* of m exactly, by policy iteration from `policy` in exact rationals (the checker's own
+// solve, rule 8c), or nullopt beyond rule 8c's reach (kMaxRedecideStates, kMaxRedecideDigits).
+std::optional<std::vector<mpq_class>> exact_qstar(MdpRef m, std::vector<std::size_t> policy);
+
 }  // namespace chk

@@ -58,8 +58,27 @@ void expect_lhs_is_delta(const Node& doc, Context& ctx) {
     reject("/lhs", "differs from delta.json's lhs");
 }
 
+// Rule 5b: where the checker knows the lhs exactly (rule 8c), the verdict is decided exactly,
+// and an "undecided" that the exact values decide is a weaker claim: rejected.
+void expect_own_verdict(const Node& doc, const std::optional<mpq_class>& lhs, const mpq_class& rhs) {
+  const std::string own = !lhs ? "" : *lhs <= rhs ? "holds" : "violated";
+  if (lhs && str_at(doc, "", "verdict") != own)
+    reject("/verdict", "weaker than the checker's: with the exact Q* it computes, lhs = " + shown(show(*lhs), 60) +
+                           " and the verdict is '" + own + "'");
+}
+
+// The exact sup distance of two exact Q*, if both are known.
+std::optional<mpq_class> exact_distance(const QStar& a, const QStar& b) {
+  if (!a.exact || !b.exact) return std::nullopt;
+  mpq_class d = 0, t;
+  for (std::size_t i = 0; i < a.exact->size(); ++i)
+    if (t = abs_of((*a.exact)[i] - (*b.exact)[i]); t > d) d = t;
+  return d;
+}
+
 // lhs of a distance certificate from two Q* certificates; checks same_mdp and argmax too.
-void check_distance(const Node& doc, const QStar& a, const QStar& b, bool same, const Mdp& shape) {
+// Returns the exact distance where the checker knows it.
+std::optional<mpq_class> check_distance(const Node& doc, const QStar& a, const QStar& b, bool same, const Mdp& shape) {
   if (boolean(at(doc, "", "same_mdp"), "/same_mdp") != same) reject("/same_mdp", "wrong");
   auto [d, arg] = same ? std::pair<Interval, std::size_t>{Interval{0, 0}, 0} : sup_distance(a, b);
   if (!(interval(at(doc, "", "lhs"), "/lhs") == d))
@@ -67,6 +86,7 @@ void check_distance(const Node& doc, const QStar& a, const QStar& b, bool same, 
   const auto& am = array(at(doc, "", "argmax"), "/argmax", 2);
   if (index(am[0], "/argmax/0", shape.S) != arg / shape.A || index(am[1], "/argmax/1", shape.A) != arg % shape.A)
     reject("/argmax", "expected [" + std::to_string(arg / shape.A) + ", " + std::to_string(arg % shape.A) + "]");
+  return same ? std::optional<mpq_class>(0) : exact_distance(a, b);
 }
 
 }  // namespace
@@ -87,7 +107,7 @@ std::pair<Interval, std::size_t> sup_distance(const QStar& a, const QStar& b) {
   return {d, arg};
 }
 
-void verify_delta(const Node& doc, Context& ctx) {
+std::optional<mpq_class> verify_delta(const Node& doc, Context& ctx) {
   expect_keys(at(doc, "", "params"), "/params", {});
   const Node& from = at(doc, "", "lhs_from");
   expect_keys(from, "/lhs_from", {"source", "target"});
@@ -95,9 +115,10 @@ void verify_delta(const Node& doc, Context& ctx) {
               &b = ctx.qstar(str_at(from, "/lhs_from", "target"), "/lhs_from/target");
   if (!(a.same[0] == Corner{0, 0, 0}) || std::count(b.same.begin(), b.same.end(), Corner{1, 1, 1}) == 0)
     reject("/lhs_from", "must name the source's and the target's Q* certificates");
-  check_distance(doc, a, b, same_mdp(ctx.pair, {0, 0, 0}, {1, 1, 1}), ctx.pair.source);
+  const auto exact = check_distance(doc, a, b, same_mdp(ctx.pair, {0, 0, 0}, {1, 1, 1}), ctx.pair.source);
   const Interval lhs = interval(at(doc, "", "lhs"), "/lhs");
   if (boolean(at(doc, "", "exact"), "/exact") != (lhs.lo == lhs.hi)) reject("/exact", "wrong");
+  return exact;
 }
 
 void verify_prop1(const Node& doc, Context& ctx) {
@@ -120,6 +141,7 @@ void verify_prop1(const Node& doc, Context& ctx) {
   for (const auto& [k, v] : expected) expect_rational(at(terms, "/terms", k), child("/terms", k), *v);
   expect_point_rhs(doc, t_r + t_p + t_g);
   expect_lhs_is_delta(doc, ctx);
+  expect_own_verdict(doc, ctx.exact_delta(), t_r + t_p + t_g);
 }
 
 void verify_chain(const Node& doc, Context& ctx) {
@@ -145,6 +167,7 @@ void verify_chain(const Node& doc, Context& ctx) {
   }
   expect_point_rhs(doc, total);
   expect_lhs_is_delta(doc, ctx);
+  expect_own_verdict(doc, ctx.exact_delta(), total);
 }
 
 void verify_step(const Node& doc, Context& ctx) {
@@ -158,14 +181,15 @@ void verify_step(const Node& doc, Context& ctx) {
   const Corner from = parse_corner(p, "from"), to = parse_corner(p, "to");
   if (flipped(from, component) == from || !(flipped(from, component) == to))
     reject("/params/to", "from and to must differ in " + component + " only, source to target");
-  expect_point_rhs(doc, step_bound(ctx.pair, from, component, component == "P" ? norm_of(ctx.pair, p) : mpq_class(0)));
+  const mpq_class bound = step_bound(ctx.pair, from, component, component == "P" ? norm_of(ctx.pair, p) : mpq_class(0));
+  expect_point_rhs(doc, bound);
   const Node& lf = at(doc, "", "lhs_from");
   expect_keys(lf, "/lhs_from", {"from", "to"});
   const QStar &a = ctx.qstar(str_at(lf, "/lhs_from", "from"), "/lhs_from/from"),
               &b = ctx.qstar(str_at(lf, "/lhs_from", "to"), "/lhs_from/to");
   if (std::count(a.same.begin(), a.same.end(), from) == 0 || std::count(b.same.begin(), b.same.end(), to) == 0)
     reject("/lhs_from", "must name Q* certificates of the corners from and to");
-  check_distance(doc, a, b, same_mdp(ctx.pair, from, to), ctx.pair.source);
+  expect_own_verdict(doc, check_distance(doc, a, b, same_mdp(ctx.pair, from, to), ctx.pair.source), bound);
   std::vector<std::string> expected;  // the orders whose chain takes this step
   for (const char* order : all_orders()) {
     Corner c{0, 0, 0};

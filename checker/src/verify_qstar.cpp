@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "checker.hpp"
+#include "limits.hpp"
 
 namespace chk {
 
@@ -108,8 +109,9 @@ QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed
   for (std::size_t i = 0; i < q_hat.size(); ++i) out.q.lo.get(i, lo), out.q.hi.get(i, hi), q_hat[i] = (lo + hi) / 2;
   array(at(doc, "", "policy"), "/policy");
   expect_size("/policy", streamed.policy.action.size(), S);
+  std::vector<std::size_t> policy(S);
   for (std::size_t s = 0; s < S; ++s) {
-    std::size_t best = 0;
+    std::size_t& best = policy[s];
     for (std::size_t a = 1; a < A; ++a) best = q_hat[s * A + a] > q_hat[s * A + best] ? a : best;
     if (action(streamed.policy, s, A) != best) reject(child("/policy", s), "not the smallest greedy action");
   }
@@ -127,6 +129,13 @@ QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed
     eps = rational(at(w, "/witness", "residual_bound"), "/witness/residual_bound");
     if (eps < 0 || rational(at(w, "/witness", "radius"), "/witness/radius") != eps / (1 - m.gamma))
       reject("/witness/radius", "radius must be residual_bound / (1 - gamma)");
+    // Rule 8b, the precision contract: a true but wider enclosure would weaken every verdict
+    // built on it (docs/certificate-spec.md, "The checker re-decides").
+    mpq_class contract = max_abs(m.r) / (1 - m.gamma);
+    mpq_div_2exp(contract.get_mpq_t(), contract.get_mpq_t(), kQStarContractBits);
+    if (eps / (1 - m.gamma) > contract)
+      reject("/witness/radius", "wider than the precision contract radius <= 2^-" + std::to_string(kQStarContractBits) +
+                                    " ||r||inf / (1 - gamma) = " + shown(show(contract), 60));
     const mpq_class width = 2 * eps / (1 - m.gamma);
     for (std::size_t i = 0; i < q_hat.size(); ++i)
       if (out.q.lo.get(i, lo), out.q.hi.get(i, hi), hi - lo != width) reject(entry(i), "width is not 2 * radius");
@@ -141,6 +150,13 @@ QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed
     if (abs(num) * eps.get_den() > eps.get_num() * den)
       reject("/witness/residual_bound", "the exact residual at " + entry(i) + " is above the bound");
   });
+  // Rule 8c: Q* exactly where the checker can have it (an exact witness, or its own solve),
+  // so that the instances built on it are decided exactly; it must lie in every enclosure.
+  if (kind == "exact") out.exact = std::move(q_hat);
+  else if ((out.exact = exact_qstar(m, std::move(policy))))
+    for (std::size_t i = 0; i < out.exact->size(); ++i)
+      if (out.q.lo.get(i, lo), out.q.hi.get(i, hi), (*out.exact)[i] < lo || (*out.exact)[i] > hi)
+        reject(entry(i), "the checker's exact Q* here, " + shown(show((*out.exact)[i]), 60) + ", lies outside the enclosure");
   if (const Node* ref = find(doc, "reference")) {  // informational, but well-formed
     expect_keys(*ref, "/reference", {"method", "precision_bits", "iterations", "radius", "width_reached", "agrees"});
     if (!boolean(at(*ref, "/reference", "agrees"), "/reference/agrees")) reject("/reference/agrees", "must be true");

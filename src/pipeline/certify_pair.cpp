@@ -1,6 +1,8 @@
 #include "ttql/pipeline/certify_pair.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "ttql/core/free_memory.hpp"
 #include "ttql/core/parallel.hpp"
@@ -20,11 +22,16 @@ namespace {
 void certify_cube(CornerCube& cube, const CertifyOptions& options, std::ostream* progress) {
   using clock = std::chrono::steady_clock;
   std::vector<double> ms(cube.distinct.size());
-  if (options.mode == SolveMode::exact)  // refused before any corner's work
-    for (const CubeMdp& s : cube.distinct) check_exact_feasible(s.mdp);
+  // The retry of certify_pair: exact witnesses for the MDPs the checker solves, the rest as before.
+  auto exact_here = [&](const Mdp& m) { return options.exact_where_checker_solves && checker_solves_exactly(m); };
+  auto mode_of = [&](const Mdp& m) { return exact_here(m) ? SolveMode::exact : options.mode; };
+  for (const CubeMdp& s : cube.distinct)  // refused before any corner's work
+    if (mode_of(s.mdp) == SolveMode::exact) check_exact_feasible(s.mdp);
   parallel_for(cube.distinct.size(), default_workers(), [&](std::size_t j) {
     const auto t0 = clock::now();
-    cube.distinct[j].cert = certify_qstar(cube.distinct[j].mdp, options.mode, options.exact_witness_max_chars);
+    const Mdp& m = cube.distinct[j].mdp;
+    cube.distinct[j].cert =
+        certify_qstar(m, mode_of(m), exact_here(m) ? std::numeric_limits<std::size_t>::max() : options.exact_witness_max_chars);
     ms[j] = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
   });
   if (progress)
@@ -66,6 +73,22 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
   append(result.instances, prop1_instances(pair, distances, delta.value));
   append(result.instances, prop1_chain_instances(pair, distances, delta.value));
   append(result.instances, prop1_step_instances(pair, distances, cube));
+  // The checker solves the Q* of small MDPs itself, decides what rests on them exactly and
+  // rejects an undecided verdict there as weaker (docs/certificate-spec.md, rules 5b, 8c): so
+  // where an instance is undecided, those Q* are certified again with exact witnesses.
+  if (!options.exact_where_checker_solves) {
+    const bool undecided = std::any_of(result.instances.begin(), result.instances.end(),
+                                       [](const Instance& in) { return in.verdict == Verdict::undecided; });
+    const bool improvable = std::any_of(cube.distinct.begin(), cube.distinct.end(), [](const CubeMdp& s) {
+      return !s.cert.exact_witness() && checker_solves_exactly(s.mdp);
+    });
+    if (undecided && improvable) {
+      if (progress) *progress << "ttql-certify: some instance undecided: the small MDPs' Q* again exactly, as the checker solves them\n";
+      CertifyOptions exact = options;
+      exact.exact_where_checker_solves = true;
+      return certify_pair(pair, sha256, exact, progress);
+    }
+  }
   if (options.rates)
     result.rates = decide_pair_rates(pair, cube.distinct[cube.target], delta.value, options, skipped, progress);
 

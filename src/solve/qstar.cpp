@@ -52,6 +52,26 @@ std::optional<DoubleSolution> propose(const DoubleModel& model) {
 
 }  // namespace
 
+Rational qstar_radius_contract(const Mdp& m) {
+  Rational c = reward_sup_norm(m) / (1 - m.gamma);
+  mpq_div_2exp(c.backend().data(), c.backend().data(), kQStarContractBits);
+  return c;
+}
+
+bool checker_solves_exactly(const Mdp& m) {
+  // Digits as the checker counts them: mpz_sizeinbase(num, 10) + mpz_sizeinbase(den, 10).
+  auto small = [](const Rational& x) {
+    return mpz_sizeinbase(mpq_numref(x.backend().data()), 10) + mpz_sizeinbase(mpq_denref(x.backend().data()), 10) <= 24;
+  };
+  if (m.states > 50 || !small(m.gamma)) return false;
+  for (const Rational& r : m.reward)
+    if (!small(r)) return false;
+  for (const auto& row : m.rows)
+    for (const Transition& t : row)
+      if (!small(t.probability.value())) return false;
+  return true;
+}
+
 QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_witness_max_chars) {
   if (mode == SolveMode::exact) check_exact_feasible(m);
   const std::string auto_reason = mode == SolveMode::automatic ? auto_enclosure_reason(m, kAutoExactMaxStates) : "";
@@ -98,6 +118,21 @@ QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_w
     c.policy = greedy_policy(m, c.q_hat_dyadic);  // a positive scale keeps the order
   }
   c.radius = c.residual_bound / (1 - m.gamma);
+  if (c.radius > qstar_radius_contract(m)) {  // doubles cannot resolve this MDP (gamma near 1)
+    if (exact) throw std::logic_error("exact mode: the rounded witness is wider than the precision contract");
+    try {
+      check_exact_feasible(m);
+    } catch (const std::invalid_argument& e) {
+      const std::string why = e.what();
+      throw std::invalid_argument("enclosure mode: doubles give Q* only to radius " +
+                                  to_decimal_string(round_to_decimal(c.radius, 3, Rounding::up)) +
+                                  ", wider than the precision contract 2^-20 ||r||/(1 - gamma) = " +
+                                  to_decimal_string(round_to_decimal(qstar_radius_contract(m), 3, Rounding::down)) +
+                                  " (docs/certificate-spec.md), and exact mode, the fallback, refuses this MDP: " +
+                                  why.substr(0, why.find("; use")));
+    }
+    return certify_qstar(m, SolveMode::exact, exact_witness_max_chars);
+  }
   return c;
 }
 

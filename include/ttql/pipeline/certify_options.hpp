@@ -21,6 +21,9 @@ struct CertifyOptions {
   // Exact mode's witness: the exact Q* up to this many characters of text, else its
   // 20-digit rounding with an exact residual bound (0: always rounded).
   std::size_t exact_witness_max_chars = kExactWitnessMaxChars;
+  // Exact mode with exact witnesses for the MDPs the checker solves itself
+  // (checker_solves_exactly): certify_pair's retry when an instance is undecided.
+  bool exact_where_checker_solves = false;
   // The rates results (Theorems 1-3, Corollary) with gamma = the target's gamma and
   // beta* in {1, Delta / MNE(Q_0 = 0)} plus these, on the grid `rates_n`.
   bool rates = true;

@@ -22,6 +22,16 @@ inline constexpr std::size_t kAutoExactMaxStates = 200;
 // characters; otherwise the witness is a 20-digit decimal rounding with its residual.
 inline constexpr std::size_t kExactWitnessMaxChars = 65536;
 
+// The precision contract of docs/certificate-spec.md (rule 8b): every Q* radius is at most
+// 2^-kQStarContractBits ||r||inf / (1 - gamma), so that no run can widen a Q* (truly) and
+// turn a decided instance undecided. The double proposer's radius is about 3e-14 / (1 - gamma)
+// of ||r|| / (1 - gamma) (1000 dense states); beyond the contract a run falls back to exact mode.
+inline constexpr unsigned kQStarContractBits = 20;
+Rational qstar_radius_contract(const Mdp& m);
+// Rule 8c's reach, mirrored: the checker solves Q* of m itself (so decides exactly what rests
+// on it) when m has at most 50 states and each of its numbers at most 24 digits.
+bool checker_solves_exactly(const Mdp& m);
+
 struct QStarCertificate {
   std::string method;                // "exact" or "enclose": how Q* was certified
   std::string method_reason;         // why `automatic` chose enclosure mode ("" otherwise)
