@@ -129,9 +129,10 @@ TEST_CASE("the headline, counts and exit status cover the rates results too") {
   INFO(r.err);
   REQUIRE(r.code == 0);  // a violation is a finding
   // The pair apart from the paper: its 69 instances hold; the rates rows are the paper's, per c.
-  CHECK_THAT(r.out, Catch::EndsWith("verdict: pair: ALL HOLD (69 instances); paper, c = 3/5: VIOLATED Theorem 3 (middle "
-                                    "form) at n = 1,2, Theorem 2's proof, bound (sumw2) at n = 2,3; paper, c = 261/2500: "
-                                    "VIOLATED Theorem 3 (middle form) at n = 1,2, Theorem 2's proof, bound (sumw2) at n = 2,3\n"));
+  CHECK_THAT(r.out, Catch::EndsWith("verdict: pair: ALL HOLD (69 instances); paper: rates on n = 1..5 only; paper, c = 3/5: "
+                                    "VIOLATED Theorem 3 (middle form) at n = 1,2, Theorem 2's proof, bound (sumw2) at n = 2,3; "
+                                    "paper, c = 261/2500: VIOLATED Theorem 3 (middle form) at n = 1,2, Theorem 2's proof, bound "
+                                    "(sumw2) at n = 2,3\n"));
   CHECK_THAT(r.out, Catch::Contains("depend only on c = gamma*beta*"));
   CHECK_THAT(r.out, Catch::Contains("values at n = 1..5 (5 points) (an enclosure, not a claim)"));
   const json summary = json::parse(slurp(dir / "a" / "summary.json"));
@@ -153,6 +154,37 @@ TEST_CASE("the headline, counts and exit status cover the rates results too") {
             .code == 2);
   CHECK(run({kExamples + "hand-pair.json", "--out", (dir / "c").string(), "--no-rates", "-q", "--fail-on-violation"})
             .code == 0);
+}
+
+TEST_CASE("summary.json counts the pair apart from the paper and names what was not evaluated") {
+  const test::TempDir dir("cli-coverage");
+  const std::string pair_part = "Q* of the 8 corners' distinct MDPs (8), Delta, Proposition 1 (32), chains (12), steps (16)";
+  for (const std::string grid : {"", "1..10"}) {
+    const fs::path out = dir / (grid.empty() ? "no-rates" : "small");
+    Run r = run({kExamples + "hand-pair.json", "--out", out.string(), "-q", grid.empty() ? "--no-rates" : "--rates-n=" + grid});
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const json s = json::parse(slurp(out / "summary.json"));
+    const json& by = s["counts_by_scope"];
+    for (const char* v : {"holds", "violated", "undecided"})
+      CHECK(by["pair"][v].get<int>() + by["paper"][v].get<int>() == s["counts"][v].get<int>());
+    CHECK(by["pair"] == json({{"holds", 69}, {"violated", 0}, {"undecided", 0}}));  // the verdict line's 69
+    const std::string audit = "Theorem 1 audit (ttql-certify audit)";
+    if (grid.empty()) {
+      CHECK(by["paper"] == json({{"holds", 0}, {"violated", 0}, {"undecided", 0}}));
+      CHECK(s["coverage"] == json({{"evaluated", {pair_part}}, {"not_evaluated", {"rates (--no-rates)", audit}}}));
+    } else {
+      CHECK(by["paper"]["violated"] == 8);  // Theorem 3's middle form at n = 1, 2 and sumw2 at 2, 3, for two c
+      CHECK(s["coverage"] ==
+            json({{"evaluated", {pair_part, "rates for beta* 1, delta/mne(0) on n = 1..10"}},
+                  {"not_evaluated", {"rates at n = 11..100,1000,10000,100000,1000000 of the default grid (--rates-n)", audit}}}));
+      CHECK_THAT(r.out, Catch::Contains("verdict: pair: ALL HOLD (69 instances); paper: rates on n = 1..10 only; paper, c = 3/5"));
+    }
+    // The table's output names it too, just before the verdict line.
+    CHECK_THAT(r.out, Catch::Contains("\ncovers: " + pair_part + (grid.empty() ? "" : "; rates for beta* 1, delta/mne(0) on n = 1..10") +
+                                      "; not evaluated: "));
+    CHECK(checker_exit(out, kExamples + "hand-pair.json") == 0);
+  }
 }
 
 TEST_CASE("a failing paper assumption is a warning on stderr and marked in the table") {

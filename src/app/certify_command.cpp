@@ -78,7 +78,7 @@ struct CertifyArgs {
   unsigned precision = 113, rates_precision = 128;
   std::size_t max_mib = kDefaultMaxInputMiB;
   std::uint64_t vi_budget = CertifyOptions{}.vi_budget;
-  std::string betas, rates_n = "1..100,1000,10000,100000,1000000";
+  std::string betas, rates_n = kDefaultRatesN;
   bool no_rates = false, coq = false;
 };
 
@@ -146,7 +146,8 @@ int certify(const CertifyArgs& a, std::ostream& out, std::ostream& err) {
   } else {
     print_pair_report(out, result, to_rational_string(pair.target.gamma), a.rates_precision);
     out << "certificates: " << request.dir.string() << "/\n" << coq_line
-        << pair_verdict_line(result.instances, series, options.rates) << "\n";
+        << coverage_line(result.summary.at("coverage")) << "\n"
+        << pair_verdict_line(result.instances, series, result.summary) << "\n";
   }
   if (all.undecided) return kExitUndecided;
   if (!a.fail_on_violation.empty() &&

@@ -53,7 +53,7 @@ DiscountedRatios read_beta_file(const std::string& path) {
 }
 
 struct RatesArgs {
-  std::string ratios, n = "1..100,1000,10000,100000,1000000", delta = "1/20", e1 = "1", beta_file, lemma, pairs, range,
+  std::string ratios, n = kDefaultRatesN, delta = "1/20", e1 = "1", beta_file, lemma, pairs, range,
                       out_dir = "rates-certs";
   bool search = false, json = false, quiet = false, coq = false, force = false, fail_on_violation = false;
   bool n_given = false;  // --n was on the command line

@@ -2,6 +2,7 @@
 
 #include "ttql/core/parallel.hpp"
 #include "ttql/io/coq_pair.hpp"
+#include "ttql/results/pair_headline.hpp"
 #include "ttql/results/paper_results.hpp"
 
 namespace ttql {
@@ -56,12 +57,25 @@ void add_pair_documents(PairResult& result, const MdpPair& pair, const std::stri
     add_pair_coq_scripts(pair, result.instances, series, result.files, result.coq_notes);
   }
   result.summary = summary_json(header, result.instances, Json{{"assumptions", assumptions_json(pair)}});
-  // The headline counts cover every decided instance, the rates rows included.
-  const ResultTally all = total_tally(tally_results(result.instances, decided_series));
-  result.summary["counts"] = Json{{"holds", all.holds}, {"violated", all.violated}, {"undecided", all.undecided}};
+  // The headline counts cover every decided instance, the rates rows included; by scope, the
+  // pair's own instances apart from the paper's rates results (pair + paper = counts).
+  auto counts = [](const ResultTally& t) {
+    return Json{{"holds", t.holds}, {"violated", t.violated}, {"undecided", t.undecided}};
+  };
+  result.summary["counts"] = counts(total_tally(tally_results(result.instances, decided_series)));
   if (options.rates) result.summary["rates_n_evaluated"] = format_n_grid(parse_n_range(options.rates_n));
   result.summary["rates"] = rate_rows;
   if (!skipped.empty()) result.summary["skipped"] = skipped;
+  // counts_by_scope and coverage right after counts, where a reader looks first.
+  Json ordered;
+  for (auto& [key, value] : result.summary.items()) {
+    ordered[key] = value;
+    if (key != "counts") continue;
+    ordered["counts_by_scope"] = Json{{"pair", counts(total_tally(tally_results(result.instances, {})))},
+                                      {"paper", counts(total_tally(tally_results({}, decided_series)))}};
+    ordered["coverage"] = summary_coverage(result.summary);
+  }
+  result.summary = std::move(ordered);
   result.files.emplace_back("summary.json", dump_document(result.summary));
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "ttql/core/rational.hpp"
+#include "ttql/results/pair_headline.hpp"
 
 namespace ttql {
 
@@ -30,7 +31,7 @@ std::vector<PairRates> decide_pair_rates(const MdpPair& pair, const CubeMdp& tar
     if (std::find(seen.begin(), seen.end(), c) != seen.end()) continue;  // same c, same instances
     seen.push_back(c);
     if (c > rational_from_u64(kMaxRatesC)) {  // the rates certificates' range (docs/rates.md)
-      skipped.push_back(Json{{"check", "rates results for beta* " + origin},
+      skipped.push_back(Json{{"check", kSkippedRates + origin},
                              {"reason", "c = gamma * beta* is above 10^15, the largest the rates certificates take"}});
       if (progress) *progress << "ttql-certify: rates results for beta* " << origin << " skipped: c above 10^15\n";
       continue;

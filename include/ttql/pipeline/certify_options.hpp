@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "ttql/results/rate_grid.hpp"
 #include "ttql/solve/qstar.hpp"
 
 namespace ttql {
@@ -25,7 +26,7 @@ struct CertifyOptions {
   // beta* in {1, Delta / MNE(Q_0 = 0)} plus these, on the grid `rates_n`.
   bool rates = true;
   std::vector<Rational> extra_betas;
-  std::string rates_n = "1..100,1000,10000,100000,1000000";
+  std::string rates_n = kDefaultRatesN;
   unsigned rates_precision = 128;
   // Also write a Coq proof script beside each certificate that has one (docs/coq.md).
   bool coq = false;

@@ -12,6 +12,10 @@ namespace ttql {
 // The largest n the rates results take (the closed forms' reach; the checker's limit).
 inline constexpr std::uint64_t kMaxRatesN = 1000000000000000000;  // 10^18
 
+// The default n grid (--rates-n, --n): a run on a grid without some of these says so (its
+// summary.json's coverage, the verdict line).
+inline constexpr const char* kDefaultRatesN = "1..100,1000,10000,100000,1000000";
+
 // The integer s in [lo, 10^18], or std::invalid_argument naming it `what` ("n", "k").
 std::uint64_t parse_grid_integer(const std::string& s, const std::string& what, std::uint64_t lo);
 
