@@ -90,13 +90,19 @@ add_test(NAME checker_rejects_corpus
 
 # At least 1000 seeded mutations of valid certificates, and 60 whole-file operations on their
 # directories, each rejected by the checker.
-add_executable(checker-mutation-tests test_checker_mutations.cpp test_checker_stats.cpp test_checker_reader.cpp)
+add_executable(checker-mutation-tests test_checker_mutations.cpp test_checker_stats.cpp test_checker_reader.cpp
+  test_checker_coverage.cpp)
 target_link_libraries(checker-mutation-tests PRIVATE ttql_check_core Catch2::Catch2)
-target_compile_definitions(checker-mutation-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The coverage tests run the two binaries (a smaller grid from the producer; the checker's printed line).
+target_compile_definitions(checker-mutation-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TTQL_CERTIFY_BINARY="$<TARGET_FILE:ttql-certify>" TTQL_CHECK_BINARY="$<TARGET_FILE:ttql-check>")
+add_dependencies(checker-mutation-tests ttql-certify ttql-check)
 add_test(NAME checker_rejects_mutations COMMAND checker-mutation-tests "[values]")
 add_test(NAME checker_rejects_file_operations COMMAND checker-mutation-tests "[files]")
 add_test(NAME checker_holm_and_tails COMMAND checker-mutation-tests "[stats]")
 add_test(NAME checker_streamed_reader COMMAND checker-mutation-tests "[reader]")
+# summary.json's counts_by_scope and coverage bound: what a run did not evaluate cannot be hidden (issue 26).
+add_test(NAME checker_binds_coverage COMMAND checker-mutation-tests "[coverage]")
 
 # Optional: a bounded libFuzzer run of the checker (cmake -DTTQL_FUZZ=ON; ctest -L fuzz).
 option(TTQL_FUZZ "register the libFuzzer run of ttql-check (label fuzz; needs clang)" OFF)

@@ -87,6 +87,7 @@ class Checker {
   // included (summary.json last). Without summary.json: its thm1-audit*.json certificates.
   std::vector<std::pair<std::string, Result>> check_directory(const std::filesystem::path& dir);
   std::vector<std::string> ignored;  // files of a pair run's directory shown to be no certificate
+  std::vector<std::pair<std::string, std::string>> coverage;  // each verified pair directory's "covers: …" line
 
 
  private:

@@ -115,7 +115,12 @@ int main(int argc, char** argv) {
     rapidjson::StringBuffer buffer;
     rapidjson::Writer<rapidjson::StringBuffer> w(buffer);
     auto text = [&](const std::string& s) { w.String(s.data(), static_cast<rapidjson::SizeType>(s.size())); };
-    w.StartObject(), w.Key("format"), w.String("ttql-check-report/1"), w.Key("files"), w.StartArray();
+    w.StartObject(), w.Key("format"), w.String("ttql-check-report/1"), w.Key("coverage"), w.StartArray();
+    for (const auto& [dir, line] : checker.coverage) {  // what each verified pair run evaluated, before the files
+      if (!json) std::cout << chk::shown(dir, 4096) << ": " << line << "\n";
+      w.StartObject(), w.Key("directory"), text(dir), w.Key("line"), text(line), w.EndObject();
+    }
+    w.EndArray(), w.Key("files"), w.StartArray();
     for (const auto& [file, r] : results) {
       if (!json)
         std::cout << chk::shown(file, 4096) << ": " << status(r)

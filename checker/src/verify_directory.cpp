@@ -177,13 +177,12 @@ void bind_rate_rows(const Node& rows, const std::string& ptr, const CertLookup& 
       reject(ptr, file + ": row " + std::to_string(k - entry.second.begin()) + " is not covered by a summary row");
 }
 
-// summary.json's counts: every decided instance, the rates rows included.
-void check_counts(const Node& doc, const std::map<std::string, std::uint64_t>& counts) {
-  const Node& c = at(doc, "", "counts");
-  expect_keys(c, "/counts", {"holds", "violated", "undecided"});
+// A summary's counts `c` (at ptr): each verdict's number of decided instances.
+void check_counts(const Node& c, const std::string& ptr, const std::map<std::string, std::uint64_t>& counts) {
+  expect_keys(c, ptr, {"holds", "violated", "undecided"});
   for (const char* k : {"holds", "violated", "undecided"})
-    if (index(at(c, "/counts", k), child("/counts", k), kMaxN) != (counts.count(k) ? counts.at(k) : 0))
-      reject(child("/counts", k), "wrong count");
+    if (index(at(c, ptr, k), child(ptr, k), kMaxN) != (counts.count(k) ? counts.at(k) : 0))
+      reject(child(ptr, k), "wrong count");
 }
 
 std::string difference(const std::set<std::string>& want, const std::set<std::string>& have) {  // for messages
@@ -256,14 +255,15 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
   };
   const bool pair_run = find(doc, "input") != nullptr;
   std::set<std::string> listed;
-  std::map<std::string, std::uint64_t> counts;
+  std::map<std::string, std::uint64_t> pair_counts, paper_counts, counts;  // the pair's rows, the rates rows, all
+  std::map<std::string, std::size_t> rows;                                 // the pair's rows by theorem
   if (!pair_run) {  // ttql-certify rates
     expect_keys(doc, "", {"format", "tool", "precision_bits", "counts", "violations", "instances"});
-    bind_rate_rows(at(doc, "", "instances"), "/instances", cert, listed, counts);
+    bind_rate_rows(at(doc, "", "instances"), "/instances", cert, listed, paper_counts);
     array(at(doc, "", "violations"), "/violations"),
         index(at(doc, "", "precision_bits"), "/precision_bits", kMaxN);  // informational
   } else {
-    expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "instances", "rates"},
+    expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "counts_by_scope", "coverage", "instances", "rates"},
                 {"rates_n_evaluated", "skipped"});
     for (std::size_t i = 0; i < array(at(doc, "", "instances"), "/instances").size(); ++i) {
       const std::string rp = child("/instances", i);
@@ -276,11 +276,17 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
       for (const char* k : {"theorem", "params", "verdict", "lhs", "rhs"})
         if (!same_tree(at(row, rp, k), at(c, "", k))) reject(child(rp, k), "differs from " + file);
       if (!listed.insert(file).second) reject(child(rp, "file"), "lists " + file + " twice");
-      ++counts[str_at(row, rp, "verdict")];
+      ++pair_counts[str_at(row, rp, "verdict")], ++rows[str_at(row, rp, "theorem")];
     }
-    bind_rate_rows(at(doc, "", "rates"), "/rates", cert, listed, counts);
+    bind_rate_rows(at(doc, "", "rates"), "/rates", cert, listed, paper_counts);
+    const Node& by = at(doc, "", "counts_by_scope");
+    expect_keys(by, "/counts_by_scope", {"pair", "paper"});
+    check_counts(at(by, "/counts_by_scope", "pair"), "/counts_by_scope/pair", pair_counts);
+    check_counts(at(by, "/counts_by_scope", "paper"), "/counts_by_scope/paper", paper_counts);
   }
-  check_counts(doc, counts);
+  for (const auto* scope : {&pair_counts, &paper_counts})
+    for (const auto& [verdict, n] : *scope) counts[verdict] += n;
+  check_counts(at(doc, "", "counts"), "/counts", counts);
   const std::set<std::string> files(present.begin(), present.end());
   if (listed != files)
     reject("/instances",
@@ -328,8 +334,10 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
   // above 10^15 listed as skipped instead) and every given beta*'s, all on exactly that n grid.
   std::vector<std::string> cs;
   std::string grid;
+  NRanges grid_n;
+  std::set<std::string> origins;  // of the rates certificates present
   if (const Node* g = find(doc, "rates_n_evaluated")) {
-    grid = canonical_ranges(n_ranges(*g, "/rates_n_evaluated"));
+    grid = canonical_ranges(grid_n = n_ranges(*g, "/rates_n_evaluated"));
     Context ctx = context(dir, p);
     const mpq_class c_max(mpz_class("1000000000000000"));
     for (const auto& [value, origin] : rate_origins(ctx)) {
@@ -347,8 +355,8 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
     const Node& c = cert(f, "/rates");
     if (!is_rates_theorem(str_at(c, "", "theorem"))) continue;
     if (!find(doc, "rates_n_evaluated")) reject("/rates_n_evaluated", "missing field: " + f + " is a rates certificate");
-    if (str_at(at(c, "", "params"), "/params", "beta_star") == "given")
-      cs.push_back(str_at(at(c, "", "params"), "/params", "gamma_beta"));
+    const std::string& origin = *origins.insert(str_at(at(c, "", "params"), "/params", "beta_star")).first;
+    if (origin == "given") cs.push_back(str_at(at(c, "", "params"), "/params", "gamma_beta"));
     // The certificate's rows and outside_domain cover exactly its params.n (rule 13).
     if (str_at(at(c, "", "params"), "/params", "n") != grid)
       reject("/rates_n_evaluated", f + " is not evaluated on exactly this n grid");
@@ -367,6 +375,47 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
                    difference(files, expected));
   for (const auto& check : skipped)
     if (!explained.count(check)) reject("/skipped", "'" + shown(check, 100) + "' is no check of this pair run");
+
+  // coverage: texts re-derived from the fields bound above (spec, "summary.json").
+  std::vector<std::string> evaluated{"Q* of the 8 corners' distinct MDPs (" + std::to_string(rows["qstar"]) +
+                                     "), Delta, Proposition 1 (" + std::to_string(rows["prop1"]) + "), chains (" +
+                                     std::to_string(rows["prop1.chain"]) + "), steps (" +
+                                     std::to_string(rows["prop1.step"]) + ")"},
+      not_evaluated;
+  if (find(doc, "rates_n_evaluated")) {
+    std::string names;
+    for (const auto& o : origins) names += (names.empty() ? "" : ", ") + o;
+    evaluated.push_back("rates for beta* " + names + " on n = " + grid);
+    NRanges outside;  // the default grid's n (1..100, 10^3..10^6) not evaluated
+    for (std::uint64_t n = 1; n <= 1000000; n = n < 100 ? n + 1 : n == 100 ? 1000 : 10 * n)
+      if (const auto after = std::upper_bound(grid_n.begin(), grid_n.end(), std::pair{n, ~std::uint64_t{0}});
+          after == grid_n.begin() || std::prev(after)->second < n)
+        outside.emplace_back(n, n);
+    if (!outside.empty())
+      not_evaluated.push_back("rates at n = " + canonical_ranges(outside) + " of the default grid (--rates-n)");
+  } else {
+    not_evaluated.push_back("rates (--no-rates)");
+  }
+  const std::string rates_check = "rates results for beta* ";
+  for (const auto& check : skipped)  // in the order of their texts
+    not_evaluated.push_back(check.rfind(rates_check, 0) == 0
+                                ? "rates for beta* " + check.substr(rates_check.size()) + ": c above 10^15"
+                                : check + " (--vi-budget)");
+  not_evaluated.push_back("Theorem 1 audit (ttql-certify audit)");
+  const Node& cov = at(doc, "", "coverage");
+  expect_keys(cov, "/coverage", {"evaluated", "not_evaluated"});
+  std::string line = "covers: ";
+  for (const auto& [key, want] : {std::pair{"evaluated", &evaluated}, {"not_evaluated", &not_evaluated}}) {
+    const std::string kp = child("/coverage", key);
+    const auto& have = array(at(cov, "/coverage", key), kp);
+    for (std::size_t i = 0; i < std::max(have.size(), want->size()); ++i) {
+      if (i >= want->size()) reject(child(kp, i), "not a text of this run's coverage");
+      if (i >= have.size() || have[i].kind != Node::string || have[i].text != (*want)[i])
+        reject(child(kp, i), "must be '" + shown((*want)[i], 300) + "'");
+      line += (i ? "; " : key[0] == 'n' ? "; not evaluated: " : "") + (*want)[i];
+    }
+  }
+  coverage.emplace_back(dir.string(), line);
 }
 
 }  // namespace chk

@@ -32,12 +32,12 @@ def make_bases():
     """The bases that are not committed certs/ directories, rebuilt by the producer."""
     with tempfile.TemporaryDirectory() as t:
         run("examples/hand-pair.json", "--witness", "rounded", "--out", f"{t}/rounded")
-        with open(f"{t}/beta.json", "w") as f:
-            json.dump({"gamma": "9/10", "beta": ["0", "1/2", "1", "1/3", "2/3", "1", "1/10", "1/2"]}, f)
-        run("rates", "--gamma-beta", "1/2,9/10", "--n", "1..5,100", "--lemma2", "1:1,2:10,3:250", "--beta-file", f"{t}/beta.json",
-            "--out", f"{t}/rates")
+        # base-rates was made by `rates --gamma-beta 1/2,9/10 --n 1..5,100 --lemma2 1:1,2:10,3:250
+        # --beta-file B` (B: gamma 9/10, beta 0,1/2,1,1/3,2/3,1,1/10,1/2), which cut the sequence's
+        # series at its reach, n <= 5; since `rates` refuses an --n beyond that reach, no one
+        # command makes it, so the committed base is kept.
         run("audit", COIN, "--runs", "40", "--n", "1,2,5,10,100", "--rule", "ttql", "--out", f"{t}/audit")
-        for src, dst in [(f"{t}/rounded", ROUNDED), (f"{t}/rates", RATES), (f"{t}/audit", SMALL_AUDIT)]:
+        for src, dst in [(f"{t}/rounded", ROUNDED), (f"{t}/audit", SMALL_AUDIT)]:
             fresh(dst)
             for name in os.listdir(src):
                 if name.endswith(".json"):
@@ -80,13 +80,16 @@ def with_input(cert, inp, origin):
 
 
 def recount(summary):
-    counts = {"holds": 0, "violated": 0, "undecided": 0}
-    for row in summary["instances"]:
-        counts[row["verdict"]] += 1
-    for row in summary.get("rates", []):  # every decided rates row, "value" rows (no claim) aside
-        if row["verdict"] != "value":
-            counts[row["verdict"]] += row["params"].get("points", 1)
-    summary["counts"] = counts
+    """counts and (a pair run) counts_by_scope: the pair's rows, and each n of the decided rates rows."""
+    by = {}
+    for scope, rows in (("pair", summary["instances"]), ("paper", summary.get("rates", []))):
+        by[scope] = {"holds": 0, "violated": 0, "undecided": 0}
+        for row in rows:  # "value" rows make no claim
+            if row["verdict"] != "value":
+                by[scope][row["verdict"]] += row["params"].get("points", 1) if scope == "paper" else 1
+    summary["counts"] = {k: by["pair"][k] + by["paper"][k] for k in by["pair"]}
+    if "counts_by_scope" in summary:
+        summary["counts_by_scope"] = by
     return summary
 
 
@@ -363,6 +366,16 @@ add("r13-summary-grid-not-evaluated", HAND, "summary.json", 4, "not evaluated on
     doc=edit(HAND, "summary.json", lambda d: d.update(rates_n_evaluated="1..100,1000,10000,100000")))
 add("r12-counts-without-rates-rows", HAND, "summary.json", 4, "wrong count", target=".",
     doc=edit(HAND, "summary.json", lambda d: d.update(counts={"holds": sum(r["verdict"] == "holds" for r in d["instances"]), "violated": 0, "undecided": 0})))
+# ... counts by scope, and coverage re-derived from the fields it names (issue 26)
+add("r12-counts-by-scope-moved", HAND, "summary.json", 4, "at /counts_by_scope/pair/holds: wrong count", target=".",
+    doc=edit(HAND, "summary.json", lambda d: (d["counts_by_scope"]["pair"].update(holds=d["counts_by_scope"]["pair"]["holds"] + 1),
+                                              d["counts_by_scope"]["paper"].update(holds=d["counts_by_scope"]["paper"]["holds"] - 1))))
+add("r12-coverage-drops-a-text", HAND, "summary.json", 4, "at /coverage/not_evaluated/0: must be", target=".",
+    doc=edit(HAND, "summary.json", lambda d: d["coverage"].update(not_evaluated=[])))
+hand_rates = [f for f in os.listdir(HAND) if f.startswith(("thm", "corollary")) and f.endswith(".json")]
+overlay("r12-passed-off-as-no-rates", HAND, 4, "at /coverage/evaluated/1: not a text of this run's coverage",
+        {"summary.json": dump(recount(edit(HAND, "summary.json", lambda d: (d.pop("rates_n_evaluated"), d.update(rates=[])))))},
+        delete=hand_rates)
 # ... skipped: re-derived where the pair determines it
 mne = [f for f in os.listdir(HAND) if f.endswith("-c261_2500.json")]
 overlay("r12-skipped-hides-a-beta-star", HAND, 4, "is at most 10^15: its rates results are due",
