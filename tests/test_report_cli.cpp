@@ -46,6 +46,11 @@ TEST_CASE("report: the hand pair's page has the table, Q*, Delta and plots, veri
   const std::string html = slurp(out);
   CHECK_THAT(html, Catch::Contains("<table id=\"results-table\">"));
   CHECK_THAT(html, Catch::Contains("verified: ttql-check verified all 84 files"));
+  // Beside the verdicts, what the run evaluated and what not (summary.json's coverage).
+  CHECK_THAT(html, Catch::Contains("<ul id=\"coverage\">\n<li><code>" + kHandCerts +
+                                   "</code> covers Q* of the 8 corners&#39;"));
+  CHECK_THAT(html, Catch::Contains("on n = 1..100,1000,10000,100000,1000000. <strong>Not evaluated:</strong> Theorem 1 audit "
+                                   "(ttql-certify audit).</li>"));
   // Delta = 89/228 exactly, shown rounded outward with the exact value on hover.
   CHECK_THAT(html, Catch::Contains("title=\"exact: 89/228\">[0.39035, 0.390351]"));
   // Q* of the source: Q*(0,0) = 2 exactly (docs/certificate-spec.md), the greedy action marked.

@@ -16,7 +16,7 @@ std::string explain_result(PaperResult r, ResultStatus s, const std::vector<Repo
     }
   if (s == ResultStatus::no_instances) return "No certificate about it in the given directories.";
   if (s == ResultStatus::undecided)
-    return "No instance is violated, but some are undecided: their enclosures overlap. Rerun with --mode exact (pairs); for rates, the text table names the precision that decides them, or says that none does.";
+    return "No evaluated instance is violated (what each pair run did not evaluate is listed under its verification), but some are undecided: their enclosures overlap. Rerun with --mode exact (pairs); for rates, the text table names the precision that decides them, or says that none does.";
   switch (r) {
     case PaperResult::qstar:
       return "Each Q* is certified (an exact fixed point of the Bellman optimality operator, or a rounding with an exact residual "

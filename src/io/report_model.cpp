@@ -227,11 +227,14 @@ ReportModel build_report(const std::vector<RunDirectory>& runs, const std::vecto
   Collected c;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunDirectory& run = runs[i];
-    VerificationRow v{dir_label(run), run_kind_name(run.kind), "", "", "", true};
+    VerificationRow v{dir_label(run), run_kind_name(run.kind), "", "", "", true, {}, {}};
     switch (run.kind) {
       case RunKind::pair:
         v.subject = "pair " + run.pair_name + " (input SHA-256 " + run.pair_sha256.substr(0, 12) + "…)";
         collect_pair(run, i, c);
+        for (auto [key, list] : {std::pair{"evaluated", &v.evaluated}, {"not_evaluated", &v.not_evaluated}})
+          for (const auto& text : field(run, "summary.json", field(run, "summary.json", run.documents.at("summary.json"), "coverage"), key))
+            list->push_back(text.is_string() ? text.get<std::string>() : text.dump());
         break;
       case RunKind::rates: v.subject = "convergence-rate results"; break;
       case RunKind::audit: v.subject = std::to_string(run.certificates.size()) + " Theorem 1 audit certificate(s)"; break;

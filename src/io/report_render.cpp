@@ -65,6 +65,12 @@ std::string joined(const std::vector<Link>& links, const std::string& sep, std::
   return out.empty() ? "—" : out;
 }
 
+std::string joined_texts(const std::vector<std::string>& texts) {
+  std::string out;
+  for (const auto& t : texts) out += (out.empty() ? "" : "; ") + t;
+  return out;
+}
+
 std::string policy_text(const std::vector<long>& policy) {
   std::string s;
   for (std::size_t i = 0; i < policy.size(); ++i) s += (i ? ", " : "") + std::string("π*(") + std::to_string(i) + ") = " + std::to_string(policy[i]);
@@ -89,7 +95,18 @@ std::string render_report_html(const ReportModel& m) {
     o += "<tr><td><code>" + html_escape(v.directory) + "</code></td><td>" + html_escape(v.kind) + "</td><td>" + html_escape(v.subject) +
          "</td><td>" + html_escape(v.verdict) + (v.command.empty() ? "" : "<br><code class=\"small\">" + html_escape(v.command) + "</code>") +
          "</td></tr>\n";
-  o += "</table>\n</section>\n";
+  o += "</table>\n";
+  // Beside the verdicts: what each pair run evaluated and what not, so that no status below
+  // stands for what was not evaluated.
+  std::string coverage;
+  for (const auto& v : m.verification)
+    if (!v.evaluated.empty())
+      coverage += "<li><code>" + html_escape(v.directory) + "</code> covers " + html_escape(joined_texts(v.evaluated)) +
+                  ". <strong>Not evaluated:</strong> " + html_escape(joined_texts(v.not_evaluated)) + ".</li>\n";
+  if (!coverage.empty())
+    o += "<p>What each pair run evaluated (its summary.json's coverage, re-derived by ttql-check); the statuses below "
+         "rest on these only:</p>\n<ul id=\"coverage\">\n" + coverage + "</ul>\n";
+  o += "</section>\n";
 
   o += "<section id=\"results\">\n<h2>The paper's results</h2>\n<p class=\"small\">In the paper's numbering and order. "
        "<em>holds</em>: every certified instance holds (on these instances: a proof for all instances is the Coq column's); "
@@ -167,6 +184,14 @@ std::string render_report_markdown(const ReportModel& m) {
     rows.push_back({"`" + v.directory + "`", markdown_escape(v.kind), markdown_escape(v.subject),
                     markdown_escape(v.verdict) + (v.command.empty() ? "" : " (`" + v.command + "`)")});
   o += markdown_table({"directory", "kind", "what", "verdict"}, rows) + "\n";
+  std::string coverage;
+  for (const auto& v : m.verification)
+    if (!v.evaluated.empty())
+      coverage += "- `" + v.directory + "` covers " + markdown_escape(joined_texts(v.evaluated)) + ". **Not evaluated:** " +
+                  markdown_escape(joined_texts(v.not_evaluated)) + ".\n";
+  if (!coverage.empty())
+    o += "What each pair run evaluated (its summary.json's coverage, re-derived by ttql-check); the statuses below rest on "
+         "these only:\n\n" + coverage + "\n";
 
   o += "## The paper's results\n\nIn the paper's numbering and order. *holds*: every certified instance holds; *fails*: some certified "
        "instance is violated; *corrected*: violated as stated, while the corrected statement holds at every instance of it; *not "

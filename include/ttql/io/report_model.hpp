@@ -59,6 +59,7 @@ struct PairSection {
 struct VerificationRow {
   std::string directory, kind, subject, verdict, command;
   bool verified = false;  // false only for experiments, which have no certificates
+  std::vector<std::string> evaluated, not_evaluated;  // a pair run's summary.json coverage
 };
 
 struct PlotGroup {
