@@ -143,9 +143,9 @@ set_tests_properties(coq_proofs_and_certificates coq_scripts_fail_when_edited co
 # Three 50x50 developments: about 5 min of CPU, more on a loaded machine.
 set_tests_properties(coq_proofs_and_certificates PROPERTIES TIMEOUT 2400)
 
-# The everyday suite is `ctest -LE slow` (under 3 minutes); .ci/run runs everything.
-set_tests_properties(committed_certificates_regenerate checker_rejects_corpus checker_rejects_mutations
-  PROPERTIES LABELS slow)
+# The everyday suite is `ctest -LE slow` (under 3 minutes); .ci/run runs everything. The reject
+# corpus (13 s) and the seeded mutations (about 10 s) are in it: a weakened checker rule fails fast.
+set_tests_properties(committed_certificates_regenerate PROPERTIES LABELS slow)
 
 # The Python module python/ttql_pair, run by Debian's Python, the one that has Debian's numpy
 # (python3 on PATH may be a pyenv build without it). -B: no __pycache__ in the source tree.

@@ -13,7 +13,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for base in certs/hand-pair certs/omega-counterexample tests/reject/base-rounded tests/reject/base-rates tests/reject/base-audit; do
   pair=$src/examples/$(basename "$base").json
-  [[ $base == */base-rounded ]] && pair=$src/examples/hand-pair.json
+  [[ $base == */base-rounded ]] && pair=$src/examples/small10x5.json
   [[ $base == */base-audit ]] && pair=$src/tests/reject/coin-flip-4x2.json
   args=(--rerun)
   [[ -f $pair ]] && args+=(--mdp "$pair")

@@ -17,6 +17,7 @@ ROUNDED, RATES, SMALL_AUDIT = "tests/reject/base-rounded", "tests/reject/base-ra
 COIN = "tests/reject/coin-flip-4x2.json"
 COIN_ARGS = "--mdp {src}/" + COIN + " --rerun"
 OMEGA_ARGS = "--mdp {src}/examples/omega-counterexample.json"
+ROUNDED_ARGS = "--mdp {src}/examples/small10x5.json"
 
 
 def run(*args):
@@ -31,7 +32,9 @@ def fresh(path):
 def make_bases():
     """The bases that are not committed certs/ directories, rebuilt by the producer."""
     with tempfile.TemporaryDirectory() as t:
-        run("examples/hand-pair.json", "--witness", "rounded", "--out", f"{t}/rounded")
+        # small10x5: its rounded witnesses decide every instance, so no Q* is certified again
+        # exactly (the hand pair has ties, which the producer now decides with exact witnesses).
+        run("examples/small10x5.json", "--witness", "rounded", "--no-rates", "--out", f"{t}/rounded")
         # base-rates was made by `rates --gamma-beta 1/2,9/10 --n 1..5,100 --lemma2 1:1,2:10,3:250
         # --beta-file B` (B: gamma 9/10, beta 0,1/2,1,1/3,2/3,1,1/10,1/2), which cut the sequence's
         # series at its reach, n <= 5; since `rates` refuses an --n beyond that reach, no one
@@ -174,11 +177,11 @@ def shrink_bound(d):
     d["rhs"].update(lo=rat(eps2), hi=rat(eps2))
 
 
-add("r08-residual-bound-one-unit-too-small", ROUNDED, "qstar-source.json", 4, "above the bound", edit(ROUNDED, "qstar-source.json", shrink_bound))
+add("r08-residual-bound-one-unit-too-small", ROUNDED, "qstar-source.json", 4, "above the bound", edit(ROUNDED, "qstar-source.json", shrink_bound), args=ROUNDED_ARGS)
 add("r08-radius-inconsistent", ROUNDED, "qstar-source.json", 4, "radius must be",
-    edit(ROUNDED, "qstar-source.json", lambda d: d["witness"].update(radius=rat(2 * Fraction(d["witness"]["radius"])))))
+    edit(ROUNDED, "qstar-source.json", lambda d: d["witness"].update(radius=rat(2 * Fraction(d["witness"]["radius"])))), args=ROUNDED_ARGS)
 add("r08-width-not-two-radii", ROUNDED, "qstar-source.json", 4, "width is not",
-    edit(ROUNDED, "qstar-source.json", lambda d: d["q"][1][1].update(hi=rat(Fraction(d["q"][1][1]["hi"]) + Fraction(1, 10**40)))))
+    edit(ROUNDED, "qstar-source.json", lambda d: d["q"][1][1].update(hi=rat(Fraction(d["q"][1][1]["hi"]) + Fraction(1, 10**40)))), args=ROUNDED_ARGS)
 # rule 9: distances from the named Q* certificates
 add("r09-delta-lhs-wrong", HAND, "delta.json", 4, "recomputed enclosure",
     edit(HAND, "delta.json", lambda d: (d["lhs"].update(hi="15/38"), d["rhs"].update(hi="15/38"))))
