@@ -21,7 +21,8 @@ add_library(ttql_check_core STATIC
 )
 target_include_directories(ttql_check_core PUBLIC src)
 target_include_directories(ttql_check_core SYSTEM PUBLIC ${RAPIDJSON_INCLUDE_DIRS})
-target_link_libraries(ttql_check_core PUBLIC PkgConfig::GMPXX OpenSSL::Crypto ${MPFR_LIB})
+find_package(Threads REQUIRED)
+target_link_libraries(ttql_check_core PUBLIC PkgConfig::GMPXX OpenSSL::Crypto ${MPFR_LIB} Threads::Threads)
 
 add_executable(ttql-check src/main.cpp)
 target_compile_definitions(ttql-check PRIVATE TTQL_CHECK_VERSION="${PROJECT_VERSION}")

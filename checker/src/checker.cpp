@@ -1,6 +1,9 @@
 #include "checker.hpp"
+#include "limits.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 
 namespace chk {
 namespace fs = std::filesystem;
@@ -15,9 +18,11 @@ void expect_format(const Node& doc) {
 
 Checker::Checker(const std::vector<std::string>& mdp_paths, bool rerun) : rerun_(rerun) {
   for (const auto& path : mdp_paths) {
-    std::string bytes = read_file(path);
+    std::string bytes = read_file(path, input_limits.pair_bytes);
     const std::string sha = sha256_hex(bytes);
     const std::size_t size = bytes.size();
+    input_limits.file_bytes = std::max(input_limits.file_bytes, size);  // limits.hpp: the pair sets the scale
+    input_limits.pair_digits = std::max(input_limits.pair_digits, size);
     pairs_.push_back(PairSource{path, std::move(bytes), sha, size, {}, {}});
   }
 }
@@ -29,6 +34,7 @@ const PairFile& Checker::pair(const Node& input, const std::string& ptr, bool wi
     expect_keys(input, ptr, {"sha256", "name"});
   const std::string &sha = str_at(input, ptr, "sha256"), &name = str_at(input, ptr, "name");
   const bool normalized = with_normalized && boolean(at(input, ptr, "normalized"), child(ptr, "normalized"));
+  const std::lock_guard lock(pairs_mutex_);
   if (pairs_.empty())
     unchecked("needs the MDP pair '" + shown(name, 100) + "' (SHA-256 " + sha.substr(0, 64) + "): pass --mdp");
   std::string given;
@@ -41,7 +47,7 @@ const PairFile& Checker::pair(const Node& input, const std::string& ptr, bool wi
       // same message, without being parsed again for each (a 200 MB pair: 10 s and 1 GB each).
       if (const auto f = src.failed.find(normalized); f != src.failed.end()) throw f->second;
       try {
-        if (src.bytes.empty() && sha256_hex(src.bytes = read_file(src.path)) != src.sha256)
+        if (src.bytes.empty() && sha256_hex(src.bytes = read_file(src.path, input_limits.pair_bytes)) != src.sha256)
           malformed("(MDP file)", src.path + " changed while the checker was reading it");
         it = src.by_normalized.emplace(normalized, load_pair(src.bytes, src.path, normalized)).first;
       } catch (const Failure& f) {
@@ -76,16 +82,20 @@ Context Checker::context(const fs::path& dir, const PairFile& p) {
 
 const Checker::Loaded& Checker::verified(const fs::path& file) {
   const std::string key = fs::weakly_canonical(file).string();
-  if (auto it = loaded_.find(key); it != loaded_.end()) return it->second;
-  if (auto r = results_.find(key); r != results_.end())
-    throw Failure{r->second.code, r->second.pointer, r->second.reason};
-  if (std::count(in_progress_.begin(), in_progress_.end(), key))
-    reject("", "certificates refer to each other in a cycle");
-  in_progress_.push_back(key);
+  {
+    const std::lock_guard lock(maps_);
+    if (auto it = loaded_.find(key); it != loaded_.end()) return it->second;  // map nodes never move
+    if (auto r = results_.find(key); r != results_.end())
+      throw Failure{r->second.code, r->second.pointer, r->second.reason};
+  }
+  // This thread's chain of certificates being verified: a file another thread is verifying is
+  // verified here too (the same result), never mistaken for a cycle.
+  static thread_local std::vector<std::string> in_progress;
+  if (std::count(in_progress.begin(), in_progress.end(), key)) reject("", "certificates refer to each other in a cycle");
+  in_progress.push_back(key);
   struct Pop {
-    std::vector<std::string>& v;
-    ~Pop() { v.pop_back(); }
-  } pop{in_progress_};
+    ~Pop() { in_progress.pop_back(); }
+  } pop;
 
   Loaded l;
   const std::string text = read_file(file.string());
@@ -146,6 +156,7 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
   const std::string name = file_name_for(doc);
   if (!name.empty() && name != file.filename().string())
     reject("", "misnamed: a " + shown(theorem, 100) + " certificate with these params is " + shown(name, 100));
+  const std::lock_guard lock(maps_);
   return loaded_.emplace(key, std::move(l)).first->second;
 }
 
@@ -172,8 +183,12 @@ Result Checker::run(const std::function<void()>& rules) {
 
 Result Checker::check(const fs::path& file) {
   const std::string key = fs::weakly_canonical(file).string();
-  if (auto r = results_.find(key); r != results_.end()) return r->second;
+  {
+    const std::lock_guard lock(maps_);
+    if (auto r = results_.find(key); r != results_.end()) return r->second;
+  }
   const Result result = run([&] { verified(file); });
+  const std::lock_guard lock(maps_);
   if (!result.verified) results_[key] = result;
   return result;
 }
@@ -213,6 +228,27 @@ std::vector<std::pair<std::string, Result>> Checker::check_directory(const fs::p
       present.push_back(name);
   }
   std::sort(present.begin(), present.end()), std::sort(ignored.begin(), ignored.end());
+  // Most of a large directory's work is the Q* certificates, which name no other file, then
+  // delta and the steps, which name only Q* certificates: each group checked on every core,
+  // after one Q* has loaded the pair (once, before any thread). No two files of a group name
+  // each other, so none waits for another's result (nor could see a false cycle).
+  auto in_parallel = [&](const std::vector<fs::path>& files) {
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t i; (i = next++) < files.size();) check(files[i]);
+    };
+    std::vector<std::thread> pool(std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, files.size() + 1) - 1);
+    for (auto& t : pool) t = std::thread(work);
+    work();
+    for (auto& t : pool) t.join();
+  };
+  std::vector<fs::path> qstars, distances;
+  for (const auto& name : present)
+    if (!audits && name.rfind("qstar", 0) == 0) qstars.push_back(dir / name);
+    else if (!audits && (name == "delta.json" || name.rfind("prop1.step", 0) == 0)) distances.push_back(dir / name);
+  if (!qstars.empty()) check(qstars[0]);
+  in_parallel(qstars);
+  in_parallel(distances);
   std::vector<std::pair<std::string, Result>> out;
   for (const auto& name : present)
     if (!audits || name.rfind("thm1-audit", 0) == 0) out.emplace_back((dir / name).string(), check(dir / name));

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <optional>
 
 #include "json_doc.hpp"
@@ -108,9 +109,10 @@ class Checker {
   };
   std::vector<PairSource> pairs_;
   bool rerun_;
+  std::mutex maps_;  // guards results_ and loaded_ (check_directory checks files in parallel)
+  std::mutex pairs_mutex_;  // pair(): a pair is loaded once, by one thread
   std::map<std::string, Result> results_;  // failures, by canonical path
   std::map<std::string, Loaded> loaded_;   // verified certificates
-  std::vector<std::string> in_progress_;
 
   static Result run(const std::function<void()>& rules);  // Failure or exception -> Result
   // The --mdp pair `input` names: unchecked() without --mdp, reject() if none has its SHA-256.

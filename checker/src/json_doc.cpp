@@ -42,14 +42,15 @@ std::string child(const std::string& p, const std::string& key) {
 }
 std::string child(const std::string& p, std::size_t i) { return p + "/" + std::to_string(i); }
 
-std::string read_file(const std::string& path) {
+std::string read_file(const std::string& path, std::size_t limit) {
+  if (limit == 0) limit = input_limits.file_bytes;
   std::ifstream in(path, std::ios::binary);
   if (!in) malformed("", "cannot open " + path);
   std::string data;
   char buffer[1 << 16];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
-    if (data.append(buffer, static_cast<std::size_t>(in.gcount())).size() > input_limits.file_bytes)
-      beyond_limit("", path + " is larger than " + std::to_string(input_limits.file_bytes) +
+    if (data.append(buffer, static_cast<std::size_t>(in.gcount())).size() > limit)
+      beyond_limit("", path + " is larger than " + std::to_string(limit) +
                            " bytes (see --max-input-mib)");
   if (in.bad()) malformed("", "cannot read " + path);
   return data;

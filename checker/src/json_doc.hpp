@@ -49,7 +49,8 @@ using Streams = std::map<std::string, ItemSink>;  // by the JSON pointer of the 
 // An array at a pointer of `streams` keeps its kind but no items: they go to its sink, so the
 // reader never holds a tree of it. Every rule above still applies to them.
 Node parse_json(std::string_view text, const Streams& streams = {});
-std::string read_file(const std::string& path);  // malformed() if unreadable; beyond_limit() above input_limits.file_bytes
+// malformed() if unreadable; beyond_limit() above `limit` bytes (default input_limits.file_bytes).
+std::string read_file(const std::string& path, std::size_t limit = 0);
 std::string sha256_hex(std::string_view bytes);
 bool same_tree(const Node& x, const Node& y);  // equal kinds, texts, and members in order
 std::string child(const std::string& pointer, const std::string& key);

@@ -8,9 +8,12 @@ namespace chk {
 
 // The size of a file and the digits of all numbers of an MDP pair: the defaults, or what
 // --max-input-mib N sets them to (files N MiB; digits max(10^7, N MiB)), in main before any work.
+// Both grow to the size of the largest --mdp pair (read up to pair_bytes): the user's own input
+// sets the scale, so a 10^6-state run verifies with the defaults, and a certificate stays bounded.
 struct InputLimits {
   std::size_t file_bytes = std::size_t{256} << 20;
   std::size_t pair_digits = 10000000;
+  std::size_t pair_bytes = std::size_t{4096} << 20;  // as the producer's --max-input-mib
 };
 inline InputLimits input_limits;
 inline constexpr std::size_t kMaxDepth = 64;

@@ -22,7 +22,8 @@ constexpr const char* kHelp =
     "  --rerun          re-simulate each Theorem 1 audit and compare its counts\n"
     "  --json           a machine-readable report instead of one line per file\n"
     "  --max-input-mib N  accept files up to N MiB and pairs of up to max(10^7, N MiB) digits\n"
-    "                   (default 256 and 10^7: enough for 2*10^4 sparse states; larger pairs need more)\n"
+    "                   (default 256 and 10^7, each raised to the size of the largest --mdp pair,\n"
+    "                   which may be up to max(4096, N) MiB)\n"
     "  --version        the version and the certificate format read\n\n"
     "Each file ends 'verified', 'UNCHECKED' (needs --mdp or --rerun), 'REJECTED' or 'MALFORMED'.\n"
     "Exit codes: 0 every file verified; 3 some file unchecked, none rejected or malformed;\n"
@@ -91,6 +92,7 @@ int main(int argc, char** argv) {
                2;
       chk::input_limits.file_bytes = mib << 20;
       chk::input_limits.pair_digits = std::max<std::size_t>(10000000, mib << 20);
+      chk::input_limits.pair_bytes = std::max(chk::input_limits.pair_bytes, mib << 20);
     }
     else if (a == "-")
       return std::cerr << "ttql-check: -: certificates cannot be read from standard input; give files or directories\n", 2;
