@@ -1,6 +1,6 @@
 // Rates certificates (thm1, thm2, thm3, corollary, lemma2): every row recomputed with this
 // file's own interval code (MPFR, directed rounding) or exactly, and required to lie inside
-// the certificate's enclosures, whose verdict must then follow.
+// the certificate's enclosures, whose verdict must then follow and be the checker's own.
 #include <mpfr.h>
 
 #include <algorithm>
@@ -148,6 +148,49 @@ struct Value {
   std::optional<mpq_class> exact;
 };
 Value exactly(const mpq_class& x, mpfr_prec_t p) { return {Iv(x, p), x}; }
+
+// A verdict at one n from the checker's own values: exact when both are, else the enclosures.
+std::string own_verdict(const Value& l, const Value& r) {
+  if (l.exact && r.exact) return *l.exact <= *r.exact ? "holds" : "violated";
+  if (mpfr_lessequal_p(l.iv.hi, r.iv.lo)) return "holds";
+  return mpfr_greater_p(l.iv.lo, r.iv.hi) ? "violated" : "undecided";
+}
+
+// The certificate's resolution 2^-r (docs/certificate-spec.md, "Verdicts"): its precision, but
+// no finer than the 80-bit mantissa of a written endpoint, less 32 bits of margin.
+unsigned long resolution_bits(std::uint64_t bits) { return std::min<std::uint64_t>(std::max<std::uint64_t>(bits, 53), 80) - 32; }
+
+// |x| <= m for every x in a (up) or, if `lower`, m <= |x| (down: 0 if a contains 0).
+void magnitude(mpfr_ptr m, const Iv& a, bool lower) {
+  if (!lower) mpfr_abs(m, mpfr_cmpabs(a.lo, a.hi) >= 0 ? a.lo : a.hi, MPFR_RNDU);
+  else if (mpfr_sgn(a.lo) > 0) mpfr_set(m, a.lo, MPFR_RNDD);
+  else if (mpfr_sgn(a.hi) < 0) mpfr_neg(m, a.hi, MPFR_RNDD);
+  else mpfr_set_zero(m, 1);
+}
+// Whether |x - y| <= 2^-r max(|x|, |y|) for some x in a and y in b (`every`: for all of them),
+// from the gap between a and b (rounded down) or their widest distance (rounded up).
+bool within(const Iv& a, const Iv& b, unsigned long r, bool every) {
+  Iv d(a.prec()), m(a.prec());
+  const mpfr_rnd_t rnd = every ? MPFR_RNDU : MPFR_RNDD;
+  mpfr_sub(d.lo, every ? a.hi : b.lo, every ? b.lo : a.hi, rnd), mpfr_sub(d.hi, every ? b.hi : a.lo, every ? a.lo : b.hi, rnd);
+  mpfr_max(d.lo, d.lo, d.hi, rnd);
+  magnitude(m.lo, a, every), magnitude(m.hi, b, every), mpfr_max(m.lo, m.lo, m.hi, rnd);
+  mpfr_div_2ui(m.lo, m.lo, r, every ? MPFR_RNDD : MPFR_RNDU);
+  return mpfr_lessequal_p(d.lo, m.lo);
+}
+
+// Rule 13's verdicts at one n (at() names it, once rejected): a claimed holds or violated is the
+// checker's own verdict; undecided, weaker than any, only where the checker cannot decide either
+// or where its enclosures leave the sides within the certificate's resolution (2^-r; never two
+// exact values).
+template <class Where>
+void redecide(const std::string& claimed, const Value& l, const Value& r, unsigned long res, const std::string& ptr,
+              const Where& at) {
+  const std::string v = own_verdict(l, r);
+  if (claimed != "undecided" && v != claimed) reject(ptr, at() + " the checker's enclosures give '" + v + "'");
+  if (claimed == "undecided" && v != "undecided" && ((l.exact && r.exact) || !within(l.iv, r.iv, res, false)))
+    reject(ptr, "weaker than the checker's: " + at() + " its enclosures give '" + v + "'");
+}
 }  // namespace
 
 // The sign of x 2^-scale - y, exactly: by magnitudes first, so that no huge power of two is
@@ -379,7 +422,8 @@ std::uint64_t row_n(const Node& n, const std::string& ptr, std::uint64_t previou
 
 // Rows in (hypothesis, conclusion) pairs per (a, b): a < b as a <= b - 1, and
 // sum_{i=a}^{b} 1/i <= 1/a + ln b - ln a.
-void verify_lemma2(const Node& params, const std::vector<Node>& rows, const std::vector<Node>& outside, mpfr_prec_t p) {
+void verify_lemma2(const Node& params, const std::vector<Node>& rows, const std::vector<Node>& outside, mpfr_prec_t p,
+                   unsigned long res) {
   expect_keys(params, "/params", {"gamma_beta", "form"});
   if (str_at(params, "/params", "gamma_beta") != "-" || str_at(params, "/params", "form") != "hypothesis+conclusion")
     reject("/params", "lemma2 has gamma_beta '-' and form 'hypothesis+conclusion'");
@@ -399,19 +443,24 @@ void verify_lemma2(const Node& params, const std::vector<Node>& rows, const std:
       reject(rp, "each (a, b) once: its hypothesis row, then its conclusion row");
     const Interval l = bounded(interval(at(rows[i], rp, "lhs"), child(rp, "lhs")), child(rp, "lhs")),
                    r = bounded(interval(at(rows[i], rp, "rhs"), child(rp, "rhs")), child(rp, "rhs"));
-    if (i % 2 == 0 && (!(l == Interval{Q(a), Q(a)}) || !(r == Interval{Q(b) - 1, Q(b) - 1})))
-      reject(rp, "the hypothesis a < b is a <= b - 1");
-    if (i % 2 && b - a <= 200 && l.lo == l.hi) {  // a point lhs (the producer's for b - a <= 200) is checked exactly
+    if (i % 2 == 0) {  // exact points: their verdict is exact
+      if (!(l == Interval{Q(a), Q(a)}) || !(r == Interval{Q(b) - 1, Q(b) - 1})) reject(rp, "the hypothesis a < b is a <= b - 1");
+      expect_verdict(rows[i], rp, l, r);
+      continue;
+    }
+    Value L{Iv(p), {}};
+    if (b - a <= 200 && l.lo == l.hi) {  // a point lhs (the producer's for b - a <= 200) is checked exactly
       mpq_class sum = 0;
       for (std::uint64_t k = a; k <= b; ++k) sum += 1 / Q(k);
-      inside(l, exactly(sum, p), 0, child(rp, "lhs"));
-    } else if (i % 2) {
-      inside(l, {harmonic(b, p) - harmonic(a - 1, p), {}}, 0, child(rp, "lhs"));
+      L = exactly(sum, p);
+    } else {
+      L.iv = harmonic(b, p) - harmonic(a - 1, p);
     }
-    if (i % 2)
-      inside(r, a == b ? exactly(1 / Q(a), p) : Value{Iv(1 / Q(a), p) + ln(Iv(Q(b), p)) - ln(Iv(Q(a), p)), {}}, 0,
-             child(rp, "rhs"));
+    const Value R = a == b ? exactly(1 / Q(a), p) : Value{Iv(1 / Q(a), p) + ln(Iv(Q(b), p)) - ln(Iv(Q(a), p)), {}};
+    inside(l, L, 0, child(rp, "lhs")), inside(r, R, 0, child(rp, "rhs"));
     expect_verdict(rows[i], rp, l, r);
+    redecide(str_at(rows[i], rp, "verdict"), L, R, res, child(rp, "verdict"),
+             [&] { return "at (a, b) = (" + std::to_string(a) + ", " + std::to_string(b) + ")"; });
   }
 }
 
@@ -481,12 +530,13 @@ void verify_rates(const Node& doc, std::size_t bytes) {
   const std::uint64_t bits = index(at(doc, "", "precision_bits"), "/precision_bits", kMaxN);
   if (bits > kMaxPrecisionBits) beyond_limit("/precision_bits", "at most " + std::to_string(kMaxPrecisionBits));
   const mpfr_prec_t p = static_cast<mpfr_prec_t>(std::max<std::uint64_t>(bits, 53)) + 32;
+  const unsigned long res = resolution_bits(bits);
   const auto &rows = array(at(doc, "", "rows"), "/rows"),
              &outside = array(at(doc, "", "outside_domain"), "/outside_domain");
   if (rows.size() > kMaxRows || outside.size() > kMaxRows)
     beyond_limit("/rows", "at most " + std::to_string(kMaxRows) + " rows");
   if (rows.empty()) reject("/rows", "a rates certificate has at least one row");
-  if (theorem == "lemma2") return verify_lemma2(params, rows, outside, p);
+  if (theorem == "lemma2") return verify_lemma2(params, rows, outside, p, res);
 
   if (theorem == "thm1" && str_at(params, "/params", "form") == "corrected")
     expect_keys(params, "/params", {"gamma_beta", "form", "e1", "delta", "pairs", "range", "n"}, {"beta_star", "c_sequence"});
@@ -631,12 +681,6 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     }
     reject("/params/form", "unknown theorem/form " + theorem + "/" + form);
   };
-  // A verdict at one n from the checker's own values: exact when both are, else the enclosures.
-  auto own_verdict = [](const Value& l, const Value& r) -> std::string {
-    if (l.exact && r.exact) return *l.exact <= *r.exact ? "holds" : "violated";
-    if (mpfr_lessequal_p(l.iv.hi, r.iv.lo)) return "holds";
-    return mpfr_greater_p(l.iv.lo, r.iv.hi) ? "violated" : "undecided";
-  };
   // Chunks of a range row: short enough that a block's interval of n widens each side by about
   // (1 + c) 2^-14 of its size at most, so that blocks decide where the verdict is not close.
   const std::uint64_t c_whole = c > 1024 ? 0 : mpz_class(c.get_num() / c.get_den()).get_ui() + 1;
@@ -646,12 +690,14 @@ void verify_rates(const Node& doc, std::size_t bytes) {
   };
   std::vector<Rates::At> chunk;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::string rp = child("/rows", i), lp = child(rp, "lhs"), hp = child(rp, "rhs");
+    const std::string rp = child("/rows", i), lp = child(rp, "lhs"), hp = child(rp, "rhs"), vp = child(rp, "verdict");
     const Node& row = rows[i];
     const auto [n_from, n_to] = ranges[i];
     const bool range = n_to != n_from;
     if (range) expect_keys(row, rp, {"n_from", "n_to", "lhs", "rhs", "verdict"}, {"scale"});
     else expect_keys(row, rp, {"n", "lhs", "rhs", "verdict"}, {"scale", "terms"});
+    if (range && n_from <= 8)  // the exact rows, one per n (after the limits: a limit is exit 2)
+      reject(child(rp, "n_from"), "a row of its own for each n <= 8 (a range row starts above 8)");
     if (const Node* terms = find(row, "terms"))  // informational: typed and bounded only
       for (const auto& m : terms->members) {
         const std::string tp = child(child(rp, "terms"), m.key);
@@ -692,7 +738,9 @@ void verify_rates(const Node& doc, std::size_t bytes) {
       if (last > n) {
         const Rates::At h = hull(chunk, last - n + 1);
         const auto [L, R] = sides(n, last, h);
-        if (fits(L.iv, inner_l) && fits(R.iv, inner_r) && (is_thm1 || claimed == "undecided" || own_verdict(L, R) == claimed)) {
+        // undecided: the block shows every n within the resolution, else n by n
+        if (fits(L.iv, inner_l) && fits(R.iv, inner_r) &&
+            (is_thm1 || (claimed == "undecided" ? within(L.iv, R.iv, res, true) : own_verdict(L, R) == claimed))) {
           n = last + 1;
           continue;
         }
@@ -700,15 +748,13 @@ void verify_rates(const Node& doc, std::size_t bytes) {
       for (std::uint64_t k = n; k <= last; ++k) {
         const auto [L, R] = sides(k, k, chunk[k - n]);
         inside(l, L, scale, lp, range ? k : 0, &inner_l), inside(r, R, scale, hp, range ? k : 0, &inner_r);
-        // A range row's holds or violated is a claim about each of its n: re-decided here.
-        if (range && !is_thm1 && claimed != "undecided") {
-          if (const std::string v = own_verdict(L, R); v != claimed)
-            reject(child(rp, "verdict"), "at n = " + std::to_string(k) + " the checker's enclosures give '" + v + "'");
-        }
+        if (is_thm1) continue;
+        if (!range) expect_verdict(row, rp, l, r);  // after the sides: a wrong side is named first
+        // A verdict is a claim about each n of the row: re-decided here.
+        redecide(claimed, L, R, res, vp, [k] { return "at n = " + std::to_string(k); });
       }
       n = last + 1;
     }
-    if (!range && !is_thm1) expect_verdict(row, rp, l, r);  // after the sides: a wrong side is named first
   }
 }
 

@@ -276,14 +276,23 @@ add("r13-range-hull-misses-an-n", HAND, M, 4, "does not contain the checker's en
 add("r13-range-grid-not-covered", HAND, M, 4, "not exactly this grid", edit(HAND, M, lambda d: d["params"].update(n="1..100,1000,10000,100000,1000001")))
 
 
-def violated_inside_a_range(d):  # n = 1, 2 (violated) folded into a "holds" range whose hull holds them
+def violated_inside_a_range(d):  # n = 1, 2 (violated) folded into a "holds" range whose hull holds them (n <= 8: rows of their own)
     d["rows"] = [r for r in d["rows"] if "n_from" in r or r["n"] > 8]
     d["rows"][0].update(n_from=1, lhs={"lo": "0", "hi": "2"}, rhs={"lo": "0", "hi": "2"})
 
 
-add("r13-range-verdict-change-inside", HAND, M, 4, "at n = 1 the checker's enclosures give 'violated'", edit(HAND, M, violated_inside_a_range))
+add("r13-range-verdict-change-inside", HAND, M, 4, "a row of its own for each n <= 8", edit(HAND, M, violated_inside_a_range))
 add("r13-range-holds-relabelled-violated", HAND, M, 4, "at n = 9 the checker's enclosures give 'holds'",
     edit(HAND, M, lambda d: range_row(d).update(verdict="violated")))
+
+
+def widened_undecided(d):  # n = 1, 2 (violated): rhs widened to [0, 1], "undecided" (true, but weaker)
+    for r in d["rows"][:2]:
+        r.update(rhs={"lo": "0", "hi": "1"}, verdict="undecided")
+
+
+add("r13-rates-widened-called-undecided", HAND, M, 4, "weaker than the checker's: at n = 1 its enclosures give 'violated'",
+    edit(HAND, M, widened_undecided))
 
 
 def half_n1_outside(d):  # (n-2)^(2c) = (n-2)^1 at c = 1/2 is an integer power, defined at n = 1
