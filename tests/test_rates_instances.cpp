@@ -368,3 +368,17 @@ TEST_CASE("blocks: a verdict change inside a block is decided n by n, the rest a
   CHECK(one_by_one < 1000);  // blocks decided most n; the one across n = 1000 was replayed
   CHECK(one_by_one > 8);
 }
+
+TEST_CASE("an undecided n is written only with its sides within the certificate's resolution") {
+  // resolution 2^-(min(bits, 80) - 32) of the larger side: 2^-48 at 128 bits, 2^-21 at 53
+  auto up_to = [](unsigned bits, unsigned long k) {  // [1, 1 + 2^-k]
+    Real x(Rational(1), bits);
+    x.join(Real(1 + 1 / Rational(Integer(1) << k), bits));
+    return Quantity::of(x);
+  };
+  const Quantity one = Quantity::point(1, 128), one53 = Quantity::point(1, 53);
+  CHECK_NOTHROW(expect_within_resolution(up_to(128, 60), one, "n = 9"));
+  CHECK_THROWS_AS(expect_within_resolution(up_to(128, 40), one, "n = 9"), UsageError);
+  CHECK_NOTHROW(expect_within_resolution(up_to(53, 30), one53, "n = 9"));
+  CHECK_THROWS_WITH(expect_within_resolution(up_to(53, 20), one53, "n = 9"), Catch::Contains("rates at n = 9"));
+}

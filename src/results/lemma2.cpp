@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "ttql/results/rate_point.hpp"
+#include "ttql/results/rate_ranges.hpp"
 #include "ttql/results/rates.hpp"
 
 namespace ttql {
@@ -28,6 +29,8 @@ RateSeries decide_lemma2(const std::vector<std::pair<std::uint64_t, std::uint64_
     const Real rhs = Real(1 / rational_from_u64(a), precision) + log(Real(rational_from_u64(b), precision)) - log(Real(rational_from_u64(a), precision));
     const Quantity r = a == b ? Quantity::point(1 / rational_from_u64(a), precision) : Quantity::of(rhs);
     s.rows.push_back(make_rate_row(2 * j + 1, l, r, {}));
+    if (s.rows.back().verdict == Verdict::undecided)
+      expect_within_resolution(l, r, "lemma2 (a, b) = (" + std::to_string(a) + ", " + std::to_string(b) + ")");
     ++j;
   }
   return s;

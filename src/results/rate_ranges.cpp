@@ -1,5 +1,8 @@
 #include "ttql/results/rate_ranges.hpp"
 
+#include <algorithm>
+#include <string>
+
 #include "ttql/core/errors.hpp"
 #include "ttql/core/real_hull.hpp"
 
@@ -22,7 +25,32 @@ Verdict point_verdict(const Quantity& lhs, const Quantity& rhs) {
   return Verdict::undecided;
 }
 
+void expect_within_resolution(const Quantity& lhs, const Quantity& rhs, const std::string& at) {
+  const unsigned bits = lhs.real.precision(), r = std::min(bits, kPrintedBits) - 32;
+  mpfr_t d, e, m, k;
+  mpfr_inits2(bits, d, e, m, k, nullptr);
+  mpfr_sub(d, lhs.real.hi(), rhs.real.lo(), MPFR_RNDU), mpfr_sub(e, rhs.real.hi(), lhs.real.lo(), MPFR_RNDU);
+  mpfr_max(d, d, e, MPFR_RNDU);  // >= |x - y| for every x in lhs, y in rhs
+  mpfr_set_zero(m, 1);
+  for (const Real* q : {&lhs.real, &rhs.real}) {  // m <= max(|x|, |y|)
+    if (mpfr_sgn(q->lo()) > 0) mpfr_max(m, m, q->lo(), MPFR_RNDD);
+    else if (mpfr_sgn(q->hi()) < 0) mpfr_neg(k, q->hi(), MPFR_RNDD), mpfr_max(m, m, k, MPFR_RNDD);
+  }
+  mpfr_div_2ui(m, m, r, MPFR_RNDD);
+  const bool within = mpfr_lessequal_p(d, m);
+  mpfr_clears(d, e, m, k, nullptr);
+  if (!within)
+    throw UsageError("rates at " + at + ": the two sides are undecided at " + std::to_string(bits) +
+                     " bits and may lie farther apart than a certificate of that precision leaves undecided "
+                     "(docs/certificate-spec.md, \"Verdicts\"): rerun with a higher precision");
+}
+
 namespace {
+// An undecided claim at n, of its enclosures or of its written endpoints, is within the resolution.
+void expect_resolved(const RateSeries& s, Verdict v, std::uint64_t n, const Quantity& lhs, const Quantity& rhs) {
+  if (s.claims && v == Verdict::undecided) expect_within_resolution(lhs, rhs, "n = " + std::to_string(n));
+}
+
 // Adds n..last (a point when last = n) to the series' rows.
 void add_rows(RateSeries& s, std::uint64_t n, std::uint64_t last, const Quantity& lhs, const Quantity& rhs,
               const RateTerms& terms) {
@@ -32,11 +60,13 @@ void add_rows(RateSeries& s, std::uint64_t n, std::uint64_t last, const Quantity
   if (n <= kSingleRowMaxN) {
     close_rate_rows(s);
     RateRow r = make_rate_row(n, lhs, rhs, terms);
+    expect_resolved(s, r.verdict, n, lhs, rhs);
     if (!s.claims) r.verdict = Verdict::holds;  // a value: written "value"
     s.rows.push_back(std::move(r));
     return;
   }
   const Verdict v = s.claims ? point_verdict(lhs, rhs) : Verdict::holds;
+  expect_resolved(s, v, n, lhs, rhs);  // (a block is never undecided: its n are then added one by one)
   OpenRange* o = s.open.get();
   // A series of values closes its range before the hull grows wider than 2^-8 of its largest
   // magnitude: a choice of where rows end, not a claim (every n's value lies in its row's hull).
@@ -70,6 +100,7 @@ void close_rate_rows(RateSeries& s) {
   RateRow r;
   if (o.first == o.last) {
     r = make_rate_row(o.first, o.first_lhs, o.first_rhs, {});
+    expect_resolved(s, r.verdict, o.first, o.first_lhs, o.first_rhs);
   } else {
     const unsigned p = o.first_lhs.real.precision();
     const Quantity l = Quantity::of(o.lhs.value(p));

@@ -14,6 +14,12 @@ inline constexpr std::uint64_t kSingleRowMaxN = 8;
 // enclosures (holds if lhs.hi <= rhs.lo, violated if lhs.lo > rhs.hi, undecided otherwise).
 Verdict point_verdict(const Quantity& lhs, const Quantity& rhs);
 
+// Before an undecided claim is written (`at` names its n): that its two sides provably lie
+// within the certificate's resolution, 2^-(min(bits, 80) - 32) of the larger (bits: lhs's
+// precision; docs/certificate-spec.md, "Verdicts"), where a checker accepts it. Else throws
+// UsageError (exit 2, nothing written): a checker that decides there would reject the row.
+void expect_within_resolution(const Quantity& lhs, const Quantity& rhs, const std::string& at);
+
 // Adds n (above every n added before) to the series. n <= kSingleRowMaxN: a row of its own
 // with `terms`. Beyond, n joins the open range row when it is the next integer and has the
 // same verdict (a series of values: while the hull stays within 2^-8 of its magnitude), else
