@@ -90,13 +90,16 @@ add_test(NAME checker_rejects_corpus
 
 # At least 1000 seeded mutations of valid certificates, and 60 whole-file operations on their
 # directories, each rejected by the checker.
-add_executable(checker-mutation-tests test_checker_mutations.cpp test_checker_stats.cpp test_checker_reader.cpp)
+add_executable(checker-mutation-tests test_checker_mutations.cpp test_checker_stats.cpp test_checker_reader.cpp
+  test_checker_redecide_rates.cpp)
 target_link_libraries(checker-mutation-tests PRIVATE ttql_check_core Catch2::Catch2)
 target_compile_definitions(checker-mutation-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME checker_rejects_mutations COMMAND checker-mutation-tests "[values]")
 add_test(NAME checker_rejects_file_operations COMMAND checker-mutation-tests "[files]")
 add_test(NAME checker_holm_and_tails COMMAND checker-mutation-tests "[stats]")
 add_test(NAME checker_streamed_reader COMMAND checker-mutation-tests "[reader]")
+# A rates row's verdict as strong as the checker's own at each n; range rows start above 8.
+add_test(NAME checker_redecides_rates COMMAND checker-mutation-tests "[rates-redecide]")
 
 # Optional: a bounded libFuzzer run of the checker (cmake -DTTQL_FUZZ=ON; ctest -L fuzz).
 option(TTQL_FUZZ "register the libFuzzer run of ttql-check (label fuzz; needs clang)" OFF)
