@@ -1,5 +1,6 @@
 #include "ttql/core/real_interval.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace ttql {
@@ -188,4 +189,21 @@ Real euler_gamma(unsigned precision) {
   mpfi_const_euler(RealOps::data(r));
   return r;
 }
+bool within_relative(const Real& a, const Real& b, unsigned r) {
+  const unsigned bits = std::max(a.precision(), b.precision());
+  mpfr_t d, e, m, k;
+  mpfr_inits2(bits, d, e, m, k, nullptr);
+  mpfr_sub(d, a.hi(), b.lo(), MPFR_RNDU), mpfr_sub(e, b.hi(), a.lo(), MPFR_RNDU);
+  mpfr_max(d, d, e, MPFR_RNDU);  // >= |x - y| for every x in a, y in b
+  mpfr_set_zero(m, 1);
+  for (const Real* q : {&a, &b}) {  // m <= max(|x|, |y|)
+    if (mpfr_sgn(q->lo()) > 0) mpfr_max(m, m, q->lo(), MPFR_RNDD);
+    else if (mpfr_sgn(q->hi()) < 0) mpfr_neg(k, q->hi(), MPFR_RNDD), mpfr_max(m, m, k, MPFR_RNDD);
+  }
+  mpfr_div_2ui(m, m, r, MPFR_RNDD);
+  const bool within = mpfr_lessequal_p(d, m);
+  mpfr_clears(d, e, m, k, nullptr);
+  return within;
+}
+
 }  // namespace ttql

@@ -26,20 +26,8 @@ Verdict point_verdict(const Quantity& lhs, const Quantity& rhs) {
 }
 
 void expect_within_resolution(const Quantity& lhs, const Quantity& rhs, const std::string& at) {
-  const unsigned bits = lhs.real.precision(), r = std::min(bits, kPrintedBits) - 32;
-  mpfr_t d, e, m, k;
-  mpfr_inits2(bits, d, e, m, k, nullptr);
-  mpfr_sub(d, lhs.real.hi(), rhs.real.lo(), MPFR_RNDU), mpfr_sub(e, rhs.real.hi(), lhs.real.lo(), MPFR_RNDU);
-  mpfr_max(d, d, e, MPFR_RNDU);  // >= |x - y| for every x in lhs, y in rhs
-  mpfr_set_zero(m, 1);
-  for (const Real* q : {&lhs.real, &rhs.real}) {  // m <= max(|x|, |y|)
-    if (mpfr_sgn(q->lo()) > 0) mpfr_max(m, m, q->lo(), MPFR_RNDD);
-    else if (mpfr_sgn(q->hi()) < 0) mpfr_neg(k, q->hi(), MPFR_RNDD), mpfr_max(m, m, k, MPFR_RNDD);
-  }
-  mpfr_div_2ui(m, m, r, MPFR_RNDD);
-  const bool within = mpfr_lessequal_p(d, m);
-  mpfr_clears(d, e, m, k, nullptr);
-  if (!within)
+  const unsigned bits = lhs.real.precision();
+  if (!within_relative(lhs.real, rhs.real, std::min(bits, kPrintedBits) - 32))
     throw UsageError("rates at " + at + ": the two sides are undecided at " + std::to_string(bits) +
                      " bits and may lie farther apart than a certificate of that precision leaves undecided "
                      "(docs/certificate-spec.md, \"Verdicts\"): rerun with a higher precision");

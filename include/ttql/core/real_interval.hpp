@@ -74,6 +74,9 @@ Real lngamma(const Real& x);              // precondition: x >= 1
 Real euler_gamma(unsigned precision);     // the Euler-Mascheroni constant
 // [-m, m] with m >= max |x| (a remainder bounded by x's magnitude), at x's precision.
 Real plus_minus(const Real& x);
+// Whether the enclosures prove |x - y| <= 2^-r max(|x|, |y|) for every x in a, y in b: the two
+// quantities within a relative resolution 2^-r (an undecided verdict's licence, docs/certificate-spec.md).
+bool within_relative(const Real& a, const Real& b, unsigned r);
 // The intersection of two enclosures of one quantity; throws std::logic_error if they are
 // disjoint (then one of the two methods is wrong).
 Real intersect(const Real& a, const Real& b);
