@@ -156,7 +156,7 @@ TEST_CASE("the checker's exact Q* equals the hand-solved one from any starting p
   // Q*(1,1) = 1/2 + (V(0) + V(1))/4: V = (2, 4/3), so Q* = [[2, 2/3], [2/3, 4/3]].
   const std::vector<mpq_class> expected = {2, mpq_class(2, 3), mpq_class(2, 3), mpq_class(4, 3)};
   for (const std::vector<std::size_t>& start : {std::vector<std::size_t>{0, 0}, {0, 1}, {1, 0}, {1, 1}}) {
-    const auto q = chk::exact_qstar({pair.source, pair.source.r, pair.source.gamma}, start);
+    const auto q = chk::exact_qstar({pair.source, pair.source.r, pair.source.gamma, pair.source.r_norm}, start);
     REQUIRE(q);
     CHECK(*q == expected);
   }

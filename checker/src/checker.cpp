@@ -229,9 +229,9 @@ std::vector<std::pair<std::string, Result>> Checker::check_directory(const fs::p
   }
   std::sort(present.begin(), present.end()), std::sort(ignored.begin(), ignored.end());
   // Most of a large directory's work is the Q* certificates, which name no other file, then
-  // delta and the steps, which name only Q* certificates: each group checked on every core,
-  // after one Q* has loaded the pair (once, before any thread). No two files of a group name
-  // each other, so none waits for another's result (nor could see a false cycle).
+  // delta and the steps, which name only Q* certificates: each group checked on every core (the
+  // first thread to need the pair loads it while the others parse their files). No two files
+  // of a group name each other, so none waits for another's result.
   auto in_parallel = [&](const std::vector<fs::path>& files) {
     std::atomic<std::size_t> next{0};
     auto work = [&] {
@@ -246,7 +246,6 @@ std::vector<std::pair<std::string, Result>> Checker::check_directory(const fs::p
   for (const auto& name : present)
     if (!audits && name.rfind("qstar", 0) == 0) qstars.push_back(dir / name);
     else if (!audits && (name == "delta.json" || name.rfind("prop1.step", 0) == 0)) distances.push_back(dir / name);
-  if (!qstars.empty()) check(qstars[0]);
   in_parallel(qstars);
   in_parallel(distances);
   std::vector<std::pair<std::string, Result>> out;

@@ -76,7 +76,7 @@ void finish_row(const std::string& row_ptr, const Rationals& values, std::vector
 Mdp read_mdp(const Node& n, const std::string& ptr, std::size_t S, std::size_t A, bool normalize, std::size_t& digits,
              const StreamedRewards& rewards, const StreamedTransitions& rows) {
   expect_keys(n, ptr, {"gamma", "reward", "transition"});
-  Mdp m{S, A, number(at(n, ptr, "gamma"), child(ptr, "gamma"), digits), {}, {0}, {}, {}};
+  Mdp m{S, A, number(at(n, ptr, "gamma"), child(ptr, "gamma"), digits), {}, {}, {0}, {}, {}};
   if (m.gamma < 0 || m.gamma >= 1) reject(child(ptr, "gamma"), "gamma outside [0,1)");
   const std::string rew_ptr = child(ptr, "reward"), tr_ptr = child(ptr, "transition");
   array(at(n, ptr, "reward"), rew_ptr), expect_size(rew_ptr, rewards.end.size(), S);
@@ -138,6 +138,7 @@ Mdp read_mdp(const Node& n, const std::string& ptr, std::size_t S, std::size_t A
 
 // max_i |r1 - r2|, and over rows the sum and the largest of |P1 - P2|, merging sorted rows.
 void distances(PairFile& p) {
+  p.source.r_norm = max_abs(p.source.r), p.target.r_norm = max_abs(p.target.r);
   const Mdp &x = p.source, &y = p.target;
   mpq_class a, b, d, row;
   for (std::size_t i = 0; i < x.r.size(); ++i) {

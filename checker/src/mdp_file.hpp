@@ -21,6 +21,7 @@ struct Mdp {
   std::size_t S = 0, A = 0;
   mpq_class gamma;
   Rationals r;  // S*A
+  mpq_class r_norm;  // ||r||inf, computed once at load (every bound and the Q* contract use it)
   // P in compressed rows: row i (= s*A + a) is entries row_start[i] .. row_start[i+1] - 1,
   // columns ascending, no zero probability.
   std::vector<std::uint64_t> row_start{0};
@@ -35,6 +36,7 @@ struct MdpRef {
   const Mdp& transitions;
   const Rationals& r;
   const mpq_class& gamma;
+  const mpq_class& r_norm;  // ||r||inf
 };
 
 struct PairFile {

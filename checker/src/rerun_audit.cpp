@@ -172,7 +172,7 @@ std::vector<mpq_class> exact_qstar(const Mdp& m) {
       for (std::size_t a = 0; a < A; ++a)
         if (Q[s * A + a] > Q[s * A + policy[s]]) policy[s] = a, improved = true;
   }
-  bellman_residuals({m, m.r, m.gamma}, Q, "", [](std::size_t, const mpz_class& num, const mpz_class&) {
+  bellman_residuals({m, m.r, m.gamma, m.r_norm}, Q, "", [](std::size_t, const mpz_class& num, const mpz_class&) {
     if (num != 0) throw std::logic_error("rerun: exact policy iteration did not reach a fixed point");
   });
   return Q;

@@ -6,8 +6,6 @@
 namespace chk {
 namespace {
 
-mpq_class sup_norm(const Rationals& r) { return max_abs(r); }
-
 const Mdp& side(const PairFile& p, const Node& params, const char* key) {  // params[key]: "source" or "target"
   const std::string& v = str_at(params, "/params", key);
   if (v != "source" && v != "target") reject(child("/params", key), "expected source or target");
@@ -38,7 +36,7 @@ std::vector<std::string> components(const std::string& order) {  // "r,P,gamma" 
 
 // The bound the proof cites for changing `component` at corner `from`.
 mpq_class step_bound(const PairFile& p, Corner from, const std::string& component, const mpq_class& pnorm) {
-  const mpq_class &g = (from.g ? p.target : p.source).gamma, r = sup_norm((from.r ? p.target : p.source).r);
+  const mpq_class &g = (from.g ? p.target : p.source).gamma, r = (from.r ? p.target : p.source).r_norm;
   const mpq_class &g1 = p.source.gamma, &g2 = p.target.gamma;
   if (component == "r") return p.reward_distance / (1 - g);
   if (component == "P") return g * r / ((1 - g) * (1 - g)) * pnorm;
@@ -128,8 +126,8 @@ void verify_prop1(const Node& doc, Context& ctx) {
   const mpq_class &gp = side(pair, p, "gamma_p").gamma, &gpp = side(pair, p, "gamma_pp").gamma, &pn = norm_of(pair, p);
   const mpq_class &g1 = pair.source.gamma, &g2 = pair.target.gamma;
   const mpq_class t_r = pair.reward_distance / (1 - gp),
-                  t_p = gpp * sup_norm(side(pair, p, "r_p").r) / ((1 - gpp) * (1 - gpp)) * pn,
-                  t_g = abs_of(g1 - g2) / ((1 - g1) * (1 - g2)) * sup_norm(side(pair, p, "r_pp").r);
+                  t_p = gpp * side(pair, p, "r_p").r_norm / ((1 - gpp) * (1 - gpp)) * pn,
+                  t_g = abs_of(g1 - g2) / ((1 - g1) * (1 - g2)) * side(pair, p, "r_pp").r_norm;
   const Node& terms = at(doc, "", "terms");
   expect_keys(terms, "/terms",
               {"reward_distance", "transition_distance", "reward_term", "transition_term", "gamma_term"});

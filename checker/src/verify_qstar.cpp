@@ -26,7 +26,7 @@ Corner flipped(Corner c, const std::string& component) {
 }
 MdpRef corner_mdp(const PairFile& pair, Corner c) {
   const Mdp* side[2] = {&pair.source, &pair.target};
-  return {*side[c.p], side[c.r]->r, side[c.g]->gamma};
+  return {*side[c.p], side[c.r]->r, side[c.g]->gamma, side[c.r]->r_norm};
 }
 bool same_mdp(const PairFile& pair, Corner a, Corner b) {
   return (a.p == b.p || pair.same_P) && (a.r == b.r || pair.same_r) && (a.g == b.g || pair.same_gamma);
@@ -131,7 +131,7 @@ QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed
       reject("/witness/radius", "radius must be residual_bound / (1 - gamma)");
     // Rule 8b, the precision contract: a true but wider enclosure would weaken every verdict
     // built on it (docs/certificate-spec.md, "The checker re-decides").
-    mpq_class contract = max_abs(m.r) / (1 - m.gamma);
+    mpq_class contract = m.r_norm / (1 - m.gamma);
     mpq_div_2exp(contract.get_mpq_t(), contract.get_mpq_t(), kQStarContractBits);
     if (eps / (1 - m.gamma) > contract)
       reject("/witness/radius", "wider than the precision contract radius <= 2^-" + std::to_string(kQStarContractBits) +
