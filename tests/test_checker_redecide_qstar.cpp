@@ -37,6 +37,14 @@ struct Forgery {  // certs/<name> copied into a temp directory of its own
   chk::Result check(const std::string& f) const { return chk::Checker({mdp}, false).check(dir / f); }
 };
 
+// Rule 8b's bound: min(2^-20 ||r|| / (1 - gamma), 2^-36 ||r|| / (1 - gamma)^2).
+mpq_class contract(const mpq_class& r_norm, const mpq_class& gamma) {
+  mpq_class a = r_norm / (1 - gamma), b = a / (1 - gamma);
+  mpq_div_2exp(a.get_mpq_t(), a.get_mpq_t(), chk::kQStarContractBits);
+  mpq_div_2exp(b.get_mpq_t(), b.get_mpq_t(), chk::kQStarContractSquaredBits);
+  return std::min(a, b);
+}
+
 mpq_class Q(const Json& j) {
   mpq_class q(j.get<std::string>());
   q.canonicalize();
@@ -101,11 +109,9 @@ std::vector<std::string> rederive(const Forgery& f) {
 TEST_CASE("a Q* wider than the precision contract is rejected, one at the contract is not", "[qstar-redecide]") {
   Forgery f("omega-counterexample");
   const Json honest = f.read("qstar-target.json");
-  const mpq_class gamma = Q(honest["gamma"]), reward = 1;  // the target: one state, r = 1
-  mpq_class contract = reward / (1 - gamma);
-  mpq_div_2exp(contract.get_mpq_t(), contract.get_mpq_t(), chk::kQStarContractBits);
-  for (const auto& [radius, passes] : {std::pair{mpq_class(10), false}, {contract + mpq_class(1, 1000000) * contract, false},
-                                       {contract, true}}) {
+  const mpq_class bound = contract(1, Q(honest["gamma"]));  // the target: one state, r = 1
+  for (const auto& [radius, passes] : {std::pair{mpq_class(10), false}, {bound + mpq_class(1, 1000000) * bound, false},
+                                       {bound, true}}) {
     Json c = honest;
     widen(c, radius);
     f.write("qstar-target.json", c);
@@ -120,11 +126,8 @@ TEST_CASE("a widened Q* cannot turn a decided Proposition 1 instance undecided",
   for (const std::string name : {"omega-counterexample", "hand-pair"}) {
     Forgery f(name);
     Json target = f.read("qstar-target.json");
-    // Within the contract (so rule 8b passes), and enough to cover the pair's near-ties.
-    const mpq_class gamma = Q(target["gamma"]);
-    mpq_class radius = mpq_class(9, 10) / (1 - gamma);  // both targets' ||r|| is at least 9/10
-    mpq_div_2exp(radius.get_mpq_t(), radius.get_mpq_t(), chk::kQStarContractBits + 2);
-    widen(target, radius);
+    // Within the contract (so rule 8b passes), and enough to cover the pair's ties.
+    widen(target, contract(mpq_class(9, 10), Q(target["gamma"])) / 4);  // both targets' ||r|| is at least 9/10
     f.write("qstar-target.json", target);
     const std::vector<std::string> weakened = rederive(f);
     INFO(name);

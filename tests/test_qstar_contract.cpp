@@ -30,13 +30,13 @@ nlohmann::json read(const fs::path& p) {
 
 }  // namespace
 
-TEST_CASE("the precision contract is 2^-20 ||r|| / (1 - gamma), exactly", "[contract]") {
+TEST_CASE("the precision contract is min(2^-20 ||r|| / (1 - gamma), 2^-36 ||r|| / (1 - gamma)^2), exactly", "[contract]") {
   ttql::Mdp m;
   m.states = 1, m.actions = 2, m.gamma = ttql::Rational(3, 4);
   m.reward = {ttql::Rational(-5), ttql::Rational(2)};
-  ttql::Rational expected(5 * 4);
-  expected /= ttql::Rational(1 << 20);
-  CHECK(ttql::qstar_radius_contract(m) == expected);
+  CHECK(ttql::qstar_radius_contract(m) == ttql::Rational(5 * 16) / ttql::Rational(std::int64_t{1} << 36));
+  m.gamma = ttql::Rational(1) - ttql::Rational(1, std::int64_t{1} << 20);  // near 1 the first term is the smaller
+  CHECK(ttql::qstar_radius_contract(m) == ttql::Rational(5));
 }
 
 TEST_CASE("a tie that enclosures cannot decide is decided exactly, and the checker agrees", "[contract]") {
@@ -75,5 +75,40 @@ TEST_CASE("doubles that cannot meet the contract fall back to exact mode, or the
   CHECK(refused.err.find("precision contract") != std::string::npos);
   CHECK(refused.err.find("exact mode, the fallback, refuses this MDP") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "big"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("rule 8c's reach is the same in both tools: a 51-digit reward is within it, 1100-digit ones are not", "[contract]") {
+  // The same tie as above (every reward 1/10 lower). Within the reach the producer decides it
+  // exactly; beyond it, it stays undecided and the checker, which then does not solve Q*
+  // itself, accepts that. A mismatch of the two reaches would make the checker reject.
+  const fs::path dir = test::unique_dir("reach");
+  const std::string tail = "0000000000000000000000001";  // 25 digits
+  const fs::path within = write_pair(dir, "0.9", "[[1, \"0.2" + tail + "\"], [0.3, 0.7]]", "[[0.9, \"0.1" + tail + "\"], [0.2, 0.6]]");
+  auto r = test::run({within.string(), "--out", (dir / "within").string(), "--mode", "enclose", "--no-rates"});
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(r.err.find("Q* again exactly") != std::string::npos);
+  CHECK(test::checker_exit(dir / "within", within.string()) == 0);
+
+  const std::string far = "\"0.3" + std::string(1099, '0') + "1\"", far2 = "\"0.2" + std::string(1099, '0') + "1\"";
+  const fs::path beyond = write_pair(dir, "0.9", "[[1, " + far + "], [" + far + ", 0.7]]", "[[0.9, " + far2 + "], [" + far2 + ", 0.6]]");
+  r = test::run({beyond.string(), "--out", (dir / "beyond").string(), "--mode", "enclose", "--no-rates"});
+  INFO(r.err);
+  CHECK(r.code == 3);  // the tie stays undecided
+  CHECK(r.err.find("Q* again exactly") == std::string::npos);
+  CHECK(test::checker_exit(dir / "beyond", beyond.string()) == 0);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("1 - gamma = 10^-30: a rounded witness wider than the contract gives way to the exact one", "[contract]") {
+  // A 20-digit rounding has radius about 1e-20 |Q*| / (1 - gamma): far beyond the contract here.
+  const fs::path dir = test::unique_dir("rounded");
+  const fs::path pair = write_pair(dir, "0." + std::string(30, '9'), "[[1, 0.2], [0.3, 0.7]]", "[[0.9, 0.1], [0.2, 0.7]]");
+  const auto r = test::run({pair.string(), "--out", (dir / "out").string(), "--witness", "rounded", "--no-rates", "-q"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(read(dir / "out" / "qstar-source.json")["witness"]["kind"] == "exact");
+  CHECK(test::checker_exit(dir / "out", pair.string()) == 0);
   fs::remove_all(dir);
 }

@@ -148,14 +148,24 @@ std::vector<mpz_class> evaluate(MdpRef m, const std::vector<std::size_t>& policy
 
 std::optional<std::vector<mpq_class>> exact_qstar(MdpRef m, std::vector<std::size_t> policy) {
   const Mdp& P = m.transitions;
-  auto small = [](std::size_t digits) { return digits <= kMaxRedecideDigits; };
-  if (P.S > kMaxRedecideStates ||
-      !small(mpz_sizeinbase(m.gamma.get_num_mpz_t(), 10) + mpz_sizeinbase(m.gamma.get_den_mpz_t(), 10)))
-    return std::nullopt;
-  for (std::size_t i = 0; i < m.r.size(); ++i)
-    if (!small(m.r.digits(i))) return std::nullopt;
-  for (std::size_t k = 0; k < P.p.size(); ++k)
-    if (!small(P.p.digits(k))) return std::nullopt;
+  if (P.S > kMaxRedecideStates) return std::nullopt;
+  std::size_t total = 0;  // the reach: the sizes of the elimination's rows (mirrored by the producer)
+  for (std::size_t s = 0; s < P.S; ++s) {
+    std::size_t worst = 0;
+    for (std::size_t a = 0; a < P.A; ++a) {
+      const std::size_t i = s * P.A + a;
+      mpz_class L = m.gamma.get_den(), N = abs(m.gamma.get_num());
+      RationalView v;
+      auto take = [&] {
+        mpz_lcm(L.get_mpz_t(), L.get_mpz_t(), v.den);
+        if (mpz_cmpabs(v.num, N.get_mpz_t()) > 0) mpz_abs(N.get_mpz_t(), v.num);
+      };
+      m.r.view(i, v), take();
+      for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k) P.p.view(k, v), take();
+      worst = std::max(worst, mpz_sizeinbase(L.get_mpz_t(), 10) + mpz_sizeinbase(N.get_mpz_t(), 10));
+    }
+    if ((total += worst) > kMaxRedecideDigits) return std::nullopt;
+  }
   std::vector<mpq_class> q(P.S * P.A);
   mpz_class det, B, E, t;
   RationalView p;

@@ -20,10 +20,11 @@ inline constexpr std::size_t kMaxDepth = 64;
 inline constexpr std::size_t kMaxRationalDigits = 80000;            // numerator, denominator: each
 inline constexpr std::size_t kMaxCommonDenominatorBits = 1u << 18;  // of one qstar certificate's q
 inline constexpr std::uint64_t kMaxPrecisionBits = 1024;
-// Rule 8c: the checker solves Q* itself for an MDP of at most this many states whose numbers
-// (P, r, gamma) have at most this many digits each (numerator and denominator together).
-inline constexpr std::size_t kMaxRedecideStates = 50, kMaxRedecideDigits = 24;
-inline constexpr unsigned kQStarContractBits = 20;  // a Q* radius is at most 2^-20 ||r|| / (1 - gamma) (rule 8b)
+// Rule 8c: the checker solves Q* itself for an MDP of at most this many states whose rows' sizes
+// sum to at most this many digits (a row: its numbers' common denominator and largest numerator).
+inline constexpr std::size_t kMaxRedecideStates = 50, kMaxRedecideDigits = 2000;
+// Rule 8b: a Q* radius is at most min(2^-20 ||r|| / (1 - gamma), 2^-36 ||r|| / (1 - gamma)^2).
+inline constexpr unsigned kQStarContractBits = 20, kQStarContractSquaredBits = 36;
 inline constexpr std::size_t kMaxRows = 100000;        // rows, outside_domain
 inline constexpr std::uint64_t kMaxGridN = 10000000;   // the n of one rates grid (range rows expanded)
 inline constexpr std::size_t kMaxSequence = 10000000;  // c_sequence

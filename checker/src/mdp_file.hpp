@@ -60,7 +60,9 @@ void bellman_residuals(MdpRef m, const std::vector<mpq_class>& q, const std::str
                        const std::function<void(std::size_t, const mpz_class& num, const mpz_class& den)>& visit);
 
 // Q* of m exactly, by policy iteration from `policy` in exact rationals (the checker's own
-// solve, rule 8c), or nullopt beyond rule 8c's reach (kMaxRedecideStates, kMaxRedecideDigits).
+// solve, rule 8c), or nullopt beyond rule 8c's reach: more than kMaxRedecideStates states, or
+// rows whose sizes (digits of the common denominator of a row's P, r and gamma, plus those of
+// its largest numerator; the largest over a state's actions) sum beyond kMaxRedecideDigits.
 std::optional<std::vector<mpq_class>> exact_qstar(MdpRef m, std::vector<std::size_t> policy);
 
 }  // namespace chk

@@ -131,11 +131,13 @@ QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed
       reject("/witness/radius", "radius must be residual_bound / (1 - gamma)");
     // Rule 8b, the precision contract: a true but wider enclosure would weaken every verdict
     // built on it (docs/certificate-spec.md, "The checker re-decides").
-    mpq_class contract = m.r_norm / (1 - m.gamma);
+    mpq_class contract = m.r_norm / (1 - m.gamma), squared = contract / (1 - m.gamma);
     mpq_div_2exp(contract.get_mpq_t(), contract.get_mpq_t(), kQStarContractBits);
+    mpq_div_2exp(squared.get_mpq_t(), squared.get_mpq_t(), kQStarContractSquaredBits);
+    if (squared < contract) contract = squared;
     if (eps / (1 - m.gamma) > contract)
-      reject("/witness/radius", "wider than the precision contract radius <= 2^-" + std::to_string(kQStarContractBits) +
-                                    " ||r||inf / (1 - gamma) = " + shown(show(contract), 60));
+      reject("/witness/radius", "wider than the precision contract radius <= min(2^-20 ||r||inf / (1 - gamma), "
+                                "2^-36 ||r||inf / (1 - gamma)^2) = " + shown(show(contract), 60));
     const mpq_class width = 2 * eps / (1 - m.gamma);
     for (std::size_t i = 0; i < q_hat.size(); ++i)
       if (out.q.lo.get(i, lo), out.q.hi.get(i, hi), hi - lo != width) reject(entry(i), "width is not 2 * radius");

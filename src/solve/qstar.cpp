@@ -53,23 +53,34 @@ std::optional<DoubleSolution> propose(const DoubleModel& model) {
 }  // namespace
 
 Rational qstar_radius_contract(const Mdp& m) {
-  Rational c = reward_sup_norm(m) / (1 - m.gamma);
+  Rational c = reward_sup_norm(m) / (1 - m.gamma), squared = c / (1 - m.gamma);
   mpq_div_2exp(c.backend().data(), c.backend().data(), kQStarContractBits);
-  return c;
+  mpq_div_2exp(squared.backend().data(), squared.backend().data(), kQStarContractSquaredBits);
+  return squared < c ? squared : c;
 }
 
 bool checker_solves_exactly(const Mdp& m) {
-  // Digits as the checker counts them: mpz_sizeinbase(num, 10) + mpz_sizeinbase(den, 10).
-  auto small = [](const Rational& x) {
-    return mpz_sizeinbase(mpq_numref(x.backend().data()), 10) + mpz_sizeinbase(mpq_denref(x.backend().data()), 10) <= 24;
-  };
-  if (m.states > 50 || !small(m.gamma)) return false;
-  for (const Rational& r : m.reward)
-    if (!small(r)) return false;
-  for (const auto& row : m.rows)
-    for (const Transition& t : row)
-      if (!small(t.probability.value())) return false;
-  return true;
+  if (m.states > 50) return false;
+  std::size_t total = 0;  // digits as the checker counts them: mpz_sizeinbase(x, 10)
+  mpz_t L, N;
+  mpz_inits(L, N, nullptr);
+  for (std::size_t s = 0; s < m.states && total <= 2000; ++s) {
+    std::size_t worst = 0;
+    for (std::size_t a = 0; a < m.actions; ++a) {
+      const std::size_t i = s * m.actions + a;
+      mpz_set(L, mpq_denref(m.gamma.backend().data())), mpz_abs(N, mpq_numref(m.gamma.backend().data()));
+      auto take = [&](const Rational& x) {
+        mpz_lcm(L, L, mpq_denref(x.backend().data()));
+        if (mpz_cmpabs(mpq_numref(x.backend().data()), N) > 0) mpz_abs(N, mpq_numref(x.backend().data()));
+      };
+      take(m.reward[i]);
+      for (const Transition& t : m.rows[i]) take(t.probability.value());
+      worst = std::max(worst, mpz_sizeinbase(L, 10) + mpz_sizeinbase(N, 10));
+    }
+    total += worst;
+  }
+  mpz_clears(L, N, nullptr);
+  return total <= 2000;
 }
 
 QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_witness_max_chars) {
@@ -97,6 +108,9 @@ QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_w
       for (const auto& x : sol.q) c.q_hat_rational.push_back(round_to_decimal(x, 20, Rounding::nearest));
       const Rational residual = bellman_residual_exact(m, scale_rows(m), c.q_hat_rational);
       c.residual_bound = residual == 0 ? Rational(0) : round_to_decimal(residual, 3, Rounding::up);
+      // Its radius, about 1e-20 |Q*| / (1 - gamma), exceeds the contract when 1 - gamma is
+      // tiny: the exact witness then, whatever its size.
+      if (c.residual_bound / (1 - m.gamma) > qstar_radius_contract(m)) c.q_hat_rational = sol.q, c.residual_bound = 0;
     }
     c.policy = greedy_policy(m, c.q_hat_rational);
     c.exact_q = std::move(sol.q);
@@ -126,7 +140,7 @@ QStarCertificate certify_qstar(const Mdp& m, SolveMode mode, std::size_t exact_w
       const std::string why = e.what();
       throw std::invalid_argument("enclosure mode: doubles give Q* only to radius " +
                                   to_decimal_string(round_to_decimal(c.radius, 3, Rounding::up)) +
-                                  ", wider than the precision contract 2^-20 ||r||/(1 - gamma) = " +
+                                  ", wider than the precision contract min(2^-20 ||r||/(1 - gamma), 2^-36 ||r||/(1 - gamma)^2) = " +
                                   to_decimal_string(round_to_decimal(qstar_radius_contract(m), 3, Rounding::down)) +
                                   " (docs/certificate-spec.md), and exact mode, the fallback, refuses this MDP: " +
                                   why.substr(0, why.find("; use")));

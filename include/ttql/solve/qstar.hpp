@@ -23,13 +23,16 @@ inline constexpr std::size_t kAutoExactMaxStates = 200;
 inline constexpr std::size_t kExactWitnessMaxChars = 65536;
 
 // The precision contract of docs/certificate-spec.md (rule 8b): every Q* radius is at most
-// 2^-kQStarContractBits ||r||inf / (1 - gamma), so that no run can widen a Q* (truly) and
-// turn a decided instance undecided. The double proposer's radius is about 3e-14 / (1 - gamma)
-// of ||r|| / (1 - gamma) (1000 dense states); beyond the contract a run falls back to exact mode.
-inline constexpr unsigned kQStarContractBits = 20;
+// min(2^-20 ||r|| / (1 - gamma), 2^-36 ||r|| / (1 - gamma)^2), so that no run can widen a Q*
+// (truly) and turn a decided instance undecided. The double proposer's radius is about 1e-15
+// (sparse rows) to 3e-14 (1000 dense states) of ||r|| / (1 - gamma)^2; beyond the contract a
+// run falls back to exact mode.
+inline constexpr unsigned kQStarContractBits = 20, kQStarContractSquaredBits = 36;
 Rational qstar_radius_contract(const Mdp& m);
 // Rule 8c's reach, mirrored: the checker solves Q* of m itself (so decides exactly what rests
-// on it) when m has at most 50 states and each of its numbers at most 24 digits.
+// on it) when m has at most 50 states and its rows' sizes sum to at most 2000 digits (a row
+// (s, a): the digits of the lcm of the denominators of its P, r and gamma plus those of its
+// largest numerator; per state the largest over its actions).
 bool checker_solves_exactly(const Mdp& m);
 
 struct QStarCertificate {
