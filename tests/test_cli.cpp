@@ -225,6 +225,33 @@ TEST_CASE("the version flag and the wrong kind of file say what the tool expects
   CHECK_THAT(t.err, Catch::Contains("/source/rewards: unknown key \"rewards\" (did you mean \"reward\"?)"));
 }
 
+TEST_CASE("every subcommand answers --version, and a mistyped option or subcommand gets its nearest name") {
+  const test::TempDir dir("cli-typos");
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"rates", "--version"}, {"import", "prism", "--version"},
+                                               {"report", "--version"}, {"coq", "--version"}, {"audit", "--version"}}) {
+    const Run v = run(args);
+    INFO(args[0] << " " << args[1] << ": " << v.err);
+    CHECK(v.code == 0);
+    CHECK(v.out == std::string("ttql-certify ") + TTQL_VERSION + "\n");
+  }
+  const std::pair<std::vector<std::string>, std::string> typos[] = {
+      {{kExamples + "hand-pair.json", "--outt", (dir / "o").string()}, "--outt (did you mean --out?)"},
+      {{"rates", "--nn", "3"}, "(did you mean --n?)"},
+      {{"report", "--mdpp", "x"}, "(did you mean --mdp?)"},
+      {{"rate"}, "rate: no such file (did you mean the subcommand rates?)"},
+  };
+  for (const auto& [args, message] : typos) {
+    const Run r = run(args);
+    INFO(args[0] << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains(message));
+  }
+  const Run far = run({"--zzzzzz"});  // nothing near: no suggestion
+  CHECK(far.code == 2);
+  CHECK(far.err.find("did you mean") == std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "o"));
+}
+
 TEST_CASE("enclosure mode on a small pair with a tie: the tie is decided exactly, as the checker decides it") {
   // The r step from P1,r1,g1 is tight (0.2 = 0.2): enclosures of width > 0 cannot decide it,
   // and the checker, which solves this pair's Q* itself, would reject "undecided" as weaker

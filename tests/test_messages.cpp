@@ -163,7 +163,7 @@ TEST_CASE("rates: --n and --lemma2 name the number that is wrong", "[messages]")
 
 TEST_CASE("rates: a 1 MiB option value is quoted by an excerpt", "[messages]") {
   const test::TempDir dir("msgs-big-option");
-  for (const std::string& option : {"--gamma-beta", "--n", "--lemma2", "--precision"}) {
+  for (const std::string option : {"--gamma-beta", "--n", "--lemma2", "--precision"}) {
     INFO(option);
     Run r = rates({option, std::string(kMiB, '7') + "x"}, dir / "out");
     CHECK(r.code == 2);
@@ -197,7 +197,7 @@ TEST_CASE("the checker quotes huge strings of a certificate by an excerpt, NUL s
   };
   for (const auto& [text, words] : cases) {
     test::write_file(dir / "c.json", text);
-    for (const std::string& args : {"", "--json"}) {
+    for (const std::string args : {"", "--json"}) {
       const auto [code, out] = check_output(dir / "c.json", args);
       INFO(out.substr(0, 4096));
       CHECK(code == 4);

@@ -1,11 +1,56 @@
 #include "ttql/app/cli.hpp"
 
+#include <filesystem>
+#include <sstream>
 #include <vector>
 
 #include "ttql/app/command_line.hpp"
 #include "ttql/core/excerpt.hpp"
+#include "ttql/core/json_reader.hpp"
 
 namespace ttql {
+namespace {
+
+// --version on a command and on every subcommand below it (import prism included).
+void add_version_flags(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands({})) {
+    sub->set_version_flag("--version", version_text());
+    add_version_flags(*sub);
+  }
+}
+
+// For "argument(s) not expected: --outt": the nearest option of the command that was parsed,
+// or, for a word, the nearest subcommand there ("(did you mean --out?)"), else "".
+std::string suggestion(const CLI::App& root, const CLI::App& parsed, const std::string& message) {
+  const std::size_t colon = message.rfind(": ");
+  if (colon == std::string::npos) return "";
+  std::istringstream words(message.substr(colon + 2));
+  std::string word, w;  // the first that looks like an option, else the first
+  while (words >> w)
+    if (word.empty() || (w.rfind("-", 0) == 0 && word.rfind("-", 0) != 0)) word = w;
+  std::vector<std::string> names;
+  if (word.rfind("-", 0) == 0) {
+    for (const CLI::Option* o : parsed.get_options()) {
+      for (const auto& n : o->get_lnames()) names.push_back("--" + n);
+      for (const auto& n : o->get_snames()) names.push_back("-" + n);
+    }
+  } else {
+    for (const CLI::App* sub : (&parsed == &root ? root : parsed).get_subcommands({})) names.push_back(sub->get_name());
+  }
+  const std::string near = nearest_key(word, names);
+  return near.empty() ? "" : " (did you mean " + near + "?)";
+}
+
+// The main job's PAIR.json that is no file but nearly a subcommand's name ("rate").
+std::string subcommand_meant(const CLI::App& root, const std::string& path) {
+  std::error_code ec;
+  if (path.empty() || path == "standard input" || std::filesystem::exists(path, ec)) return "";
+  std::vector<std::string> names;
+  for (const CLI::App* sub : root.get_subcommands({})) names.push_back(sub->get_name());
+  return nearest_key(path, names);
+}
+
+}  // namespace
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App root{"", "ttql-certify"};
@@ -15,8 +60,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
                                 add_experiment_command(root, out, err), add_audit_command(root, out, err),
                                 add_import_command(root, out, err), add_report_command(root, out, err),
                                 add_coq_command(root, out, err)};
-  for (auto& c : commands)
-    if (c.app != &root) c.app->set_version_flag("--version", version_text());
+  add_version_flags(root);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForVersion& e) {
@@ -28,14 +72,22 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       return kExitDecided;
     }
     std::string name = "ttql-certify";
-    for (const auto* sub : root.get_subcommands()) name += " " + sub->get_name();
+    const CLI::App* parsed = &root;
+    for (const auto* sub = &root; !sub->get_subcommands().empty();) name += " " + (sub = parsed = sub->get_subcommands().front())->get_name();
     // CLI11's message quotes the value it refused (a 1 MB --precision, say): an excerpt of it.
-    err << name << ": " << excerpt(e.what(), 2 * kExcerptChars) << "\n(run " << name << " --help)\n";
+    const std::string near = dynamic_cast<const CLI::ExtrasError*>(&e) ? suggestion(root, *parsed, e.what()) : "";
+    err << name << ": " << excerpt(e.what(), 2 * kExcerptChars) << near << "\n(run " << name << " --help)\n";
     return kExitBadInput;
   }
   const Command* chosen = &commands.front();
   for (const auto& c : commands)
     if (c.app != &root && c.app->parsed()) chosen = &c;
+  if (chosen == &commands.front())
+    if (const std::string near = subcommand_meant(root, chosen->input()); !near.empty()) {
+      err << "ttql-certify: " << excerpt(chosen->input(), kExcerptChars) << ": no such file (did you mean the subcommand "
+          << near << "?)\n(run ttql-certify --help)\n";
+      return kExitBadInput;
+    }
   try {
     return chosen->run();
   } catch (...) {

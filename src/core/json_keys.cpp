@@ -27,15 +27,19 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 }  // namespace
 
-std::string nearest_key(std::string_view key, std::initializer_list<const char*> known) {
+std::string nearest_key(std::string_view key, const std::vector<std::string>& known) {
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(2, key.size() / 3) + 1;  // close enough to be a typo
-  for (const char* k : known)
+  for (const std::string& k : known)
     if (const std::size_t d = edit_distance(key, k); d < best_distance) {
       best_distance = d;
       best = k;
     }
   return best;
+}
+
+std::string nearest_key(std::string_view key, std::initializer_list<const char*> known) {
+  return nearest_key(key, std::vector<std::string>(known.begin(), known.end()));
 }
 
 void check_keys(const JsonValue& obj, const std::string& ptr, std::initializer_list<const char*> allowed,

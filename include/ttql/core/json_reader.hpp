@@ -48,6 +48,7 @@ void require_kind(const JsonValue& v, JsonValue::Kind kind, const std::string& p
 // The key of `known` nearest to `key` by edit distance, if close enough to be a typo
 // ("rewards" -> "reward"), else "".
 std::string nearest_key(std::string_view key, std::initializer_list<const char*> known);
+std::string nearest_key(std::string_view key, const std::vector<std::string>& known);
 
 // Throws InputError naming the key (and the nearest known one) unless obj is an object whose keys are all in `allowed`
 // and include every key in `required`.
