@@ -7,7 +7,9 @@ TTQL_CERTIFY=the built binary (tests/CMakeLists.txt).
 
 import json
 import os
+import re
 import subprocess
+import sys
 import tempfile
 import unittest
 from fractions import Fraction
@@ -130,6 +132,78 @@ class ForestTest(Workdir):
         (delta,) = s.verdicts("delta")
         self.assertEqual((delta.lhs.lo, delta.lhs.hi), (0, 0))
         self.assertEqual({v.params["mdp"] for v in s.verdicts("qstar")} >= {"source", "target"}, True)
+
+    def run_certify(self, *args):
+        self.assertTrue(CERTIFY and os.access(CERTIFY, os.X_OK), "TTQL_CERTIFY must name the built ttql-certify")
+        r = subprocess.run([CERTIFY, *args, "-q"], capture_output=True, text=True, cwd=self.dir)
+        self.assertEqual(r.returncode, 0, r.stderr)
+
+    def test_read_summary_of_a_default_run(self):
+        """Rates included: the "value" rows of Theorem 1, range rows, and the two scopes."""
+        P, R = forest()
+        ttql_pair.write_pair(self.path("forest.json"), (P, R, 0.9), (P, R, 0.9), layout="pymdptoolbox", name="forest")
+        self.run_certify(self.path("forest.json"), "--out", self.path("certs"))
+        s = ttql_pair.read_summary(self.path("certs"))
+        with open(self.path("certs/summary.json")) as f:
+            raw = json.load(f)
+        self.assertEqual(s.kind, "pair")
+        self.assertEqual(len(s.rates), len(raw["rates"]))
+        self.assertIn("value", {v.verdict for v in s.rates})
+        self.assertEqual(s.counts_by_scope, raw["counts_by_scope"])
+        # The pair's own instances: every one a row of `instances`, none violated (source = target).
+        self.assertEqual(sum(s.counts_by_scope["pair"].values()), len(s.instances))
+        self.assertEqual(s.counts_by_scope["pair"]["violated"], 0)
+        # Theorem 3's middle form fails at n = 1 and 2 for every pair (alpha_1 = 1 > its rhs).
+        (middle,) = [v for v in s.verdicts("thm3") if v.params["form"] == "middle" and v.verdict == "violated"]
+        self.assertEqual(middle.params["n"], "1,2")
+        self.assertEqual(middle.lhs.hi, 1)
+        self.assertEqual(s.coverage, raw["coverage"])
+
+    def test_read_summary_of_a_rates_run(self):
+        self.run_certify("rates", "--gamma-beta", "1/2", "--n", "1..3", "--out", self.path("rates"))
+        s = ttql_pair.read_summary(self.path("rates"))
+        self.assertEqual((s.kind, s.name, s.sha256), ("rates", None, None))
+        # Theorem 3's middle form at n = 1, 2 is the range row of alpha_1 = 1 and alpha_2 = (1 + 1/2)/2,
+        # exactly: it is violated (alpha_1 = 1 is above its right-hand side).
+        (middle,) = [v for v in s.verdicts("thm3") if v.params["form"] == "middle" and v.params["n"] == "1,2"]
+        self.assertEqual((middle.verdict, middle.lhs), ("violated", ttql_pair.Interval(Fraction(3, 4), Fraction(1))))
+        self.assertEqual(sum(1 for v in s.instances if v.theorem == "thm1"), 1)
+        self.assertEqual({v.verdict for v in s.verdicts("thm1")}, {"value"})
+
+    def test_read_summary_of_an_audit_and_an_experiment(self):
+        P, R = forest()
+        ttql_pair.write_pair(self.path("forest.json"), (P, R, 0.9), (P, R, 0.9), layout="pymdptoolbox", name="forest")
+        self.run_certify("audit", self.path("forest.json"), "--runs", "3", "--n", "1..2", "--out", self.path("audit"))
+        a = ttql_pair.read_summary(self.path("audit"))
+        self.assertEqual((a.kind, a.name, len(a.instances)), ("audit", "forest", 4))  # 2 n x 2 bounds
+        self.assertEqual(sum(a.counts.values()), 4)
+        for v in a.instances:
+            self.assertEqual(v.theorem, "thm1.audit")
+            self.assertIn(v.params["bound"], ("printed", "corrected"))
+            self.assertEqual(v.rhs, ttql_pair.Interval(Fraction(1, 20), Fraction(1, 20)))  # the default delta
+            self.assertTrue(0 <= v.lhs.lo <= v.lhs.hi <= 1)
+        self.run_certify("experiment", "--steps", "20", "--out", self.path("experiment"))
+        e = ttql_pair.read_summary(self.path("experiment"))
+        self.assertEqual((e.kind, e.instances), ("experiment", ()))
+        self.assertGreater(len(e.curves), 0)
+        self.assertIn("Q-learning", {c["label"] for c in e.curves})
+
+    def test_readme_example_runs_as_printed(self):
+        """python/README.md's first three blocks, run in order in an empty directory with the
+        built ttql-certify on PATH; the printed counts are the comment beside the print."""
+        with open(os.path.join(os.path.dirname(__file__), "..", "..", "python", "README.md")) as f:
+            readme = f.read()
+        blocks = re.findall(r"```(python|sh)\n(.*?)```", readme.split("## Install")[0], re.S)
+        self.assertEqual([kind for kind, _ in blocks], ["python", "sh", "python"])
+        env = dict(os.environ, PATH=os.path.dirname(os.path.abspath(CERTIFY)) + os.pathsep + os.environ["PATH"])
+        outputs = []
+        for kind, code in blocks:
+            cmd = [sys.executable, "-c", code] if kind == "python" else ["bash", "-e", "-c", code]
+            r = subprocess.run(cmd, capture_output=True, text=True, cwd=self.dir, env=env)
+            self.assertEqual(r.returncode, 0, f"{kind} block failed:\n{code}\n{r.stderr}")
+            outputs.append(r.stdout)
+        (expected,) = re.findall(r"print\(summary\.[^\n]*?# (\{.*\})", blocks[2][1])
+        self.assertEqual(outputs[2].splitlines()[0], expected)
 
     def test_read_summary_refuses_what_is_not_a_summary(self):
         with self.assertRaises(FileNotFoundError):
