@@ -1,5 +1,6 @@
 // The command line end to end: bad input leaves nothing behind, results match hand oracles.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
 #include "ttql/core/rational.hpp"
 #include <fstream>
@@ -125,7 +126,7 @@ TEST_CASE("the headline, counts and exit status cover the rates results too") {
   // On n = 1..5, Theorem 3's middle form fails at n = 1, 2 for every c > 0 (proofs/Theorem3.v)
   // and the proof's bound (sumw2) at n = 2, 3, for each of the pair's two c = gamma*beta*.
   const test::TempDir dir("cli-headline");
-  Run r = run({kExamples + "hand-pair.json", "--out", (dir / "a").string(), "--rates-n", "1..5", "-q"});
+  Run r = run({kExamples + "hand-pair.json", "--out", (dir / "a").string(), "--rates-n", "1..5"});
   INFO(r.err);
   REQUIRE(r.code == 0);  // a violation is a finding
   // The pair apart from the paper: its 69 instances hold; the rates rows are the paper's, per c.
@@ -161,7 +162,7 @@ TEST_CASE("summary.json counts the pair apart from the paper and names what was 
   const std::string pair_part = "Q* of the 8 corners' distinct MDPs (8), Delta, Proposition 1 (32), chains (12), steps (16)";
   for (const std::string grid : {"", "1..10"}) {
     const fs::path out = dir / (grid.empty() ? "no-rates" : "small");
-    Run r = run({kExamples + "hand-pair.json", "--out", out.string(), "-q", grid.empty() ? "--no-rates" : "--rates-n=" + grid});
+    Run r = run({kExamples + "hand-pair.json", "--out", out.string(), grid.empty() ? "--no-rates" : "--rates-n=" + grid});
     INFO(r.err);
     REQUIRE(r.code == 0);
     const json s = json::parse(slurp(out / "summary.json"));
@@ -185,6 +186,30 @@ TEST_CASE("summary.json counts the pair apart from the paper and names what was 
                                       "; not evaluated: "));
     CHECK(checker_exit(out, kExamples + "hand-pair.json") == 0);
   }
+}
+
+TEST_CASE("quiet (-q): stdout has the verdict line or the output's name only, stderr only warnings") {
+  const test::TempDir dir("cli-quiet");
+  write_file(dir / "big-reward.json", R"({"source": {"gamma": 0.5, "reward": [[2]], "transition": [[[1]]]},
+                                          "target": {"gamma": 0.5, "reward": [[0]], "transition": [[[1]]]}})");
+  Run pair = run({(dir / "big-reward.json").string(), "--out", (dir / "p").string(), "--no-rates", "-q"});
+  REQUIRE(pair.code == 0);
+  // One state, one action: Q1* = 4, Q2* = 0; its 2 Q*, Delta, 32 Prop 1, 12 chain and 16 step instances hold.
+  CHECK(pair.out == "verdict: pair: ALL HOLD (63 instances); paper: rates not evaluated (--no-rates)\n");
+  CHECK(pair.err == "ttql-certify: warning: rewards outside [0, 1] (the paper's standing assumption, used by "
+                    "Theorem 1's Hoeffding step): Theorem 1's bound is not covered for this pair\n");
+  Run json_q = run({(dir / "big-reward.json").string(), "--out", (dir / "j").string(), "--no-rates", "-q", "--json"});
+  REQUIRE(json_q.code == 0);
+  CHECK(json::parse(json_q.out)["counts"]["holds"] == 63);  // --json is asked for, so it is printed
+  Run rates = run({"rates", "--gamma-beta", "1/2", "--n", "3", "--out", (dir / "r").string(), "-q"});
+  REQUIRE(rates.code == 0);
+  CHECK(rates.err.empty());
+  CHECK_THAT(rates.out, Catch::StartsWith("verdict: "));
+  CHECK(std::count(rates.out.begin(), rates.out.end(), '\n') == 1);
+  Run audit = run({"audit", kExamples + "hand-pair.json", "--runs", "2", "--n", "1", "--out", (dir / "a").string(), "-q"});
+  REQUIRE(audit.code == 0);
+  CHECK(audit.out == "certificate: " + (dir / "a").string() + "/thm1-audit.json\n");
+  CHECK(audit.err.empty());
 }
 
 TEST_CASE("a failing paper assumption is a warning on stderr and marked in the table") {

@@ -64,7 +64,7 @@ void both_readers_reject(const std::string& text, const std::string& words) {
 }
 
 Run rates(std::vector<std::string> args, const fs::path& out) {
-  args.insert(args.begin(), {"rates", "-q"});
+  args.insert(args.begin(), "rates");  // not -q: the table carries the advice
   args.insert(args.end(), {"--out", out.string()});
   return run(args);
 }

@@ -35,7 +35,7 @@ TEST_CASE("experiment writes a CSV per curve, the table and results.json") {
                  "target": {"seed": 2, "states": 6, "actions": 3, "gamma": "0.8"},
                  "panels": [{"id": "a", "differ": "r", "distances": ["0.01", "0.2"]},
                             {"id": "d", "differ": "all", "distances": ["0.3"], "rules": ["ttql", "ttql-safe"]}]})");
-  const Run r = run({"experiment", "--config", cfg.string(), "--out", dir.string(), "--no-plots", "-q"});
+  const Run r = run({"experiment", "--config", cfg.string(), "--out", dir.string(), "--no-plots"});
   REQUIRE(r.code == 0);
   CHECK(r.out.find("Q-learning") != std::string::npos);
   const auto res = load(dir / "results.json");

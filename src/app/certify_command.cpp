@@ -143,6 +143,8 @@ int certify(const CertifyArgs& a, std::ostream& out, std::ostream& err) {
   const ResultTally all = total_tally(tallies);
   if (a.json) {
     out << dump_document(result.summary);
+  } else if (a.quiet) {
+    out << pair_verdict_line(result.instances, series, result.summary) << "\n";
   } else {
     print_pair_report(out, result, to_rational_string(pair.target.gamma), a.rates_precision);
     out << "certificates: " << request.dir.string() << "/\n" << coq_line
@@ -197,7 +199,7 @@ Command add_certify_command(CLI::App& app, std::ostream& out, std::ostream& err)
                "default): the pair's own instances; =all: the paper's rates results too")
       ->check(CLI::IsMember({"pair", "all"}));
   app.add_flag("--json", a->json, "print summary.json on stdout instead of the table");
-  app.add_flag("-q,--quiet", a->quiet, "no progress lines on stderr");
+  app.add_flag("-q,--quiet", a->quiet, "quiet: no progress lines on stderr, and no table: stdout has the verdict line only (warnings stay on stderr)");
   app.add_option("--max-input-mib", a->max_mib,
                  "reject input files larger than this (default " + std::to_string(kDefaultMaxInputMiB) + ")")
       ->check(CLI::Range(std::size_t{1}, std::size_t{65536}));

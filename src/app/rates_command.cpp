@@ -208,6 +208,8 @@ int rates(const RatesArgs& args, std::ostream& out, std::ostream& err) {
     err << request.program << ": " << n << "\n";
   if (json) {
     out << dump_document(summary);
+  } else if (args.quiet) {
+    out << verdict_line(tallies) << "\n";
   } else {
     print_rates(out, "rates results (Theorems 1-3, Corollary 1 and Lemma 2 on (gamma*beta*, n); no MDP involved):", lines,
                 precision);
@@ -243,7 +245,7 @@ Command add_rates_command(CLI::App& root, std::ostream& out, std::ostream& err) 
   app->add_flag("--fail-on-violation", a->fail_on_violation, "exit 1 when every instance is decided but some is violated");
   app->add_flag("--coq", a->coq, "also write a Coq proof script beside each certificate that has one (docs/coq.md)");
   app->add_flag("--json", a->json, "print summary.json instead of the table");
-  app->add_flag("-q,--quiet", a->quiet, "no progress lines on stderr");
+  app->add_flag("-q,--quiet", a->quiet, "quiet: no progress lines on stderr, and no table: stdout has the verdict line only");
   return Command{app, "ttql-certify rates",
                  [a, app, n_option, &out, &err] {
                    a->n_given = n_option->count() > 0;

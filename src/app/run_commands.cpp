@@ -75,7 +75,8 @@ int run_audit_search(std::size_t runs, const OutputRequest& request, bool quiet,
     if (const std::string n = removed_notice(write_output_directory(request, files)); !n.empty())
       err << request.program << ": " << n << "\n";
   }
-  out << table.str() << runs << " runs per setting; certificates: " << request.dir.string() << "/\n";
+  if (!quiet) out << table.str();
+  out << runs << " runs per setting; certificates: " << request.dir.string() << "/\n";
   return kExitDecided;
 }
 
@@ -98,7 +99,8 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   const ExperimentResult result = run_experiment(config, a.quiet ? nullptr : &err);
   if (const std::string n = removed_notice(write_output_directory(request, experiment_files(result, !a.no_plots))); !n.empty())
     err << request.program << ": " << n << "\n";
-  out << experiment_table(result) << "written: " << a.out_dir << "/\n";
+  if (!a.quiet) out << experiment_table(result);
+  out << "written: " << a.out_dir << "/\n";
   return kExitDecided;
 }
 
@@ -134,7 +136,7 @@ int audit(AuditArgs& a, std::ostream& out, std::ostream& err) {
   if (const std::string n = removed_notice(write_output_directory(request, files)); !n.empty())
     err << request.program << ": " << n << "\n";
   if (a.json) out << dump_document(cert);
-  else out << audit_table(r) << "certificate: " << a.out_dir << "/thm1-audit.json\n";
+  else out << (a.quiet ? std::string() : audit_table(r)) << "certificate: " << a.out_dir << "/thm1-audit.json\n";
   for (const auto& row : r.rows)
     if (row.printed.verdict == "undecided" || row.corrected.verdict == "undecided") return kExitUndecided;
   return kExitDecided;
@@ -164,7 +166,7 @@ Command add_experiment_command(CLI::App& root, std::ostream& out, std::ostream& 
   app->add_option("--seeds", a->seeds, "number K of sampling seeds per target (seed + k; default 1)")
       ->check(CLI::Range(std::size_t{1}, kMaxTargetsOrSeeds));
   app->add_flag("--no-plots", a->no_plots, "skip the SVG figures (no gnuplot needed)");
-  app->add_flag("-q,--quiet", a->quiet, "no progress lines on stderr");
+  app->add_flag("-q,--quiet", a->quiet, "quiet: no progress lines on stderr, and no table: stdout names the output only");
   return Command{app, "ttql-certify experiment", [a, &out, &err] { return experiment(*a, out, err); },
                  [a] { return a->config_file; }};
 }
@@ -199,7 +201,7 @@ Command add_audit_command(CLI::App& root, std::ostream& out, std::ostream& err) 
   app->add_option("--out", a->out_dir, "output directory (default ./audit; only files ttql-certify wrote there are replaced)")->check(kNonEmptyPath);
   app->add_flag("--force", a->force, "write into an output directory that holds other files too (they are kept)");
   app->add_flag("--json", a->json, "print the certificate instead of the table");
-  app->add_flag("-q,--quiet", a->quiet, "no progress lines on stderr");
+  app->add_flag("-q,--quiet", a->quiet, "quiet: no progress lines on stderr, and no table: stdout names the output only");
   return Command{app, "ttql-certify audit", [a, &out, &err] { return audit(*a, out, err); },
                  [a] { return a->input == "-" ? std::string("standard input") : a->input; }};
 }
