@@ -122,6 +122,36 @@ TEST_CASE("a Q* wider than the precision contract is rejected, one at the contra
   }
 }
 
+// Above gamma = 1 - 2^-16 the contract's first term is the smaller: at gamma = 1 - 2^-20 and
+// ||r|| = 1 it is 2^-20 * 2^20 = 1, the second 2^-36 * 2^40 = 16. So a radius of 1 passes and
+// 1 + 10^-6 does not (a contract of 2^-19, or the second term alone, would let it pass).
+TEST_CASE("near gamma = 1 the contract is 2^-20 ||r|| / (1 - gamma)", "[qstar-redecide]") {
+  std::string tmpl = (fs::temp_directory_path() / "ttql-contract-XXXXXX").string();
+  REQUIRE(mkdtemp(tmpl.data()) != nullptr);
+  const fs::path root = tmpl, pair = root / "near-one.json", dir = root / "out";
+  std::ofstream(pair) << R"({"source": {"gamma": "1048575/1048576", "reward": [[1]], "transition": [[[1]]]},
+                            "target": {"gamma": "1048575/1048576", "reward": [["1/2"]], "transition": [[[1]]]}})";
+  REQUIRE(std::system((std::string(TTQL_CERTIFY_BINARY) + " '" + pair.string() + "' --out '" + dir.string() +
+                       "' --no-rates -q > /dev/null").c_str()) == 0);
+  const auto read = [&] {
+    std::ifstream in(dir / "qstar-source.json");
+    return Json::parse(in);
+  };
+  const Json honest = read();
+  REQUIRE(Q(honest["q"][0][0]["lo"]) == 1048576);  // Q* = 1 / (1 - gamma), exactly
+  REQUIRE(contract(1, Q(honest["gamma"])) == 1);
+  for (const auto& [radius, passes] : {std::pair{mpq_class(1000001, 1000000), false}, {mpq_class(1), true}}) {
+    Json c = honest;
+    widen(c, radius);
+    std::ofstream(dir / "qstar-source.json") << c.dump(1) << "\n";
+    const chk::Result r = chk::Checker({pair.string()}, false).check(dir / "qstar-source.json");
+    INFO("radius " << radius.get_str() << ": " << r.pointer << ": " << r.reason);
+    CHECK(r.verified == passes);
+    if (!passes) CHECK(r.reason.find("precision contract") != std::string::npos);
+  }
+  fs::remove_all(root);
+}
+
 TEST_CASE("a widened Q* cannot turn a decided Proposition 1 instance undecided", "[qstar-redecide]") {
   for (const std::string name : {"omega-counterexample", "hand-pair"}) {
     Forgery f(name);
