@@ -220,6 +220,10 @@ TEST_CASE("import prism: the pair's rules, the options and the files") {
   f.expect_rejected(run({"import", "prism", "--source", f.path("s.tra"), "--target", f.path("t.tra") + "," + f.path("t.srew"),
                          "--gamma-source", "0.5", "--gamma-target", "0.5", "--out", f.out.string()}),
                     "--source must be TRA,SREW", "");
+  for (const std::string source : {"-," + f.path("s.srew"), f.path("s.tra") + ",-"})
+    f.expect_rejected(run({"import", "prism", "--source", source, "--target", f.path("t.tra") + "," + f.path("t.srew"),
+                           "--gamma-source", "0.5", "--gamma-target", "0.5", "--out", f.out.string()}),
+                      "--source: '-' (standard input) cannot be one of the files", "");
   f.expect_rejected(f.import("s.tra", "s.srew", {{"--gamma-source", "1"}}), "--gamma-source must be an exact rational in [0, 1)", "");
   f.expect_rejected(f.import("s.tra", "s.srew", {{"--name", ".hidden"}}), "--name: ", "must be 1-100 characters");
   f.expect_rejected(f.import("s.tra", "s.srew", {{"--name", "a\"b\\\n"}}), "--name: ", "must be 1-100 characters");

@@ -2,6 +2,7 @@
 // it must refuse (exit 2, nothing written): a missing pair file, a tampered certificate, a
 // checker that is not ttql-check, an edited experiment, an --out inside a read directory.
 #include <catch2/catch.hpp>
+#include <tuple>
 #include <filesystem>
 #include <regex>
 
@@ -97,9 +98,27 @@ TEST_CASE("report refuses a pair run without its pair file, and writes nothing")
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("pass --mdp PAIR.json"));
   CHECK_FALSE(fs::exists(out));
-  // The wrong pair file does not match either.
-  CHECK(report({kHandCerts, "--mdp", kSrc + "/examples/omega-counterexample.json", "--out", out.string()}).code == 2);
+  // The wrong pair file does not match either, and the message says so (not "pass --mdp").
+  const test::Run wrong = report({kHandCerts, "--mdp", kSrc + "/examples/omega-counterexample.json", "--out", out.string()});
+  CHECK(wrong.code == 2);
+  CHECK_THAT(wrong.err, Catch::Contains("no --mdp file given has that SHA-256 (1 given): pass the pair file the run certified"));
   CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("report refuses a .pdf or a name of the other format, and writes nothing") {
+  const test::TempDir tmp("report-pdf");
+  for (const auto& [name, extra, words] :
+       {std::tuple<std::string, std::string, std::string>{"r.pdf", "", "PDF is not written"},
+        {"r.md", "--format=html", "names Markdown, but --format is html"},
+        {"r.html", "--format=md", "names HTML, but --format is md"}}) {
+    std::vector<std::string> args = {kHandCerts, "--mdp", kHand, "--out", (tmp / name).string()};
+    if (!extra.empty()) args.push_back(extra);
+    const test::Run r = report(args);
+    INFO(name);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains(words));
+    CHECK_FALSE(fs::exists(tmp / name));
+  }
 }
 
 TEST_CASE("report refuses a tampered certificate and leaves an existing report as it was") {

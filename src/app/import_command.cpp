@@ -31,7 +31,11 @@ PrismFiles file_pair(const std::string& text, const char* option) {
   const auto comma = text.find(',');
   if (comma == std::string::npos || comma == 0 || comma + 1 == text.size() || text.find(',', comma + 1) != std::string::npos)
     throw std::invalid_argument(std::string(option) + " must be TRA,SREW (two file names, one comma), not '" + text + "'");
-  return PrismFiles{text.substr(0, comma), text.substr(comma + 1)};
+  PrismFiles files{text.substr(0, comma), text.substr(comma + 1)};
+  // '-' means standard input elsewhere; four files cannot come from it, so it is no name here.
+  if (files.transitions == "-" || files.state_rewards == "-")
+    throw std::invalid_argument(std::string(option) + ": '-' (standard input) cannot be one of the files: name them");
+  return files;
 }
 
 Rational gamma_option(const std::string& text, const char* option) {

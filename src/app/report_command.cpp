@@ -67,7 +67,15 @@ struct ReportArgs {
 
 int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
   auto& [dirs, mdps, out_file, format, checker_path, proofs_dir, force] = a;
-  if (format.empty()) format = out_file.size() > 3 && out_file.ends_with(".md") ? "md" : "html";
+  // Only HTML and Markdown are written: a .pdf (or any other) extension would get HTML under its name.
+  const std::string ext = fs::path(out_file).extension().string();
+  if (ext == ".pdf" || ext == ".PDF")
+    throw UsageError("--out " + excerpt(out_file) + ": PDF is not written; write FILE.html and print it, e.g. "
+                     "chromium --headless --print-to-pdf=report.pdf FILE.html");
+  if (format.empty()) format = ext == ".md" ? "md" : "html";
+  const bool md_name = ext == ".md", html_name = ext == ".html" || ext == ".htm";
+  if ((format == "md" && html_name) || (format == "html" && md_name))
+    throw UsageError("--out " + excerpt(out_file) + " names " + (md_name ? "Markdown" : "HTML") + ", but --format is " + format);
   const bool to_stdout = out_file == "-";
   FileOutputRequest output{out_file, force, "ttql-certify report", {}, kReportMark};
   if (!to_stdout) {
@@ -115,7 +123,10 @@ int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
       const auto mdp = pair_file_for(sha, mdp_sha);
       if (!mdp)
         throw UsageError(excerpt(run.path.string()) + " holds certificates of the pair '" + excerpt(name) + "' (input SHA-256 " + sha +
-                         "): ttql-check needs that pair file to verify them: pass --mdp PAIR.json");
+                         "): ttql-check needs that pair file to verify them, and " +
+                         (mdp_sha.empty() ? std::string("no --mdp was given: pass --mdp PAIR.json")
+                                          : "no --mdp file given has that SHA-256 (" + std::to_string(mdp_sha.size()) +
+                                                " given): pass the pair file the run certified"));
       if (std::find(pair_files.begin(), pair_files.end(), *mdp) == pair_files.end()) pair_files.push_back(*mdp);
     }
     checks.push_back(verify_run(*checker, run, pair_files));

@@ -2,11 +2,10 @@
 //   consumer PAIR.json EXPECTED_DELTA    (exit 0 iff Delta's enclosure is the point EXPECTED_DELTA)
 #include <iostream>
 
-#include "ttql/core/json_reader.hpp"
 #include "ttql/core/rational.hpp"
 #include "ttql/core/sha256.hpp"
 #include "ttql/mdp/input_file.hpp"
-#include "ttql/mdp/mdp.hpp"
+#include "ttql/mdp/pair_reader.hpp"
 #include "ttql/pipeline/certify_pair.hpp"
 
 int main(int argc, char** argv) {
@@ -15,7 +14,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string bytes = ttql::read_pair_input(argv[1], std::size_t{1} << 20);
-  const ttql::MdpPair pair = ttql::parse_mdp_pair(ttql::read_json_strict(bytes), ttql::ParseOptions{});
+  const ttql::MdpPair pair = ttql::read_mdp_pair(bytes, ttql::ParseOptions{});
   ttql::CertifyOptions options;
   options.rates = false;
   const ttql::PairResult result = ttql::certify_pair(pair, ttql::sha256_hex(bytes), options, nullptr);
