@@ -93,6 +93,25 @@ TEST_CASE("the transition distances filtered in doubles are the exact maxima") {
   a.rows = b.rows;  // shared rows: 0 without a pass
   CHECK(transition_distance(a, b, PNorm::induced) == 0);
 
+  // Rows whose order in doubles is the reverse of the exact one. Row 0: (1/2, 1/2) against
+  // (1/2 + e, 1/2 - e), e = 2^-54 + 2^-60: exactly 2e, about 1.13e-16, but 3 * 2^-54 (1.67e-16)
+  // in doubles, both entries rounding away. Row 1: uniform 1/7 against the same with d = 11/2^57
+  // moved from entry 0 to entry 4: exactly 2d, about 1.53e-16, but 1.39e-16 in doubles. The
+  // larger exact row is the smaller in doubles, so a filter without its error margin keeps
+  // only row 0 and answers 2e.
+  {
+    const Rational half = Q("1/2"), e = Q("1/18014398509481984") + Q("1/1152921504606846976"), d = Q("11/144115188075855872");
+    std::vector<std::pair<std::size_t, Rational>> uniform, moved;
+    for (std::size_t j = 0; j < 7; ++j) uniform.emplace_back(j, Q("1/7"));
+    moved = uniform;
+    moved[0].second -= d, moved[4].second += d;
+    const Mdp x = test::make_mdp(7, 1, 0, std::vector<Rational>(7, 0), {{{0, half}, {1, half}}, uniform, uniform, uniform, uniform, uniform, uniform});
+    const Mdp y = test::make_mdp(7, 1, 0, std::vector<Rational>(7, 0), {{{0, half + e}, {1, half - e}}, moved, uniform, uniform, uniform, uniform, uniform});
+    REQUIRE(2 * d > 2 * e);
+    CHECK(transition_distance(x, y, PNorm::induced) == 2 * d);
+    CHECK(transition_distance(x, y, PNorm::entrywise) == d);
+  }
+
   std::mt19937_64 rng(9);
   for (int trial = 0; trial < 100; ++trial) {
     const std::size_t S = 6;
