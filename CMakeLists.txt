@@ -57,6 +57,12 @@ target_link_libraries(bench-solvers PRIVATE ttql)
 
 add_subdirectory(checker)
 
+# The DOM reader of the pair format, kept as the oracle of the streaming reader ttql-certify
+# uses: tests and bench-input compare the two; nothing in src/ links it.
+add_library(ttql_dom_pair_oracle STATIC tests/oracle/dom_pair_reader.cpp)
+target_include_directories(ttql_dom_pair_oracle PUBLIC tests/oracle)
+target_link_libraries(ttql_dom_pair_oracle PUBLIC ttql)
+
 # The tests need Catch2; the main job does not (scripts/run-example.sh builds with it OFF).
 option(TTQL_TESTS "build the tests (needs Catch2)" ON)
 if(TTQL_TESTS)
@@ -65,7 +71,7 @@ if(TTQL_TESTS)
 endif()
 
 add_executable(bench-input bench/bench_input.cpp)
-target_link_libraries(bench-input PRIVATE ttql)
+target_link_libraries(bench-input PRIVATE ttql ttql_dom_pair_oracle)
 
 add_executable(bench-reference bench/bench_reference.cpp)
 target_link_libraries(bench-reference PRIVATE ttql)

@@ -19,6 +19,7 @@
 #include "ttql/mdp/pair_reader.hpp"
 #include "ttql/solve/double_solver.hpp"
 #include "ttql/solve/qstar.hpp"
+#include "dom_pair_reader.hpp"
 
 using namespace ttql;
 using ttql::timing::cpu_seconds;

@@ -42,7 +42,7 @@ add_executable(ttql-tests
   test_report_cli.cpp
   test_qstar_contract.cpp
 )
-target_link_libraries(ttql-tests PRIVATE ttql Catch2::Catch2)
+target_link_libraries(ttql-tests PRIVATE ttql ttql_dom_pair_oracle Catch2::Catch2)
 target_compile_definitions(ttql-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 include(Catch)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Each layer of the producer includes only the layers below it (docs/design.md, "Layers"):
 # core < mdp < solve < results < sim < io < pipeline < app. CLI11 only in app, Eigen only in
-# solve, no rounding direction named outside core (docs/design.md, "Numerical traps"), and no
-# source file over 300 lines.
+# solve, no rounding direction named outside core (docs/design.md, "Numerical traps"), one
+# reader of the pair format (no parse_mdp_pair in src/), and no source file over 300 lines.
 # Usage: check_layers.sh SOURCE_DIR
 set -uo pipefail
 src=$1
@@ -24,6 +24,9 @@ while read -r f; do echo "FAIL: $f includes Eigen outside the solve layer"; stat
 while read -r f; do echo "FAIL: $f names a rounding direction outside core"; status=1; done < <(
   grep -lE 'MPFR_RND[DUNZA]|FE_(UPWARD|DOWNWARD|TONEAREST|TOWARDZERO)|fesetround|rounded_arith' \
     "$src"/src/*/*.[ch]pp "$src"/include/ttql/*/*.hpp | grep -vE '/core/')
+# One reader of the pair format in the tool: the DOM reader is the tests' oracle (tests/oracle/).
+while read -r f; do echo "FAIL: $f calls parse_mdp_pair, the tests' DOM oracle; src/ reads pairs with read_mdp_pair"; status=1; done < <(
+  grep -lE '^[^/]*\bparse_mdp_pair\b' "$src"/src/*/*.[ch]pp "$src"/include/ttql/*/*.hpp)
 while read -r n f; do echo "FAIL: $f has $n lines (at most 300)"; status=1; done < <(
   wc -l "$src"/src/*/*.cpp | awk '$2 != "total" && $1 > 300 {print $1, $2}')
 ((status == 0)) && echo "ok: every layer includes only the layers below it"

@@ -3,6 +3,7 @@
 
 #include "ttql/mdp/mdp.hpp"
 #include "ttql/mdp/pair_reader.hpp"
+#include "dom_pair_reader.hpp"
 
 using namespace ttql;
 

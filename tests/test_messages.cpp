@@ -15,6 +15,7 @@
 #include "ttql/core/json_reader.hpp"
 #include "ttql/mdp/mdp.hpp"
 #include "ttql/mdp/pair_reader.hpp"
+#include "dom_pair_reader.hpp"
 
 namespace fs = std::filesystem;
 using test::Run;

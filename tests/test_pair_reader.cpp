@@ -10,6 +10,7 @@
 #include "ttql/mdp/mdp.hpp"
 #include "ttql/mdp/pair_reader.hpp"
 #include "ttql/mdp/random_mdp.hpp"
+#include "dom_pair_reader.hpp"
 
 using namespace ttql;
 

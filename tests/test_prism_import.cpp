@@ -14,6 +14,7 @@
 #include "cli_support.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/mdp/mdp.hpp"
+#include "dom_pair_reader.hpp"
 
 namespace fs = std::filesystem;
 using test::Run;

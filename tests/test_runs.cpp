@@ -14,6 +14,7 @@
 #include "ttql/sim/run.hpp"
 #include "ttql/results/safe_condition.hpp"
 #include "ttql/sim/simulation.hpp"
+#include "dom_pair_reader.hpp"
 
 using namespace ttql;
 using test::Q;

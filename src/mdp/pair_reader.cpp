@@ -1,6 +1,7 @@
 // The one-pass reader. It reads the text in document order into the final rows and rewards,
 // noting each fault where it is met, and then checks the rules in the DOM reader's order
-// (src/mdp/mdp.cpp), so that the first fault reported is the one parse_mdp_pair reports,
+// (tests/oracle/dom_pair_reader.cpp), so that the first fault reported is the one that
+// oracle, parse_mdp_pair, reports,
 // whatever the order of keys in the file (the target may come before the source, the
 // transitions before the rewards that give S and A). Only JSON syntax errors are thrown at
 // once: read_json_strict rejects them before any rule is checked.

@@ -1,4 +1,5 @@
-// The rules of a pair file, checked on the raw reading in parse_mdp_pair's order.
+// The rules of a pair file, checked on the raw reading in the order of the DOM reader
+// (parse_mdp_pair, tests/oracle/), the streaming reader's oracle.
 #include <algorithm>
 #include <cctype>
 

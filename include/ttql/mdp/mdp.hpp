@@ -50,13 +50,6 @@ struct ParseOptions {
   std::string default_name;   // used when the document has no "name"
 };
 
-// Reads a `ttql-mdp-pair/1` document (docs/input-format.md). Throws InputError naming the
-// JSON pointer and the reason for: unknown, missing or duplicate keys, wrong shapes or
-// kinds, indices out of range, non-rational or non-finite numbers, negative
-// probabilities, rows whose exact sum is not 1 (without `normalize`), gamma outside [0,1),
-// and mismatched state/action counts between source and target.
-MdpPair parse_mdp_pair(const JsonValue& document, const ParseOptions& options);
-
 // Reads a number given either as a JSON number or as a string ("1/3", "2.5e-3").
 Rational read_rational(const JsonValue& value, const std::string& pointer);
 

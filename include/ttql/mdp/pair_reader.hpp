@@ -7,9 +7,13 @@
 
 namespace ttql {
 
-// Reads the document `text` (docs/input-format.md). The same pair, and for bad input the
-// same InputError (JSON pointer and reason), as parse_mdp_pair(read_json_strict(text),
-// options), with two differences: the reason given for malformed JSON is worded by this
+// Reads the document `text` (docs/input-format.md). Throws InputError naming the JSON
+// pointer and the reason for: unknown, missing or duplicate keys, wrong shapes or kinds,
+// indices out of range, non-rational or non-finite numbers, negative probabilities, rows
+// whose exact sum is not 1 (without `normalize`), gamma outside [0,1), and mismatched
+// state/action counts between source and target. The same pair, and for bad input the same
+// InputError, as the tests' DOM oracle parse_mdp_pair(read_json_strict(text), options)
+// (tests/oracle/dom_pair_reader.hpp), with two differences: the reason given for malformed JSON is worded by this
 // reader (it starts with "malformed JSON" too, and names the same pointer), and a JSON
 // number beyond double range (1e400) is read exactly from its text, not refused.
 // Memory: the pair itself plus O(1) per transition row; the text is not copied.
