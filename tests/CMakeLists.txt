@@ -92,7 +92,7 @@ add_test(NAME checker_rejects_corpus
 # At least 1000 seeded mutations of valid certificates, and 60 whole-file operations on their
 # directories, each rejected by the checker.
 add_executable(checker-mutation-tests test_checker_mutations.cpp test_checker_stats.cpp test_checker_reader.cpp
-  test_checker_redecide_qstar.cpp test_checker_coverage.cpp test_checker_redecide_rates.cpp)
+  test_checker_redecide_qstar.cpp test_checker_coverage.cpp test_checker_redecide_rates.cpp test_checker_rules.cpp)
 target_link_libraries(checker-mutation-tests PRIVATE ttql_check_core Catch2::Catch2)
 # The coverage tests run the two binaries (a smaller grid from the producer; the checker's printed line).
 target_compile_definitions(checker-mutation-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -107,6 +107,9 @@ add_test(NAME checker_redecides_qstar COMMAND checker-mutation-tests "[qstar-red
 add_test(NAME checker_binds_coverage COMMAND checker-mutation-tests "[coverage]")
 # A rates row's verdict as strong as the checker's own at each n; range rows start above 8.
 add_test(NAME checker_redecides_rates COMMAND checker-mutation-tests "[rates-redecide]")
+# Each rule's boundary: the cases that fail on a checker mutation no other fast test caught
+# (docs/testing.md, "Checker mutations").
+add_test(NAME checker_rule_boundaries COMMAND checker-mutation-tests "[rules]")
 
 # Optional: a bounded libFuzzer run of the checker (cmake -DTTQL_FUZZ=ON; ctest -L fuzz).
 option(TTQL_FUZZ "register the libFuzzer run of ttql-check (label fuzz; needs clang)" OFF)
