@@ -1,10 +1,12 @@
-// The checker's streamed reader: its 64-bit number fast path against parse_number, the compact
+// The checker's streamed reader: its number reader against an oracle, the compact
 // rationals (inline and fallback compare equal), and every input rule of a pair file and of a
 // qstar certificate's streamed arrays giving the pointer and reason of the tree reader.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
+#include <regex>
 #include <stdlib.h>
 
 #include "checker.hpp"
@@ -40,32 +42,53 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 }  // namespace
 
-TEST_CASE("the 64-bit fast path answers exactly as parse_number, or not at all", "[reader]") {
+// The input-number grammar (docs/input-format.md, "Numbers") by a regular expression, valued
+// with GMP from the matched parts: an oracle written apart from the checker's reader.
+std::optional<mpq_class> reference_number(const std::string& t) {
+  static const std::regex grammar(R"(([+-]?)([0-9]+)(?:/([0-9]+)|(?:\.([0-9]+))?(?:[eE]([+-]?)([0-9]+))?))");
+  std::smatch m;
+  if (!std::regex_match(t, m, grammar)) return std::nullopt;
+  mpz_class num(m[2].str() + m[4].str(), 10), den(m[3].matched ? m[3].str() : "1", 10), ten = 10, scale;
+  if (den == 0) return std::nullopt;
+  long e = -static_cast<long>(m[4].length());
+  if (m[6].matched) {
+    const mpz_class x(m[6].str(), 10);
+    if (x > 10000) return std::nullopt;
+    e += (m[5].str() == "-" ? -1 : 1) * x.get_si();
+  }
+  mpz_pow_ui(scale.get_mpz_t(), ten.get_mpz_t(), static_cast<unsigned long>(e < 0 ? -e : e));
+  (e < 0 ? den : num) *= scale;
+  mpq_class q(m[1].str() == "-" ? mpz_class(-num) : num, den);
+  q.canonicalize();
+  return q;
+}
+
+TEST_CASE("the one number reader (64-bit path or GMP) answers as an independent oracle", "[reader]") {
   for (const char* t : {"0.10", "1/10", "-0", "+0.5", "-6/4", "1E2", "1e-19", "1e-20", "9223372036854775807",
                         "9223372036854775808", "18446744073709551616", "0.0000000000000000001", "1e40", "1e41",
                         "00012.50", "12345678901234567890123", "5e+3", "7/0", "1.", ".5", "1e", "0x10", "", "-",
-                        "1/-2", "1 ", "NaN", "1e10000", "1e10001"}) {
-    const auto fast = chk::small_number(t);
-    const auto exact = chk::parse_number(t);
-    if (fast) {
-      REQUIRE(exact);
-      CHECK(mpq_class(mpz_class(fast->num), mpz_class(std::to_string(fast->den))) == *exact);
-    }
+                        "1/-2", "1 ", "NaN", "1e10000", "1e10001", "1e000010000", "0e-10000", "-9223372036854775808",
+                        "99999999999999999999/3", "0000000000000000000000001/2", "53802001605e14", "9e18",
+                        "9223372036854775807e0", "92233720368547758070e-1", "-1.5e-19", "25/10e1"}) {
+    const auto exact = reference_number(t);
     chk::Rationals r;
     CHECK(r.push_number(t) == exact.has_value());
     if (exact) CHECK(r[0] == *exact);
+    CHECK(chk::parse_number(t) == exact);
   }
-  CHECK(chk::small_number("9223372036854775807"));  // INT64_MAX is inline
-  CHECK(!chk::small_number("9223372036854775808"));  // one more is not
+  chk::Rationals r;
+  r.push_number("9223372036854775807"), r.push_number("9223372036854775808");
+  CHECK(r.small(0));   // INT64_MAX is inline
+  CHECK(!r.small(1));  // one more is not
   std::mt19937_64 rng(7);
   const std::string alphabet = "0123456789000.-+/eE";
   for (int trial = 0; trial < 200000; ++trial) {  // random texts: both agree on acceptance and value
     std::string t;
     for (std::size_t n = 1 + rng() % 24; n > 0; --n) t += alphabet[rng() % alphabet.size()];
-    const auto exact = chk::parse_number(t);
-    chk::Rationals r;
-    REQUIRE(r.push_number(t) == exact.has_value());
-    if (exact) REQUIRE(r[0] == *exact);
+    const auto exact = reference_number(t);
+    chk::Rationals one;
+    REQUIRE(one.push_number(t) == exact.has_value());
+    if (exact) REQUIRE(one[0] == *exact);
   }
 }
 

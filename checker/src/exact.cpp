@@ -4,44 +4,6 @@
 
 namespace chk {
 
-std::optional<mpq_class> parse_number(const std::string& t) {
-  std::size_t i = !t.empty() && (t[0] == '-' || t[0] == '+');
-  auto digits = [&] {  // the run of decimal digits at i
-    const std::size_t start = i;
-    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
-    return t.substr(start, i - start);
-  };
-  const std::string ip = digits();
-  mpq_class q;
-  if (ip.empty()) return std::nullopt;
-  if (i < t.size() && t[i] == '/') {  // P/Q
-    ++i;
-    const std::string d = digits();
-    if (d.empty() || i != t.size() || d.find_first_not_of('0') == std::string::npos) return std::nullopt;
-    q = mpq_class(mpz_class(ip, 10), mpz_class(d, 10));
-    q.canonicalize();
-  } else {  // I[.F][(e|E)[+-]X] with |X| <= 10000
-    std::string fp;
-    long e = 0;
-    if (i < t.size() && t[i] == '.' && (++i, (fp = digits()).empty())) return std::nullopt;
-    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
-      const bool negative = ++i < t.size() && t[i] == '-';
-      i += i < t.size() && (t[i] == '-' || t[i] == '+');
-      std::string x = digits();
-      x.erase(0, std::min(x.find_first_not_of('0'), x.size() - 1));
-      if (x.empty() || x.size() > 5 || std::stol(x) > 10000) return std::nullopt;
-      e = negative ? -std::stol(x) : std::stol(x);
-    }
-    if (i != t.size()) return std::nullopt;
-    e -= static_cast<long>(fp.size());
-    mpz_class scale;
-    mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(e < 0 ? -e : e));
-    q = mpz_class(ip + fp, 10);  // base 10: the default base 0 reads "09" as octal
-    q = e < 0 ? mpq_class(q / scale) : mpq_class(q * scale);
-  }
-  return t[0] == '-' ? mpq_class(-q) : q;
-}
-
 void bellman_residuals(MdpRef m, const std::vector<mpq_class>& q, const std::string& ptr,
                        const std::function<void(std::size_t, const mpz_class&, const mpz_class&)>& visit) {
   const Mdp& P = m.transitions;

@@ -6,81 +6,69 @@
 #include "mdp_file.hpp"
 
 namespace chk {
-namespace {
 
-constexpr std::uint64_t kMaxNum = static_cast<std::uint64_t>(INT64_MAX);
-
-// The run of decimal digits at t[i] as a 64-bit value; false if more than 19 digits follow
-// the leading zeros (10^19 < 2^64, so 19 never overflow) or none at all.
-bool digits64(std::string_view t, std::size_t& i, std::uint64_t& value, std::size_t& count) {
-  const std::size_t start = i;
-  while (i < t.size() && t[i] == '0') ++i;
-  std::size_t significant = 0;
-  value = 0;
-  for (; i < t.size() && t[i] >= '0' && t[i] <= '9'; ++i, ++significant) {
-    if (significant == 19) return false;
-    value = value * 10 + static_cast<std::uint64_t>(t[i] - '0');
-  }
-  count = i - start;
-  return count > 0;
-}
-
-std::optional<SmallRational> signed_small(bool negative, std::uint64_t num, std::uint64_t den) {
-  const std::uint64_t g = std::gcd(num, den);
-  num /= g, den /= g;
-  if (num > kMaxNum) return std::nullopt;
-  return SmallRational{negative ? -static_cast<std::int64_t>(num) : static_cast<std::int64_t>(num), den};
-}
-
-}  // namespace
-
-std::optional<SmallRational> small_number(std::string_view t) {
+// The checker's one reader of an input number's text (docs/input-format.md, "Numbers"):
+// [+-]I[.F][(e|E)[+-]X] with |X| <= 10000, or [+-]P/Q with Q > 0. Read once, then valued in
+// 64 bits when both parts fit (almost every probability and reward: no GMP allocation), else in GMP.
+bool Rationals::push_number(std::string_view t) {
   std::size_t i = !t.empty() && (t[0] == '-' || t[0] == '+');
   const bool negative = i && t[0] == '-';
-  std::uint64_t ip = 0;
-  std::size_t ip_digits = 0, fp_digits = 0;
-  if (!digits64(t, i, ip, ip_digits)) return std::nullopt;
-  if (i < t.size() && t[i] == '/') {  // P/Q
-    std::uint64_t den = 0;
-    std::size_t den_digits = 0;
-    if (!digits64(t, ++i, den, den_digits) || i != t.size() || den == 0) return std::nullopt;
-    return signed_small(negative, ip, den);
-  }
-  // I[.F][(e|E)[+-]X]: the mantissa I F times 10^(X - |F|)
-  std::uint64_t mantissa = ip;
-  if (i < t.size() && t[i] == '.') {
-    const std::size_t f_start = ++i;
+  auto digits = [&] {  // the run of decimal digits at i
+    const std::size_t start = i;
     while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
-    fp_digits = i - f_start;
-    if (fp_digits == 0) return std::nullopt;
-    for (std::size_t k = f_start; k < i; ++k) {  // mantissa = mantissa * 10 + digit, if it fits
-      const auto d = static_cast<std::uint64_t>(t[k] - '0');
-      if (mantissa > (UINT64_MAX - d) / 10) return std::nullopt;
-      mantissa = mantissa * 10 + d;
+    return t.substr(start, i - start);
+  };
+  const std::string_view ip = digits();
+  std::string_view fp, den;
+  long e = 0;  // the value is (ip fp) / den * 10^e
+  if (ip.empty()) return false;
+  if (i < t.size() && t[i] == '/') {  // P/Q
+    ++i, den = digits();
+    if (den.find_first_not_of('0') == std::string_view::npos) return false;  // empty or zero
+  } else {
+    if (i < t.size() && t[i] == '.' && (++i, (fp = digits()).empty())) return false;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+      const bool minus = ++i < t.size() && t[i] == '-';
+      i += i < t.size() && (t[i] == '-' || t[i] == '+');
+      std::string_view x = digits();
+      if (x.empty()) return false;
+      x.remove_prefix(std::min(x.find_first_not_of('0'), x.size() - 1));
+      if (x.size() > 5 || std::stol(std::string(x)) > 10000) return false;
+      e = minus ? -std::stol(std::string(x)) : std::stol(std::string(x));
     }
+    e -= static_cast<long>(fp.size());
   }
-  long e = 0;
-  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
-    const bool e_negative = ++i < t.size() && t[i] == '-';
-    i += i < t.size() && (t[i] == '-' || t[i] == '+');
-    std::uint64_t x = 0;
-    std::size_t x_digits = 0;
-    if (!digits64(t, i, x, x_digits) || x > 40) return std::nullopt;
-    e = e_negative ? -static_cast<long>(x) : static_cast<long>(x);
+  if (i != t.size()) return false;
+  auto fits = [](std::string_view a, std::string_view b, std::uint64_t& v) {  // a b as one integer, below 10^19
+    std::size_t significant = 0;
+    v = 0;
+    for (std::string_view s : {a, b})
+      for (char c : s)
+        if ((v || c != '0') && ++significant > 19) return false;
+        else v = v * 10 + static_cast<std::uint64_t>(c - '0');
+    return true;
+  };
+  std::uint64_t num = 0, q = 1;
+  constexpr std::uint64_t kMaxNum = static_cast<std::uint64_t>(INT64_MAX);
+  if (fits(ip, fp, num) && (den.empty() || fits(den, {}, q)) && e >= -19 && e <= 18) {
+    long k = e;
+    for (; k > 0 && num <= kMaxNum / 10; --k) num *= 10;
+    for (; k < 0; ++k) q *= 10;  // at most 10^19 < 2^64
+    const std::uint64_t g = std::gcd(num, q);
+    if (k == 0 && num / g <= kMaxNum)
+      return entries_.push_back({static_cast<std::int64_t>(negative ? 0 - num / g : num / g), q / g}), true;
   }
-  if (i != t.size()) return std::nullopt;
-  e -= static_cast<long>(fp_digits);
-  if (e >= 0) {
-    for (; e > 0; --e) {
-      if (mantissa > kMaxNum / 10) return std::nullopt;
-      mantissa *= 10;
-    }
-    return signed_small(negative, mantissa, 1);
-  }
-  if (e < -19) return std::nullopt;
-  std::uint64_t den = 1;
-  for (; e < 0; ++e) den *= 10;
-  return signed_small(negative, mantissa, den);
+  mpz_class n(std::string(ip) + std::string(fp), 10), d(den.empty() ? "1" : std::string(den), 10), scale;
+  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(e < 0 ? -e : e));
+  (e < 0 ? d : n) *= scale;
+  mpq_class value(negative ? mpz_class(-n) : n, d);
+  value.canonicalize();
+  return push(value), true;
+}
+
+std::optional<mpq_class> parse_number(const std::string& text) {
+  Rationals one;
+  return one.push_number(text) ? std::optional<mpq_class>(one[0]) : std::nullopt;
 }
 
 void Rationals::push(const mpq_class& q) {
@@ -90,14 +78,6 @@ void Rationals::push(const mpq_class& q) {
   }
   entries_.push_back({static_cast<std::int64_t>(big_.size()), 0});
   big_.push_back(q);
-}
-
-bool Rationals::push_number(std::string_view text) {
-  if (const auto s = small_number(text)) return entries_.push_back({s->num, s->den}), true;
-  const auto q = parse_number(std::string(text));
-  if (!q) return false;
-  push(*q);
-  return true;
 }
 
 void Rationals::view(std::size_t i, RationalView& out) const {

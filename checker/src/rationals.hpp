@@ -34,7 +34,7 @@ class Rationals {
   void push_copy(const Rationals& from, std::size_t i);  // from[i], in the same form
   void truncate(std::size_t n);                          // keeps the first n
   // Pushes the exact value of an input number's text ("0.1", "-2.5e-3", "1/3"); false (and
-  // nothing pushed) if it is not one: exactly the texts parse_number accepts.
+  // nothing pushed) if it is not one. The checker's only reader of input numbers (parse_number too).
   bool push_number(std::string_view text);
   std::size_t size() const { return entries_.size(); }
   void reserve(std::size_t n) { entries_.reserve(n); }
@@ -60,10 +60,5 @@ class Rationals {
 
 std::pair<mpq_class, mpq_class> min_max(const Rationals& x);  // x not empty
 mpq_class max_abs(const Rationals& x);                        // 0 if empty
-
-// The inline form of a number's text, by a 64-bit fast path: nullopt when the path cannot
-// decide (more than 19 significant digits, a large exponent, a result beyond 64 bits, or
-// anything malformed); then parse_number decides. When it answers, it equals parse_number.
-std::optional<SmallRational> small_number(std::string_view text);
 
 }  // namespace chk
