@@ -1,26 +1,21 @@
-// The rates checks' interval (verify_rates.cpp): [lo, hi] in MPFR with lo rounded down and hi
-// up. In a header of its own so that a test can hold it against exact rationals.
+// The checker's interval (rule 13's rates, rule 14's binomial tails): an MPFI interval, whose
+// operations round outward, with its MPFR endpoints lo and hi. In a header of its own so that a
+// test can hold it against exact rationals.
 #pragma once
 #include <gmpxx.h>
-#include <mpfr.h>
+#include <mpfi.h>
 
 namespace chk {
 
 struct Iv {
-  mpfr_t lo, hi;
-  Iv(const mpq_class& x, mpfr_prec_t p) {
-    mpfr_inits2(p, lo, hi, nullptr);
-    mpfr_set_q(lo, x.get_mpq_t(), MPFR_RNDD), mpfr_set_q(hi, x.get_mpq_t(), MPFR_RNDU);
-  }
-  explicit Iv(mpfr_prec_t p) { mpfr_inits2(p, lo, hi, nullptr), mpfr_set_zero(lo, 1), mpfr_set_zero(hi, 1); }
-  Iv(const Iv& o) : Iv(mpfr_get_prec(o.lo)) { *this = o; }
-  Iv& operator=(const Iv& o) { return mpfr_set(lo, o.lo, MPFR_RNDD), mpfr_set(hi, o.hi, MPFR_RNDU), *this; }
-  ~Iv() { mpfr_clears(lo, hi, nullptr); }
-  mpfr_prec_t prec() const { return mpfr_get_prec(lo); }
-  void scale(const mpz_class& num, const mpz_class& den) {  // *= num / den, both positive
-    mpfr_mul_z(lo, lo, num.get_mpz_t(), MPFR_RNDD), mpfr_div_z(lo, lo, den.get_mpz_t(), MPFR_RNDD);
-    mpfr_mul_z(hi, hi, num.get_mpz_t(), MPFR_RNDU), mpfr_div_z(hi, hi, den.get_mpz_t(), MPFR_RNDU);
-  }
+  mpfi_t v;
+  mpfr_ptr const lo = &v->left, hi = &v->right;
+  Iv(const mpq_class& x, mpfr_prec_t p) { mpfi_init2(v, p), mpfi_set_q(v, x.get_mpq_t()); }
+  explicit Iv(mpfr_prec_t p) { mpfi_init2(v, p), mpfi_set_ui(v, 0); }
+  Iv(const Iv& o) : Iv(o.prec()) { mpfi_set(v, o.v); }
+  Iv& operator=(const Iv& o) { return mpfi_set(v, o.v), *this; }
+  ~Iv() { mpfi_clear(v); }
+  mpfr_prec_t prec() const { return mpfi_get_prec(v); }
 };
 
 }  // namespace chk

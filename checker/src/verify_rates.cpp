@@ -1,15 +1,10 @@
-// Rates certificates (thm1, thm2, thm3, corollary, lemma2): every row recomputed with this
-// file's own interval code (MPFR, directed rounding) or exactly, and required to lie inside
-// the certificate's enclosures, whose verdict must then follow and be the checker's own.
-#include <mpfr.h>
-
+// Rates certificates (thm1, thm2, thm3, corollary, lemma2), rule 13: every row recomputed in
+// MPFI intervals (outward rounding) or exactly, and required to lie inside the certificate's
+// enclosures, whose verdict must then follow and be the checker's own.
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <memory>
 #include <optional>
 #include <set>
-#include <tuple>
 
 #include "checker.hpp"
 #include "limits.hpp"
@@ -21,38 +16,25 @@ namespace {
 mpz_class Z(std::uint64_t n) { return mpz_class(static_cast<unsigned long>(n)); }
 mpq_class Q(std::uint64_t n) { return mpq_class(Z(n)); }
 
-using Op = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t);
-Iv corners(const Iv& a, const Iv& b, Op op) {  // min and max over the four endpoint pairs
-  // Nonnegative factors (every quantity of a range row's sweep): the extremes are known.
-  if ((op == mpfr_mul || op == mpfr_div) && mpfr_sgn(a.lo) >= 0 && mpfr_sgn(b.lo) > 0) {
-    Iv r(a.prec());
-    const bool mul = op == mpfr_mul;
-    return op(r.lo, a.lo, mul ? b.lo : b.hi, MPFR_RNDD), op(r.hi, a.hi, mul ? b.hi : b.lo, MPFR_RNDU), r;
-  }
-  Iv r(a.prec()), t(a.prec());
-  bool first = true;
-  for (mpfr_srcptr x : {a.lo, a.hi})
-    for (mpfr_srcptr y : {b.lo, b.hi}) {
-      op(t.lo, x, y, MPFR_RNDD), op(t.hi, x, y, MPFR_RNDU);
-      if (first || mpfr_less_p(t.lo, r.lo)) mpfr_set(r.lo, t.lo, MPFR_RNDD);
-      if (first || mpfr_greater_p(t.hi, r.hi)) mpfr_set(r.hi, t.hi, MPFR_RNDU);
-      first = false;
-    }
-  return r;
+// Interval arithmetic by MPFI (outward rounding: each result encloses every value of the
+// operation over its operands).
+Iv apply(int (*op)(mpfi_ptr, mpfi_srcptr, mpfi_srcptr), const Iv& a, const Iv& b) {
+  Iv r(a.prec());
+  return op(r.v, a.v, b.v), r;
 }
-Iv operator+(const Iv& a, const Iv& b) { return corners(a, b, mpfr_add); }
-Iv operator-(const Iv& a, const Iv& b) { return corners(a, b, mpfr_sub); }
-Iv operator*(const Iv& a, const Iv& b) { return corners(a, b, mpfr_mul); }
+Iv operator+(const Iv& a, const Iv& b) { return apply(mpfi_add, a, b); }
+Iv operator-(const Iv& a, const Iv& b) { return apply(mpfi_sub, a, b); }
+Iv operator*(const Iv& a, const Iv& b) { return apply(mpfi_mul, a, b); }
 Iv operator/(const Iv& a, const Iv& b) {
-  if (mpfr_sgn(b.lo) <= 0 && mpfr_sgn(b.hi) >= 0) reject("", "checker: division by an interval containing 0");
-  return corners(a, b, mpfr_div);
+  if (mpfi_has_zero(b.v)) reject("", "checker: division by an interval containing 0");
+  return apply(mpfi_div, a, b);
 }
-Iv up(const Iv& x, int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t)) {  // increasing functions
+Iv of(const Iv& x, int (*f)(mpfi_ptr, mpfi_srcptr)) {
   Iv r(x.prec());
-  return f(r.lo, x.lo, MPFR_RNDD), f(r.hi, x.hi, MPFR_RNDU), r;
+  return f(r.v, x.v), r;
 }
-Iv ln(const Iv& x) { return up(x, mpfr_log); }
-Iv ex(const Iv& x) { return up(x, mpfr_exp); }
+Iv ln(const Iv& x) { return of(x, mpfi_log); }
+Iv ex(const Iv& x) { return of(x, mpfi_exp); }
 Iv lgam(const Iv& x) {  // increasing for x >= 2
   Iv r(x.prec());
   int sign;
@@ -75,10 +57,9 @@ Iv npow(std::uint64_t n, const mpq_class& y, mpfr_prec_t p) {
   return r;
 }
 // sum += t^(-2c) = 1 / (t^c)^2, in place (every term is positive).
-void add_inverse_square(Iv& sum, std::uint64_t t, const mpq_class& c, mpfr_ptr scratch) {
-  const Iv x = npow(t, c, sum.prec());
-  mpfr_sqr(scratch, x.hi, MPFR_RNDU), mpfr_ui_div(scratch, 1, scratch, MPFR_RNDD), mpfr_add(sum.lo, sum.lo, scratch, MPFR_RNDD);
-  mpfr_sqr(scratch, x.lo, MPFR_RNDD), mpfr_ui_div(scratch, 1, scratch, MPFR_RNDU), mpfr_add(sum.hi, sum.hi, scratch, MPFR_RNDU);
+void add_inverse_square(Iv& sum, std::uint64_t t, const mpq_class& c) {
+  Iv x = npow(t, c, sum.prec());
+  mpfi_sqr(x.v, x.v), mpfi_inv(x.v, x.v), mpfi_add(sum.v, sum.v, x.v);
 }
 Iv integral(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p) {  // of x^(-e) over [a, b], a >= 1
   const Iv A(Q(a), p), B(Q(b), p);
@@ -117,27 +98,26 @@ Iv tail_sum(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p)
     term = Iv(bernoulli_by_factorial()[k] * rising, p) * (da - db), em = em + term;
     rising *= (e + 2 * k - 1) * (e + 2 * k), da = da / a2, db = db / b2;
   }
-  mpfr_abs(term.hi, term.hi, MPFR_RNDU), mpfr_abs(term.lo, term.lo, MPFR_RNDU);  // R in [-|term|, |term|]
-  mpfr_max(term.hi, term.hi, term.lo, MPFR_RNDU), mpfr_neg(term.lo, term.hi, MPFR_RNDD), em = em + term;
+  Iv rem(p);  // R in [-|term|, |term|]
+  mpfi_mag(rem.hi, term.v), mpfr_neg(rem.lo, rem.hi, MPFR_RNDD), em = em + rem;
   const Iv lower = integral(a, b + 1, e, p), upper = A + integral(a, b, e, p);
   mpfr_max(em.lo, em.lo, lower.lo, MPFR_RNDD), mpfr_min(em.hi, em.hi, upper.hi, MPFR_RNDU);
   if (mpfr_greater_p(em.lo, em.hi)) throw std::logic_error("checker: Euler-Maclaurin and the integral test disagree");
   return em;
 }
-// H_m = sum_{i<=m} 1/i: summed for m <= 2000 (once per precision), else Euler-Maclaurin,
+// H_m = sum_{i<=m} 1/i: summed for m <= 2000, else Euler-Maclaurin,
 // ln m + gamma + 1/(2m) - 1/(12m^2) + 1/(120m^4) - 1/(252m^6) + 1/(240m^8) - 1/(132m^10)
 // + (0, 691/(32760m^12)): the remainder has the sign and at most the size of the next term.
 Iv harmonic(std::uint64_t m, mpfr_prec_t p) {
-  static std::map<mpfr_prec_t, std::vector<Iv>> sums;
-  std::vector<Iv>& h = sums[p];
-  for (std::uint64_t i = h.size(); i <= 2000; ++i) h.push_back(i ? h.back() + Iv(1 / Q(i), p) : Iv(p));
-  if (m <= 2000) return h[m];
+  Iv h(p);
+  for (std::uint64_t i = 1; m <= 2000 && i <= m; ++i) h = h + Iv(1 / Q(i), p);
+  if (m <= 2000) return h;
   const mpq_class M = Q(m), x = 1 / (M * M);
   const mpq_class sum =
       1 / (2 * M) +
       x * (mpq_class(-1, 12) + x * (mpq_class(1, 120) + x * (mpq_class(-1, 252) + x * (mpq_class(1, 240) - x / 132))));
   Iv g(p), rem(p);
-  mpfr_const_euler(g.lo, MPFR_RNDD), mpfr_const_euler(g.hi, MPFR_RNDU);
+  mpfi_const_euler(g.v);
   mpfr_set_q(rem.hi, mpq_class(mpq_class(691, 32760) * x * x * x * x * x * x).get_mpq_t(), MPFR_RNDU);
   return ln(Iv(M, p)) + g + Iv(sum, p) + rem;
 }
@@ -160,23 +140,16 @@ std::string own_verdict(const Value& l, const Value& r) {
 // no finer than the 80-bit mantissa of a written endpoint, less 32 bits of margin.
 unsigned long resolution_bits(std::uint64_t bits) { return std::min<std::uint64_t>(std::max<std::uint64_t>(bits, 53), 80) - 32; }
 
-// |x| <= m for every x in a (up) or, if `lower`, m <= |x| (down: 0 if a contains 0).
-void magnitude(mpfr_ptr m, const Iv& a, bool lower) {
-  if (!lower) mpfr_abs(m, mpfr_cmpabs(a.lo, a.hi) >= 0 ? a.lo : a.hi, MPFR_RNDU);
-  else if (mpfr_sgn(a.lo) > 0) mpfr_set(m, a.lo, MPFR_RNDD);
-  else if (mpfr_sgn(a.hi) < 0) mpfr_neg(m, a.hi, MPFR_RNDD);
-  else mpfr_set_zero(m, 1);
-}
-// Whether |x - y| <= 2^-r max(|x|, |y|) for some x in a and y in b (`every`: for all of them),
-// from the gap between a and b (rounded down) or their widest distance (rounded up).
+// Whether |x - y| <= 2^-r max(|x|, |y|) for some x in a and y in b (`every`: for all of them):
+// the least (every: the largest) distance against the largest (every: the least) magnitudes.
 bool within(const Iv& a, const Iv& b, unsigned long r, bool every) {
-  Iv d(a.prec()), m(a.prec());
-  const mpfr_rnd_t rnd = every ? MPFR_RNDU : MPFR_RNDD;
-  mpfr_sub(d.lo, every ? a.hi : b.lo, every ? b.lo : a.hi, rnd), mpfr_sub(d.hi, every ? b.hi : a.lo, every ? a.lo : b.hi, rnd);
-  mpfr_max(d.lo, d.lo, d.hi, rnd);
-  magnitude(m.lo, a, every), magnitude(m.hi, b, every), mpfr_max(m.lo, m.lo, m.hi, rnd);
+  const Iv d = a - b;
+  Iv m(a.prec());
+  const auto size = every ? mpfi_mig : mpfi_mag;  // mig rounds down, mag up
+  size(m.lo, a.v), size(m.hi, b.v), mpfr_max(m.lo, m.lo, m.hi, MPFR_RNDN);  // exact: one of the two
   mpfr_div_2ui(m.lo, m.lo, r, every ? MPFR_RNDD : MPFR_RNDU);
-  return mpfr_lessequal_p(d.lo, m.lo);
+  (every ? mpfi_mag : mpfi_mig)(m.hi, d.v);
+  return mpfr_lessequal_p(m.hi, m.lo);
 }
 
 // Rule 13's verdicts at one n (at() names it, once rejected): a claimed holds or violated is the
@@ -222,12 +195,9 @@ void inside(const Interval& cert, const Value& own, std::uint64_t scale, const s
     return;
   }
   Iv t(own.iv.prec());
-  mpfr_div_2ui(t.lo, own.iv.lo, scale, MPFR_RNDD), mpfr_div_2ui(t.hi, own.iv.hi, scale, MPFR_RNDU);
-  if (inner && mpfr_number_p(t.lo) && mpfr_number_p(t.hi) && mpfr_greaterequal_p(t.lo, inner->lo) &&
-      mpfr_lessequal_p(t.hi, inner->hi))
-    return;
-  if (mpfr_number_p(t.lo) && mpfr_number_p(t.hi) && mpfr_cmp_q(t.lo, cert.lo.get_mpq_t()) >= 0 &&
-      mpfr_cmp_q(t.hi, cert.hi.get_mpq_t()) <= 0)
+  mpfi_div_2ui(t.v, own.iv.v, scale);
+  if (mpfi_bounded_p(t.v) && ((inner && mpfi_is_inside(t.v, inner->v)) ||
+                              (mpfr_cmp_q(t.lo, cert.lo.get_mpq_t()) >= 0 && mpfr_cmp_q(t.hi, cert.hi.get_mpq_t()) <= 0)))
     return;
   char* text = nullptr;
   mpfr_asprintf(&text, "[%.30Rg, %.30Rg]", t.lo, t.hi);
@@ -275,8 +245,9 @@ struct WideExponents {
 
 constexpr std::uint64_t kHead = 20000;  // the closed forms take over above it (the work limit's count)
 
-// alpha_n, S_n and sum_{t<=n} t^(-2c) at the rows' n: exact for n <= 8 or c = 0, by the
-// recurrences, or by closed forms (constant 0 <= c <= 1 above the producer's sweep).
+// alpha_n, S_n and sum_{t<=n} t^(-2c) at the rows' n (ascending: one certificate's rows):
+// exact for n <= 8 or c = 0, by the recurrences, or by closed forms (constant 0 <= c <= 1
+// above the producer's sweep).
 class Rates {
  public:
   struct At {
@@ -291,19 +262,11 @@ class Rates {
   // The power sum is summed term by term up to here; beyond, its tail lies between integrals.
   std::uint64_t psum_limit() const { return std::max(sweep_limit_, kHead); }
 
-  // Memoized where it is dear (closed forms) or exact (n <= 8): a pair's series of one c share
-  // one Rates. A swept n is recomputed (a range row's n stream through the sweep); the
-  // reference stays valid until the next call.
-  const At& at(std::uint64_t n) {
-    if (auto it = memo_.find(n); it != memo_.end()) return it->second;
+  At at(std::uint64_t n) {
     if (!constant_ && n > c_.size() + 1) reject("/rows", "row n = " + std::to_string(n) + " needs more c values");
     At q{{Iv(p_), {}}, {Iv(p_), {}}, Iv(p_)};
-    if (closed_form(n)) {
-      closed(n, q);
-    } else {  // another certificate's rows went further: sweep again (at most once per certificate)
-      if (n < n_) n_ = 1, a_ = u_ = ps_ = Iv(mpq_class(1), p_);
-      sweep(n, q);
-    }
+    if (n < n_) throw std::logic_error("checker: rates rows out of order");  // the sweep only goes up
+    closed_form(n) ? closed(n, q) : sweep(n, q);
     if (constant_ && c_[0] == 0) q.alpha = q.s = exactly(1 / Q(n), p_);
     if (n <= 8 && !q.alpha.exact) {
       mpq_class w = 1 / Q(n), a = 1, sum = w * w;
@@ -311,9 +274,7 @@ class Rates {
       for (std::uint64_t k = 1; k < n; ++k) w *= (Q(n - k) + c(n - k)) / Q(n - k), sum += w * w;
       q.alpha = exactly(a, p_), q.s = exactly(sum, p_);
     }
-    if (n > 8 && !closed_form(n)) return scratch_ = q, scratch_;
-    if (memo_.size() >= 100000) memo_.clear();  // bounded memory over many certificates
-    return memo_.emplace(n, q).first->second;
+    return q;
   }
 
  private:
@@ -328,47 +289,36 @@ class Rates {
   std::uint64_t sweep_limit_;
   bool psum_;
   std::uint64_t n_ = 1;
-  Iv a_{mpq_class(1), p_}, u_{mpq_class(1), p_}, ps_{mpq_class(1), p_}, t_{p_}, c_iv_{constant_ ? c_[0] : mpq_class(0), p_};
-  std::map<std::uint64_t, At> memo_;
-  At scratch_{{Iv(p_), {}}, {Iv(p_), {}}, Iv(p_)};
+  Iv a_{mpq_class(1), p_}, u_{mpq_class(1), p_}, ps_{mpq_class(1), p_}, t_{p_}, f_{p_}, c_iv_{c_[0], p_};
+  std::optional<std::pair<Iv, Iv>> heads_;
 
   // alpha_{m+1} = alpha_m (m + c_m)/(m + 1), u_{m+1} = 1 + ((m + c_m)/m)^2 u_m, S_n = u_n / n^2,
-  // in place (every factor is positive), from outward roundings [c_lo, c_hi] of c_m.
+  // in place, from an enclosure of c_m (c_iv_ holds a constant c throughout).
   void sweep(std::uint64_t n, At& q) {
-    mpfr_ptr t = t_.lo, f = t_.hi, c_lo = c_iv_.lo, c_hi = c_iv_.hi;  // c_iv_ holds a constant c throughout
     for (; n_ < n; ++n_) {
-      if (!constant_) mpfr_set_q(c_lo, c(n_).get_mpq_t(), MPFR_RNDD), mpfr_set_q(c_hi, c(n_).get_mpq_t(), MPFR_RNDU);
-      for (auto [x, rnd, a, u] : {std::tuple{c_lo, MPFR_RNDD, a_.lo, u_.lo}, {c_hi, MPFR_RNDU, a_.hi, u_.hi}}) {
-        mpfr_add_ui(t, x, n_, rnd), mpfr_div_ui(f, t, n_ + 1, rnd), mpfr_mul(a, a, f, rnd);
-        mpfr_div_ui(f, t, n_, rnd), mpfr_sqr(f, f, rnd), mpfr_mul(u, u, f, rnd), mpfr_add_ui(u, u, 1, rnd);
-      }
-      if (psum_ && n_ + 1 <= psum_limit()) add_inverse_square(ps_, n_ + 1, c_bound_, t);
+      if (!constant_) mpfi_set_q(c_iv_.v, c(n_).get_mpq_t());
+      mpfi_add_ui(t_.v, c_iv_.v, n_), mpfi_div_ui(f_.v, t_.v, n_ + 1), mpfi_mul(a_.v, a_.v, f_.v);
+      mpfi_div_ui(f_.v, t_.v, n_), mpfi_sqr(f_.v, f_.v), mpfi_mul(u_.v, u_.v, f_.v), mpfi_add_ui(u_.v, u_.v, 1);
+      if (psum_ && n_ + 1 <= psum_limit()) add_inverse_square(ps_, n_ + 1, c_bound_);
     }
     q.alpha.iv = a_, q.psum = ps_;
-    mpfr_div_ui(q.s.iv.lo, u_.lo, static_cast<unsigned long>(n), MPFR_RNDD), mpfr_div_ui(q.s.iv.lo, q.s.iv.lo, static_cast<unsigned long>(n), MPFR_RNDD);
-    mpfr_div_ui(q.s.iv.hi, u_.hi, static_cast<unsigned long>(n), MPFR_RNDU), mpfr_div_ui(q.s.iv.hi, q.s.iv.hi, static_cast<unsigned long>(n), MPFR_RNDU);
-    if (n > psum_limit()) {  // the tail from B+1 to n: Euler-Maclaurin within the integral test
-      const Iv tail = tail_sum(psum_limit() + 1, n, 2 * c_bound_, p_);
-      mpfr_add(q.psum.lo, q.psum.lo, tail.lo, MPFR_RNDD), mpfr_add(q.psum.hi, q.psum.hi, tail.hi, MPFR_RNDU);
-    }
+    mpfi_div_ui(q.s.iv.v, u_.v, static_cast<unsigned long>(n)), mpfi_div_ui(q.s.iv.v, q.s.iv.v, static_cast<unsigned long>(n));
+    if (n > psum_limit())  // the tail from B+1 to n: Euler-Maclaurin within the integral test
+      q.psum = q.psum + tail_sum(psum_limit() + 1, n, 2 * c_bound_, p_);
   }
   // sum_{m<=kSumHead} R(m)^-2, R(m) = Gamma(m+c)/Gamma(m), R(1) = Gamma(1+c), and
-  // sum_{t<=kPowerHead} t^-2c: once per (c, p).
+  // sum_{t<=kPowerHead} t^-2c: once per certificate.
   const std::pair<Iv, Iv>& head_sums(const Iv& lg1c) {
-    static std::map<std::tuple<std::string, mpfr_prec_t, bool>, std::pair<Iv, Iv>> cache;
+    if (heads_) return *heads_;
     const mpq_class& c = c_[0];
-    const auto key = std::make_tuple(show(c), p_, psum_);
-    if (auto it = cache.find(key); it != cache.end()) return it->second;
     Iv r = ex(lg1c), sum = Iv(mpq_class(1), p_) / (r * r), ps(mpq_class(1), p_), t(p_);
-    for (std::uint64_t m = 1; m < kSumHead; ++m) {  // in place: r, 1/r^2 and the sums are positive
-      r.scale(c.get_den() * Z(m) + c.get_num(), c.get_den() * Z(m));
-      mpfr_sqr(t.lo, r.hi, MPFR_RNDU), mpfr_ui_div(t.lo, 1, t.lo, MPFR_RNDD);  // lower end of 1/r^2 from the upper of r
-      mpfr_sqr(t.hi, r.lo, MPFR_RNDD), mpfr_ui_div(t.hi, 1, t.hi, MPFR_RNDU);
-      mpfr_add(sum.lo, sum.lo, t.lo, MPFR_RNDD), mpfr_add(sum.hi, sum.hi, t.hi, MPFR_RNDU);
-      if (psum_ && m < kPowerHead) add_inverse_square(ps, m + 1, c, t.lo);
+    const mpz_class den = c.get_den();
+    for (std::uint64_t m = 1; m < kSumHead; ++m) {  // R(m+1) = R(m) (m + c)/m, in place
+      mpfi_mul_z(r.v, r.v, mpz_class(den * Z(m) + c.get_num()).get_mpz_t()), mpfi_div_z(r.v, r.v, mpz_class(den * Z(m)).get_mpz_t());
+      mpfi_sqr(t.v, r.v), mpfi_inv(t.v, t.v), mpfi_add(sum.v, sum.v, t.v);
+      if (psum_ && m < kPowerHead) add_inverse_square(ps, m + 1, c);
     }
-    if (cache.size() >= 16) cache.clear();  // bounded memory over many directories
-    return cache.emplace(key, std::make_pair(sum, ps)).first->second;
+    return heads_.emplace(sum, ps);
   }
   // Gamma-function forms: lnGamma(1+c) = lnGamma(2+c) - ln(1+c) keeps lgamma on [2, inf);
   // S_n = R(n)^2/n^2 sum_m R(m)^-2, the tail beyond kSumHead by Wendel's inequality
@@ -388,28 +338,13 @@ class Rates {
   }
 };
 
-// One Rates per (c, precision, grid size, power sum): a pair's series of one c share it.
-Rates& shared_rates(const std::vector<mpq_class>& cs, bool constant, const mpq_class& c, mpfr_prec_t p,
-                    std::uint64_t sweep_limit, bool psum) {
-  static std::map<std::string, std::unique_ptr<Rates>> cache;
-  std::string key = std::to_string(constant) + " " + std::to_string(p) + " " + std::to_string(sweep_limit) + " " +
-                    std::to_string(psum);
-  for (const auto& x : cs) key += " " + show(x);
-  auto it = cache.find(key);
-  if (it == cache.end()) {
-    if (cache.size() >= 16) cache.clear();  // bounded memory over many directories
-    it = cache.emplace(key, std::make_unique<Rates>(cs, constant, c, p, sweep_limit, psum)).first;
-  }
-  return *it->second;
-}
-
 // The hull of the first `count` values (no exact values: a block is never one n).
 Rates::At hull(const std::vector<Rates::At>& values, std::size_t count) {
   Rates::At h = values[0];
   h.alpha.exact.reset(), h.s.exact.reset();
   for (std::size_t i = 1; i < count; ++i)
     for (auto [to, from] : {std::pair{&h.alpha.iv, &values[i].alpha.iv}, {&h.s.iv, &values[i].s.iv}, {&h.psum, &values[i].psum}})
-      mpfr_min(to->lo, to->lo, from->lo, MPFR_RNDD), mpfr_max(to->hi, to->hi, from->hi, MPFR_RNDU);
+      mpfi_union(to->v, to->v, from->v);
   return h;
 }
 
@@ -591,7 +526,7 @@ void verify_rates(const Node& doc, std::size_t bytes) {
   std::uint64_t grid_n = undefined.size();
   for (const auto& [a, b] : ranges) grid_n += b - a + 1;
   const WideExponents wide;
-  Rates& rates = shared_rates(cs, constant, c, p, std::max<std::uint64_t>(1000, 10 * grid_n), form == "intermediate");
+  Rates rates(cs, constant, c, p, std::max<std::uint64_t>(1000, 10 * grid_n), form == "intermediate");
   {  // the work limit (docs/certificate-spec.md, "Limits"), before any n is evaluated
     const double P = static_cast<double>(p) / 160, f = std::sqrt(P);
     std::uint64_t swept = 0, swept_n = 0, closed = 0;
@@ -643,7 +578,7 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     const std::uint64_t n = n0;
     const Value &A = q.alpha, &S = q.s;
     Iv N(p);
-    mpfr_set_ui(N.lo, static_cast<unsigned long>(n0), MPFR_RNDD), mpfr_set_ui(N.hi, static_cast<unsigned long>(n1), MPFR_RNDU);
+    mpfi_interv_ui(N.v, static_cast<unsigned long>(n0), static_cast<unsigned long>(n1));
     auto bound = [&](const Iv& own) { return c == 0 ? exactly(1 / Q(n), p) : Value{own, {}}; };  // 1/n at c = 0
     // m^c over m in [a, a + n1 - n0]: increasing in m (c >= 0), so from its two ends.
     auto powers = [&](std::uint64_t a) {
@@ -659,7 +594,7 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     if (theorem == "thm3" && form == "final") return {A, bound(C1 * P / N)};  // C1 / n^(1-c)
     if (theorem == "thm2" && form == "intermediate") {
       // (n-2)^(2c); at n = 1 the integer power (-1)^(2c) (2c an integer there).
-      const Iv base = n >= 2 ? up(powers(n - 2), mpfr_sqr)
+      const Iv base = n >= 2 ? of(powers(n - 2), mpfi_sqr)
                              : Iv(mpq_class(mpz_even_p(mpq_class(2 * c).get_num_mpz_t()) ? 1 : -1), p);
       return {S, bound(base / (N * N) * e2c * q.psum)};
     }
@@ -676,7 +611,7 @@ void verify_rates(const Node& doc, std::size_t bytes) {
       return {{N * N / P2 * S.iv, {}}, {corollary_k, {}}};  // n^(2-2c) S_n
     }
     if (is_thm1) {
-      const Value v{A.iv * E1 + Range * up(half_log * S.iv, mpfr_sqrt), {}};
+      const Value v{A.iv * E1 + Range * of(half_log * S.iv, mpfi_sqrt), {}};
       return {v, v};
     }
     reject("/params/form", "unknown theorem/form " + theorem + "/" + form);
@@ -724,9 +659,7 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     // that fails. A block claims nothing beyond what holds at each of its n.
     auto fits = [&](const Iv& own, const Iv& inner) {
       Iv t(own.prec());
-      mpfr_div_2ui(t.lo, own.lo, scale, MPFR_RNDD), mpfr_div_2ui(t.hi, own.hi, scale, MPFR_RNDU);
-      return mpfr_number_p(t.lo) && mpfr_number_p(t.hi) && mpfr_greaterequal_p(t.lo, inner.lo) &&
-             mpfr_lessequal_p(t.hi, inner.hi);
+      return mpfi_div_2ui(t.v, own.v, scale), mpfi_bounded_p(t.v) && mpfi_is_inside(t.v, inner.v);
     };
     for (std::uint64_t n = n_from; n <= n_to;) {
       const std::uint64_t last = n + std::min(n_to - n, chunk_length(n) - 1);
