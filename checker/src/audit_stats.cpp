@@ -1,61 +1,48 @@
 #include "audit_stats.hpp"
 
-#include <mpfr.h>
-
 #include <algorithm>
 
 #include "checker.hpp"
+#include "rates_interval.hpp"
 
 namespace chk {
 namespace {
 
+// x^e for a rational x > 0: increasing in x, so from its ends rounded down and up.
+Iv power(const mpq_class& x, std::uint64_t e, mpfr_prec_t bits) {
+  Iv r(x, bits);
+  return mpfr_pow_ui(r.lo, r.lo, e, MPFR_RNDD), mpfr_pow_ui(r.hi, r.hi, e, MPFR_RNDU), r;
+}
+
 // The sum of t_j = C(m,j) p^j q^(m-j) over j = from, from + step, ... up to `last` (step +1 or
-// -1), enclosed in [s[0], s[1]]: the lower ends rounded down, the upper ends up. Along the walk
+// -1), enclosed in the MPFI interval s (outward rounding). Along the walk
 // the ratio rho_j of consecutive terms decreases (upwards (m-j) p / ((j+1) q), downwards
 // j q / ((m-j+1) p)) and rho_from < 1 (the caller checks), so the terms after t_J sum to at most
 // t_J rho_J / (1 - rho_J): the walk stops once that is below 2^-bits of the sum, and it is
 // added to the upper end. Terms about sqrt(m bits) around the mode, not m.
 void walk(std::uint64_t m, std::uint64_t from, std::uint64_t last, int step, const mpq_class& p, mpfr_prec_t bits,
-          mpfr_t s[2]) {
-  const mpfr_rnd_t dir[2] = {MPFR_RNDD, MPFR_RNDU};
+          Iv& s) {
   const mpq_class q = 1 - p;
-  // the ratio's last factor: p/q upwards, q/p downwards, its ends rounded down and up
-  const mpq_class& num = step > 0 ? p : q;
-  const mpq_class& den = step > 0 ? q : p;
+  const Iv ratio(step > 0 ? mpq_class(p / q) : mpq_class(q / p), bits);  // the ratio's last factor
   mpz_class binomial;
   mpz_bin_uiui(binomial.get_mpz_t(), m, from);
-  mpfr_t t[2], ne[2], de[2], x;
-  mpfr_init2(x, bits);
-  for (int e = 0; e < 2; ++e) {
-    mpfr_inits2(bits, t[e], ne[e], de[e], nullptr);
-    mpfr_set_q(ne[e], num.get_mpq_t(), dir[e]), mpfr_set_q(de[e], den.get_mpq_t(), dir[e]);
-    mpfr_set_q(x, p.get_mpq_t(), dir[e]);
-    mpfr_set_z(t[e], binomial.get_mpz_t(), dir[e]);
-    mpfr_pow_ui(x, x, from, dir[e]), mpfr_mul(t[e], t[e], x, dir[e]);
-    mpfr_set_q(x, q.get_mpq_t(), dir[e]);
-    mpfr_pow_ui(x, x, m - from, dir[e]), mpfr_mul(t[e], t[e], x, dir[e]);
-    mpfr_set(s[e], t[e], dir[e]);
-  }
+  Iv t(bits), x = power(p, from, bits);
+  mpfi_set_z(t.v, binomial.get_mpz_t()), mpfi_mul(t.v, t.v, x.v);
+  x = power(q, m - from, bits), mpfi_mul(t.v, t.v, x.v), s = t;
   for (std::uint64_t j = from, count = 0; j != last; j += step, ++count) {
     if (count % 16 == 15) {
       auto z = [](std::uint64_t v) { return mpz_class(static_cast<unsigned long>(v)); };
       const mpq_class rho = step > 0 ? mpq_class(z(m - j) * p / (z(j + 1) * q)) : mpq_class(z(j) * q / (z(m - j + 1) * p));
       const mpq_class factor = rho / (1 - rho);
-      mpfr_mul_q(x, t[1], factor.get_mpq_t(), MPFR_RNDU);  // bounds the terms after t_j
-      if (mpfr_zero_p(x) || (mpfr_regular_p(s[0]) && mpfr_get_exp(x) < mpfr_get_exp(s[0]) - bits - 2)) {
-        mpfr_add(s[1], s[1], x, MPFR_RNDU);
+      mpfr_mul_q(x.hi, t.hi, factor.get_mpq_t(), MPFR_RNDU);  // bounds the terms after t_j
+      if (mpfr_zero_p(x.hi) || (mpfr_regular_p(s.lo) && mpfr_get_exp(x.hi) < mpfr_get_exp(s.lo) - bits - 2)) {
+        mpfr_add(s.hi, s.hi, x.hi, MPFR_RNDU);
         break;
       }
     }
-    const unsigned long up = step > 0 ? m - j : j, down = step > 0 ? j + 1 : m - j + 1;
-    for (int e = 0; e < 2; ++e) {
-      mpfr_mul_ui(t[e], t[e], up, dir[e]), mpfr_div_ui(t[e], t[e], down, dir[e]);
-      mpfr_mul(t[e], t[e], ne[e], dir[e]), mpfr_div(t[e], t[e], de[1 - e], dir[e]);  // the lower end divides by the upper
-      mpfr_add(s[e], s[e], t[e], dir[e]);
-    }
+    mpfi_mul_ui(t.v, t.v, step > 0 ? m - j : j), mpfi_div_ui(t.v, t.v, step > 0 ? j + 1 : m - j + 1);
+    mpfi_mul(t.v, t.v, ratio.v), mpfi_add(s.v, s.v, t.v);
   }
-  for (int e = 0; e < 2; ++e) mpfr_clears(t[e], ne[e], de[e], nullptr);
-  mpfr_clear(x);
 }
 
 // P(X >= k): from t_k upwards where the terms decrease from there ((m-k) p < (k+1) q), else
@@ -63,22 +50,16 @@ void walk(std::uint64_t m, std::uint64_t from, std::uint64_t last, int step, con
 Tail enclose(std::uint64_t m, std::uint64_t k, const mpq_class& p, mpfr_prec_t bits) {
   if (k == 0) return Tail{1, 1};
   const mpq_class q = 1 - p;
-  mpfr_t s[2];
-  mpfr_inits2(bits, s[0], s[1], nullptr);
-  const bool above = mpz_class(static_cast<unsigned long>(m - k)) * p < mpz_class(static_cast<unsigned long>(k + 1)) * q;
-  if (above) {
+  Iv s(bits);
+  if (mpz_class(static_cast<unsigned long>(m - k)) * p < mpz_class(static_cast<unsigned long>(k + 1)) * q) {
     walk(m, k, m, +1, p, bits, s);
   } else {
-    walk(m, k - 1, 0, -1, p, bits, s);
-    mpfr_ui_sub(s[1], 1, s[1], MPFR_RNDD), mpfr_ui_sub(s[0], 1, s[0], MPFR_RNDU);
-    mpfr_swap(s[0], s[1]);
-    if (mpfr_sgn(s[0]) < 0) mpfr_set_ui(s[0], 0, MPFR_RNDN);
+    walk(m, k - 1, 0, -1, p, bits, s), mpfi_ui_sub(s.v, 1, s.v);
+    if (mpfr_sgn(s.lo) < 0) mpfr_set_ui(s.lo, 0, MPFR_RNDN);
   }
   Tail out;
-  mpfr_get_q(out.lo.get_mpq_t(), s[0]);
-  mpfr_get_q(out.hi.get_mpq_t(), s[1]);
+  mpfr_get_q(out.lo.get_mpq_t(), s.lo), mpfr_get_q(out.hi.get_mpq_t(), s.hi);
   if (out.hi > 1) out.hi = 1;
-  mpfr_clears(s[0], s[1], nullptr);
   return out;
 }
 

@@ -155,9 +155,9 @@ mpq_class rational(const Node& n, const std::string& ptr, std::size_t max_digits
   return c;
 }
 
-Interval interval(const Node& n, const std::string& ptr) {
+Interval interval(const Node& n, const std::string& ptr, std::size_t max_digits) {
   expect_keys(n, ptr, {"lo", "hi"});
-  Interval i{rational(at(n, ptr, "lo"), child(ptr, "lo")), rational(at(n, ptr, "hi"), child(ptr, "hi"))};
+  Interval i{rational(at(n, ptr, "lo"), child(ptr, "lo"), max_digits), rational(at(n, ptr, "hi"), child(ptr, "hi"), max_digits)};
   if (i.lo > i.hi) reject(ptr, "lo > hi");
   return i;
 }

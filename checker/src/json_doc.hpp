@@ -77,7 +77,7 @@ struct Interval {
   mpq_class lo, hi;
   bool operator==(const Interval&) const = default;
 };
-Interval interval(const Node& n, const std::string& ptr);  // {"lo","hi"}, lo <= hi
+Interval interval(const Node& n, const std::string& ptr, std::size_t max_digits = 0);  // {"lo","hi"}, lo <= hi
 std::string show(const mpq_class& x);                      // canonical text
 // The verdict rule: "holds" iff lhs.hi <= rhs.lo, "violated" iff lhs.lo > rhs.hi, else "undecided".
 void expect_verdict(const Node& n, const std::string& ptr, const Interval& lhs, const Interval& rhs);

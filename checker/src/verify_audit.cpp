@@ -1,8 +1,7 @@
 // Rule 14: Theorem 1 audit certificates (theorem "thm1.audit"): every field typed, each row's
 // counts consistent, for each bound (printed, corrected) its Clopper-Pearson ends, p-value
-// bracket and Holm verdict what the counts give, with binomial tails of this checker's own. The counts come from a simulation: --rerun repeats it.
-#include <mpfr.h>
-
+// bracket and Holm verdict what the counts give, with binomial tails of this checker's own.
+// The counts come from a simulation: --rerun repeats it.
 #include "audit_stats.hpp"
 #include "checker.hpp"
 #include "limits.hpp"
@@ -42,13 +41,9 @@ std::pair<std::uint64_t, std::uint64_t> check_bound_test(const Node& t, const st
   const std::uint64_t v = count("violations"), u = count("undecided");
   if (v + u > m) reject(tp, "more violations than runs satisfying the hypothesis");
   str_at(t, tp, "verdict");
-  const Node& rate_node = at(t, tp, "rate");
-  const Interval rate = interval(rate_node, child(tp, "rate"));
-  for (const char* k : {"lo", "hi"}) rational(at(rate_node, "", k), child(child(tp, "rate"), k), kMaxAuditDigits);
-  const Node& p_node = at(t, tp, "p_value");
   const std::string pp = child(tp, "p_value");
-  const Interval p = interval(p_node, pp);
-  for (const char* k : {"lo", "hi"}) rational(at(p_node, "", k), child(pp, k), kMaxAuditDigits);
+  const Interval rate = interval(at(t, tp, "rate"), child(tp, "rate"), kMaxAuditDigits),
+                 p = interval(at(t, tp, "p_value"), pp, kMaxAuditDigits);
   if (m == 0) {
     if (!(rate == Interval{0, 1})) reject(child(tp, "rate"), "no run satisfies the hypothesis: the rate is [0, 1]");
     if (!(p == Interval{1, 1})) reject(pp, "no run satisfies the hypothesis: the p-value is [1, 1]");
