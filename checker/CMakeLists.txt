@@ -1,9 +1,8 @@
 # ttql-check: the independent certificate checker. It includes nothing from the producer
 # (include/ttql, src/): a test greps for that. Its trusted base (docs/certificate-spec.md):
-# GMP, MPFR, MPFI (the rates rules' intervals), RapidJSON (not the producer's nlohmann-json) and
+# GMP, MPFR, MPFI (the rates and audit rules' intervals), RapidJSON (not the producer's nlohmann-json) and
 # OpenSSL's libcrypto for SHA-256.
 find_package(RapidJSON REQUIRED)
-find_library(MPFI_LIB mpfi REQUIRED)  # Debian libmpfi-dev
 add_library(ttql_check_core STATIC
   src/json_doc.cpp
   src/json_parse.cpp
@@ -24,7 +23,7 @@ add_library(ttql_check_core STATIC
 target_include_directories(ttql_check_core PUBLIC src)
 target_include_directories(ttql_check_core SYSTEM PUBLIC ${RAPIDJSON_INCLUDE_DIRS})
 find_package(Threads REQUIRED)
-target_link_libraries(ttql_check_core PUBLIC PkgConfig::GMPXX OpenSSL::Crypto ${MPFI_LIB} ${MPFR_LIB} Threads::Threads)
+target_link_libraries(ttql_check_core PUBLIC PkgConfig::GMPXX OpenSSL::Crypto MPFI::MPFI ${MPFR_LIB} Threads::Threads)
 
 add_executable(ttql-check src/main.cpp)
 target_compile_definitions(ttql-check PRIVATE TTQL_CHECK_VERSION="${PROJECT_VERSION}")
