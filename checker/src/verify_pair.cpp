@@ -6,10 +6,10 @@
 namespace chk {
 namespace {
 
-const Mdp& side(const PairFile& p, const Node& params, const char* key) {  // params[key]: "source" or "target"
+int side(const Node& params, const char* key) {  // params[key]: "source" (0) or "target" (1)
   const std::string& v = str_at(params, "/params", key);
   if (v != "source" && v != "target") reject(child("/params", key), "expected source or target");
-  return v == "target" ? p.target : p.source;
+  return v == "target";
 }
 
 const mpq_class& norm_of(const PairFile& p, const Node& params) {  // ||P1 - P2|| in params' norm
@@ -123,11 +123,11 @@ void verify_prop1(const Node& doc, Context& ctx) {
   const Node& p = at(doc, "", "params");
   expect_keys(p, "/params", {"gamma_p", "gamma_pp", "r_p", "r_pp", "norm"});
   const PairFile& pair = ctx.pair;
-  const mpq_class &gp = side(pair, p, "gamma_p").gamma, &gpp = side(pair, p, "gamma_pp").gamma, &pn = norm_of(pair, p);
-  const mpq_class &g1 = pair.source.gamma, &g2 = pair.target.gamma;
-  const mpq_class t_r = pair.reward_distance / (1 - gp),
-                  t_p = gpp * side(pair, p, "r_p").r_norm / ((1 - gpp) * (1 - gpp)) * pn,
-                  t_g = abs_of(g1 - g2) / ((1 - g1) * (1 - g2)) * side(pair, p, "r_pp").r_norm;
+  const int gp = side(p, "gamma_p"), gpp = side(p, "gamma_pp"), rp = side(p, "r_p"), rpp = side(p, "r_pp");
+  const mpq_class& pn = norm_of(pair, p);
+  // Proposition 1's three terms: the chain steps' bounds at the corners its parameters name.
+  const mpq_class t_r = step_bound(pair, {0, 0, gp}, "r", pn), t_p = step_bound(pair, {0, rp, gpp}, "P", pn),
+                  t_g = step_bound(pair, {0, rpp, 0}, "gamma", pn);
   const Node& terms = at(doc, "", "terms");
   expect_keys(terms, "/terms",
               {"reward_distance", "transition_distance", "reward_term", "transition_term", "gamma_term"});

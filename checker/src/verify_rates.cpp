@@ -182,6 +182,11 @@ int compare_scaled(const mpq_class& x, std::uint64_t scale, const mpq_class& y) 
   return cmp(t, y);
 }
 namespace {
+// own times 2^-scale is finite and inside `inner` (MPFR endpoints: no rational is compared).
+bool fits(const Iv& own, std::uint64_t scale, const Iv& inner) {
+  Iv t(own.prec());
+  return mpfi_div_2ui(t.v, own.v, scale), mpfi_bounded_p(t.v) && mpfi_is_inside(t.v, inner.v);
+}
 // Rule 13: the checker's exact value, or else its enclosure, times 2^-scale, lies inside the
 // certificate's (compared in MPFR: an enclosure may be far beyond any rational's size).
 // `inner`, if given, is [RU(cert.lo), RD(cert.hi)] in MPFR: inside it is inside cert, without
@@ -194,10 +199,10 @@ void inside(const Interval& cert, const Value& own, std::uint64_t scale, const s
       reject(ptr, "does not contain the exact value " + show(*own.exact).substr(0, 80) + scaled_text());
     return;
   }
+  if (inner && fits(own.iv, scale, *inner)) return;
   Iv t(own.iv.prec());
   mpfi_div_2ui(t.v, own.iv.v, scale);
-  if (mpfi_bounded_p(t.v) && ((inner && mpfi_is_inside(t.v, inner->v)) ||
-                              (mpfr_cmp_q(t.lo, cert.lo.get_mpq_t()) >= 0 && mpfr_cmp_q(t.hi, cert.hi.get_mpq_t()) <= 0)))
+  if (mpfi_bounded_p(t.v) && mpfr_cmp_q(t.lo, cert.lo.get_mpq_t()) >= 0 && mpfr_cmp_q(t.hi, cert.hi.get_mpq_t()) <= 0)
     return;
   char* text = nullptr;
   mpfr_asprintf(&text, "[%.30Rg, %.30Rg]", t.lo, t.hi);
@@ -657,10 +662,6 @@ void verify_rates(const Node& doc, std::size_t bytes) {
     // A range row's n in chunks: each first as one block (fits: its enclosures times 2^-scale lie
     // inside the row's, rounded inward, and prove the verdict), else n by n, naming the first n
     // that fails. A block claims nothing beyond what holds at each of its n.
-    auto fits = [&](const Iv& own, const Iv& inner) {
-      Iv t(own.prec());
-      return mpfi_div_2ui(t.v, own.v, scale), mpfi_bounded_p(t.v) && mpfi_is_inside(t.v, inner.v);
-    };
     for (std::uint64_t n = n_from; n <= n_to;) {
       const std::uint64_t last = n + std::min(n_to - n, chunk_length(n) - 1);
       for (std::uint64_t k = n; k <= last; ++k) {
@@ -672,7 +673,7 @@ void verify_rates(const Node& doc, std::size_t bytes) {
         const Rates::At h = hull(chunk, last - n + 1);
         const auto [L, R] = sides(n, last, h);
         // undecided: the block shows every n within the resolution, else n by n
-        if (fits(L.iv, inner_l) && fits(R.iv, inner_r) &&
+        if (fits(L.iv, scale, inner_l) && fits(R.iv, scale, inner_r) &&
             (is_thm1 || (claimed == "undecided" ? within(L.iv, R.iv, res, true) : own_verdict(L, R) == claimed))) {
           n = last + 1;
           continue;
