@@ -1,8 +1,24 @@
+// Exact arithmetic on the input MDPs: the Bellman residual of rules 7 and 8, and the checker's
+// own exact Q* of rule 8c.
 #include "json_doc.hpp"
 #include "limits.hpp"
 #include "mdp_file.hpp"
 
 namespace chk {
+namespace {
+// Row i of P times integers x_j, exactly and without reducing a rational: B is the common
+// denominator of the row's probabilities, E = sum_j (B P(i, j)) x_j. t: scratch.
+template <class X>
+void row_times(const Mdp& P, std::size_t i, const X& x, mpz_class& B, mpz_class& E, mpz_class& t) {
+  RationalView p;  // read in place: no rational of the MDP is copied
+  B = 1, E = 0;
+  for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k) P.p.view(k, p), mpz_lcm(B.get_mpz_t(), B.get_mpz_t(), p.den);
+  for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k) {
+    P.p.view(k, p), mpz_divexact(t.get_mpz_t(), B.get_mpz_t(), p.den), mpz_mul(t.get_mpz_t(), t.get_mpz_t(), p.num);
+    mpz_addmul(E.get_mpz_t(), t.get_mpz_t(), x(P.col[k]));
+  }
+}
+}  // namespace
 
 void bellman_residuals(MdpRef m, const std::vector<mpq_class>& q, const std::string& ptr,
                        const std::function<void(std::size_t, const mpz_class&, const mpz_class&)>& visit) {
@@ -29,18 +45,9 @@ void bellman_residuals(MdpRef m, const std::vector<mpq_class>& q, const std::str
   }
   mpz_srcptr gn = m.gamma.get_num_mpz_t(), gd = m.gamma.get_den_mpz_t();
   mpz_class B, E, t, u, num, den;
-  RationalView p, r;  // read in place: no rational of the MDP is copied
+  RationalView r;
   for (std::size_t i = 0; i < q.size(); ++i) {
-    B = 1;  // the row's common denominator: P(s,a,j) = B * p_j / B
-    for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k)
-      P.p.view(k, p), mpz_lcm(B.get_mpz_t(), B.get_mpz_t(), p.den);
-    E = 0;
-    for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k) {
-      P.p.view(k, p);
-      mpz_divexact(t.get_mpz_t(), B.get_mpz_t(), p.den);
-      mpz_mul(t.get_mpz_t(), t.get_mpz_t(), p.num);
-      mpz_addmul(E.get_mpz_t(), t.get_mpz_t(), V[P.col[k]]->get_mpz_t());
-    }
+    row_times(P, i, [&](std::size_t j) { return V[j]->get_mpz_t(); }, B, E, t);
     // T q - q = r + gamma E / (B D) - Q / D, with r = rn/rd and gamma = gn/gd, over rd gd B D
     m.r.view(i, r);
     mpz_mul(u.get_mpz_t(), r.num, gd), mpz_mul(u.get_mpz_t(), u.get_mpz_t(), B.get_mpz_t());
@@ -130,18 +137,10 @@ std::optional<std::vector<mpq_class>> exact_qstar(MdpRef m, std::vector<std::siz
   }
   std::vector<mpq_class> q(P.S * P.A);
   mpz_class det, B, E, t;
-  RationalView p;
   for (;;) {  // policy iteration: an action changes only where another is strictly better
     const std::vector<mpz_class> v = evaluate(m, policy, det);
     for (std::size_t i = 0; i < q.size(); ++i) {  // q = r + gamma E / (B det), E = sum (B P) v over det
-      B = 1;
-      for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k) P.p.view(k, p), mpz_lcm(B.get_mpz_t(), B.get_mpz_t(), p.den);
-      E = 0;
-      for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k) {
-        P.p.view(k, p);
-        mpz_divexact(t.get_mpz_t(), B.get_mpz_t(), p.den), mpz_mul(t.get_mpz_t(), t.get_mpz_t(), p.num);
-        mpz_addmul(E.get_mpz_t(), t.get_mpz_t(), v[P.col[k]].get_mpz_t());
-      }
+      row_times(P, i, [&](std::size_t j) { return v[j].get_mpz_t(); }, B, E, t);
       mpq_class term(m.gamma.get_num() * E, m.gamma.get_den() * B * det);
       term.canonicalize();
       m.r.get(i, q[i]);

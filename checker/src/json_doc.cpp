@@ -1,3 +1,5 @@
+// The typed accessors of rule 1 (kinds, keys), rule 4 (canonical rationals, lo <= hi) and rule 5
+// (the verdict rule), and how a check ends (reject, malformed, unchecked, beyond_limit).
 #include "json_doc.hpp"
 
 #include <openssl/evp.h>

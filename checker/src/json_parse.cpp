@@ -1,4 +1,4 @@
-// parse_json: RapidJSON's SAX reader over the text in one pass, building the Node tree, or
+// Rule 1, parse_json: RapidJSON's SAX reader over the text in one pass, building the Node tree, or
 // handing the items of chosen arrays to a sink one at a time (no tree of the whole array).
 #include <rapidjson/error/en.h>
 #include <rapidjson/reader.h>

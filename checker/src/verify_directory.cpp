@@ -1,4 +1,4 @@
-// summary.json and the directory around it: every summary row bound to its certificate,
+// Rule 12: summary.json and the directory around it: every summary row bound to its certificate,
 // field for field, and (a pair run) the directory holding exactly the pair's instances.
 #include <algorithm>
 #include <optional>

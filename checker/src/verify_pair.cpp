@@ -1,4 +1,5 @@
-// delta, prop1, prop1.chain and prop1.step: everything recomputed in exact rationals.
+// Rules 5b and 9-11: delta, prop1, prop1.chain and prop1.step, everything recomputed in exact
+// rationals from the pair and the verified Q* certificates.
 #include <algorithm>
 
 #include "checker.hpp"
