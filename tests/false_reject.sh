@@ -88,9 +88,9 @@ produce rates -- rates --gamma-beta 0,1/2,3/2 --n 1..12,1000,30000 --lemma2 1:1,
 expect 0 "rates" -- "$work/rates"
 produce beta-file -- rates --beta-file "$work/beta.json" --n 1..7 --out "$work/beta-file"
 expect 0 "rates --beta-file" -- "$work/beta-file"
-# Two rates certificates of one c whose rows lie below the first one's largest n: the checker
-# shares one memoized sweep per c, and a second certificate sweeps again at most once (it
-# once swept afresh for every such row: 10^9 steps here). A generous CPU bound catches that.
+# Two rates certificates of one c whose rows lie below the first one's largest n: each
+# certificate sweeps once, its rows ascending (a checker once swept afresh for every such
+# row: 10^9 steps here). A generous CPU bound catches that.
 produce shared-a -- rates --gamma-beta 3/2 --n 1..999,1000000 --out "$work/shared-a"
 produce shared-b -- rates --gamma-beta 3/2 --n 900001..901000 --out "$work/shared-b"
 printf '#!/bin/sh\nulimit -t 60\nexec "%s" "$@"\n' "$check" > "$work/bounded-check"

@@ -105,23 +105,6 @@ Iv tail_sum(std::uint64_t a, std::uint64_t b, const mpq_class& e, mpfr_prec_t p)
   if (mpfr_greater_p(em.lo, em.hi)) throw std::logic_error("checker: Euler-Maclaurin and the integral test disagree");
   return em;
 }
-// H_m = sum_{i<=m} 1/i: summed for m <= 2000, else Euler-Maclaurin,
-// ln m + gamma + 1/(2m) - 1/(12m^2) + 1/(120m^4) - 1/(252m^6) + 1/(240m^8) - 1/(132m^10)
-// + (0, 691/(32760m^12)): the remainder has the sign and at most the size of the next term.
-Iv harmonic(std::uint64_t m, mpfr_prec_t p) {
-  Iv h(p);
-  for (std::uint64_t i = 1; m <= 2000 && i <= m; ++i) h = h + Iv(1 / Q(i), p);
-  if (m <= 2000) return h;
-  const mpq_class M = Q(m), x = 1 / (M * M);
-  const mpq_class sum =
-      1 / (2 * M) +
-      x * (mpq_class(-1, 12) + x * (mpq_class(1, 120) + x * (mpq_class(-1, 252) + x * (mpq_class(1, 240) - x / 132))));
-  Iv g(p), rem(p);
-  mpfi_const_euler(g.v);
-  mpfr_set_q(rem.hi, mpq_class(mpq_class(691, 32760) * x * x * x * x * x * x).get_mpq_t(), MPFR_RNDU);
-  return ln(Iv(M, p)) + g + Iv(sum, p) + rem;
-}
-
 // A quantity's enclosure, and its exact value where the checker knows it.
 struct Value {
   Iv iv;
@@ -393,8 +376,9 @@ void verify_lemma2(const Node& params, const std::vector<Node>& rows, const std:
       mpq_class sum = 0;
       for (std::uint64_t k = a; k <= b; ++k) sum += 1 / Q(k);
       L = exactly(sum, p);
-    } else {
-      L.iv = harmonic(b, p) - harmonic(a - 1, p);
+    } else {  // sum_{k=a}^{b} 1/k: 2001 terms summed, the rest by tail_sum (tight that far from 1)
+      for (std::uint64_t k = a; k <= std::min(b, a + 2000); ++k) L.iv = L.iv + Iv(1 / Q(k), p);
+      if (b > a + 2000) L.iv = L.iv + tail_sum(a + 2001, b, 1, p);
     }
     const Value R = a == b ? exactly(1 / Q(a), p) : Value{Iv(1 / Q(a), p) + ln(Iv(Q(b), p)) - ln(Iv(Q(a), p)), {}};
     inside(l, L, 0, child(rp, "lhs")), inside(r, R, 0, child(rp, "rhs"));
