@@ -246,7 +246,8 @@ TEST_CASE("rule 13: a rates lhs that misses its exact value by 2^-200 of it is r
   }
 }
 
-// Mutation: Iv::scale's lower end rounded up (rates_interval.hpp; the closed forms' heads).
+// The checker's interval of a rational, and its product by num/den in MPFI (as the closed
+// forms' heads use it), enclose the exact values: Arb-style containment against mpq.
 TEST_CASE("rule 13: the checker's interval scaled by num/den encloses the exact product", "[rules]") {
   gmp_randclass random(gmp_randinit_default);
   random.seed(265);
@@ -258,8 +259,10 @@ TEST_CASE("rule 13: the checker's interval scaled by num/den encloses the exact 
       x.canonicalize();
       const mpz_class num = random.get_z_bits(100) + 1, den = k % 3 ? mpz_class(random.get_z_bits(90) + 1) : mpz_class(1);
       chk::Iv iv(x, p);
-      iv.scale(num, den);
-      const mpq_class exact = x * mpq_class(num, den);
+      REQUIRE(mpfr_cmp_q(iv.lo, x.get_mpq_t()) <= 0);
+      REQUIRE(mpfr_cmp_q(iv.hi, x.get_mpq_t()) >= 0);
+      const mpq_class factor(num, den), exact = x * factor;
+      mpfi_mul_q(iv.v, iv.v, factor.get_mpq_t());
       INFO("p = " << p << ", x = " << x.get_str() << ", times " << num.get_str() << "/" << den.get_str());
       REQUIRE(mpfr_cmp_q(iv.lo, exact.get_mpq_t()) <= 0);
       REQUIRE(mpfr_cmp_q(iv.hi, exact.get_mpq_t()) >= 0);
