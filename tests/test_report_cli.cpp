@@ -59,7 +59,13 @@ TEST_CASE("report: the hand pair's page has the table, Q*, Delta and plots, veri
   // Theorem 3's middle form fails at n = 1, 2 and holds from 3 on: corrected.
   CHECK_THAT(result_row(html, "Theorem 3 (middle form)"), Catch::Contains("s-corrected"));
   CHECK_THAT(result_row(html, "Theorem 3 (middle form)"), Catch::Contains("violated at n = 1, 2"));
-  CHECK_THAT(result_row(html, "Proposition 1"), Catch::Contains("s-holds"));
+  // Proposition 1 holds on the hand pair, but Paper.v refutes it over all of Omega: the status
+  // says both, not a green "holds" beside its own refutation.
+  CHECK_THAT(result_row(html, "Proposition 1"),
+             Catch::Contains("holds on these instances; false in general (Coq: prop1_forall_omega_false)"));
+  CHECK_THAT(result_row(html, "Proposition 1"), !Catch::Contains("s-holds"));
+  CHECK_THAT(result_row(html, "Theorem 2"), Catch::Contains("false in general (Coq: thm2_c_half_false)"));  // c = 1/2 only
+  CHECK_THAT(result_row(html, "Theorem 3 (final form)"), Catch::Contains("s-holds"));  // Paper.v proves it for all n
   CHECK_THAT(result_row(html, "Lemma 1"), Catch::Contains("not decidable numerically"));
   CHECK_THAT(result_row(html, "Theorem 4"), Catch::Contains("mne_le_mnbe"));
   // Links are relative: no absolute path of this machine in the page.

@@ -193,6 +193,11 @@ std::vector<Link> coq_links(PaperResult r, const ReportContext& ctx) {
 
 }  // namespace
 
+std::string ResultRow::status_text() const {
+  if (refuted_by.empty()) return status_name(status);
+  return "holds on these instances; false in general (Coq: " + refuted_by + ")";
+}
+
 std::string relative_href(const fs::path& target, const fs::path& from_dir) {
   const fs::path rel = fs::weakly_canonical(fs::absolute(target)).lexically_relative(fs::weakly_canonical(fs::absolute(from_dir)));
   std::string out;
@@ -278,6 +283,9 @@ ReportModel build_report(const std::vector<RunDirectory>& runs, const std::vecto
     all.insert(all.end(), c.info[r].begin(), c.info[r].end());
     row.certificates = b.certificate_links(all);
     row.coq = coq_links(r, ctx);
+    if (row.status == ResultStatus::holds)
+      for (const auto& t : coq_theorems())
+        if (t.result == r && std::string_view(t.role) == "refutes" && row.refuted_by.empty()) row.refuted_by = t.name;
     m.results.push_back(std::move(row));
   }
 

@@ -110,6 +110,7 @@ std::string render_report_html(const ReportModel& m) {
 
   o += "<section id=\"results\">\n<h2>The paper's results</h2>\n<p class=\"small\">In the paper's numbering and order. "
        "<em>holds</em>: every certified instance holds (on these instances: a proof for all instances is the Coq column's); "
+       "<em>holds on these instances; false in general</em>: so, while a Coq theorem refutes the statement as printed; "
        "<em>fails</em>: some certified instance is violated; <em>corrected</em>: violated as stated, while the corrected statement "
        "holds at every instance of it; <em>not decidable numerically</em>: an asymptotic or probabilistic statement. Coq theorems: " +
        (m.coq_file.empty() ? std::string("<code>proofs/Paper.v</code> of the project") : "<a href=\"" + html_escape(m.coq_file) + "\">proofs/Paper.v</a>") +
@@ -118,7 +119,8 @@ std::string render_report_html(const ReportModel& m) {
   for (const auto& r : m.results) {
     const std::string s = status_name(r.status);
     o += "<tr id=\"r-" + std::to_string(static_cast<int>(r.result)) + "\"><td><strong>" + html_escape(r.heading) + "</strong><br><span class=\"small\">" +
-         html_escape(r.statement) + "</span></td><td class=\"status " + css_class(s) + "\">" + html_escape(s) + "</td><td>";
+         html_escape(r.statement) + "</span></td><td class=\"status " + (r.refuted_by.empty() ? css_class(s) : "s-corrected") +
+         "\">" + html_escape(r.status_text()) + "</td><td>";
     if (r.instances.empty()) o += "—";
     for (const auto& n : r.instances) {
       o += "<div>" + html_escape(n.text);
@@ -209,7 +211,7 @@ std::string render_report_markdown(const ReportModel& m) {
         if (n.more) inst += " and " + std::to_string(n.more) + " more";
       }
     }
-    rows.push_back({"**" + markdown_escape(r.heading) + "**<br>" + markdown_escape(r.statement), std::string("**") + status_name(r.status) + "**",
+    rows.push_back({"**" + markdown_escape(r.heading) + "**<br>" + markdown_escape(r.statement), "**" + markdown_escape(r.status_text()) + "**",
                     inst.empty() ? "—" : inst, markdown_escape(r.why), joined(r.certificates, "<br>", md_link), joined(r.coq, "<br>", md_link)});
   }
   o += markdown_table({"result", "status", "on which instances", "why", "certificates", "Coq"}, rows) + "\n";

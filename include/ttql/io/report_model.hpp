@@ -36,6 +36,11 @@ struct ResultRow {
   std::vector<InstanceNote> instances;
   std::vector<Link> certificates;
   std::vector<Link> coq;  // text = theorem name (+ role), href = Paper.v#name or ""
+  // The Coq theorem that refutes the statement in general, where the status is "holds" (so
+  // only on these instances): the page says "holds on these instances; false in general".
+  std::string refuted_by;
+  // The status as the page prints it, refuted_by included.
+  std::string status_text() const;
 };
 
 struct QStarTable {
