@@ -53,7 +53,7 @@ TEST_CASE("report: the hand pair's page has the table, Q*, Delta and plots, veri
   CHECK_THAT(html, Catch::Contains("on n = 1..100,1000,10000,100000,1000000. <strong>Not evaluated:</strong> Theorem 1 audit "
                                    "(ttql-certify audit).</li>"));
   // Delta = 89/228 exactly, shown rounded outward with the exact value on hover.
-  CHECK_THAT(html, Catch::Contains("title=\"exact: 89/228\">[0.39035, 0.390351]"));
+  CHECK_THAT(html, Catch::Contains("89/228 ∈ [0.39035, 0.390351]"));
   // Q* of the source: Q*(0,0) = 2 exactly (docs/certificate-spec.md), the greedy action marked.
   CHECK_THAT(html, Catch::Contains("<td class=\"num policy\">2</td>"));
   // Theorem 3's middle form fails at n = 1, 2 and holds from 3 on: corrected.
@@ -82,15 +82,21 @@ TEST_CASE("report: the hand pair's page has the table, Q*, Delta and plots, veri
   CHECK(slurp(tmp / "again.html") == html);
 }
 
-TEST_CASE("report --format md: the same content as Markdown, exact values as footnotes") {
+TEST_CASE("report --format md: the same content as Markdown, short fractions inline, long ones as footnotes") {
   const test::TempDir tmp("report-md");
   const test::Run r = report({kHandCerts, "--mdp", kHand, "--format", "md"});  // standard output
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("| result | status | on which instances | why | certificates | Coq |"));
   CHECK(std::regex_search(r.out, std::regex("\\*\\*Theorem 3 \\(middle form\\)\\*\\*[^\\n]*\\| \\*\\*corrected\\*\\* \\|")));
-  CHECK(std::regex_search(r.out, std::regex("\\[\\^[0-9]+\\]: exact value 89/228\\n")));
-  CHECK(std::regex_search(r.out, std::regex("\\[\\^[0-9]+\\]: exact value 2/3\\n")));
+  // Delta = 89/228 and Q* entries such as 2/3 are exact fractions short enough to show.
+  CHECK_THAT(r.out, Catch::Contains("89/228 ∈ \\[0.39035, 0.390351\\]"));  // brackets escaped in Markdown
+  CHECK_THAT(r.out, Catch::Contains("2/3 ∈ \\[0.666666, 0.666667\\]"));
+  CHECK_THAT(r.out, !Catch::Contains("exact value 89/228"));
+  // small10x5's Q* entries are fractions of about 50 digits: decimals, the exact value a footnote.
+  const test::Run s = report({kSrc + "/certs/small10x5", "--mdp", kSrc + "/examples/small10x5.json", "--format", "md"});
+  REQUIRE(s.code == 0);
+  CHECK(std::regex_search(s.out, std::regex("\\[\\^[0-9]+\\]: exact value [0-9]{20,}/[0-9]{20,}\\n")));
   CHECK_THAT(r.out, Catch::Contains("\n<svg "));
   // --out FILE.md picks Markdown by itself.
   REQUIRE(report({kHandCerts, "--mdp", kHand, "--out", (tmp / "r.md").string()}).code == 0);

@@ -113,10 +113,20 @@ TEST_CASE("numbers are shown rounded outward, exact where the decimal is exact")
   CHECK(exact_text(q("1/3", "1/2")) == "[1/3, 1/2]");
   CHECK_THROWS_AS(q("1/2", "1/3"), std::invalid_argument);
   CHECK_THROWS_AS(q("0x1", "1"), std::invalid_argument);
+  // An exact fraction is shown as itself with its decimals beside; a long one, or an
+  // enclosure, as decimals with the exact text kept for hover or footnote.
   const ShownNumber n = shown_number("2/3", "2/3");
-  CHECK(n.shown == "[0.666666, 0.666667]");
+  CHECK(n.shown == "2/3 ∈ [0.666666, 0.666667]");
   CHECK(n.exact == "2/3");
-  CHECK_FALSE(n.is_exact);
+  CHECK(n.is_exact);
+  const std::string long_fraction = "1/3" + std::string(22, '0');  // 25 characters
+  const ShownNumber l = shown_number(long_fraction, long_fraction);
+  CHECK(l.shown == "[0.0000000000000000000000333333, 0.0000000000000000000000333334]");
+  CHECK_FALSE(l.is_exact);
+  const ShownNumber e = shown_number("1/3", "1/2");
+  CHECK(e.shown == "[0.333333, 0.5]");
+  CHECK_FALSE(e.is_exact);
+  CHECK(shown_number("1/4", "1/4").shown == "0.25");
 }
 
 TEST_CASE("the verdict mapping: holds, fails, corrected, not decidable, undecided, nothing") {

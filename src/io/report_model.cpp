@@ -214,7 +214,11 @@ std::string relative_href(const fs::path& target, const fs::path& from_dir) {
 
 ShownNumber shown_number(const std::string& lo, const std::string& hi, int digits) {
   const RatInterval x = interval_from_text(lo, hi);
-  return {display_outward(x, digits), exact_text(x), display_is_exact(x, digits)};
+  const std::string exact = exact_text(x), outward = display_outward(x, digits);
+  if (display_is_exact(x, digits)) return {outward, exact, true};
+  // An exact rational short enough to read is shown as itself, its decimals (outward) beside.
+  if (x.is_point() && exact.size() <= kShownFractionChars) return {exact + " ∈ " + outward, exact, true};
+  return {outward, exact, false};
 }
 
 ReportModel build_report(const std::vector<RunDirectory>& runs, const std::vector<CheckOutcome>& checks, const ReportContext& ctx) {

@@ -94,7 +94,10 @@ ReportModel build_report(const std::vector<RunDirectory>& runs, const std::vecto
 // A path relative to `from_dir`, percent-encoded for use as a link ("../certs/hand-pair/delta.json").
 std::string relative_href(const std::filesystem::path& target, const std::filesystem::path& from_dir);
 
-// The exact rational text shown as decimals rounded outward (report_text.hpp).
+// The exact rational text shown as decimals rounded outward (report_text.hpp); an exact value
+// that is no short decimal but a fraction of at most kShownFractionChars characters is shown as
+// "P/Q ∈ [lo, hi]" (is_exact: the page shows the exact value itself).
+inline constexpr std::size_t kShownFractionChars = 24;
 ShownNumber shown_number(const std::string& lo, const std::string& hi, int digits = 6);
 
 }  // namespace ttql
