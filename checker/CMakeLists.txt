@@ -8,6 +8,7 @@ add_library(ttql_check_core STATIC
   src/rationals.cpp
   src/pair_rows.cpp
   src/qstar_rows.cpp
+  src/residual128.cpp
   src/exact.cpp
   src/mdp_file.cpp
   src/verify_qstar.cpp

@@ -92,7 +92,8 @@ add_test(NAME checker_rejects_corpus
 # At least 1000 seeded mutations of valid certificates, and 60 whole-file operations on their
 # directories, each rejected by the checker.
 add_executable(checker-mutation-tests test_checker_mutations.cpp test_checker_stats.cpp test_checker_reader.cpp
-  test_checker_redecide_qstar.cpp test_checker_coverage.cpp test_checker_redecide_rates.cpp)
+  test_checker_redecide_qstar.cpp test_checker_coverage.cpp test_checker_redecide_rates.cpp
+  test_checker_fast_residual.cpp)
 target_link_libraries(checker-mutation-tests PRIVATE ttql_check_core Catch2::Catch2)
 # The coverage tests run the two binaries (a smaller grid from the producer; the checker's printed line).
 target_compile_definitions(checker-mutation-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -103,6 +104,8 @@ add_test(NAME checker_rejects_file_operations COMMAND checker-mutation-tests "[f
 add_test(NAME checker_holm_and_tails COMMAND checker-mutation-tests "[stats]")
 add_test(NAME checker_streamed_reader COMMAND checker-mutation-tests "[reader]")
 add_test(NAME checker_redecides_qstar COMMAND checker-mutation-tests "[qstar-redecide]")
+# The Q* residual decided in 128-bit integers agrees with the exact one at the bound.
+add_test(NAME checker_fast_residual COMMAND checker-mutation-tests "[fast-residual]")
 # summary.json's counts_by_scope and coverage bound: what a run did not evaluate cannot be hidden (issue 26).
 add_test(NAME checker_binds_coverage COMMAND checker-mutation-tests "[coverage]")
 # A rates row's verdict as strong as the checker's own at each n; range rows start above 8.

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "json_doc.hpp"
+#include "mdp_file.hpp"
 #include "rationals.hpp"
 
 namespace chk {
@@ -14,6 +15,19 @@ struct QGrid {  // the enclosures [lo[i], hi[i]], i = s*A + a
   Rationals lo, hi;
   std::size_t size() const { return lo.size(); }
 };
+
+// Rules 7 and 8 on the common case in 128-bit integers (residual128.cpp): the grid over one
+// denominator D (the lcm of every endpoint's), centre i = Q[i] / 2D and width i = W[i] / D;
+// nullopt if an endpoint is not inline or a value needs more than 127 bits.
+using i128 = __int128;
+struct Scaled {
+  i128 D = 1;
+  std::vector<i128> Q, W;
+};
+std::optional<Scaled> scaled(const QGrid& g);
+std::optional<bool> equal_over(i128 x, i128 D, const mpq_class& w);  // x / D == w; nullopt: undecided
+// |T q_hat - q_hat| <= eps at every entry, q_hat the centres; false where 128 bits do not decide.
+bool residuals_within(MdpRef m, const Scaled& c, const mpq_class& eps);
 
 struct StreamedQ {
   QGrid grid;                        // the entries of the rows not kept

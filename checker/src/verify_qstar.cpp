@@ -104,15 +104,22 @@ QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed
 
   auto entry = [&](std::size_t i) { return child(child("/q", i / A), i % A); };
   out.q = read_grid(doc, streamed.q, S, A);
-  std::vector<mpq_class> q_hat(out.q.size());  // the centres
+  const std::optional<Scaled> fast = scaled(out.q);
+  std::vector<mpq_class> q_hat;  // the centres, as rationals where 128 bits do not decide
   mpq_class lo, hi;
-  for (std::size_t i = 0; i < q_hat.size(); ++i) out.q.lo.get(i, lo), out.q.hi.get(i, hi), q_hat[i] = (lo + hi) / 2;
+  auto centres = [&]() -> std::vector<mpq_class>& {
+    for (std::size_t i = q_hat.size(); i < out.q.size(); ++i)
+      out.q.lo.get(i, lo), out.q.hi.get(i, hi), q_hat.push_back((lo + hi) / 2);
+    return q_hat;
+  };
+  if (!fast) centres();
   array(at(doc, "", "policy"), "/policy");
   expect_size("/policy", streamed.policy.action.size(), S);
   std::vector<std::size_t> policy(S);
   for (std::size_t s = 0; s < S; ++s) {
     std::size_t& best = policy[s];
-    for (std::size_t a = 1; a < A; ++a) best = q_hat[s * A + a] > q_hat[s * A + best] ? a : best;
+    for (std::size_t i = s * A + 1; i < s * A + A; ++i)
+      if (fast ? fast->Q[i] > fast->Q[s * A + best] : q_hat[i] > q_hat[s * A + best]) best = i - s * A;
     if (action(streamed.policy, s, A) != best) reject(child("/policy", s), "not the smallest greedy action");
   }
 
@@ -122,7 +129,7 @@ QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed
   mpq_class eps = 0;
   if (kind == "exact") {
     expect_keys(w, "/witness", {"kind"});
-    for (std::size_t i = 0; i < q_hat.size(); ++i)
+    for (std::size_t i = 0; i < out.q.size(); ++i)
       if (!out.q.lo.equal(i, out.q.hi, i)) reject(entry(i), "an exact witness has lo = hi");
   } else if (kind == "residual") {
     expect_keys(w, "/witness", {"kind", "residual_bound", "radius"});
@@ -139,22 +146,25 @@ QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed
       reject("/witness/radius", "wider than the precision contract radius <= min(2^-20 ||r||inf / (1 - gamma), "
                                 "2^-36 ||r||inf / (1 - gamma)^2) = " + shown(show(contract), 60));
     const mpq_class width = 2 * eps / (1 - m.gamma);
-    for (std::size_t i = 0; i < q_hat.size(); ++i)
-      if (out.q.lo.get(i, lo), out.q.hi.get(i, hi), hi - lo != width) reject(entry(i), "width is not 2 * radius");
+    for (std::size_t i = 0; i < out.q.size(); ++i)
+      if (const auto same = fast ? equal_over(fast->W[i], fast->D, width) : std::nullopt;
+          same ? !*same : (out.q.lo.get(i, lo), out.q.hi.get(i, hi), hi - lo != width))
+        reject(entry(i), "width is not 2 * radius");
   } else {
     reject("/witness/kind", "expected exact or residual");
   }
   if (!(interval(at(doc, "", "lhs"), "/lhs") == Interval{0, eps})) reject("/lhs", "must be [0, residual_bound]");
   if (!(interval(at(doc, "", "rhs"), "/rhs") == Interval{eps, eps}))
     reject("/rhs", "must be [residual_bound, residual_bound]");
-  bellman_residuals(m, q_hat, "/q", [&](std::size_t i, const mpz_class& num, const mpz_class& den) {
-    if (kind == "exact" && num != 0) reject(entry(i), "the Bellman backup differs from this value: T q != q");
-    if (abs(num) * eps.get_den() > eps.get_num() * den)
-      reject("/witness/residual_bound", "the exact residual at " + entry(i) + " is above the bound");
-  });
+  if (!fast || !residuals_within(m, *fast, eps))
+    bellman_residuals(m, centres(), "/q", [&](std::size_t i, const mpz_class& num, const mpz_class& den) {
+      if (kind == "exact" && num != 0) reject(entry(i), "the Bellman backup differs from this value: T q != q");
+      if (abs(num) * eps.get_den() > eps.get_num() * den)
+        reject("/witness/residual_bound", "the exact residual at " + entry(i) + " is above the bound");
+    });
   // Rule 8c: Q* exactly where the checker can have it (an exact witness, or its own solve),
   // so that the instances built on it are decided exactly; it must lie in every enclosure.
-  if (kind == "exact") out.exact = std::move(q_hat);
+  if (kind == "exact") out.exact = std::move(centres());
   else if ((out.exact = exact_qstar(m, std::move(policy))))
     for (std::size_t i = 0; i < out.exact->size(); ++i)
       if (out.q.lo.get(i, lo), out.q.hi.get(i, hi), (*out.exact)[i] < lo || (*out.exact)[i] > hi)
