@@ -247,3 +247,38 @@ TEST_CASE("the 128-bit residual agrees with the exact one on random MDPs, or dec
       CHECK(chk::residuals_within(ref, *sc, worst));  // at the bound itself
   }
 }
+
+TEST_CASE("Delta's 128-bit distance equals the exact one, endpoint for endpoint and argmax", "[fast-residual]") {
+  // Random grids over 2^b times a small odd factor (decided) and over primes near 2^62 (whose
+  // lcm overflows: only "undecided" is allowed), against the rule written in rationals.
+  std::mt19937_64 rng(9);
+  auto pick = [&](long lo, long hi) { return std::uniform_int_distribution<long>(lo, hi)(rng); };
+  for (int trial = 0; trial < 300; ++trial) {
+    const bool huge = trial % 3 == 2;
+    const std::size_t n = static_cast<std::size_t>(pick(1, 12));
+    chk::QGrid a, b;
+    std::vector<mpq_class> al, ah, bl, bh;
+    for (std::size_t i = 0; i < n; ++i)
+      for (auto [g, lo, hi] : {std::tuple{&a, &al, &ah}, std::tuple{&b, &bl, &bh}}) {
+        const mpz_class den = huge ? mpz_class((1L << 62) - 2 * pick(0, 500) - 1) : mpz_class(pick(1, 7) * 2 - 1) << pick(0, 55);
+        mpq_class x(pick(-(1L << 50), 1L << 50) / (huge ? 1 : pick(1, 64)), den), w(pick(0, 1L << 20), den);
+        if (!huge && trial % 3 == 1) x = mpq_class(pick(-3, 3), 4), w = mpq_class(1, 4);  // ties: the first argmax
+        x.canonicalize(), w.canonicalize();
+        g->lo.push(mpq_class(x)), g->hi.push(mpq_class(x + w)), lo->push_back(x), hi->push_back(x + w);
+      }
+    chk::Interval d{0, 0};
+    std::size_t arg = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      d.lo = std::max({d.lo, mpq_class(al[i] - bh[i]), mpq_class(bl[i] - ah[i])});
+      const mpq_class t = std::max(mpq_class(ah[i] - bl[i]), mpq_class(bh[i] - al[i]));
+      if (t > d.hi) d.hi = t, arg = i;
+    }
+    const auto fast = chk::sup_distance128(a, b);
+    INFO("trial " << trial);
+    if (!huge) REQUIRE(fast);
+    if (fast) {
+      CHECK(fast->first == d);
+      CHECK(fast->second == arg);
+    }
+  }
+}

@@ -98,9 +98,13 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
   } pop;
 
   Loaded l;
-  const std::string text = read_file(file.string());
+  std::string text;
   QStarStreams streamed;  // a qstar certificate's grid and policy, read without a tree
-  const Node& doc = l.doc = parse_json(text, streamed.sinks());
+  if (const std::lock_guard lock(maps_); ahead_.count(key))  // parsed by check_directory already
+    l.doc = std::move(ahead_[key].first), streamed = std::move(ahead_[key].second), ahead_.erase(key);
+  else
+    l.doc = parse_json(text = read_file(file.string()), streamed.sinks());
+  const Node& doc = l.doc;
   expect_format(doc);
   const std::string& theorem = str_at(doc, "", "theorem");
   const fs::path dir = file.parent_path();
@@ -229,13 +233,13 @@ std::vector<std::pair<std::string, Result>> Checker::check_directory(const fs::p
   }
   std::sort(present.begin(), present.end()), std::sort(ignored.begin(), ignored.end());
   // Most of a large directory's work is the Q* certificates, which name no other file, then
-  // delta and the steps, which name only Q* certificates: each group checked on every core (the
-  // first thread to need the pair loads it while the others parse their files). No two files
-  // of a group name each other, so none waits for another's result.
-  auto in_parallel = [&](const std::vector<fs::path>& files) {
+  // delta and the steps, which name only Q* certificates: each group checked on every core. No
+  // two files of a group name each other, so none waits for another's result. (The rates rules
+  // keep caches of their own, so those certificates are checked on one thread.)
+  auto in_parallel = [&](const std::vector<fs::path>& files, const std::function<void(std::size_t)>& task) {
     std::atomic<std::size_t> next{0};
     auto work = [&] {
-      for (std::size_t i; (i = next++) < files.size();) check(files[i]);
+      for (std::size_t i; (i = next++) < files.size();) task(i);
     };
     std::vector<std::thread> pool(std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, files.size() + 1) - 1);
     for (auto& t : pool) t = std::thread(work);
@@ -246,8 +250,25 @@ std::vector<std::pair<std::string, Result>> Checker::check_directory(const fs::p
   for (const auto& name : present)
     if (!audits && name.rfind("qstar", 0) == 0) qstars.push_back(dir / name);
     else if (!audits && (name == "delta.json" || name.rfind("prop1.step", 0) == 0)) distances.push_back(dir / name);
-  in_parallel(qstars);
-  in_parallel(distances);
+  // The pair is read (seconds, serially, at 10^5 states) with the first Q* file's input while
+  // the other threads parse the next Q* files, which needs no pair. Whatever fails here is
+  // left for check() to find again and report.
+  std::atomic<bool> loaded{false};
+  in_parallel(qstars, [&](std::size_t i) {
+    if (loaded && i) return;
+    try {
+      std::pair<Node, QStarStreams> ahead;
+      ahead.first = parse_json(read_file(qstars[i].string()), ahead.second.sinks());
+      if (!i && ahead.first.kind == Node::object && find(ahead.first, "input"))
+        pair(at(ahead.first, "", "input"), "/input", true);
+      const std::lock_guard lock(maps_);
+      ahead_.emplace(fs::weakly_canonical(qstars[i]).string(), std::move(ahead));
+    } catch (...) {
+    }
+    loaded = loaded || !i;
+  });
+  in_parallel(qstars, [&](std::size_t i) { check(qstars[i]); });
+  in_parallel(distances, [&](std::size_t i) { check(distances[i]); });
   std::vector<std::pair<std::string, Result>> out;
   for (const auto& name : present)
     if (!audits || name.rfind("thm1-audit", 0) == 0) out.emplace_back((dir / name).string(), check(dir / name));

@@ -113,6 +113,7 @@ class Checker {
   std::mutex pairs_mutex_;  // pair(): a pair is loaded once, by one thread
   std::map<std::string, Result> results_;  // failures, by canonical path
   std::map<std::string, Loaded> loaded_;   // verified certificates
+  std::map<std::string, std::pair<Node, QStarStreams>> ahead_;  // Q* files parsed while a pair loads
 
   static Result run(const std::function<void()>& rules);  // Failure or exception -> Result
   // The --mdp pair `input` names: unchecked() without --mdp, reject() if none has its SHA-256.

@@ -19,7 +19,9 @@ std::optional<SmallRational> canonical_small(const Node& n) {
   };
   std::uint64_t num = 0, den = 1;
   if (!part(num) || (num == 0 && t[0] == '-')) return std::nullopt;
-  if (i < t.size() && t[i] == '/' && (++i, !part(den) || den < 2 || std::gcd(num, den) != 1)) return std::nullopt;
+  // gcd(num, den) = 1: den's power of two first, then its odd part (the producer's are small)
+  const auto coprime = [&] { const int z = __builtin_ctzll(den); return (!z || num % 2) && std::gcd(den >> z, num % (den >> z)) == 1; };
+  if (i < t.size() && t[i] == '/' && (++i, !part(den) || den < 2 || !coprime())) return std::nullopt;
   if (i != t.size()) return std::nullopt;
   return SmallRational{t[0] == '-' ? -static_cast<std::int64_t>(num) : static_cast<std::int64_t>(num), den};
 }

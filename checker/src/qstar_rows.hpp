@@ -16,18 +16,20 @@ struct QGrid {  // the enclosures [lo[i], hi[i]], i = s*A + a
   std::size_t size() const { return lo.size(); }
 };
 
-// Rules 7 and 8 on the common case in 128-bit integers (residual128.cpp): the grid over one
-// denominator D (the lcm of every endpoint's), centre i = Q[i] / 2D and width i = W[i] / D;
-// nullopt if an endpoint is not inline or a value needs more than 127 bits.
+// Rules 7-9 on the common case in 128-bit integers (residual128.cpp): the grid over one
+// denominator D, a multiple of `D0` and of every endpoint's, lo = L / D and hi = H / D (L + H
+// and H - L fit too); nullopt if an endpoint is not inline or a value needs more than 127 bits.
 using i128 = __int128;
 struct Scaled {
   i128 D = 1;
-  std::vector<i128> Q, W;
+  std::vector<i128> L, H;
 };
-std::optional<Scaled> scaled(const QGrid& g);
+std::optional<Scaled> scaled(const QGrid& g, i128 D0 = 1);
 std::optional<bool> equal_over(i128 x, i128 D, const mpq_class& w);  // x / D == w; nullopt: undecided
 // |T q_hat - q_hat| <= eps at every entry, q_hat the centres; false where 128 bits do not decide.
 bool residuals_within(MdpRef m, const Scaled& c, const mpq_class& eps);
+// sup_distance (checker.hpp) of two grids, or nullopt where 128 bits do not decide.
+std::optional<std::pair<Interval, std::size_t>> sup_distance128(const QGrid& a, const QGrid& b);
 
 struct StreamedQ {
   QGrid grid;                        // the entries of the rows not kept

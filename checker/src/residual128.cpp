@@ -1,6 +1,6 @@
-// Rules 7 and 8 on the common case, exactly in 128-bit integers rather than GMP: no rounding,
-// every operation checked by __builtin_*_overflow. What does not fit, or fails, hands the check
-// to the rational path (verify_qstar.cpp), which alone rejects, with its messages and limits.
+// Rules 7-9 on the common case, exactly in 128-bit integers rather than GMP: no rounding, every
+// operation checked by __builtin_*_overflow. What does not fit, or fails, hands the check to the
+// rational path (verify_qstar.cpp, sup_distance), which alone rejects, with its messages and limits.
 #include <algorithm>
 #include <numeric>
 
@@ -10,10 +10,16 @@ namespace chk {
 namespace {
 bool mul(i128 a, i128 b, i128& out) { return !__builtin_mul_overflow(a, b, &out); }
 bool add(i128 a, i128 b, i128& out) { return !__builtin_add_overflow(a, b, &out); }
+mpz_class big(i128 v) {
+  const unsigned __int128 u = v < 0 ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
+  mpz_class z(static_cast<unsigned long>(u >> 64));
+  z = (z << 64) + static_cast<unsigned long>(u);
+  return v < 0 ? mpz_class(-z) : z;
+}
 }  // namespace
 
-std::optional<Scaled> scaled(const QGrid& g) {
-  Scaled out;
+std::optional<Scaled> scaled(const QGrid& g, i128 D0) {
+  Scaled out{D0, {}, {}};
   for (const Rationals* side : {&g.lo, &g.hi})
     for (std::size_t i = 0; i < g.size(); ++i) {
       const auto x = side->small(i);
@@ -22,12 +28,12 @@ std::optional<Scaled> scaled(const QGrid& g) {
       if (rest && !mul(out.D, static_cast<i128>(x->den / std::gcd(rest, x->den)), out.D)) return std::nullopt;
     }
   if (out.D >> 125) return std::nullopt;  // 2D fits, and 2D times a 64-bit word is checked
-  out.Q.resize(g.size()), out.W.resize(g.size());
+  out.L.resize(g.size()), out.H.resize(g.size());
   for (std::size_t i = 0; i < g.size(); ++i) {
     const SmallRational lo = *g.lo.small(i), hi = *g.hi.small(i);
-    i128 l, h;
-    if (!mul(lo.num, out.D / lo.den, l) || !mul(hi.num, out.D / hi.den, h) || !add(l, h, out.Q[i]) ||
-        __builtin_sub_overflow(h, l, &out.W[i]))
+    i128 t;
+    if (!mul(lo.num, out.D / lo.den, out.L[i]) || !mul(hi.num, out.D / hi.den, out.H[i]) ||
+        !add(out.L[i], out.H[i], t) || __builtin_sub_overflow(out.H[i], out.L[i], &t))
       return std::nullopt;
   }
   return out;
@@ -46,14 +52,16 @@ bool residuals_within(MdpRef m, const Scaled& c, const mpq_class& eps) {
   const Mdp& P = m.transitions;
   std::size_t bits = 0;  // bellman_residuals' limit on its D, which divides 2D, is its to apply
   for (i128 d = 2 * c.D; d; d >>= 1) ++bits;
+  std::vector<i128> Q(c.L.size());  // the centres over 2D
+  for (std::size_t i = 0; i < Q.size(); ++i) Q[i] = c.L[i] + c.H[i];
   for (const mpq_class* x : {&m.gamma, &eps})
     if (!mpz_fits_slong_p(x->get_num_mpz_t()) || !mpz_fits_slong_p(x->get_den_mpz_t())) return false;
   const i128 gn = mpz_get_si(m.gamma.get_num_mpz_t()), gd = mpz_get_si(m.gamma.get_den_mpz_t()),
              en = mpz_get_si(eps.get_num_mpz_t()), ed = mpz_get_si(eps.get_den_mpz_t());
-  if (bits * c.Q.size() > (std::size_t{1} << 30)) return false;
+  if (bits * Q.size() > (std::size_t{1} << 30)) return false;
   std::vector<i128> V(P.S);  // max_a Q(s, a)
-  for (std::size_t s = 0; s < P.S; ++s) V[s] = *std::max_element(&c.Q[s * P.A], &c.Q[s * P.A] + P.A);
-  for (std::size_t i = 0; i < c.Q.size(); ++i) {
+  for (std::size_t s = 0; s < P.S; ++s) V[s] = *std::max_element(&Q[s * P.A], &Q[s * P.A] + P.A);
+  for (std::size_t i = 0; i < Q.size(); ++i) {
     std::uint64_t B = 1;  // the row's common denominator
     for (std::uint64_t k = P.row_start[i]; k < P.row_start[i + 1]; ++k) {
       const auto p = P.p.small(k);
@@ -67,11 +75,29 @@ bool residuals_within(MdpRef m, const Scaled& c, const mpq_class& eps) {
     // num = rn gd B 2D + rd gn E - rd gd B Q over den = rd gd B 2D; then |num| ed <= en den
     const auto r = m.r.small(i);
     if (!r || !mul(r->num * gd, B, t) || !mul(t, 2 * c.D, num) || !mul(r->den * gn, E, t) || !add(num, t, num) ||
-        !mul(r->den * gd, B, u) || !mul(u, 2 * c.D, den) || !mul(u, c.Q[i], t) || __builtin_sub_overflow(num, t, &num) ||
+        !mul(r->den * gd, B, u) || !mul(u, 2 * c.D, den) || !mul(u, Q[i], t) || __builtin_sub_overflow(num, t, &num) ||
         !mul(num, num < 0 ? -ed : ed, t) || !mul(den, en, u) || t > u)
       return false;
   }
   return true;
+}
+
+// Over one D: lo = max(0, a.L - b.H, b.L - a.H), hi = max(a.H - b.L, b.H - a.L), the first i at hi.
+std::optional<std::pair<Interval, std::size_t>> sup_distance128(const QGrid& a, const QGrid& b) {
+  std::optional<Scaled> x = scaled(a), y = x ? scaled(b, x->D) : std::nullopt;
+  if (y && y->D != x->D) x = scaled(a, y->D);
+  if (!x || !y || x->D != y->D || a.size() != b.size()) return std::nullopt;
+  i128 lo = 0, hi = 0, t, u;
+  std::size_t arg = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (__builtin_sub_overflow(x->L[i], y->H[i], &t) || __builtin_sub_overflow(y->L[i], x->H[i], &u)) return std::nullopt;
+    lo = std::max({lo, t, u});
+    if (__builtin_sub_overflow(x->H[i], y->L[i], &t) || __builtin_sub_overflow(y->H[i], x->L[i], &u)) return std::nullopt;
+    if (std::max(t, u) > hi) hi = std::max(t, u), arg = i;
+  }
+  Interval d{mpq_class(big(lo), big(x->D)), mpq_class(big(hi), big(x->D))};
+  d.lo.canonicalize(), d.hi.canonicalize();
+  return std::pair{d, arg};
 }
 
 }  // namespace chk

@@ -90,6 +90,7 @@ std::optional<mpq_class> check_distance(const Node& doc, const QStar& a, const Q
 }  // namespace
 
 std::pair<Interval, std::size_t> sup_distance(const QStar& a, const QStar& b) {
+  if (auto fast = sup_distance128(a.q, b.q)) return *fast;  // the same, in 128-bit integers
   Interval d{0, 0};
   std::size_t arg = 0;
   mpq_class xl, xh, yl, yh, t, u;  // reused: no allocation per entry once grown

@@ -119,7 +119,8 @@ QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed
   for (std::size_t s = 0; s < S; ++s) {
     std::size_t& best = policy[s];
     for (std::size_t i = s * A + 1; i < s * A + A; ++i)
-      if (fast ? fast->Q[i] > fast->Q[s * A + best] : q_hat[i] > q_hat[s * A + best]) best = i - s * A;
+      if (fast ? fast->L[i] + fast->H[i] > fast->L[s * A + best] + fast->H[s * A + best] : q_hat[i] > q_hat[s * A + best])
+        best = i - s * A;
     if (action(streamed.policy, s, A) != best) reject(child("/policy", s), "not the smallest greedy action");
   }
 
@@ -147,7 +148,7 @@ QStar verify_qstar(const Node& doc, const PairFile& pair, QStarStreams& streamed
                                 "2^-36 ||r||inf / (1 - gamma)^2) = " + shown(show(contract), 60));
     const mpq_class width = 2 * eps / (1 - m.gamma);
     for (std::size_t i = 0; i < out.q.size(); ++i)
-      if (const auto same = fast ? equal_over(fast->W[i], fast->D, width) : std::nullopt;
+      if (const auto same = fast ? equal_over(fast->H[i] - fast->L[i], fast->D, width) : std::nullopt;
           same ? !*same : (out.q.lo.get(i, lo), out.q.hi.get(i, hi), hi - lo != width))
         reject(entry(i), "width is not 2 * radius");
   } else {
