@@ -282,3 +282,52 @@ TEST_CASE("Delta's 128-bit distance equals the exact one, endpoint for endpoint 
     }
   }
 }
+
+TEST_CASE("the pair's distances in 128-bit integers equal the rational ones", "[fast-residual]") {
+  // Random pairs, rows over 1000 (decided in integers) or, one trial in three, some entries
+  // over primes near 2^62 (the lcm beyond 64 bits: the rationals decide), against the rule.
+  std::mt19937_64 rng(3);
+  auto pick = [&](long lo, long hi) { return std::uniform_int_distribution<long>(lo, hi)(rng); };
+  for (int trial = 0; trial < 60; ++trial) {
+    const std::size_t S = static_cast<std::size_t>(pick(1, 4)), A = static_cast<std::size_t>(pick(1, 3));
+    std::vector<mpq_class> r[2];
+    std::vector<std::vector<mpq_class>> P[2];
+    Json side[2];
+    for (int m = 0; m < 2; ++m) {
+      side[m] = Json{{"gamma", "0.9"}, {"reward", Json::array()}, {"transition", Json::array()}};
+      for (std::size_t s = 0; s < S; ++s) {
+        Json rs = Json::array(), ts = Json::array();
+        for (std::size_t a = 0; a < A; ++a) {
+          const long den = trial % 3 == 2 && pick(0, 1) ? (1L << 62) - 2 * pick(0, 200) - 1 : 1000;
+          mpq_class x(pick(-1000, 1000), den), left = 1;
+          x.canonicalize(), r[m].push_back(x), rs.push_back(x.get_str());
+          std::vector<mpq_class> row(S, 0);
+          for (std::size_t j = 0; j + 1 < S; ++j) {
+            mpq_class p(pick(0, 1000), den);
+            p.canonicalize();
+            if (p > left) p = left;
+            row[j] = p, left -= p;
+          }
+          row[S - 1] = left;
+          Json out = Json::object();
+          for (std::size_t j = 0; j < S; ++j)
+            if (row[j] != 0) out[std::to_string(j)] = row[j].get_str();
+          P[m].push_back(row), ts.push_back(out);
+        }
+        side[m]["reward"].push_back(rs), side[m]["transition"].push_back(ts);
+      }
+    }
+    const chk::PairFile p = chk::load_pair(Json{{"source", side[0]}, {"target", side[1]}}.dump(), "t.json", false);
+    mpq_class reward = 0, induced = 0, entrywise = 0;
+    for (std::size_t i = 0; i < S * A; ++i) {
+      reward = std::max(reward, mpq_class(abs(r[0][i] - r[1][i])));
+      mpq_class sum = 0;
+      for (std::size_t j = 0; j < S; ++j) sum += abs(P[0][i][j] - P[1][i][j]), entrywise = std::max(entrywise, mpq_class(abs(P[0][i][j] - P[1][i][j])));
+      induced = std::max(induced, sum);
+    }
+    INFO("trial " << trial);
+    CHECK(p.reward_distance == reward);
+    CHECK(p.induced_distance == induced);
+    CHECK(p.entrywise_distance == entrywise);
+  }
+}

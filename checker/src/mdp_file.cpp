@@ -136,14 +136,61 @@ Mdp read_mdp(const Node& n, const std::string& ptr, std::size_t S, std::size_t A
   return m;
 }
 
+// The common case of distances(), exactly in 128-bit integers: max(q, n / L) into q.
+void raise(mpq_class& q, __int128 n, std::uint64_t L) {
+  __int128 a, b;
+  if (mpz_fits_slong_p(q.get_num_mpz_t()) && mpz_fits_slong_p(q.get_den_mpz_t()) &&
+      !__builtin_mul_overflow(n, mpz_get_si(q.get_den_mpz_t()), &a) &&
+      !__builtin_mul_overflow(static_cast<__int128>(mpz_get_si(q.get_num_mpz_t())), L, &b) && a <= b)
+    return;
+  mpz_class z(static_cast<unsigned long>(n >> 64));  // n >= 0
+  mpq_class x((z << 64) + static_cast<unsigned long>(n), L);
+  x.canonicalize();
+  q = std::max(q, x);
+}
+// |x - y| over L = lcm of their denominators, inline; false if that does not fit.
+bool difference(const Rationals& xs, std::size_t i, const Rationals& ys, std::size_t j, __int128& d, std::uint64_t& L) {
+  const auto x = xs.small(i), y = ys.small(j);
+  if (!x || !y || __builtin_mul_overflow(x->den / std::gcd(x->den, y->den), y->den, &L)) return false;
+  return !__builtin_sub_overflow(static_cast<__int128>(x->num) * (L / x->den), static_cast<__int128>(y->num) * (L / y->den), &d) &&
+         (d >= 0 || !__builtin_sub_overflow(static_cast<__int128>(0), d, &d));  // |x - y| L
+}
+// Row i's sum and largest |P1 - P2| over L, the lcm of both rows' denominators (below 2^64: each
+// term is at most L, probabilities being at most 1); false where an entry is not inline.
+bool row_distance(const Mdp& x, const Mdp& y, std::size_t i, __int128& sum, __int128& top, std::uint64_t& L) {
+  L = 1, sum = 0, top = 0;
+  for (const Mdp* m : {&x, &y})
+    for (std::uint64_t k = m->row_start[i]; k < m->row_start[i + 1]; ++k)
+      if (const auto p = m->p.small(k); !p || (L % p->den && __builtin_mul_overflow(L, p->den / std::gcd(L % p->den, p->den), &L)))
+        return false;
+  auto at = [&](const Mdp& m, std::uint64_t k) { return static_cast<__int128>(m.p.small(k)->num) * (L / m.p.small(k)->den); };
+  for (std::uint64_t k = x.row_start[i], l = y.row_start[i]; k < x.row_start[i + 1] || l < y.row_start[i + 1];) {
+    const bool take_x = k < x.row_start[i + 1] && (l == y.row_start[i + 1] || x.col[k] <= y.col[l]);
+    const bool take_y = l < y.row_start[i + 1] && (k == x.row_start[i + 1] || y.col[l] <= x.col[k]);
+    __int128 d = (take_x ? at(x, k++) : 0) - (take_y ? at(y, l++) : 0);
+    d = d < 0 ? -d : d, sum += d, top = std::max(top, d);
+  }
+  return true;
+}
+
 // max_i |r1 - r2|, and over rows the sum and the largest of |P1 - P2|, merging sorted rows.
 void distances(PairFile& p) {
   p.source.r_norm = max_abs(p.source.r), p.target.r_norm = max_abs(p.target.r);
   const Mdp &x = p.source, &y = p.target;
   mpq_class a, b, d, row;
+  __int128 sum, top;
+  std::uint64_t L;
   for (std::size_t i = 0; i < x.r.size(); ++i) {
-    x.r.get(i, a), y.r.get(i, b), d = a - b;
-    p.reward_distance = std::max(p.reward_distance, abs_of(d));
+    if (difference(x.r, i, y.r, i, sum, L)) {
+      raise(p.reward_distance, sum, L);
+    } else {
+      x.r.get(i, a), y.r.get(i, b), d = a - b;
+      p.reward_distance = std::max(p.reward_distance, abs_of(d));
+    }
+    if (row_distance(x, y, i, sum, top, L)) {
+      raise(p.induced_distance, sum, L), raise(p.entrywise_distance, top, L);
+      continue;
+    }
     row = 0;
     std::uint64_t k = x.row_start[i], l = y.row_start[i];
     while (k < x.row_start[i + 1] || l < y.row_start[i + 1]) {

@@ -20,22 +20,28 @@ mpz_class big(i128 v) {
 
 std::optional<Scaled> scaled(const QGrid& g, i128 D0) {
   Scaled out{D0, {}, {}};
+  std::uint64_t seen = 0;  // a denominator D is known to be a multiple of (most repeat)
   for (const Rationals* side : {&g.lo, &g.hi})
     for (std::size_t i = 0; i < g.size(); ++i) {
       const auto x = side->small(i);
       if (!x) return std::nullopt;
+      if (x->den == seen) continue;
       const std::uint64_t rest = static_cast<std::uint64_t>(out.D % x->den);  // lcm(D, den) = D den / gcd(rest, den)
       if (rest && !mul(out.D, static_cast<i128>(x->den / std::gcd(rest, x->den)), out.D)) return std::nullopt;
+      seen = x->den;
     }
   if (out.D >> 125) return std::nullopt;  // 2D fits, and 2D times a 64-bit word is checked
   out.L.resize(g.size()), out.H.resize(g.size());
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    const SmallRational lo = *g.lo.small(i), hi = *g.hi.small(i);
-    i128 t;
-    if (!mul(lo.num, out.D / lo.den, out.L[i]) || !mul(hi.num, out.D / hi.den, out.H[i]) ||
-        !add(out.L[i], out.H[i], t) || __builtin_sub_overflow(out.H[i], out.L[i], &t))
+  std::uint64_t den = 0;
+  i128 scale = 0, t;  // D / den
+  auto at = [&](SmallRational x, i128& y) {
+    if (x.den != den) den = x.den, scale = out.D / den;
+    return mul(x.num, scale, y);
+  };
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (!at(*g.lo.small(i), out.L[i]) || !at(*g.hi.small(i), out.H[i]) || !add(out.L[i], out.H[i], t) ||
+        __builtin_sub_overflow(out.H[i], out.L[i], &t))
       return std::nullopt;
-  }
   return out;
 }
 
