@@ -100,8 +100,9 @@ const Checker::Loaded& Checker::verified(const fs::path& file) {
   Loaded l;
   std::string text;
   QStarStreams streamed;  // a qstar certificate's grid and policy, read without a tree
-  if (const std::lock_guard lock(maps_); ahead_.count(key))  // parsed by check_directory already
-    l.doc = std::move(ahead_[key].first), streamed = std::move(ahead_[key].second), ahead_.erase(key);
+  auto ahead = [&] { const std::lock_guard lock(maps_); return ahead_.extract(key); }();  // parsed by check_directory
+  if (ahead)
+    l.doc = std::move(ahead.mapped().first), streamed = std::move(ahead.mapped().second);
   else
     l.doc = parse_json(text = read_file(file.string()), streamed.sinks());
   const Node& doc = l.doc;
