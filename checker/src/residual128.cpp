@@ -18,29 +18,41 @@ mpz_class big(i128 v) {
 }
 }  // namespace
 
-std::optional<Scaled> scaled(const QGrid& g, i128 D0) {
-  Scaled out{D0, {}, {}};
+namespace {
+// A multiple of D and of every endpoint's denominator, below 2^125; nullopt if there is none
+// such or an endpoint is not inline.
+std::optional<i128> denominator(const QGrid& g, std::optional<i128> D) {
   std::uint64_t seen = 0;  // a denominator D is known to be a multiple of (most repeat)
   for (const Rationals* side : {&g.lo, &g.hi})
-    for (std::size_t i = 0; i < g.size(); ++i) {
+    for (std::size_t i = 0; D && i < g.size(); ++i) {
       const auto x = side->small(i);
       if (!x) return std::nullopt;
       if (x->den == seen) continue;
-      const std::uint64_t rest = static_cast<std::uint64_t>(out.D % x->den);  // lcm(D, den) = D den / gcd(rest, den)
-      if (rest && !mul(out.D, static_cast<i128>(x->den / std::gcd(rest, x->den)), out.D)) return std::nullopt;
+      const std::uint64_t rest = static_cast<std::uint64_t>(*D % x->den);  // lcm(D, den) = D den / gcd(rest, den)
+      if (rest && !mul(*D, static_cast<i128>(x->den / std::gcd(rest, x->den)), *D)) return std::nullopt;
       seen = x->den;
     }
-  if (out.D >> 125) return std::nullopt;  // 2D fits, and 2D times a 64-bit word is checked
-  out.L.resize(g.size()), out.H.resize(g.size());
+  return D && !(*D >> 125) ? D : std::nullopt;  // 2D fits, and 2D times a 64-bit word is checked
+}
+struct Scaler {  // x D for the inline x of a grid D is a multiple of, keeping D / den for the last den
+  i128 D, scale = 0;
   std::uint64_t den = 0;
-  i128 scale = 0, t;  // D / den
-  auto at = [&](SmallRational x, i128& y) {
-    if (x.den != den) den = x.den, scale = out.D / den;
-    return mul(x.num, scale, y);
-  };
+  bool operator()(const Rationals& r, std::size_t i, i128& out) {
+    const SmallRational x = *r.small(i);
+    if (x.den != den) den = x.den, scale = D / den;
+    return mul(x.num, scale, out);
+  }
+};
+}  // namespace
+
+std::optional<Scaled> scaled(const QGrid& g, i128 D0) {
+  const auto D = denominator(g, D0);
+  if (!D) return std::nullopt;
+  Scaled out{*D, std::vector<i128>(g.size()), std::vector<i128>(g.size())};
+  Scaler lo{*D}, hi{*D};
   for (std::size_t i = 0; i < g.size(); ++i)
-    if (!at(*g.lo.small(i), out.L[i]) || !at(*g.hi.small(i), out.H[i]) || !add(out.L[i], out.H[i], t) ||
-        __builtin_sub_overflow(out.H[i], out.L[i], &t))
+    if (i128 t; !lo(g.lo, i, out.L[i]) || !hi(g.hi, i, out.H[i]) || !add(out.L[i], out.H[i], t) ||
+                __builtin_sub_overflow(out.H[i], out.L[i], &t))
       return std::nullopt;
   return out;
 }
@@ -90,18 +102,20 @@ bool residuals_within(MdpRef m, const Scaled& c, const mpq_class& eps) {
 
 // Over one D: lo = max(0, a.L - b.H, b.L - a.H), hi = max(a.H - b.L, b.H - a.L), the first i at hi.
 std::optional<std::pair<Interval, std::size_t>> sup_distance128(const QGrid& a, const QGrid& b) {
-  std::optional<Scaled> x = scaled(a), y = x ? scaled(b, x->D) : std::nullopt;
-  if (y && y->D != x->D) x = scaled(a, y->D);
-  if (!x || !y || x->D != y->D || a.size() != b.size()) return std::nullopt;
-  i128 lo = 0, hi = 0, t, u;
+  const auto D = denominator(a, denominator(b, 1));  // each grid's entries scaled on the fly
+  if (!D || a.size() != b.size()) return std::nullopt;
+  Scaler al{*D}, ah{*D}, bl{*D}, bh{*D};
+  i128 lo = 0, hi = 0, xl, xh, yl, yh, t, u;
   std::size_t arg = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (__builtin_sub_overflow(x->L[i], y->H[i], &t) || __builtin_sub_overflow(y->L[i], x->H[i], &u)) return std::nullopt;
+    if (!al(a.lo, i, xl) || !ah(a.hi, i, xh) || !bl(b.lo, i, yl) || !bh(b.hi, i, yh) ||
+        __builtin_sub_overflow(xl, yh, &t) || __builtin_sub_overflow(yl, xh, &u))
+      return std::nullopt;
     lo = std::max({lo, t, u});
-    if (__builtin_sub_overflow(x->H[i], y->L[i], &t) || __builtin_sub_overflow(y->H[i], x->L[i], &u)) return std::nullopt;
+    if (__builtin_sub_overflow(xh, yl, &t) || __builtin_sub_overflow(yh, xl, &u)) return std::nullopt;
     if (std::max(t, u) > hi) hi = std::max(t, u), arg = i;
   }
-  Interval d{mpq_class(big(lo), big(x->D)), mpq_class(big(hi), big(x->D))};
+  Interval d{mpq_class(big(lo), big(*D)), mpq_class(big(hi), big(*D))};
   d.lo.canonicalize(), d.hi.canonicalize();
   return std::pair{d, arg};
 }
