@@ -1,4 +1,5 @@
 #include "ttql/io/report_explain.hpp"
+#include "ttql/io/report_model.hpp"
 
 #include <algorithm>
 #include <set>
@@ -80,6 +81,11 @@ std::string explain_result(PaperResult r, ResultStatus s, const std::vector<Repo
              "on MNE(Q) ≤ MNBE(Q)/(1 − γ).";
   }
   return "";
+}
+
+std::string ResultRow::status_text() const {
+  if (refuted_by.empty()) return status_name(status);
+  return "holds on these instances; false in general (Coq: " + refuted_by + ")";
 }
 
 }  // namespace ttql

@@ -193,11 +193,6 @@ std::vector<Link> coq_links(PaperResult r, const ReportContext& ctx) {
 
 }  // namespace
 
-std::string ResultRow::status_text() const {
-  if (refuted_by.empty()) return status_name(status);
-  return "holds on these instances; false in general (Coq: " + refuted_by + ")";
-}
-
 std::string relative_href(const fs::path& target, const fs::path& from_dir) {
   const fs::path rel = fs::weakly_canonical(fs::absolute(target)).lexically_relative(fs::weakly_canonical(fs::absolute(from_dir)));
   std::string out;
