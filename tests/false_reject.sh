@@ -49,9 +49,10 @@ produce betas -- "$hand" --out "$work/betas" --beta 1/2,2,1 --rates-n 1..30,500
 expect 0 "--beta and --rates-n" -- "$work/betas" --mdp "$hand"
 produce no-rates -- "$hand" --out "$work/no-rates" --no-rates
 expect 0 "--no-rates" -- "$work/no-rates" --mdp "$hand"
-# rows that sum to 2: --normalize divides them by their sums (recorded as input.normalized)
+# rows that sum to 2: --normalize, allowed |sum - 1| up to 1, divides them by their sums (recorded
+# as input.normalized and in the summary's normalization, which the checker re-derives)
 sed -e 's/\[\[1, 0\], {"1": 1}\]/[[2, 0], {"1": 2}]/' "$hand" > "$work/unnormalized.json"
-produce normalize -- "$work/unnormalized.json" --out "$work/normalize" --normalize
+produce normalize -- "$work/unnormalized.json" --out "$work/normalize" --normalize --normalize-tolerance 1
 expect 0 "--normalize" -- "$work/normalize" --mdp "$work/unnormalized.json"
 # source = target: one MDP, written as both qstar-source.json and qstar-target.json
 sed -e 's/"gamma": 0.6/"gamma": "1\/2"/' -e 's/\[0.9, 0\]/[1, 0]/' -e 's/{"0": 0.6, "1": 0.4}/[0.5, 0.5]/' "$hand" > "$work/same.json"

@@ -212,6 +212,51 @@ TEST_CASE("quiet (-q): stdout has the verdict line or the output's name only, st
   CHECK(audit.err.empty());
 }
 
+TEST_CASE("normalize: --normalize rescales rows within its tolerance, refuses the others, and says what it did") {
+  const test::TempDir dir("cli-normalize");
+  // Source rows: one sums to 1 + 10^-7 (rounding), one to exactly 1; the target's one row to 1 - 3 10^-7.
+  const std::string near = R"({"source": {"gamma": "1/2", "reward": [[1], [0]],
+                                          "transition": [[["0.5000001", "0.5"]], [[0, 1]]]},
+                               "target": {"gamma": "1/2", "reward": [[1], [0]],
+                                          "transition": [[[1, 0]], [["0.4999997", "0.5"]]]}})";
+  write_file(dir / "near.json", near);
+  Run r = run({(dir / "near.json").string(), "--out", (dir / "a").string(), "--no-rates", "--normalize", "-q"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.err, Catch::Contains("--normalize rescaled 2 of 4 rows; the largest |sum - 1| was 3/10000000 (tolerance 1/1000000)"));
+  const json s = json::parse(slurp(dir / "a" / "summary.json"));
+  CHECK(s["normalization"] == json({{"rows_rescaled", 2}, {"largest_deviation", "3/10000000"}, {"tolerance", "1/1000000"}}));
+  CHECK(checker_exit(dir / "a", (dir / "near.json").string()) == 0);
+  // A row summing to 1/2 is no rounding: refused (it used to be doubled), and so is 1 + 10^-7
+  // under a tolerance of 10^-8; nothing is written.
+  write_file(dir / "half.json", R"({"source": {"gamma": "1/2", "reward": [[1], [0]], "transition": [[["0.25", "0.25"]], [[0, 1]]]},
+                                    "target": {"gamma": "1/2", "reward": [[1], [0]], "transition": [[[1, 0]], [[0, 1]]]}})");
+  Run half = run({(dir / "half.json").string(), "--out", (dir / "b").string(), "--normalize"});
+  CHECK(half.code == 2);
+  CHECK_THAT(half.err, Catch::Contains("/source/transition/0/0: probabilities sum to 1/2, further from 1 than --normalize rescales"));
+  CHECK_FALSE(fs::exists(dir / "b"));
+  Run strict = run({(dir / "near.json").string(), "--out", (dir / "c").string(), "--normalize", "--normalize-tolerance", "1e-8"});
+  CHECK(strict.code == 2);
+  CHECK_THAT(strict.err, Catch::Contains("/source/transition/0/0: probabilities sum to 10000001/10000000"));
+  CHECK_FALSE(fs::exists(dir / "c"));
+  CHECK(run({(dir / "near.json").string(), "--normalize-tolerance", "1e-8"}).code == 2);  // needs --normalize
+  CHECK(run({(dir / "near.json").string(), "--normalize", "--normalize-tolerance", "-1"}).code == 2);
+  // The checker re-derives the record: a count off by one, a smaller deviation or a tolerance
+  // below it is rejected, and a record on a run that did not normalize.
+  for (const auto& [key, value] : {std::pair<std::string, json>{"rows_rescaled", 1}, {"largest_deviation", "1/10000000"},
+                                   {"tolerance", "1/10000000"}}) {
+    json forged = s;
+    forged["normalization"][key] = value;
+    write_file(dir / "a" / "summary.json", forged.dump(1));
+    INFO(key);
+    CHECK(checker_exit(dir / "a", (dir / "near.json").string()) == 4);
+  }
+  json forged = s;
+  forged.erase("normalization");
+  write_file(dir / "a" / "summary.json", forged.dump(1));
+  CHECK(checker_exit(dir / "a", (dir / "near.json").string()) == 4);
+}
+
 TEST_CASE("a failing paper assumption is a warning on stderr and marked in the table") {
   const test::TempDir dir("cli-assumption");
   write_file(dir / "big-reward.json", R"({"source": {"gamma": 0.5, "reward": [[2]], "transition": [[[1]]]},

@@ -24,9 +24,10 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text.replace(at, from.size(), to);
 }
 
-MdpPair parse(const std::string& text, bool normalize = false) {
+MdpPair parse(const std::string& text, bool normalize = false, const Rational& tolerance = kDefaultNormalizeTolerance) {
   ParseOptions o;
   o.normalize = normalize;
+  o.normalize_tolerance = tolerance;
   o.default_name = "default";
   return parse_mdp_pair(read_json_strict(text), o);
 }
@@ -134,12 +135,22 @@ TEST_CASE("sums are exact so 0.1 + 0.2 + 0.7 is 1") {
 TEST_CASE("the normalize option rescales rows exactly") {
   std::string doc = replaced(kValid, "[0.5, 0.5]", "[1, 3]");
   rejected(doc, "/source/transition/1/1", "not exactly 1");
-  MdpPair p = parse(doc, true);
+  // A sum of 4 is beyond the default tolerance (10^-6): refused, not rescaled.
+  try {
+    parse(doc, true);
+    FAIL("a row summing to 4 was rescaled under the default tolerance");
+  } catch (const InputError& e) {
+    CHECK(e.pointer == "/source/transition/1/1");
+    CHECK_THAT(e.what(), Catch::Contains("further from 1 than --normalize rescales"));
+  }
+  // Within a tolerance of 3 it is rescaled exactly, and recorded.
+  MdpPair p = parse(doc, true, Rational(3));
   CHECK(p.normalized);
+  CHECK(p.normalization == NormalizationRecord{1, Rational(3), Rational(3)});
   CHECK(p.source.rows[3][0].probability == Rational(1, 4));
   CHECK(p.source.rows[3][1].probability == Rational(3, 4));
   try {
-    parse(replaced(kValid, "[0.5, 0.5]", "[0, 0]"), true);
+    parse(replaced(kValid, "[0.5, 0.5]", "[0, 0]"), true, Rational(3));
     FAIL("an all-zero row was normalized");
   } catch (const InputError& e) {
     CHECK(e.pointer == "/source/transition/1/1");

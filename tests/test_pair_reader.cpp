@@ -76,6 +76,7 @@ Agreement agree(const std::string& text, const ParseOptions& o) {
   if (dom.ok) {
     CHECK(fresh.pair.name == dom.pair.name);
     CHECK(fresh.pair.normalized == dom.pair.normalized);
+    CHECK(fresh.pair.normalization == dom.pair.normalization);
     CHECK(fresh.pair.source == dom.pair.source);
     CHECK(fresh.pair.target == dom.pair.target);
     CHECK(canonical(fresh.pair.source));

@@ -158,7 +158,10 @@ TEST_CASE("import prism: --normalize divides a row by its exact sum; without it 
   const Fixture f;
   write(f.dir / "t.tra", "2 4 5\n0 0 0 1\n0 1 1 1\n1 0 1 1\n1 1 0 0.3\n1 1 1 0.6\n");
   f.expect_rejected(f.import(), f.path("t.tra") + ":5: ", "probabilities sum to 9/10, not exactly 1 (see --normalize)");
-  const Run r = f.import("s.tra", "s.srew", {{"--normalize", ""}});
+  // 9/10 is 10^-1 from 1: beyond the default tolerance, refused; within --normalize-tolerance 1/5.
+  f.expect_rejected(f.import("s.tra", "s.srew", {{"--normalize", ""}}), f.path("t.tra") + ":5: ",
+                    "further from 1 than --normalize rescales");
+  const Run r = f.import("s.tra", "s.srew", {{"--normalize", ""}, {"--normalize-tolerance", "1/5"}});
   INFO(r.err);
   REQUIRE(r.code == 0);
   const ttql::MdpPair p = f.pair();

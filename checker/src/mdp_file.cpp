@@ -60,6 +60,7 @@ void finish_row(const std::string& row_ptr, const Rationals& values, std::vector
     for (const auto& [j, k] : entries) values.get(k, p), sum += p;
   }
   if (one ? !*one : normalize ? sum == 0 : sum != 1) reject(row_ptr, "row does not sum to 1");
+  if (sum != 1) ++m.rescaled_rows, m.largest_deviation = std::max(m.largest_deviation, mpq_class(abs(sum - 1)));
   for (const auto& [j, k] : entries) {
     if (values.sign(k) == 0) continue;
     m.col.push_back(j);

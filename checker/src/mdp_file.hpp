@@ -27,6 +27,9 @@ struct Mdp {
   std::vector<std::uint64_t> row_start{0};
   std::vector<std::uint32_t> col;
   Rationals p;
+  // Read with normalize: the rows whose sum was not 1, and the largest |sum - 1| (rule 12).
+  std::uint64_t rescaled_rows = 0;
+  mpq_class largest_deviation;
   std::vector<std::pair<std::size_t, mpq_class>> row(std::size_t i) const;  // a copy of row i
   bool same_transitions(const Mdp& o) const { return row_start == o.row_start && col == o.col && p == o.p; }
 };

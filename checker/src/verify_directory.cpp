@@ -264,7 +264,7 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
         index(at(doc, "", "precision_bits"), "/precision_bits", kMaxN);  // informational
   } else {
     expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "counts_by_scope", "coverage", "instances", "rates"},
-                {"rates_n_evaluated", "skipped"});
+                {"rates_n_evaluated", "skipped", "normalization"});
     for (std::size_t i = 0; i < array(at(doc, "", "instances"), "/instances").size(); ++i) {
       const std::string rp = child("/instances", i);
       const Node& row = at(doc, "", "instances").items[i];
@@ -309,6 +309,23 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
     if (boolean(at(at(as, "", "rewards_in_unit_interval"), up, side), child(up, side)) !=
         (min_max(m->r).first >= 0 && min_max(m->r).second <= 1))
       reject(child(up, side), "wrong");
+
+  // What --normalize did, re-derived from the pair: present exactly when the run normalized.
+  const bool normalized = boolean(at(input, "/input", "normalized"), "/input/normalized");
+  if (const Node* nz = find(doc, "normalization"); (nz != nullptr) != normalized) {
+    reject("/normalization", normalized ? "missing: the run normalized the pair" : "present, but the run did not normalize");
+  } else if (nz) {
+    const std::string np = "/normalization";
+    expect_keys(*nz, np, {"rows_rescaled", "largest_deviation", "tolerance"});
+    if (index(at(*nz, np, "rows_rescaled"), child(np, "rows_rescaled"), kMaxN) != p.source.rescaled_rows + p.target.rescaled_rows)
+      reject(child(np, "rows_rescaled"), "wrong: the pair has " + std::to_string(p.source.rescaled_rows + p.target.rescaled_rows) +
+                                             " rows whose sum is not 1");
+    const mpq_class largest = std::max(p.source.largest_deviation, p.target.largest_deviation);
+    if (rational(at(*nz, np, "largest_deviation"), child(np, "largest_deviation")) != largest)
+      reject(child(np, "largest_deviation"), "wrong: the largest |sum - 1| of the pair's rows is " + show(largest));
+    if (rational(at(*nz, np, "tolerance"), child(np, "tolerance")) < largest)
+      reject(child(np, "tolerance"), "below the largest |sum - 1| of a rescaled row");
+  }
 
   std::set<std::string> expected = pair_instances(p), skipped, explained;  // skipped: checks not made
   if (const Node* list = find(doc, "skipped"))

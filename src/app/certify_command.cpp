@@ -74,6 +74,7 @@ void print_pair_report(std::ostream& out, const PairResult& result, const std::s
 struct CertifyArgs {
   std::string input, out_dir, mode = "auto", witness = "auto", vi_width = "1/1000000";
   bool json = false, normalize = false, quiet = false, force = false;
+  std::string normalize_tolerance;
   std::string fail_on_violation;  // "" (not given), "pair" or "all"
   unsigned precision = 113, rates_precision = 128;
   std::size_t max_mib = kDefaultMaxInputMiB;
@@ -117,9 +118,15 @@ int certify(const CertifyArgs& a, std::ostream& out, std::ostream& err) {
     sha = sha256_hex(bytes);
     ParseOptions po;
     po.normalize = a.normalize;
+    if (!a.normalize_tolerance.empty()) po.normalize_tolerance = tolerance_option(a.normalize_tolerance);
     po.default_name = name_from_path(a.input);
     pair = read_mdp_pair(bytes, po);
   }
+  if (pair.normalized)  // said even with -q: the certified MDPs are not the file's rows
+    err << "ttql-certify: --normalize rescaled " << pair.normalization.rows_rescaled << " of "
+        << pair.source.pairs() + pair.target.pairs() << " rows; the largest |sum - 1| was "
+        << rational_excerpt(pair.normalization.largest_deviation) << " (tolerance "
+        << rational_excerpt(pair.normalization.tolerance) << ")\n";
   if (!a.quiet)
     err << "ttql-certify: read " << pair.source.states << " states x " << pair.source.actions << " actions in "
         << elapsed_ms() << " ms\n";
@@ -190,7 +197,12 @@ Command add_certify_command(CLI::App& app, std::ostream& out, std::ostream& err)
   app.add_option("--rates-precision", a->rates_precision, "MPFR bits of the rates results (default 128)")
       ->check(CLI::Range(53u, 100000u));
   app.add_flag("--no-rates", a->no_rates, "skip the rates results (Theorems 1-3, Corollary)");
-  app.add_flag("--normalize", a->normalize, "rescale each transition row exactly to sum 1 (recorded in certificates)");
+  app.add_flag("--normalize", a->normalize,
+               "rescale each transition row exactly to sum 1 where |sum - 1| is at most --normalize-tolerance "
+               "(a row further off is refused); stderr and summary.json say how many rows and by how much");
+  app.add_option("--normalize-tolerance", a->normalize_tolerance,
+                 "the largest |sum - 1| --normalize rescales, an exact rational (default 1/1000000)")
+      ->needs("--normalize");
   app.add_flag("--coq", a->coq,
                "also write a Coq proof script (.v) beside each certificate that has one, and "
                "coq-report.txt listing what has none (docs/coq.md)");

@@ -9,6 +9,16 @@
 #include "ttql/core/json_reader.hpp"
 
 namespace ttql {
+
+Rational tolerance_option(const std::string& text) {
+  std::string why;
+  const auto t = parse_rational(text, why);
+  if (!t || *t < 0)
+    throw UsageError("--normalize-tolerance must be an exact rational >= 0, not " + quote_text(text, '\'', 60) +
+                     (why.empty() ? "" : " (" + why + ")"));
+  return *t;
+}
+
 namespace {
 
 // --version on a command and on every subcommand below it (import prism included).

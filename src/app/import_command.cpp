@@ -48,7 +48,7 @@ Rational gamma_option(const std::string& text, const char* option) {
 }
 
 struct ImportArgs {
-  std::string source, target, gamma_source, gamma_target, out_path;
+  std::string source, target, gamma_source, gamma_target, out_path, normalize_tolerance;
   PrismImportOptions options;
   std::size_t max_mib = kDefaultMaxInputMiB;
   bool force = false;
@@ -56,6 +56,7 @@ struct ImportArgs {
 
 int import_prism(ImportArgs& a, std::ostream& out) {
   a.options.max_bytes = a.max_mib << 20;
+  if (!a.normalize_tolerance.empty()) a.options.normalize_tolerance = tolerance_option(a.normalize_tolerance);
   const PrismFiles source = file_pair(a.source, "--source"), target = file_pair(a.target, "--target");
   if (a.out_path.empty() || a.out_path == "-")
     throw UsageError("--out must name the pair file to write ('" + a.out_path + "' is not one; standard output is not supported)");
@@ -87,7 +88,11 @@ Command add_import_command(CLI::App& root, std::ostream& out, std::ostream&) {
       ->required();
   prism->add_flag("--force", a->force, "replace an existing --out file");
   prism->add_option("--name", a->options.name, "the pair's name (default: none, so ttql-certify uses OUT's stem)");
-  prism->add_flag("--normalize", a->options.normalize, "divide each row by its exact sum instead of rejecting it");
+  prism->add_flag("--normalize", a->options.normalize,
+                  "divide each row by its exact sum where |sum - 1| is at most --normalize-tolerance, instead of rejecting it");
+  prism->add_option("--normalize-tolerance", a->normalize_tolerance,
+                    "the largest |sum - 1| --normalize rescales, an exact rational (default 1/1000000)")
+      ->needs("--normalize");
   prism->add_option("--max-input-mib", a->max_mib,
                     "refuse input files larger than this (default " + std::to_string(kDefaultMaxInputMiB) + ")")
       ->check(CLI::Range(std::size_t{1}, std::size_t{65536}));

@@ -39,6 +39,17 @@ bool rewards_in_unit_interval(const Mdp& m) {
   return std::all_of(m.reward.begin(), m.reward.end(), [](const Rational& r) { return r >= 0 && r <= 1; });
 }
 
+void check_normalizable(const Rational& sum, const Rational& tolerance, const std::string& ptr, NormalizationRecord& record) {
+  if (sum == 0) throw InputError(ptr, "row has no positive probability, so it cannot be normalized");
+  if (sum == 1) return;
+  const Rational deviation = abs_q(sum - 1);
+  if (deviation > tolerance)
+    throw InputError(ptr, "probabilities sum to " + rational_excerpt(sum) + ", further from 1 than --normalize rescales (|sum - 1| > " +
+                              rational_excerpt(tolerance) + ", --normalize-tolerance): a row this far off is not rounding; fix the file");
+  ++record.rows_rescaled;
+  if (deviation > record.largest_deviation) record.largest_deviation = deviation;
+}
+
 Rational read_rational(const JsonValue& v, const std::string& ptr) {
   if (v.kind != JsonValue::Kind::number && v.kind != JsonValue::Kind::string)
     throw InputError(ptr, std::string("expected a number or a numeric string, found ") + kind_name(v.kind));

@@ -38,7 +38,7 @@ Rational exact_sum(const std::vector<Transition>& row) {
 
 // The row's remaining rules once S is known, then its final form: sorted, no zeros.
 void finish_row(std::vector<Transition>& row, const RowShape& shape, const PlacedFault* fault, const std::string& ptr,
-                std::size_t states, bool normalize) {
+                std::size_t states, const ParseOptions& options, NormalizationRecord& record) {
   if (shape.form == RowForm::dense) {
     require_size(shape.length, states, ptr, "probabilities (one per next state)");
   } else if (shape.form == RowForm::sparse) {
@@ -56,8 +56,8 @@ void finish_row(std::vector<Transition>& row, const RowShape& shape, const Place
   }
   if (shape.sums_to_one) return;
   const Rational sum = exact_sum(row);
-  if (!normalize) throw InputError(ptr, "probabilities sum to " + rational_excerpt(sum) + ", not exactly 1 (see --normalize)");
-  if (sum == 0) throw InputError(ptr, "row has no positive probability, so it cannot be normalized");
+  if (!options.normalize) throw InputError(ptr, "probabilities sum to " + rational_excerpt(sum) + ", not exactly 1 (see --normalize)");
+  check_normalizable(sum, options.normalize_tolerance, ptr, record);
   if (sum != 1)
     for (auto& t : row) t.probability = t.probability.value() / sum;
 }
@@ -68,7 +68,8 @@ const PlacedFault* fault_at(const std::map<std::size_t, PlacedFault>& faults, st
   return it == faults.end() ? nullptr : &it->second;
 }
 
-Mdp build_mdp(RawMdp& raw, const std::string& ptr, std::size_t states, std::size_t actions, bool normalize) {
+Mdp build_mdp(RawMdp& raw, const std::string& ptr, std::size_t states, std::size_t actions, const ParseOptions& options,
+              NormalizationRecord& record) {
   check_mdp_keys(raw, ptr);
   Mdp m;
   m.states = states;
@@ -94,7 +95,7 @@ Mdp build_mdp(RawMdp& raw, const std::string& ptr, std::size_t states, std::size
       const std::size_t i = s * actions + a;
       const RowShape& shape = raw.shapes[i];
       if (shape.sums_to_one && shape.form == RowForm::dense && shape.length == states) continue;  // the common case: nothing left
-      finish_row(raw.rows[i], shape, fault_at(raw.row_faults, i), pointer_append(pointer_append(t_ptr, s), a), states, normalize);
+      finish_row(raw.rows[i], shape, fault_at(raw.row_faults, i), pointer_append(pointer_append(t_ptr, s), a), states, options, record);
     }
   }
   m.reward = std::move(raw.rewards);
@@ -116,6 +117,7 @@ MdpPair checked_pair(RawPair& raw, const ParseOptions& options) {
   }
   MdpPair pair;
   pair.normalized = options.normalize;
+  if (options.normalize) pair.normalization.tolerance = options.normalize_tolerance;
   pair.name = options.default_name;
   if (raw.has_name) {
     require(raw.name_kind, Kind::string, "/name");
@@ -131,8 +133,8 @@ MdpPair checked_pair(RawPair& raw, const ParseOptions& options) {
   require(raw.source.reward_row_kind[0], Kind::array, "/source/reward/0");
   if (raw.source.reward_row_size[0] == 0) throw InputError("/source/reward/0", "an MDP needs at least one action");
   const std::size_t states = raw.source.reward_row_kind.size(), actions = raw.source.reward_row_size[0];
-  pair.source = build_mdp(raw.source, "/source", states, actions, options.normalize);
-  pair.target = build_mdp(raw.target, "/target", states, actions, options.normalize);
+  pair.source = build_mdp(raw.source, "/source", states, actions, options, pair.normalization);
+  pair.target = build_mdp(raw.target, "/target", states, actions, options, pair.normalization);
   share_equal_components(pair);
   return pair;
 }

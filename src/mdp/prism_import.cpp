@@ -218,6 +218,9 @@ PrismMdp read_prism(const PrismFiles& files, const Rational& gamma, const PrismI
     if (options.normalize ? sum == 0 : sum != 1)
       tra.fail(c.line, where + ": probabilities sum to " + rational_excerpt(sum) +
                            (options.normalize ? ", so the row cannot be normalized" : ", not exactly 1 (see --normalize)"));
+    if (options.normalize && abs_q(sum - 1) > options.normalize_tolerance)
+      tra.fail(c.line, where + ": probabilities sum to " + rational_excerpt(sum) + ", further from 1 than --normalize rescales (|sum - 1| > " +
+                           rational_excerpt(options.normalize_tolerance) + ", --normalize-tolerance): a row this far off is not rounding; fix the file");
     std::vector<Transition> row;
     for (const auto& [next, p] : c.row)
       if (p != 0) row.push_back(Transition{next, sum == 1 ? p : Rational(p / sum)});

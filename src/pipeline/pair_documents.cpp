@@ -56,7 +56,12 @@ void add_pair_documents(PairResult& result, const MdpPair& pair, const std::stri
     for (const auto& r : result.rates) series.push_back(&r.series);
     add_pair_coq_scripts(pair, result.instances, series, result.files, result.coq_notes);
   }
-  result.summary = summary_json(header, result.instances, Json{{"assumptions", assumptions_json(pair)}});
+  Json extra{{"assumptions", assumptions_json(pair)}};
+  if (pair.normalized)  // what --normalize did, which the checker re-derives from the pair file
+    extra["normalization"] = Json{{"rows_rescaled", pair.normalization.rows_rescaled},
+                                  {"largest_deviation", to_rational_string(pair.normalization.largest_deviation)},
+                                  {"tolerance", to_rational_string(pair.normalization.tolerance)}};
+  result.summary = summary_json(header, result.instances, extra);
   // The headline counts cover every decided instance, the rates rows included; by scope, the
   // pair's own instances apart from the paper's rates results (pair + paper = counts).
   auto counts = [](const ResultTally& t) {

@@ -30,7 +30,8 @@ std::size_t parse_state_key(const std::string& key, std::size_t states, const st
   return s;
 }
 
-std::vector<Transition> read_row(const JsonValue& v, const std::string& ptr, std::size_t states, bool normalize) {
+std::vector<Transition> read_row(const JsonValue& v, const std::string& ptr, std::size_t states, const ParseOptions& options,
+                                 NormalizationRecord& record) {
   std::map<std::size_t, Rational> entries;
   if (v.kind == JsonValue::Kind::array) {
     array_of_size(v, ptr, states, "probabilities (one per next state)");
@@ -55,8 +56,8 @@ std::vector<Transition> read_row(const JsonValue& v, const std::string& ptr, std
   }
   Rational sum = 0;
   for (const auto& [s, p] : entries) sum += p;
-  if (normalize) {
-    if (sum == 0) throw InputError(ptr, "row has no positive probability, so it cannot be normalized");
+  if (options.normalize) {
+    check_normalizable(sum, options.normalize_tolerance, ptr, record);
   } else if (sum != 1) {
     throw InputError(ptr, "probabilities sum to " + rational_excerpt(sum) + ", not exactly 1 (see --normalize)");
   }
@@ -70,7 +71,8 @@ void check_mdp_keys(const JsonValue& v, const std::string& ptr) {
   check_keys(v, ptr, {"gamma", "reward", "transition"}, {"gamma", "reward", "transition"});
 }
 
-Mdp read_mdp(const JsonValue& v, const std::string& ptr, std::size_t states, std::size_t actions, bool normalize) {
+Mdp read_mdp(const JsonValue& v, const std::string& ptr, std::size_t states, std::size_t actions, const ParseOptions& options,
+             NormalizationRecord& record) {
   check_mdp_keys(v, ptr);
   Mdp m;
   m.states = states;
@@ -93,7 +95,7 @@ Mdp read_mdp(const JsonValue& v, const std::string& ptr, std::size_t states, std
     const JsonValue& tblock = array_of_size(trans.items[s], ts_ptr, actions, "transition rows (one per action)");
     for (std::size_t a = 0; a < actions; ++a) {
       m.reward.push_back(read_rational(rrow.items[a], pointer_append(rs_ptr, a)));
-      m.rows.push_back(read_row(tblock.items[a], pointer_append(ts_ptr, a), states, normalize));
+      m.rows.push_back(read_row(tblock.items[a], pointer_append(ts_ptr, a), states, options, record));
     }
   }
   return m;
@@ -122,6 +124,7 @@ MdpPair parse_mdp_pair(const JsonValue& doc, const ParseOptions& options) {
   }
   MdpPair pair;
   pair.normalized = options.normalize;
+  if (options.normalize) pair.normalization.tolerance = options.normalize_tolerance;
   pair.name = options.default_name;
   if (const JsonValue* n = doc.find("name")) {
     require_kind(*n, JsonValue::Kind::string, "/name");
@@ -131,8 +134,8 @@ MdpPair parse_mdp_pair(const JsonValue& doc, const ParseOptions& options) {
     throw InputError(doc.find("name") ? "/name" : "",
                      "name " + quote_text(pair.name) + " " + kPairNameRule);
   auto [states, actions] = shape_of(*doc.find("source"), "/source");
-  pair.source = read_mdp(*doc.find("source"), "/source", states, actions, options.normalize);
-  pair.target = read_mdp(*doc.find("target"), "/target", states, actions, options.normalize);
+  pair.source = read_mdp(*doc.find("source"), "/source", states, actions, options, pair.normalization);
+  pair.target = read_mdp(*doc.find("target"), "/target", states, actions, options, pair.normalization);
   share_equal_components(pair);
   return pair;
 }

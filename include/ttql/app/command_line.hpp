@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ttql/core/errors.hpp"
+#include "ttql/core/rational.hpp"
 
 namespace ttql {
 
@@ -29,6 +30,9 @@ struct Command {
 inline const CLI::Validator kNonEmptyPath(
     [](std::string& s) { return s.empty() ? std::string("is empty: give a path, or leave --out out") : std::string(); },
     "PATH");
+
+// --normalize-tolerance's value: one exact rational >= 0; UsageError naming the option otherwise.
+Rational tolerance_option(const std::string& text);
 
 Command add_certify_command(CLI::App& root, std::ostream& out, std::ostream& err);
 Command add_rates_command(CLI::App& root, std::ostream& out, std::ostream& err);

@@ -35,9 +35,18 @@ struct Mdp {
   bool operator==(const Mdp& other) const;
 };
 
+// What --normalize did: the rows it rescaled (exact sum not 1) and the largest |sum - 1|,
+// under the tolerance it was given.
+struct NormalizationRecord {
+  std::uint64_t rows_rescaled = 0;
+  Rational largest_deviation = 0, tolerance = 0;
+  bool operator==(const NormalizationRecord&) const = default;
+};
+
 struct MdpPair {
   std::string name;   // from the file, or the file's stem
   bool normalized = false;  // rows were rescaled by --normalize
+  NormalizationRecord normalization;  // with normalized: what it did (both MDPs)
   Mdp source, target;
 };
 
@@ -45,10 +54,21 @@ struct MdpPair {
 // in r or gamma only then keeps one copy of P).
 void share_equal_components(MdpPair& pair);
 
+// --normalize's default tolerance, 10^-6: rounding in a file's decimals, not a wrong row.
+inline const Rational kDefaultNormalizeTolerance = Rational(1) / Rational(1000000);
+
 struct ParseOptions {
   bool normalize = false;     // rescale rows to sum 1 instead of rejecting them
   std::string default_name;   // used when the document has no "name"
+  // With normalize: a row whose exact sum is further from 1 than this is refused, not rescaled.
+  Rational normalize_tolerance = kDefaultNormalizeTolerance;
 };
+
+
+// --normalize's rule for one row whose exact sum is `sum` (at `pointer`): throws InputError if
+// sum is 0 or |sum - 1| > tolerance; otherwise, if sum != 1, counts the row in `record`.
+void check_normalizable(const Rational& sum, const Rational& tolerance, const std::string& pointer,
+                        NormalizationRecord& record);
 
 // Reads a number given either as a JSON number or as a string ("1/3", "2.5e-3").
 Rational read_rational(const JsonValue& value, const std::string& pointer);

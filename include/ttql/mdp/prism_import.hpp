@@ -19,6 +19,7 @@ struct PrismFiles {
 
 struct PrismImportOptions {
   bool normalize = false;                  // divide each row by its exact sum instead of rejecting it
+  Rational normalize_tolerance = kDefaultNormalizeTolerance;  // with normalize: |sum - 1| beyond it is refused
   std::size_t max_bytes = kDefaultMaxInputMiB << 20;  // larger files are refused before reading
   std::string name;                        // the document's "name"; empty: none (the file's stem is used)
 };
@@ -35,7 +36,8 @@ struct PrismImportOptions {
 // is not an exact rational, a negative probability; counts that differ from the header;
 // a .srew state count different from the .tra's; a state with no choices, or with fewer
 // choices than another state (the pair format has the same actions in every state); and a
-// row whose exact sum is not 1 (with `normalize`: a row summing to 0).
+// row whose exact sum is not 1 (with `normalize`: a row summing to 0, or one further from 1
+// than normalize_tolerance).
 // Precondition: 0 <= gamma < 1 (checked: std::invalid_argument otherwise).
 Mdp read_prism_mdp(const PrismFiles& files, const Rational& gamma, const PrismImportOptions& options);
 
