@@ -226,6 +226,13 @@ Qed.
 Definition qstar_within (D : mdpZ) (t : tableZ) (rho : Q) : bool :=
   check_wfZ D && check_tableZ (z_states D) (z_actions D) t && Qle_bool (radiusZ D t) rho.
 
+(* With rho the computed radius itself only the shapes are left to check: a development
+   defines rho_X := radiusZ D q_X, and the residual is computed once, when a verdict first
+   needs rho_X (the VM keeps the value of a defined constant), not once more to compare it. *)
+Lemma qstar_within_self : forall D t, (check_wfZ D && check_tableZ (z_states D) (z_actions D) t)%bool = true ->
+  qstar_within D t (radiusZ D t) = true.
+Proof. intros D t H. unfold qstar_within. rewrite H. apply Qle_bool_iff, Qle_refl. Qed.
+
 (* ||q - Q*|| <= rho: the residual lemma with the exact residual. *)
 Theorem qstar_within_sound : forall D t rho, qstar_within D t rho = true ->
   sup_dist _ (pairs (mdp_ofZ D)) (qfunZ t) (Qstar (mdp_ofZ D)) <= Q2R rho.

@@ -40,12 +40,16 @@ TEST_CASE("pair.v states the data once, as integer rows over each row's least co
   CHECK(has(v.text, "Theorem qstar_P1_r1_g1 : forall s a, (s < 2)%nat -> (a < 2)%nat -> Qstar (mdp_ofZ D1) (s, a)"));
   // Eight distinct corners: eight tables, no corner rewritten into another.
   CHECK_FALSE(has(v.text, "Lemma same_"));
-  CHECK(has(v.text, "Definition rho_P2_r1_g2 : Q := Eval vm_compute in radiusZ (C Target Source Target) q_P2_r1_g2."));
+  // rho is the residual radius itself, computed once where a verdict first needs it (no Eval, no literal).
+  CHECK(has(v.text, "Definition rho_P2_r1_g2 : Q := radiusZ (C Target Source Target) q_P2_r1_g2."));
+  CHECK(has(v.text, "Lemma encl_P2_r1_g2 : qstar_within (C Target Source Target) q_P2_r1_g2 rho_P2_r1_g2 = true.\n"
+                    "Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed."));
+  CHECK_FALSE(has(v.text, "Eval"));
   CHECK(v.not_covered.empty());
   CHECK_FALSE(has(v.text, "hand-pair"));  // a pair's name could hold a word the script check refuses
   // No literal for Delta or a norm: computed from the data and the tables.
-  CHECK(has(v.text, "Definition lo_pair : Q := Eval vm_compute in delta_loZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2."));
-  CHECK(has(v.text, "Definition norms_pair : pair_norms := Eval vm_compute in pair_normsZ D1 D2."));
+  CHECK(has(v.text, "Definition lo_pair : Q := delta_loZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2."));
+  CHECK(has(v.text, "Definition norms_pair : pair_norms := pair_normsZ D1 D2."));
   // delta.json's enclosure, Delta = |Q2*(1,1) - Q1*(1,1)| = 655/380 - 4/3 = 89/228 by hand, proven from the computed one.
   CHECK(has(v.text, "Theorem delta_certificate : (Q2R (89 # 228)%Q <= Delta M1 M2 <= Q2R (89 # 228)%Q)%R.  (* delta.json *)\n"
                     "Proof. apply (delta_within_of _ _ _ _ _ _ _ ok_pair)."));

@@ -57,11 +57,11 @@ Definition q_P1_r1_g1 : tableZ := {| t_den := 1; t_rows := [
   [0];
   [0];
   [0]] |}.
-Definition rho_P1_r1_g1 : Q := Eval vm_compute in radiusZ D1 q_P1_r1_g1.
+Definition rho_P1_r1_g1 : Q := radiusZ D1 q_P1_r1_g1.  (* computed once, where a verdict first needs it *)
 Lemma encl_P1_r1_g1 : qstar_within D1 q_P1_r1_g1 rho_P1_r1_g1 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Theorem qstar_P1_r1_g1 : forall s a, (s < 9)%nat -> (a < 1)%nat -> Qstar (mdp_ofZ D1) (s, a) = qfunZ q_P1_r1_g1 (s, a).
-Proof. apply (qstar_exactZ D1 q_P1_r1_g1). vm_compute. reflexivity. Qed.
+Proof. apply (qstar_exactZ D1 q_P1_r1_g1). vm_cast_no_check (eq_refl true). Qed.
 Lemma same_P1_r1_g2 : (C Source Source Target) = D1. Proof. reflexivity. Qed.
 Lemma same_P1_r2_g1 : (C Source Target Source) = D1. Proof. reflexivity. Qed.
 Lemma same_P1_r2_g2 : (C Source Target Target) = D1. Proof. reflexivity. Qed.
@@ -77,94 +77,94 @@ Definition q_P2_r2_g2 : tableZ := {| t_den := 1; t_rows := [
   [0];
   [0];
   [0]] |}.
-Definition rho_P2_r2_g2 : Q := Eval vm_compute in radiusZ D2 q_P2_r2_g2.
+Definition rho_P2_r2_g2 : Q := radiusZ D2 q_P2_r2_g2.  (* computed once, where a verdict first needs it *)
 Lemma encl_P2_r2_g2 : qstar_within D2 q_P2_r2_g2 rho_P2_r2_g2 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Theorem qstar_P2_r2_g2 : forall s a, (s < 9)%nat -> (a < 1)%nat -> Qstar (mdp_ofZ D2) (s, a) = qfunZ q_P2_r2_g2 (s, a).
-Proof. apply (qstar_exactZ D2 q_P2_r2_g2). vm_compute. reflexivity. Qed.
+Proof. apply (qstar_exactZ D2 q_P2_r2_g2). vm_cast_no_check (eq_refl true). Qed.
 Lemma same_P2_r1_g1 : (C Target Source Source) = D2. Proof. reflexivity. Qed.
 Lemma same_P2_r1_g2 : (C Target Source Target) = D2. Proof. reflexivity. Qed.
 Lemma same_P2_r2_g1 : (C Target Target Source) = D2. Proof. reflexivity. Qed.
 
 (* Delta(M1, M2) = ||Qstar M1 - Qstar M2||, the norms and distances, from the data. *)
-Definition norms_pair : pair_norms := Eval vm_compute in pair_normsZ D1 D2.
-Definition lo_pair : Q := Eval vm_compute in delta_loZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
-Definition hi_pair : Q := Eval vm_compute in delta_hiZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
+Definition norms_pair : pair_norms := pair_normsZ D1 D2.
+Definition lo_pair : Q := delta_loZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
+Definition hi_pair : Q := delta_hiZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
 Lemma ok_pair : pair_enclosure D1 D2 lo_pair hi_pair norms_pair.
 Proof.
   apply (pair_enclosure_of D1 D2 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2); [exact encl_P1_r1_g1 | exact encl_P2_r2_g2 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_pair) | vm_cast_no_check (eq_refl hi_pair) | vm_cast_no_check (eq_refl norms_pair)].
-Qed.
+    exact_no_check (eq_refl lo_pair) | exact_no_check (eq_refl hi_pair) | exact_no_check (eq_refl norms_pair)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem delta_enclosed : (Q2R lo_pair <= Delta M1 M2 <= Q2R hi_pair)%R.
 Proof. exact (pair_enclosure_delta _ _ _ _ _ ok_pair). Qed.
 Theorem delta_interval_nonempty : (lo_pair <= hi_pair)%Q.
 Proof. exact (pair_enclosure_lo_le_hi _ _ _ _ _ ok_pair). Qed.
 Theorem delta_certificate : (Q2R (1 # 1)%Q <= Delta M1 M2 <= Q2R (1 # 1)%Q)%R.  (* delta.json *)
-Proof. apply (delta_within_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (delta_within_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r1_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Source |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r2_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Target |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r1_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Source |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r2_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Target |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r1_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Source |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r2_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Target |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r1_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Source |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r2_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Target |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r1_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Source |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r2_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Target |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r1_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Source |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r2_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Target |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r1_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Source |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r2_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Target |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r1_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Source |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r2_entrywise : (prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Target |} < Delta M1 M2)%R.
-Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_r_P_gamma_induced : (Delta M1 M2 <= chain_bound Induced M1 M2 r_P_gamma)%R.
 Proof. apply chain_holds_induced; vm_compute; reflexivity. Qed.  (* prop1_ordered: no Q* needed *)
 Theorem prop1_chain_r_gamma_P_induced : (Delta M1 M2 <= chain_bound Induced M1 M2 r_gamma_P)%R.
@@ -178,58 +178,58 @@ Proof. apply chain_holds_induced; vm_compute; reflexivity. Qed.  (* prop1_ordere
 Theorem prop1_chain_gamma_P_r_induced : (Delta M1 M2 <= chain_bound Induced M1 M2 gamma_P_r)%R.
 Proof. apply chain_holds_induced; vm_compute; reflexivity. Qed.  (* prop1_ordered: no Q* needed *)
 Theorem prop1_chain_r_P_gamma_entrywise : (chain_bound Entrywise M1 M2 r_P_gamma < Delta M1 M2)%R.
-Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_r_gamma_P_entrywise : (chain_bound Entrywise M1 M2 r_gamma_P < Delta M1 M2)%R.
-Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_P_r_gamma_entrywise : (chain_bound Entrywise M1 M2 P_r_gamma < Delta M1 M2)%R.
-Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_P_gamma_r_entrywise : (chain_bound Entrywise M1 M2 P_gamma_r < Delta M1 M2)%R.
-Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_gamma_r_P_entrywise : (chain_bound Entrywise M1 M2 gamma_r_P < Delta M1 M2)%R.
-Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_gamma_P_r_entrywise : (chain_bound Entrywise M1 M2 gamma_P_r < Delta M1 M2)%R.
-Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
-Definition norms_r_P1_r1_g1 : pair_norms := Eval vm_compute in pair_normsZ D1 D1.
+Proof. apply (chain_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_r_P1_r1_g1 : pair_norms := pair_normsZ D1 D1.
 Definition lo_r_P1_r1_g1 : Q := 0%Q.
 Definition hi_r_P1_r1_g1 : Q := 0%Q.  (* the same data *)
 Lemma ok_r_P1_r1_g1 : pair_enclosure D1 D1 lo_r_P1_r1_g1 hi_r_P1_r1_g1 norms_r_P1_r1_g1.
-Proof. apply pair_enclosure_same; [exact (within_wf _ _ _ encl_P1_r1_g1) | vm_cast_no_check (eq_refl norms_r_P1_r1_g1)]. Qed.
+Proof. apply pair_enclosure_same; [exact (within_wf _ _ _ encl_P1_r1_g1) | exact_no_check (eq_refl norms_r_P1_r1_g1)]. Qed.
 Theorem prop1_step_r_P1_r1_g1 : (Delta (mdp_ofZ D1) (mdp_ofZ (C Source Target Source)) <= step_bound Induced Comp_r (mdp_ofZ D1) (mdp_ofZ (C Source Target Source)))%R.
-Proof. rewrite same_P1_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g1). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g1). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_r_P1_r1_g2 : (Delta (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Source Target Target)) <= step_bound Induced Comp_r (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Source Target Target)))%R.
-Proof. rewrite same_P1_r1_g2. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g1). vm_compute. reflexivity. Qed.
-Definition norms_r_P2_r1_g1 : pair_norms := Eval vm_compute in pair_normsZ D2 D2.
+Proof. rewrite same_P1_r1_g2. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g1). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_r_P2_r1_g1 : pair_norms := pair_normsZ D2 D2.
 Definition lo_r_P2_r1_g1 : Q := 0%Q.
 Definition hi_r_P2_r1_g1 : Q := 0%Q.  (* the same data *)
 Lemma ok_r_P2_r1_g1 : pair_enclosure D2 D2 lo_r_P2_r1_g1 hi_r_P2_r1_g1 norms_r_P2_r1_g1.
-Proof. apply pair_enclosure_same; [exact (within_wf _ _ _ encl_P2_r2_g2) | vm_cast_no_check (eq_refl norms_r_P2_r1_g1)]. Qed.
+Proof. apply pair_enclosure_same; [exact (within_wf _ _ _ encl_P2_r2_g2) | exact_no_check (eq_refl norms_r_P2_r1_g1)]. Qed.
 Theorem prop1_step_r_P2_r1_g1 : (Delta (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Target Source)) <= step_bound Induced Comp_r (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Target Source)))%R.
-Proof. rewrite same_P2_r1_g1. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g1). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P2_r1_g1. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g1). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_r_P2_r1_g2 : (Delta (mdp_ofZ (C Target Source Target)) (mdp_ofZ D2) <= step_bound Induced Comp_r (mdp_ofZ (C Target Source Target)) (mdp_ofZ D2))%R.
-Proof. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g1). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g1). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r1_g1_induced : (Delta (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)) <= step_bound Induced Comp_P (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)))%R.
-Proof. rewrite same_P2_r1_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P2_r1_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r1_g1_entrywise : (step_bound Entrywise Comp_P (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)) < Delta (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)))%R.
-Proof. rewrite same_P2_r1_g1. apply (step_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P2_r1_g1. apply (step_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r1_g2_induced : (Delta (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)) <= step_bound Induced Comp_P (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)))%R.
-Proof. rewrite same_P1_r1_g2. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r1_g2. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r1_g2_entrywise : (step_bound Entrywise Comp_P (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)) < Delta (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)))%R.
-Proof. rewrite same_P1_r1_g2. rewrite same_P2_r1_g2. apply (step_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r1_g2. rewrite same_P2_r1_g2. apply (step_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r2_g1_induced : (Delta (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)) <= step_bound Induced Comp_P (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)))%R.
-Proof. rewrite same_P1_r2_g1. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g1. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r2_g1_entrywise : (step_bound Entrywise Comp_P (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)) < Delta (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)))%R.
-Proof. rewrite same_P1_r2_g1. rewrite same_P2_r2_g1. apply (step_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g1. rewrite same_P2_r2_g1. apply (step_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r2_g2_induced : (Delta (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2) <= step_bound Induced Comp_P (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2))%R.
-Proof. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r2_g2_entrywise : (step_bound Entrywise Comp_P (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2) < Delta (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2))%R.
-Proof. rewrite same_P1_r2_g2. apply (step_fails_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g2. apply (step_fails_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_gamma_P1_r1_g1 : (Delta (mdp_ofZ D1) (mdp_ofZ (C Source Source Target)) <= step_bound Induced Comp_gamma (mdp_ofZ D1) (mdp_ofZ (C Source Source Target)))%R.
-Proof. rewrite same_P1_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g1). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g1). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_gamma_P1_r2_g1 : (Delta (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Source Target Target)) <= step_bound Induced Comp_gamma (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Source Target Target)))%R.
-Proof. rewrite same_P1_r2_g1. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g1). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g1. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g1). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_gamma_P2_r1_g1 : (Delta (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Source Target)) <= step_bound Induced Comp_gamma (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Source Target)))%R.
-Proof. rewrite same_P2_r1_g1. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g1). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P2_r1_g1. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g1). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_gamma_P2_r2_g1 : (Delta (mdp_ofZ (C Target Target Source)) (mdp_ofZ D2) <= step_bound Induced Comp_gamma (mdp_ofZ (C Target Target Source)) (mdp_ofZ D2))%R.
-Proof. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g1). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g1). vm_cast_no_check (eq_refl true). Qed.
 
 Definition all_rows := (encl_P1_r1_g1, qstar_P1_r1_g1, same_P1_r1_g2, same_P1_r2_g1, same_P1_r2_g2, encl_P2_r2_g2, qstar_P2_r2_g2, same_P2_r1_g1, same_P2_r1_g2, same_P2_r2_g1, ok_pair, delta_enclosed, delta_interval_nonempty, delta_certificate, prop1_g1_g1_r1_r1_induced, prop1_g1_g1_r1_r2_induced, prop1_g1_g1_r2_r1_induced, prop1_g1_g1_r2_r2_induced, prop1_g1_g2_r1_r1_induced, prop1_g1_g2_r1_r2_induced, prop1_g1_g2_r2_r1_induced, prop1_g1_g2_r2_r2_induced, prop1_g2_g1_r1_r1_induced, prop1_g2_g1_r1_r2_induced, prop1_g2_g1_r2_r1_induced, prop1_g2_g1_r2_r2_induced, prop1_g2_g2_r1_r1_induced, prop1_g2_g2_r1_r2_induced, prop1_g2_g2_r2_r1_induced, prop1_g2_g2_r2_r2_induced, prop1_g1_g1_r1_r1_entrywise, prop1_g1_g1_r1_r2_entrywise, prop1_g1_g1_r2_r1_entrywise, prop1_g1_g1_r2_r2_entrywise, prop1_g1_g2_r1_r1_entrywise, prop1_g1_g2_r1_r2_entrywise, prop1_g1_g2_r2_r1_entrywise, prop1_g1_g2_r2_r2_entrywise, prop1_g2_g1_r1_r1_entrywise, prop1_g2_g1_r1_r2_entrywise, prop1_g2_g1_r2_r1_entrywise, prop1_g2_g1_r2_r2_entrywise, prop1_g2_g2_r1_r1_entrywise, prop1_g2_g2_r1_r2_entrywise, prop1_g2_g2_r2_r1_entrywise, prop1_g2_g2_r2_r2_entrywise, prop1_chain_r_P_gamma_induced, prop1_chain_r_gamma_P_induced, prop1_chain_P_r_gamma_induced, prop1_chain_P_gamma_r_induced, prop1_chain_gamma_r_P_induced, prop1_chain_gamma_P_r_induced, prop1_chain_r_P_gamma_entrywise, prop1_chain_r_gamma_P_entrywise, prop1_chain_P_r_gamma_entrywise, prop1_chain_P_gamma_r_entrywise, prop1_chain_gamma_r_P_entrywise, prop1_chain_gamma_P_r_entrywise, ok_r_P1_r1_g1, prop1_step_r_P1_r1_g1, prop1_step_r_P1_r1_g2, ok_r_P2_r1_g1, prop1_step_r_P2_r1_g1, prop1_step_r_P2_r1_g2, prop1_step_P_P1_r1_g1_induced, prop1_step_P_P1_r1_g1_entrywise, prop1_step_P_P1_r1_g2_induced, prop1_step_P_P1_r1_g2_entrywise, prop1_step_P_P1_r2_g1_induced, prop1_step_P_P1_r2_g1_entrywise, prop1_step_P_P1_r2_g2_induced, prop1_step_P_P1_r2_g2_entrywise, prop1_step_gamma_P1_r1_g1, prop1_step_gamma_P1_r2_g1, prop1_step_gamma_P2_r1_g1, prop1_step_gamma_P2_r2_g1).

@@ -2671,9 +2671,9 @@ Definition q_P1_r1_g1 : tableZ := {| t_den := 10000000000000000000; t_rows := [
   [94338925651440595458; 94735459764158603172; 90033963715668439451; 91011579533374596159; 97320060839058787650; 96264327415501070869; 92498199182579777146; 96975010096517646521; 97967270806994505495; 98894821955314692707; 94455009312882602174; 95641533415039722044; 89024445154479837144; 92278087354738763055; 90793935097715698494; 93709283768236160391; 95105365088178522734; 93339234392791504897; 95093606076215217328; 93737025233674273498; 94669920828629067757; 97080872800020014416; 94000828451468957781; 89658512209902582246; 89841010846907856368; 93007239685012586256; 90671322459769418884; 96781042673501426072; 96063413565374678332; 97016693389461069952; 96144671679547022013; 99024902283645929697; 96226296970994431198; 90717007091067243410; 94198602068552108986; 93965379129347285552; 97241891425768980737; 97275458331113942887; 96888954029034097388; 93483422573225170935; 91430828015816215272; 90513100694629096558; 90226411493853522588; 96592522013172086273; 93991709102835902759; 93487497987603438971; 94711160259911634503; 96209613747325103413; 90011418916570528409; 95011302826876969071];
   [98534005611229473829; 93663647746939532302; 96052205347007222426; 93109700106278369390; 91004365948407011228; 94508591448051396151; 91398001964721514785; 97385060577997712995; 90875565399782373976; 93792687581258582276; 89076676240746032115; 98869957826897841524; 89042131957777037553; 91767092481432244171; 97086544278041554320; 93046630794474112024; 93332805867100385644; 93107593412451480176; 90307372557546152611; 97718731630206359757; 94737218447998471095; 95338396291863063775; 92387731319568623560; 92515079948049748587; 89396880162177812135; 92534356519949629788; 94752961513432113385; 93907820876841448960; 93793902076194291354; 91913582043812889804; 91458655136212247839; 94089701569078666265; 97436339147290325329; 94982975127775279757; 92593817016614187263; 92802219640243059714; 96355559879565019504; 89536087836668567490; 90872892028060924906; 93722274191157315795; 91699934105202239075; 98189272330756239480; 89690726765729601904; 91120610488700997026; 97568208178818100941; 91509728142154920638; 98728202922184959129; 94096691785854501516; 96263196505352728323; 91990757410978472318];
   [95845094828489819752; 89707044081059166663; 90936199982074124714; 97397732632782438078; 98440257679219528533; 91932740648988438272; 97763523994259375612; 98286552467128632902; 98366474328111974375; 92397365874673610067; 97812446204546492947; 93709667815789448607; 97896358711382339263; 94301435244421042635; 90136918325165106950; 89880929635143614827; 93128104587478625559; 91409983890676372690; 95471705302399220234; 92117778478073811784; 89037533130689184007; 98003634930418663448; 98434696654139614017; 97374873169863978124; 93161997144459683544; 95123698559887012863; 96357966520907225068; 95510324481283289636; 97244844046383385128; 92503293420352871244; 89067963005655718637; 96711326614413195621; 99054045456986328461; 89364779051344504513; 94992862912265461669; 91846609533096740538; 97461895014285158523; 89055850385351205103; 95608775695225648353; 92884007811452935282; 92942387358037474220; 96333836811761270529; 89761257093008411265; 91098901795418209794; 95206532652797652092; 97900349404992917882; 98214018702488229861; 94243991763476325795; 93733902796933834784; 94694456997124600320]] |}.
-Definition rho_P1_r1_g1 : Q := Eval vm_compute in radiusZ D1 q_P1_r1_g1.
+Definition rho_P1_r1_g1 : Q := radiusZ D1 q_P1_r1_g1.  (* computed once, where a verdict first needs it *)
 Lemma encl_P1_r1_g1 : qstar_within D1 q_P1_r1_g1 rho_P1_r1_g1 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Lemma same_P1_r1_g2 : (C Source Source Target) = D1. Proof. reflexivity. Qed.
 Lemma same_P2_r1_g1 : (C Target Source Source) = D1. Proof. reflexivity. Qed.
 Lemma same_P2_r1_g2 : (C Target Source Target) = D1. Proof. reflexivity. Qed.
@@ -2730,92 +2730,92 @@ Definition q_P2_r2_g2 : tableZ := {| t_den := 10000000000000000000; t_rows := [
   [93125713606200882571; 94542974536333939762; 88817938663698019985; 90792881420459894923; 96146716342683867787; 95040943546837660359; 92290453975742712243; 96765957976135181132; 96748940611967375204; 97678613291202508445; 94247404374137809071; 94439057402125921141; 88634067298489006256; 91062044470705703325; 89568696410990155072; 92500233361181463284; 94901108971914134232; 93124436379763562851; 93913209557164784368; 92536665044940889626; 94462067819240207987; 96879346954477640793; 92809000530572879173; 88436370137859342336; 89597515801492743802; 91802272888105720479; 89429655161109456049; 95552160502623123170; 95810150349959758257; 95785654862460711016; 95939202045776400757; 97814415358215587535; 96025171847286141472; 90494957819658582069; 92976922660249560774; 93757108242844756599; 97024134056512340317; 96069763572282673601; 96665816415130001426; 92257418364812495520; 90205145862876468295; 90268351327766176459; 90035120645066294350; 95393576927362976720; 92802540491825705046; 93287467742720906982; 93508270564144322196; 95000217203945565885; 89805093739808934441; 94801840884253468471];
   [98337009837799792755; 92458552383283075047; 94823345774813842557; 91909474589216364037; 89762301539922596675; 93289547880198190219; 90206743877169887998; 97191088130613115309; 89660243657454008335; 93566494111235324973; 88801731543294965138; 97647703926881444135; 88743259814179819359; 90547871166218593029; 96877402580024508810; 92823110633295983606; 92133612965777067697; 91891724266047208747; 89076618852981238517; 96509334336805806629; 93515182779928277831; 95118621178346635039; 91179509075636028844; 91288363297031462078; 89207962491423868586; 91320178123825869923; 94527979452372969958; 93688444081738335134; 92552228699627795836; 91722176951322315193; 91232637892273468943; 92856260654136131160; 97247890628805110990; 93775285320050290043; 92373368627063272834; 91576566880902188643; 95146583096882681628; 89346191042152398123; 89651727490809334521; 93519282040775334525; 91512299489640053498; 97972767091148622188; 89494591699652614055; 90923639197788418779; 97329895527711888096; 91319587685648283373; 97495660513197730900; 93885493318552887953; 96054224323578786425; 91785223828942642085];
   [94651059274869271185; 89483435149960137393; 90731573217588985344; 96192140392103149088; 97215420778621037460; 90736382115041690260; 96543719194549809655; 98094623841011159810; 97122542205221320343; 91181328900491256932; 97622238378206038215; 93495942921359022253; 96680367080868081555; 94103434390428434940; 89926268094599301965; 88664849333086332157; 91908271416138689887; 90223349461314025395; 95245662347829150532; 91911420188926934868; 88513777150791711514; 97790668199552392753; 97206272562078346138; 96160256833307690827; 92918421657415955282; 94887013702041635189; 96161979513463558959; 95297844577744505481; 96041665243711681862; 91313125964693414033; 88771290112334831684; 95504884981006458593; 98264610886988671949; 89142382454543647311; 93770845400056376311; 91638176785941872660; 97262593383311766072; 88580855414391410124; 94383902370381078849; 92667737297506608810; 92744963837314890283; 96132303989476759033; 88551205692601604494; 90875369684166846019; 94007570205319684179; 97682390326735624087; 96991511268647922016; 93988385375113425319; 93530773458811531581; 93461668308184976439]] |}.
-Definition rho_P2_r2_g2 : Q := Eval vm_compute in radiusZ D2 q_P2_r2_g2.
+Definition rho_P2_r2_g2 : Q := radiusZ D2 q_P2_r2_g2.  (* computed once, where a verdict first needs it *)
 Lemma encl_P2_r2_g2 : qstar_within D2 q_P2_r2_g2 rho_P2_r2_g2 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Lemma same_P1_r2_g1 : (C Source Target Source) = D2. Proof. reflexivity. Qed.
 Lemma same_P1_r2_g2 : (C Source Target Target) = D2. Proof. reflexivity. Qed.
 Lemma same_P2_r2_g1 : (C Target Target Source) = D2. Proof. reflexivity. Qed.
 
 (* Delta(M1, M2) = ||Qstar M1 - Qstar M2||, the norms and distances, from the data. *)
-Definition norms_pair : pair_norms := Eval vm_compute in pair_normsZ D1 D2.
-Definition lo_pair : Q := Eval vm_compute in delta_loZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
-Definition hi_pair : Q := Eval vm_compute in delta_hiZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
+Definition norms_pair : pair_norms := pair_normsZ D1 D2.
+Definition lo_pair : Q := delta_loZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
+Definition hi_pair : Q := delta_hiZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
 Lemma ok_pair : pair_enclosure D1 D2 lo_pair hi_pair norms_pair.
 Proof.
   apply (pair_enclosure_of D1 D2 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2); [exact encl_P1_r1_g1 | exact encl_P2_r2_g2 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_pair) | vm_cast_no_check (eq_refl hi_pair) | vm_cast_no_check (eq_refl norms_pair)].
-Qed.
+    exact_no_check (eq_refl lo_pair) | exact_no_check (eq_refl hi_pair) | exact_no_check (eq_refl norms_pair)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem delta_enclosed : (Q2R lo_pair <= Delta M1 M2 <= Q2R hi_pair)%R.
 Proof. exact (pair_enclosure_delta _ _ _ _ _ ok_pair). Qed.
 Theorem delta_interval_nonempty : (lo_pair <= hi_pair)%Q.
 Proof. exact (pair_enclosure_lo_le_hi _ _ _ _ _ ok_pair). Qed.
 Theorem delta_certificate : (Q2R (63043787804402105989 # 500000000000000000000)%Q <= Delta M1 M2 <= Q2R (63043787804402107111 # 500000000000000000000)%Q)%R.  (* delta.json *)
-Proof. apply (delta_within_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (delta_within_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_r_P_gamma_induced : (Delta M1 M2 <= chain_bound Induced M1 M2 r_P_gamma)%R.
 Proof. apply chain_holds_induced; vm_compute; reflexivity. Qed.  (* prop1_ordered: no Q* needed *)
 Theorem prop1_chain_r_gamma_P_induced : (Delta M1 M2 <= chain_bound Induced M1 M2 r_gamma_P)%R.
@@ -2829,58 +2829,58 @@ Proof. apply chain_holds_induced; vm_compute; reflexivity. Qed.  (* prop1_ordere
 Theorem prop1_chain_gamma_P_r_induced : (Delta M1 M2 <= chain_bound Induced M1 M2 gamma_P_r)%R.
 Proof. apply chain_holds_induced; vm_compute; reflexivity. Qed.  (* prop1_ordered: no Q* needed *)
 Theorem prop1_chain_r_P_gamma_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 r_P_gamma)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_r_gamma_P_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 r_gamma_P)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_P_r_gamma_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 P_r_gamma)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_P_gamma_r_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 P_gamma_r)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_gamma_r_P_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 gamma_r_P)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_gamma_P_r_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 gamma_P_r)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_r_P1_r1_g1 : (Delta (mdp_ofZ D1) (mdp_ofZ (C Source Target Source)) <= step_bound Induced Comp_r (mdp_ofZ D1) (mdp_ofZ (C Source Target Source)))%R.
-Proof. rewrite same_P1_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_r_P1_r1_g2 : (Delta (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Source Target Target)) <= step_bound Induced Comp_r (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Source Target Target)))%R.
-Proof. rewrite same_P1_r1_g2. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r1_g2. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_r_P2_r1_g1 : (Delta (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Target Source)) <= step_bound Induced Comp_r (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Target Source)))%R.
-Proof. rewrite same_P2_r1_g1. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P2_r1_g1. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_r_P2_r1_g2 : (Delta (mdp_ofZ (C Target Source Target)) (mdp_ofZ D2) <= step_bound Induced Comp_r (mdp_ofZ (C Target Source Target)) (mdp_ofZ D2))%R.
-Proof. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
-Definition norms_P_P1_r1_g1_induced : pair_norms := Eval vm_compute in pair_normsZ D1 D1.
+Proof. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_P_P1_r1_g1_induced : pair_norms := pair_normsZ D1 D1.
 Definition lo_P_P1_r1_g1_induced : Q := 0%Q.
 Definition hi_P_P1_r1_g1_induced : Q := 0%Q.  (* the same data *)
 Lemma ok_P_P1_r1_g1_induced : pair_enclosure D1 D1 lo_P_P1_r1_g1_induced hi_P_P1_r1_g1_induced norms_P_P1_r1_g1_induced.
-Proof. apply pair_enclosure_same; [exact (within_wf _ _ _ encl_P1_r1_g1) | vm_cast_no_check (eq_refl norms_P_P1_r1_g1_induced)]. Qed.
+Proof. apply pair_enclosure_same; [exact (within_wf _ _ _ encl_P1_r1_g1) | exact_no_check (eq_refl norms_P_P1_r1_g1_induced)]. Qed.
 Theorem prop1_step_P_P1_r1_g1_induced : (Delta (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)) <= step_bound Induced Comp_P (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)))%R.
-Proof. rewrite same_P2_r1_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P2_r1_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r1_g1_entrywise : (Delta (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)) <= step_bound Entrywise Comp_P (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)))%R.
-Proof. rewrite same_P2_r1_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P2_r1_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r1_g2_induced : (Delta (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)) <= step_bound Induced Comp_P (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)))%R.
-Proof. rewrite same_P1_r1_g2. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r1_g2. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r1_g2_entrywise : (Delta (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)) <= step_bound Entrywise Comp_P (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)))%R.
-Proof. rewrite same_P1_r1_g2. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_compute. reflexivity. Qed.
-Definition norms_P_P1_r2_g1_induced : pair_norms := Eval vm_compute in pair_normsZ D2 D2.
+Proof. rewrite same_P1_r1_g2. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_P_P1_r2_g1_induced : pair_norms := pair_normsZ D2 D2.
 Definition lo_P_P1_r2_g1_induced : Q := 0%Q.
 Definition hi_P_P1_r2_g1_induced : Q := 0%Q.  (* the same data *)
 Lemma ok_P_P1_r2_g1_induced : pair_enclosure D2 D2 lo_P_P1_r2_g1_induced hi_P_P1_r2_g1_induced norms_P_P1_r2_g1_induced.
-Proof. apply pair_enclosure_same; [exact (within_wf _ _ _ encl_P2_r2_g2) | vm_cast_no_check (eq_refl norms_P_P1_r2_g1_induced)]. Qed.
+Proof. apply pair_enclosure_same; [exact (within_wf _ _ _ encl_P2_r2_g2) | exact_no_check (eq_refl norms_P_P1_r2_g1_induced)]. Qed.
 Theorem prop1_step_P_P1_r2_g1_induced : (Delta (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)) <= step_bound Induced Comp_P (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)))%R.
-Proof. rewrite same_P1_r2_g1. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g1. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r2_g1_entrywise : (Delta (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)) <= step_bound Entrywise Comp_P (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)))%R.
-Proof. rewrite same_P1_r2_g1. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g1. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r2_g2_induced : (Delta (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2) <= step_bound Induced Comp_P (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2))%R.
-Proof. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r2_g2_entrywise : (Delta (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2) <= step_bound Entrywise Comp_P (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2))%R.
-Proof. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_gamma_P1_r1_g1 : (Delta (mdp_ofZ D1) (mdp_ofZ (C Source Source Target)) <= step_bound Induced Comp_gamma (mdp_ofZ D1) (mdp_ofZ (C Source Source Target)))%R.
-Proof. rewrite same_P1_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_gamma_P1_r2_g1 : (Delta (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Source Target Target)) <= step_bound Induced Comp_gamma (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Source Target Target)))%R.
-Proof. rewrite same_P1_r2_g1. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P1_r2_g1. rewrite same_P1_r2_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_gamma_P2_r1_g1 : (Delta (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Source Target)) <= step_bound Induced Comp_gamma (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Source Target)))%R.
-Proof. rewrite same_P2_r1_g1. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P2_r1_g1. rewrite same_P2_r1_g2. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_gamma_P2_r2_g1 : (Delta (mdp_ofZ (C Target Target Source)) (mdp_ofZ D2) <= step_bound Induced Comp_gamma (mdp_ofZ (C Target Target Source)) (mdp_ofZ D2))%R.
-Proof. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_compute. reflexivity. Qed.
+Proof. rewrite same_P2_r2_g1. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 
 Definition all_rows := (encl_P1_r1_g1, same_P1_r1_g2, same_P2_r1_g1, same_P2_r1_g2, encl_P2_r2_g2, same_P1_r2_g1, same_P1_r2_g2, same_P2_r2_g1, ok_pair, delta_enclosed, delta_interval_nonempty, delta_certificate, prop1_g1_g1_r1_r1_induced, prop1_g1_g1_r1_r2_induced, prop1_g1_g1_r2_r1_induced, prop1_g1_g1_r2_r2_induced, prop1_g1_g2_r1_r1_induced, prop1_g1_g2_r1_r2_induced, prop1_g1_g2_r2_r1_induced, prop1_g1_g2_r2_r2_induced, prop1_g2_g1_r1_r1_induced, prop1_g2_g1_r1_r2_induced, prop1_g2_g1_r2_r1_induced, prop1_g2_g1_r2_r2_induced, prop1_g2_g2_r1_r1_induced, prop1_g2_g2_r1_r2_induced, prop1_g2_g2_r2_r1_induced, prop1_g2_g2_r2_r2_induced, prop1_g1_g1_r1_r1_entrywise, prop1_g1_g1_r1_r2_entrywise, prop1_g1_g1_r2_r1_entrywise, prop1_g1_g1_r2_r2_entrywise, prop1_g1_g2_r1_r1_entrywise, prop1_g1_g2_r1_r2_entrywise, prop1_g1_g2_r2_r1_entrywise, prop1_g1_g2_r2_r2_entrywise, prop1_g2_g1_r1_r1_entrywise, prop1_g2_g1_r1_r2_entrywise, prop1_g2_g1_r2_r1_entrywise, prop1_g2_g1_r2_r2_entrywise, prop1_g2_g2_r1_r1_entrywise, prop1_g2_g2_r1_r2_entrywise, prop1_g2_g2_r2_r1_entrywise, prop1_g2_g2_r2_r2_entrywise, prop1_chain_r_P_gamma_induced, prop1_chain_r_gamma_P_induced, prop1_chain_P_r_gamma_induced, prop1_chain_P_gamma_r_induced, prop1_chain_gamma_r_P_induced, prop1_chain_gamma_P_r_induced, prop1_chain_r_P_gamma_entrywise, prop1_chain_r_gamma_P_entrywise, prop1_chain_P_r_gamma_entrywise, prop1_chain_P_gamma_r_entrywise, prop1_chain_gamma_r_P_entrywise, prop1_chain_gamma_P_r_entrywise, prop1_step_r_P1_r1_g1, prop1_step_r_P1_r1_g2, prop1_step_r_P2_r1_g1, prop1_step_r_P2_r1_g2, ok_P_P1_r1_g1_induced, prop1_step_P_P1_r1_g1_induced, prop1_step_P_P1_r1_g1_entrywise, prop1_step_P_P1_r1_g2_induced, prop1_step_P_P1_r1_g2_entrywise, ok_P_P1_r2_g1_induced, prop1_step_P_P1_r2_g1_induced, prop1_step_P_P1_r2_g1_entrywise, prop1_step_P_P1_r2_g2_induced, prop1_step_P_P1_r2_g2_entrywise, prop1_step_gamma_P1_r1_g1, prop1_step_gamma_P1_r2_g1, prop1_step_gamma_P2_r1_g1, prop1_step_gamma_P2_r2_g1).

@@ -152,11 +152,11 @@ Definition q_P1_r1_g1 : tableZ := {| t_den := 8234130952488197547241297145322850
   [3020714489384801678793881157268806818429680865655; 3384988070161014225523480674826365607810101090531; 3476883858749578752486229049185362419323050253192; 3554984243065225872620172284560489470549629316285; 3308078703028454739940542409510772141542282994292];
   [2999696035774296088582278290687380679796597567829; 3232124083584590169733637784380483116368999456634; 3191035091325669750288625403682879833634558425923; 3508857205140705535185472935464096918784340280574; 3529142126128461895248829559403578245492947191285];
   [3414731583061197339435597139816616386462565600092; 3509299137118076022627166774884469062476362816285; 3348345197388331246383433071333287781712292852610; 3430360797322527978831014014976362013258721319903; 3164614084265446026460645985574635685268649245975]] |}.
-Definition rho_P1_r1_g1 : Q := Eval vm_compute in radiusZ D1 q_P1_r1_g1.
+Definition rho_P1_r1_g1 : Q := radiusZ D1 q_P1_r1_g1.  (* computed once, where a verdict first needs it *)
 Lemma encl_P1_r1_g1 : qstar_within D1 q_P1_r1_g1 rho_P1_r1_g1 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Theorem qstar_P1_r1_g1 : forall s a, (s < 10)%nat -> (a < 5)%nat -> Qstar (mdp_ofZ D1) (s, a) = qfunZ q_P1_r1_g1 (s, a).
-Proof. apply (qstar_exactZ D1 q_P1_r1_g1). vm_compute. reflexivity. Qed.
+Proof. apply (qstar_exactZ D1 q_P1_r1_g1). vm_cast_no_check (eq_refl true). Qed.
 
 (* P2,r2,g2: exact witness from qstar-target.json. *)
 Definition q_P2_r2_g2 : tableZ := {| t_den := 594234449643185870205058168650378172835906876000; t_rows := [
@@ -170,11 +170,11 @@ Definition q_P2_r2_g2 : tableZ := {| t_den := 5942344496431858702050581686503781
   [4765758365217447327223560690060024955035338792109; 4894664397993251614346779918612362394540585324456; 4969456381096354686133817759670341594371319869953; 5120616601377987285543244271736428743627756677470; 4951854197394787155224459925130017502198581446419];
   [4622560109435239181860150517395351241239150961328; 4913581550223183752561328437410736301695462082523; 4849747849334511413954867891424943718037001627930; 5101841267202539805022255952082305919475959077470; 4992643872171145399069620565255520857862559399811];
   [5027719735739049176760336716289190213946669577470; 4988639339211365870010417980642369392382412064408; 4884404021539445916891764186106697046275362605037; 4915154117232808735177699333536857738670608399601; 4844818559898191561929237050683315324663678673829]] |}.
-Definition rho_P2_r2_g2 : Q := Eval vm_compute in radiusZ D2 q_P2_r2_g2.
+Definition rho_P2_r2_g2 : Q := radiusZ D2 q_P2_r2_g2.  (* computed once, where a verdict first needs it *)
 Lemma encl_P2_r2_g2 : qstar_within D2 q_P2_r2_g2 rho_P2_r2_g2 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Theorem qstar_P2_r2_g2 : forall s a, (s < 10)%nat -> (a < 5)%nat -> Qstar (mdp_ofZ D2) (s, a) = qfunZ q_P2_r2_g2 (s, a).
-Proof. apply (qstar_exactZ D2 q_P2_r2_g2). vm_compute. reflexivity. Qed.
+Proof. apply (qstar_exactZ D2 q_P2_r2_g2). vm_cast_no_check (eq_refl true). Qed.
 
 (* P1,r1,g2: exact witness from qstar-P1-r1-g2.json. *)
 Definition q_P1_r1_g2 : tableZ := {| t_den := 343130311427535092943457879434864998090245683861464881000; t_rows := [
@@ -188,11 +188,11 @@ Definition q_P1_r1_g2 : tableZ := {| t_den := 3431303114275350929434578794348649
   [2763051216678363003633142181242913789577035549230689930980; 2914388978779215383103379845521748103783863010647057177822; 2953300151217353168999863728738159518421197953329255161509; 2984902660234421352691205468797559760694818261583354992690; 2880907231267386506914728793348083043921974703568553042709];
   [2754253338638848083658039619789215229522755460474343228988; 2850736552500405993341613058299564616175155136178792155923; 2831894649395140154599866338640713195203108898369613117886; 2966713836172884621834115900542947101457741308360241463403; 2974538755880809826027496238314339979291799177471113992690];
   [2925339620905734707276954127260334495249282362322443938809; 2967996350590658563724855556958430674236903535657588992690; 2900024408433148611857363705635244519804171160081974656465; 2933453188840025712559436565827232216086934971000433792796; 2823140105291289452837504429329693285029384234055513435420]] |}.
-Definition rho_P1_r1_g2 : Q := Eval vm_compute in radiusZ (C Source Source Target) q_P1_r1_g2.
+Definition rho_P1_r1_g2 : Q := radiusZ (C Source Source Target) q_P1_r1_g2.  (* computed once, where a verdict first needs it *)
 Lemma encl_P1_r1_g2 : qstar_within (C Source Source Target) q_P1_r1_g2 rho_P1_r1_g2 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Theorem qstar_P1_r1_g2 : forall s a, (s < 10)%nat -> (a < 5)%nat -> Qstar (mdp_ofZ (C Source Source Target)) (s, a) = qfunZ q_P1_r1_g2 (s, a).
-Proof. apply (qstar_exactZ (C Source Source Target) q_P1_r1_g2). vm_compute. reflexivity. Qed.
+Proof. apply (qstar_exactZ (C Source Source Target) q_P1_r1_g2). vm_cast_no_check (eq_refl true). Qed.
 
 (* P1,r2,g1: exact witness from qstar-P1-r2-g1.json. *)
 Definition q_P1_r2_g1 : tableZ := {| t_den := 8679211549735479999192491638528090129639972732000; t_rows := [
@@ -206,11 +206,11 @@ Definition q_P1_r2_g1 : tableZ := {| t_den := 8679211549735479999192491638528090
   [32309048187219776554093821032486622473001989401810; 34278194481665465375762980715206552615432907335571; 35318658033192029235302697413410593376022121377438; 37618927325840175010756681660701584557849998255940; 35118743759513606113478686090887822227671061181911];
   [30273717816897947525900750843853651378031192204969; 34505257868102962169695978126735854939060300094181; 33776389905585319141770650036758467371453756972419; 37240407634416574386802722736785915890099438880940; 35699111319224377570548675909236948648420704752668];
   [36287708384323717238896541420402998060060289755940; 35568406028274572582787038267003821398993318982989; 34056203738541017149242294286852390185196703426598; 34627300169882965456599049439313665367105603097984; 33595593824557951170857164467178035554230738099741]] |}.
-Definition rho_P1_r2_g1 : Q := Eval vm_compute in radiusZ (C Source Target Source) q_P1_r2_g1.
+Definition rho_P1_r2_g1 : Q := radiusZ (C Source Target Source) q_P1_r2_g1.  (* computed once, where a verdict first needs it *)
 Lemma encl_P1_r2_g1 : qstar_within (C Source Target Source) q_P1_r2_g1 rho_P1_r2_g1 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Theorem qstar_P1_r2_g1 : forall s a, (s < 10)%nat -> (a < 5)%nat -> Qstar (mdp_ofZ (C Source Target Source)) (s, a) = qfunZ q_P1_r2_g1 (s, a).
-Proof. apply (qstar_exactZ (C Source Target Source) q_P1_r2_g1). vm_compute. reflexivity. Qed.
+Proof. apply (qstar_exactZ (C Source Target Source) q_P1_r2_g1). vm_cast_no_check (eq_refl true). Qed.
 
 (* P1,r2,g2: exact witness from qstar-P1-r2-g2.json. *)
 Definition q_P1_r2_g2 : tableZ := {| t_den := 1185126516931505468973770962669065595536509800843480948000; t_rows := [
@@ -224,11 +224,11 @@ Definition q_P1_r2_g2 : tableZ := {| t_den := 1185126516931505468973770962669065
   [9493030999149623290780001452445320406196297757952672514750; 9757792705614490707505838616536226072873306699377108993879; 9903786889132296479629159459361730759567945311248558606842; 10209363611061837338331148879158504258322819808659587659320; 9866256202438445986319225107769613218183196410159343529139];
   [9213442886602585988799645942271526263784715945018183414501; 9790000429616789931512257546854953095696479140210592529169; 9681393605336678002414854154818966701827472901440328447551; 10163040866129828016083927255881398457289749102833112659320; 9950825143532360738504608192969770235768137214439519819312];
   [10026079859942073056825120193669685669634047409392959659320; 9940388724319269294266046867774701921842074357720367641281; 9733769032214593733827263337848141459920220773836615721082; 9803861527913549167627502539868223662647960348824531523836; 9664881552411805102409150474520641161723911279387744698009]] |}.
-Definition rho_P1_r2_g2 : Q := Eval vm_compute in radiusZ (C Source Target Target) q_P1_r2_g2.
+Definition rho_P1_r2_g2 : Q := radiusZ (C Source Target Target) q_P1_r2_g2.  (* computed once, where a verdict first needs it *)
 Lemma encl_P1_r2_g2 : qstar_within (C Source Target Target) q_P1_r2_g2 rho_P1_r2_g2 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Theorem qstar_P1_r2_g2 : forall s a, (s < 10)%nat -> (a < 5)%nat -> Qstar (mdp_ofZ (C Source Target Target)) (s, a) = qfunZ q_P1_r2_g2 (s, a).
-Proof. apply (qstar_exactZ (C Source Target Target) q_P1_r2_g2). vm_compute. reflexivity. Qed.
+Proof. apply (qstar_exactZ (C Source Target Target) q_P1_r2_g2). vm_cast_no_check (eq_refl true). Qed.
 
 (* P2,r1,g1: exact witness from qstar-P2-r1-g1.json. *)
 Definition q_P2_r1_g1 : tableZ := {| t_den := 505253154882277680975259172588423820000; t_rows := [
@@ -242,11 +242,11 @@ Definition q_P2_r1_g1 : tableZ := {| t_den := 5052531548822776809752591725884238
   [1858527062036995938407013008543271011609; 2080019796605424613746651895603816226894; 2136871974195037850795094477979213471700; 2185051199176850304821133525955548337385; 2035038207395147736604923623825304463782];
   [1843577166996463815832244632638148550420; 1987028369777687878820224273665655901304; 1955887287510328516109695170675175592574; 2158466492112234514696810290588253379290; 2168998796077300004993200699286057087385];
   [2097285961008796757504306792081917606271; 2157992509032388878403634119224870512385; 2057881734743982923205019131439823183923; 2107294867629048728945066780546964248156; 1942858116028400362320003089556467122075]] |}.
-Definition rho_P2_r1_g1 : Q := Eval vm_compute in radiusZ (C Target Source Source) q_P2_r1_g1.
+Definition rho_P2_r1_g1 : Q := radiusZ (C Target Source Source) q_P2_r1_g1.  (* computed once, where a verdict first needs it *)
 Lemma encl_P2_r1_g1 : qstar_within (C Target Source Source) q_P2_r1_g1 rho_P2_r1_g1 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Theorem qstar_P2_r1_g1 : forall s a, (s < 10)%nat -> (a < 5)%nat -> Qstar (mdp_ofZ (C Target Source Source)) (s, a) = qfunZ q_P2_r1_g1 (s, a).
-Proof. apply (qstar_exactZ (C Target Source Source) q_P2_r1_g1). vm_compute. reflexivity. Qed.
+Proof. apply (qstar_exactZ (C Target Source Source) q_P2_r1_g1). vm_cast_no_check (eq_refl true). Qed.
 
 (* P2,r1,g2: exact witness from qstar-P2-r1-g2.json. *)
 Definition q_P2_r1_g2 : tableZ := {| t_den := 70373340050582135504004817602482299650744230000; t_rows := [
@@ -260,11 +260,11 @@ Definition q_P2_r1_g2 : tableZ := {| t_den := 7037334005058213550400481760248229
   [568082853132697050075043866743773051524676573066; 598801691137110106108412262734095069487511337431; 606853062992959600009640279237246528649570397565; 613378929997446841400687265807817758904381987530; 592276980453519847568815011472566465482515265663];
   [565961592107401923373121552658369199903551394145; 585877633503246342000018928077995198364145295171; 581083927013065758054211221101908171726416311201; 609921366405509713405138171079727189976235192825; 611225909445945493371903053914760566008226987530];
   [600888788646903531609690496869226745562822569034; 610055658755815191746664431234622505848337387530; 595911064462688985824888794886635204300436909612; 602627718206629071768593776881642334244065548299; 579790603416363562704278588183361850282596929690]] |}.
-Definition rho_P2_r1_g2 : Q := Eval vm_compute in radiusZ (C Target Source Target) q_P2_r1_g2.
+Definition rho_P2_r1_g2 : Q := radiusZ (C Target Source Target) q_P2_r1_g2.  (* computed once, where a verdict first needs it *)
 Lemma encl_P2_r1_g2 : qstar_within (C Target Source Target) q_P2_r1_g2 rho_P2_r1_g2 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Theorem qstar_P2_r1_g2 : forall s a, (s < 10)%nat -> (a < 5)%nat -> Qstar (mdp_ofZ (C Target Source Target)) (s, a) = qfunZ q_P2_r1_g2 (s, a).
-Proof. apply (qstar_exactZ (C Target Source Target) q_P2_r1_g2). vm_compute. reflexivity. Qed.
+Proof. apply (qstar_exactZ (C Target Source Target) q_P2_r1_g2). vm_cast_no_check (eq_refl true). Qed.
 
 (* P2,r2,g1: exact witness from qstar-P2-r2-g1.json. *)
 Definition q_P2_r2_g1 : tableZ := {| t_den := 4352076034385470690718147839648979784000; t_rows := [
@@ -278,91 +278,91 @@ Definition q_P2_r2_g1 : tableZ := {| t_den := 4352076034385470690718147839648979
   [16230586450833732643584974504031608324966; 17192977758462840861389255475885174371139; 17724510920538073684733480246997265651912; 18865631563952010169243182240932513780115; 17632986347610396810919773892062794487756];
   [15190785517725732151593751764102559568037; 17325264376906728670713649321542893999292; 16897735194689870135125670532520035055755; 18704463027369506591657359789098658705115; 17913202223915799287748973242450681278834];
   [18192167108165896008945961402192296267615; 17855966235945760454097766905072537090257; 17092775961438254840413988909259012771268; 17351321494742398271076118661246677730444; 16829710931466462313935058006296776423446]] |}.
-Definition rho_P2_r2_g1 : Q := Eval vm_compute in radiusZ (C Target Target Source) q_P2_r2_g1.
+Definition rho_P2_r2_g1 : Q := radiusZ (C Target Target Source) q_P2_r2_g1.  (* computed once, where a verdict first needs it *)
 Lemma encl_P2_r2_g1 : qstar_within (C Target Target Source) q_P2_r2_g1 rho_P2_r2_g1 = true.
-Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)
+Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.
 Theorem qstar_P2_r2_g1 : forall s a, (s < 10)%nat -> (a < 5)%nat -> Qstar (mdp_ofZ (C Target Target Source)) (s, a) = qfunZ q_P2_r2_g1 (s, a).
-Proof. apply (qstar_exactZ (C Target Target Source) q_P2_r2_g1). vm_compute. reflexivity. Qed.
+Proof. apply (qstar_exactZ (C Target Target Source) q_P2_r2_g1). vm_cast_no_check (eq_refl true). Qed.
 
 (* Delta(M1, M2) = ||Qstar M1 - Qstar M2||, the norms and distances, from the data. *)
-Definition norms_pair : pair_norms := Eval vm_compute in pair_normsZ D1 D2.
-Definition lo_pair : Q := Eval vm_compute in delta_loZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
-Definition hi_pair : Q := Eval vm_compute in delta_hiZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
+Definition norms_pair : pair_norms := pair_normsZ D1 D2.
+Definition lo_pair : Q := delta_loZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
+Definition hi_pair : Q := delta_hiZ D1 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2.
 Lemma ok_pair : pair_enclosure D1 D2 lo_pair hi_pair norms_pair.
 Proof.
   apply (pair_enclosure_of D1 D2 q_P1_r1_g1 q_P2_r2_g2 rho_P1_r1_g1 rho_P2_r2_g2); [exact encl_P1_r1_g1 | exact encl_P2_r2_g2 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_pair) | vm_cast_no_check (eq_refl hi_pair) | vm_cast_no_check (eq_refl norms_pair)].
-Qed.
+    exact_no_check (eq_refl lo_pair) | exact_no_check (eq_refl hi_pair) | exact_no_check (eq_refl norms_pair)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem delta_enclosed : (Q2R lo_pair <= Delta M1 M2 <= Q2R hi_pair)%R.
 Proof. exact (pair_enclosure_delta _ _ _ _ _ ok_pair). Qed.
 Theorem delta_interval_nonempty : (lo_pair <= hi_pair)%Q.
 Proof. exact (pair_enclosure_lo_le_hi _ _ _ _ _ ok_pair). Qed.
 Theorem delta_certificate : (Q2R (1064751126536759323213188703214170844866705170530258784670843868390917195646159861637692713107 # 244650213742087296527330474844754026454260550725681678794284567752671562591208427949513034000)%Q <= Delta M1 M2 <= Q2R (1064751126536759323213188703214170844866705170530258784670843868390917195646159861637692713107 # 244650213742087296527330474844754026454260550725681678794284567752671562591208427949513034000)%Q)%R.  (* delta.json *)
-Proof. apply (delta_within_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (delta_within_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r1_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r2_induced : (Delta M1 M2 <= prop1_rhs Induced M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r1_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g1_r2_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Source; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r1_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g1_g2_r2_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Source; gamma_pp := Target; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r1_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g1_r2_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Source; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r1_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Source; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r1_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Source |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_g2_g2_r2_r2_entrywise : (Delta M1 M2 <= prop1_rhs Entrywise M1 M2 {| gamma_p := Target; gamma_pp := Target; r_p := Target; r_pp := Target |})%R.
-Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (prop1_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_r_P_gamma_induced : (Delta M1 M2 <= chain_bound Induced M1 M2 r_P_gamma)%R.
 Proof. apply chain_holds_induced; vm_compute; reflexivity. Qed.  (* prop1_ordered: no Q* needed *)
 Theorem prop1_chain_r_gamma_P_induced : (Delta M1 M2 <= chain_bound Induced M1 M2 r_gamma_P)%R.
@@ -376,144 +376,144 @@ Proof. apply chain_holds_induced; vm_compute; reflexivity. Qed.  (* prop1_ordere
 Theorem prop1_chain_gamma_P_r_induced : (Delta M1 M2 <= chain_bound Induced M1 M2 gamma_P_r)%R.
 Proof. apply chain_holds_induced; vm_compute; reflexivity. Qed.  (* prop1_ordered: no Q* needed *)
 Theorem prop1_chain_r_P_gamma_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 r_P_gamma)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_r_gamma_P_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 r_gamma_P)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_P_r_gamma_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 P_r_gamma)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_P_gamma_r_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 P_gamma_r)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_gamma_r_P_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 gamma_r_P)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_chain_gamma_P_r_entrywise : (Delta M1 M2 <= chain_bound Entrywise M1 M2 gamma_P_r)%R.
-Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.
-Definition norms_r_P1_r1_g1 : pair_norms := Eval vm_compute in pair_normsZ D1 (C Source Target Source).
-Definition lo_r_P1_r1_g1 : Q := Eval vm_compute in delta_loZ D1 q_P1_r1_g1 q_P1_r2_g1 rho_P1_r1_g1 rho_P1_r2_g1.
-Definition hi_r_P1_r1_g1 : Q := Eval vm_compute in delta_hiZ D1 q_P1_r1_g1 q_P1_r2_g1 rho_P1_r1_g1 rho_P1_r2_g1.
+Proof. apply (chain_holds_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_r_P1_r1_g1 : pair_norms := pair_normsZ D1 (C Source Target Source).
+Definition lo_r_P1_r1_g1 : Q := delta_loZ D1 q_P1_r1_g1 q_P1_r2_g1 rho_P1_r1_g1 rho_P1_r2_g1.
+Definition hi_r_P1_r1_g1 : Q := delta_hiZ D1 q_P1_r1_g1 q_P1_r2_g1 rho_P1_r1_g1 rho_P1_r2_g1.
 Lemma ok_r_P1_r1_g1 : pair_enclosure D1 (C Source Target Source) lo_r_P1_r1_g1 hi_r_P1_r1_g1 norms_r_P1_r1_g1.
 Proof.
   apply (pair_enclosure_of D1 (C Source Target Source) q_P1_r1_g1 q_P1_r2_g1 rho_P1_r1_g1 rho_P1_r2_g1); [exact encl_P1_r1_g1 | exact encl_P1_r2_g1 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_r_P1_r1_g1) | vm_cast_no_check (eq_refl hi_r_P1_r1_g1) | vm_cast_no_check (eq_refl norms_r_P1_r1_g1)].
-Qed.
+    exact_no_check (eq_refl lo_r_P1_r1_g1) | exact_no_check (eq_refl hi_r_P1_r1_g1) | exact_no_check (eq_refl norms_r_P1_r1_g1)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_r_P1_r1_g1 : (Delta (mdp_ofZ D1) (mdp_ofZ (C Source Target Source)) <= step_bound Induced Comp_r (mdp_ofZ D1) (mdp_ofZ (C Source Target Source)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g1). vm_compute. reflexivity. Qed.
-Definition norms_r_P1_r1_g2 : pair_norms := Eval vm_compute in pair_normsZ (C Source Source Target) (C Source Target Target).
-Definition lo_r_P1_r1_g2 : Q := Eval vm_compute in delta_loZ (C Source Source Target) q_P1_r1_g2 q_P1_r2_g2 rho_P1_r1_g2 rho_P1_r2_g2.
-Definition hi_r_P1_r1_g2 : Q := Eval vm_compute in delta_hiZ (C Source Source Target) q_P1_r1_g2 q_P1_r2_g2 rho_P1_r1_g2 rho_P1_r2_g2.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g1). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_r_P1_r1_g2 : pair_norms := pair_normsZ (C Source Source Target) (C Source Target Target).
+Definition lo_r_P1_r1_g2 : Q := delta_loZ (C Source Source Target) q_P1_r1_g2 q_P1_r2_g2 rho_P1_r1_g2 rho_P1_r2_g2.
+Definition hi_r_P1_r1_g2 : Q := delta_hiZ (C Source Source Target) q_P1_r1_g2 q_P1_r2_g2 rho_P1_r1_g2 rho_P1_r2_g2.
 Lemma ok_r_P1_r1_g2 : pair_enclosure (C Source Source Target) (C Source Target Target) lo_r_P1_r1_g2 hi_r_P1_r1_g2 norms_r_P1_r1_g2.
 Proof.
   apply (pair_enclosure_of (C Source Source Target) (C Source Target Target) q_P1_r1_g2 q_P1_r2_g2 rho_P1_r1_g2 rho_P1_r2_g2); [exact encl_P1_r1_g2 | exact encl_P1_r2_g2 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_r_P1_r1_g2) | vm_cast_no_check (eq_refl hi_r_P1_r1_g2) | vm_cast_no_check (eq_refl norms_r_P1_r1_g2)].
-Qed.
+    exact_no_check (eq_refl lo_r_P1_r1_g2) | exact_no_check (eq_refl hi_r_P1_r1_g2) | exact_no_check (eq_refl norms_r_P1_r1_g2)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_r_P1_r1_g2 : (Delta (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Source Target Target)) <= step_bound Induced Comp_r (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Source Target Target)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g2). vm_compute. reflexivity. Qed.
-Definition norms_r_P2_r1_g1 : pair_norms := Eval vm_compute in pair_normsZ (C Target Source Source) (C Target Target Source).
-Definition lo_r_P2_r1_g1 : Q := Eval vm_compute in delta_loZ (C Target Source Source) q_P2_r1_g1 q_P2_r2_g1 rho_P2_r1_g1 rho_P2_r2_g1.
-Definition hi_r_P2_r1_g1 : Q := Eval vm_compute in delta_hiZ (C Target Source Source) q_P2_r1_g1 q_P2_r2_g1 rho_P2_r1_g1 rho_P2_r2_g1.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P1_r1_g2). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_r_P2_r1_g1 : pair_norms := pair_normsZ (C Target Source Source) (C Target Target Source).
+Definition lo_r_P2_r1_g1 : Q := delta_loZ (C Target Source Source) q_P2_r1_g1 q_P2_r2_g1 rho_P2_r1_g1 rho_P2_r2_g1.
+Definition hi_r_P2_r1_g1 : Q := delta_hiZ (C Target Source Source) q_P2_r1_g1 q_P2_r2_g1 rho_P2_r1_g1 rho_P2_r2_g1.
 Lemma ok_r_P2_r1_g1 : pair_enclosure (C Target Source Source) (C Target Target Source) lo_r_P2_r1_g1 hi_r_P2_r1_g1 norms_r_P2_r1_g1.
 Proof.
   apply (pair_enclosure_of (C Target Source Source) (C Target Target Source) q_P2_r1_g1 q_P2_r2_g1 rho_P2_r1_g1 rho_P2_r2_g1); [exact encl_P2_r1_g1 | exact encl_P2_r2_g1 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_r_P2_r1_g1) | vm_cast_no_check (eq_refl hi_r_P2_r1_g1) | vm_cast_no_check (eq_refl norms_r_P2_r1_g1)].
-Qed.
+    exact_no_check (eq_refl lo_r_P2_r1_g1) | exact_no_check (eq_refl hi_r_P2_r1_g1) | exact_no_check (eq_refl norms_r_P2_r1_g1)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_r_P2_r1_g1 : (Delta (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Target Source)) <= step_bound Induced Comp_r (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Target Source)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g1). vm_compute. reflexivity. Qed.
-Definition norms_r_P2_r1_g2 : pair_norms := Eval vm_compute in pair_normsZ (C Target Source Target) D2.
-Definition lo_r_P2_r1_g2 : Q := Eval vm_compute in delta_loZ (C Target Source Target) q_P2_r1_g2 q_P2_r2_g2 rho_P2_r1_g2 rho_P2_r2_g2.
-Definition hi_r_P2_r1_g2 : Q := Eval vm_compute in delta_hiZ (C Target Source Target) q_P2_r1_g2 q_P2_r2_g2 rho_P2_r1_g2 rho_P2_r2_g2.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g1). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_r_P2_r1_g2 : pair_norms := pair_normsZ (C Target Source Target) D2.
+Definition lo_r_P2_r1_g2 : Q := delta_loZ (C Target Source Target) q_P2_r1_g2 q_P2_r2_g2 rho_P2_r1_g2 rho_P2_r2_g2.
+Definition hi_r_P2_r1_g2 : Q := delta_hiZ (C Target Source Target) q_P2_r1_g2 q_P2_r2_g2 rho_P2_r1_g2 rho_P2_r2_g2.
 Lemma ok_r_P2_r1_g2 : pair_enclosure (C Target Source Target) D2 lo_r_P2_r1_g2 hi_r_P2_r1_g2 norms_r_P2_r1_g2.
 Proof.
   apply (pair_enclosure_of (C Target Source Target) D2 q_P2_r1_g2 q_P2_r2_g2 rho_P2_r1_g2 rho_P2_r2_g2); [exact encl_P2_r1_g2 | exact encl_P2_r2_g2 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_r_P2_r1_g2) | vm_cast_no_check (eq_refl hi_r_P2_r1_g2) | vm_cast_no_check (eq_refl norms_r_P2_r1_g2)].
-Qed.
+    exact_no_check (eq_refl lo_r_P2_r1_g2) | exact_no_check (eq_refl hi_r_P2_r1_g2) | exact_no_check (eq_refl norms_r_P2_r1_g2)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_r_P2_r1_g2 : (Delta (mdp_ofZ (C Target Source Target)) (mdp_ofZ D2) <= step_bound Induced Comp_r (mdp_ofZ (C Target Source Target)) (mdp_ofZ D2))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g2). vm_compute. reflexivity. Qed.
-Definition norms_P_P1_r1_g1_induced : pair_norms := Eval vm_compute in pair_normsZ D1 (C Target Source Source).
-Definition lo_P_P1_r1_g1_induced : Q := Eval vm_compute in delta_loZ D1 q_P1_r1_g1 q_P2_r1_g1 rho_P1_r1_g1 rho_P2_r1_g1.
-Definition hi_P_P1_r1_g1_induced : Q := Eval vm_compute in delta_hiZ D1 q_P1_r1_g1 q_P2_r1_g1 rho_P1_r1_g1 rho_P2_r1_g1.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_r_P2_r1_g2). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_P_P1_r1_g1_induced : pair_norms := pair_normsZ D1 (C Target Source Source).
+Definition lo_P_P1_r1_g1_induced : Q := delta_loZ D1 q_P1_r1_g1 q_P2_r1_g1 rho_P1_r1_g1 rho_P2_r1_g1.
+Definition hi_P_P1_r1_g1_induced : Q := delta_hiZ D1 q_P1_r1_g1 q_P2_r1_g1 rho_P1_r1_g1 rho_P2_r1_g1.
 Lemma ok_P_P1_r1_g1_induced : pair_enclosure D1 (C Target Source Source) lo_P_P1_r1_g1_induced hi_P_P1_r1_g1_induced norms_P_P1_r1_g1_induced.
 Proof.
   apply (pair_enclosure_of D1 (C Target Source Source) q_P1_r1_g1 q_P2_r1_g1 rho_P1_r1_g1 rho_P2_r1_g1); [exact encl_P1_r1_g1 | exact encl_P2_r1_g1 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_P_P1_r1_g1_induced) | vm_cast_no_check (eq_refl hi_P_P1_r1_g1_induced) | vm_cast_no_check (eq_refl norms_P_P1_r1_g1_induced)].
-Qed.
+    exact_no_check (eq_refl lo_P_P1_r1_g1_induced) | exact_no_check (eq_refl hi_P_P1_r1_g1_induced) | exact_no_check (eq_refl norms_P_P1_r1_g1_induced)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_P_P1_r1_g1_induced : (Delta (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)) <= step_bound Induced Comp_P (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_compute. reflexivity. Qed.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r1_g1_entrywise : (Delta (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)) <= step_bound Entrywise Comp_P (mdp_ofZ D1) (mdp_ofZ (C Target Source Source)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_compute. reflexivity. Qed.
-Definition norms_P_P1_r1_g2_induced : pair_norms := Eval vm_compute in pair_normsZ (C Source Source Target) (C Target Source Target).
-Definition lo_P_P1_r1_g2_induced : Q := Eval vm_compute in delta_loZ (C Source Source Target) q_P1_r1_g2 q_P2_r1_g2 rho_P1_r1_g2 rho_P2_r1_g2.
-Definition hi_P_P1_r1_g2_induced : Q := Eval vm_compute in delta_hiZ (C Source Source Target) q_P1_r1_g2 q_P2_r1_g2 rho_P1_r1_g2 rho_P2_r1_g2.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g1_induced). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_P_P1_r1_g2_induced : pair_norms := pair_normsZ (C Source Source Target) (C Target Source Target).
+Definition lo_P_P1_r1_g2_induced : Q := delta_loZ (C Source Source Target) q_P1_r1_g2 q_P2_r1_g2 rho_P1_r1_g2 rho_P2_r1_g2.
+Definition hi_P_P1_r1_g2_induced : Q := delta_hiZ (C Source Source Target) q_P1_r1_g2 q_P2_r1_g2 rho_P1_r1_g2 rho_P2_r1_g2.
 Lemma ok_P_P1_r1_g2_induced : pair_enclosure (C Source Source Target) (C Target Source Target) lo_P_P1_r1_g2_induced hi_P_P1_r1_g2_induced norms_P_P1_r1_g2_induced.
 Proof.
   apply (pair_enclosure_of (C Source Source Target) (C Target Source Target) q_P1_r1_g2 q_P2_r1_g2 rho_P1_r1_g2 rho_P2_r1_g2); [exact encl_P1_r1_g2 | exact encl_P2_r1_g2 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_P_P1_r1_g2_induced) | vm_cast_no_check (eq_refl hi_P_P1_r1_g2_induced) | vm_cast_no_check (eq_refl norms_P_P1_r1_g2_induced)].
-Qed.
+    exact_no_check (eq_refl lo_P_P1_r1_g2_induced) | exact_no_check (eq_refl hi_P_P1_r1_g2_induced) | exact_no_check (eq_refl norms_P_P1_r1_g2_induced)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_P_P1_r1_g2_induced : (Delta (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)) <= step_bound Induced Comp_P (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g2_induced). vm_compute. reflexivity. Qed.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g2_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r1_g2_entrywise : (Delta (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)) <= step_bound Entrywise Comp_P (mdp_ofZ (C Source Source Target)) (mdp_ofZ (C Target Source Target)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g2_induced). vm_compute. reflexivity. Qed.
-Definition norms_P_P1_r2_g1_induced : pair_norms := Eval vm_compute in pair_normsZ (C Source Target Source) (C Target Target Source).
-Definition lo_P_P1_r2_g1_induced : Q := Eval vm_compute in delta_loZ (C Source Target Source) q_P1_r2_g1 q_P2_r2_g1 rho_P1_r2_g1 rho_P2_r2_g1.
-Definition hi_P_P1_r2_g1_induced : Q := Eval vm_compute in delta_hiZ (C Source Target Source) q_P1_r2_g1 q_P2_r2_g1 rho_P1_r2_g1 rho_P2_r2_g1.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r1_g2_induced). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_P_P1_r2_g1_induced : pair_norms := pair_normsZ (C Source Target Source) (C Target Target Source).
+Definition lo_P_P1_r2_g1_induced : Q := delta_loZ (C Source Target Source) q_P1_r2_g1 q_P2_r2_g1 rho_P1_r2_g1 rho_P2_r2_g1.
+Definition hi_P_P1_r2_g1_induced : Q := delta_hiZ (C Source Target Source) q_P1_r2_g1 q_P2_r2_g1 rho_P1_r2_g1 rho_P2_r2_g1.
 Lemma ok_P_P1_r2_g1_induced : pair_enclosure (C Source Target Source) (C Target Target Source) lo_P_P1_r2_g1_induced hi_P_P1_r2_g1_induced norms_P_P1_r2_g1_induced.
 Proof.
   apply (pair_enclosure_of (C Source Target Source) (C Target Target Source) q_P1_r2_g1 q_P2_r2_g1 rho_P1_r2_g1 rho_P2_r2_g1); [exact encl_P1_r2_g1 | exact encl_P2_r2_g1 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_P_P1_r2_g1_induced) | vm_cast_no_check (eq_refl hi_P_P1_r2_g1_induced) | vm_cast_no_check (eq_refl norms_P_P1_r2_g1_induced)].
-Qed.
+    exact_no_check (eq_refl lo_P_P1_r2_g1_induced) | exact_no_check (eq_refl hi_P_P1_r2_g1_induced) | exact_no_check (eq_refl norms_P_P1_r2_g1_induced)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_P_P1_r2_g1_induced : (Delta (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)) <= step_bound Induced Comp_P (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_compute. reflexivity. Qed.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r2_g1_entrywise : (Delta (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)) <= step_bound Entrywise Comp_P (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Target Target Source)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_compute. reflexivity. Qed.
-Definition norms_P_P1_r2_g2_induced : pair_norms := Eval vm_compute in pair_normsZ (C Source Target Target) D2.
-Definition lo_P_P1_r2_g2_induced : Q := Eval vm_compute in delta_loZ (C Source Target Target) q_P1_r2_g2 q_P2_r2_g2 rho_P1_r2_g2 rho_P2_r2_g2.
-Definition hi_P_P1_r2_g2_induced : Q := Eval vm_compute in delta_hiZ (C Source Target Target) q_P1_r2_g2 q_P2_r2_g2 rho_P1_r2_g2 rho_P2_r2_g2.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g1_induced). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_P_P1_r2_g2_induced : pair_norms := pair_normsZ (C Source Target Target) D2.
+Definition lo_P_P1_r2_g2_induced : Q := delta_loZ (C Source Target Target) q_P1_r2_g2 q_P2_r2_g2 rho_P1_r2_g2 rho_P2_r2_g2.
+Definition hi_P_P1_r2_g2_induced : Q := delta_hiZ (C Source Target Target) q_P1_r2_g2 q_P2_r2_g2 rho_P1_r2_g2 rho_P2_r2_g2.
 Lemma ok_P_P1_r2_g2_induced : pair_enclosure (C Source Target Target) D2 lo_P_P1_r2_g2_induced hi_P_P1_r2_g2_induced norms_P_P1_r2_g2_induced.
 Proof.
   apply (pair_enclosure_of (C Source Target Target) D2 q_P1_r2_g2 q_P2_r2_g2 rho_P1_r2_g2 rho_P2_r2_g2); [exact encl_P1_r2_g2 | exact encl_P2_r2_g2 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_P_P1_r2_g2_induced) | vm_cast_no_check (eq_refl hi_P_P1_r2_g2_induced) | vm_cast_no_check (eq_refl norms_P_P1_r2_g2_induced)].
-Qed.
+    exact_no_check (eq_refl lo_P_P1_r2_g2_induced) | exact_no_check (eq_refl hi_P_P1_r2_g2_induced) | exact_no_check (eq_refl norms_P_P1_r2_g2_induced)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_P_P1_r2_g2_induced : (Delta (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2) <= step_bound Induced Comp_P (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g2_induced). vm_compute. reflexivity. Qed.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g2_induced). vm_cast_no_check (eq_refl true). Qed.
 Theorem prop1_step_P_P1_r2_g2_entrywise : (Delta (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2) <= step_bound Entrywise Comp_P (mdp_ofZ (C Source Target Target)) (mdp_ofZ D2))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g2_induced). vm_compute. reflexivity. Qed.
-Definition norms_gamma_P1_r1_g1 : pair_norms := Eval vm_compute in pair_normsZ D1 (C Source Source Target).
-Definition lo_gamma_P1_r1_g1 : Q := Eval vm_compute in delta_loZ D1 q_P1_r1_g1 q_P1_r1_g2 rho_P1_r1_g1 rho_P1_r1_g2.
-Definition hi_gamma_P1_r1_g1 : Q := Eval vm_compute in delta_hiZ D1 q_P1_r1_g1 q_P1_r1_g2 rho_P1_r1_g1 rho_P1_r1_g2.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_P_P1_r2_g2_induced). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_gamma_P1_r1_g1 : pair_norms := pair_normsZ D1 (C Source Source Target).
+Definition lo_gamma_P1_r1_g1 : Q := delta_loZ D1 q_P1_r1_g1 q_P1_r1_g2 rho_P1_r1_g1 rho_P1_r1_g2.
+Definition hi_gamma_P1_r1_g1 : Q := delta_hiZ D1 q_P1_r1_g1 q_P1_r1_g2 rho_P1_r1_g1 rho_P1_r1_g2.
 Lemma ok_gamma_P1_r1_g1 : pair_enclosure D1 (C Source Source Target) lo_gamma_P1_r1_g1 hi_gamma_P1_r1_g1 norms_gamma_P1_r1_g1.
 Proof.
   apply (pair_enclosure_of D1 (C Source Source Target) q_P1_r1_g1 q_P1_r1_g2 rho_P1_r1_g1 rho_P1_r1_g2); [exact encl_P1_r1_g1 | exact encl_P1_r1_g2 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_gamma_P1_r1_g1) | vm_cast_no_check (eq_refl hi_gamma_P1_r1_g1) | vm_cast_no_check (eq_refl norms_gamma_P1_r1_g1)].
-Qed.
+    exact_no_check (eq_refl lo_gamma_P1_r1_g1) | exact_no_check (eq_refl hi_gamma_P1_r1_g1) | exact_no_check (eq_refl norms_gamma_P1_r1_g1)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_gamma_P1_r1_g1 : (Delta (mdp_ofZ D1) (mdp_ofZ (C Source Source Target)) <= step_bound Induced Comp_gamma (mdp_ofZ D1) (mdp_ofZ (C Source Source Target)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_gamma_P1_r1_g1). vm_compute. reflexivity. Qed.
-Definition norms_gamma_P1_r2_g1 : pair_norms := Eval vm_compute in pair_normsZ (C Source Target Source) (C Source Target Target).
-Definition lo_gamma_P1_r2_g1 : Q := Eval vm_compute in delta_loZ (C Source Target Source) q_P1_r2_g1 q_P1_r2_g2 rho_P1_r2_g1 rho_P1_r2_g2.
-Definition hi_gamma_P1_r2_g1 : Q := Eval vm_compute in delta_hiZ (C Source Target Source) q_P1_r2_g1 q_P1_r2_g2 rho_P1_r2_g1 rho_P1_r2_g2.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_gamma_P1_r1_g1). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_gamma_P1_r2_g1 : pair_norms := pair_normsZ (C Source Target Source) (C Source Target Target).
+Definition lo_gamma_P1_r2_g1 : Q := delta_loZ (C Source Target Source) q_P1_r2_g1 q_P1_r2_g2 rho_P1_r2_g1 rho_P1_r2_g2.
+Definition hi_gamma_P1_r2_g1 : Q := delta_hiZ (C Source Target Source) q_P1_r2_g1 q_P1_r2_g2 rho_P1_r2_g1 rho_P1_r2_g2.
 Lemma ok_gamma_P1_r2_g1 : pair_enclosure (C Source Target Source) (C Source Target Target) lo_gamma_P1_r2_g1 hi_gamma_P1_r2_g1 norms_gamma_P1_r2_g1.
 Proof.
   apply (pair_enclosure_of (C Source Target Source) (C Source Target Target) q_P1_r2_g1 q_P1_r2_g2 rho_P1_r2_g1 rho_P1_r2_g2); [exact encl_P1_r2_g1 | exact encl_P1_r2_g2 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_gamma_P1_r2_g1) | vm_cast_no_check (eq_refl hi_gamma_P1_r2_g1) | vm_cast_no_check (eq_refl norms_gamma_P1_r2_g1)].
-Qed.
+    exact_no_check (eq_refl lo_gamma_P1_r2_g1) | exact_no_check (eq_refl hi_gamma_P1_r2_g1) | exact_no_check (eq_refl norms_gamma_P1_r2_g1)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_gamma_P1_r2_g1 : (Delta (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Source Target Target)) <= step_bound Induced Comp_gamma (mdp_ofZ (C Source Target Source)) (mdp_ofZ (C Source Target Target)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_gamma_P1_r2_g1). vm_compute. reflexivity. Qed.
-Definition norms_gamma_P2_r1_g1 : pair_norms := Eval vm_compute in pair_normsZ (C Target Source Source) (C Target Source Target).
-Definition lo_gamma_P2_r1_g1 : Q := Eval vm_compute in delta_loZ (C Target Source Source) q_P2_r1_g1 q_P2_r1_g2 rho_P2_r1_g1 rho_P2_r1_g2.
-Definition hi_gamma_P2_r1_g1 : Q := Eval vm_compute in delta_hiZ (C Target Source Source) q_P2_r1_g1 q_P2_r1_g2 rho_P2_r1_g1 rho_P2_r1_g2.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_gamma_P1_r2_g1). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_gamma_P2_r1_g1 : pair_norms := pair_normsZ (C Target Source Source) (C Target Source Target).
+Definition lo_gamma_P2_r1_g1 : Q := delta_loZ (C Target Source Source) q_P2_r1_g1 q_P2_r1_g2 rho_P2_r1_g1 rho_P2_r1_g2.
+Definition hi_gamma_P2_r1_g1 : Q := delta_hiZ (C Target Source Source) q_P2_r1_g1 q_P2_r1_g2 rho_P2_r1_g1 rho_P2_r1_g2.
 Lemma ok_gamma_P2_r1_g1 : pair_enclosure (C Target Source Source) (C Target Source Target) lo_gamma_P2_r1_g1 hi_gamma_P2_r1_g1 norms_gamma_P2_r1_g1.
 Proof.
   apply (pair_enclosure_of (C Target Source Source) (C Target Source Target) q_P2_r1_g1 q_P2_r1_g2 rho_P2_r1_g1 rho_P2_r1_g2); [exact encl_P2_r1_g1 | exact encl_P2_r1_g2 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_gamma_P2_r1_g1) | vm_cast_no_check (eq_refl hi_gamma_P2_r1_g1) | vm_cast_no_check (eq_refl norms_gamma_P2_r1_g1)].
-Qed.
+    exact_no_check (eq_refl lo_gamma_P2_r1_g1) | exact_no_check (eq_refl hi_gamma_P2_r1_g1) | exact_no_check (eq_refl norms_gamma_P2_r1_g1)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_gamma_P2_r1_g1 : (Delta (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Source Target)) <= step_bound Induced Comp_gamma (mdp_ofZ (C Target Source Source)) (mdp_ofZ (C Target Source Target)))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_gamma_P2_r1_g1). vm_compute. reflexivity. Qed.
-Definition norms_gamma_P2_r2_g1 : pair_norms := Eval vm_compute in pair_normsZ (C Target Target Source) D2.
-Definition lo_gamma_P2_r2_g1 : Q := Eval vm_compute in delta_loZ (C Target Target Source) q_P2_r2_g1 q_P2_r2_g2 rho_P2_r2_g1 rho_P2_r2_g2.
-Definition hi_gamma_P2_r2_g1 : Q := Eval vm_compute in delta_hiZ (C Target Target Source) q_P2_r2_g1 q_P2_r2_g2 rho_P2_r2_g1 rho_P2_r2_g2.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_gamma_P2_r1_g1). vm_cast_no_check (eq_refl true). Qed.
+Definition norms_gamma_P2_r2_g1 : pair_norms := pair_normsZ (C Target Target Source) D2.
+Definition lo_gamma_P2_r2_g1 : Q := delta_loZ (C Target Target Source) q_P2_r2_g1 q_P2_r2_g2 rho_P2_r2_g1 rho_P2_r2_g2.
+Definition hi_gamma_P2_r2_g1 : Q := delta_hiZ (C Target Target Source) q_P2_r2_g1 q_P2_r2_g2 rho_P2_r2_g1 rho_P2_r2_g2.
 Lemma ok_gamma_P2_r2_g1 : pair_enclosure (C Target Target Source) D2 lo_gamma_P2_r2_g1 hi_gamma_P2_r2_g1 norms_gamma_P2_r2_g1.
 Proof.
   apply (pair_enclosure_of (C Target Target Source) D2 q_P2_r2_g1 q_P2_r2_g2 rho_P2_r2_g1 rho_P2_r2_g2); [exact encl_P2_r2_g1 | exact encl_P2_r2_g2 | vm_compute; reflexivity |
-    vm_cast_no_check (eq_refl lo_gamma_P2_r2_g1) | vm_cast_no_check (eq_refl hi_gamma_P2_r2_g1) | vm_cast_no_check (eq_refl norms_gamma_P2_r2_g1)].
-Qed.
+    exact_no_check (eq_refl lo_gamma_P2_r2_g1) | exact_no_check (eq_refl hi_gamma_P2_r2_g1) | exact_no_check (eq_refl norms_gamma_P2_r2_g1)].
+Qed.  (* by unfolding the definitions: nothing computed *)
 Theorem prop1_step_gamma_P2_r2_g1 : (Delta (mdp_ofZ (C Target Target Source)) (mdp_ofZ D2) <= step_bound Induced Comp_gamma (mdp_ofZ (C Target Target Source)) (mdp_ofZ D2))%R.
-Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_gamma_P2_r2_g1). vm_compute. reflexivity. Qed.
+Proof. apply (step_holds_of _ _ _ _ _ _ _ ok_gamma_P2_r2_g1). vm_cast_no_check (eq_refl true). Qed.
 
 Definition all_rows := (encl_P1_r1_g1, qstar_P1_r1_g1, encl_P2_r2_g2, qstar_P2_r2_g2, encl_P1_r1_g2, qstar_P1_r1_g2, encl_P1_r2_g1, qstar_P1_r2_g1, encl_P1_r2_g2, qstar_P1_r2_g2, encl_P2_r1_g1, qstar_P2_r1_g1, encl_P2_r1_g2, qstar_P2_r1_g2, encl_P2_r2_g1, qstar_P2_r2_g1, ok_pair, delta_enclosed, delta_interval_nonempty, delta_certificate, prop1_g1_g1_r1_r1_induced, prop1_g1_g1_r1_r2_induced, prop1_g1_g1_r2_r1_induced, prop1_g1_g1_r2_r2_induced, prop1_g1_g2_r1_r1_induced, prop1_g1_g2_r1_r2_induced, prop1_g1_g2_r2_r1_induced, prop1_g1_g2_r2_r2_induced, prop1_g2_g1_r1_r1_induced, prop1_g2_g1_r1_r2_induced, prop1_g2_g1_r2_r1_induced, prop1_g2_g1_r2_r2_induced, prop1_g2_g2_r1_r1_induced, prop1_g2_g2_r1_r2_induced, prop1_g2_g2_r2_r1_induced, prop1_g2_g2_r2_r2_induced, prop1_g1_g1_r1_r1_entrywise, prop1_g1_g1_r1_r2_entrywise, prop1_g1_g1_r2_r1_entrywise, prop1_g1_g1_r2_r2_entrywise, prop1_g1_g2_r1_r1_entrywise, prop1_g1_g2_r1_r2_entrywise, prop1_g1_g2_r2_r1_entrywise, prop1_g1_g2_r2_r2_entrywise, prop1_g2_g1_r1_r1_entrywise, prop1_g2_g1_r1_r2_entrywise, prop1_g2_g1_r2_r1_entrywise, prop1_g2_g1_r2_r2_entrywise, prop1_g2_g2_r1_r1_entrywise, prop1_g2_g2_r1_r2_entrywise, prop1_g2_g2_r2_r1_entrywise, prop1_g2_g2_r2_r2_entrywise, prop1_chain_r_P_gamma_induced, prop1_chain_r_gamma_P_induced, prop1_chain_P_r_gamma_induced, prop1_chain_P_gamma_r_induced, prop1_chain_gamma_r_P_induced, prop1_chain_gamma_P_r_induced, prop1_chain_r_P_gamma_entrywise, prop1_chain_r_gamma_P_entrywise, prop1_chain_P_r_gamma_entrywise, prop1_chain_P_gamma_r_entrywise, prop1_chain_gamma_r_P_entrywise, prop1_chain_gamma_P_r_entrywise, ok_r_P1_r1_g1, prop1_step_r_P1_r1_g1, ok_r_P1_r1_g2, prop1_step_r_P1_r1_g2, ok_r_P2_r1_g1, prop1_step_r_P2_r1_g1, ok_r_P2_r1_g2, prop1_step_r_P2_r1_g2, ok_P_P1_r1_g1_induced, prop1_step_P_P1_r1_g1_induced, prop1_step_P_P1_r1_g1_entrywise, ok_P_P1_r1_g2_induced, prop1_step_P_P1_r1_g2_induced, prop1_step_P_P1_r1_g2_entrywise, ok_P_P1_r2_g1_induced, prop1_step_P_P1_r2_g1_induced, prop1_step_P_P1_r2_g1_entrywise, ok_P_P1_r2_g2_induced, prop1_step_P_P1_r2_g2_induced, prop1_step_P_P1_r2_g2_entrywise, ok_gamma_P1_r1_g1, prop1_step_gamma_P1_r1_g1, ok_gamma_P1_r2_g1, prop1_step_gamma_P1_r2_g1, ok_gamma_P2_r1_g1, prop1_step_gamma_P2_r1_g1, ok_gamma_P2_r2_g1, prop1_step_gamma_P2_r2_g1).

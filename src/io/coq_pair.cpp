@@ -145,14 +145,14 @@ class Writer {
     const std::string t = tag_of(c.own), D = term_of(c.own);
     v_ << "\n(* " << c.own << ": " << (c.exact ? "exact" : "enclosure-mode") << " witness from " << c.file << ". *)\n"
        << "Definition q_" << t << " : tableZ := " << c.table << ".\n"
-       << "Definition rho_" << t << " : Q := Eval vm_compute in radiusZ " << D << " q_" << t << ".\n"
+       << "Definition rho_" << t << " : Q := radiusZ " << D << " q_" << t << ".  (* computed once, where a verdict first needs it *)\n"
        << "Lemma encl_" << t << " : qstar_within " << D << " q_" << t << " rho_" << t << " = true.\n"
-       << "Proof. vm_cast_no_check (eq_refl true). Qed.  (* the kernel computes the residual once, at Qed *)\n";
+       << "Proof. apply qstar_within_self. vm_cast_no_check (eq_refl true). Qed.\n";
     names_.push_back("encl_" + t);
     if (c.exact) {
       v_ << "Theorem qstar_" << t << " : forall s a, (s < " << pair_.source.states << ")%nat -> (a < "
          << pair_.source.actions << ")%nat -> Qstar (mdp_ofZ " << D << ") (s, a) = qfunZ q_" << t << " (s, a).\n"
-         << "Proof. apply (qstar_exactZ " << D << " q_" << t << "). vm_compute. reflexivity. Qed.\n";
+         << "Proof. apply (qstar_exactZ " << D << " q_" << t << "). vm_cast_no_check (eq_refl true). Qed.\n";
       names_.push_back("qstar_" + t);
     }
     for (const auto& x : c.corners) {
@@ -171,28 +171,28 @@ class Writer {
     return s;
   }
 
-  // The enclosure of Delta between the data of corners a and b (stated on their classes' own corners).
+  // The enclosure of Delta between corners a and b (on their classes' own corners). Nothing computed here:
+  // lo, hi, norms are what pair_enclosure_of asks for, literally; the VM evaluates each once, for the verdicts.
   std::string enclosure(const std::string& a, const std::string& b, const std::string& tag) {
     const std::size_t ca = class_of(a), cb = class_of(b);
     auto it = ok_.find({ca, cb});
     if (it != ok_.end()) return it->second;
     const DataClass &A = classes_[ca], &B = classes_[cb];
     const std::string DA = term_of(A.own), DB = term_of(B.own), tA = tag_of(A.own), tB = tag_of(B.own);
-    v_ << "Definition norms_" << tag << " : pair_norms := Eval vm_compute in pair_normsZ " << DA << " " << DB << ".\n";
+    v_ << "Definition norms_" << tag << " : pair_norms := pair_normsZ " << DA << " " << (ca == cb ? DA : DB) << ".\n";
     if (ca == cb) {
       v_ << "Definition lo_" << tag << " : Q := 0%Q.\nDefinition hi_" << tag << " : Q := 0%Q.  (* the same data *)\n"
          << "Lemma ok_" << tag << " : pair_enclosure " << DA << " " << DA << " lo_" << tag << " hi_" << tag << " norms_" << tag
-         << ".\nProof. apply pair_enclosure_same; [exact (within_wf _ _ _ encl_" << tA
-         << ") | vm_cast_no_check (eq_refl norms_" << tag << ")]. Qed.\n";
+         << ".\nProof. apply pair_enclosure_same; [exact (within_wf _ _ _ encl_" << tA << ") | exact_no_check (eq_refl norms_" << tag << ")]. Qed.\n";
     } else {
       const std::string args = DA + " q_" + tA + " q_" + tB + " rho_" + tA + " rho_" + tB;
-      v_ << "Definition lo_" << tag << " : Q := Eval vm_compute in delta_loZ " << args << ".\n"
-         << "Definition hi_" << tag << " : Q := Eval vm_compute in delta_hiZ " << args << ".\n"
+      v_ << "Definition lo_" << tag << " : Q := delta_loZ " << args << ".\n"
+         << "Definition hi_" << tag << " : Q := delta_hiZ " << args << ".\n"
          << "Lemma ok_" << tag << " : pair_enclosure " << DA << " " << DB << " lo_" << tag << " hi_" << tag << " norms_" << tag
          << ".\nProof.\n  apply (pair_enclosure_of " << DA << " " << DB << " q_" << tA << " q_" << tB << " rho_" << tA
          << " rho_" << tB << "); [exact encl_" << tA << " | exact encl_" << tB << " | vm_compute; reflexivity |\n"
-         << "    vm_cast_no_check (eq_refl lo_" << tag << ") | vm_cast_no_check (eq_refl hi_" << tag
-         << ") | vm_cast_no_check (eq_refl norms_" << tag << ")].\nQed.\n";
+         << "    exact_no_check (eq_refl lo_" << tag << ") | exact_no_check (eq_refl hi_" << tag << ") | exact_no_check (eq_refl norms_"
+         << tag << ")].\nQed.  (* by unfolding the definitions: nothing computed *)\n";
     }
     names_.push_back("ok_" + tag);
     ok_[{ca, cb}] = tag;
@@ -218,7 +218,7 @@ class Writer {
       if (in.theorem == "delta") {  // the certificate's printed enclosure, from the computed one
         v_ << "Theorem delta_certificate : (Q2R " << coq_q(in.lhs.lo) << "%Q <= Delta M1 M2 <= Q2R " << coq_q(in.lhs.hi)
            << "%Q)%R.  (* " << in.file << " *)\nProof. " << pair_prelude()
-           << "apply (delta_within_of _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity. Qed.\n";
+           << "apply (delta_within_of _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true). Qed.\n";
         names_.push_back("delta_certificate");
       }
   }
@@ -239,7 +239,7 @@ class Writer {
                                "; r_p := " + side_term(p.at("r_p")) + "; r_pp := " + side_term(p.at("r_pp")) + " |}";
     const char* lemma = in.verdict == Verdict::holds ? "prop1_holds_of" : "prop1_fails_of";
     verdict(in, "Delta M1 M2", "prop1_rhs " + norm_term(p.at("norm").get<std::string>()) + " M1 M2 " + choice,
-            pair_prelude() + "apply (" + lemma + " _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity.");
+            pair_prelude() + "apply (" + lemma + " _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true).");
   }
 
   void chain(const Instance& in) {
@@ -251,7 +251,7 @@ class Writer {
                      "  (* prop1_ordered: no Q* needed *)");
     verdict(in, "Delta M1 M2", rhs,
             pair_prelude() + "apply (" + (in.verdict == Verdict::holds ? "chain_holds_of" : "chain_fails_of") +
-                " _ _ _ _ _ _ _ ok_pair). vm_compute. reflexivity.");
+                " _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true).");
   }
 
   void step(const Instance& in) {
@@ -264,7 +264,7 @@ class Writer {
     const std::string A = "(mdp_ofZ " + term_of(from) + ")", B = "(mdp_ofZ " + term_of(to) + ")";
     verdict(in, "Delta " + A + " " + B, "step_bound " + norm + " " + comp + " " + A + " " + B,
             rewrites({from, to}) + "apply (" + (in.verdict == Verdict::holds ? "step_holds_of" : "step_fails_of") +
-                " _ _ _ _ _ _ _ ok_" + ok + "). vm_compute. reflexivity.");
+                " _ _ _ _ _ _ _ ok_" + ok + "). vm_cast_no_check (eq_refl true).");
   }
 };
 
