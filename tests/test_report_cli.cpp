@@ -103,6 +103,21 @@ TEST_CASE("report --format md: the same content as Markdown, short fractions inl
   CHECK(std::regex_search(slurp(tmp / "r.md"), std::regex("^<!-- generator: ttql-certify report sha256=[0-9a-f]{64} -->\n# ")));
 }
 
+TEST_CASE("report: a run with --normalize says that the certified rows are rescaled, and by how much") {
+  const test::TempDir tmp("report-normalize");
+  const fs::path pair = tmp / "near.json", dir = tmp / "certs";
+  write_file(pair, R"({"source": {"gamma": "1/2", "reward": [[1], [0]], "transition": [[["0.5000001", "0.5"]], [[0, 1]]]},
+                       "target": {"gamma": "1/2", "reward": [[1], [0]], "transition": [[[1, 0]], [[0, 1]]]}})");
+  REQUIRE(test::run({pair.string(), "--out", dir.string(), "--no-rates", "--normalize", "-q"}).code == 0);
+  const test::Run r = report({dir.string(), "--mdp", pair.string(), "--format", "md"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("rescaled by --normalize: rows rescaled 1, the largest \\|sum − 1\\| 1/10000000 (tolerance 1/1000000)"));
+  const test::Run plain = report({kHandCerts, "--mdp", kHand, "--format", "md"});
+  REQUIRE(plain.code == 0);
+  CHECK_THAT(plain.out, !Catch::Contains("--normalize"));
+}
+
 TEST_CASE("report refuses a pair run without its pair file, and writes nothing") {
   const test::TempDir tmp("report-no-mdp");
   const fs::path out = tmp / "report.html";

@@ -10,6 +10,10 @@ PairSection pair_section(const RunDirectory& run, const ReportContext& ctx) {
   PairSection p;
   p.heading = "Pair " + run.pair_name + " (" + dir_label(run) + ")";
   p.sha256 = run.pair_sha256;
+  if (const auto nz = run.documents.at("summary.json").find("normalization"); nz != run.documents.at("summary.json").end())
+    p.normalization = "The certified MDPs are the file's rows rescaled by --normalize: rows rescaled " +
+                      std::to_string(nz->value("rows_rescaled", std::uint64_t{0})) + ", the largest |sum − 1| " +
+                      nz->value("largest_deviation", std::string("?")) + " (tolerance " + nz->value("tolerance", std::string("?")) + ").";
   for (const char* role : {"source", "target"}) {
     std::string file;
     for (const auto& r : run.documents.at("summary.json").at("instances"))

@@ -140,6 +140,7 @@ std::string render_report_html(const ReportModel& m) {
     const auto& p = m.pairs[k];
     o += "<section id=\"pair-" + std::to_string(k) + "\">\n<h2>" + html_escape(p.heading) + "</h2>\n<p>Input SHA-256 <code>" + html_escape(p.sha256) +
          "</code>. Numbers are decimals rounded outward (the text encloses the certified value); hover for the exact rational.</p>\n";
+    if (!p.normalization.empty()) o += "<p class=\"status s-corrected\">" + html_escape(p.normalization) + "</p>\n";
     o += "<p><strong>Δ = ‖Q1* − Q2*‖∞ = " + html_number(p.delta) + "</strong>, attained at (s, a) = (" + std::to_string(p.argmax_state) +
          ", " + std::to_string(p.argmax_action) + ") (" + html_link(p.delta_certificate) + ").</p>\n";
     for (const auto& t : p.qstar) {
@@ -219,6 +220,7 @@ std::string render_report_markdown(const ReportModel& m) {
   for (const auto& p : m.pairs) {
     o += "## " + markdown_escape(p.heading) + "\n\nInput SHA-256 `" + p.sha256 +
          "`. Numbers are decimals rounded outward (the text encloses the certified value); exact values in the footnotes.\n\n";
+    if (!p.normalization.empty()) o += "**" + markdown_escape(p.normalization) + "**\n\n";
     o += "**Δ = ‖Q1\\* − Q2\\*‖∞ = " + fn.cite(p.delta) + "**, attained at (s, a) = (" + std::to_string(p.argmax_state) + ", " +
          std::to_string(p.argmax_action) + ") (" + md_link(p.delta_certificate) + ").\n\n";
     for (const auto& t : p.qstar) {

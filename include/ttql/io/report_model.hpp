@@ -59,6 +59,8 @@ struct PairSection {
   ShownNumber delta;
   long argmax_state = 0, argmax_action = 0;
   Link delta_certificate;
+  // With --normalize: what it rescaled (summary.json's normalization), as a sentence; else "".
+  std::string normalization;
 };
 
 struct VerificationRow {
