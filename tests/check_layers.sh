@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Each layer of the producer includes only the layers below it (docs/design.md, "Layers"):
-# core < mdp < solve < results < rates < stats < paper < sim < output < figures < coq < report <
-# pipeline < app; at most 15 sources in a folder. CLI11 only in app, Eigen only in solve;
+# core < mdp < solve < results < rates < stats < paper < sim < documents < output < figures < coq <
+# report < pipeline < app; at most 15 sources in a folder. Below documents no document is built
+# (no JSON value: results/ computes and decides, documents/ writes). CLI11 only in app, Eigen only in solve;
 # outside core no rounding direction named, no directed rounding and no verdict decided
 # (docs/design.md, "The trusted core"); one reader of the pair format (no parse_mdp_pair in
 # src/), and no source file over 300 lines. Paths are taken relative to SOURCE_DIR, so where
@@ -10,7 +11,7 @@
 # Usage: check_layers.sh SOURCE_DIR
 set -uo pipefail
 cd "$1" || exit 2
-order=(core mdp solve results rates stats paper sim output figures coq report pipeline app)
+order=(core mdp solve results rates stats paper sim documents output figures coq report pipeline app)
 declare -A rank_of
 for i in "${!order[@]}"; do rank_of[${order[$i]}]=$i; done
 mapfile -t files < <(find src include/ttql -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.cc' -o -name '*.cxx' \
@@ -56,6 +57,15 @@ verdict='Verdict::(holds|violated)|static_cast<[[:space:]]*(ttql::)?Verdict[[:sp
 while read -r hit; do fail "$hit: a verdict decided outside core/decide.cpp"; done < <(
   grep -nE "$verdict" "${not_core[@]}" | grep -vE '(==|!=)[[:space:]]*(ttql::)?Verdict::|case[[:space:]]+(ttql::)?Verdict::' |
   cut -d: -f1,2)
+# Below documents, no JSON document is built: no Json value and no nlohmann outside core's
+# strict reader (core/json_reader.cpp) and the alias itself (core/json.hpp).
+below_documents=()
+for f in "${files[@]}"; do
+  ((rank_of[${layer[$f]}] < rank_of[documents])) && [[ $f != src/core/json_reader.cpp && $f != include/ttql/core/json.hpp ]] &&
+    below_documents+=("$f")
+done
+while read -r hit; do fail "$hit: a JSON document built below documents/"; done < <(
+  grep -nE '\bJson\b|nlohmann|ordered_json' "${below_documents[@]}" | grep -vE '^[^:]+:[0-9]+:[[:space:]]*//' | cut -d: -f1,2)
 # One reader of the pair format in the tool: the DOM reader is the tests' oracle (tests/oracle/).
 for f in $(grep -lE '^[^/]*\bparse_mdp_pair\b' "${files[@]}"); do
   fail "$f calls parse_mdp_pair, the tests' DOM oracle; src/ reads pairs with read_mdp_pair"

@@ -38,6 +38,9 @@ src/solve/kernels/k.cc|double z = add_up(1, 2);
 src/results/x.cpp|#include <CLI/CLI.hpp>
 src/newlayer/x.cpp|int x;
 src/results/huge.cpp|PADDING
+src/results/delta.cpp|Json params = Json::object();
+src/sim/audit.cpp|nlohmann::json j;
+include/ttql/rates/rate_series.hpp|#include <nlohmann/json.hpp>
 CASES
 ((status == 0)) && echo "ok: every injected violation fails check_layers.sh"
 exit $status

@@ -22,7 +22,7 @@ RateSeries thm1_series(std::vector<RateRow> rows) {
   s.theorem = "thm1";
   s.form = "rhs";
   s.ratio = "3/5";
-  s.extra_params = Json{{"e1", "1"}, {"delta", "1/20"}};
+  s.thm1 = RateSeries::Thm1Constants{1, Rational(1, 20), {}, 0, 0};
   s.rows = std::move(rows);
   return s;
 }

@@ -16,10 +16,10 @@ namespace {
 
 using test::hand_pair;
 
-std::vector<Instance> certify(const MdpPair& p) {
+std::vector<Certificate> certify(const MdpPair& p) {
   CertifyOptions o;
   o.rates = false;
-  return certify_pair(p, "0", o, nullptr).instances;
+  return certify_pair(p, "0", o, nullptr).certificates;
 }
 
 bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
@@ -82,7 +82,7 @@ TEST_CASE("pair.v shares a component equal to the source's and rewrites corners 
 
 TEST_CASE("pair.v: a violated verdict is proven as rhs < Delta, an undecided one gets no theorem") {
   const MdpPair p = hand_pair();
-  std::vector<Instance> in = certify(p);
+  std::vector<Certificate> in = certify(p);
   std::size_t prop1 = 0, chain = 0;
   for (std::size_t i = 0; i < in.size(); ++i) {
     if (in[i].file == "prop1-g1-g2-r1-r2-entrywise.json") prop1 = i;
@@ -117,14 +117,14 @@ TEST_CASE("pair.v when source and target are one MDP: Delta = 0 and the target r
 
 TEST_CASE("pair.v refuses certificates whose qstar tables do not cover a corner a verdict names") {
   const MdpPair p = hand_pair();
-  std::vector<Instance> in = certify(p);
-  in.erase(std::remove_if(in.begin(), in.end(), [](const Instance& i) { return i.file == "qstar-P2-r1-g1.json"; }), in.end());
+  std::vector<Certificate> in = certify(p);
+  in.erase(std::remove_if(in.begin(), in.end(), [](const Certificate& i) { return i.file == "qstar-P2-r1-g1.json"; }), in.end());
   CHECK_THROWS_AS(coq_pair_development(p, in), std::logic_error);
 }
 
 TEST_CASE("pair.v's table is the midpoint of each certified enclosure over one denominator") {
   const MdpPair p = hand_pair();
-  std::vector<Instance> in = certify(p);
+  std::vector<Certificate> in = certify(p);
   for (auto& i : in)
     if (i.file == "qstar-source.json") {
       i.large_text = nullptr;  // the grid below replaces the certified one
@@ -140,7 +140,7 @@ TEST_CASE("pair.v's table is the midpoint of each certified enclosure over one d
 // The same numbers as Words.v's zs_of_examples, which checks in Coq that they decode back.
 TEST_CASE("pair.v's words: negative numbers set 2^61, each limb above the last 61 bits is 2^62 + limb") {
   const MdpPair p = hand_pair();
-  std::vector<Instance> in = certify(p);
+  std::vector<Certificate> in = certify(p);
   auto e = [](const char* x) { return Json{{"lo", x}, {"hi", x}}; };
   for (auto& i : in)
     if (i.file == "qstar-source.json") {

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "test_support.hpp"
-#include "ttql/results/enclosure_text.hpp"
+#include "ttql/documents/enclosure_text.hpp"
 
 using namespace ttql;
 using test::Q;

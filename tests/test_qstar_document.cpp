@@ -11,20 +11,20 @@ using test::Q;
 namespace {
 using test::hand_pair;
 
-std::vector<Instance> qstar_instances_of(const MdpPair& p, SolveMode mode) {
+std::vector<Certificate> qstar_instances_of(const MdpPair& p, SolveMode mode) {
   CertifyOptions o;
   o.rates = false;
   o.mode = mode;
-  std::vector<Instance> out;
-  for (auto& in : certify_pair(p, "0", o, nullptr).instances)
+  std::vector<Certificate> out;
+  for (auto& in : certify_pair(p, "0", o, nullptr).certificates)
     if (in.theorem == "qstar") out.push_back(std::move(in));
   return out;
 }
 
 // What the certificate's text must be: the library's dump with the grid as a JSON value.
-std::string library_text(const CertHeader& h, const Instance& in) {
+std::string library_text(const CertHeader& h, const Certificate& in) {
   Json j = certificate_json(h, in);
-  j["q"] = instance_details(in).at("q");
+  j["q"] = certificate_details(in).at("q");
   return dump_document(j);
 }
 }  // namespace
@@ -52,7 +52,7 @@ TEST_CASE("the Q* grid's text is what the JSON library prints, exact and enclose
 TEST_CASE("the Q* grid of the hand pair's source is Q* solved by hand") {
   // gamma = 1/2: V(0) = 2 (stay, reward 1), V(1) = 4/3 (the coin action, 1/2 + (2 + V(1))/4).
   const auto qs = qstar_instances_of(hand_pair(), SolveMode::exact);
-  const Instance& source = qs.at(0);
+  const Certificate& source = qs.at(0);
   REQUIRE(source.params.at("mdp") == "source");
   const Json q = Json::parse(certificate_text(CertHeader{"0", "hand-pair", false}, source)).at("q");
   const char* expected[2][2] = {{"2", "2/3"}, {"2/3", "4/3"}};
@@ -64,7 +64,7 @@ TEST_CASE("the Q* grid of the hand pair's source is Q* solved by hand") {
 }
 
 TEST_CASE("an instance without a large member is printed by the library alone") {
-  Instance in;
+  Certificate in;
   in.theorem = "delta";
   in.params = Json::object();
   in.details = Json{{"q", nullptr}};

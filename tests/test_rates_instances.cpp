@@ -10,6 +10,7 @@
 #include "ttql/rates/rate_blocks.hpp"
 #include "ttql/rates/rate_ranges.hpp"
 #include "ttql/rates/rates_instances.hpp"
+#include "ttql/documents/rate_documents.hpp"
 #include "ttql/core/errors.hpp"
 #include "ttql/core/comma_list.hpp"
 #include "ttql/core/rational.hpp"
@@ -91,8 +92,9 @@ TEST_CASE("the corrected Theorem 1 encloses alpha_n E_1 + range sqrt(ln(2 pairs 
   o.range = 9;
   auto all = decide_rates(DiscountedRatios{Rational(0), {}}, {1, 2, 4}, o);
   const RateSeries& s = find(all, "thm1", "corrected");
-  CHECK(s.extra_params.at("pairs") == 4);
-  CHECK(s.extra_params.at("range") == "9");
+  REQUIRE(s.thm1);
+  CHECK(s.thm1->pairs == 4);
+  CHECK(s.thm1->range == 9);
   const char* expected[] = {"1533682459671492215638630750746367387962/100000000000000000000000000000000000000",
                             "1063766589301921091695420306628468091749/100000000000000000000000000000000000000",
                             "7418412298357461078193153753731836939810/1000000000000000000000000000000000000000"};

@@ -13,7 +13,7 @@
 #include "ttql/mdp/pair_reader.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/output/output_dir.hpp"
-#include "ttql/paper/pair_headline.hpp"
+#include "ttql/documents/pair_headline.hpp"
 #include "ttql/paper/paper_results.hpp"
 #include "ttql/rates/rates_instances.hpp"
 #include "ttql/core/rational.hpp"
@@ -55,7 +55,7 @@ std::string name_from_path(const std::string& input) {
 }
 
 void print_pair_report(std::ostream& out, const PairResult& result, const std::string& mdp_gamma, unsigned rates_precision) {
-  print_table(out, result.instances);
+  print_table(out, result.certificates);
   std::vector<RatesLine> lines;
   const bool thm1_not_covered = !result.warnings.empty();
   for (const auto& r : result.rates)

@@ -11,6 +11,7 @@
 #include "ttql/output/output_dir.hpp"
 #include "ttql/paper/paper_results.hpp"
 #include "ttql/core/rational.hpp"
+#include "ttql/documents/rate_documents.hpp"
 #include "ttql/rates/rates_instances.hpp"
 #include "ttql/report/report.hpp"
 
@@ -166,7 +167,6 @@ int rates(const RatesArgs& args, std::ostream& out, std::ostream& err) {
   const unsigned precision = args.precision;
   const bool coq = args.coq, json = args.output.json, fail_on_violation = args.fail_on_violation;
   const std::string& out_dir = args.output.out;
-  Json rows = Json::array(), findings = Json::array();
   OutputFiles files;
   std::vector<std::string> coq_notes;
   std::vector<RatesLine> lines;
@@ -181,27 +181,11 @@ int rates(const RatesArgs& args, std::ostream& out, std::ostream& err) {
         coq_notes.push_back(file + ": no Coq script (" + coq_rates_why_none(s) + ")");
       }
     }
-    for (const auto& r : rate_summary_rows(s, file)) rows.push_back(r);
     lines.push_back(RatesLine{&s, "", ""});
-    Json violated = Json::array();
-    std::optional<std::uint64_t> smallest;
-    for (const auto& run : merge_runs(s)) {
-      if (!s.claims || run.verdict != Verdict::violated) continue;
-      violated.push_back(format_n_ranges(run.ranges));
-      if (!smallest) smallest = run.first;
-    }
-    if (smallest && s.theorem != "lemma2")
-      findings.push_back(Json{{"theorem", s.theorem}, {"form", s.form}, {"gamma_beta", s.ratio}, {"violated_n", violated},
-                              {"smallest_violating_n", *smallest}, {"file", file}});
   }
   const std::vector<ResultTally> tallies = tally_results({}, all);
   const ResultTally total = total_tally(tallies);
-  Json summary{{"format", kCertFormat},
-               {"tool", version_text()},
-               {"precision_bits", precision},
-               {"counts", Json{{"holds", total.holds}, {"violated", total.violated}, {"undecided", total.undecided}}},
-               {"violations", findings},
-               {"instances", rows}};
+  const Json summary = rates_summary_json(all, precision);
   files.emplace_back("summary.json", dump_document(summary));
   const std::string coq_line = coq ? add_coq_report(files, coq_notes) : std::string();
   if (const std::string n = removed_notice(write_output_directory(request, files)); !n.empty())

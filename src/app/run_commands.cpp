@@ -4,7 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "ttql/sim/audit.hpp"
+#include "ttql/documents/audit_document.hpp"
 #include "ttql/core/names.hpp"
 #include "ttql/app/command_line.hpp"
 #include "ttql/sim/experiment.hpp"
@@ -18,7 +18,7 @@
 #include "ttql/rates/rates_instances.hpp"
 #include "ttql/core/sha256.hpp"
 #include "ttql/figures/experiment_output.hpp"
-#include "ttql/pipeline/pair_documents.hpp"
+#include "ttql/documents/pair_documents.hpp"
 
 namespace ttql {
 namespace {

@@ -5,4 +5,4 @@ add_library(ttql_coq STATIC
   coq_pair_text.cpp
   coq_regenerate.cpp
 )
-target_link_libraries(ttql_coq PUBLIC ttql_rates)
+target_link_libraries(ttql_coq PUBLIC ttql_documents)

@@ -62,8 +62,8 @@ std::string coq_rates_why_none(const RateSeries& s) {
 std::optional<CoqScript> coq_rates(const RateSeries& s, const std::string& json_file) {
   if (s.theorem != "thm1" || s.form != "rhs" || s.ratio == "sequence") return std::nullopt;
   const Rational c = rational_of(s.ratio);
-  const Rational e1 = rational_of(s.extra_params.at("e1").get<std::string>());
-  const Rational delta = rational_of(s.extra_params.at("delta").get<std::string>());
+  if (!s.thm1) throw std::logic_error("coq_rates: a thm1 series without its constants");
+  const Rational &e1 = s.thm1->e1, &delta = s.thm1->delta;
   std::ostringstream body;
   std::vector<std::string> names;
   struct Skipped {

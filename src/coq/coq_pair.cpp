@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "ttql/core/rational.hpp"
+#include "ttql/documents/rate_documents.hpp"
 
 namespace ttql {
 namespace {
@@ -25,7 +26,7 @@ struct DataClass {
 
 class Writer {
  public:
-  Writer(const MdpPair& pair, const std::vector<Instance>& instances) : pair_(pair), instances_(instances) {}
+  Writer(const MdpPair& pair, const std::vector<Certificate>& certificates) : pair_(pair), instances_(certificates) {}
 
   CoqScript run() {
     data();
@@ -51,7 +52,7 @@ class Writer {
 
  private:
   const MdpPair& pair_;
-  const std::vector<Instance>& instances_;
+  const std::vector<Certificate>& instances_;
   std::ostringstream v_;
   std::vector<DataClass> classes_;
   std::map<std::string, std::size_t> class_of_;                   // corner label -> class
@@ -103,7 +104,7 @@ class Writer {
        << "; z_discount := " << coq_q(m.gamma) << "%Q |}.\n";
   }
 
-  void add_class(const Instance& in) {
+  void add_class(const Certificate& in) {
     const std::string corner = in.params.at("corner").get<std::string>();
     if (class_of_.count(corner)) return;  // source and target are one MDP: one certificate suffices
     DataClass c;
@@ -114,7 +115,7 @@ class Writer {
     c.file = in.file;
     // q_hat = the midpoint of each certified enclosure (Q* itself when exact), over one denominator.
     std::vector<std::vector<Rational>> q;
-    const Json details = instance_details(in);  // named: a range-for over a temporary's member dangles
+    const Json details = certificate_details(in);  // named: a range-for over a temporary's member dangles
     for (const auto& row : details.at("q")) {
       q.emplace_back();
       for (const auto& e : row) {
@@ -224,7 +225,7 @@ class Writer {
   }
 
   // Delta LHS <= RHS when it holds, RHS < Delta LHS when violated.
-  void verdict(const Instance& in, const std::string& lhs, const std::string& rhs, const std::string& proof,
+  void verdict(const Certificate& in, const std::string& lhs, const std::string& rhs, const std::string& proof,
                const std::string& comment = "") {
     const std::string name = theorem_name(in.file);
     const bool holds = in.verdict == Verdict::holds;
@@ -233,7 +234,7 @@ class Writer {
     names_.push_back(name);
   }
 
-  void prop1(const Instance& in) {
+  void prop1(const Certificate& in) {
     const Json& p = in.params;
     const std::string choice = "{| gamma_p := " + side_term(p.at("gamma_p")) + "; gamma_pp := " + side_term(p.at("gamma_pp")) +
                                "; r_p := " + side_term(p.at("r_p")) + "; r_pp := " + side_term(p.at("r_pp")) + " |}";
@@ -242,7 +243,7 @@ class Writer {
             pair_prelude() + "apply (" + lemma + " _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true).");
   }
 
-  void chain(const Instance& in) {
+  void chain(const Certificate& in) {
     std::string order = in.params.at("order").get<std::string>();
     std::replace(order.begin(), order.end(), ',', '_');
     const std::string norm = norm_term(in.params.at("norm").get<std::string>()), rhs = "chain_bound " + norm + " M1 M2 " + order;
@@ -254,7 +255,7 @@ class Writer {
                 " _ _ _ _ _ _ _ ok_pair). vm_cast_no_check (eq_refl true).");
   }
 
-  void step(const Instance& in) {
+  void step(const Certificate& in) {
     const Json& p = in.params;
     const std::string from = p.at("from").get<std::string>(), to = p.at("to").get<std::string>();
     const std::string norm = p.contains("norm") ? norm_term(p.at("norm").get<std::string>()) : "Induced";
@@ -270,11 +271,11 @@ class Writer {
 
 }  // namespace
 
-CoqScript coq_pair_development(const MdpPair& pair, const std::vector<Instance>& instances) {
+CoqScript coq_pair_development(const MdpPair& pair, const std::vector<Certificate>& instances) {
   return Writer(pair, instances).run();
 }
 
-void add_pair_coq_scripts(const MdpPair& pair, const std::vector<Instance>& instances,
+void add_pair_coq_scripts(const MdpPair& pair, const std::vector<Certificate>& instances,
                           const std::vector<const RateSeries*>& rates,
                           std::vector<std::pair<std::string, std::string>>& files, std::vector<std::string>& notes) {
   auto add = [&](CoqScript script, const std::string& prefix) {
@@ -287,13 +288,12 @@ void add_pair_coq_scripts(const MdpPair& pair, const std::vector<Instance>& inst
   else
     notes.push_back("pair.v: not written: |S| |A| |S| = " + std::to_string(entries) + " transition entries, above the " +
                     std::to_string(kCoqPairMaxEntries) + " a Coq development states in reasonable time and memory");
-  for (const RateSeries* s : rates) {
-    const RateSeries& series = *s;
-    const std::string file = rate_file_name(series);
-    if (auto script = coq_rates(series, file))
+  for (const RateSeries* series : rates) {
+    const std::string file = rate_file_name(*series);
+    if (auto script = coq_rates(*series, file))
       add(std::move(*script), file + ": ");
     else
-      notes.push_back(file + ": no Coq script (" + coq_rates_why_none(series) + ")");
+      notes.push_back(file + ": no Coq script (" + coq_rates_why_none(*series) + ")");
   }
 }
 

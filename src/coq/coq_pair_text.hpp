@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ttql/mdp/mdp.hpp"
-#include "ttql/results/certificate.hpp"
+#include "ttql/documents/certificate.hpp"
 
 namespace ttql::coq_text {
 

@@ -9,8 +9,8 @@
 #include "ttql/core/rational.hpp"
 #include "ttql/coq/coq_export.hpp"
 #include "ttql/coq/coq_pair.hpp"
-#include "ttql/results/certificate.hpp"
-#include "ttql/rates/rate_documents.hpp"
+#include "ttql/documents/certificate.hpp"
+#include "ttql/documents/rate_documents.hpp"
 #include "ttql/rates/rate_series.hpp"
 
 namespace ttql {
@@ -69,10 +69,10 @@ Json certificate(const fs::path& dir, const Json& name, const std::string& sha25
   return doc;
 }
 
-// The Instance a certificate was written from (certificate_json, read back).
-Instance instance_of(const Json& doc, const std::string& file_name, const fs::path& file) {
+// The Certificate a certificate was written from (certificate_json, read back).
+Certificate instance_of(const Json& doc, const std::string& file_name, const fs::path& file) {
   static const std::set<std::string> header{"format", "tool", "input", "theorem", "params", "statement", "lhs", "rhs", "verdict"};
-  Instance in;
+  Certificate in;
   in.theorem = member(doc, "theorem", file).get<std::string>();
   in.params = member(doc, "params", file);
   in.statement = member(doc, "statement", file).get<std::string>();
@@ -94,9 +94,9 @@ RateSeries series_of(const Json& doc, const fs::path& file) {
   const Json& params = member(doc, "params", file);
   s.form = member(params, "form", file).get<std::string>();
   s.ratio = member(params, "gamma_beta", file).get<std::string>();
-  for (const char* key : {"e1", "delta"})
-    if (params.contains(key)) s.extra_params[key] = params.at(key);
   if (s.theorem != "thm1") return s;
+  s.thm1 = RateSeries::Thm1Constants{rational_member(params, "e1", file),
+                                     rational_member(params, "delta", file), {}, 0, 0};
   for (const Json& r : member(doc, "rows", file)) {
     RateRow row;
     row.n = (r.contains("n") ? member(r, "n", file) : member(r, "n_from", file)).get<std::uint64_t>();
@@ -128,7 +128,7 @@ std::vector<std::pair<std::string, std::string>> regenerate_coq_scripts(const Md
   if (pair && member(member(summary, "input", file), "sha256", file) != sha256)
     throw UsageError("coq: " + dir.string() + " is not a run on this pair file (summary.json's input.sha256 differs)");
   if (!pair && summary.contains("input")) throw UsageError("coq: " + dir.string() + " is a run on a pair file: give it (--mdp)");
-  std::vector<Instance> instances;
+  std::vector<Certificate> instances;
   // pair.v is written only up to kCoqPairMaxEntries: above, its certificates are not read.
   if (pair && pair->source.states * pair->source.actions * pair->source.states <= kCoqPairMaxEntries)
     for (const Json& row : member(summary, "instances", file)) {

@@ -17,6 +17,6 @@ add_library(ttql_core STATIC
   sha256.cpp
 )
 target_link_libraries(ttql_core PUBLIC PkgConfig::GMP MPFI::MPFI MPFR::MPFR Boost::headers
-  PRIVATE nlohmann_json::nlohmann_json OpenSSL::Crypto)
+  nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
 target_include_directories(ttql_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_definitions(ttql_core PUBLIC TTQL_VERSION="${PROJECT_VERSION}")

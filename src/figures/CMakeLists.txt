@@ -3,4 +3,4 @@ add_library(ttql_figures STATIC
   experiment_figures.cpp
   experiment_output.cpp
 )
-target_link_libraries(ttql_figures PUBLIC ttql_sim)
+target_link_libraries(ttql_figures PUBLIC ttql_documents)

@@ -11,6 +11,8 @@
 
 #include "experiment_text.hpp"
 #include "ttql/figures/experiment_output.hpp"
+#include "ttql/documents/certificate.hpp"
+#include "ttql/documents/experiment_document.hpp"
 #include "ttql/core/rational.hpp"
 
 namespace ttql {
@@ -38,16 +40,6 @@ std::string runs_csv(const ExperimentResult& r) {
         << num(run.final_error.lower) << ',' << num(run.final_error.upper) << ',' << run.transfers.transfers << ','
         << run.transfers.beta_above_1 << ',' << run.transfers.beta_maybe_above_1 << '\n';
   return o.str();
-}
-
-TransferCounts total_transfers(const Curve& c) {
-  TransferCounts t;
-  for (const auto& run : c.runs) {
-    t.transfers += run.transfers.transfers;
-    t.beta_above_1 += run.transfers.beta_above_1;
-    t.beta_maybe_above_1 += run.transfers.beta_maybe_above_1;
-  }
-  return t;
 }
 
 // E_N against Delta for every curve that has a source, and from which step its mean stays above Q-learning's.
@@ -99,37 +91,8 @@ std::string experiment_table(const ExperimentResult& r) {
 
 std::vector<std::pair<std::string, std::string>> experiment_files(const ExperimentResult& r, bool plots) {
   std::vector<std::pair<std::string, std::string>> files;
-  Json curves = Json::array();
-  const std::size_t N = r.config.steps;
-  for (const auto& c : r.curves) {
-    files.emplace_back(csv_name(c), curve_csv(c));
-    const TransferCounts t = total_transfers(c);
-    curves.push_back(Json{{"panel", c.panel},
-                          {"label", c.label},
-                          {"kind", c.kind},
-                          {"rule", rule_name(c.rule)},
-                          {"step_size", step_size_name(c.step_size)},
-                          {"differ", c.differ},
-                          {"distance", to_decimal_string(c.distance)},
-                          {"delta_mean", c.delta_mean()},
-                          {"final_error", Json{{"mean", c.error.mean(N)}, {"lo", c.error.lo(N)}, {"hi", c.error.hi(N)}}},
-                          {"transfers", t.transfers},
-                          {"transfers_beta_above_1", t.beta_above_1},
-                          {"transfers_beta_maybe_above_1", t.beta_maybe_above_1},
-                          {"above_q_learning_from", &c == &r.curves[0] ? 0 : above_from(c, r.curves[0])},
-                          {"csv", csv_name(c)}});
-  }
-  Json results{{"format", "ttql-experiment-result/2"},
-               {"config", experiment_config_json(r.config)},
-               {"seeds", Json{{"targets", Json{{"first", r.config.target.seed}, {"count", r.config.targets}}},
-                              {"sampling", Json{{"first", r.config.seed}, {"count", r.config.seeds}}},
-                              {"note", "target t uses generator seed target.seed + t; seed k draws s' from one xoshiro256** "
-                                       "stream seeded with seed + k, shared by every curve"}}},
-               {"bands", Json{{"method", "Student t, two-sided 95%: mean +- t_{0.975,m-1} sd/sqrt(m)"},
-                              {"units", r.config.targets > 1 ? "per-target means over the seeds" : "runs (seeds)"},
-                              {"of", "the certified upper bounds on E_n"}}},
-               {"curves", curves}};
-  files.emplace_back("results.json", dump_document(results));
+  for (const auto& c : r.curves) files.emplace_back(curve_csv_name(c), curve_csv(c));
+  files.emplace_back("results.json", dump_document(experiment_results_json(r)));
   files.emplace_back("table.txt", experiment_table(r));
   files.emplace_back("runs.csv", runs_csv(r));
   files.emplace_back("delta-sweep.csv", delta_sweep_csv(r));

@@ -1,29 +1,18 @@
 // How an experiment's files name and print things: shared by its tables, CSVs and figures
 // (experiment_output.cpp, experiment_figures.cpp). Private to src/figures/.
 #pragma once
-#include <cctype>
 #include <iomanip>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "ttql/documents/experiment_document.hpp"
 #include "ttql/sim/experiment.hpp"
 
 namespace ttql::experiment_text {
 
-inline std::string file_token(const std::string& label) {
-  std::string t;
-  for (char ch : label) {
-    if (std::isalnum(static_cast<unsigned char>(ch))) t += ch;
-    else if (!t.empty() && t.back() != '-') t += '-';
-  }
-  while (!t.empty() && t.back() == '-') t.pop_back();
-  return t;
-}
-
-inline std::string csv_name(const Curve& c) { return "curve-" + (c.panel == "all" ? "" : c.panel + "-") + file_token(c.label) + ".csv"; }
-inline std::string dat_name(const Curve& c) { return "plot-" + (c.panel == "all" ? "" : c.panel + "-") + file_token(c.label) + ".dat"; }
+inline std::string dat_name(const Curve& c) { return "plot-" + (c.panel == "all" ? "" : c.panel + "-") + label_token(c.label) + ".dat"; }
 
 inline std::string num(double x) {
   std::ostringstream o;

@@ -6,4 +6,4 @@ add_library(ttql_output STATIC
   output_manifest.cpp
   output_staging.cpp
 )
-target_link_libraries(ttql_output PUBLIC ttql_results)
+target_link_libraries(ttql_output PUBLIC ttql_documents)

@@ -3,7 +3,7 @@
 #include "ttql/core/input_error.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/output/output_dir.hpp"
-#include "ttql/results/certificate.hpp"
+#include "ttql/documents/certificate.hpp"
 
 namespace ttql::output {
 

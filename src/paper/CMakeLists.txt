@@ -1,6 +1,5 @@
-# The paper's names for the results, and a pair run's headline over its own and the paper's results.
+# The paper's names for the results and their tallies.
 add_library(ttql_paper STATIC
-  pair_headline.cpp
   paper_results.cpp
 )
 target_link_libraries(ttql_paper PUBLIC ttql_rates)

@@ -1,7 +1,6 @@
 # The main job: certify_pair, orchestration only, and the steps it runs that are not a result.
 add_library(ttql_pipeline STATIC
   certify_pair.cpp
-  pair_documents.cpp
   pair_rates.cpp
   reference_checks.cpp
 )

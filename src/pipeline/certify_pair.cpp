@@ -6,7 +6,8 @@
 
 #include "ttql/core/memory.hpp"
 #include "ttql/core/parallel.hpp"
-#include "ttql/pipeline/pair_documents.hpp"
+#include "ttql/coq/coq_pair.hpp"
+#include "ttql/documents/pair_documents.hpp"
 #include "ttql/pipeline/reference_checks.hpp"
 #include "ttql/results/delta.hpp"
 #include "ttql/results/prop1_chain.hpp"
@@ -55,8 +56,8 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
   CornerCube cube = build_corner_cube(pair);
   certify_cube(cube, options, progress);
   release_free_memory();  // the workers' solver memory, before the next phase's peak
-  Json skipped = Json::array();  // checks not made, and why (summary.json)
-  const std::vector<Json> references = reference_checks(cube, options, skipped, progress);
+  std::vector<SkippedCheck> skipped;  // checks not made, and why (summary.json)
+  const auto references = reference_checks(cube, options, skipped, progress);
   release_free_memory();
 
   PairResult result;
@@ -92,7 +93,18 @@ PairResult certify_pair(const MdpPair& pair, const std::string& sha256, const Ce
   if (options.rates)
     result.rates = decide_pair_rates(pair, cube.distinct[cube.target], delta.value, options, skipped, progress);
 
-  add_pair_documents(result, pair, sha256, options, skipped);
+  PairDocuments documents =
+      pair_documents(pair, result.instances, result.rates, PairRun{sha256, options.rates, options.rates_n, options.rates_precision, skipped});
+  result.certificates = std::move(documents.certificates);
+  result.files = std::move(documents.files);
+  result.summary = std::move(documents.summary);
+  result.warnings = std::move(documents.warnings);
+  if (options.coq) {
+    std::vector<const RateSeries*> series;
+    for (const auto& r : result.rates) series.push_back(&r.series);
+    add_pair_coq_scripts(pair, result.certificates, series, result.files, result.coq_notes);
+  }
+  result.files.emplace_back("summary.json", dump_document(result.summary));  // last
   return result;
 }
 

@@ -3,12 +3,12 @@
 #include <algorithm>
 
 #include "ttql/core/rational.hpp"
-#include "ttql/paper/pair_headline.hpp"
+#include "ttql/documents/pair_headline.hpp"
 
 namespace ttql {
 
 std::vector<PairRates> decide_pair_rates(const MdpPair& pair, const CubeMdp& target, const RatInterval& delta,
-                                         const CertifyOptions& options, Json& skipped, std::ostream* progress) {
+                                         const CertifyOptions& options, std::vector<SkippedCheck>& skipped, std::ostream* progress) {
   std::vector<std::pair<Rational, std::string>> betas{{1, "1"}};
   // MNE(Q_0 = 0) = max |Q2*|; beta* = Delta / MNE, rounded up (a larger beta* is a weaker hypothesis).
   Rational mne_lo = 0;
@@ -31,8 +31,8 @@ std::vector<PairRates> decide_pair_rates(const MdpPair& pair, const CubeMdp& tar
     if (std::find(seen.begin(), seen.end(), c) != seen.end()) continue;  // same c, same instances
     seen.push_back(c);
     if (c > rational_from_u64(kMaxRatesC)) {  // the rates certificates' range (docs/rates.md)
-      skipped.push_back(Json{{"check", kSkippedRates + origin},
-                             {"reason", "c = gamma * beta* is above 10^15, the largest the rates certificates take"}});
+      skipped.push_back(SkippedCheck{kSkippedRates + origin,
+                                     "c = gamma * beta* is above 10^15, the largest the rates certificates take"});
       if (progress) *progress << "ttql-certify: rates results for beta* " << origin << " skipped: c above 10^15\n";
       continue;
     }

@@ -11,15 +11,10 @@ namespace ttql {
 namespace {
 
 // Runs the reference on one MDP for at most max_iterations and checks it against the certified Q*.
-Json reference_check(const CubeMdp& s, const CertifyOptions& o, const std::string& role, int max_iterations) {
+ReferenceCheck reference_check(const CubeMdp& s, const CertifyOptions& o, const std::string& role, int max_iterations) {
   const ValueIterationResult vi = value_iteration_reference(s.mdp, o.vi_precision, o.vi_width, max_iterations);
   check_reference_agrees(vi, s.cert, s.mdp.actions, role);
-  return Json{{"method", vi.method()},
-              {"precision_bits", vi.precision_bits},
-              {"iterations", vi.iterations},
-              {"radius", rational_json(vi.radius)},
-              {"width_reached", vi.width_reached},
-              {"agrees", true}};
+  return ReferenceCheck{vi.method(), vi.precision_bits, vi.iterations, vi.radius, vi.width_reached};
 }
 
 }  // namespace
@@ -43,7 +38,8 @@ void check_reference_agrees(const ValueIterationResult& vi, const QStarCertifica
   }
 }
 
-std::vector<Json> reference_checks(const CornerCube& cube, const CertifyOptions& options, Json& skipped,
+std::vector<std::optional<ReferenceCheck>> reference_checks(const CornerCube& cube, const CertifyOptions& options,
+                                                           std::vector<SkippedCheck>& skipped,
                                    std::ostream* progress) {
   using clock = std::chrono::steady_clock;
   const std::size_t src = cube.source, tgt = cube.target;
@@ -56,17 +52,17 @@ std::vector<Json> reference_checks(const CornerCube& cube, const CertifyOptions&
       *progress << "ttql-certify: the reference value iteration for " << role(j) << " needs at most about " << needed << " iterations (budget "
                 << options.vi_budget << ")\n";
     if (needed > options.vi_budget) {
-      skipped.push_back(Json{{"check", std::string("value-iteration reference of the ") + role(j)},
-                             {"reason", "its stopping rule needs at most about " + std::to_string(needed) +
+      skipped.push_back(SkippedCheck{std::string("value-iteration reference of the ") + role(j),
+                                     "its stopping rule needs at most about " + std::to_string(needed) +
                                             " iterations (gamma, ||r|| and --vi-width), above --vi-budget " +
-                                            std::to_string(options.vi_budget)}});
+                                            std::to_string(options.vi_budget)});
       continue;
     }
     targets.push_back(j);
     // a margin past the prediction for the checks every 10 iterations and rounding
     cap.push_back(static_cast<int>(std::min<std::uint64_t>({options.vi_budget, needed + needed / 10 + 20, 1u << 30})));
   }
-  std::vector<Json> references(cube.distinct.size());
+  std::vector<std::optional<ReferenceCheck>> references(cube.distinct.size());
   std::vector<double> ms(targets.size());
   parallel_for(targets.size(), default_workers(), [&](std::size_t k) {
     const std::size_t j = targets[k];
@@ -77,7 +73,7 @@ std::vector<Json> reference_checks(const CornerCube& cube, const CertifyOptions&
   if (progress)
     for (std::size_t k = 0; k < targets.size(); ++k)
       *progress << "ttql-certify: the reference value iteration agrees for " << role(targets[k]) << " ("
-                << references[targets[k]]["iterations"] << " iterations, " << references[targets[k]]["method"].get<std::string>() << ", " << static_cast<long>(ms[k]) << " ms)\n";
+                << references[targets[k]]->iterations << " iterations, " << references[targets[k]]->method << ", " << static_cast<long>(ms[k]) << " ms)\n";
   return references;
 }
 

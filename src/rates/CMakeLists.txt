@@ -4,7 +4,6 @@ add_library(ttql_rates STATIC
   lemma2.cpp
   rate_blocks.cpp
   rate_closed_forms.cpp
-  rate_documents.cpp
   rate_grid.cpp
   rate_point.cpp
   rate_ranges.cpp
@@ -14,5 +13,6 @@ add_library(ttql_rates STATIC
   thm1.cpp
   thm2.cpp
   thm3.cpp
+  verdict_runs.cpp
 )
 target_link_libraries(ttql_rates PUBLIC ttql_results)

@@ -14,12 +14,7 @@ Thm1Series::Thm1Series(const RateContext& k, const Rational& e1, const Rational&
       range_(k.q(range)),
       half_log_union_(log(k.q(2 * rational_from_u64(pairs > 0 ? pairs : 1) / delta)) / k.q(2)) {
   rhs.claims = false;
-  rhs.extra_params = Json{{"e1", to_rational_string(e1)}, {"delta", to_rational_string(delta)}};
-  if (!k.constant) {
-    Json cs = Json::array();
-    for (const auto& x : ratios.sequence) cs.push_back(to_rational_string(x));
-    rhs.extra_params["c_sequence"] = cs;
-  }
+  rhs.thm1 = RateSeries::Thm1Constants{e1, delta, k.constant ? std::vector<Rational>{} : ratios.sequence, 0, 0};
   if (pairs == 0) return;
   corrected = new_rate_series(k, "thm1", "corrected",
                               "enclosure of alpha_n E_1 + range sqrt(ln(2 pairs / delta) S_n / 2) (the corrected Theorem 1), "
@@ -27,9 +22,9 @@ Thm1Series::Thm1Series(const RateContext& k, const Rational& e1, const Rational&
                                   ", pairs = |S||A| = " + std::to_string(pairs) +
                                   ", range = gamma (r_max - r_min) / (1 - gamma) = " + to_rational_string(range));
   corrected->claims = false;
-  corrected->extra_params = rhs.extra_params;
-  corrected->extra_params["pairs"] = pairs;
-  corrected->extra_params["range"] = to_rational_string(range);
+  corrected->thm1 = rhs.thm1;
+  corrected->thm1->pairs = pairs;
+  corrected->thm1->range = range;
 }
 
 void Thm1Series::add(const RateContext&, const RatePoint& p) {

@@ -8,7 +8,7 @@
 #include "ttql/paper/paper_results.hpp"
 #include "ttql/core/rational.hpp"
 #include "ttql/core/rounding.hpp"
-#include "ttql/rates/rate_documents.hpp"
+#include "ttql/documents/rate_documents.hpp"
 #include "ttql/rates/rates_endpoints.hpp"
 
 namespace ttql {
@@ -23,7 +23,7 @@ std::string params_text(const Json& params) {
   return out.empty() ? "-" : out;
 }
 
-std::string undecided_hint(const Instance& in) {
+std::string undecided_hint(const Certificate& in) {
   if (in.lhs.is_point() && in.rhs.is_point()) return "";
   const RatInterval& wide = in.lhs.is_point() ? in.rhs : in.lhs;
   return "enclosure radius " + display_upper_scientific((wide.hi - wide.lo) / 2) +
@@ -115,7 +115,7 @@ unsigned rates_precision_advice(const RateSeries& s, std::uint64_t last_n, unsig
 
 std::string display_n_points(const std::vector<std::uint64_t>& ns) { return display_n_ranges(consecutive_runs(ns)); }
 
-void print_table(std::ostream& out, const std::vector<Instance>& instances) {
+void print_table(std::ostream& out, const std::vector<Certificate>& instances) {
   std::size_t w_theorem = 7, w_params = 6, w_lhs = 3, w_rhs = 3;
   std::vector<std::array<std::string, 6>> rows;
   for (const auto& in : instances) {

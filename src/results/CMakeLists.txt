@@ -1,9 +1,7 @@
-# Pair results: Q*, Delta, Proposition 1 and its proof, the safe condition; each turns certified quantities into instances.
+# Pair results: Q*, Delta, Proposition 1 and its proof, the safe condition; each turns certified quantities into decided instances (plain values; their documents are documents/).
 add_library(ttql_results STATIC
-  certificate.cpp
   corner_cube.cpp
   delta.cpp
-  enclosure_text.cpp
   prop1.cpp
   prop1_chain.cpp
   prop1_instances.cpp
@@ -11,4 +9,4 @@ add_library(ttql_results STATIC
   qstar_instances.cpp
   safe_condition.cpp
 )
-target_link_libraries(ttql_results PUBLIC ttql_solve nlohmann_json::nlohmann_json)
+target_link_libraries(ttql_results PUBLIC ttql_solve)

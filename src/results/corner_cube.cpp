@@ -17,13 +17,6 @@ std::size_t CornerCube::index_of(Corner c) const {
   return 0;  // unreachable: kCorners holds every corner
 }
 
-std::string file_token(const std::string& label) {
-  std::string out = label;
-  for (char& c : out)
-    if (c == ',') c = '-';
-  return out;
-}
-
 CornerCube build_corner_cube(const MdpPair& pair) {
   CornerCube cube;
   cube.distinct.reserve(8);
@@ -32,16 +25,12 @@ CornerCube build_corner_cube(const MdpPair& pair) {
     std::size_t found = cube.distinct.size();
     for (std::size_t j = 0; j < cube.distinct.size(); ++j)
       if (cube.distinct[j].mdp == m) found = j;
-    if (found == cube.distinct.size()) cube.distinct.push_back(CubeMdp{std::move(m), {}, {}, {}});
+    if (found == cube.distinct.size()) cube.distinct.push_back(CubeMdp{std::move(m), {}, {}});
     cube.distinct[found].corners.push_back(kCorners[k]);
     cube.of_corner[k] = found;
   }
   cube.source = cube.index_of(kSourceCorner);
   cube.target = cube.index_of(kTargetCorner);
-  for (std::size_t j = 0; j < cube.distinct.size(); ++j)
-    cube.distinct[j].file = j == cube.source   ? "qstar-source.json"
-                            : j == cube.target ? "qstar-target.json"
-                                               : "qstar-" + file_token(cube.distinct[j].corners[0].label()) + ".json";
   return cube;
 }
 

@@ -53,16 +53,11 @@ Instance delta_instance(const CornerCube& cube, const SupDistance& delta) {
   const std::size_t actions = cube.distinct[cube.source].mdp.actions;
   Instance in;
   in.theorem = "delta";
-  in.params = Json::object();
-  in.statement = "Delta(M1,M2) = ||Q1* - Q2*||_inf lies in lhs (rhs repeats it)";
   in.lhs = delta.value;
   in.rhs = delta.value;
   in.verdict = enclosure_verdict();
-  in.details = Json{{"lhs_from", Json{{"source", cube.distinct[cube.source].file}, {"target", cube.distinct[cube.target].file}}},
-                    {"same_mdp", cube.source == cube.target},
-                    {"argmax", {delta.argmax / actions, delta.argmax % actions}},
-                    {"exact", delta.value.is_point()}};
-  in.file = "delta.json";
+  in.of = DeltaOf{cube.source == cube.target,
+                  TableIndex{delta.argmax / actions, delta.argmax % actions}};
   return in;
 }
 

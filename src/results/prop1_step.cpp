@@ -7,12 +7,12 @@ namespace ttql {
 namespace {
 
 // The orders of the proof's chain that take this step (change `c` while at `from`).
-Json orders_through(Corner from, Component c) {
-  Json orders = Json::array();
+std::vector<std::array<Component, 3>> orders_through(Corner from, Component c) {
+  std::vector<std::array<Component, 3>> orders;
   for (const auto& order : all_orders()) {
     Corner at = kSourceCorner;
     for (Component k : order) {
-      if (k == c && at == from) orders.push_back(order_name(order));
+      if (k == c && at == from) orders.push_back(order);
       at = flip(at, k);
     }
   }
@@ -39,19 +39,19 @@ std::vector<Instance> prop1_step_instances(const MdpPair& pair, const PairDistan
       for (PNorm norm : norms) {
         Instance in;
         in.theorem = "prop1.step";
-        in.params = Json{{"component", component_name(c)}, {"from", from.label()}, {"to", to.label()}};
-        if (c == Component::P) in.params["norm"] = pnorm_name(norm);
-        in.statement = std::string("||Q*(") + from.label() + ") - Q*(" + to.label() + ")||_inf <= the " +
-                       component_name(c) + "-step bound cited from Csaji (2008)";
         in.lhs = dist.value;
         in.rhs = RatInterval::point(step_bound(pair, distances, from, c, norm));
         in.verdict = decide_less_equal(in.lhs, in.rhs);
-        in.details = Json{{"lhs_from", Json{{"from", cube.distinct[a].file}, {"to", cube.distinct[b].file}}},
-                          {"same_mdp", a == b},
-                          {"argmax", {dist.argmax / pair.source.actions, dist.argmax % pair.source.actions}},
-                          {"orders", orders_through(from, c)}};
-        in.file = std::string("prop1.step-") + component_name(c) + "-" + file_token(from.label()) +
-                  (c == Component::P ? std::string("-") + pnorm_name(norm) : std::string()) + ".json";
+        const std::size_t actions = pair.source.actions;
+        in.of = StepOf{c,
+                       from,
+                       to,
+                       c == Component::P ? std::optional<PNorm>(norm) : std::nullopt,
+                       cube.ref(a),
+                       cube.ref(b),
+                       a == b,
+                       TableIndex{dist.argmax / actions, dist.argmax % actions},
+                       orders_through(from, c)};
         out.push_back(std::move(in));
       }
     }

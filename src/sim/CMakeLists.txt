@@ -2,7 +2,6 @@
 add_library(ttql_sim STATIC
   audit.cpp
   audit_verdicts.cpp
-  audit_certificate.cpp
   bands.cpp
   experiment.cpp
   experiment_config.cpp

@@ -192,4 +192,14 @@ ExperimentResult run_experiment(const ExperimentConfig& config, std::ostream* pr
   return result;
 }
 
+TransferCounts total_transfers(const Curve& c) {
+  TransferCounts t;
+  for (const auto& run : c.runs) {
+    t.transfers += run.transfers.transfers;
+    t.beta_above_1 += run.transfers.beta_above_1;
+    t.beta_maybe_above_1 += run.transfers.beta_maybe_above_1;
+  }
+  return t;
+}
+
 }  // namespace ttql

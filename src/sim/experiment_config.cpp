@@ -144,29 +144,4 @@ ExperimentConfig parse_experiment_config(const JsonValue& doc) {
   return c;
 }
 
-Json experiment_config_json(const ExperimentConfig& c) {
-  Json panels = Json::array();
-  for (const auto& p : c.panels) {
-    Json ds = Json::array(), rs = Json::array();
-    for (const auto& d : p.distances) ds.push_back(to_decimal_string(d));
-    for (auto r : p.rules) rs.push_back(rule_name(r));
-    panels.push_back(Json{{"id", p.id}, {"title", p.title}, {"differ", p.differ}, {"distances", ds}, {"rules", rs}});
-  }
-  Json baselines = Json::array();
-  if (c.rescaled_baseline) baselines.push_back("rescaled-linear");
-  if (c.from_source_baseline) baselines.push_back("q-from-source");
-  return Json{{"format", "ttql-experiment/1"},
-              {"steps", c.steps},
-              {"seed", c.seed},
-              {"targets", c.targets},
-              {"seeds", c.seeds},
-              {"baselines", baselines},
-              {"step_size", step_size_name(c.step_size)},
-              {"q0", to_decimal_string(c.q0)},
-              {"target",
-               Json{{"seed", c.target.seed}, {"states", c.target.states}, {"actions", c.target.actions},
-                    {"gamma", to_decimal_string(c.target.gamma)}}},
-              {"panels", panels}};
-}
-
 }  // namespace ttql

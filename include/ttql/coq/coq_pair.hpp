@@ -12,7 +12,7 @@
 
 #include "ttql/coq/coq_export.hpp"
 #include "ttql/mdp/mdp.hpp"
-#include "ttql/results/certificate.hpp"
+#include "ttql/documents/certificate.hpp"
 
 namespace ttql {
 
@@ -20,7 +20,7 @@ namespace ttql {
 // details, verdict, file); the qstar ones must cover every corner a verdict names (each
 // corner in some `same_mdp_as`), otherwise std::logic_error. The script's not_covered
 // lists the undecided verdicts (which get no theorem).
-CoqScript coq_pair_development(const MdpPair& pair, const std::vector<Instance>& instances);
+CoqScript coq_pair_development(const MdpPair& pair, const std::vector<Certificate>& instances);
 
 // The largest pair.v written: |S| * |A| * |S| transition entries per MDP. The 50x50 pairs have
 // 125,000, the largest measured: up to 2.6 min of CPU and 2.1 GB when r, P and gamma all differ
@@ -30,7 +30,7 @@ inline constexpr std::size_t kCoqPairMaxEntries = 125000;
 // Everything `ttql-certify PAIR --coq` writes: pair.v (unless the pair has more than
 // kCoqPairMaxEntries transition entries), then the script of each rates series that has one
 // (coq_rates). Appends them to `files`, and to `notes` what got no Coq proof and why.
-void add_pair_coq_scripts(const MdpPair& pair, const std::vector<Instance>& instances,
+void add_pair_coq_scripts(const MdpPair& pair, const std::vector<Certificate>& instances,
                           const std::vector<const RateSeries*>& rates,
                           std::vector<std::pair<std::string, std::string>>& files, std::vector<std::string>& notes);
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "ttql/results/certificate.hpp"
+#include "ttql/results/instance.hpp"
 #include "ttql/rates/rates_instances.hpp"
 
 namespace ttql {

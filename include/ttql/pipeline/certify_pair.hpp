@@ -13,12 +13,14 @@
 #include "ttql/mdp/mdp.hpp"
 #include "ttql/pipeline/certify_options.hpp"
 #include "ttql/pipeline/pair_rates.hpp"
-#include "ttql/results/certificate.hpp"
+#include "ttql/documents/certificate.hpp"
+#include "ttql/results/instance.hpp"
 
 namespace ttql {
 
 struct PairResult {
-  std::vector<Instance> instances;
+  std::vector<Instance> instances;        // the decisions, as results/ computes them
+  std::vector<Certificate> certificates;  // their documents, one per instance in its order
   std::vector<PairRates> rates;
   std::vector<std::string> warnings;  // paper assumptions that fail for this pair, and what they affect
   Json summary;

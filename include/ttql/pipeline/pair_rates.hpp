@@ -8,19 +8,14 @@
 #include "ttql/pipeline/certify_options.hpp"
 #include "ttql/results/corner_cube.hpp"
 #include "ttql/rates/rates_instances.hpp"
+#include "ttql/results/skipped_check.hpp"
 
 namespace ttql {
-
-// A rates series decided for the pair, with the beta* it came from ("1", "delta/mne(0)", "given").
-struct PairRates {
-  RateSeries series;
-  std::string beta_origin;
-};
 
 // Decides the series of every distinct c (each beta* origin once); a c above kMaxRatesC is
 // not decided but appended to `skipped` with the reason. `target` is the pair's target MDP,
 // certified; `delta` encloses Delta.
 std::vector<PairRates> decide_pair_rates(const MdpPair& pair, const CubeMdp& target, const RatInterval& delta,
-                                         const CertifyOptions& options, Json& skipped, std::ostream* progress);
+                                         const CertifyOptions& options, std::vector<SkippedCheck>& skipped, std::ostream* progress);
 
 }  // namespace ttql

@@ -4,8 +4,9 @@
 #include <vector>
 
 #include "ttql/pipeline/certify_options.hpp"
-#include "ttql/results/certificate.hpp"
 #include "ttql/results/corner_cube.hpp"
+#include "ttql/results/instance.hpp"
+#include "ttql/results/skipped_check.hpp"
 #include "ttql/solve/qstar.hpp"
 #include "ttql/solve/value_iteration.hpp"
 
@@ -13,9 +14,10 @@ namespace ttql {
 
 // Runs the reference on the cube's source and target (one per core) where the iterations its
 // stopping rule needs fit options.vi_budget; each check not made is appended to `skipped` with
-// the reason. Returns, per cube.distinct, the qstar certificate's "reference" (null where none
+// the reason. Returns, per cube.distinct, the reference that agreed with it (none where none
 // was run). Throws ConsistencyError when the reference disagrees with a certified Q*.
-std::vector<Json> reference_checks(const CornerCube& cube, const CertifyOptions& options, Json& skipped,
+std::vector<std::optional<ReferenceCheck>> reference_checks(const CornerCube& cube, const CertifyOptions& options,
+                                                           std::vector<SkippedCheck>& skipped,
                                    std::ostream* progress);
 
 // Throws ConsistencyError (naming `role` and the first (s, a)) unless the reference's enclosure

@@ -2,11 +2,12 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "ttql/results/certificate.hpp"
+#include "ttql/core/interval.hpp"
 
 namespace ttql {
 
@@ -38,7 +39,15 @@ struct RateSeries {
   std::vector<RateRow> rows;
   std::vector<std::uint64_t> outside_domain;  // n where the printed formula is undefined (a real power of n-2 < 0)
   std::vector<std::pair<std::uint64_t, std::uint64_t>> lemma_pairs;  // lemma2: (a, b) of rows 2j, 2j+1
-  Json extra_params = Json::object();  // thm1: e1 and delta
+  // Theorem 1's constants, which its certificates' params state: E_1 and delta; a sequence's
+  // c_n; for the corrected form also |S||A| and the reward range it uses.
+  struct Thm1Constants {
+    Rational e1, delta;
+    std::vector<Rational> c_sequence;
+    std::uint64_t pairs = 0;  // 0: the printed form
+    Rational range;
+  };
+  std::optional<Thm1Constants> thm1;  // thm1 series only
   // false for a series of values (Theorem 1's right-hand side): its rows are enclosures, not
   // claims, get the verdict "value" and are not counted as holding.
   bool claims = true;
@@ -46,6 +55,12 @@ struct RateSeries {
   // Block evaluation (rate_ranges.hpp): a block this series could not decide as a whole asks
   // for its n one by one (replay); while other series replay, this one ignores points (skip).
   bool replay = false, skip = false;
+};
+
+// A rates series decided for a pair, with the beta* it came from ("1", "delta/mne(0)", "given").
+struct PairRates {
+  RateSeries series;
+  std::string beta_origin;
 };
 
 }  // namespace ttql

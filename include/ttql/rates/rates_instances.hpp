@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "ttql/rates/lemma2.hpp"
-#include "ttql/rates/rate_documents.hpp"
+#include "ttql/rates/verdict_runs.hpp"
 #include "ttql/rates/rate_grid.hpp"
 #include "ttql/rates/rate_series.hpp"
 #include "ttql/rates/rates.hpp"

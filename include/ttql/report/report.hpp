@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ttql/results/certificate.hpp"
+#include "ttql/documents/certificate.hpp"
 #include "ttql/rates/rates_instances.hpp"
 
 namespace ttql {
@@ -25,7 +25,7 @@ std::string display_n_ranges(const std::vector<std::pair<std::uint64_t, std::uin
 
 // One row per instance (theorem, parameters, lhs, rhs, verdict); an undecided row says why
 // and what to rerun with.
-void print_table(std::ostream& out, const std::vector<Instance>& instances);
+void print_table(std::ostream& out, const std::vector<Certificate>& instances);
 
 // A rates series as the pair job or `rates` shows it: its paper name, c and origin, and
 // the points of each verdict. `note` (may be empty) marks a paper assumption that fails.

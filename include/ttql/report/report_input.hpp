@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ttql/results/certificate.hpp"
+#include "ttql/documents/certificate.hpp"
 
 namespace ttql {
 

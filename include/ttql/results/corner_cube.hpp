@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ttql/mdp/mdp.hpp"
+#include "ttql/results/instance.hpp"
 #include "ttql/results/prop1.hpp"
 #include "ttql/solve/qstar.hpp"
 
@@ -21,7 +22,6 @@ struct CubeMdp {
   Mdp mdp;
   std::vector<Corner> corners;  // every corner whose MDP equals this one, in kCorners order
   QStarCertificate cert;        // filled by the caller (certify_qstar)
-  std::string file;             // its qstar certificate: qstar-source.json, qstar-target.json or qstar-P1-r2-g1.json
 };
 
 struct CornerCube {
@@ -29,12 +29,10 @@ struct CornerCube {
   std::array<std::size_t, 8> of_corner{};  // kCorners[k] is distinct[of_corner[k]]
   std::size_t source = 0, target = 0;      // the pair's own MDPs (equal when source = target)
   std::size_t index_of(Corner c) const;
+  CubeMdpRef ref(std::size_t j) const { return {j == source, j == target, distinct[j].corners[0]}; }
 };
 
-// The distinct MDPs of the pair's cube, with their certificate file names; certs left empty.
+// The distinct MDPs of the pair's cube; certs left empty.
 CornerCube build_corner_cube(const MdpPair& pair);
-
-// "P1,r2,g1" -> "P1-r2-g1": a corner or order label as a file name part.
-std::string file_token(const std::string& label);
 
 }  // namespace ttql

@@ -2,8 +2,8 @@
 #pragma once
 #include <cstddef>
 
-#include "ttql/results/certificate.hpp"
 #include "ttql/results/corner_cube.hpp"
+#include "ttql/results/instance.hpp"
 
 namespace ttql {
 

@@ -3,7 +3,7 @@
 #pragma once
 #include <vector>
 
-#include "ttql/results/certificate.hpp"
+#include "ttql/results/instance.hpp"
 #include "ttql/results/prop1.hpp"
 
 namespace ttql {

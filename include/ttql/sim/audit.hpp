@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "ttql/core/rational.hpp"
-#include "ttql/results/certificate.hpp"
 #include "ttql/mdp/mdp.hpp"
 #include "ttql/sim/run.hpp"
 
@@ -69,15 +68,6 @@ AuditResult run_thm1_audit(const MdpPair& pair, const std::string& input_sha256,
 // mnbe_safe keep the names "ttql" and "ttql-safe" they had when the format was fixed (both
 // are accepted by parse_rule); the other rules use rule_name.
 const char* audit_rule_name(TargetRule r);
-
-// The command that reproduces an audit, runnable as written (the input as `input_path`).
-std::string audit_rerun_command(const AuditConfig& config, const std::string& input_path);
-
-// The family of Holm's correction, as the certificate states it (docs/certificate-spec.md).
-inline constexpr const char* kAuditHolmFamily = "per bound: the rows of this certificate with hypothesis_holds > 0";
-
-// The thm1.audit certificate; its "rerun" field names the input as `input_path`.
-Json audit_certificate_json(const AuditResult& r, const std::string& input_path);
 std::string audit_table(const AuditResult& r);
 
 }  // namespace ttql

@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "ttql/results/certificate.hpp"
 #include "ttql/core/input_error.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/mdp/random_mdp.hpp"
@@ -48,7 +47,6 @@ std::vector<TargetRule> all_transfer_rules();
 ExperimentConfig default_experiment_config();
 // Reads a ttql-experiment/1 document. Throws InputError (JSON pointer, reason).
 ExperimentConfig parse_experiment_config(const JsonValue& doc);
-Json experiment_config_json(const ExperimentConfig& c);
 
 // One run of one curve: which target and seed, and what it did.
 struct RunSummary {
@@ -89,6 +87,8 @@ ExperimentResult run_experiment(const ExperimentConfig& config, std::ostream* pr
 // The first step n >= 1 from which curve a's mean error stays above b's up to N, or 0 if
 // a's mean is not above b's at N (the "crossing" of docs/experiments.md).
 std::size_t above_from(const Curve& a, const Curve& b);
+// The transfers of every run of the curve, summed.
+TransferCounts total_transfers(const Curve& c);
 
 // gnuplot is needed for the figures and is missing or failed (not a bug: exit 2).
 struct PlotterError : UsageError {

@@ -1,9 +1,11 @@
+#include "ttql/documents/audit_document.hpp"
+
 #include <iomanip>
 #include <sstream>
 
 #include "ttql/core/rational.hpp"
+#include "ttql/documents/certificate.hpp"
 #include "ttql/rates/rate_grid.hpp"
-#include "ttql/sim/audit.hpp"
 
 namespace ttql {
 

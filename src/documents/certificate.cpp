@@ -1,4 +1,4 @@
-#include "ttql/results/certificate.hpp"
+#include "ttql/documents/certificate.hpp"
 
 #include "ttql/core/rational.hpp"
 
@@ -16,7 +16,7 @@ Json header_json(const CertHeader& h) {
 }
 }  // namespace
 
-Json instance_details(const Instance& in) {
+Json certificate_details(const Certificate& in) {
   Json d = in.details;
   if (in.large_text) {
     std::string text;
@@ -26,7 +26,7 @@ Json instance_details(const Instance& in) {
   return d;
 }
 
-Json certificate_json(const CertHeader& header, const Instance& in) {
+Json certificate_json(const CertHeader& header, const Certificate& in) {
   Json j;
   j["format"] = kCertFormat;
   j["tool"] = std::string("ttql-certify ") + TTQL_VERSION;
@@ -41,7 +41,7 @@ Json certificate_json(const CertHeader& header, const Instance& in) {
   return j;
 }
 
-std::string certificate_text(const CertHeader& header, const Instance& in) {
+std::string certificate_text(const CertHeader& header, const Certificate& in) {
   std::string doc = dump_document(certificate_json(header, in));
   if (!in.large_text) return doc;
   const std::string slot = "\n \"" + in.large_key + "\": null";  // 1-space indent: a top-level member
@@ -54,7 +54,7 @@ std::string certificate_text(const CertHeader& header, const Instance& in) {
   return out;
 }
 
-Json summary_json(const CertHeader& header, const std::vector<Instance>& instances, const Json& extra) {
+Json summary_json(const CertHeader& header, const std::vector<Certificate>& instances, const Json& extra) {
   Json j;
   j["format"] = kCertFormat;
   j["tool"] = std::string("ttql-certify ") + TTQL_VERSION;

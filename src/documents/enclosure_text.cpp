@@ -1,4 +1,4 @@
-#include "ttql/results/enclosure_text.hpp"
+#include "ttql/documents/enclosure_text.hpp"
 
 #include <bit>
 #include <cmath>

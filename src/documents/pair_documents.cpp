@@ -1,8 +1,9 @@
-#include "ttql/pipeline/pair_documents.hpp"
+#include "ttql/documents/pair_documents.hpp"
 
 #include "ttql/core/parallel.hpp"
-#include "ttql/coq/coq_pair.hpp"
-#include "ttql/paper/pair_headline.hpp"
+#include "ttql/documents/pair_certificates.hpp"
+#include "ttql/documents/rate_documents.hpp"
+#include "ttql/documents/pair_headline.hpp"
 #include "ttql/paper/paper_results.hpp"
 
 namespace ttql {
@@ -26,66 +27,65 @@ std::string unit_reward_warning(const MdpPair& pair, bool source_used) {
          "Theorem 1's bound is not covered for this pair";
 }
 
-void add_pair_documents(PairResult& result, const MdpPair& pair, const std::string& sha256, const CertifyOptions& options,
-                        const Json& skipped) {
-  const CertHeader header{sha256, pair.name, pair.normalized};
-  if (const std::string w = unit_reward_warning(pair); !w.empty()) result.warnings.push_back(w);
+PairDocuments pair_documents(const MdpPair& pair, const std::vector<Instance>& instances, const std::vector<PairRates>& rates,
+                             const PairRun& run) {
+  const CertHeader header{run.input_sha256, pair.name, pair.normalized};
+  PairDocuments out;
+  if (const std::string w = unit_reward_warning(pair); !w.empty()) out.warnings.push_back(w);
+  for (const Instance& in : instances) out.certificates.push_back(pair_certificate(in));
   // Rendered on every core: a 10^6-state pair's qstar documents are 400 MB of text each.
-  std::vector<std::string> texts(result.instances.size());
+  std::vector<std::string> texts(out.certificates.size());
   parallel_for(texts.size(), default_workers(),
-               [&](std::size_t i) { texts[i] = certificate_text(header, result.instances[i]); });
-  for (std::size_t i = 0; i < texts.size(); ++i) result.files.emplace_back(result.instances[i].file, std::move(texts[i]));
+               [&](std::size_t i) { texts[i] = certificate_text(header, out.certificates[i]); });
+  for (std::size_t i = 0; i < texts.size(); ++i) out.files.emplace_back(out.certificates[i].file, std::move(texts[i]));
   Json rate_rows = Json::array();
   std::vector<RateSeries> decided_series;
-  for (const auto& [series, origin] : result.rates) {
+  for (const auto& [series, origin] : rates) {
     const std::string file = rate_file_name(series);
-    Json cert = rate_certificate_json(series, options.rates_precision, file, false);  // keep certs/ small
+    Json cert = rate_certificate_json(series, run.rates_precision, file, false);  // keep certs/ small
     cert["params"]["beta_star"] = origin;
     // The pair's input, after "tool": a checker re-derives beta* from this pair (spec rule 13).
     Json with_input;
     for (auto& [key, value] : cert.items()) {
       with_input[key] = std::move(value);
-      if (key == "tool") with_input["input"] = Json{{"sha256", sha256}, {"name", pair.name}, {"normalized", pair.normalized}};
+      if (key == "tool")
+        with_input["input"] = Json{{"sha256", run.input_sha256}, {"name", pair.name}, {"normalized", pair.normalized}};
     }
-    cert = std::move(with_input);
-    result.files.emplace_back(file, dump_document(cert));
+    out.files.emplace_back(file, dump_document(with_input));
     for (auto row : rate_summary_rows(series, file)) {
       row["params"]["beta_star"] = origin;
       rate_rows.push_back(row);
     }
     decided_series.push_back(series);
   }
-  if (options.coq) {
-    std::vector<const RateSeries*> series;
-    for (const auto& r : result.rates) series.push_back(&r.series);
-    add_pair_coq_scripts(pair, result.instances, series, result.files, result.coq_notes);
-  }
   Json extra{{"assumptions", assumptions_json(pair)}};
   if (pair.normalized)  // what --normalize did, which the checker re-derives from the pair file
     extra["normalization"] = Json{{"rows_rescaled", pair.normalization.rows_rescaled},
                                   {"largest_deviation", to_rational_string(pair.normalization.largest_deviation)},
                                   {"tolerance", to_rational_string(pair.normalization.tolerance)}};
-  result.summary = summary_json(header, result.instances, extra);
+  Json summary = summary_json(header, out.certificates, extra);
   // The headline counts cover every decided instance, the rates rows included; by scope, the
   // pair's own instances apart from the paper's rates results (pair + paper = counts).
   auto counts = [](const ResultTally& t) {
     return Json{{"holds", t.holds}, {"violated", t.violated}, {"undecided", t.undecided}};
   };
-  result.summary["counts"] = counts(total_tally(tally_results(result.instances, decided_series)));
-  if (options.rates) result.summary["rates_n_evaluated"] = format_n_grid(parse_n_range(options.rates_n));
-  result.summary["rates"] = rate_rows;
-  if (!skipped.empty()) result.summary["skipped"] = skipped;
-  // counts_by_scope and coverage right after counts, where a reader looks first.
-  Json ordered;
-  for (auto& [key, value] : result.summary.items()) {
-    ordered[key] = value;
-    if (key != "counts") continue;
-    ordered["counts_by_scope"] = Json{{"pair", counts(total_tally(tally_results(result.instances, {})))},
-                                      {"paper", counts(total_tally(tally_results({}, decided_series)))}};
-    ordered["coverage"] = summary_coverage(result.summary);
+  summary["counts"] = counts(total_tally(tally_results(instances, decided_series)));
+  if (run.rates) summary["rates_n_evaluated"] = format_n_grid(parse_n_range(run.rates_n));
+  summary["rates"] = rate_rows;
+  if (!run.skipped.empty()) {
+    Json skipped = Json::array();
+    for (const SkippedCheck& s : run.skipped) skipped.push_back(Json{{"check", s.check}, {"reason", s.reason}});
+    summary["skipped"] = skipped;
   }
-  result.summary = std::move(ordered);
-  result.files.emplace_back("summary.json", dump_document(result.summary));
+  // counts_by_scope and coverage right after counts, where a reader looks first.
+  for (auto& [key, value] : summary.items()) {
+    out.summary[key] = value;
+    if (key != "counts") continue;
+    out.summary["counts_by_scope"] = Json{{"pair", counts(total_tally(tally_results(instances, {})))},
+                                          {"paper", counts(total_tally(tally_results({}, decided_series)))}};
+    out.summary["coverage"] = summary_coverage(summary);
+  }
+  return out;
 }
 
 }  // namespace ttql

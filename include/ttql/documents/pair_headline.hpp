@@ -6,7 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "ttql/results/certificate.hpp"
+#include "ttql/core/json.hpp"
+#include "ttql/results/instance.hpp"
 #include "ttql/rates/rate_grid.hpp"
 #include "ttql/rates/rate_series.hpp"
 

@@ -4,20 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "ttql/core/json.hpp"
 #include "ttql/rates/rate_series.hpp"
+#include "ttql/rates/verdict_runs.hpp"
 
 namespace ttql {
 
-// Maximal runs of consecutive rows with the same verdict (one run for a series of values):
-// the rows rows[first_row..last_row], covering the n ranges `ranges` (points n in all).
-struct VerdictRun {
-  std::uint64_t first, last;  // the run's smallest and largest n
-  Verdict verdict;
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
-  std::uint64_t points = 0;
-  std::size_t first_row = 0, last_row = 0;
-};
-std::vector<VerdictRun> merge_runs(const RateSeries& s);
 // "holds", "violated", "undecided", or "value" for a series that makes no claim.
 const char* row_verdict_name(const RateSeries& s, Verdict v);
 
@@ -30,5 +22,9 @@ Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::s
 // Summary rows: one per merged run, its "n" the run's points in the --n grammar.
 // The certificate's rows are single n or range rows (n_from..n_to); params.n is the grid.
 Json rate_summary_rows(const RateSeries& s, const std::string& file);
+
+// summary.json of a `ttql-certify rates` run over the series `all`: counts, each series' smallest
+// violating n, and the summary rows of every series.
+Json rates_summary_json(const std::vector<RateSeries>& all, unsigned precision);
 
 }  // namespace ttql

@@ -1,9 +1,12 @@
-#include "ttql/rates/rate_documents.hpp"
+#include "ttql/documents/rate_documents.hpp"
+
+#include "ttql/documents/certificate.hpp"
 
 #include <algorithm>
 #include <optional>
 
 #include "ttql/core/sha256.hpp"
+#include "ttql/paper/paper_results.hpp"
 #include "ttql/rates/rate_grid.hpp"
 #include "ttql/rates/rates_endpoints.hpp"
 
@@ -29,21 +32,6 @@ Json scaled_json(const RatInterval& e, std::uint64_t scale) {
 }  // namespace
 
 const char* row_verdict_name(const RateSeries& s, Verdict v) { return s.claims ? verdict_name(v) : "value"; }
-
-std::vector<VerdictRun> merge_runs(const RateSeries& s) {
-  std::vector<VerdictRun> runs;
-  for (std::size_t i = 0; i < s.rows.size(); ++i) {
-    const RateRow& r = s.rows[i];
-    const bool extends = !runs.empty() && s.theorem != "lemma2" && (!s.claims || runs.back().verdict == r.verdict);
-    if (!extends) runs.push_back(VerdictRun{r.n, r.last, r.verdict, {}, 0, i, i});
-    VerdictRun& run = runs.back();
-    run.last = r.last;
-    run.last_row = i;
-    run.ranges.emplace_back(r.n, r.last);
-    run.points += r.last - r.n + 1;
-  }
-  return runs;
-}
 
 std::string rate_file_name(const RateSeries& s) {
   auto token = [](std::string t) {
@@ -83,7 +71,19 @@ Json rate_certificate_json(const RateSeries& s, unsigned precision, const std::s
     std::sort(grid.begin(), grid.end());
     params["n"] = format_n_ranges(grid);
   }
-  for (const auto& [key, value] : s.extra_params.items()) params[key] = value;
+  if (s.thm1) {
+    params["e1"] = rational_json(s.thm1->e1);
+    params["delta"] = rational_json(s.thm1->delta);
+    if (!s.thm1->c_sequence.empty()) {
+      Json cs = Json::array();
+      for (const auto& x : s.thm1->c_sequence) cs.push_back(rational_json(x));
+      params["c_sequence"] = cs;
+    }
+    if (s.thm1->pairs != 0) {
+      params["pairs"] = s.thm1->pairs;
+      params["range"] = rational_json(s.thm1->range);
+    }
+  }
   return Json{{"format", kCertFormat},
               {"tool", std::string("ttql-certify ") + TTQL_VERSION},
               {"theorem", s.theorem},
@@ -121,6 +121,31 @@ Json rate_summary_rows(const RateSeries& s, const std::string& file) {
     out.push_back(row);
   }
   return out;
+}
+
+Json rates_summary_json(const std::vector<RateSeries>& all, unsigned precision) {
+  Json rows = Json::array(), findings = Json::array();
+  for (const auto& s : all) {
+    const std::string file = rate_file_name(s);
+    for (const auto& r : rate_summary_rows(s, file)) rows.push_back(r);
+    Json violated = Json::array();
+    std::optional<std::uint64_t> smallest;
+    for (const auto& run : merge_runs(s)) {
+      if (!s.claims || run.verdict != Verdict::violated) continue;
+      violated.push_back(format_n_ranges(run.ranges));
+      if (!smallest) smallest = run.first;
+    }
+    if (smallest && s.theorem != "lemma2")
+      findings.push_back(Json{{"theorem", s.theorem}, {"form", s.form}, {"gamma_beta", s.ratio}, {"violated_n", violated},
+                              {"smallest_violating_n", *smallest}, {"file", file}});
+  }
+  const ResultTally total = total_tally(tally_results({}, all));
+  return Json{{"format", kCertFormat},
+              {"tool", std::string("ttql-certify ") + TTQL_VERSION},
+              {"precision_bits", precision},
+              {"counts", Json{{"holds", total.holds}, {"violated", total.violated}, {"undecided", total.undecided}}},
+              {"violations", findings},
+              {"instances", rows}};
 }
 
 }  // namespace ttql

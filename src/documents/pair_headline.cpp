@@ -1,11 +1,11 @@
-#include "ttql/paper/pair_headline.hpp"
+#include "ttql/documents/pair_headline.hpp"
 
 #include <algorithm>
 #include <map>
 #include <set>
 
 #include "ttql/paper/paper_results.hpp"
-#include "ttql/rates/rate_documents.hpp"
+#include "ttql/rates/verdict_runs.hpp"
 #include "ttql/rates/rate_grid.hpp"
 
 namespace ttql {

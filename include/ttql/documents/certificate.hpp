@@ -1,22 +1,21 @@
-// Theorem instances and their `ttql-cert/1` certificate documents (docs/certificate-spec.md).
+// The `ttql-cert/1` certificate documents of decided instances (docs/certificate-spec.md).
 #pragma once
 #include "ttql/core/rational.hpp"
 
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "ttql/core/interval.hpp"
+#include "ttql/core/json.hpp"
 
 namespace ttql {
 
-using Json = nlohmann::ordered_json;  // key order is part of byte-for-byte reproducibility
-
 inline constexpr const char* kCertFormat = "ttql-cert/1";
 
-// One decided statement "lhs <= rhs" (or, for enclosure instances, "the value lies in lhs").
-struct Instance {
+// The document of one decided statement "lhs <= rhs" (or, for enclosure instances, "the
+// value lies in lhs"), as written and as read back (coq/coq_regenerate).
+struct Certificate {
   std::string theorem;   // id from docs/design.md: qstar, delta, prop1, prop1.chain, prop1.step
   Json params;           // object; the keys reviewers' scripts rely on
   std::string statement; // the claim in words
@@ -40,18 +39,18 @@ struct CertHeader {
 Json rational_json(const Rational& x);        // "P/Q" string
 Json interval_json(const RatInterval& x);      // {"lo": "...", "hi": "..."}
 
-// in.details with its large member filled in (parsed from its text: for small instances).
-Json instance_details(const Instance& in);
+// c.details with its large member filled in (parsed from its text: for small instances).
+Json certificate_details(const Certificate& c);
 
 // The certificate document of one instance, its large member left null.
-Json certificate_json(const CertHeader& header, const Instance& instance);
+Json certificate_json(const CertHeader& header, const Certificate& certificate);
 
 // The certificate file's text: dump_document(certificate_json(...)) with the large member's
 // text in place of its null.
-std::string certificate_text(const CertHeader& header, const Instance& instance);
+std::string certificate_text(const CertHeader& header, const Certificate& certificate);
 
 // summary.json: header, `extra` members (e.g. assumptions), counts and one row per instance.
-Json summary_json(const CertHeader& header, const std::vector<Instance>& instances, const Json& extra);
+Json summary_json(const CertHeader& header, const std::vector<Certificate>& certificates, const Json& extra);
 
 // Serialisation used for every file written: 1-space indent, trailing newline.
 std::string dump_document(const Json& j);
