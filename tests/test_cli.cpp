@@ -77,7 +77,7 @@ TEST_CASE("bad input exits 2 with the place and the reason and writes nothing") 
           "/source/gamma", "nan");
   rejects(R"({"source": {"gamma": 0.5, "reward": [[1]], "transition": [[[1]]]},
               "target": {"gamma": 0.5, "reward": [[0, 1]], "transition": [[[1]]]}})",
-          "/target/reward/0: expected 1 rewards", "shape");
+          "/target/reward/0: state 0 has 2 choice(s) in the target but 1 in the source", "shape");
   rejects(R"({"source": {"gamma": 0.5, "gamma": 0.5, "reward": [[1]], "transition": [[[1]]]},
               "target": {"gamma": 0.5, "reward": [[0]], "transition": [[[1]]]}})",
           "/source/gamma: duplicate key", "duplicate");

@@ -86,7 +86,7 @@ TEST_CASE("wrong shapes are rejected") {
   rejected(replaced(kValid, R"("reward": [[0.9, 0], [0, 0.5]])", R"("reward": [[0.9, 0]])"), "/target/reward",
            "expected 2 reward rows");
   rejected(replaced(kValid, R"("reward": [[0.9, 0], [0, 0.5]])", R"("reward": [[0.9, 0], [0]])"), "/target/reward/1",
-           "expected 2 rewards");
+           "state 1 has 1 choice(s) in the target but 2 in the source");
   rejected(replaced(kValid, "[[1, 0], {\"1\": 1}], [{\"1\": 1}, [0.5, 0.5]]", "[[1, 0, 0], {\"1\": 1}], [{\"1\": 1}, [0.5, 0.5]]"),
            "/source/transition/0/0", "expected 2 probabilities");
   rejected(replaced(kValid, R"("gamma": "1/2")", R"("gamma": [0.5])"), "/source/gamma", "expected a number");

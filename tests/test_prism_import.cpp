@@ -193,7 +193,6 @@ TEST_CASE("import prism: every .tra rule rejects with FILE:LINE and writes nothi
   f.rejects_tra("2 4 5\n0 0 0 1\n0 1 1 1\n1 0 1 1\n1 1 0\n1 1 1 0.5\n", ":5", "\"s choice s' p [action]\", found 3 fields");
   f.rejects_tra("2 4 5\n0 0 0 1\n0 1 1 1\n1 0 1 1\n1 1 0 0.5 go\n1 1 1 0.5 went\n", ":6", "labelled 'go' on line 5 and 'went' here");
   f.rejects_tra("3 4 4\n0 0 0 1\n0 1 1 1\n1 0 1 1\n1 1 1 1\n", ":1", "state 2 has no transitions (a deadlock)");
-  f.rejects_tra("2 3 3\n0 0 0 1\n0 1 1 1\n1 0 1 1\n", ":4", "state 1 has 1 choice(s) but others have 2");
   f.rejects_tra("2 3 3\n0 0 0 1\n1 0 1 1\n1 2 1 1\n", ":4", "state 1 has choice 2 but no choice 1");
   // A huge declared state count is refused, not allocated.
   f.rejects_tra("1000000000000000 4 5\n0 0 0 1\n0 1 1 1\n1 0 1 1\n1 1 0 0.5\n1 1 1 0.5\n", ":1", "state 2 has no transitions");
@@ -215,7 +214,7 @@ TEST_CASE("import prism: the pair's rules, the options and the files") {
   const Fixture f;
   write(f.dir / "s3.tra", "3 3 3\n0 0 0 1\n1 0 1 1\n2 0 2 1\n");
   write(f.dir / "s3.srew", "3 0\n");
-  f.expect_rejected(f.import("s3.tra", "s3.srew"), f.path("t.tra") + ": ", "has 2 states x 2 actions, but");
+  f.expect_rejected(f.import("s3.tra", "s3.srew"), f.path("t.tra") + ": ", "has 2 states, but");
   write(f.dir / "t.tra", "2 4 5\n0 0 0 1\n0 1 1 1 went\n1 0 1 1\n1 1 0 0.5\n1 1 1 0.5\n");
   f.expect_rejected(f.import(), f.path("t.tra") + ":3: ", "labelled 'went' here but 'go' in");
   write(f.dir / "t.tra", kTargetTra);

@@ -35,13 +35,13 @@ void write_mdp_object(std::ostream& o, const Mdp& m) {
   o << "{\"gamma\": " << number_text(m.gamma) << ",\n  \"reward\": [";
   for (std::size_t s = 0; s < m.states; ++s) {
     o << (s ? ",\n   [" : "\n   [");
-    for (std::size_t a = 0; a < m.actions; ++a) o << (a ? ", " : "") << number_text(m.reward[s * m.actions + a]);
+    for (std::size_t a = 0; a < m.choices(s); ++a) o << (a ? ", " : "") << number_text(m.reward[s * m.actions + a]);
     o << "]";
   }
   o << "],\n  \"transition\": [";
   for (std::size_t s = 0; s < m.states; ++s) {
     o << (s ? ",\n   [" : "\n   [");
-    for (std::size_t a = 0; a < m.actions; ++a) {
+    for (std::size_t a = 0; a < m.choices(s); ++a) {
       o << (a ? ", {" : "{");
       bool first = true;
       for (const auto& t : m.rows[s * m.actions + a]) {

@@ -68,8 +68,17 @@ const PlacedFault* fault_at(const std::map<std::size_t, PlacedFault>& faults, st
   return it == faults.end() ? nullptr : &it->second;
 }
 
-Mdp build_mdp(RawMdp& raw, const std::string& ptr, std::size_t states, std::size_t actions, const ParseOptions& options,
-              NormalizationRecord& record) {
+// State s's choice count k(s), the size of its reward row: at least 1 in the source, and the
+// source's in the target (a pair shares its choice sets). `source` is null for the source.
+std::uint32_t choice_count(const RawMdp& raw, std::size_t s, const std::string& r_ptr, const std::vector<std::uint32_t>* source) {
+  const std::size_t k = raw.reward_row_size[s];
+  if (!source && k == 0) throw InputError(pointer_append(r_ptr, s), no_choice_reason(s));
+  if (source && k != (*source)[s]) throw InputError(pointer_append(r_ptr, s), choice_mismatch_reason(s, k, (*source)[s]));
+  return static_cast<std::uint32_t>(k);
+}
+
+Mdp build_mdp(RawMdp& raw, const std::string& ptr, std::size_t states, std::size_t actions, const std::vector<std::uint32_t>* source,
+              std::vector<std::uint32_t>& counts, const ParseOptions& options, NormalizationRecord& record) {
   check_mdp_keys(raw, ptr);
   Mdp m;
   m.states = states;
@@ -83,23 +92,23 @@ Mdp build_mdp(RawMdp& raw, const std::string& ptr, std::size_t states, std::size
   require_size(raw.reward_row_kind.size(), states, r_ptr, "reward rows (one per state)");
   require(raw.transition_kind, Kind::array, t_ptr);
   require_size(raw.block_kind.size(), states, t_ptr, "transition blocks (one per state)");
-  // State s's rewards and rows start at s * actions: every earlier state had A of each.
-  for (std::size_t s = 0; s < states; ++s) {
+  // State s's rewards and rows start at `first`: every earlier state had k(s) of each.
+  counts.assign(states, 0);
+  for (std::size_t s = 0, first = 0; s < states; first += counts[s++]) {
     require(raw.reward_row_kind[s], Kind::array, pointer_append(r_ptr, s));
-    require_size(raw.reward_row_size[s], actions, pointer_append(r_ptr, s), "rewards (one per action)");
+    const std::uint32_t k = counts[s] = choice_count(raw, s, r_ptr, source);
     require(raw.block_kind[s], Kind::array, pointer_append(t_ptr, s));
-    require_size(raw.block_size[s], actions, pointer_append(t_ptr, s), "transition rows (one per action)");
+    require_size(raw.block_size[s], k, pointer_append(t_ptr, s), "transition rows (one per reward of the state)");
     const PlacedFault* reward_fault = fault_at(raw.reward_faults, s);
-    for (std::size_t a = 0; a < actions; ++a) {
+    for (std::size_t a = 0; a < k; ++a) {
       if (reward_fault && reward_fault->at == a) raise(reward_fault->fault);
-      const std::size_t i = s * actions + a;
+      const std::size_t i = first + a;
       const RowShape& shape = raw.shapes[i];
       if (shape.sums_to_one && shape.form == RowForm::dense && shape.length == states) continue;  // the common case: nothing left
       finish_row(raw.rows[i], shape, fault_at(raw.row_faults, i), pointer_append(pointer_append(t_ptr, s), a), states, options, record);
     }
   }
-  m.reward = std::move(raw.rewards);
-  m.rows = std::move(raw.rows);
+  set_choices(m, std::move(raw.rewards), std::move(raw.rows), counts);
   return m;
 }
 
@@ -131,10 +140,13 @@ MdpPair checked_pair(RawPair& raw, const ParseOptions& options) {
   require(raw.source.reward_kind, Kind::array, "/source/reward");
   if (raw.source.reward_row_kind.empty()) throw InputError("/source/reward", "an MDP needs at least one state");
   require(raw.source.reward_row_kind[0], Kind::array, "/source/reward/0");
-  if (raw.source.reward_row_size[0] == 0) throw InputError("/source/reward/0", "an MDP needs at least one action");
-  const std::size_t states = raw.source.reward_row_kind.size(), actions = raw.source.reward_row_size[0];
-  pair.source = build_mdp(raw.source, "/source", states, actions, options, pair.normalization);
-  pair.target = build_mdp(raw.target, "/target", states, actions, options, pair.normalization);
+  // A is the most choices of a state (the longest source reward row); a row that is no array
+  // counts 0 and is refused in its turn.
+  const std::size_t states = raw.source.reward_row_kind.size();
+  const std::size_t actions = *std::max_element(raw.source.reward_row_size.begin(), raw.source.reward_row_size.end());
+  std::vector<std::uint32_t> counts, target_counts;
+  pair.source = build_mdp(raw.source, "/source", states, actions, nullptr, counts, options, pair.normalization);
+  pair.target = build_mdp(raw.target, "/target", states, actions, &counts, target_counts, options, pair.normalization);
   share_equal_components(pair);
   return pair;
 }

@@ -31,7 +31,8 @@ struct Choice {
 
 struct PrismMdp {
   Mdp mdp;
-  std::vector<Choice> choices;  // index s * actions + a, rows moved out into mdp
+  std::vector<Choice> choices;  // state by state, choice by choice (real choices only), rows moved out into mdp
+  std::vector<std::size_t> first_choice;  // state s's choices are choices[first_choice[s] .. first_choice[s + 1])
   std::string tra;
 };
 
@@ -131,23 +132,17 @@ PrismMdp read_prism(const PrismFiles& files, const Rational& gamma, const PrismI
     tra.fail(tra.lines().front().number, "state " + std::to_string(next_state) +
                                              " has no transitions (a deadlock); give it a choice, e.g. a self-loop");
 
-  // The same number of choices in every state, numbered 0..A-1.
-  std::vector<std::size_t> count(states, 0);
-  std::vector<std::size_t> first_line(states, 0);
+  // Each state's choices numbered 0..k(s)-1; A is the largest k(s). A state with fewer is
+  // padded with exact copies of its last choice (set_choices, docs/input-format.md).
+  std::vector<std::uint32_t> count(states, 0);
   for (const auto& [key, c] : choices) {
     const auto [s, k] = key;
     if (k != count[s])
       tra.fail(c.line, "state " + std::to_string(s) + " has choice " + std::to_string(k) + " but no choice " +
                            std::to_string(count[s]));
     ++count[s];
-    if (!first_line[s]) first_line[s] = c.line;
   }
   const std::size_t actions = *std::max_element(count.begin(), count.end());
-  for (std::size_t s = 0; s < states; ++s) {
-    if (count[s] != actions)
-      tra.fail(first_line[s], "state " + std::to_string(s) + " has " + std::to_string(count[s]) + " choice(s) but others have " +
-                                  std::to_string(actions) + "; the pair format needs the same actions in every state");
-  }
 
   // Transition rewards R(s, k, s') of transitions the .tra lists, read before the rows are
   // normalized: r(s, a) adds their expectation under the row as certified.
@@ -169,6 +164,10 @@ PrismMdp read_prism(const PrismFiles& files, const Rational& gamma, const PrismI
   m.states = states;
   m.actions = actions;
   m.gamma = gamma;
+  std::vector<Rational> rewards;
+  std::vector<std::vector<Transition>> rows;
+  rewards.reserve(choices.size());
+  rows.reserve(choices.size());
   for (auto& [key, c] : choices) {
     Rational sum = 0;
     for (const auto& [next, p] : c.row) sum += p;
@@ -188,11 +187,15 @@ PrismMdp read_prism(const PrismFiles& files, const Rational& gamma, const PrismI
         reward += q * r->second;
       if (p != 0) row.push_back(Transition{next, q});
     }
-    m.rows.push_back(std::move(row));  // std::map order is (s, k): index s * actions + k
-    m.reward.push_back(std::move(reward));
+    rows.push_back(std::move(row));  // std::map order is (s, k): state by state, choice by choice
+    rewards.push_back(std::move(reward));
     c.row.clear();
     out.choices.push_back(std::move(c));
   }
+  out.first_choice.reserve(states + 1);
+  out.first_choice.push_back(0);
+  for (std::size_t s = 0; s < states; ++s) out.first_choice.push_back(out.first_choice.back() + count[s]);
+  set_choices(m, std::move(rewards), std::move(rows), std::move(count));
   return out;
 }
 
@@ -206,17 +209,25 @@ std::string import_prism_pair(const PrismFiles& source, const PrismFiles& target
                               const Rational& gamma_target, const PrismImportOptions& options) {
   const PrismMdp s = read_prism(source, gamma_source, options);
   const PrismMdp t = read_prism(target, gamma_target, options);
-  if (s.mdp.states != t.mdp.states || s.mdp.actions != t.mdp.actions)
-    throw InputError::at(t.tra, "has " + std::to_string(t.mdp.states) + " states x " + std::to_string(t.mdp.actions) +
-                                " actions, but " + excerpt(s.tra) + " has " + std::to_string(s.mdp.states) + " x " +
-                                std::to_string(s.mdp.actions) + "; a pair shares its states and actions");
+  if (s.mdp.states != t.mdp.states)
+    throw InputError::at(t.tra, "has " + std::to_string(t.mdp.states) + " states, but " + excerpt(s.tra) + " has " +
+                                    std::to_string(s.mdp.states) + "; a pair shares its states and choices");
+  for (std::size_t state = 0; state < s.mdp.states; ++state)
+    if (s.mdp.choices(state) != t.mdp.choices(state))
+      throw InputError::at(t.tra + ":" + std::to_string(t.choices[t.first_choice[state]].line),
+                           "state " + std::to_string(state) + " has " + std::to_string(t.mdp.choices(state)) + " choice(s) here but " +
+                               std::to_string(s.mdp.choices(state)) + " in " + excerpt(s.tra) + "; a pair shares its choice sets " +
+                               "(choice k of a state is one action in both models)");
   for (std::size_t i = 0; i < s.choices.size(); ++i) {
     const Choice &a = s.choices[i], &b = t.choices[i];
-    if (!a.label.empty() && !b.label.empty() && a.label != b.label)
+    if (!a.label.empty() && !b.label.empty() && a.label != b.label) {
+      const std::size_t state = static_cast<std::size_t>(
+          std::upper_bound(s.first_choice.begin(), s.first_choice.end(), i) - s.first_choice.begin() - 1);
       throw InputError::at(t.tra + ":" + std::to_string(b.line),
-                       "state " + std::to_string(i / s.mdp.actions) + " choice " + std::to_string(i % s.mdp.actions) +
+                       "state " + std::to_string(state) + " choice " + std::to_string(i - s.first_choice[state]) +
                            " is labelled " + quote_text(b.label, '\'') + " here but " + quote_text(a.label, '\'') + " in " + excerpt(s.tra) + ":" +
                            std::to_string(a.line) + "; choices are paired by index, so list them in the same order");
+    }
   }
   MdpPair pair;
   pair.name = options.name;

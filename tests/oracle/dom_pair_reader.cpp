@@ -71,8 +71,10 @@ void check_mdp_keys(const JsonValue& v, const std::string& ptr) {
   check_keys(v, ptr, {"gamma", "reward", "transition"}, {"gamma", "reward", "transition"});
 }
 
+// counts: null for the source, whose reward rows give each state's choice count k(s) (one at
+// least); the target's must be the same. Choices a >= k(s) are copies of choice k(s) - 1.
 Mdp read_mdp(const JsonValue& v, const std::string& ptr, std::size_t states, std::size_t actions, const ParseOptions& options,
-             NormalizationRecord& record) {
+             NormalizationRecord& record, const std::vector<std::uint32_t>* source_counts, std::vector<std::uint32_t>& counts) {
   check_mdp_keys(v, ptr);
   Mdp m;
   m.states = states;
@@ -86,18 +88,31 @@ Mdp read_mdp(const JsonValue& v, const std::string& ptr, std::size_t states, std
   const JsonValue& rewards = array_of_size(*v.find("reward"), r_ptr, states, "reward rows (one per state)");
   std::string t_ptr = pointer_append(ptr, "transition");
   const JsonValue& trans = array_of_size(*v.find("transition"), t_ptr, states, "transition blocks (one per state)");
-  m.reward.reserve(states * actions);
-  m.rows.reserve(states * actions);
+  std::vector<Rational> reward;
+  std::vector<std::vector<Transition>> rows;
+  counts.clear();
   for (std::size_t s = 0; s < states; ++s) {
     std::string rs_ptr = pointer_append(r_ptr, s);
-    const JsonValue& rrow = array_of_size(rewards.items[s], rs_ptr, actions, "rewards (one per action)");
+    require_kind(rewards.items[s], JsonValue::Kind::array, rs_ptr);
+    const std::size_t k = rewards.items[s].items.size();
+    if (!source_counts && k == 0) throw InputError(rs_ptr, no_choice_reason(s));
+    if (source_counts && k != (*source_counts)[s]) throw InputError(rs_ptr, choice_mismatch_reason(s, k, (*source_counts)[s]));
+    counts.push_back(static_cast<std::uint32_t>(k));
+    const JsonValue& rrow = rewards.items[s];
     std::string ts_ptr = pointer_append(t_ptr, s);
-    const JsonValue& tblock = array_of_size(trans.items[s], ts_ptr, actions, "transition rows (one per action)");
-    for (std::size_t a = 0; a < actions; ++a) {
-      m.reward.push_back(read_rational(rrow.items[a], pointer_append(rs_ptr, a)));
-      m.rows.push_back(read_row(tblock.items[a], pointer_append(ts_ptr, a), states, options, record));
+    const JsonValue& tblock = array_of_size(trans.items[s], ts_ptr, k, "transition rows (one per reward of the state)");
+    for (std::size_t a = 0; a < k; ++a) {
+      reward.push_back(read_rational(rrow.items[a], pointer_append(rs_ptr, a)));
+      rows.push_back(read_row(tblock.items[a], pointer_append(ts_ptr, a), states, options, record));
+    }
+    for (std::size_t a = k; a < actions; ++a) {
+      reward.push_back(reward.back());
+      rows.push_back(rows.back());
     }
   }
+  m.reward = std::move(reward);
+  m.rows = std::move(rows);
+  if (std::any_of(counts.begin(), counts.end(), [actions](std::uint32_t k) { return k != actions; })) m.choice_counts = counts;
   return m;
 }
 
@@ -109,8 +124,10 @@ std::pair<std::size_t, std::size_t> shape_of(const JsonValue& mdp, const std::st
   require_kind(*r, JsonValue::Kind::array, r_ptr);
   if (r->items.empty()) throw InputError(r_ptr, "an MDP needs at least one state");
   require_kind(r->items[0], JsonValue::Kind::array, pointer_append(r_ptr, 0));
-  if (r->items[0].items.empty()) throw InputError(pointer_append(r_ptr, 0), "an MDP needs at least one action");
-  return {r->items.size(), r->items[0].items.size()};
+  std::size_t actions = 0;  // the most choices of a state
+  for (const JsonValue& row : r->items)
+    if (row.kind == JsonValue::Kind::array) actions = std::max(actions, row.items.size());
+  return {r->items.size(), actions};
 }
 
 }  // namespace
@@ -134,8 +151,9 @@ MdpPair parse_mdp_pair(const JsonValue& doc, const ParseOptions& options) {
     throw InputError(doc.find("name") ? "/name" : "",
                      "name " + quote_text(pair.name) + " " + kPairNameRule);
   auto [states, actions] = shape_of(*doc.find("source"), "/source");
-  pair.source = read_mdp(*doc.find("source"), "/source", states, actions, options, pair.normalization);
-  pair.target = read_mdp(*doc.find("target"), "/target", states, actions, options, pair.normalization);
+  std::vector<std::uint32_t> counts, target_counts;
+  pair.source = read_mdp(*doc.find("source"), "/source", states, actions, options, pair.normalization, nullptr, counts);
+  pair.target = read_mdp(*doc.find("target"), "/target", states, actions, options, pair.normalization, &counts, target_counts);
   share_equal_components(pair);
   return pair;
 }

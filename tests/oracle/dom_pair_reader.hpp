@@ -11,7 +11,8 @@ namespace ttql {
 // JSON pointer and the reason for: unknown, missing or duplicate keys, wrong shapes or
 // kinds, indices out of range, non-rational or non-finite numbers, negative
 // probabilities, rows whose exact sum is not 1 (without `normalize`), gamma outside [0,1),
-// and mismatched state/action counts between source and target.
+// a state without choices, and state or per-state choice counts that differ between source
+// and target. A ragged pair is padded with copies of each short state's last choice.
 MdpPair parse_mdp_pair(const JsonValue& document, const ParseOptions& options);
 
 }  // namespace ttql

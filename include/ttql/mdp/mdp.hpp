@@ -3,6 +3,7 @@
 #include "ttql/core/rational.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,16 +25,35 @@ using TransitionRows = SharedVector<std::vector<Transition>>;
 // (S, A, P, r, gamma). Row (s, a) lives at index s * actions + a.
 // Invariants (established by the reader, assumed by every solver): 0 <= gamma < 1, every
 // row is sorted by `next`, has no zero entries and sums to exactly 1.
+// Per-state choice sets: state s has k(s) real choices, 1 <= k(s) <= A (`choices(s)`). The
+// model is always held rectangular: a choice a >= k(s) is an alias, an exact copy (row and
+// reward) of choice k(s) - 1. That changes no certified quantity (docs/input-format.md,
+// "States with fewer choices"): an alias has the Bellman equation of the choice it copies.
 struct Mdp {
   std::size_t states = 0, actions = 0;
   Rational gamma;
   SharedVector<Rational> reward;  // r(s, a) at s * actions + a
   TransitionRows rows;
+  // k(s) per state; empty when every state has A choices (a rectangular model). Never all A.
+  SharedVector<std::uint32_t> choice_counts;
 
   std::size_t pairs() const { return states * actions; }
+  // k(s): the real choices of state s are 0 .. k(s) - 1.
+  std::size_t choices(std::size_t s) const { return choice_counts.empty() ? actions : choice_counts[s]; }
+  bool ragged() const { return !choice_counts.empty(); }
+  // The number of real (s, a): sum over s of k(s).
+  std::size_t real_pairs() const;
+  // Whether row s * actions + a is a real choice (a < k(s)), not an alias.
+  bool real(std::size_t s, std::size_t a) const { return a < choices(s); }
   std::size_t nonzeros() const;
   bool operator==(const Mdp& other) const;
 };
+
+// Sets m's rewards and rows from the real choices only, state by state (state s's k(s) =
+// counts[s] choices in order; reward.size() == rows.size() == sum of counts), padding each
+// state to m.actions choices with copies of its last choice, and sets m.choice_counts (none if
+// every count is m.actions). Precondition: counts.size() == m.states, 1 <= counts[s] <= m.actions.
+void set_choices(Mdp& m, std::vector<Rational> reward, std::vector<std::vector<Transition>> rows, std::vector<std::uint32_t> counts);
 
 // What --normalize did: the rows it rescaled (exact sum not 1) and the largest |sum - 1|,
 // under the tolerance it was given.
@@ -69,6 +89,11 @@ struct ParseOptions {
 // sum is 0 or |sum - 1| > tolerance; otherwise, if sum != 1, counts the row in `record`.
 void check_normalizable(const Rational& sum, const Rational& tolerance, const std::string& pointer,
                         NormalizationRecord& record);
+
+// The reasons the pair readers give (at /source/reward/s, resp. /target/reward/s) for a state
+// without choices, and for a target state whose choice count differs from the source's.
+std::string no_choice_reason(std::size_t state);
+std::string choice_mismatch_reason(std::size_t state, std::size_t target_choices, std::size_t source_choices);
 
 // Reads a number given either as a JSON number or as a string ("1/3", "2.5e-3").
 Rational read_rational(const JsonValue& value, const std::string& pointer);

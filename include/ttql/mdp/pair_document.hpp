@@ -9,7 +9,8 @@ namespace ttql {
 
 // One MDP as the document's "source" or "target" object: every number exact (a JSON
 // decimal when its denominator is 2^a 5^b, else a "P/Q" string), every row sparse
-// ({"s'": p, ...} in the row's order), which reading it back gives again.
+// ({"s'": p, ...} in the row's order), which reading it back gives again. A ragged model
+// (m.ragged()) is written with its real choices only, k(s) per state, not its aliases.
 void write_mdp_object(std::ostream& out, const Mdp& m);
 
 // The whole document of `pair`, its name included (escaped to printable ASCII, so that the

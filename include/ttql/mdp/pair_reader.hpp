@@ -10,8 +10,10 @@ namespace ttql {
 // Reads the document `text` (docs/input-format.md). Throws InputError naming the JSON
 // pointer and the reason for: unknown, missing or duplicate keys, wrong shapes or kinds,
 // indices out of range, non-rational or non-finite numbers, negative probabilities, rows
-// whose exact sum is not 1 (without `normalize`), gamma outside [0,1), and mismatched
-// state/action counts between source and target. The same pair, and for bad input the same
+// whose exact sum is not 1 (without `normalize`), gamma outside [0,1), a state without
+// choices (an empty reward row), and state or per-state choice counts that differ between
+// source and target. State s's k(s) choices are the length of its source reward row, A the
+// largest k(s); a ragged pair is padded (Mdp::choices, set_choices). The same pair, and for bad input the same
 // InputError, as the tests' DOM oracle parse_mdp_pair(read_json_strict(text), options)
 // (tests/oracle/dom_pair_reader.hpp), with two differences: the reason given for malformed JSON is worded by this
 // reader (it starts with "malformed JSON" too, and names the same pointer), and a JSON
