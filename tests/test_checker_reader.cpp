@@ -185,7 +185,11 @@ TEST_CASE("every input rule of a pair file keeps its pointer and reason when str
         P{"(MDP file)/target/transition/1/1/1", "negative probability"});
   CHECK(pair_failure(replaced(kHand, "[0.5, 0.5]", "[0.5, 0.6]")) == P{src + "/transition/1/1", "row does not sum to 1"});
   CHECK(pair_failure(replaced(kHand, "[0.5, 0.5]", "[0, 0]"), true) == P{src + "/transition/1/1", "row does not sum to 1"});
-  CHECK(pair_failure(replaced(kHand, "[[1, 0], [0, 0.5]]", "[[1, 0], [0, 0.5, 1]]")) == P{src + "/reward/1", "expected 2 entries, found 3"});
+  // A longer reward row makes A = 3 (a ragged pair): state 1's two transition rows are then too few.
+  CHECK(pair_failure(replaced(kHand, "[[1, 0], [0, 0.5]]", "[[1, 0], [0, 0.5, 1]]")) == P{src + "/transition/1", "expected 3 entries, found 2"});
+  CHECK(pair_failure(replaced(kHand, "[[1, 0], [0, 0.5]]", "[[1, 0], []]")) == P{src + "/reward/1", "a state needs at least one choice (give it a self-loop)"});
+  CHECK(pair_failure(replaced(kHand, "[[0.9, 0], [0, 0.5]]", "[[0.9, 0], [0]]")) ==
+        P{"(MDP file)/target/reward/1", "expected 2 rewards, as the source's state 1 has (a pair shares its choice sets)"});
   CHECK(pair_failure(replaced(kHand, "[[1, 0], [0, 0.5]]", R"([[1, "x"], [0, 0.5]])")) == P{src + "/reward/0/1", "not an exact rational"});
   CHECK(pair_failure(replaced(kHand, "[[1, 0], [0, 0.5]]", "[[1, true], [0, 0.5]]")) == P{src + "/reward/0/1", "expected a number"});
   CHECK(pair_failure(replaced(kHand, "[0.5, 0.5]", R"([0.5, "1/0"])")) == P{src + "/transition/1/1/1", "not an exact rational"});
@@ -325,4 +329,36 @@ TEST_CASE("the pair's text is dropped once loaded, read again for the other norm
   CHECK(r.code == 2);
   CHECK(r.reason.find("changed while the checker was reading it") != std::string::npos);
   fs::remove_all(tmpl);
+}
+
+TEST_CASE("a ragged pair is padded with copies of each short state's last choice, as the producer pads it", "[reader]") {
+  // State 1 of the source has 2 choices, state 2 one; A = 3.
+  const std::string ragged = R"({"source": {"gamma": "1/2", "reward": [[0, 0.25, 0.5], [1, 0], [0]],
+    "transition": [[{"1": 1}, {"2": 1}, {"0": 0.5, "2": 0.5}], [{"2": 1}, {"1": 1}], [[0, 0, 1]]]},
+    "target": {"gamma": "1/2", "reward": [[0, 0.25, 0.5], [0, 0.5], [0.5]],
+    "transition": [[{"1": 1}, {"2": 1}, {"0": 0.25, "2": 0.75}], [{"2": 1}, {"1": 1}], [{"2": 1}]]}})";
+  // The same, padded by hand: by the rule (copies of the last choice), and by another (copies of choice 0).
+  const std::string last = R"({"source": {"gamma": "1/2", "reward": [[0, 0.25, 0.5], [1, 0, 0], [0, 0, 0]],
+    "transition": [[{"1": 1}, {"2": 1}, {"0": 0.5, "2": 0.5}], [{"2": 1}, {"1": 1}, {"1": 1}], [{"2": 1}, {"2": 1}, {"2": 1}]]},
+    "target": {"gamma": "1/2", "reward": [[0, 0.25, 0.5], [0, 0.5, 0.5], [0.5, 0.5, 0.5]],
+    "transition": [[{"1": 1}, {"2": 1}, {"0": 0.25, "2": 0.75}], [{"2": 1}, {"1": 1}, {"1": 1}], [{"2": 1}, {"2": 1}, {"2": 1}]]}})";
+  const std::string first = replaced(replaced(last, R"([1, 0, 0])", R"([1, 0, 1])"), R"([{"2": 1}, {"1": 1}, {"1": 1}], [{"2": 1}, {"2": 1}, {"2": 1}]]},)",
+                                     R"([{"2": 1}, {"1": 1}, {"2": 1}], [{"2": 1}, {"2": 1}, {"2": 1}]]},)");
+  const chk::PairFile p = chk::load_pair(ragged, "t.json", false), l = chk::load_pair(last, "t.json", false),
+                      f = chk::load_pair(first, "t.json", false);
+  REQUIRE(p.source.S == 3);
+  REQUIRE(p.source.A == 3);
+  CHECK(p.source.k == std::vector<std::uint32_t>{3, 2, 1});
+  CHECK(p.target.k == p.source.k);
+  CHECK(l.source.k.empty());
+  CHECK(p.source.same_transitions(l.source));
+  CHECK(p.target.same_transitions(l.target));
+  CHECK(p.source.r == l.source.r);
+  CHECK(p.target.r == l.target.r);
+  CHECK(p.source.row(5) == std::vector<std::pair<std::size_t, mpq_class>>{{1, 1}});
+  CHECK(!p.source.same_transitions(f.source));  // copies of choice 0 are another MDP
+  CHECK(!(p.source.r == f.source.r));
+  CHECK(p.reward_distance == 1);
+  CHECK(p.induced_distance == Q("1/2"));
+  CHECK(p.entrywise_distance == Q("1/4"));
 }

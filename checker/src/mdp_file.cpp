@@ -74,10 +74,29 @@ void finish_row(const std::string& row_ptr, const Rationals& values, std::vector
   m.row_start.push_back(m.col.size());
 }
 
+// The number of entries of state s's reward row: the tree's items or the streamed count (a
+// row that is no array counts 0; it is rejected in its turn).
+std::size_t reward_count(const StreamedRewards& rewards, std::size_t s) {
+  const auto kept = rewards.kept.find(s);
+  if (kept != rewards.kept.end()) return kept->second.kind == Node::array ? kept->second.items.size() : 0;
+  return rewards.end[s] - (s ? rewards.end[s - 1] : 0);
+}
+
+// Copies the last row and reward appended to m (choice k(s) - 1 of the state being read) as
+// the next choice: an alias (docs/certificate-spec.md, "Ragged pairs").
+void append_alias(Mdp& m) {
+  const std::size_t last = m.row_start.size() - 2;
+  m.r.push_copy(m.r, m.r.size() - 1);
+  for (std::uint64_t e = m.row_start[last]; e < m.row_start[last + 1]; ++e) m.col.push_back(m.col[e]), m.p.push_copy(m.p, e);
+  m.row_start.push_back(m.col.size());
+}
+
+// source: null for the source, whose reward rows give k(s) (one at least); else the source,
+// whose counts the target's rows must repeat.
 Mdp read_mdp(const Node& n, const std::string& ptr, std::size_t S, std::size_t A, bool normalize, std::size_t& digits,
-             const StreamedRewards& rewards, const StreamedTransitions& rows) {
+             const StreamedRewards& rewards, const StreamedTransitions& rows, const Mdp* source) {
   expect_keys(n, ptr, {"gamma", "reward", "transition"});
-  Mdp m{S, A, number(at(n, ptr, "gamma"), child(ptr, "gamma"), digits), {}, {}, {0}, {}, {}, 0, {}};
+  Mdp m{S, A, number(at(n, ptr, "gamma"), child(ptr, "gamma"), digits), {}, {}, {0}, {}, {}, {}, 0, {}};
   if (m.gamma < 0 || m.gamma >= 1) reject(child(ptr, "gamma"), "gamma outside [0,1)");
   const std::string rew_ptr = child(ptr, "reward"), tr_ptr = child(ptr, "transition");
   array(at(n, ptr, "reward"), rew_ptr), expect_size(rew_ptr, rewards.end.size(), S);
@@ -86,16 +105,22 @@ Mdp read_mdp(const Node& n, const std::string& ptr, std::size_t S, std::size_t A
   m.col.reserve(rows.values.size()), m.p.reserve(rows.values.size());
   Rationals kept_values;  // the numbers of a kept row, read by the tree rules
   std::vector<std::pair<std::uint32_t, std::uint64_t>> entries;
+  std::vector<std::uint32_t> k(S);
   for (std::size_t s = 0; s < S; ++s) {
     const std::string rp = child(rew_ptr, s), tp = child(tr_ptr, s);
     const auto kept_r = rewards.kept.find(s), kept_t = rows.kept.find(s);
-    const Node* rs = kept_r == rewards.kept.end() ? nullptr : array(kept_r->second, rp, A).data();
+    if (kept_r != rewards.kept.end()) array(kept_r->second, rp);
+    const std::size_t K = k[s] = static_cast<std::uint32_t>(reward_count(rewards, s));
+    if (!source && K == 0) reject(rp, "a state needs at least one choice (give it a self-loop)");
+    if (source && K != source->choices(s))
+      reject(rp, "expected " + std::to_string(source->choices(s)) + " rewards, as the source's state " + std::to_string(s) +
+                     " has (a pair shares its choice sets)");
+    const Node* rs = kept_r == rewards.kept.end() ? nullptr : kept_r->second.items.data();
     const std::uint64_t r0 = s ? rewards.end[s - 1] : 0;
-    if (!rs) expect_size(rp, rewards.end[s] - r0, A);
-    const Node* ts = kept_t == rows.kept.end() ? nullptr : array(kept_t->second, tp, A).data();
+    const Node* ts = kept_t == rows.kept.end() ? nullptr : array(kept_t->second, tp, K).data();
     const std::uint64_t row0 = s ? rows.state_end[s - 1] : 0;
-    if (!ts) expect_size(tp, rows.state_end[s] - row0, A);
-    for (std::size_t a = 0; a < A; ++a) {
+    if (!ts) expect_size(tp, rows.state_end[s] - row0, K);
+    for (std::size_t a = 0; a < K; ++a) {
       if (rs) {
         m.r.push(number(rs[a], child(rp, a), digits));
       } else {
@@ -111,9 +136,9 @@ Mdp read_mdp(const Node& n, const std::string& ptr, std::size_t S, std::size_t A
           for (std::size_t j = 0; j < S; ++j)
             kept_values.push(number(dense[j], child(row_ptr, j), digits)), entries.emplace_back(static_cast<std::uint32_t>(j), j);
         } else if (ts[a].kind == Node::object) {
-          for (const auto& [k, v] : ts[a].members) {
-            const auto j = index(Node{Node::number, k, {}, {}}, child(row_ptr, k), S);
-            kept_values.push(number(v, child(row_ptr, k), digits));
+          for (const auto& [key, v] : ts[a].members) {
+            const auto j = index(Node{Node::number, key, {}, {}}, child(row_ptr, key), S);
+            kept_values.push(number(v, child(row_ptr, key), digits));
             entries.emplace_back(static_cast<std::uint32_t>(j), kept_values.size() - 1);
           }
         } else {
@@ -125,15 +150,17 @@ Mdp read_mdp(const Node& n, const std::string& ptr, std::size_t S, std::size_t A
       const std::size_t row = row0 + a;
       const std::uint64_t first = row ? rows.row_end[row - 1] : 0, last = rows.row_end[row];
       if (rows.dense[row]) expect_size(row_ptr, last - first, S);
-      for (std::uint64_t k = first; k < last; ++k) {
-        const std::string entry_ptr = child(row_ptr, rows.col[k]);  // a key is canonical: its index
-        if (rows.col[k] >= S) reject(entry_ptr, "expected an integer in [0, " + std::to_string(S) + ")");
-        count_digits(rows.values.digits(k), entry_ptr, digits);
-        entries.emplace_back(rows.col[k], k);
+      for (std::uint64_t e = first; e < last; ++e) {
+        const std::string entry_ptr = child(row_ptr, rows.col[e]);  // a key is canonical: its index
+        if (rows.col[e] >= S) reject(entry_ptr, "expected an integer in [0, " + std::to_string(S) + ")");
+        count_digits(rows.values.digits(e), entry_ptr, digits);
+        entries.emplace_back(rows.col[e], e);
       }
       finish_row(row_ptr, rows.values, entries, normalize, m);
     }
+    for (std::size_t a = K; a < A; ++a) append_alias(m);
   }
+  if (std::any_of(k.begin(), k.end(), [A](std::uint32_t K) { return K != A; })) m.k = std::move(k);
   return m;
 }
 
@@ -232,13 +259,17 @@ PairFile load_pair(const std::string& bytes, const std::string& path, bool norma
                                                                             : first.end[0] == 0);
     if (r.kind != Node::array || empty_row0)
       reject("/source/reward", "expected a non-empty array of non-empty arrays");
-    const std::size_t S = first.end.size(), A = kept0 != first.kept.end() ? kept0->second.items.size() : first.end[0];
+    // A: the most choices of a state; shorter states are padded with aliases
+    // (docs/certificate-spec.md, "Ragged pairs").
+    const std::size_t S = first.end.size();
+    std::size_t A = 0;
+    for (std::size_t s = 0; s < S; ++s) A = std::max(A, reward_count(first, s));
     std::size_t digits = 0;
     p.source = read_mdp(at(doc, "", "source"), "/source", S, A, normalize, digits, streams.reward[0],
-                        streams.transition[0]);
+                        streams.transition[0], nullptr);
     streams.reward[0].release(), streams.transition[0].release();
     p.target = read_mdp(at(doc, "", "target"), "/target", S, A, normalize, digits, streams.reward[1],
-                        streams.transition[1]);
+                        streams.transition[1], &p.source);
     streams.reward[1].release(), streams.transition[1].release();
     p.same_P = p.source.same_transitions(p.target), p.same_r = p.source.r == p.target.r,
     p.same_gamma = p.source.gamma == p.target.gamma;

@@ -27,6 +27,12 @@ struct Mdp {
   std::vector<std::uint64_t> row_start{0};
   std::vector<std::uint32_t> col;
   Rationals p;
+  // Per-state choice sets: state s lists k[s] choices (1 <= k[s] <= A, A the most of any
+  // state); k is empty when every state lists A. The MDP is held padded to A choices per
+  // state, choice a >= k[s] an exact copy (row and reward) of choice k[s] - 1
+  // (docs/certificate-spec.md, "Ragged pairs"): no certified quantity changes, and the certificates' grids stay S x A.
+  std::vector<std::uint32_t> k;
+  std::size_t choices(std::size_t s) const { return k.empty() ? A : k[s]; }
   // Read with normalize: the rows whose sum was not 1, and the largest |sum - 1| (rule 12).
   std::uint64_t rescaled_rows = 0;
   mpq_class largest_deviation;

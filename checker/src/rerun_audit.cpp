@@ -66,8 +66,11 @@ class Xoshiro256 {  // xoshiro256** (Blackman and Vigna), its state from four sp
 };
 
 // The target as the runs see it: doubles rounded to nearest, and per row an alias table.
+// A ragged target's aliases (a >= k(s); docs/certificate-spec.md, "Ragged pairs") take no
+// part in a run: real(sa) is false for them.
 struct Model {
   std::size_t S, A;
+  std::vector<std::uint32_t> k;
   double gamma;
   std::vector<double> r;
   struct Row {
@@ -76,7 +79,7 @@ struct Model {
   };
   std::vector<Row> rows;
 
-  explicit Model(const Mdp& m) : S(m.S), A(m.A), gamma(to_double(m.gamma, MPFR_RNDN)) {
+  explicit Model(const Mdp& m) : S(m.S), A(m.A), k(m.k), gamma(to_double(m.gamma, MPFR_RNDN)) {
     for (std::size_t i = 0; i < m.r.size(); ++i) r.push_back(to_double(m.r[i], MPFR_RNDN));
     for (std::size_t i = 0; i + 1 < m.row_start.size(); ++i) {
       const auto entries = m.row(i);
@@ -109,15 +112,18 @@ struct Model {
     const double u = static_cast<double>(rng.next() >> 11) * 0x1.0p-53;
     return u < row.keep[j] ? row.next[j] : row.alias[j];
   }
+  std::size_t choices(std::size_t s) const { return k.empty() ? A : k[s]; }
+  bool real(std::size_t sa) const { return sa % A < choices(sa / A); }
   std::vector<double> values(const std::vector<double>& q) const {
     std::vector<double> v(S);
-    for (std::size_t s = 0; s < S; ++s) v[s] = *std::max_element(q.begin() + s * A, q.begin() + (s + 1) * A);
+    for (std::size_t s = 0; s < S; ++s) v[s] = *std::max_element(q.begin() + s * A, q.begin() + s * A + choices(s));
     return v;
   }
   double mnbe(const std::vector<double>& q) const {  // rounded to nearest
     const std::vector<double> v = values(q);
     double worst = 0;
     for (std::size_t sa = 0; sa < S * A; ++sa) {
+      if (!real(sa)) continue;
       double e = 0;
       for (std::size_t k = 0; k < rows[sa].next.size(); ++k) e += rows[sa].prob[k] * v[rows[sa].next[k]];
       worst = std::max(worst, std::fabs(q[sa] - (r[sa] + gamma * e)));
@@ -196,10 +202,12 @@ double mul_dn(double x, double y) { return -((-x) * y); }
 double div_dn(double x, double y) { return -((-x) / y); }
 double next_down(double x) { return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) - 1); }  // x > 0
 
-// E = MNE(q) = max |q - Q*| bounded from Q* in [lo, hi], rounded outward (inside FE_UPWARD).
-Bounds error_bounds(const std::vector<double>& q, const std::vector<double>& lo, const std::vector<double>& hi) {
+// E = MNE(q) = max |q - Q*| over the real (s, a), bounded from Q* in [lo, hi], rounded
+// outward (inside FE_UPWARD).
+Bounds error_bounds(const Model& m, const std::vector<double>& q, const std::vector<double>& lo, const std::vector<double>& hi) {
   Bounds e{0, 0};
   for (std::size_t i = 0; i < q.size(); ++i) {
+    if (!m.real(i)) continue;
     e.hi = std::max(e.hi, std::max(q[i] - lo[i], hi[i] - q[i]));
     e.lo = std::max(e.lo, std::max({-(hi[i] - q[i]), -(q[i] - lo[i]), 0.0}));
   }
@@ -295,7 +303,7 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
     v_source = model.values(q_source);
     mnbe_source = model.mnbe(q_source);
     std::fesetround(FE_UPWARD);
-    source_error = error_bounds(q_source, lo, hi);
+    source_error = error_bounds(model, q_source, lo, hi);
     std::fesetround(FE_TONEAREST);
   }
   const Bounds gamma{to_double(target.gamma, MPFR_RNDD), to_double(target.gamma, MPFR_RNDU)};
@@ -331,7 +339,7 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
       const double mnbe_n = rule == "ttql-safe" ? model.mnbe(q) : 0;
       const bool transferred = rule == "ttql" || (rule == "ttql-safe" && mnbe_source <= mnbe_n);
       std::fesetround(FE_UPWARD);
-      const Bounds e = error_bounds(q, lo, hi);
+      const Bounds e = error_bounds(model, q, lo, hi);
       if (n == 1) e1 = e;
       if (n >= 1) {
         if (n == grid[g]) {
@@ -370,12 +378,17 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
              1 / mul_dn(m1, m1) + ratio.hi * ratio.hi * s.hi};
       }
       std::fesetround(FE_TONEAREST);
-      // the synchronous update from Q_n: one s' ~ P(.|s,a) for every (s,a), in index order
+      // the synchronous update from Q_n: one s' ~ P(.|s,a) for every real (s,a), in index
+      // order; then each alias takes the value of the choice it copies
       const double step_size = step == "analysis"     ? 1.0 / static_cast<double>(n + 1)
                                : step == "algorithm1" ? 1.0 / static_cast<double>(n + 2)
                                                       : 1.0 / static_cast<double>(N);
       const std::vector<double> v = transferred ? v_source : model.values(q);
       for (std::size_t sa = 0; sa < q.size(); ++sa) {
+        if (!model.real(sa)) {
+          q[sa] = q[sa - 1];
+          continue;
+        }
         const double target_value = model.r[sa] + model.gamma * v[model.sample(sa, rng)];
         q[sa] = (1 - step_size) * q[sa] + step_size * target_value;
       }
