@@ -38,6 +38,7 @@ add_executable(ttql-tests
   test_output_safety.cpp
   test_output_rule.cpp
   test_prism_import.cpp
+  test_ragged.cpp
   test_valid_input.cpp
   test_report_parts.cpp
   test_report_cli.cpp

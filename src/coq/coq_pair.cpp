@@ -1,7 +1,6 @@
 #include "ttql/coq/coq_pair.hpp"
 
 #include "coq_pair_text.hpp"
-
 #include <algorithm>
 #include <map>
 #include <sstream>
@@ -281,6 +280,7 @@ void add_pair_coq_scripts(const MdpPair& pair, const std::vector<Instance>& inst
     for (const auto& n : script.not_covered) notes.push_back(prefix + n);
     files.emplace_back(script.file, std::move(script.text));
   };
+  if (pair.source.ragged()) throw UsageError(std::string("--coq: ") + kCoqRaggedRefusal);
   const std::size_t entries = pair.source.states * pair.source.actions * pair.source.states;
   if (entries <= kCoqPairMaxEntries)
     add(coq_pair_development(pair, instances), "");

@@ -128,6 +128,7 @@ std::vector<std::pair<std::string, std::string>> regenerate_coq_scripts(const Md
   if (pair && member(member(summary, "input", file), "sha256", file) != sha256)
     throw UsageError("coq: " + dir.string() + " is not a run on this pair file (summary.json's input.sha256 differs)");
   if (!pair && summary.contains("input")) throw UsageError("coq: " + dir.string() + " is a run on a pair file: give it (--mdp)");
+  if (pair && pair->source.ragged()) throw UsageError(std::string("coq: ") + kCoqRaggedRefusal);
   std::vector<Instance> instances;
   // pair.v is written only up to kCoqPairMaxEntries: above, its certificates are not read.
   if (pair && pair->source.states * pair->source.actions * pair->source.states <= kCoqPairMaxEntries)

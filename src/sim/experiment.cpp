@@ -136,7 +136,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, std::ostream* pr
     parallel_for(sources.size(), default_workers(), [&](std::size_t i) {
       const QStarCertificate c = certify_qstar(sources[i].mdp, SolveMode::automatic);
       for (std::size_t k = 0; k < c.size(); ++k) sources[i].q.push_back(to_double_nearest(c.q_hat(k)));
-      sources[i].delta = mne_bounds(sources[i].q, bounds);
+      sources[i].delta = mne_bounds(model, sources[i].q, bounds);
       sources[i].mnbe = mnbe(model, sources[i].q);
     });
     if (progress)

@@ -62,14 +62,26 @@ ErrorBounds mne_bounds(const std::vector<double>& q, const QStarBounds& b) {
   return {e.lo, e.hi};
 }
 
+std::vector<double> real_entries(const SimModel& model, const std::vector<double>& v) {
+  if (!model.ragged()) return v;
+  std::vector<double> out;
+  out.reserve(v.size());
+  model.each_real([&](std::size_t sa) { out.push_back(v[sa]); });
+  return out;
+}
+
+ErrorBounds mne_bounds(const SimModel& model, const std::vector<double>& q, const QStarBounds& b) {
+  if (!model.ragged()) return mne_bounds(q, b);
+  return mne_bounds(real_entries(model, q), QStarBounds{real_entries(model, b.lo), real_entries(model, b.hi)});
+}
+
 namespace {
 
 // max_sa |q(s,a) - r(s,a) - gamma v(s'_sa)|: the Bellman error of q estimated from one draw per (s,a).
 double sampled_mnbe(const SimModel& m, const std::vector<double>& q, const std::vector<double>& v,
                     const std::vector<std::uint32_t>& draws) {
   double worst = 0;
-  for (std::size_t sa = 0; sa < m.pairs(); ++sa)
-    worst = std::max(worst, std::fabs(q[sa] - (m.reward[sa] + m.gamma * v[draws[sa]])));
+  m.each_real([&](std::size_t sa) { worst = std::max(worst, std::fabs(q[sa] - (m.reward[sa] + m.gamma * v[draws[sa]]))); });
   return worst;
 }
 
@@ -92,7 +104,11 @@ std::vector<StepRecord> run_ttql(const SimModel& model, const QStarBounds& qstar
   const bool transfer = c.rule != TargetRule::q_learning;
   if (transfer && (!c.q_source || c.q_source->size() != SA)) throw std::invalid_argument("the transfer rules need Q_source");
   const bool need_mnbe = c.record_mnbe || c.rule == TargetRule::mnbe_safe;
-  const ErrorBounds source_error = transfer ? mne_bounds(*c.q_source, qstar) : ErrorBounds{0, 0};
+  // E_n over the real (s, a): Q*'s bounds there taken once.
+  const bool ragged = model.ragged();
+  const QStarBounds real_qstar = ragged ? QStarBounds{real_entries(model, qstar.lo), real_entries(model, qstar.hi)} : QStarBounds{};
+  auto error_of = [&](const std::vector<double>& x) { return ragged ? mne_bounds(real_entries(model, x), real_qstar) : mne_bounds(x, qstar); };
+  const ErrorBounds source_error = transfer ? error_of(*c.q_source) : ErrorBounds{0, 0};
 
   Rng rng(c.seed);
   std::vector<double> q = c.q0, v_target, v_source;
@@ -101,10 +117,10 @@ std::vector<StepRecord> run_ttql(const SimModel& model, const QStarBounds& qstar
   std::vector<StepRecord> records(c.steps + 1);
   for (std::size_t n = 0;; ++n) {
     StepRecord& rec = records[n];
-    rec.error = mne_bounds(q, qstar);
+    rec.error = error_of(q);
     if (need_mnbe) rec.mnbe = mnbe(model, q);
-    // This step's draws, in (s,a) order: the same stream for every rule.
-    for (std::size_t sa = 0; sa < SA; ++sa) draws[sa] = model.sample(sa, rng);
+    // This step's draws, in (s,a) order over the real choices: the same stream for every rule.
+    model.each_real([&](std::size_t sa) { draws[sa] = model.sample(sa, rng); });
     state_values(model, q, v_target);
     // The target of the update that starts from Q_n.
     switch (c.rule) {
@@ -124,10 +140,12 @@ std::vector<StepRecord> run_ttql(const SimModel& model, const QStarBounds& qstar
     if (n == c.steps) break;
     const double alpha = step_size(c.step_size, n + 1, c.steps, model.gamma);
     const std::vector<double>& v = rec.transferred ? v_source : v_target;
-    for (std::size_t sa = 0; sa < SA; ++sa) {
+    model.each_real([&](std::size_t sa) {
       const double target = model.reward[sa] + model.gamma * v[draws[sa]];
       q[sa] = (1 - alpha) * q[sa] + alpha * target;
-    }
+    });
+    for (std::size_t s = 0; ragged && s < model.states; ++s)
+      for (std::size_t a = model.choices(s); a < model.actions; ++a) q[s * model.actions + a] = q[s * model.actions + model.choices(s) - 1];
   }
   return records;
 }

@@ -42,6 +42,7 @@ SimModel make_sim_model(const Mdp& m) {
   sim.states = m.states;
   sim.actions = m.actions;
   sim.gamma = to_double_nearest(m.gamma);
+  sim.choice_counts.assign(m.choice_counts.begin(), m.choice_counts.end());
   for (const auto& r : m.reward) sim.reward.push_back(to_double_nearest(r));
   sim.start.push_back(0);
   for (const auto& row : m.rows) {
@@ -81,18 +82,18 @@ void state_values(const SimModel& m, const std::vector<double>& q, std::vector<d
   v.resize(m.states);
   for (std::size_t s = 0; s < m.states; ++s)
     v[s] = *std::max_element(q.begin() + static_cast<std::ptrdiff_t>(s * m.actions),
-                             q.begin() + static_cast<std::ptrdiff_t>((s + 1) * m.actions));
+                             q.begin() + static_cast<std::ptrdiff_t>(s * m.actions + m.choices(s)));
 }
 
 double mnbe(const SimModel& m, const std::vector<double>& q) {
   std::vector<double> v;
   state_values(m, q, v);
   double worst = 0;
-  for (std::size_t sa = 0; sa < m.pairs(); ++sa) {
+  m.each_real([&](std::size_t sa) {
     double e = 0;
     for (std::size_t k = m.start[sa]; k < m.start[sa + 1]; ++k) e += m.prob[k] * v[m.next[k]];
     worst = std::max(worst, std::fabs(q[sa] - (m.reward[sa] + m.gamma * e)));
-  }
+  });
   return worst;
 }
 

@@ -27,7 +27,14 @@ CoqScript coq_pair_development(const MdpPair& pair, const std::vector<Instance>&
 // (8 Q-tables; docs/coq.md, "Measured"). coqc's time and memory grow linearly with the data.
 inline constexpr std::size_t kCoqPairMaxEntries = 125000;
 
-// Everything `ttql-certify PAIR --coq` writes: pair.v (unless the pair has more than
+// Why --coq refuses a pair whose states have different numbers of choices (Mdp::ragged):
+// pair.v states the MDPs as rectangular integer rows, and its tests read them against the
+// JSON's rows; the padded aliases are in neither.
+inline constexpr const char* kCoqRaggedRefusal =
+    "the pair's states have different numbers of choices (a ragged pair), which the Coq export does not state; "
+    "certify it without --coq (ttql-check re-verifies it), or give every state the same number of choices";
+
+// Everything `ttql-certify PAIR --coq` writes (UsageError kCoqRaggedRefusal for a ragged pair): pair.v (unless the pair has more than
 // kCoqPairMaxEntries transition entries), then the script of each rates series that has one
 // (coq_rates). Appends them to `files`, and to `notes` what got no Coq proof and why.
 void add_pair_coq_scripts(const MdpPair& pair, const std::vector<Instance>& instances,

@@ -49,6 +49,11 @@ struct ErrorBounds {
   double lower, upper;
 };
 ErrorBounds mne_bounds(const std::vector<double>& q, const QStarBounds& b);
+// The same over the real (s, a) of `model` only (SimModel::each_real): an alias entry of q
+// is not measured. Equal to mne_bounds(q, b) for a rectangular model.
+ErrorBounds mne_bounds(const SimModel& model, const std::vector<double>& q, const QStarBounds& b);
+// The entries of v (S*A of them) at the real (s, a) of `model`, in index order.
+std::vector<double> real_entries(const SimModel& model, const std::vector<double>& v);
 
 struct RunConfig {
   std::uint64_t seed = 1;
@@ -70,9 +75,12 @@ struct StepRecord {
   double beta_upper = 1, beta_lower = 1;
 };
 
-// Runs N synchronous updates: at every step, one s' ~ P(.|s,a) for every (s,a), and returns
-// the records of Q_0 .. Q_N. mnbe_source = MNBE(Q_source) on this model (mnbe_safe).
-// Deterministic in the seed; the draws do not depend on the rule (common random numbers).
+// Runs N synchronous updates: at every step, one s' ~ P(.|s,a) for every real (s,a) (in
+// index order), and returns the records of Q_0 .. Q_N. mnbe_source = MNBE(Q_source) on this
+// model (mnbe_safe). Deterministic in the seed; the draws do not depend on the rule (common
+// random numbers). On a ragged model only the real choices act: the maxima, E_n, beta_n and
+// the Bellman errors are over a < k(s), and after each update an alias entry of Q is set to
+// the entry of the choice it copies (Q_0's aliases are never read).
 std::vector<StepRecord> run_ttql(const SimModel& model, const QStarBounds& qstar, const RunConfig& config,
                                  double mnbe_source = 0);
 

@@ -42,7 +42,24 @@ struct SimModel {
   std::vector<double> alias_prob;      // Walker/Vose: keep column j with this probability
   std::vector<std::uint32_t> alias_next;  // else jump to this state
 
+  // k(s) per state for a ragged model (Mdp::choice_counts); empty: every state has `actions`.
+  // The runs act on the real choices a < k(s) only: an alias (a copy of choice k(s) - 1) is
+  // never drawn, updated from a draw, maximised over or measured.
+  std::vector<std::uint32_t> choice_counts;
+
   std::size_t pairs() const { return states * actions; }
+  std::size_t choices(std::size_t s) const { return choice_counts.empty() ? actions : choice_counts[s]; }
+  bool ragged() const { return !choice_counts.empty(); }
+  // Calls f(sa) for every real (s, a), in index order (every sa when rectangular).
+  template <class F>
+  void each_real(F&& f) const {
+    if (choice_counts.empty()) {
+      for (std::size_t sa = 0; sa < pairs(); ++sa) f(sa);
+      return;
+    }
+    for (std::size_t s = 0; s < states; ++s)
+      for (std::size_t a = 0; a < choice_counts[s]; ++a) f(s * actions + a);
+  }
   // One draw of s' ~ P(.|s,a) for row sa = s*A + a.
   std::uint32_t sample(std::size_t sa, Rng& rng) const {
     const std::size_t b = start[sa];
@@ -53,9 +70,10 @@ struct SimModel {
 
 SimModel make_sim_model(const Mdp& m);
 
-// v[s] = max_a q[s*A + a].
+// v[s] = max over the real choices a < k(s) of q[s*A + a].
 void state_values(const SimModel& m, const std::vector<double>& q, std::vector<double>& v);
-// MNBE(q) = max_{s,a} |q(s,a) - (r(s,a) + gamma sum_s' P(s'|s,a) max_a' q(s',a'))|, in doubles.
+// MNBE(q) = max_{s,a} |q(s,a) - (r(s,a) + gamma sum_s' P(s'|s,a) max_a' q(s',a'))|, in doubles,
+// over the real (s, a) (and the real a' of the max).
 double mnbe(const SimModel& m, const std::vector<double>& q);
 
 }  // namespace ttql
