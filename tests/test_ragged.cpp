@@ -216,6 +216,40 @@ TEST_CASE("runs act on the real choices only: an alias that would be greedy is n
     CHECK(with_aliases[n].transferred == without[n].transferred);
   }
   CHECK(with_aliases[0].error.upper == 0);
+
+  // Q-learning as written out here, on the source from (about) its Q*: at each step one draw
+  // per real (s, a) in index order, the real entries updated (step 1/n), V and E_n over the
+  // real choices (k = 3, 2, 1). Every row but (0, 2) is deterministic and stays at Q*, so E_n
+  // is |Q_n(0, 2) - Q_0(0, 2)|: drawing for an alias too would shift the stream it draws from.
+  const ttql::SimModel sm = ttql::make_sim_model(p.source);
+  const std::size_t k[3] = {3, 2, 1};
+  const std::vector<double> start = {0.5, 0.25, 2.0 / 3, 1, 0.5, 0.5, 0, 0, 0};
+  ttql::RunConfig plain;
+  plain.steps = 40;
+  plain.q0 = start;
+  const std::vector<ttql::StepRecord> records = ttql::run_ttql(sm, ttql::QStarBounds{start, start}, plain);
+  std::vector<double> real_start;
+  for (std::size_t s = 0; s < 3; ++s)
+    for (std::size_t a = 0; a < k[s]; ++a) real_start.push_back(start[s * 3 + a]);
+  ttql::Rng rng(plain.seed);
+  std::vector<double> x = start;
+  for (std::size_t n = 0; n <= plain.steps; ++n) {
+    std::vector<double> real_x, v(3, -1e300);
+    for (std::size_t s = 0; s < 3; ++s)
+      for (std::size_t a = 0; a < k[s]; ++a) real_x.push_back(x[s * 3 + a]), v[s] = std::max(v[s], x[s * 3 + a]);
+    const ttql::ErrorBounds en = ttql::mne_bounds(real_x, ttql::QStarBounds{real_start, real_start});
+    CHECK(records[n].error.lower == en.lower);
+    CHECK(records[n].error.upper == en.upper);
+    if (n == plain.steps) break;
+    std::uint32_t next[9] = {};
+    for (std::size_t s = 0; s < 3; ++s)
+      for (std::size_t a = 0; a < k[s]; ++a) next[s * 3 + a] = sm.sample(s * 3 + a, rng);
+    const double alpha = 1.0 / static_cast<double>(n + 1);
+    for (std::size_t s = 0; s < 3; ++s)
+      for (std::size_t a = 0; a < k[s]; ++a)
+        x[s * 3 + a] = (1 - alpha) * x[s * 3 + a] + alpha * (sm.reward[s * 3 + a] + sm.gamma * v[next[s * 3 + a]]);
+  }
+  CHECK(records[plain.steps].error.upper > 0);
 }
 
 TEST_CASE("a Theorem 1 audit of a ragged pair is re-simulated by ttql-check --rerun to the same counts") {
@@ -266,6 +300,20 @@ TEST_CASE("a PRISM model whose absorbing state has one choice imports as a ragge
   CHECK(delta.at("lhs").at("lo") == "2");
   CHECK(delta.at("argmax") == nlohmann::json::array({2, 0}));
   CHECK(test::checker_exit(dir / "out", (dir / "pair.json").string()) == 0);
+
+  // The same model in Storm's spelling (format hint, no counts, header-less state rewards)
+  // imports to the same MDPs.
+  write(dir / "storm.tra", "mdp\n" + tra.substr(tra.find('\n') + 1));
+  write(dir / "s.state.rew", "0 1\n1 2\n");
+  write(dir / "t.state.rew", "0 1\n1 2\n2 1\n");
+  const test::Run storm = test::run({"import", "storm", "--source", (dir / "storm.tra").string() + "," + (dir / "s.state.rew").string(),
+                                     "--target", (dir / "storm.tra").string() + "," + (dir / "t.state.rew").string(), "--gamma-source",
+                                     "1/2", "--gamma-target", "1/2", "--name", "absorbing", "--out", (dir / "storm.json").string()});
+  INFO(storm.err);
+  REQUIRE(storm.code == 0);
+  const nlohmann::json storm_pair = read_json(dir / "storm.json");
+  CHECK(storm_pair.at("source") == pair.at("source"));
+  CHECK(storm_pair.at("target") == pair.at("target"));
 
   // A target whose state 2 has two choices does not share the source's choice sets.
   write(dir / "t2.tra", "3 6 7\n0 0 1 1\n0 1 0 0.5\n0 1 2 0.5\n1 0 2 1\n1 1 0 1\n2 0 2 1\n2 1 0 1\n");
