@@ -178,6 +178,12 @@ TEST_CASE("the Coq export refuses a ragged pair before writing anything") {
   CHECK(r.code == 2);
   CHECK(r.err.find("--coq: the pair's states have different numbers of choices") != std::string::npos);
   CHECK(!fs::exists(dir / "out"));
+  // Nor does `ttql-certify coq` regenerate scripts for one (scripts/check-coq.sh).
+  REQUIRE(test::run({(dir / "ragged.json").string(), "--out", (dir / "plain").string(), "--no-rates", "-q"}).code == 0);
+  const test::Run c = test::run({"coq", (dir / "plain").string(), "--mdp", (dir / "ragged.json").string(), "--out", (dir / "coq").string()});
+  CHECK(c.code == 2);
+  CHECK(c.err.find("the pair's states have different numbers of choices") != std::string::npos);
+  CHECK(!fs::exists(dir / "coq"));
 }
 
 TEST_CASE("runs act on the real choices only: an alias that would be greedy is never maximised over or measured") {
