@@ -185,7 +185,8 @@ add_test(NAME installed_library_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR
 set_tests_properties(installed_library_consumer PROPERTIES TIMEOUT 600)
 
 # The reviewer's report in headless Chromium (tests/report_browser.sh): renders, no console
-# message, table and plots visible. Four browser loads and three small runs: slow.
+# message, table and plots visible, and its PDF (--out report.pdf). Five browser loads and three
+# small runs: slow.
 add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser.sh $<TARGET_FILE:ttql-certify> ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_in_browser PROPERTIES LABELS slow TIMEOUT 600)
 

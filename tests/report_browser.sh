@@ -3,7 +3,9 @@
 # bundled hand pair together with a rates, an audit and an experiment run, and the test checks
 # that it renders with no console message, that the results table and drawn SVG plots are in
 # the rendered DOM, and that a screenshot of the page's top shows the verified banner and the
-# table. A page with a console error must be caught by the same check.
+# table. A page with a console error must be caught by the same check. The same report as
+# `--out report.pdf` (printed by this Chromium) must be a PDF with pages, drawn text, the
+# pair's name in its title, and the report's self-hash comment.
 # Usage: report_browser.sh TTQL_CERTIFY SOURCE_DIR [--screenshot-to FILE.png]
 set -euo pipefail
 tool=$1 src=$2
@@ -102,5 +104,30 @@ print(f'report_browser: screenshot {width}x{height}: {banner} banner pixels, {he
 assert banner > 1000, 'the verified banner is not visible'
 assert header > 1000, 'no table header is visible'
 PY
-if [[ -n $shot_to ]]; then cp "$tmp/report.png" "$shot_to"; fi
+if [[ -n $shot_to ]]; then cp "$tmp/report.png" "$shot_to"; exit 0; fi
+
+# The PDF: the same page printed by Chromium. Its text is in compressed streams of glyph ids, so
+# the check is structural (stdlib only): the header, the pages, text drawn in the page streams,
+# the title naming the pair, and the self-hash comment after %%EOF.
+(cd "$src" && "$tool" report certs/hand-pair "${extra[@]}" --mdp examples/hand-pair.json --out "$tmp/report.pdf" 2>"$tmp/pdf.err") ||
+  { echo "report_browser: report --out report.pdf failed:" >&2; cat "$tmp/pdf.err" >&2; exit 1; }
+/usr/bin/python3 - "$tmp/report.pdf" <<'PY'
+import re, sys, zlib
+data = open(sys.argv[1], 'rb').read()
+assert data.startswith(b'%PDF-'), 'not a PDF: ' + repr(data[:16])
+pages = len(re.findall(rb'/Type\s*/Page[^s]', data))
+assert pages >= 2, f'{pages} page(s): the report is longer than one page'
+title = re.search(rb'/Title\s*\((.*?)\)\s*/', data, re.S)
+assert title and b'hand-pair' in title.group(1), 'the PDF title does not name the pair: ' + repr(title and title.group(1))
+drawn = 0
+for m in re.finditer(rb'stream\r?\n', data):
+    try:
+        body = zlib.decompressobj().decompress(data[m.end():m.end() + 4_000_000])
+    except zlib.error:
+        continue
+    drawn += len(re.findall(rb'\bT[Jj]\b', body))
+assert drawn > 100, f'only {drawn} text-showing operators in the page streams'
+assert re.search(rb'%%EOF\s*%ttql-certify report sha256=[0-9a-f]{64}\n$', data), 'no self-hash comment after %%EOF'
+print(f'report_browser: PDF of {len(data)} bytes, {pages} pages, {drawn} text runs, title {title.group(1).decode()!r}')
+PY
 echo "report_browser: the report renders in Chromium with no console message; table and plots visible"

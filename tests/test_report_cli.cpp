@@ -4,7 +4,9 @@
 #include <catch2/catch.hpp>
 #include <tuple>
 #include <filesystem>
+#include <optional>
 #include <regex>
+#include <stdlib.h>
 
 #include "cli_support.hpp"
 #include "temp_dir.hpp"
@@ -156,11 +158,13 @@ TEST_CASE("report refuses a pair run without its pair file, and writes nothing")
   CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("report refuses a .pdf or a name of the other format, and writes nothing") {
-  const test::TempDir tmp("report-pdf");
+TEST_CASE("report refuses a name of the other format, and writes nothing") {
+  const test::TempDir tmp("report-format");
   for (const auto& [name, extra, words] :
-       {std::tuple<std::string, std::string, std::string>{"r.pdf", "", "PDF is not written"},
+       {std::tuple<std::string, std::string, std::string>{"r.pdf", "--format=html", "names PDF, but --format is html"},
+        {"r.PDF", "--format=md", "names PDF, but --format is md"},
         {"r.md", "--format=html", "names Markdown, but --format is html"},
+        {"r.md", "--format=pdf", "names Markdown, but --format is pdf"},
         {"r.html", "--format=md", "names HTML, but --format is md"}}) {
     std::vector<std::string> args = {kHandCerts, "--mdp", kHand, "--out", (tmp / name).string()};
     if (!extra.empty()) args.push_back(extra);
@@ -170,6 +174,93 @@ TEST_CASE("report refuses a .pdf or a name of the other format, and writes nothi
     CHECK_THAT(r.err, Catch::Contains(words));
     CHECK_FALSE(fs::exists(tmp / name));
   }
+}
+
+namespace {
+
+// A stand-in for Chromium: a script that records its arguments and, for --print-to-pdf=FILE,
+// writes `pdf` there (nothing if `pdf` is empty) and exits with `code`.
+fs::path fake_chromium(const fs::path& dir, const std::string& pdf, int code) {
+  const fs::path script = dir / "fake-chromium";
+  write_file(script, "#!/bin/sh\nprintf '%s\\n' \"$@\" > '" + (dir / "args").string() + "'\n"
+                     "for a in \"$@\"; do case $a in --print-to-pdf=*) " +
+                     (pdf.empty() ? std::string(":") : "printf '%s' '" + pdf + "' > \"${a#--print-to-pdf=}\"") +
+                     ";; esac; done\nexit " + std::to_string(code) + "\n");
+  fs::permissions(script, fs::perms::owner_all);
+  return script;
+}
+
+// Sets an environment variable for one scope, restoring it after.
+struct ScopedEnv {
+  std::string name;
+  std::optional<std::string> old;
+  ScopedEnv(std::string n, const std::string& value) : name(std::move(n)) {
+    if (const char* v = std::getenv(name.c_str())) old = v;
+    ::setenv(name.c_str(), value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (old) ::setenv(name.c_str(), old->c_str(), 1);
+    else ::unsetenv(name.c_str());
+  }
+};
+
+}  // namespace
+
+TEST_CASE("report --out X.pdf prints the HTML page with headless Chromium, atomically") {
+  const test::TempDir tmp("report-pdf");
+  const fs::path out = tmp / "report.pdf";
+  const fs::path chromium = fake_chromium(tmp, "%PDF-1.4 fake\n%%EOF\n", 0);
+  const test::Run r = report({kHandCerts, "--mdp", kHand, "--out", out.string(), "--chromium", chromium.string()});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const std::string pdf = slurp(out);
+  // Chromium's bytes, then the report's self-hash as a PDF comment after %%EOF.
+  CHECK(pdf.starts_with("%PDF-1.4 fake\n%%EOF\n%ttql-certify report sha256="));
+  CHECK(pdf.find(std::string(64, '0')) == std::string::npos);
+  const std::string args = slurp(tmp / "args");
+  CHECK_THAT(args, Catch::Contains("--headless\n") && Catch::Contains("--no-sandbox\n") && Catch::Contains("--print-to-pdf=/"));
+  CHECK_THAT(args, Catch::Contains("/report.html\n"));
+  // Not written through Chromium's own path: only the report is left beside it.
+  CHECK(std::distance(fs::directory_iterator(tmp.path()), fs::directory_iterator()) == 3);  // fake-chromium, args, report.pdf
+  // An earlier report is replaced without --force, as an HTML page is.
+  const test::Run again = report({kHandCerts, "--mdp", kHand, "--out", out.string(), "--chromium", chromium.string()});
+  INFO(again.err);
+  CHECK(again.code == 0);
+}
+
+TEST_CASE("report --out X.pdf without Chromium, or with one that fails, is refused and writes nothing") {
+  const test::TempDir tmp("report-no-chromium");
+  const fs::path out = tmp / "report.pdf";
+  SECTION("none on PATH") {
+    const ScopedEnv path("PATH", (tmp / "empty").string());
+    const test::Run r = report({kHandCerts, "--mdp", kHand, "--out", out.string()});
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("neither chromium nor chromium-browser is on PATH") && Catch::Contains("scripts/setup.sh"));
+  }
+  SECTION("--chromium names no program") {
+    const test::Run r = report({kHandCerts, "--mdp", kHand, "--out", out.string(), "--chromium", (tmp / "nothing").string()});
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("--chromium " + (tmp / "nothing").string() + ": not an executable file"));
+  }
+  SECTION("Chromium exits 1") {
+    const fs::path chromium = fake_chromium(tmp, "%PDF-1.4\n", 1);
+    const test::Run r = report({kHandCerts, "--mdp", kHand, "--out", out.string(), "--chromium", chromium.string()});
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("exited 1; nothing was written"));  // a PDF, but the exit says it failed
+  }
+  SECTION("Chromium writes no PDF") {
+    const fs::path chromium = fake_chromium(tmp, "", 0);
+    const test::Run r = report({kHandCerts, "--mdp", kHand, "--out", out.string(), "--chromium", chromium.string()});
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("exited 0 and wrote no PDF; nothing was written"));
+  }
+  SECTION("Chromium writes what is no PDF") {
+    const fs::path chromium = fake_chromium(tmp, "<html>", 0);
+    const test::Run r = report({kHandCerts, "--mdp", kHand, "--out", out.string(), "--chromium", chromium.string()});
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("exited 0 but wrote no PDF (its file does not start with %PDF)"));
+  }
+  CHECK_FALSE(fs::exists(out));
 }
 
 TEST_CASE("report refuses a tampered certificate and leaves an existing report as it was") {

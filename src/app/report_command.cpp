@@ -9,6 +9,7 @@
 #include "ttql/core/json_reader.hpp"
 #include "ttql/core/sha256.hpp"
 #include "ttql/report/checker_run.hpp"
+#include "ttql/report/pdf_print.hpp"
 #include "ttql/output/output_file.hpp"
 #include "ttql/report/report_model.hpp"
 #include "ttql/report/report_render.hpp"
@@ -23,7 +24,8 @@ constexpr const char* kDescription =
     "its own numbering with a status each (holds, fails, corrected, not decidable numerically), the\n"
     "instances and certificates behind it and the Coq theorem that proves or refutes it; Q*, the\n"
     "policies and Delta of each pair; plots of bound / actual for the rates, Figure 1 and the\n"
-    "Theorem 1 audit. A self-contained HTML page (inline SVG, no script, no network) or Markdown.\n\n"
+    "Theorem 1 audit. A self-contained HTML page (inline SVG, no script, no network), Markdown, or\n"
+    "PDF (--out FILE.pdf: the HTML page printed by headless Chromium, which must be installed).\n\n"
     "Verified means: before anything is written, the independent checker ttql-check (next to\n"
     "ttql-certify, or --checker) re-checks a private copy of every certificate the report reads,\n"
     "the very bytes the report then shows. A directory it does not verify is refused (exit 2) and\n"
@@ -62,23 +64,24 @@ bool inside(const fs::path& file, const fs::path& dir) {
 struct ReportArgs {
   std::vector<std::string> dirs, mdps;
   OutputOptions output{.out = "-"};
-  std::string format, checker_path, proofs_dir;
+  std::string format, checker_path, proofs_dir, chromium_path;
 };
 
 int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
-  auto& [dirs, mdps, options, format, checker_path, proofs_dir] = a;
+  auto& [dirs, mdps, options, format, checker_path, proofs_dir, chromium_path] = a;
   const std::string& out_file = options.out;
   const bool force = options.force;
-  // Only HTML and Markdown are written: a .pdf would get HTML under its name, so it is refused,
-  // as is a .md or .html name that contradicts --format.
-  const std::string ext = fs::path(out_file).extension().string();
-  if (ext == ".pdf" || ext == ".PDF")
-    throw UsageError("--out " + excerpt(out_file) + ": PDF is not written; write FILE.html and print it, e.g. "
-                     "chromium --headless --print-to-pdf=report.pdf FILE.html");
-  if (format.empty()) format = ext == ".md" ? "md" : "html";
-  const bool md_name = ext == ".md", html_name = ext == ".html" || ext == ".htm";
-  if ((format == "md" && html_name) || (format == "html" && md_name))
-    throw UsageError("--out " + excerpt(out_file) + " names " + (md_name ? "Markdown" : "HTML") + ", but --format is " + format);
+  // The format follows --out's extension unless --format says it; a name that contradicts
+  // --format (r.md with --format html) is refused. PDF is the HTML page printed by Chromium,
+  // which must be found before any work.
+  std::string ext = fs::path(out_file).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool md_name = ext == ".md", html_name = ext == ".html" || ext == ".htm", pdf_name = ext == ".pdf";
+  if (format.empty()) format = md_name ? "md" : pdf_name ? "pdf" : "html";
+  if ((format != "md" && md_name) || (format != "html" && html_name) || (format != "pdf" && pdf_name))
+    throw UsageError("--out " + excerpt(out_file) + " names " + (md_name ? "Markdown" : html_name ? "HTML" : "PDF") +
+                     ", but --format is " + format);
+  const std::optional<fs::path> chromium = format == "pdf" ? std::optional(find_chromium(chromium_path)) : std::nullopt;
   const bool to_stdout = out_file == "-";
   FileOutputRequest output{out_file, force, "ttql-certify report", {}, kReportMark};
   if (!to_stdout) {
@@ -138,7 +141,8 @@ int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
   ctx.report_dir = to_stdout ? fs::current_path() : fs::absolute(out_file).parent_path();
   ctx.coq_file = find_coq_file(proofs_dir);
   const ReportModel model = build_report(runs, checks, ctx);
-  const std::string text = format == "md" ? render_report_markdown(model) : render_report_html(model);
+  std::string text = format == "md" ? render_report_markdown(model) : render_report_html(model);
+  if (chromium) text = print_pdf(*chromium, text, ctx.report_dir, kReportMark);
   if (to_stdout) out << stamp_self_hash(text, kReportMark);
   else {
     write_output_file(output, text);
@@ -152,7 +156,7 @@ int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
 
 Command add_report_command(CLI::App& root, std::ostream& out, std::ostream& err) {
   auto a = std::make_shared<ReportArgs>();
-  CLI::App* app = root.add_subcommand("report", "one verified page a reviewer reads (HTML or Markdown) from run directories");
+  CLI::App* app = root.add_subcommand("report", "one verified page a reviewer reads (HTML, Markdown or PDF) from run directories");
   app->footer(std::string(kDescription) + kFooter);
   app->add_option("DIR", a->dirs, "output directories of ttql-certify runs (pair, rates, audit, experiment)")->required();
   // One value per --mdp, so that `--mdp PAIR.json DIR` leaves DIR to the positionals.
@@ -164,8 +168,10 @@ Command add_report_command(CLI::App& root, std::ostream& out, std::ostream& err)
                      {.out = "the report file, written atomically ('-', the default: standard output); an existing file "
                              "is replaced only if it is an earlier report (or with --force), never an input",
                       .force = "replace an existing --out file that is not an earlier report"});
-  app->add_option("--format", a->format, "html or md (default: from --out's extension, else html)")
-      ->check(CLI::IsMember({"html", "md"}));
+  app->add_option("--format", a->format, "html, md or pdf (default: from --out's extension, else html); pdf is the HTML page "
+                                        "printed by headless Chromium")
+      ->check(CLI::IsMember({"html", "md", "pdf"}));
+  app->add_option("--chromium", a->chromium_path, "the Chromium that prints a PDF (default: chromium or chromium-browser on PATH)");
   app->add_option("--checker", a->checker_path, "the ttql-check to verify with (default: next to ttql-certify)");
   app->add_option("--proofs", a->proofs_dir, "the project's proofs/ directory, for links to Paper.v (default: ./proofs or above)");
   return Command{app, "ttql-certify report", [a, &out, &err] { return write_report(*a, out, err); }, {}};

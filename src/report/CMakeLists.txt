@@ -11,6 +11,8 @@ add_library(ttql_report STATIC
   report_plots.cpp
   report_render.cpp
   report_text.cpp
+  pdf_print.cpp
+  subprocess.cpp
   svg_plot.cpp
 )
 target_link_libraries(ttql_report PUBLIC ttql_output ttql_paper)

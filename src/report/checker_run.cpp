@@ -1,88 +1,22 @@
 #include "ttql/report/checker_run.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <stdlib.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <set>
-#include <sstream>
 
 #include "ttql/core/input_error.hpp"
-
-extern char** environ;
+#include "ttql/report/subprocess.hpp"
 
 namespace ttql {
 namespace fs = std::filesystem;
-namespace {
-
-bool executable(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
-}
-
-// A fresh directory only this process uses, removed with everything in it.
-struct PrivateDir {
-  fs::path path;
-  PrivateDir() {
-    std::string pattern = (fs::temp_directory_path() / "ttql-report-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw UsageError("cannot create a temporary directory in " + fs::temp_directory_path().string());
-    path = pattern;
-  }
-  ~PrivateDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs argv[0] with stdout and stderr into files; returns its exit status (-1: no normal exit).
-int run_program(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw UsageError("cannot run " + args[0] + ": " + std::strerror(rc));
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw UsageError("cannot wait for " + args[0]);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string first_lines(const std::string& text, std::size_t n) {
-  std::istringstream in(text);
-  std::string line, out;
-  for (std::size_t i = 0; i < n && std::getline(in, line); ++i) out += "\n  " + line;
-  return out;
-}
-
-}  // namespace
 
 fs::path find_checker(const std::string& given, const fs::path& self) {
   if (!given.empty()) {
-    if (!executable(given)) throw UsageError("--checker " + given + ": not an executable file");
+    if (!is_executable_file(given)) throw UsageError("--checker " + given + ": not an executable file");
     return fs::absolute(given);
   }
   const fs::path dir = self.parent_path();
   for (const fs::path& p : {dir / "ttql-check", dir / "checker" / "ttql-check"})
-    if (executable(p)) return p;
+    if (is_executable_file(p)) return p;
   throw UsageError("ttql-check not found (looked at " + (dir / "ttql-check").string() + " and " +
                    (dir / "checker" / "ttql-check").string() + "): build it (cmake --build build --target ttql-check) or pass --checker PATH");
 }
@@ -121,7 +55,7 @@ CheckOutcome verify_run(const fs::path& checker, const RunDirectory& run, const 
     shown_options += " --rerun";
   }
   const int code = run_program(args, tmp.path / "out", tmp.path / "err");
-  const std::string out = slurp(tmp.path / "out"), err = slurp(tmp.path / "err");
+  const std::string out = slurp_file(tmp.path / "out"), err = slurp_file(tmp.path / "err");
   const std::string who = run.path.string() + ": ttql-check (" + checker.string() + ")";
 
   Json report;

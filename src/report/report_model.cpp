@@ -195,16 +195,7 @@ std::vector<Link> coq_links(PaperResult r, const ReportContext& ctx) {
 
 std::string relative_href(const fs::path& target, const fs::path& from_dir) {
   const fs::path rel = fs::weakly_canonical(fs::absolute(target)).lexically_relative(fs::weakly_canonical(fs::absolute(from_dir)));
-  std::string out;
-  for (unsigned char c : rel.generic_string()) {
-    if (std::isalnum(c) || std::string_view("-._~/").find(static_cast<char>(c)) != std::string_view::npos) out += static_cast<char>(c);
-    else {
-      char buf[4];
-      std::snprintf(buf, sizeof buf, "%%%02X", c);
-      out += buf;
-    }
-  }
-  return out;
+  return percent_encode_path(rel.generic_string());
 }
 
 ShownNumber shown_number(const std::string& lo, const std::string& hi, int digits) {

@@ -1,11 +1,26 @@
 #include "ttql/report/report_text.hpp"
 
+#include <cstdio>
 #include <stdexcept>
+#include <string_view>
 
 #include "ttql/core/rational.hpp"
 #include "ttql/core/errors.hpp"
 
 namespace ttql {
+
+std::string percent_encode_path(const std::string& path) {
+  std::string out;
+  for (unsigned char c : path) {
+    if (std::isalnum(c) || std::string_view("-._~/").find(static_cast<char>(c)) != std::string_view::npos) out += static_cast<char>(c);
+    else {
+      char buf[4];
+      std::snprintf(buf, sizeof buf, "%%%02X", c);
+      out += buf;
+    }
+  }
+  return out;
+}
 
 std::string html_escape(const std::string& text) {
   std::string out;

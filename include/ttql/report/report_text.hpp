@@ -11,6 +11,9 @@ namespace ttql {
 // `text` with &, <, >, " and ' replaced by entities: safe in HTML text and in attribute values.
 std::string html_escape(const std::string& text);
 
+// A path for a URL: every byte but letters, digits and "-._~/" percent-encoded ("a b" -> "a%20b").
+std::string percent_encode_path(const std::string& path);
+
 // `text` safe in one Markdown table cell: a backslash before each character that Markdown
 // would read as markup or as a cell border (\ ` * _ [ ] < > | #), newlines turned into spaces.
 std::string markdown_escape(const std::string& text);
