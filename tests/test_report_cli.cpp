@@ -8,6 +8,8 @@
 #include <regex>
 #include <stdlib.h>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_support.hpp"
 #include "temp_dir.hpp"
 
@@ -377,4 +379,74 @@ TEST_CASE("report: rates, audit and experiment runs, and an experiment edited af
   CHECK(no_pair.code == 2);
   CHECK_THAT(no_pair.err, Catch::Contains("hand-pair") && Catch::Contains("pass --mdp"));
   CHECK_FALSE(fs::exists(tmp / "no-pair.html"));
+}
+
+TEST_CASE("report: an audit of a pair with rewards outside [0, 1] carries the warning and is not counted") {
+  const test::TempDir tmp("report-assumption");
+  // The coin-flip MDP on which the audit finds the printed Theorem 1 violated at n = 2
+  // (docs/experiments.md), and the same pair with one source reward at -1/1000.
+  const std::string coin = kSrc + "/certs/thm1-audit/coin-flip-50x50-g0.9.json";
+  nlohmann::ordered_json pair = nlohmann::ordered_json::parse(slurp(coin));
+  pair["name"] = "coin-flip-neg";
+  pair["source"]["reward"][2][0] = -0.001;
+  const fs::path neg = tmp / "coin-flip-neg.json";
+  write_file(neg, pair.dump());
+  const auto audit = [&](const std::string& input, const std::string& rule, const std::string& dir) {
+    REQUIRE(test::run({"audit", input, "--runs", "5", "--n", "1,2", "--rule", rule, "--out", (tmp / dir).string(), "-q"}).code == 0);
+    return (tmp / dir).string();
+  };
+  const std::string warning = "Assumption fails: pair coin-flip-neg has rewards outside [0, 1] (in its source)";
+  SECTION("the TTQL rule reads the source: warned, and its violations do not make Theorem 1 fail") {
+    const std::string dir = audit(neg.string(), "ttql", "ttql");
+    const test::Run r = report({dir, "--mdp", neg.string(), "--out", (tmp / "r.html").string()});
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const std::string html = slurp(tmp / "r.html"), row = result_row(html, "Theorem 1");
+    CHECK_THAT(row, Catch::Contains("<div class=\"warning\">" + warning));
+    CHECK_THAT(row, Catch::Contains("printed bound (rewards outside [0, 1]: not counted): violated at n = 2; not-refuted at n = 1"));
+    CHECK_THAT(row, Catch::Contains("not decidable numerically"));
+    CHECK_THAT(row, !Catch::Contains("s-fails"));
+    // Beside the audit's plot too.
+    const auto plots = html.find("Theorem 1 audit: violation rate against n");
+    REQUIRE(plots != std::string::npos);
+    CHECK(html.find("<p class=\"warning\">" + warning, plots) != std::string::npos);
+    // Markdown says it in the same row.
+    const test::Run md = report({dir, "--mdp", neg.string(), "--out", (tmp / "r.md").string()});
+    REQUIRE(md.code == 0);
+    CHECK_THAT(slurp(tmp / "r.md"), Catch::Contains("**Assumption fails: pair coin-flip-neg has rewards outside \\[0, 1\\] (in its source)"));
+  }
+  SECTION("Q-learning never reads the source: no warning, and the row counts") {
+    const std::string dir = audit(neg.string(), "q-learning", "ql");
+    const test::Run r = report({dir, "--mdp", neg.string(), "--out", (tmp / "r.html").string()});
+    REQUIRE(r.code == 0);
+    CHECK(slurp(tmp / "r.html").find("Assumption fails") == std::string::npos);
+  }
+  SECTION("the unchanged pair: Theorem 1 fails, with no warning") {
+    const std::string dir = audit(coin, "ttql", "coin");
+    const test::Run r = report({dir, "--mdp", coin, "--out", (tmp / "r.html").string()});
+    REQUIRE(r.code == 0);
+    const std::string html = slurp(tmp / "r.html");
+    CHECK_THAT(result_row(html, "Theorem 1"), Catch::Contains("s-fails"));
+    CHECK(html.find("Assumption fails") == std::string::npos);
+  }
+}
+
+TEST_CASE("report: a pair run with rewards outside [0, 1] says so beside Theorem 1 and its own section") {
+  const test::TempDir tmp("report-assumption-pair");
+  std::string text = slurp(kHand);
+  const std::string target_reward = "\"reward\": [[0.9, 0], [0, 0.5]]";
+  REQUIRE(text.find(target_reward) != std::string::npos);
+  text.replace(text.find(target_reward), target_reward.size(), "\"reward\": [[2, 0], [0, 0.5]]");
+  text.replace(text.find("\"hand-pair\""), 11, "\"hand-pair-r2\"");
+  write_file(tmp / "r2.json", text);
+  const std::string dir = (tmp / "certs").string();
+  REQUIRE(test::run({(tmp / "r2.json").string(), "--out", dir, "--rates-n", "1..3", "-q"}).code == 0);
+  const test::Run r = report({dir, "--mdp", (tmp / "r2.json").string(), "--out", (tmp / "r.html").string()});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const std::string html = slurp(tmp / "r.html");
+  const std::string warning = "Assumption fails: pair hand-pair-r2 has rewards outside [0, 1] (in its target)";
+  CHECK_THAT(result_row(html, "Theorem 1"), Catch::Contains("<div class=\"warning\">" + warning));
+  CHECK_THAT(html, Catch::Contains("<p class=\"warning\">" + warning) && Catch::Contains("Q*, Δ and Proposition 1 do not rest on it."));
+  CHECK(result_row(html, "Proposition 1").find("Assumption fails") == std::string::npos);
 }

@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include "ttql/core/excerpt.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/core/sha256.hpp"
+#include "ttql/mdp/pair_reader.hpp"
 #include "ttql/report/checker_run.hpp"
 #include "ttql/report/pdf_print.hpp"
 #include "ttql/output/output_file.hpp"
@@ -59,6 +61,21 @@ bool inside(const fs::path& file, const fs::path& dir) {
   if (ec || ed) return false;  // a path that cannot be resolved is refused by check_output_file or the reader
   const auto rel = f.lexically_relative(d);
   return !rel.empty() && *rel.begin() != "..";
+}
+
+// Whether each MDP of the pair file `path` has its rewards in [0, 1]. Only the rewards are looked
+// at, so rows that do not sum to 1 are rescaled here (the checker has verified the run against
+// this very file, as the producer read it).
+UnitRewards pair_unit_rewards(const std::string& path) {
+  try {
+    ParseOptions options;
+    options.normalize = true;
+    options.normalize_tolerance = Rational(std::numeric_limits<std::uint64_t>::max());
+    const MdpPair pair = read_mdp_pair(read_file_limited(path, std::size_t{256} << 20), options);
+    return {rewards_in_unit_interval(pair.source), rewards_in_unit_interval(pair.target)};
+  } catch (const InputError& e) {
+    throw UsageError("--mdp " + excerpt(path) + ": " + std::string(e.what()));
+  }
 }
 
 struct ReportArgs {
@@ -138,6 +155,14 @@ int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
     checks.push_back(verify_run(*checker, run, pair_files));
   }
   ReportContext ctx;
+  // An audit's certificate names its pair by SHA-256 only: its rewards come from the pair file.
+  for (const auto& run : runs)
+    if (run.kind == RunKind::audit)
+      for (const auto& file : run.certificates) {
+        const std::string sha = run.documents.at(file).value("input", Json::object()).value("sha256", std::string());
+        if (const auto mdp = pair_file_for(sha, mdp_sha); mdp && !ctx.unit_rewards.count(sha))
+          ctx.unit_rewards[sha] = pair_unit_rewards(mdp->string());
+      }
   ctx.report_dir = to_stdout ? fs::current_path() : fs::absolute(out_file).parent_path();
   ctx.coq_file = find_coq_file(proofs_dir);
   const ReportModel model = build_report(runs, checks, ctx);

@@ -1,10 +1,13 @@
 #include "ttql/report/report_fields.hpp"
+// Also relative_href and shown_number of report_model.hpp: what a number and a link look like.
 
 #include "ttql/core/rational.hpp"
 
 #include <cmath>
 
 #include "ttql/core/input_error.hpp"
+#include "ttql/report/report_model.hpp"
+#include "ttql/report/report_text.hpp"
 
 namespace ttql {
 namespace fs = std::filesystem;
@@ -38,6 +41,20 @@ std::string short_name(const RunDirectory& run) {
   fs::path p = run.path.lexically_normal();
   if (p.filename().empty()) p = p.parent_path();
   return p.filename().string();
+}
+
+std::string relative_href(const fs::path& target, const fs::path& from_dir) {
+  const fs::path rel = fs::weakly_canonical(fs::absolute(target)).lexically_relative(fs::weakly_canonical(fs::absolute(from_dir)));
+  return percent_encode_path(rel.generic_string());
+}
+
+ShownNumber shown_number(const std::string& lo, const std::string& hi, int digits) {
+  const RatInterval x = interval_from_text(lo, hi);
+  const std::string exact = exact_text(x), outward = display_outward(x, digits);
+  if (display_is_exact(x, digits)) return {outward, exact, true};
+  // An exact rational short enough to read is shown as itself, its decimals (outward) beside.
+  if (x.is_point() && exact.size() <= kShownFractionChars) return {exact + " ∈ " + outward, exact, true};
+  return {outward, exact, false};
 }
 
 }  // namespace ttql

@@ -24,6 +24,11 @@ constexpr std::size_t kLinksPerNote = 6;
 
 struct Collected {
   std::map<PaperResult, std::vector<ReportItem>> stated, corrected, info;
+  std::map<PaperResult, std::vector<std::string>> warnings;  // failing assumptions, in order, each once
+  void warn(PaperResult r, const std::string& w) {
+    auto& list = warnings[r];
+    if (!w.empty() && std::find(list.begin(), list.end(), w) == list.end()) list.push_back(w);
+  }
 };
 
 void add_tally(VerdictTally& t, const std::string& v) {
@@ -84,7 +89,12 @@ void collect_rates_certificate(const RunDirectory& run, std::size_t index, const
   }
 }
 
-void collect_audit(const RunDirectory& run, std::size_t index, const std::string& file, const Json& doc, Collected& c) {
+// An audit of a pair outside Theorem 1's assumptions (rewards outside [0, 1]) is listed with the
+// warning, and its rows are not counted for or against the theorem.
+void collect_audit(const RunDirectory& run, std::size_t index, const std::string& file, const Json& doc,
+                   const std::map<std::string, UnitRewards>& unit_rewards, Collected& c) {
+  const std::string warning = audit_assumption_warning(doc, unit_rewards);
+  c.warn(PaperResult::thm1, warning);
   const Json params = doc.value("params", Json::object());
   const std::string setting = doc.value("input", Json::object()).value("name", std::string("?")) + ", " +
                               params.value("rule", std::string("?")) + ", Q_0 = " + params.value("q0", std::string("?"));
@@ -95,8 +105,8 @@ void collect_audit(const RunDirectory& run, std::size_t index, const std::string
       const Json& test = field(run, file, r, bound.c_str());
       ReportItem it{index, file, text_field(run, file, test, "verdict"), 0, "", Json::object()};
       it.n = it.n_last = field(run, file, r, "n").get<std::uint64_t>();
-      it.series = setting + ", " + bound + " bound";
-      (bound == "printed" ? c.stated : c.info)[PaperResult::thm1].push_back(it);
+      it.series = setting + ", " + bound + " bound" + (warning.empty() ? "" : " (rewards outside [0, 1]: not counted)");
+      (bound == "printed" && warning.empty() ? c.stated : c.info)[PaperResult::thm1].push_back(it);
     }
 }
 
@@ -193,20 +203,6 @@ std::vector<Link> coq_links(PaperResult r, const ReportContext& ctx) {
 
 }  // namespace
 
-std::string relative_href(const fs::path& target, const fs::path& from_dir) {
-  const fs::path rel = fs::weakly_canonical(fs::absolute(target)).lexically_relative(fs::weakly_canonical(fs::absolute(from_dir)));
-  return percent_encode_path(rel.generic_string());
-}
-
-ShownNumber shown_number(const std::string& lo, const std::string& hi, int digits) {
-  const RatInterval x = interval_from_text(lo, hi);
-  const std::string exact = exact_text(x), outward = display_outward(x, digits);
-  if (display_is_exact(x, digits)) return {outward, exact, true};
-  // An exact rational short enough to read is shown as itself, its decimals (outward) beside.
-  if (x.is_point() && exact.size() <= kShownFractionChars) return {exact + " ∈ " + outward, exact, true};
-  return {outward, exact, false};
-}
-
 ReportModel build_report(const std::vector<RunDirectory>& runs, const std::vector<CheckOutcome>& checks, const ReportContext& ctx) {
   ReportModel m;
   std::vector<std::string> names;
@@ -219,6 +215,11 @@ ReportModel build_report(const std::vector<RunDirectory>& runs, const std::vecto
   }());
   if (!ctx.coq_file.empty()) m.coq_file = relative_href(ctx.coq_file, ctx.report_dir);
 
+  // The rewards of every pair: the --mdp files', and each pair run's own summary.json.
+  std::map<std::string, UnitRewards> unit_rewards = ctx.unit_rewards;
+  for (const auto& run : runs)
+    if (run.kind == RunKind::pair)
+      if (const auto r = summary_unit_rewards(run.documents.at("summary.json"))) unit_rewards[run.pair_sha256] = *r;
   Collected c;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunDirectory& run = runs[i];
@@ -239,7 +240,14 @@ ReportModel build_report(const std::vector<RunDirectory>& runs, const std::vecto
       for (const auto& [file, doc] : run.documents)
         if (file != "summary.json" && is_rates_theorem(doc.value("theorem", ""))) collect_rates_certificate(run, i, file, doc, c);
     if (run.kind == RunKind::audit)
-      for (const auto& file : run.certificates) collect_audit(run, i, file, run.documents.at(file), c);
+      for (const auto& file : run.certificates) collect_audit(run, i, file, run.documents.at(file), unit_rewards, c);
+    const bool has_thm1 = std::any_of(run.documents.begin(), run.documents.end(),
+                                      [](const auto& d) { return d.second.value("theorem", "") == "thm1"; });
+    if (run.kind == RunKind::pair && has_thm1)
+      if (const auto r = summary_unit_rewards(run.documents.at("summary.json"))) {
+        const std::string w = thm1_assumption_warning(run.pair_name, *r);
+        c.warn(PaperResult::thm1, w.empty() ? w : w + "; its Theorem 1 rows are the bound's right-hand side, values only.");
+      }
     if (run.kind == RunKind::experiment) {
       v.verified = false;
       v.verdict = "no certificates (a simulation): its files match the run's ttql-manifest.json";
@@ -273,6 +281,7 @@ ReportModel build_report(const std::vector<RunDirectory>& runs, const std::vecto
     all.insert(all.end(), c.info[r].begin(), c.info[r].end());
     row.certificates = b.certificate_links(all);
     row.coq = coq_links(r, ctx);
+    row.warnings = c.warnings[r];
     if (row.status == ResultStatus::holds)
       for (const auto& t : coq_theorems())
         if (t.result == r && std::string_view(t.role) == "refutes" && row.refuted_by.empty()) row.refuted_by = t.name;
@@ -281,7 +290,7 @@ ReportModel build_report(const std::vector<RunDirectory>& runs, const std::vecto
 
   for (const auto& run : runs)
     if (run.kind == RunKind::pair) m.pairs.push_back(pair_section(run, ctx));
-  add_report_plots(runs, m);
+  add_report_plots(runs, unit_rewards, m);
   return m;
 }
 

@@ -6,6 +6,31 @@ namespace {
 constexpr std::size_t kMaxShownEntries = 400;  // Q* tables up to 20 x 20 are shown in full
 }  // namespace
 
+std::optional<UnitRewards> summary_unit_rewards(const Json& summary) {
+  const Json a = summary.value("assumptions", Json::object()).value("rewards_in_unit_interval", Json());
+  if (!a.is_object() || !a.value("source", Json()).is_boolean() || !a.value("target", Json()).is_boolean()) return std::nullopt;
+  return UnitRewards{a.at("source").get<bool>(), a.at("target").get<bool>()};
+}
+
+std::string thm1_assumption_warning(const std::string& pair, const UnitRewards& r, bool source_used) {
+  const bool source_out = source_used && !r.source;
+  if (!source_out && r.target) return "";
+  const std::string where = source_out && !r.target ? "source and target" : source_out ? "source" : "target";
+  return "Assumption fails: pair " + pair + " has rewards outside [0, 1] (in its " + where +
+         "), the paper's standing assumption, used by Theorem 1's Hoeffding step: Theorem 1 does not cover this pair";
+}
+
+std::string audit_assumption_warning(const Json& doc, const std::map<std::string, UnitRewards>& unit_rewards) {
+  const Json input = doc.value("input", Json::object());
+  const auto it = unit_rewards.find(input.value("sha256", std::string()));
+  if (it == unit_rewards.end()) return "";
+  const bool source_used = doc.value("params", Json::object()).value("rule", std::string()) != "q-learning";
+  const std::string w = thm1_assumption_warning(input.value("name", std::string("?")), it->second, source_used);
+  return w.empty() ? w : w + ", so its audit rows (" + input.value("name", std::string("?")) + ", rule " +
+                             doc.value("params", Json::object()).value("rule", std::string("?")) +
+                             ") are shown but not counted for or against the theorem.";
+}
+
 PairSection pair_section(const RunDirectory& run, const ReportContext& ctx) {
   PairSection p;
   p.heading = "Pair " + run.pair_name + " (" + dir_label(run) + ")";
@@ -14,6 +39,9 @@ PairSection pair_section(const RunDirectory& run, const ReportContext& ctx) {
     p.normalization = "The certified MDPs are the file's rows rescaled by --normalize: rows rescaled " +
                       std::to_string(nz->value("rows_rescaled", std::uint64_t{0})) + ", the largest |sum − 1| " +
                       nz->value("largest_deviation", std::string("?")) + " (tolerance " + nz->value("tolerance", std::string("?")) + ").";
+  if (const auto r = summary_unit_rewards(run.documents.at("summary.json")))
+    if (const std::string w = thm1_assumption_warning(run.pair_name, *r); !w.empty())
+      p.assumption_warning = w + "; Q*, Δ and Proposition 1 do not rest on it.";
   for (const char* role : {"source", "target"}) {
     std::string file;
     for (const auto& r : run.documents.at("summary.json").at("instances"))

@@ -134,8 +134,12 @@ void figure1_plots(const RunDirectory& run, ReportModel& m) {
   if (!g.svgs.empty()) m.plots.push_back(std::move(g));
 }
 
-void audit_plots(const RunDirectory& run, ReportModel& m) {
+void audit_plots(const RunDirectory& run, const std::map<std::string, UnitRewards>& unit_rewards, ReportModel& m) {
   PlotGroup g;
+  for (const auto& name : run.certificates)
+    if (const std::string w = audit_assumption_warning(run.documents.at(name), unit_rewards);
+        !w.empty() && std::find(g.warnings.begin(), g.warnings.end(), w) == g.warnings.end())
+      g.warnings.push_back(w);
   g.heading = "Theorem 1 audit: violation rate against n (" + dir_label(run) + ")";
   g.caption = "For each n, the fraction of runs (among those with 0 ≤ β_i ≤ 1) whose certified E_n exceeds Theorem 1's printed "
               "bound and the corrected bound, with Clopper–Pearson intervals; the dashed line is δ. 'violated': Holm's correction "
@@ -183,11 +187,11 @@ void audit_plots(const RunDirectory& run, ReportModel& m) {
 
 }  // namespace
 
-void add_report_plots(const std::vector<RunDirectory>& runs, ReportModel& m) {
+void add_report_plots(const std::vector<RunDirectory>& runs, const std::map<std::string, UnitRewards>& unit_rewards, ReportModel& m) {
   rates_plots(runs, m);
   for (const auto& run : runs) {
     if (run.kind == RunKind::experiment) figure1_plots(run, m);
-    if (run.kind == RunKind::audit) audit_plots(run, m);
+    if (run.kind == RunKind::audit) audit_plots(run, unit_rewards, m);
   }
 }
 

@@ -25,7 +25,8 @@ th{background:#f0f0f0}td.num{text-align:right;font-family:ui-monospace,monospace
 .status{font-weight:bold}.s-holds{color:#1f6f1f}.s-fails{color:#b00000}.s-corrected{color:#9a5b00}
 .s-not-decidable-numerically,.s-no-instance-here{color:#555}.s-undecided{color:#7a007a}
 .policy{font-weight:bold;background:#fff6d5}.small{font-size:.9em;color:#444}.plots{display:flex;flex-wrap:wrap;gap:12px}
-abbr{text-decoration:underline dotted}code{font-size:.92em})";
+abbr{text-decoration:underline dotted}code{font-size:.92em}
+.warning{background:#fdecea;border-left:4px solid #b00000;padding:.3em .6em;margin:.3em 0})";
 
 std::string css_class(const std::string& status) {
   std::string out = "s-";
@@ -138,7 +139,9 @@ std::string render_report_html(const ReportModel& m) {
       }
       o += "</div>";
     }
-    o += "</td><td>" + html_escape(r.why) + "</td><td>" + joined(r.certificates, "<br>", html_link) + "</td><td>" +
+    o += "</td><td>";
+    for (const auto& w : r.warnings) o += "<div class=\"warning\">" + html_escape(w) + "</div>";
+    o += html_escape(r.why) + "</td><td>" + joined(r.certificates, "<br>", html_link) + "</td><td>" +
          joined(r.coq, "<br>", html_link) + "</td></tr>\n";
   }
   o += "</table>\n</section>\n";
@@ -148,6 +151,7 @@ std::string render_report_html(const ReportModel& m) {
     o += "<section id=\"pair-" + std::to_string(k) + "\">\n<h2>" + html_escape(p.heading) + "</h2>\n<p>Input SHA-256 <code>" + html_escape(p.sha256) +
          "</code>. Numbers are decimals rounded outward (the text encloses the certified value); hover for the exact rational.</p>\n";
     if (!p.normalization.empty()) o += "<p class=\"status s-corrected\">" + html_escape(p.normalization) + "</p>\n";
+    if (!p.assumption_warning.empty()) o += "<p class=\"warning\">" + html_escape(p.assumption_warning) + "</p>\n";
     o += "<p><strong>Δ = ‖Q1* − Q2*‖∞ = " + html_number(p.delta) + "</strong>, attained at (s, a) = (" + std::to_string(p.argmax_state) +
          ", " + std::to_string(p.argmax_action) + ") (" + html_link(p.delta_certificate) + ").</p>\n";
     for (const auto& t : p.qstar) {
@@ -175,7 +179,9 @@ std::string render_report_html(const ReportModel& m) {
   for (std::size_t k = 0; k < m.plots.size(); ++k) {
     const auto& g = m.plots[k];
     o += "<section id=\"plots-" + std::to_string(k) + "\">\n<h2>" + html_escape(g.heading) + "</h2>\n<p class=\"small\">" + html_escape(g.caption) +
-         "</p>\n<div class=\"plots\">\n";
+         "</p>\n";
+    for (const auto& w : g.warnings) o += "<p class=\"warning\">" + html_escape(w) + "</p>\n";
+    o += "<div class=\"plots\">\n";
     for (const auto& svg : g.svgs) o += svg + "\n";
     o += "</div>\n</section>\n";
   }
@@ -219,8 +225,10 @@ std::string render_report_markdown(const ReportModel& m) {
         if (n.more) inst += " and " + std::to_string(n.more) + " more";
       }
     }
+    std::string why;
+    for (const auto& w : r.warnings) why += "**" + markdown_escape(w) + "**<br>";
     rows.push_back({"**" + markdown_escape(r.heading) + "**<br>" + markdown_escape(r.statement), "**" + markdown_escape(r.status_text()) + "**",
-                    inst.empty() ? "—" : inst, markdown_escape(r.why), joined(r.certificates, "<br>", md_link), joined(r.coq, "<br>", md_link)});
+                    inst.empty() ? "—" : inst, why + markdown_escape(r.why), joined(r.certificates, "<br>", md_link), joined(r.coq, "<br>", md_link)});
   }
   o += markdown_table({"result", "status", "on which instances", "why", "certificates", "Coq"}, rows) + "\n";
 
@@ -228,6 +236,7 @@ std::string render_report_markdown(const ReportModel& m) {
     o += "## " + markdown_escape(p.heading) + "\n\nInput SHA-256 `" + p.sha256 +
          "`. Numbers are decimals rounded outward (the text encloses the certified value); exact values in the footnotes.\n\n";
     if (!p.normalization.empty()) o += "**" + markdown_escape(p.normalization) + "**\n\n";
+    if (!p.assumption_warning.empty()) o += "**" + markdown_escape(p.assumption_warning) + "**\n\n";
     o += "**Δ = ‖Q1\\* − Q2\\*‖∞ = " + fn.cite(p.delta) + "**, attained at (s, a) = (" + std::to_string(p.argmax_state) + ", " +
          std::to_string(p.argmax_action) + ") (" + md_link(p.delta_certificate) + ").\n\n";
     for (const auto& t : p.qstar) {
@@ -255,6 +264,7 @@ std::string render_report_markdown(const ReportModel& m) {
   }
   for (const auto& g : m.plots) {
     o += "## " + markdown_escape(g.heading) + "\n\n" + markdown_escape(g.caption) + "\n\n";
+    for (const auto& w : g.warnings) o += "**" + markdown_escape(w) + "**\n\n";
     for (const auto& svg : g.svgs) o += svg + "\n\n";
   }
   if (!fn.notes.empty()) o += fn.text() + "\n";

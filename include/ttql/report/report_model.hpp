@@ -3,6 +3,7 @@
 // pair, and the plots.
 #pragma once
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ struct ResultRow {
   std::string refuted_by;
   // The status as the page prints it, refuted_by included.
   std::string status_text() const;
+  // The paper's assumptions that fail for instances of this result (rewards outside [0, 1] for
+  // Theorem 1), one sentence each naming the pair: shown beside the result.
+  std::vector<std::string> warnings;
 };
 
 struct QStarTable {
@@ -61,6 +65,8 @@ struct PairSection {
   Link delta_certificate;
   // With --normalize: what it rescaled (summary.json's normalization), as a sentence; else "".
   std::string normalization;
+  // The paper's assumptions that fail for this pair and the results they affect, or "".
+  std::string assumption_warning;
 };
 
 struct VerificationRow {
@@ -71,6 +77,7 @@ struct VerificationRow {
 
 struct PlotGroup {
   std::string heading, caption;
+  std::vector<std::string> warnings;  // failing assumptions of what is plotted, shown above the plots
   std::vector<std::string> svgs;
 };
 
@@ -83,9 +90,17 @@ struct ReportModel {
   std::string coq_file;  // link to proofs/Paper.v relative to the report, or "" when not found
 };
 
+// Whether each MDP of a pair has every reward in [0, 1], the paper's standing assumption.
+struct UnitRewards {
+  bool source = true, target = true;
+};
+
 struct ReportContext {
   std::filesystem::path report_dir;  // where the report is written: links are relative to it
   std::filesystem::path coq_file;    // proofs/Paper.v of the project, or empty when unknown
+  // The pair files' rewards, by their SHA-256 (from the --mdp files): an audit's certificate
+  // names its pair by SHA-256 only. A pair run's own summary.json `assumptions` says it too.
+  std::map<std::string, UnitRewards> unit_rewards;
 };
 
 // Builds the report from the runs (in command-line order) and their checks (one per run;
