@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "svg_extent.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -71,6 +72,10 @@ TEST_CASE("report: the hand pair's page has the table, Q*, Delta and plots, veri
   CHECK_THAT(result_row(html, "Theorem 2"), Catch::Contains("false in general (Coq: thm2_c_half_false)"));  // c = 1/2 only
   CHECK_THAT(result_row(html, "Theorem 3 (final form)"), Catch::Contains("s-holds"));  // Paper.v proves it for all n
   CHECK_THAT(result_row(html, "Lemma 1"), Catch::Contains("not decidable numerically"));
+  // Theorem 1's rows: the printed bound's right-hand side and the corrected bound's, labelled apart.
+  CHECK_THAT(result_row(html, "Theorem 1"), Catch::Contains("hand-pair, printed bound, c = 3/5: values at n = 1..100"));
+  CHECK_THAT(result_row(html, "Theorem 1"),
+             Catch::Contains("hand-pair, corrected bound (range 27/20, |S||A| = 4), c = 3/5: values at n = 1..100"));
   CHECK_THAT(result_row(html, "Theorem 4"), Catch::Contains("mne_le_mnbe"));
   // Links are relative: no absolute path of this machine in the page.
   CHECK_THAT(html, Catch::Contains("href=\"" + fs::path(kHandCerts).lexically_relative(tmp.path()).generic_string() + "/delta.json\""));
@@ -367,6 +372,18 @@ TEST_CASE("report: rates, audit and experiment runs, and an experiment edited af
   CHECK_THAT(html, Catch::Contains("Figure 1 ("));
   CHECK_THAT(html, Catch::Contains("violation rate against n"));
   CHECK_THAT(html, Catch::Contains("no certificates (a simulation)"));
+  // Every plot's texts (titles, ticks, the audit's long legend entries) lie inside its viewBox.
+  std::size_t svgs = 0;
+  for (std::size_t at = 0; (at = html.find("<svg ", at)) != std::string::npos; ++svgs) {
+    const std::size_t end = html.find("</svg>", at);
+    const std::string svg = html.substr(at, end - at + 6);
+    for (const auto& o : test::texts_outside_viewbox(svg)) FAIL_CHECK(o);
+    at = end;
+  }
+  CHECK(svgs >= 4);  // rates, Figure 1, the audit
+  // The audit's two bounds are told apart in the plot: their own colours, points and intervals.
+  CHECK_THAT(html, Catch::Contains(">printed bound (the</text>"));
+  CHECK_THAT(html, Catch::Contains("stroke=\"#d55e00\" fill=\"none\"/>"));  // the corrected bound's intervals
   // An experiment's CSV edited after the run is refused.
   const fs::path csv = fs::path(exp) / "curve-Q-learning.csv";
   write_file(csv, slurp(csv) + "31,0,0,1,1,0,0\n");

@@ -2,7 +2,10 @@
 // expectations: plot scales and ticks, the SVG path of known points, Markdown tables and
 // escaping, outward-rounded numbers, and the mapping from verdicts to a result's status.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <set>
+
+#include "svg_extent.hpp"
 
 #include "ttql/core/errors.hpp"
 #include "ttql/report/paper_index.hpp"
@@ -73,23 +76,68 @@ TEST_CASE("the SVG path of three known points, hand-computed") {
   CHECK(svg.rfind("<svg ", 0) == 0);
 }
 
-TEST_CASE("on a log axis a value 0 or below becomes a triangle on the bottom edge, not a line point") {
+TEST_CASE("on a log axis values 0 or below are drawn where they are, on a symmetric-log axis") {
+  // ys -10, 0, 100: t = 10, the domain [-10, 100], f = -1, 0, 2 over the 284 px from 314 up to 30:
+  // 314, 314 - 284/3 = 219.3 and 30; x on log [1, 100] over 64..490: 64, 277, 490.
   Plot p;
   p.x_log = p.y_log = true;
   p.x_domain = std::pair{1.0, 100.0};
-  p.y_domain = std::pair{0.1, 10.0};
   PlotSeries s;
   s.name = "ratio";
   s.color = "#000";
-  s.points = {{1, 0}, {10, 1}, {100, 1}};
+  s.points = {{1, -10}, {10, 0}, {100, 100}};
   p.series.push_back(s);
   const std::string svg = render_svg(p);
-  CHECK_THAT(svg, Catch::Contains("l-4 7h8z"));                 // the triangle
-  CHECK_THAT(svg, Catch::Contains("d=\"M277.0 172.0L490.0 172.0\""));  // the line starts at the first showable point
-  CHECK_THAT(svg, Catch::Contains("value ≤ 0 (drawn at the bottom edge)"));
-  // A negative value (a negative bound's ratio) is drawn the same way, not dropped.
-  p.series[0].points = {{1, -2}, {10, 1}, {100, 1}};
-  CHECK_THAT(render_svg(p), Catch::Contains("l-4 7h8z"));
+  CHECK_THAT(svg, Catch::Contains("d=\"M64.0 314.0L277.0 219.3L490.0 30.0\""));
+  for (const char* tick : {">−10</text>", ">0</text>", ">10</text>", ">100</text>"}) CHECK_THAT(svg, Catch::Contains(tick));
+  CHECK_THAT(svg, Catch::Contains(">y axis: logarithmic, linear</text>") && Catch::Contains(">within ±10 (values ≤ 0</text>"));
+  CHECK_THAT(svg, !Catch::Contains("l-4 7h8z"));  // no triangle on the bottom edge any more
+  const SymlogAxis a = symlog_axis({-0.03, 0.5, 2000});
+  CHECK(a.linthresh == Approx(0.01));
+  CHECK(a.lo == Approx(-0.1));
+  CHECK(a.hi == Approx(10000));
+  const auto ticks = symlog_ticks(a);  // -0.1, -0.01, 0, then 7 decades: every other
+  REQUIRE(ticks.size() == 7);
+  for (std::size_t i = 0; i < ticks.size(); ++i) CHECK(ticks[i] == Approx(std::vector<double>{-0.1, -0.01, 0, 0.01, 1, 100, 1e4}[i]));
+  const SymlogAxis zeros = symlog_axis({0, 0});  // only zeros: [0, 1]
+  CHECK((zeros.lo == 0 && zeros.hi == 1 && zeros.linthresh == 1));
+  // Positive values only: the plain log axis, as before.
+  p.series[0].points = {{1, 0.5}, {10, 1}, {100, 5}};
+  CHECK_THAT(render_svg(p), !Catch::Contains("linear within"));
+}
+
+TEST_CASE("no SVG text reaches outside the viewBox: long titles and legend entries are wrapped") {
+  Plot p;
+  p.title = "a title far longer than the plot is wide, as a pair name of a hundred characters makes it: "
+            "hand-pair-with-a-very-long-name-indeed-0123456789";
+  p.x_label = "n";
+  p.y_label = "violation rate";
+  p.x_log = true;
+  p.width = 580;
+  p.height = 280;
+  for (const char* name : {"printed bound (the paper's): violations / runs counted at n",
+                           "corrected bound: violations / runs counted at n (drawn slightly right of n)", "MMMMMMMM WWWWWWWW mmmmmmmm"}) {
+    PlotSeries s;
+    s.name = name;
+    s.color = "#000";
+    s.points = {{1, 0.1}, {10, 0.5}};
+    p.series.push_back(s);
+  }
+  p.reference_y = 0.05;
+  p.reference_label = "δ = 1/20";
+  const std::string svg = render_svg(p);
+  const auto outside = test::texts_outside_viewbox(svg);
+  INFO(svg);
+  for (const auto& o : outside) INFO(o);
+  CHECK(outside.empty());
+  CHECK(std::count(svg.begin(), svg.end(), '\n') > 20);
+  // The check itself can fail: a legend text as the old layout drew it, 41 characters from x = 384 in 580 px.
+  const std::string old = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 580 280\"><text x=\"384.0\" y=\"40.0\">"
+                          "printed bound: violations / runs counted</text></svg>";
+  CHECK(test::texts_outside_viewbox(old).size() == 1);
+  const std::string rotated = "<svg viewBox=\"0 0 580 100\"><text transform=\"translate(14 50) rotate(-90)\" "
+                              "text-anchor=\"middle\">a y label longer than the plot is high</text></svg>";
+  CHECK(test::texts_outside_viewbox(rotated).size() == 1);
 }
 
 TEST_CASE("Markdown tables: header, rule, padded rows, cells escaped by markdown_escape") {

@@ -3,9 +3,12 @@
 
 #include "ttql/core/rational.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "ttql/core/input_error.hpp"
+#include "ttql/report/report.hpp"
 #include "ttql/report/report_model.hpp"
 #include "ttql/report/report_text.hpp"
 
@@ -55,6 +58,19 @@ ShownNumber shown_number(const std::string& lo, const std::string& hi, int digit
   // An exact rational short enough to read is shown as itself, its decimals (outward) beside.
   if (x.is_point() && exact.size() <= kShownFractionChars) return {exact + " ∈ " + outward, exact, true};
   return {outward, exact, false};
+}
+
+std::string series_summary(const std::vector<const ReportItem*>& rows) {
+  std::map<std::string, std::vector<std::pair<std::uint64_t, std::uint64_t>>> by;
+  for (const ReportItem* r : rows) by[r->verdict].emplace_back(r->n, std::max(r->n, r->n_last));
+  std::string out;
+  for (const char* v : {"violated", "undecided", "holds", "supported", "not-refuted", "no-runs", "value"}) {
+    auto it = by.find(v);
+    if (it == by.end()) continue;
+    std::sort(it->second.begin(), it->second.end());
+    out += (out.empty() ? "" : "; ") + std::string(v == std::string("value") ? "values" : v) + " at n = " + display_n_ranges(it->second);
+  }
+  return out;
 }
 
 }  // namespace ttql

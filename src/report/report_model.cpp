@@ -85,7 +85,12 @@ void collect_rates_certificate(const RunDirectory& run, std::size_t index, const
     else if (th == "thm2" && form == "intermediate") c.stated[PaperResult::thm2_sumw2].push_back(it);
     else if (th == "thm2") c.stated[PaperResult::thm2].push_back(it);
     else if (th == "corollary") c.info[PaperResult::corollary1].push_back(it);
-    else if (th == "thm1") c.info[PaperResult::thm1].push_back(it);
+    else if (th == "thm1") {  // the printed bound's right-hand side, or the corrected bound's: labelled apart
+      it.series = (form == "corrected" ? "corrected bound (range " + params.value("range", std::string("?")) + ", |S||A| = " +
+                                             params.value("pairs", Json(0)).dump() + "), "
+                                       : std::string("printed bound, ")) + it.series;
+      c.info[PaperResult::thm1].push_back(it);
+    }
   }
 }
 
@@ -112,20 +117,6 @@ void collect_audit(const RunDirectory& run, std::size_t index, const std::string
 
 bool is_rates_theorem(const std::string& t) {
   return t == "thm1" || t == "thm2" || t == "thm3" || t == "corollary" || t == "lemma2";
-}
-
-// "violated at n = 1, 2; holds at n = 3..100, 10^3 (99 points)" for the rows of one series.
-std::string series_summary(const std::vector<const ReportItem*>& rows) {
-  std::map<std::string, std::vector<std::pair<std::uint64_t, std::uint64_t>>> by;
-  for (const ReportItem* r : rows) by[r->verdict].emplace_back(r->n, std::max(r->n, r->n_last));
-  std::string out;
-  for (const char* v : {"violated", "undecided", "holds", "supported", "not-refuted", "no-runs", "value"}) {
-    auto it = by.find(v);
-    if (it == by.end()) continue;
-    std::sort(it->second.begin(), it->second.end());
-    out += (out.empty() ? "" : "; ") + std::string(v == std::string("value") ? "values" : v) + " at n = " + display_n_ranges(it->second);
-  }
-  return out;
 }
 
 struct Builder {

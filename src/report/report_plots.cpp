@@ -23,7 +23,8 @@ void rates_plots(const std::vector<RunDirectory>& runs, ReportModel& m) {
   g.heading = "Bound ÷ actual against n, per rates series";
   g.caption = "Each line is one certificate: the right-hand side divided by the left-hand side (midpoints of their enclosures, "
               "in double precision: a picture, not a proof). Below the dashed line at 1 the bound is violated; red rings mark the "
-              "rows whose certificate says violated.";
+              "rows whose certificate says violated. Where some bound is ≤ 0 its ratio is drawn where it is, on a y axis that is "
+              "logarithmic away from 0 and linear near it (its legend says within which ±t).";
   for (const auto& k : kinds) {
     Plot p;
     p.title = paper_result_name(k.theorem, k.form) + (std::string(k.form) == "final" ? " (final form)" : "") + ": bound ÷ actual";
@@ -33,7 +34,6 @@ void rates_plots(const std::vector<RunDirectory>& runs, ReportModel& m) {
     p.reference_y = 1;
     p.reference_label = "bound = actual";
     p.highlight_label = "violated";
-    p.floor_label = "bound ≤ 0 (drawn at the bottom edge)";
     std::vector<PlotSeries> series;
     for (const auto& run : runs)
       for (const auto& [file, doc] : run.documents) {
@@ -158,20 +158,23 @@ void audit_plots(const RunDirectory& run, const std::map<std::string, UnitReward
     p.height = 280;
     p.reference_y = to_double(params.value("delta", std::string("0")));
     p.reference_label = "δ = " + params.value("delta", std::string("?"));
-    const char* bounds[2][3] = {{"printed", "printed bound: violations / runs counted", "#0072b2"},
-                                {"corrected", "corrected bound: violations / runs counted", "#d55e00"}};
+    // The two bounds in two colours, the corrected one's points and intervals a little to the right
+    // of the printed one's (a factor 10^0.015 in n), so that neither hides the other.
+    const char* bounds[2][3] = {{"printed", "printed bound (the paper's): violations / runs counted at n", "#0072b2"},
+                                {"corrected", "corrected bound: violations / runs counted at n (drawn slightly right of n)", "#d55e00"}};
     for (const auto& [bound, name, color] : bounds) {
+      const double shift = std::string_view(bound) == "corrected" ? std::pow(10.0, 0.015) : 1.0;
       PlotSeries points;
       points.name = name;
       points.color = color;
       points.line = false;
       points.markers = true;
       for (const auto& r : doc.at("rows")) {
-        const double n = static_cast<double>(r.value("n", std::uint64_t{0}));
+        const double n = static_cast<double>(r.value("n", std::uint64_t{0})) * shift;
         const Json t = r.value(bound, Json::object());
         const std::uint64_t m_runs = r.value("hypothesis_holds", std::uint64_t{0}), k = t.value("violations", std::uint64_t{0});
         const Json rate = t.value("rate", Json::object());
-        ErrorBar e{n, to_double(rate.value("lo", "0")), to_double(rate.value("hi", "1")), std::nullopt};
+        ErrorBar e{n, to_double(rate.value("lo", "0")), to_double(rate.value("hi", "1")), std::nullopt, color};
         if (m_runs) e.mid = static_cast<double>(k) / static_cast<double>(m_runs);
         p.error_bars.push_back(e);
         if (m_runs && t.value("verdict", "") == "violated") points.highlighted.push_back(points.points.size());

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
+#include <string_view>
 
 #include "ttql/report/report_text.hpp"
 
@@ -35,9 +37,65 @@ std::string tick_markup(const std::string& label) {
 }  // namespace
 
 double Scale::operator()(double v) const {
-  const double t = log ? (std::log10(v) - std::log10(domain_lo)) / (std::log10(domain_hi) - std::log10(domain_lo))
-                       : (v - domain_lo) / (domain_hi - domain_lo);
-  return range_lo + t * (range_hi - range_lo);
+  const auto f = [this](double x) {
+    if (!log) return x;
+    if (linthresh <= 0) return std::log10(x);
+    const double a = std::fabs(x);
+    return a <= linthresh ? x / linthresh : std::copysign(1 + std::log10(a / linthresh), x);
+  };
+  return range_lo + (f(v) - f(domain_lo)) / (f(domain_hi) - f(domain_lo)) * (range_hi - range_lo);
+}
+
+SymlogAxis symlog_axis(const std::vector<double>& values) {
+  double smallest = INFINITY, lo = 0, hi = -INFINITY;
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    if (v != 0) smallest = std::min(smallest, std::fabs(v));
+    lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  const auto next_decade = [](double a) { return std::pow(10.0, std::ceil(std::log10(a) - 1e-9)); };
+  const double t = std::isfinite(smallest) ? std::pow(10.0, std::floor(std::log10(smallest) + 1e-9)) : 1.0;
+  return {lo < 0 ? -std::max(t, next_decade(-lo)) : 0.0, hi > 0 ? std::max(t, next_decade(hi)) : t, t};
+}
+
+std::vector<double> symlog_ticks(const SymlogAxis& a) {
+  std::vector<double> out;
+  const auto side = [&](double end, double sign) {  // t, 10t, ... up to |end|
+    const int decades = static_cast<int>(std::lround(std::log10(std::fabs(end) / a.linthresh)));
+    const int every = decades + 1 > 6 ? 2 : 1;
+    for (int k = 0; k <= decades; k += every) out.push_back(sign * a.linthresh * std::pow(10.0, k));
+  };
+  if (a.lo < 0) side(a.lo, -1);
+  std::reverse(out.begin(), out.end());
+  out.push_back(0);
+  side(a.hi, 1);
+  return out;
+}
+
+double estimated_text_width(const std::string& text, double font_size) {
+  double em = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if ((c & 0xC0) == 0x80) continue;  // a UTF-8 continuation byte: counted with its lead
+    if (c >= 0x80) em += 0.95;         // non-ASCII (Greek, dashes, ≤): counted wide
+    else if (std::string_view("MWmw@%").find(static_cast<char>(c)) != std::string_view::npos) em += 0.95;
+    else if (std::isupper(c)) em += 0.75;
+    else em += 0.62;
+  }
+  return em * font_size;
+}
+
+std::vector<std::string> wrap_text(const std::string& text, double width, double font_size) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  std::istringstream words(text);
+  while (words >> word) {
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && estimated_text_width(longer, font_size) > width) lines.push_back(line), line = word;
+    else line = longer;
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  return lines;
 }
 
 std::pair<double, double> axis_domain(const std::vector<double>& values, bool log) {
@@ -92,26 +150,46 @@ std::string series_color(std::size_t i, std::size_t n) {
 std::string render_svg(const Plot& p) {
   // Collect what each axis must show.
   std::vector<double> xs, ys;
+  bool symlog = false;
   for (const auto& s : p.series)
-    for (const auto& [x, y] : s.points) xs.push_back(x), ys.push_back(y);
+    for (const auto& [x, y] : s.points) xs.push_back(x), ys.push_back(y), symlog |= p.y_log && std::isfinite(y) && y <= 0;
   for (const auto& e : p.error_bars) xs.push_back(e.x), ys.push_back(e.lo), ys.push_back(e.hi);
   if (p.reference_y) ys.push_back(*p.reference_y);
   const auto [x0, x1] = p.x_domain ? *p.x_domain : axis_domain(xs, p.x_log);
-  const auto [y0, y1] = p.y_domain ? *p.y_domain : axis_domain(ys, p.y_log);
+  const SymlogAxis sym = symlog ? symlog_axis(ys) : SymlogAxis{0, 0, 0};
+  const auto [y0, y1] = symlog ? std::pair{sym.lo, sym.hi} : p.y_domain ? *p.y_domain : axis_domain(ys, p.y_log);
+  const bool y_shows_all = !p.y_log || symlog;
+  const auto y_showable = [&](double v) { return y_shows_all ? std::isfinite(v) : showable(v, true); };
 
-  std::size_t legend_entries = p.series.size() + (p.reference_y && !p.reference_label.empty());
-  bool any_floor = false, any_highlight = false;
+  // Wrapped texts: the title over the plot, the legend entries right of it.
+  const double left = 64, right = 230, bottom = 46, legend_text_width = right - 12 - 22 - 6;
+  const std::vector<std::string> title = wrap_text(p.title, p.width - left - 8, 13 * 1.1);  // bold: a tenth wider
+  const double top = 30 + 16.0 * static_cast<double>(title.size() - 1);
+  struct Entry {
+    std::string swatch;  // SVG drawn at (lx, ly) by `swatch_at`
+    std::vector<std::string> lines;
+  };
+  std::vector<Entry> legend;
+  auto add_entry = [&](std::string swatch, const std::string& text) {
+    legend.push_back({std::move(swatch), wrap_text(text, legend_text_width, 11)});
+  };
+  bool any_highlight = false;
   for (const auto& s : p.series) {
     any_highlight |= !s.highlighted.empty();
-    for (const auto& pt : s.points) any_floor |= p.y_log && std::isfinite(pt.second) && pt.second <= 0;
+    add_entry("<path d=\"M{x} {y}h16\" stroke=\"" + s.color + "\" stroke-width=\"2\"" + (s.dashed ? " stroke-dasharray=\"5 3\"" : "") + "/>", s.name);
   }
-  legend_entries += any_floor + (any_highlight && !p.highlight_label.empty());
-  const double left = 64, right = 230, top = 30, bottom = 46;
+  if (p.reference_y && !p.reference_label.empty()) add_entry("<path d=\"M{x} {y}h16\" stroke=\"#444\" stroke-dasharray=\"6 4\"/>", p.reference_label);
+  if (any_highlight && !p.highlight_label.empty())
+    add_entry("<circle cx=\"{x8}\" cy=\"{y}\" r=\"4.5\" fill=\"none\" stroke=\"#d00\" stroke-width=\"1.5\"/>", p.highlight_label);
+  if (symlog)
+    add_entry("", "y axis: logarithmic, linear within ±" + tick_label(sym.linthresh, true, 0) + " (values ≤ 0 occur)");
+  double legend_h = 6;
+  for (const auto& e : legend) legend_h += 16 + 13.0 * static_cast<double>(e.lines.size() - 1);
   const double plot_w = p.width - left - right;
-  const double height = std::max<double>(p.height, top + 20 + 16.0 * static_cast<double>(legend_entries));
-  const double plot_h = std::min<double>(p.height, height) - top - bottom;
+  const double plot_h = p.height - top - bottom;
+  const double height = std::max<double>(p.height, top + legend_h + 10);
   const Scale sx{x0, x1, left, left + plot_w, p.x_log};
-  const Scale sy{y0, y1, top + plot_h, top, p.y_log};
+  const Scale sy{y0, y1, top + plot_h, top, p.y_log, sym.linthresh};
   auto in_x = [&](double x) { return showable(x, p.x_log) && x >= x0 * (1 - 1e-12) && x <= x1 * (1 + 1e-12); };
   auto clamp_y = [&](double y) { return std::clamp(sy(y), top, top + plot_h); };
 
@@ -119,7 +197,9 @@ std::string render_svg(const Plot& p) {
                   "\" height=\"" + fmt(height) + "\" viewBox=\"0 0 " + std::to_string(p.width) + " " + fmt(height) +
                   "\" role=\"img\" aria-label=\"" + html_escape(p.title) + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
   o += "<title>" + html_escape(p.title) + "</title>\n";
-  o += "<text x=\"" + fmt(left) + "\" y=\"18\" font-size=\"13\" font-weight=\"bold\">" + html_escape(p.title) + "</text>\n";
+  for (std::size_t i = 0; i < title.size(); ++i)
+    o += "<text x=\"" + fmt(left) + "\" y=\"" + fmt(18 + 16.0 * static_cast<double>(i)) + "\" font-size=\"13\" font-weight=\"bold\">" +
+         html_escape(title[i]) + "</text>\n";
   o += "<rect x=\"" + fmt(left) + "\" y=\"" + fmt(top) + "\" width=\"" + fmt(plot_w) + "\" height=\"" + fmt(plot_h) +
        "\" fill=\"#fff\" stroke=\"#888\"/>\n";
   // Grid and tick labels.
@@ -130,33 +210,34 @@ std::string render_svg(const Plot& p) {
     o += "<text x=\"" + x + "\" y=\"" + fmt(top + plot_h + 15) + "\" text-anchor=\"middle\">" +
          tick_markup(tick_label(t, p.x_log, xstep)) + "</text>\n";
   }
-  for (double t : axis_ticks(y0, y1, p.y_log)) {
+  for (double t : symlog ? symlog_ticks(sym) : axis_ticks(y0, y1, p.y_log)) {
     const std::string y = fmt(sy(t));
-    o += "<path d=\"M" + fmt(left) + " " + y + "H" + fmt(left + plot_w) + "\" stroke=\"#e4e4e4\"/>\n";
-    o += "<text x=\"" + fmt(left - 5) + "\" y=\"" + fmt(sy(t) + 4) + "\" text-anchor=\"end\">" +
-         tick_markup(tick_label(t, p.y_log, ystep)) + "</text>\n";
+    const std::string label = !symlog ? tick_label(t, p.y_log, ystep) : t == 0 ? "0" : (t < 0 ? "−" : "") + tick_label(std::fabs(t), true, 0);
+    o += "<path d=\"M" + fmt(left) + " " + y + "H" + fmt(left + plot_w) + "\" stroke=\"" + (symlog && t == 0 ? "#999" : "#e4e4e4") + "\"/>\n";
+    o += "<text x=\"" + fmt(left - 5) + "\" y=\"" + fmt(sy(t) + 4) + "\" text-anchor=\"end\">" + tick_markup(label) + "</text>\n";
   }
   o += "<text x=\"" + fmt(left + plot_w / 2) + "\" y=\"" + fmt(top + plot_h + 34) + "\" text-anchor=\"middle\">" +
        html_escape(p.x_label) + "</text>\n";
   o += "<text transform=\"translate(14 " + fmt(top + plot_h / 2) + ") rotate(-90)\" text-anchor=\"middle\">" +
        html_escape(p.y_label) + "</text>\n";
-  if (p.reference_y && showable(*p.reference_y, p.y_log))
+  if (p.reference_y && y_showable(*p.reference_y))
     o += "<path d=\"M" + fmt(left) + " " + fmt(sy(*p.reference_y)) + "H" + fmt(left + plot_w) +
          "\" stroke=\"#444\" stroke-dasharray=\"6 4\"/>\n";
   // Error bars, then the series.
   for (const auto& e : p.error_bars) {
     if (!in_x(e.x)) continue;
-    const std::string x = fmt(sx(e.x)), a = fmt(clamp_y(showable(e.lo, p.y_log) ? e.lo : y0)), b = fmt(clamp_y(e.hi));
+    const std::string x = fmt(sx(e.x)), a = fmt(clamp_y(y_showable(e.lo) ? e.lo : y0)), b = fmt(clamp_y(e.hi));
+    const std::string& color = e.color.empty() ? p.error_bar_color : e.color;
     o += "<path d=\"M" + x + " " + a + "V" + b + "M" + fmt(sx(e.x) - 3) + " " + a + "h6M" + fmt(sx(e.x) - 3) + " " + b +
-         "h6\" stroke=\"" + p.error_bar_color + "\" fill=\"none\"/>\n";
-    if (e.mid && showable(*e.mid, p.y_log))
-      o += "<circle cx=\"" + x + "\" cy=\"" + fmt(clamp_y(*e.mid)) + "\" r=\"2.5\" fill=\"" + p.error_bar_color + "\"/>\n";
+         "h6\" stroke=\"" + color + "\" fill=\"none\"/>\n";
+    if (e.mid && y_showable(*e.mid))
+      o += "<circle cx=\"" + x + "\" cy=\"" + fmt(clamp_y(*e.mid)) + "\" r=\"2.5\" fill=\"" + color + "\"/>\n";
   }
   for (const auto& s : p.series) {
     std::string d;
     bool pen_down = false;
     for (const auto& [x, y] : s.points) {
-      if (!in_x(x) || !showable(y, p.y_log)) {
+      if (!in_x(x) || !y_showable(y)) {
         pen_down = false;
         continue;
       }
@@ -166,41 +247,29 @@ std::string render_svg(const Plot& p) {
     if (s.line && !d.empty())
       o += "<path d=\"" + d + "\" fill=\"none\" stroke=\"" + s.color + "\" stroke-width=\"1.6\"" +
            (s.dashed ? " stroke-dasharray=\"5 3\"" : "") + "/>\n";
-    for (std::size_t i = 0; i < s.points.size(); ++i) {
-      const auto [x, y] = s.points[i];
-      if (!in_x(x) || !std::isfinite(y)) continue;
-      if (!showable(y, p.y_log)) {  // e.g. a ratio 0 on a log axis: a triangle on the bottom edge
-        const double cx = sx(x), cy = top + plot_h;
-        o += "<path d=\"M" + fmt(cx) + " " + fmt(cy - 7) + "l-4 7h8z\" fill=\"" + s.color + "\"/>\n";
-        continue;
-      }
-      if (s.markers) o += "<circle cx=\"" + fmt(sx(x)) + "\" cy=\"" + fmt(clamp_y(y)) + "\" r=\"2\" fill=\"" + s.color + "\"/>\n";
-    }
+    if (s.markers)
+      for (const auto& [x, y] : s.points)
+        if (in_x(x) && y_showable(y)) o += "<circle cx=\"" + fmt(sx(x)) + "\" cy=\"" + fmt(clamp_y(y)) + "\" r=\"2\" fill=\"" + s.color + "\"/>\n";
     for (std::size_t i : s.highlighted) {
       if (i >= s.points.size()) continue;
       const auto [x, y] = s.points[i];
-      if (!in_x(x) || !std::isfinite(y)) continue;
-      const double cy = showable(y, p.y_log) ? clamp_y(y) : top + plot_h - 3;
-      o += "<circle cx=\"" + fmt(sx(x)) + "\" cy=\"" + fmt(cy) + "\" r=\"4.5\" fill=\"none\" stroke=\"#d00\" stroke-width=\"1.5\"/>\n";
+      if (!in_x(x) || !y_showable(y)) continue;
+      o += "<circle cx=\"" + fmt(sx(x)) + "\" cy=\"" + fmt(clamp_y(y)) + "\" r=\"4.5\" fill=\"none\" stroke=\"#d00\" stroke-width=\"1.5\"/>\n";
     }
   }
-  // Legend, right of the plot area.
+  // Legend, right of the plot area: a swatch, then the entry's lines.
   double ly = top + 6;
   const double lx = left + plot_w + 12;
-  auto entry = [&](const std::string& swatch, const std::string& text) {
-    o += swatch + "<text x=\"" + fmt(lx + 22) + "\" y=\"" + fmt(ly + 4) + "\">" + html_escape(text) + "</text>\n";
-    ly += 16;
-  };
-  for (const auto& s : p.series)
-    entry("<path d=\"M" + fmt(lx) + " " + fmt(ly) + "h16\" stroke=\"" + s.color + "\" stroke-width=\"2\"" +
-              (s.dashed ? " stroke-dasharray=\"5 3\"" : "") + "/>",
-          s.name);
-  if (p.reference_y && !p.reference_label.empty())
-    entry("<path d=\"M" + fmt(lx) + " " + fmt(ly) + "h16\" stroke=\"#444\" stroke-dasharray=\"6 4\"/>", p.reference_label);
-  if (any_highlight && !p.highlight_label.empty())
-    entry("<circle cx=\"" + fmt(lx + 8) + "\" cy=\"" + fmt(ly) + "\" r=\"4.5\" fill=\"none\" stroke=\"#d00\" stroke-width=\"1.5\"/>",
-          p.highlight_label);
-  if (any_floor) entry("<path d=\"M" + fmt(lx + 8) + " " + fmt(ly - 4) + "l-4 7h8z\" fill=\"#666\"/>", p.floor_label);
+  for (const auto& e : legend) {
+    std::string sw = e.swatch;
+    for (const auto& [key, value] : {std::pair<std::string, double>{"{x8}", lx + 8}, {"{x}", lx}, {"{y}", ly}})
+      for (std::size_t at; (at = sw.find(key)) != std::string::npos;) sw.replace(at, key.size(), fmt(value));
+    o += sw;
+    for (std::size_t i = 0; i < e.lines.size(); ++i)
+      o += "<text x=\"" + fmt(e.swatch.empty() ? lx : lx + 22) + "\" y=\"" + fmt(ly + 4 + 13.0 * static_cast<double>(i)) + "\">" +
+           html_escape(e.lines[i]) + "</text>\n";
+    ly += 16 + 13.0 * static_cast<double>(e.lines.size() - 1);
+  }
   return o + "</svg>";
 }
 

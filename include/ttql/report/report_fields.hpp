@@ -33,4 +33,7 @@ struct ReportItem {
   std::uint64_t n_last = 0;  // a rates range row's last n (0 or n: a row of one n)
 };
 
+// "violated at n = 1, 2; holds at n = 3..100, 10^3 (99 points)" for the rows of one series.
+std::string series_summary(const std::vector<const ReportItem*>& rows);
+
 }  // namespace ttql
