@@ -381,6 +381,18 @@ TEST_CASE("report: rates, audit and experiment runs, and an experiment edited af
     at = end;
   }
   CHECK(svgs >= 4);  // rates, Figure 1, the audit
+  // The audit's rows: m, the runs counted at each n, is the audit's own hypothesis_holds, and the
+  // footnote names m, not R, as the binomial's number of trials.
+  const auto cert = nlohmann::ordered_json::parse(slurp(fs::path(audit) / "thm1-audit.json"));
+  bool fewer = false;
+  for (const auto& row : cert["rows"]) {
+    const std::uint64_t m = row["hypothesis_holds"];
+    fewer |= m < 20;
+    CHECK_THAT(html, Catch::Contains("<tr><td>" + std::to_string(row["n"].get<std::uint64_t>()) + "</td><td>" + std::to_string(m) + "</td>"));
+  }
+  CHECK(fewer);  // the hand pair's TTQL runs leave [0, 1] after n = 1: m < R = 20 somewhere
+  CHECK_THAT(html, Catch::Contains("<th>m (runs counted, of R = 20)</th>"));
+  CHECK_THAT(html, Catch::Contains("p-value = P(X ≥ k) for X ~ Binomial(m, δ), δ = 1/20: m trials, not R"));
   // The audit's two bounds are told apart in the plot: their own colours, points and intervals.
   CHECK_THAT(html, Catch::Contains(">printed bound (the</text>"));
   CHECK_THAT(html, Catch::Contains("stroke=\"#d55e00\" fill=\"none\"/>"));  // the corrected bound's intervals

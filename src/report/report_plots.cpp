@@ -5,7 +5,9 @@
 #include <map>
 #include <sstream>
 
+#include "ttql/report/report.hpp"
 #include "ttql/report/report_fields.hpp"
+#include "ttql/report/report_text.hpp"
 #include "ttql/report/svg_plot.hpp"
 #include "ttql/paper/paper_results.hpp"
 
@@ -134,6 +136,41 @@ void figure1_plots(const RunDirectory& run, ReportModel& m) {
   if (!g.svgs.empty()) m.plots.push_back(std::move(g));
 }
 
+// A p-value bracket: "1", "[0.312, 0.313]", or below 10^-3 its upper end "≤ 3.2e-7".
+std::string p_value_text(const std::string& lo, const std::string& hi) {
+  const RatInterval x = interval_from_text(lo, hi);
+  if (x.hi < Rational(1, 1000)) return "≤ " + display_upper_scientific(x.hi);
+  return shown_number(lo, hi, 3).shown;
+}
+
+// The audit's rows with the numbers the p-values are about: m, the runs counted at n (those of
+// the R runs whose hypothesis 0 <= beta_i <= 1 holds), is the binomial's number of trials.
+NoteTable audit_table(const Json& doc, const std::string& title) {
+  const Json params = doc.value("params", Json::object());
+  const std::string runs = params.value("runs", Json("?")).dump(), delta = params.value("delta", std::string("?")),
+                    alpha = params.value("alpha", std::string("?"));
+  NoteTable t;
+  t.caption = title + ": the rows";
+  t.header = {"n", "m (runs counted, of R = " + runs + ")", "printed: k", "printed: p-value", "printed: verdict",
+              "corrected: k", "corrected: p-value", "corrected: verdict"};
+  for (const auto& r : doc.at("rows")) {
+    std::vector<std::string> row{std::to_string(r.value("n", std::uint64_t{0})), std::to_string(r.value("hypothesis_holds", std::uint64_t{0}))};
+    for (const char* bound : {"printed", "corrected"}) {
+      const Json test = r.value(bound, Json::object()), p = test.value("p_value", Json::object());
+      const std::uint64_t k = test.value("violations", std::uint64_t{0}), und = test.value("undecided", std::uint64_t{0});
+      row.push_back(std::to_string(k) + (und ? " (+" + std::to_string(und) + " undecided)" : ""));
+      row.push_back(p_value_text(p.value("lo", std::string("0")), p.value("hi", std::string("1"))));
+      row.push_back(test.value("verdict", std::string("?")));
+    }
+    t.rows.push_back(row);
+  }
+  t.footnote = "m = the runs counted at n: those of the R = " + runs + " runs with 0 ≤ β_i ≤ 1 for every i < n (the theorem's "
+               "hypothesis), so m ≤ R; k = those of the m whose certified E_n exceeds the bound. p-value = P(X ≥ k) for "
+               "X ~ Binomial(m, δ), δ = " + delta + ": m trials, not R (a bracket where some runs are undecided). Verdicts by "
+               "Holm's step-down at level α = " + alpha + " over the rows with m > 0 of each bound; 'no-runs': m = 0.";
+  return t;
+}
+
 void audit_plots(const RunDirectory& run, const std::map<std::string, UnitRewards>& unit_rewards, ReportModel& m) {
   PlotGroup g;
   for (const auto& name : run.certificates)
@@ -184,6 +221,7 @@ void audit_plots(const RunDirectory& run, const std::map<std::string, UnitReward
     }
     p.highlight_label = "violated (Holm)";
     g.svgs.push_back(render_svg(p));
+    g.tables.push_back(audit_table(doc, p.title));
   }
   if (!g.svgs.empty()) m.plots.push_back(std::move(g));
 }

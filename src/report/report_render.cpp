@@ -183,7 +183,19 @@ std::string render_report_html(const ReportModel& m) {
     for (const auto& w : g.warnings) o += "<p class=\"warning\">" + html_escape(w) + "</p>\n";
     o += "<div class=\"plots\">\n";
     for (const auto& svg : g.svgs) o += svg + "\n";
-    o += "</div>\n</section>\n";
+    o += "</div>\n";
+    for (const auto& t : g.tables) {
+      o += "<table class=\"audit-rows\">\n<caption>" + html_escape(t.caption) + "</caption>\n<tr>";
+      for (const auto& h : t.header) o += "<th>" + html_escape(h) + "</th>";
+      o += "</tr>\n";
+      for (const auto& row : t.rows) {
+        o += "<tr>";
+        for (const auto& cell : row) o += "<td>" + html_escape(cell) + "</td>";
+        o += "</tr>\n";
+      }
+      o += "</table>\n<p class=\"small\">" + html_escape(t.footnote) + "</p>\n";
+    }
+    o += "</section>\n";
   }
   o += "<footer class=\"small\"><p>Written by <code>ttql-certify report</code> from the directories listed above. Every file named "
        "here is a relative link to the directory it came from.</p></footer>\n</body>\n</html>\n";
@@ -266,6 +278,16 @@ std::string render_report_markdown(const ReportModel& m) {
     o += "## " + markdown_escape(g.heading) + "\n\n" + markdown_escape(g.caption) + "\n\n";
     for (const auto& w : g.warnings) o += "**" + markdown_escape(w) + "**\n\n";
     for (const auto& svg : g.svgs) o += svg + "\n\n";
+    for (const auto& t : g.tables) {
+      std::vector<std::string> header;
+      std::vector<std::vector<std::string>> rows;
+      for (const auto& h : t.header) header.push_back(markdown_escape(h));
+      for (const auto& row : t.rows) {
+        rows.emplace_back();
+        for (const auto& cell : row) rows.back().push_back(markdown_escape(cell));
+      }
+      o += "**" + markdown_escape(t.caption) + "**\n\n" + markdown_table(header, rows) + "\n" + markdown_escape(t.footnote) + "\n\n";
+    }
   }
   if (!fn.notes.empty()) o += fn.text() + "\n";
   o += "Written by `ttql-certify report` from the directories listed above; every file named here is a relative link.\n";

@@ -75,10 +75,18 @@ struct VerificationRow {
   std::vector<std::string> evaluated, not_evaluated;  // a pair run's summary.json coverage
 };
 
+// A small table shown with a group of plots (an audit's rows), its cells plain text.
+struct NoteTable {
+  std::string caption, footnote;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
 struct PlotGroup {
   std::string heading, caption;
   std::vector<std::string> warnings;  // failing assumptions of what is plotted, shown above the plots
   std::vector<std::string> svgs;
+  std::vector<NoteTable> tables;      // shown after the plots
 };
 
 struct ReportModel {
