@@ -4,6 +4,7 @@
 #include <filesystem>
 #include "ttql/core/rational.hpp"
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <sys/wait.h>
@@ -18,6 +19,7 @@ using ttql::Rational;
 namespace {
 
 const std::string kExamples = std::string(TTQL_SOURCE_DIR) + "/examples/";
+const std::string kSrcCerts = std::string(TTQL_SOURCE_DIR) + "/certs/";
 
 using test::Run;
 using test::run;
@@ -311,10 +313,11 @@ TEST_CASE("the version flag and the wrong kind of file say what the tool expects
 
 TEST_CASE("every subcommand answers --version, and a mistyped option or subcommand gets its nearest name") {
   const test::TempDir dir("cli-typos");
-  for (const std::vector<std::string>& args : {std::vector<std::string>{"rates", "--version"}, {"import", "prism", "--version"},
-                                               {"report", "--version"}, {"coq", "--version"}, {"audit", "--version"}}) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--version"}, {"rates", "--version"}, {"import", "prism", "--version"}, {"import", "storm", "--version"},
+        {"import", "--version"}, {"report", "--version"}, {"coq", "--version"}, {"audit", "--version"}, {"experiment", "--version"}}) {
     const Run v = run(args);
-    INFO(args[0] << " " << args[1] << ": " << v.err);
+    INFO(args.front() << " ... " << args.back() << ": " << v.err);
     CHECK(v.code == 0);
     CHECK(v.out == std::string("ttql-certify ") + TTQL_VERSION + "\n");
   }
@@ -322,6 +325,12 @@ TEST_CASE("every subcommand answers --version, and a mistyped option or subcomma
       {{kExamples + "hand-pair.json", "--outt", (dir / "o").string()}, "--outt (did you mean --out?)"},
       {{"rates", "--nn", "3"}, "(did you mean --n?)"},
       {{"report", "--mdpp", "x"}, "(did you mean --mdp?)"},
+      {{"audit", "--outt", "x"}, "--outt (did you mean --out?)"},
+      {{"experiment", "--outt", "x"}, "--outt (did you mean --out?)"},
+      {{"coq", "--outt", "x"}, "--outt (did you mean --out?)"},  // before "--out is required"
+      {{"import", "prism", "--outt", "x"}, "--outt (did you mean --out?)"},
+      {{"import", "prism", "--sourse", "a.tra,a.srew"}, "--sourse (did you mean --source?)"},
+      {{"import", "prizm"}, "(did you mean prism?)"},
       {{"rate"}, "rate: no such file (did you mean the subcommand rates?)"},
   };
   for (const auto& [args, message] : typos) {
@@ -343,6 +352,51 @@ TEST_CASE("every subcommand answers --version, and a mistyped option or subcomma
   CHECK(far.code == 2);
   CHECK(far.err.find("did you mean") == std::string::npos);
   CHECK_FALSE(fs::exists(dir / "o"));
+}
+
+TEST_CASE("'-' means the same everywhere: standard input for inputs, standard output for one file, refused for a directory") {
+  const test::TempDir dir("cli-dash");
+  const std::string hand = kExamples + "hand-pair.json";
+  // A directory output: --out - would be a directory named "-"; refused before any work.
+  for (const std::vector<std::string>& args : {std::vector<std::string>{hand}, {"rates", "--gamma-beta", "1/2", "--n", "3"},
+                                               {"audit", hand, "--runs", "1", "--n", "1"}, {"experiment", "--steps", "1"},
+                                               {"coq", (dir / "d").string()}}) {
+    std::vector<std::string> line = args;
+    line.insert(line.end(), {"--out", "-"});
+    const Run r = run(line);
+    INFO(args[0] << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("--out: is '-', standard output, but this command writes a directory of files"));
+  }
+  CHECK_FALSE(fs::exists("-"));
+  // One file: import's pair goes to standard output, and nothing else does.
+  write_file(dir / "m.tra", "1 1 1\n0 0 0 1\n");
+  write_file(dir / "m.srew", "1 1\n0 1/2\n");
+  const std::string model = (dir / "m.tra").string() + "," + (dir / "m.srew").string();
+  const Run imported = run({"import", "prism", "--source", model, "--target", model, "--gamma-source", "1/2", "--gamma-target", "1/2",
+                            "--name", "dash", "--out", "-"});
+  INFO(imported.err);
+  REQUIRE(imported.code == 0);
+  const json pair = json::parse(imported.out);  // the whole of stdout is the pair file
+  CHECK(pair["name"] == "dash");
+  CHECK(pair["format"] == "ttql-mdp-pair/1");
+  // Inputs: the experiment's configuration from standard input, as PAIR.json is.
+  std::istringstream config(R"({"format": "ttql-experiment/1", "steps": 5, "seed": 1, "step_size": "analysis", "q0": "0",
+      "target": {"seed": 1, "states": 3, "actions": 2, "gamma": "0.5"},
+      "panels": [{"id": "a", "title": "t", "differ": "gamma", "distances": ["0.1"]}]})");
+  std::streambuf* const saved = std::cin.rdbuf(config.rdbuf());
+  const Run e = run({"experiment", "--config", "-", "--no-plots", "--out", (dir / "e").string(), "-q"});
+  std::cin.rdbuf(saved);
+  INFO(e.err);
+  CHECK(e.code == 0);
+  CHECK(json::parse(slurp(dir / "e" / "results.json"))["config"]["steps"] == 5);
+  // The report's inputs are read by name (ttql-check gets the pair file by path): '-' is refused, clearly.
+  const Run mdp = run({"report", kSrcCerts + "hand-pair", "--mdp", "-"});
+  CHECK(mdp.code == 2);
+  CHECK_THAT(mdp.err, Catch::Contains("--mdp -: ttql-check reads the pair file by its name, so it cannot be standard input"));
+  const Run rundir = run({"report", "-", "--mdp", hand});
+  CHECK(rundir.code == 2);
+  CHECK_THAT(rundir.err, Catch::Contains("DIR '-': a run directory cannot be standard input"));
 }
 
 TEST_CASE("the output options are declared once: every writing command has them, and refuses an empty --out") {

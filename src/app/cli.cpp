@@ -85,8 +85,19 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     const CLI::App* parsed = &root;
     for (const auto* sub = &root; !sub->get_subcommands().empty();) name += " " + (sub = parsed = sub->get_subcommands().front())->get_name();
     // CLI11's message quotes the value it refused (a 1 MB --precision, say): an excerpt of it.
-    const std::string near = dynamic_cast<const CLI::ExtrasError*>(&e) ? suggestion(root, *parsed, e.what()) : "";
-    err << name << ": " << excerpt(e.what(), 2 * kExcerptChars) << near << "\n(run " << name << " --help)\n";
+    std::string what = e.what();
+    // A mistyped option explains a missing required one ("--sourse"), and a mistyped
+    // subcommand a missing subcommand ("import prizm"): CLI11 checks requirements before it
+    // complains about arguments it did not expect, so name that argument first.
+    if (!dynamic_cast<const CLI::ExtrasError*>(&e)) {
+      std::string unexpected;
+      for (const std::string& extra : parsed->remaining())
+        if (unexpected.empty() && ((extra.size() > 1 && extra[0] == '-') || !parsed->get_subcommands({}).empty())) unexpected = extra;
+      if (!unexpected.empty()) what = "The following argument was not expected: " + unexpected;
+    }
+    const bool extras = dynamic_cast<const CLI::ExtrasError*>(&e) || what != e.what();
+    const std::string near = extras ? suggestion(root, *parsed, what) : "";
+    err << name << ": " << excerpt(what, 2 * kExcerptChars) << near << "\n(run " << name << " --help)\n";
     return kExitBadInput;
   }
   const Command* chosen = &commands.front();

@@ -68,15 +68,19 @@ int import_prism(ImportArgs& a, std::ostream& out) {
   a.options.max_bytes = a.max_mib << 20;
   if (!a.normalize_tolerance.empty()) a.options.normalize_tolerance = tolerance_option(a.normalize_tolerance);
   const PrismFiles source = model_files(a.source, "--source"), target = model_files(a.target, "--target");
-  if (a.output.out.empty() || a.output.out == "-")
-    throw UsageError("--out must name the pair file to write ('" + a.output.out + "' is not one; standard output is not supported)");
+  if (a.output.out.empty()) throw UsageError("--out must name the pair file to write, or be '-' for standard output");
+  const bool to_stdout = a.output.out == "-";
   FileOutputRequest output{a.output.out, a.output.force, "ttql-certify import", {}, ""};
   for (const PrismFiles* f : {&source, &target})
     for (const std::string* name : {&f->transitions, &f->state_rewards, &f->transition_rewards})
       if (!name->empty()) output.inputs.add(*name);
-  check_output_file(output);  // before any work
+  if (!to_stdout) check_output_file(output);  // before any work
   const std::string document = import_prism_pair(source, target, gamma_option(a.gamma_source, "--gamma-source"),
                                                  gamma_option(a.gamma_target, "--gamma-target"), a.options);
+  if (to_stdout) {  // the pair file itself, nothing else, so that it can be piped: ... --out - | ttql-certify -
+    out << document;
+    return kExitDecided;
+  }
   write_output_file(output, document);
   out << "wrote " << excerpt(a.output.out) << "\n";
   return kExitDecided;
@@ -99,9 +103,11 @@ Command add_import_command(CLI::App& root, std::ostream& out, std::ostream&) {
   prism->add_option("--gamma-source", a->gamma_source, "the source's discount factor, an exact rational in [0, 1)")->required();
   prism->add_option("--gamma-target", a->gamma_target, "the target's discount factor")->required();
   add_output_options(*prism, a->output,
-                     {.out = "the pair file to write; an existing file is replaced only with --force, and never an input",
+                     {.out = "the pair file to write ('-': standard output); an existing file is replaced only with --force, "
+                             "and never an input",
                       .force = "replace an existing --out file",
-                      .out_required = true});
+                      .out_required = true,
+                      .single_file = true});
   prism->add_option("--name", a->options.name, "the pair's name (default: none, so ttql-certify uses OUT's stem)");
   prism->add_flag("--normalize", a->options.normalize,
                   "divide each row by its exact sum where |sum - 1| is at most --normalize-tolerance, instead of rejecting it");

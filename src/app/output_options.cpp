@@ -13,12 +13,21 @@ const CLI::Validator kNonEmptyPath(
     "PATH");
 const CLI::Validator kNonEmptyRequiredPath(
     [](std::string& s) { return s.empty() ? std::string("is empty: give a path") : std::string(); }, "PATH");
+
+// '-' means standard output only where the output is one file.
+const CLI::Validator kNotStdout(
+    [](std::string& s) {
+      return s == "-" ? std::string("is '-', standard output, but this command writes a directory of files: give a directory path")
+                      : std::string();
+    },
+    "");
 }  // namespace
 
 void add_output_options(CLI::App& app, OutputOptions& options, const OutputHelp& help) {
   CLI::Option* out = app.add_option("--out", options.out, help.out);
   if (help.out_required) out->required()->check(kNonEmptyRequiredPath);
   else out->check(kNonEmptyPath);
+  if (!help.single_file) out->check(kNotStdout);
   app.add_flag("--force", options.force, help.force);
   if (help.json) app.add_flag("--json", options.json, std::string("print ") + help.json + " instead of the table");
   if (help.quiet)

@@ -114,6 +114,11 @@ int write_report(ReportArgs& a, std::ostream& out, std::ostream& err) {
         throw UsageError("--out " + excerpt(out_file) + " is inside " + excerpt(d) +
                          ", a directory the report reads: write it elsewhere");
   }
+  for (const auto& d : dirs)
+    if (d == "-") throw UsageError("DIR '-': a run directory cannot be standard input: name the directory");
+  for (const auto& m : mdps)
+    if (m == "-")
+      throw UsageError("--mdp -: ttql-check reads the pair file by its name, so it cannot be standard input: name the file");
   std::map<fs::path, std::string> mdp_sha;
   for (const auto& m : mdps) {
     try {
@@ -192,7 +197,8 @@ Command add_report_command(CLI::App& root, std::ostream& out, std::ostream& err)
   add_output_options(*app, a->output,
                      {.out = "the report file, written atomically ('-', the default: standard output); an existing file "
                              "is replaced only if it is an earlier report (or with --force), never an input",
-                      .force = "replace an existing --out file that is not an earlier report"});
+                      .force = "replace an existing --out file that is not an earlier report",
+                      .single_file = true});
   app->add_option("--format", a->format, "html, md or pdf (default: from --out's extension, else html); pdf is the HTML page "
                                         "printed by headless Chromium")
       ->check(CLI::IsMember({"html", "md", "pdf"}));

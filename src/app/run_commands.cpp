@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <memory>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 #include "ttql/sim/audit.hpp"
@@ -82,6 +83,16 @@ int run_audit_search(std::size_t runs, const OutputRequest& request, bool quiet,
   return kExitDecided;
 }
 
+// The configuration's text: the file, or standard input for "-"; at most max_bytes.
+std::string read_config(const std::string& path, std::size_t max_bytes) {
+  if (path != "-") return read_file_limited(path, max_bytes);
+  std::string text(max_bytes + 1, '\0');
+  std::cin.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(std::cin.gcount()));
+  if (text.size() > max_bytes) throw UsageError("--config -: standard input holds more than " + std::to_string(max_bytes) + " bytes");
+  return text;
+}
+
 struct ExperimentArgs {
   std::string config_file;
   OutputOptions output{.out = "experiment"};
@@ -91,12 +102,12 @@ struct ExperimentArgs {
 
 int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   ExperimentConfig config = default_experiment_config();
-  if (!a.config_file.empty()) config = parse_experiment_config(read_json_strict(read_file_limited(a.config_file, 1 << 20)));
+  if (!a.config_file.empty()) config = parse_experiment_config(read_json_strict(read_config(a.config_file, 1 << 20)));
   if (a.steps) config.steps = a.steps;
   if (a.targets) config.targets = a.targets;
   if (a.seeds) config.seeds = a.seeds;
   OutputRequest request{a.output.out, a.output.force, "ttql-certify experiment"};
-  if (!a.config_file.empty()) request.inputs.add(a.config_file);
+  if (!a.config_file.empty() && a.config_file != "-") request.inputs.add(a.config_file);
   request.progress = a.output.quiet ? nullptr : &err;
   check_output_directory(request);
   const ExperimentResult result = run_experiment(config, a.output.quiet ? nullptr : &err);
@@ -166,7 +177,8 @@ Command add_experiment_command(CLI::App& root, std::ostream& out, std::ostream& 
       "with beta > 1), delta-sweep.csv, table.txt, results.json, and the figures (fig1<panel>-<rule>.svg,\n"
       "delta-sweep.svg) with figure1.gp and its .dat files to DIR. docs/experiments.md describes the\n"
       "default configuration and the config file format (ttql-experiment/1).");
-  app->add_option("--config", a->config_file, "a ttql-experiment/1 file (default: the paper's setting, docs/experiments.md)");
+  app->add_option("--config", a->config_file,
+                  "a ttql-experiment/1 file, '-' for standard input (default: the paper's setting, docs/experiments.md)");
   add_output_options(*app, a->output, {.out = output_directory_help("./experiment"), .quiet = "stdout names the output only"});
   app->add_option("--steps", a->steps, "override the number of steps N")->check(CLI::Range(std::size_t{1}, std::size_t{10000000}));
   app->add_option("--targets", a->targets, "number T of generated target MDPs (generator seeds target.seed + t; default 1)")

@@ -39,6 +39,9 @@ struct OutputHelp {
   const char* json = nullptr;
   const char* quiet = nullptr;
   bool out_required = false;
+  // --out names one file, and '-' is standard output; else --out is a directory and '-' is
+  // refused (it would be a directory named "-").
+  bool single_file = false;
 };
 
 // "output directory (default ./DIR; only files ttql-certify wrote there are replaced)"
@@ -46,7 +49,7 @@ std::string output_directory_help(const std::string& default_dir);
 
 // Declares --out, --force and, where `help` describes them, --json and -q,--quiet, all bound
 // to `options`. An empty --out is refused: a mistake (`--out "$DIR"` with DIR unset), not
-// "the default".
+// "the default"; so is `--out -` for a directory (help.single_file false).
 void add_output_options(CLI::App& app, OutputOptions& options, const OutputHelp& help);
 
 // --normalize-tolerance's value: one exact rational >= 0; UsageError naming the option otherwise.
