@@ -365,6 +365,10 @@ TEST_CASE("a subcommand never replaces another's directory, odd --out values are
   for (const char* through : {"lnk/.", "lnk/..", "lnk/sub/.."})
     expect_refused(test::run({kHand, "--out", (tmp / through).string(), "--no-rates"}), "goes through the symbolic link");
   const PrismFiles prism(tmp.path());
-  expect_refused(prism.import("-"), "standard output is not supported");
+  // '-' is standard output for one file (test_cli.cpp), and refused for a directory.
+  const test::Run to_stdout = prism.import("-");
+  CHECK(to_stdout.code == 0);
+  CHECK(to_stdout.out.rfind("{", 0) == 0);
+  expect_refused(test::run({kHand, "--out", "-", "--no-rates"}), "is '-', standard output, but this command writes a directory");
   CHECK_FALSE(fs::exists("-"));
 }
