@@ -3,14 +3,17 @@
 // escaping, outward-rounded numbers, and the mapping from verdicts to a result's status.
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <chrono>
 #include <set>
 
 #include "svg_extent.hpp"
+#include "temp_dir.hpp"
 
 #include "ttql/core/errors.hpp"
 #include "ttql/report/paper_index.hpp"
 #include "ttql/report/report_model.hpp"
 #include "ttql/report/report_text.hpp"
+#include "ttql/report/subprocess.hpp"
 #include "ttql/report/svg_plot.hpp"
 
 using namespace ttql;
@@ -230,4 +233,15 @@ TEST_CASE("the results table follows the paper's order and numbering") {
 TEST_CASE("links are relative to the report's directory and percent-encoded") {
   CHECK(relative_href("/a/b/c d.json", "/a/x") == "../b/c%20d.json");
   CHECK(relative_href("/a/b/f#1.json", "/a/b") == "f%231.json");
+}
+
+TEST_CASE("a program the report runs is stopped when it outlives its timeout, and its exit status is returned otherwise") {
+  const test::TempDir tmp("report-subprocess");
+  const auto start = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH(run_program({"/bin/sleep", "30"}, tmp / "out", tmp / "err", 1),
+                    Catch::Contains("/bin/sleep did not finish within 1 s and was stopped"));
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+  CHECK(run_program({"/bin/sh", "-c", "echo hi; exit 3"}, tmp / "out", tmp / "err", 5) == 3);
+  CHECK(slurp_file(tmp / "out") == "hi\n");
+  CHECK_THROWS_WITH(run_program({"/nonexistent/program"}, tmp / "out", tmp / "err"), Catch::Contains("cannot run /nonexistent/program"));
 }

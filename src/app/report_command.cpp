@@ -39,7 +39,7 @@ constexpr const char* kFooter =
     "\nExit codes:\n"
     "  0  the report was written\n"
     "  2  usage error, a directory that is not a ttql-certify run, a certificate ttql-check does\n"
-    "     not verify, or an unusable --out; nothing is written\n"
+    "     not verify, an unusable --out, or a PDF without a working Chromium; nothing is written\n"
     "  5  internal inconsistency: a bug, please report\n";
 
 // The project's proofs/Paper.v: --proofs DIR, else proofs/ in the current directory or above it.

@@ -11,6 +11,8 @@ namespace ttql {
 namespace fs = std::filesystem;
 namespace {
 
+constexpr unsigned kChromiumSeconds = 300;  // a headless print takes seconds; a hung browser is stopped
+
 // A file: URL of an absolute directory, percent-encoded, ending in '/'.
 std::string file_url(const fs::path& dir) {
   const std::string out = "file://" + percent_encode_path(dir.generic_string());
@@ -57,7 +59,7 @@ std::string print_pdf(const fs::path& chromium, const std::string& html, const f
                                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
                                 "--user-data-dir=" + (tmp.path / "profile").string(), "--no-pdf-header-footer",
                                 "--print-to-pdf=" + pdf.string(), file_url(tmp.path) + "report.html"},
-                               tmp.path / "out", tmp.path / "err");
+                               tmp.path / "out", tmp.path / "err", kChromiumSeconds);
   std::string bytes = slurp_file(pdf);
   if (code != 0 || !bytes.starts_with("%PDF"))
     throw UsageError(chromium.string() + " (headless, --print-to-pdf) exited " + std::to_string(code) +

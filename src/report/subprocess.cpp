@@ -6,7 +6,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cerrno>
+#include <chrono>
+#include <thread>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -41,7 +44,7 @@ bool is_executable_file(const fs::path& p) {
   return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
 }
 
-int run_program(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+int run_program(const std::vector<std::string>& args, const fs::path& out, const fs::path& err, unsigned timeout_seconds) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -55,8 +58,19 @@ int run_program(const std::vector<std::string>& args, const fs::path& out, const
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw UsageError("cannot run " + args[0] + ": " + std::strerror(rc));
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw UsageError("cannot wait for " + args[0]);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_seconds);
+  for (;;) {
+    const pid_t done = ::waitpid(pid, &status, timeout_seconds ? WNOHANG : 0);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) throw UsageError("cannot wait for " + args[0]);
+    if (timeout_seconds && std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      throw UsageError(args[0] + " did not finish within " + std::to_string(timeout_seconds) + " s and was stopped");
+    }
+    if (timeout_seconds) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

@@ -26,8 +26,10 @@ bool is_executable_file(const std::filesystem::path& p);
 
 // Runs args[0] (a path, not searched in PATH) with args, stdin from /dev/null, stdout and stderr
 // into the files `out` and `err`; returns its exit status, or -1 when it did not exit normally.
-// Throws UsageError if it cannot be started.
-int run_program(const std::vector<std::string>& args, const std::filesystem::path& out, const std::filesystem::path& err);
+// With timeout_seconds > 0, a program still running after that long is killed (SIGKILL) and
+// UsageError says so. Throws UsageError if it cannot be started.
+int run_program(const std::vector<std::string>& args, const std::filesystem::path& out, const std::filesystem::path& err,
+                unsigned timeout_seconds = 0);
 
 // The first of `names` that is an executable file in a directory of $PATH, or nullopt.
 std::optional<std::filesystem::path> find_in_path(const std::vector<std::string>& names);
