@@ -390,6 +390,16 @@ TEST_CASE("'-' means the same everywhere: standard input for inputs, standard ou
   INFO(e.err);
   CHECK(e.code == 0);
   CHECK(json::parse(slurp(dir / "e" / "results.json"))["config"]["steps"] == 5);
+  std::istringstream betas(R"({"gamma": "1/2", "beta": ["1", "1/2", "1/4"]})");
+  std::cin.rdbuf(betas.rdbuf());
+  const Run b = run({"rates", "--beta-file", "-", "--out", (dir / "b").string(), "-q"});
+  std::cin.rdbuf(saved);
+  INFO(b.err);
+  CHECK(b.code == 0);
+  CHECK(fs::exists(dir / "b" / "thm1-rhs-csequence.json"));
+  const Run coq_dir = run({"coq", "-", "--out", (dir / "c").string()});
+  CHECK(coq_dir.code == 2);
+  CHECK_THAT(coq_dir.err, Catch::Contains("DIR '-': a run directory cannot be standard input"));
   // The report's inputs are read by name (ttql-check gets the pair file by path): '-' is refused, clearly.
   const Run mdp = run({"report", kSrcCerts + "hand-pair", "--mdp", "-"});
   CHECK(mdp.code == 2);

@@ -27,6 +27,7 @@ struct CoqArgs {
 
 int regenerate(const CoqArgs& a, std::ostream& out) {
   if (a.dir.empty() || a.output.out.empty()) throw UsageError("give DIR and --out OUT (and --mdp PAIR.json for a pair's run); see --help");
+  if (a.dir == "-") throw UsageError("DIR '-': a run directory cannot be standard input: name the directory");
   const CoqRunInput run = coq_run_input(a.dir);
   OutputRequest request{a.output.out, a.output.force, "ttql-certify coq"};
   request.inputs.add_directory_entries(a.dir);  // never replace what it regenerates from

@@ -1,5 +1,9 @@
 #include "ttql/app/command_line.hpp"
 
+#include <iostream>
+
+#include "ttql/core/json_reader.hpp"
+
 namespace ttql {
 
 std::string output_directory_help(const std::string& default_dir) {
@@ -32,6 +36,15 @@ void add_output_options(CLI::App& app, OutputOptions& options, const OutputHelp&
   if (help.json) app.add_flag("--json", options.json, std::string("print ") + help.json + " instead of the table");
   if (help.quiet)
     app.add_flag("-q,--quiet", options.quiet, std::string("quiet: no progress lines on stderr, and no table: ") + help.quiet);
+}
+
+std::string read_text_input(const std::string& path, std::size_t max_bytes, const std::string& option) {
+  if (path != "-") return read_file_limited(path, max_bytes);
+  std::string text(max_bytes + 1, '\0');
+  std::cin.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(std::cin.gcount()));
+  if (text.size() > max_bytes) throw UsageError(option + " -: standard input holds more than " + std::to_string(max_bytes) + " bytes");
+  return text;
 }
 
 }  // namespace ttql

@@ -33,7 +33,7 @@ constexpr const char* kDescription =
 
 // {"gamma": g, "beta": [b_1, ...]} -> c_i = g * b_i.
 DiscountedRatios read_beta_file(const std::string& path) {
-  const JsonValue doc = read_json_strict(read_file_limited(path, std::size_t{1} << 30));
+  const JsonValue doc = read_json_strict(read_text_input(path, std::size_t{1} << 30, "--beta-file"));
   if (doc.kind != JsonValue::Kind::object) throw InputError("", "expected an object {\"gamma\": ..., \"beta\": [...]}");
   for (const auto& [k, v] : doc.members)
     if (k != "gamma" && k != "beta" && k != "format" && k != "seed") throw InputError(pointer_append("", k), "unknown key");
@@ -159,7 +159,7 @@ std::vector<RateSeries> decide_requested(const RatesArgs& a, std::ostream& err) 
 
 int rates(const RatesArgs& args, std::ostream& out, std::ostream& err) {
   OutputRequest request{args.output.out, args.output.force, "ttql-certify rates"};
-  if (!args.beta_file.empty()) request.inputs.add(args.beta_file);
+  if (!args.beta_file.empty() && args.beta_file != "-") request.inputs.add(args.beta_file);
   request.progress = args.output.quiet ? nullptr : &err;
   check_output_directory(request);
   const std::vector<RateSeries> all = decide_requested(args, err);
@@ -232,7 +232,7 @@ Command add_rates_command(CLI::App& root, std::ostream& out, std::ostream& err) 
   app->add_option("--e1", a->e1, "Theorem 1's E_1 >= 0 (default 1)");
   app->add_option("--pairs", a->pairs, "|S||A| for the corrected Theorem 1 (with --range; docs/experiments.md)");
   app->add_option("--range", a->range, "b - a = gamma (r_max - r_min)/(1 - gamma) >= 0 for the corrected Theorem 1 (with --pairs)");
-  app->add_option("--beta-file", a->beta_file, "a sequence {\"gamma\": g, \"beta\": [b_1, ...]}: c_i = g b_i (Theorem 1 only)");
+  app->add_option("--beta-file", a->beta_file, "a sequence {\"gamma\": g, \"beta\": [b_1, ...]}: c_i = g b_i (Theorem 1 only; '-': stdin)");
   app->add_option("--lemma2", a->lemma, "comma list of a:b pairs for the harmonic-sum lemma");
   // The search has its own grid, ratios and lemma pairs: these options would be ignored.
   app->add_flag("--search", a->search, "counterexample search over the documented grid (docs/rates.md)")

@@ -2,7 +2,6 @@
 #include <filesystem>
 #include <memory>
 #include <iomanip>
-#include <iostream>
 #include <sstream>
 
 #include "ttql/sim/audit.hpp"
@@ -83,16 +82,6 @@ int run_audit_search(std::size_t runs, const OutputRequest& request, bool quiet,
   return kExitDecided;
 }
 
-// The configuration's text: the file, or standard input for "-"; at most max_bytes.
-std::string read_config(const std::string& path, std::size_t max_bytes) {
-  if (path != "-") return read_file_limited(path, max_bytes);
-  std::string text(max_bytes + 1, '\0');
-  std::cin.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(std::cin.gcount()));
-  if (text.size() > max_bytes) throw UsageError("--config -: standard input holds more than " + std::to_string(max_bytes) + " bytes");
-  return text;
-}
-
 struct ExperimentArgs {
   std::string config_file;
   OutputOptions output{.out = "experiment"};
@@ -102,7 +91,7 @@ struct ExperimentArgs {
 
 int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   ExperimentConfig config = default_experiment_config();
-  if (!a.config_file.empty()) config = parse_experiment_config(read_json_strict(read_config(a.config_file, 1 << 20)));
+  if (!a.config_file.empty()) config = parse_experiment_config(read_json_strict(read_text_input(a.config_file, 1 << 20, "--config")));
   if (a.steps) config.steps = a.steps;
   if (a.targets) config.targets = a.targets;
   if (a.seeds) config.seeds = a.seeds;

@@ -52,6 +52,10 @@ std::string output_directory_help(const std::string& default_dir);
 // "the default"; so is `--out -` for a directory (help.single_file false).
 void add_output_options(CLI::App& app, OutputOptions& options, const OutputHelp& help);
 
+// The text of an input file option's value (--config, --beta-file), or of standard input when it
+// is "-": at most max_bytes, else UsageError naming `option` (read_file_limited's errors for a file).
+std::string read_text_input(const std::string& path, std::size_t max_bytes, const std::string& option);
+
 // --normalize-tolerance's value: one exact rational >= 0; UsageError naming the option otherwise.
 Rational tolerance_option(const std::string& text);
 
