@@ -12,6 +12,7 @@
 
 #include "cli_support.hpp"
 #include "svg_extent.hpp"
+#include "ttql/report/pdf_print.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -190,6 +191,7 @@ namespace {
 fs::path fake_chromium(const fs::path& dir, const std::string& pdf, int code) {
   const fs::path script = dir / "fake-chromium";
   write_file(script, "#!/bin/sh\nprintf '%s\\n' \"$@\" > '" + (dir / "args").string() + "'\n"
+                     "for a in \"$@\"; do case $a in file://*) cp \"${a#file://}\" '" + (dir / "page.html").string() + "';; esac; done\n"
                      "for a in \"$@\"; do case $a in --print-to-pdf=*) " +
                      (pdf.empty() ? std::string(":") : "printf '%s' '" + pdf + "' > \"${a#--print-to-pdf=}\"") +
                      ";; esac; done\nexit " + std::to_string(code) + "\n");
@@ -228,11 +230,27 @@ TEST_CASE("report --out X.pdf prints the HTML page with headless Chromium, atomi
   CHECK_THAT(args, Catch::Contains("--headless\n") && Catch::Contains("--no-sandbox\n") && Catch::Contains("--print-to-pdf=/"));
   CHECK_THAT(args, Catch::Contains("/report.html\n"));
   // Not written through Chromium's own path: only the report is left beside it.
-  CHECK(std::distance(fs::directory_iterator(tmp.path()), fs::directory_iterator()) == 3);  // fake-chromium, args, report.pdf
+  CHECK(std::distance(fs::directory_iterator(tmp.path()), fs::directory_iterator()) == 4);  // fake-chromium, args, page.html, report.pdf
+  // The page Chromium printed: the report's HTML, links based on the report's directory.
+  const std::string page = slurp(tmp / "page.html");
+  CHECK_THAT(page, Catch::Contains("<base href=\"file://" + tmp.path().string() + "/\">"));
+  CHECK_THAT(page, Catch::Contains("<table id=\"results-table\">"));
   // An earlier report is replaced without --force, as an HTML page is.
   const test::Run again = report({kHandCerts, "--mdp", kHand, "--out", out.string(), "--chromium", chromium.string()});
   INFO(again.err);
   CHECK(again.code == 0);
+}
+
+TEST_CASE("print_pdf unfolds every folded table and puts the mark after %%EOF") {
+  const test::TempDir tmp("report-pdf-page");
+  const fs::path chromium = fake_chromium(tmp, "%PDF-1.4\n%%EOF", 0);
+  const std::string pdf = ttql::print_pdf(chromium, "<html><head>\n</head><body><details><summary>Q*</summary>t</details>"
+                                                    "<details><summary>Q*</summary>u</details></body></html>", tmp.path(), "mark=");
+  CHECK(pdf == "%PDF-1.4\n%%EOF\n%mark=" + std::string(64, '0') + "\n");
+  const std::string page = slurp(tmp / "page.html");
+  CHECK(page.find("<details>") == std::string::npos);
+  CHECK_THAT(page, Catch::Contains("<details open><summary>Q*</summary>t</details><details open>"));
+  CHECK_THAT(page, Catch::Contains("<head>\n<base href=\"file://" + tmp.path().string() + "/\">\n</head>"));
 }
 
 TEST_CASE("report --out X.pdf without Chromium, or with one that fails, is refused and writes nothing") {

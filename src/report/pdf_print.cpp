@@ -48,6 +48,8 @@ std::string print_pdf(const fs::path& chromium, const std::string& html, const f
   std::string page = html;
   const std::string base = "<base href=\"" + file_url(fs::absolute(link_base)) + "\">\n";
   if (const auto head = page.find("<head>\n"); head != std::string::npos) page.insert(head + 7, base);
+  // Paper has no click: folded tables (long Q* tables) are printed unfolded.
+  for (std::size_t at = 0; (at = page.find("<details>", at)) != std::string::npos;) page.replace(at, 9, "<details open>");
   {
     std::ofstream f(tmp.path / "report.html", std::ios::binary);
     f << page;

@@ -12,7 +12,7 @@ std::filesystem::path find_chromium(const std::string& given);
 
 // The PDF of `html`, a self-contained page whose relative links are relative to `link_base`
 // (an absolute directory): the page gets <base href="file://link_base/"> so that the PDF's links
-// reach the files they name, is written into a private directory and printed there by
+// reach the files they name, and every <details> open (paper has no click), is written into a private directory and printed there by
 // `chromium --headless --no-sandbox --no-pdf-header-footer --print-to-pdf=...` with a fresh
 // profile; the PDF's bytes are read back. `mark` (if not empty) is appended after the final
 // %%EOF as a PDF comment line, "%" + mark + the self-hash placeholder, which the output rule
