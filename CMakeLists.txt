@@ -39,8 +39,8 @@ find_package(Boost 1.74 REQUIRED)
 
 # The producer in layers, one target per folder of src/ (docs/design.md). A layer links only
 # to the layers below it: core < mdp < solve < results < rates < stats < paper < sim < output <
-# figures < coq < report < pipeline < app.
-set(TTQL_LAYERS core mdp solve results rates stats paper sim output figures coq report pipeline app)
+# figures < coq < report < pipeline < campaign < app.
+set(TTQL_LAYERS core mdp solve results rates stats paper sim output figures coq report pipeline campaign app)
 foreach(layer ${TTQL_LAYERS})
   add_subdirectory(src/${layer})
 endforeach()

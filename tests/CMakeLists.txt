@@ -42,6 +42,7 @@ add_executable(ttql-tests
   test_report_parts.cpp
   test_report_cli.cpp
   test_qstar_contract.cpp
+  test_campaign.cpp
 )
 target_link_libraries(ttql-tests PRIVATE ttql ttql_dom_pair_oracle Catch2::Catch2)
 target_compile_definitions(ttql-tests PRIVATE TTQL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -191,3 +192,8 @@ set_tests_properties(report_in_browser PROPERTIES LABELS slow TIMEOUT 600)
 
 add_test(NAME bench_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_bad_input.sh $<TARGET_FILE:bench-input> $<TARGET_FILE:bench-reference>)
+
+# Campaigns (docs/campaign.md): bytes for any workers, shards merged, resume, kill, the summary.
+add_test(NAME campaign_bytes_resume_shards
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign.sh $<TARGET_FILE:ttql-certify> $<TARGET_FILE:ttql-gen-pair>
+          $<TARGET_FILE:ttql-check> ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Each layer of the producer includes only the layers below it (docs/design.md, "Layers"):
 # core < mdp < solve < results < rates < stats < paper < sim < output < figures < coq < report <
-# pipeline < app; at most 15 sources in a folder. CLI11 only in app, Eigen only in solve;
+# pipeline < campaign < app; at most 15 sources in a folder. CLI11 only in app, Eigen only in solve;
 # outside core no rounding direction named, no directed rounding and no verdict decided
 # (docs/design.md, "The trusted core"); one reader of the pair format (no parse_mdp_pair in
 # src/), and no source file over 300 lines. Paths are taken relative to SOURCE_DIR, so where
@@ -10,7 +10,7 @@
 # Usage: check_layers.sh SOURCE_DIR
 set -uo pipefail
 cd "$1" || exit 2
-order=(core mdp solve results rates stats paper sim output figures coq report pipeline app)
+order=(core mdp solve results rates stats paper sim output figures coq report pipeline campaign app)
 declare -A rank_of
 for i in "${!order[@]}"; do rank_of[${order[$i]}]=$i; done
 mapfile -t files < <(find src include/ttql -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.cc' -o -name '*.cxx' \

@@ -1,5 +1,6 @@
 # The command lines (CLI11).
 add_library(ttql_app STATIC
+  campaign_command.cpp
   certify_command.cpp
   cli.cpp
   coq_command.cpp
@@ -9,4 +10,4 @@ add_library(ttql_app STATIC
   report_command.cpp
   run_commands.cpp
 )
-target_link_libraries(ttql_app PUBLIC ttql_pipeline ttql_report CLI11::CLI11)
+target_link_libraries(ttql_app PUBLIC ttql_campaign ttql_pipeline ttql_report CLI11::CLI11)

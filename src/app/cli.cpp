@@ -69,7 +69,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   std::vector<Command> commands{add_certify_command(root, out, err), add_rates_command(root, out, err),
                                 add_experiment_command(root, out, err), add_audit_command(root, out, err),
                                 add_import_command(root, out, err), add_report_command(root, out, err),
-                                add_coq_command(root, out, err)};
+                                add_coq_command(root, out, err), add_campaign_command(root, out, err)};
   add_version_flags(root);
   try {
     root.parse(argc, argv);

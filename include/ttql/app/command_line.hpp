@@ -60,6 +60,7 @@ Command add_audit_command(CLI::App& root, std::ostream& out, std::ostream& err);
 Command add_import_command(CLI::App& root, std::ostream& out, std::ostream& err);
 Command add_report_command(CLI::App& root, std::ostream& out, std::ostream& err);
 Command add_coq_command(CLI::App& root, std::ostream& out, std::ostream& err);
+Command add_campaign_command(CLI::App& root, std::ostream& out, std::ostream& err);
 
 // Parses argv for a standalone program (ttql-gen-pair): returns the exit code to stop with
 // (--help and --version print and give 0, a usage error is named and gives 2), or -1 when the

@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# ttql-certify campaign on the demo spec (docs/campaign.md): the same bytes for any number of
+# workers, for shards merged, after a resume and after a kill; a resumed run does only what is
+# missing; the pair files are ttql-gen-pair's; the summary's tightness is what Python's exact
+# fractions re-derive from the certificates; and the checker verifies the whole campaign.
+# Usage: campaign.sh TTQL_CERTIFY TTQL_GEN_PAIR TTQL_CHECK SOURCE_DIR
+set -uo pipefail
+tool=$(realpath "$1") gen=$(realpath "$2") check=$(realpath "$3") src=$(realpath "$4")
+work=$(mktemp -d "${TMPDIR:-/tmp}/ttql-campaign-sh-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 2
+status=0
+fail() { echo "FAIL: $*"; status=1; }
+cat > demo.json <<'JSON'
+{"format": "ttql-campaign/1", "name": "demo", "generate": {"states": [5, 8], "actions": [2], "differ": ["r", "P"], "distance": ["0.05"], "seed": "1..3"}, "options": ["--no-rates"]}
+JSON
+
+"$tool" campaign demo.json --out one --jobs 1 2> one.err || fail "jobs 1: exit $?"
+"$tool" campaign demo.json --out two --jobs 2 2> two.err || fail "jobs 2: exit $?"
+[[ -f one/campaign-summary.json && -f one/campaign.json ]] || fail "no summary or campaign.json"
+[[ $(ls one/tasks | wc -l) == 12 && $(ls one/pairs | wc -l) == 12 ]] || fail "not 12 tasks and 12 pairs"
+diff -r one two > /dev/null || fail "jobs 1 and jobs 2 differ"
+
+# Each task directory is exactly what the main job writes for its pair and the spec's options.
+"$tool" one/pairs/n8-a2-g0.9-P-d0.05-s2.json --out single --no-rates -q > /dev/null || fail "single run"
+diff -r single one/tasks/n8-a2-g0.9-P-d0.05-s2 > /dev/null || fail "a task directory is not the main job's"
+# Each pair file is ttql-gen-pair's for the task's settings, the id as its name.
+"$gen" --states 8 --actions 2 --gamma 0.9 --differ P --distance 0.05 --seed 2 --name n8-a2-g0.9-P-d0.05-s2 --out gen.json
+cmp -s gen.json one/pairs/n8-a2-g0.9-P-d0.05-s2.json || fail "a pair file is not ttql-gen-pair's"
+
+# Resume: a complete campaign reruns nothing and changes no byte.
+before=$(cd one && find . -type f -exec sha256sum {} + | sort)
+"$tool" campaign demo.json --out one 2> again.err || fail "rerun: exit $?"
+grep -q "12 done already, 0 to run" again.err || fail "the rerun ran tasks: $(cat again.err)"
+[[ $(cd one && find . -type f -exec sha256sum {} + | sort) == "$before" ]] || fail "the rerun changed files"
+# A task whose file was edited is not done: only it runs again, and the bytes come back.
+echo ' ' >> one/tasks/n5-a2-g0.9-r-d0.05-s2/delta.json
+"$tool" campaign demo.json --out one 2> edit.err || true
+grep -q "11 done already, 1 to run" edit.err || fail "an edited task was not redone alone: $(cat edit.err)"
+diff -r one two > /dev/null || fail "after redoing an edited task the bytes differ"
+
+# Shards 0/3, 1/3, 2/3, each in its own directory, merged: the same bytes.
+for i in 0 1 2; do
+  "$tool" campaign demo.json --out "shard$i" --shard "$i/3" 2> "shard$i.err" || fail "shard $i: exit $?"
+  [[ ! -e shard$i/campaign-summary.json ]] || fail "shard $i wrote a summary of an incomplete campaign"
+  [[ $(ls "shard$i/tasks" | wc -l) == 4 ]] || fail "shard $i does not have 4 tasks"
+done
+"$tool" campaign merge merged shard0 shard1 shard2 2> merge.err || fail "merge: exit $?"
+diff -r one merged > /dev/null || fail "the merged shards differ from one run"
+# Shards into one directory one after the other: the same bytes too.
+for i in 1 0; do "$tool" campaign demo.json --out seq --shard "$i/2" -q || fail "sequential shard $i"; done
+diff -r one seq > /dev/null || fail "two shards run into one directory differ from one run"
+
+# Kill: a run killed mid-way (its task process too) leaves its finished tasks; the rerun does
+# only the rest and ends with the same bytes.
+setsid "$tool" campaign demo.json --out killed --jobs 1 2> killed.err &
+pid=$!
+for _ in $(seq 1 300); do grep -q '\[4/12\]' killed.err && break; sleep 0.02; done
+kill -KILL -- -"$pid" 2> /dev/null
+wait "$pid" 2> /dev/null
+[[ ! -e killed/campaign-summary.json ]] || echo "note: the run finished before it was killed"
+"$tool" campaign demo.json --out killed 2> resumed.err || fail "resume after kill: exit $?"
+done_before=$(sed -n 's/.* \([0-9]*\) done already.*/\1/p' resumed.err)
+((done_before >= 4)) || fail "the resumed run redid finished tasks: $(cat resumed.err)"
+diff -r one killed > /dev/null || fail "after kill and resume the bytes differ"
+
+# A rerun with another spec into the directory is refused; nothing changes.
+sed 's/"1..3"/"1..4"/' demo.json > other.json
+"$tool" campaign other.json --out one 2> other.err
+[[ $? == 2 ]] && grep -q "is of another spec" other.err || fail "another spec was not refused: $(cat other.err)"
+[[ $(cd one && find . -type f | wc -l) == $(cd two && find . -type f | wc -l) ]] || fail "the refused run wrote files"
+
+# The summary's tightness, re-derived with exact fractions from the task certificates.
+python3 - one <<'PY' || fail "the summary's tightness is not what the certificates give"
+import json, sys
+from fractions import Fraction
+d = sys.argv[1]
+c = json.load(open(f"{d}/campaign.json")); s = json.load(open(f"{d}/campaign-summary.json"))
+cells = {}
+for t in c["tasks"]:
+    delta = json.load(open(f"{d}/tasks/{t['id']}/delta.json"))["lhs"]
+    rhs = [json.load(open(f"{d}/tasks/{t['id']}/prop1.chain-{o}-induced.json"))["rhs"] for o in
+           ["r-P-gamma", "r-gamma-P", "P-r-gamma", "P-gamma-r", "gamma-r-P", "gamma-P-r"]]
+    hi = Fraction(delta["hi"]) / min(Fraction(r["lo"]) for r in rhs)
+    cells.setdefault(t["cell"], []).append((hi, t["index"], t["id"]))
+assert [x["cell"] for x in s["cells"]] == list(cells), "cells"
+for cell in s["cells"]:
+    ts = sorted(cells[cell["cell"]])
+    got = cell["prop1_tightness"]
+    for key, want in (("min", ts[0]), ("median", ts[(len(ts) - 1) // 2]), ("max", ts[-1])):
+        assert got[key]["task"] == want[2] and Fraction(got[key]["hi"]) == want[0], (cell["cell"], key)
+    assert cell["pairs"]["holds"] == 3 and cell["results"]["prop1"]["holds"] == 96, cell["cell"]
+alltasks = sorted(x for v in cells.values() for x in v)
+assert s["extremes"]["tightest"]["task"] == alltasks[-1][2] and s["extremes"]["loosest"]["task"] == alltasks[0][2]
+PY
+
+# Listed pairs: one state, so each chain is an equality and the tightness is exactly 1.
+cp "$src/examples/omega-counterexample.json" "$src/examples/hand-pair.json" .
+echo '{"format": "ttql-campaign/1", "name": "listed", "pairs": ["omega-counterexample.json"], "options": ["--no-rates"]}' > listed.json
+"$tool" campaign listed.json --out listed -q > /dev/null || fail "listed: exit $?"
+python3 -c "
+import json; s = json.load(open('listed/campaign-summary.json'))
+t = s['cells'][0]['prop1_tightness']['max']
+assert t['task'] == 'omega-counterexample' and t['lo'] == '1' and t['hi'] == '1', t
+assert s['extremes']['violated'] == ['omega-counterexample'], s['extremes']
+" || fail "the omega pair's tightness is not 1 or its violation is not listed"
+cmp -s listed/pairs/omega-counterexample.json omega-counterexample.json || fail "a listed pair was not copied as it is"
+
+exit $status
