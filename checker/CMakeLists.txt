@@ -20,6 +20,8 @@ add_library(ttql_check_core STATIC
   src/audit_stats.cpp
   src/verify_audit.cpp
   src/rerun_audit.cpp
+  src/verify_campaign.cpp
+  src/campaign_summary.cpp
 )
 target_include_directories(ttql_check_core PUBLIC src)
 target_include_directories(ttql_check_core SYSTEM PUBLIC ${RAPIDJSON_INCLUDE_DIRS})

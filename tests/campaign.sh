@@ -106,4 +106,45 @@ assert s['extremes']['violated'] == ['omega-counterexample'], s['extremes']
 " || fail "the omega pair's tightness is not 1 or its violation is not listed"
 cmp -s listed/pairs/omega-counterexample.json omega-counterexample.json || fail "a listed pair was not copied as it is"
 
+# The checker verifies the campaign as a whole, with one and with two threads...
+"$check" campaign one > check.out || fail "ttql-check campaign: exit $? $(cat check.out)"
+grep -q "one: campaign verified (12 tasks, 4 cells)" check.out || fail "no verified line: $(cat check.out)"
+"$check" campaign one --jobs 1 > /dev/null || fail "ttql-check campaign --jobs 1: exit $?"
+"$check" campaign listed > /dev/null || fail "ttql-check campaign on listed pairs: exit $?"
+# ...and rejects (exit 4, the place named) a task removed, duplicated or edited, and an edited summary or listing.
+t=n5-a2-g0.9-P-d0.05-s2
+reject_case() {  # NAME EXPECTED-TEXT: after the edit made in directory x
+  "$check" campaign x > reject.out
+  local rc=$?
+  [[ $rc == 4 ]] && grep -qF "$2" reject.out || fail "$1: not rejected as expected (exit $rc): $(cat reject.out)"
+}
+fresh() { rm -rf x && cp -r one x; }
+fresh; rm -r "x/tasks/$t" "x/pairs/$t.json"; reject_case "a task removed" "REJECTED at /pairs: lacks $t.json: a task of the spec is missing"
+fresh; rm -r "x/tasks/$t"; reject_case "a task directory removed" "REJECTED at /tasks: lacks $t"
+fresh; cp -r "x/tasks/$t" "x/tasks/$t-copy"; reject_case "a task duplicated" "REJECTED at /tasks: holds $t-copy, which is no task"
+fresh; python3 - "x/tasks/$t" <<'PY'
+import json, sys, hashlib
+d = sys.argv[1]; name = "prop1-g1-g1-r1-r1-induced.json"
+c = json.load(open(f"{d}/{name}"))
+c["rhs"]["lo"] = c["rhs"]["hi"] = c["lhs"]["lo"]  # a tighter, false right-hand side, the manifest updated to match
+new = json.dumps(c, indent=1) + "\n"; open(f"{d}/{name}", "w").write(new)
+m = json.load(open(f"{d}/ttql-manifest.json")); m["files"][name] = hashlib.sha256(new.encode()).hexdigest()
+open(f"{d}/ttql-manifest.json", "w").write(json.dumps(m, indent=1) + "\n")
+PY
+reject_case "a certificate edited (manifest too)" "REJECTED at /tasks/$t/prop1-g1-g1-r1-r1-induced.json at /rhs: recomputed rhs"
+fresh; echo ' ' >> "x/tasks/$t/delta.json"; reject_case "a file edited" "REJECTED at /tasks/$t/delta.json: is not the file its manifest lists"
+fresh; cp "x/pairs/n5-a2-g0.9-P-d0.05-s1.json" "x/pairs/$t.json"; reject_case "a pair swapped" "REJECTED at /pairs/$t.json: is not the pair campaign.json names"
+fresh; sed -i '0,/"holds": 3/s//"holds": 4/' x/campaign-summary.json; reject_case "the summary edited" "REJECTED at /campaign-summary.json: is not the summary"
+fresh; python3 -c "
+import json; s = json.load(open('x/campaign-summary.json')); m = s['cells'][0]['prop1_tightness']
+m['max'], m['min'] = m['min'], m['max']; open('x/campaign-summary.json', 'w').write(json.dumps(s, indent=1) + '\n')"
+reject_case "the summary's extremes swapped" "REJECTED at /campaign-summary.json"
+fresh; python3 -c "
+import json; c = json.load(open('x/campaign.json')); c['tasks'][4] = c['tasks'][3]; open('x/campaign.json', 'w').write(json.dumps(c, indent=1) + '\n')"
+reject_case "a task listed twice" "REJECTED at /tasks/4: is not task 4 of the spec"
+fresh; python3 -c "
+import json, hashlib; c = json.load(open('x/campaign.json')); c['spec'] = c['spec'].replace('1..3', '1..2')
+c['spec_sha256'] = hashlib.sha256(c['spec'].encode()).hexdigest(); open('x/campaign.json', 'w').write(json.dumps(c, indent=1) + '\n')"
+reject_case "the spec edited to fewer seeds" "REJECTED at /tasks"
+
 exit $status

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <string>
 
+#include "campaign.hpp"
 #include "checker.hpp"
 #include "limits.hpp"
 
@@ -65,6 +66,7 @@ void rerun_with_huge_pages(char** argv) {
 
 int main(int argc, char** argv) {
   rerun_with_huge_pages(argv);
+  if (argc > 1 && std::string(argv[1]) == "campaign") return chk::campaign_main(argc - 1, argv + 1);  // docs/campaign.md
   std::vector<std::string> paths, mdps;
   bool json = false, rerun = false;
   for (int i = 1; i < argc; ++i) {

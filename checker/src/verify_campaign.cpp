@@ -1,0 +1,229 @@
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <set>
+#include <thread>
+
+#include "campaign.hpp"
+#include "campaign_listing.hpp"
+#include "checker.hpp"
+
+namespace chk {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A campaign's tasks as the spec makes them: id, cell, params (key, text).
+struct SpecTask {
+  std::string id, cell;
+  std::vector<std::pair<std::string, std::string>> params;
+};
+
+std::vector<std::string> list_texts(const Node& g, const char* key, const char* fallback) {
+  const Node* list = find(g, key);
+  if (!list) return {fallback};
+  std::vector<std::string> out;
+  for (const Node& v : array(*list, child("/generate", key))) out.push_back(v.text);
+  if (out.empty()) reject(child("/generate", key), "an empty list makes no task");
+  return out;
+}
+
+// The spec's enumeration (docs/campaign.md): the generator keys in this order, the first
+// outermost, then the seed innermost; or the listed files in order.
+std::vector<SpecTask> enumerate(const Node& spec, std::vector<std::string>& cells) {
+  std::vector<SpecTask> tasks;
+  if (const Node* pairs = find(spec, "pairs")) {
+    cells = {"pairs"};
+    for (const Node& p : array(*pairs, "/pairs")) tasks.push_back({fs::path(p.text).stem().string(), "pairs", {{"file", p.text}}});
+    return tasks;
+  }
+  const Node& g = at(spec, "", "generate");
+  const char* keys[] = {"states", "actions", "successors", "gamma", "differ", "distance"};
+  const char* fallbacks[] = {"50", "50", "0", "0.9", "gamma", "0.05"};
+  std::vector<std::vector<std::string>> lists;
+  for (int k = 0; k < 6; ++k) lists.push_back(list_texts(g, keys[k], fallbacks[k]));
+  std::uint64_t lo = 1, hi = 1;
+  if (const Node* s = find(g, "seed")) {
+    const std::string& t = str(*s, "/generate/seed");
+    const std::size_t dots = t.find("..");
+    const std::string a = t.substr(0, dots), b = dots == std::string::npos ? a : t.substr(dots + 2);
+    auto whole = [&](const std::string& x) {
+      if (x.empty() || x.size() > 19 || x.find_first_not_of("0123456789") != std::string::npos) reject("/generate/seed", "not a range A..B");
+      return std::stoull(x);
+    };
+    lo = whole(a), hi = whole(b);
+    if (lo > hi || hi - lo >= 1000000) reject("/generate/seed", "not a range A..B of at most 10^6 seeds");
+  }
+  auto id_text = [](std::string t) { return std::replace(t.begin(), t.end(), '/', '_'), t; };
+  std::vector<std::size_t> at_(6, 0);
+  for (bool more = true; more;) {
+    std::string cell;
+    for (int k = 0; k < 6; ++k) cell += (k ? "," : "") + std::string(keys[k]) + "=" + lists[k][at_[k]];
+    cells.push_back(cell);
+    const std::string base = "n" + lists[0][at_[0]] + "-a" + lists[1][at_[1]] + (lists[2][at_[2]] != "0" ? "-k" + lists[2][at_[2]] : "") +
+                             "-g" + id_text(lists[3][at_[3]]) + "-" + lists[4][at_[4]] + "-d" + id_text(lists[5][at_[5]]);
+    for (std::uint64_t seed = lo;; ++seed) {
+      SpecTask t{base + "-s" + std::to_string(seed), cell, {}};
+      for (int k = 0; k < 6; ++k) t.params.emplace_back(keys[k], lists[k][at_[k]]);
+      t.params.emplace_back("seed", std::to_string(seed));
+      tasks.push_back(std::move(t));
+      if (tasks.size() > 1000000) reject("/generate", "more than 10^6 tasks");
+      if (seed == hi) break;
+    }
+    std::size_t k = 6;
+    while (k > 0 && ++at_[k - 1] == lists[k - 1].size()) at_[--k] = 0;
+    more = k > 0;
+  }
+  return tasks;
+}
+
+// The names in `dir`: exactly `want` (files or directories), else reject naming the first odd one.
+void expect_entries(const fs::path& dir, const std::set<std::string>& want, bool dirs, const std::string& where) {
+  std::set<std::string> seen;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    const bool kind = dirs ? fs::is_directory(e.symlink_status()) : fs::is_regular_file(e.symlink_status());
+    if (!want.count(name) || !kind) reject(where, "holds " + shown(name) + ", which is no task of the campaign's spec");
+    seen.insert(name);
+  }
+  for (const auto& w : want)
+    if (!seen.count(w)) reject(where, "lacks " + shown(w) + ": a task of the spec is missing");
+}
+
+// A task directory: its manifest binds every file (and nothing else is there), then every
+// rule of the single-directory check with the task's pair.
+void verify_task(const fs::path& dir, const fs::path& pair, const std::string& id) {
+  const std::string where = "/tasks/" + id;
+  const Node m = parse_json(read_file((dir / "ttql-manifest.json").string()));
+  std::set<std::string> listed{"ttql-manifest.json"};
+  for (const Member& f : at(m, where + "/ttql-manifest.json", "files").members) {
+    if (f.key.find('/') != std::string::npos || !fs::is_regular_file(fs::symlink_status(dir / f.key)) ||
+        sha256_hex(read_file((dir / f.key).string())) != f.value.text)
+      reject(where + "/" + f.key, "is not the file its manifest lists (missing or changed)");
+    listed.insert(f.key);
+  }
+  expect_entries(dir, listed, false, where);
+  Checker checker({pair.string()}, false);
+  for (const auto& [file, r] : checker.check_directory(dir))
+    if (!r.verified) throw Failure{r.code, where + "/" + fs::path(file).filename().string() + (r.pointer.empty() ? "" : " at " + r.pointer), r.reason};
+}
+
+}  // namespace
+
+// campaign.json against the spec it embeds: the task list, in order, each task exactly once.
+Listing read_listing(const fs::path& dir) {
+  const Node c = parse_json(read_file((dir / "campaign.json").string()));
+  expect_keys(c, "", {"format", "name", "spec_sha256", "spec", "options", "summary", "tasks"});
+  if (str_at(c, "", "format") != "ttql-campaign-dir/1") malformed("/format", "not ttql-campaign-dir/1");
+  if (str_at(c, "", "summary") != "campaign-summary.json") reject("/summary", "is not campaign-summary.json");
+  Listing l;
+  const std::string& text = str_at(c, "", "spec");
+  l.spec_sha256 = sha256_hex(text);
+  if (l.spec_sha256 != str_at(c, "", "spec_sha256")) reject("/spec_sha256", "is not the SHA-256 of /spec");
+  const Node spec = parse_json(text);
+  if (str_at(spec, "", "format") != "ttql-campaign/1") reject("/spec", "is not a ttql-campaign/1 spec");
+  l.name = str_at(spec, "", "name");
+  if (l.name != str_at(c, "", "name")) reject("/name", "is not the spec's name");
+  const Node* spec_options = find(spec, "options");
+  if (!(at(c, "", "options") == (spec_options ? *spec_options : Node{Node::array, "", {}, {}})))
+    reject("/options", "are not the spec's options");
+  const std::vector<SpecTask> tasks = enumerate(spec, l.cells);
+  const auto& listed = array(at(c, "", "tasks"), "/tasks", tasks.size());
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const Node& t = listed[i];
+    const std::string p = child("/tasks", i);
+    expect_keys(t, p, {"index", "id", "cell", "params", "pair", "pair_sha256", "dir"});
+    const std::string& id = tasks[i].id;
+    if (at(t, p, "index").text != std::to_string(i) || str_at(t, p, "id") != id || str_at(t, p, "cell") != tasks[i].cell ||
+        str_at(t, p, "pair") != "pairs/" + id + ".json" || str_at(t, p, "dir") != "tasks/" + id)
+      reject(p, "is not task " + std::to_string(i) + " of the spec (" + shown(id) + ")");
+    const auto& params = at(t, p, "params").members;
+    bool same = params.size() == tasks[i].params.size();
+    for (std::size_t k = 0; same && k < params.size(); ++k)
+      same = params[k].key == tasks[i].params[k].first && params[k].value.text == tasks[i].params[k].second;
+    if (!same) reject(child(p, "params"), "are not the spec's for this task");
+    if (!ids.insert(id).second) reject(p, "repeats the id of an earlier task");
+    l.ids.push_back(id);
+    l.cell_of.push_back(tasks[i].cell);
+    l.pair_sha256.push_back(str_at(t, p, "pair_sha256"));
+  }
+  return l;
+}
+
+int campaign_main(int argc, char** argv) {
+  std::string dir_text;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--jobs" && i + 1 < argc) {
+      const std::string n = argv[++i];
+      if (n.empty() || n.size() > 4 || n.find_first_not_of("0123456789") != std::string::npos || std::stoul(n) == 0)
+        return std::cerr << "ttql-check campaign: --jobs needs a whole number in [1, 9999]\n", 2;
+      jobs = static_cast<unsigned>(std::stoul(n));
+    } else if (a.empty() || a[0] == '-' || !dir_text.empty())
+      return std::cerr << "usage: ttql-check campaign DIR [--jobs N]\n", 2;
+    else
+      dir_text = a;
+  }
+  if (dir_text.empty()) return std::cerr << "usage: ttql-check campaign DIR [--jobs N]\n", 2;
+  const fs::path dir = dir_text;
+  auto report = [&](const Failure& f) {
+    std::cout << shown(dir_text, 4096) << ": " << (f.code == 4 ? "REJECTED" : f.code == 3 ? "UNCHECKED" : "MALFORMED") << " at "
+              << (f.pointer.empty() ? "/" : f.pointer) << ": " << f.reason << "\n";
+    return f.code;
+  };
+  Listing l;
+  try {
+    l = read_listing(dir);
+    // Every task exactly once: the directory holds these entries and nothing else.
+    for (const auto& [name, folder] : std::vector<std::pair<const char*, bool>>{{"campaign.json", false}, {"campaign-summary.json", false}, {"pairs", true}, {"tasks", true}})
+      if (!(folder ? fs::is_directory(fs::symlink_status(dir / name)) : fs::is_regular_file(fs::symlink_status(dir / name))))
+        reject(std::string("/") + name, "is missing (or not a plain file or directory)");
+    std::set<std::string> top{"campaign.json", "campaign-summary.json", "pairs", "tasks"}, pairs, task_dirs;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (!top.count(e.path().filename().string())) reject("/", "holds " + shown(e.path().filename().string()) + ", which is no part of a campaign");
+    for (const auto& id : l.ids) pairs.insert(id + ".json"), task_dirs.insert(id);
+    expect_entries(dir / "pairs", pairs, false, "/pairs");
+    expect_entries(dir / "tasks", task_dirs, true, "/tasks");
+  } catch (const Failure& f) {
+    return report(f);
+  }
+  // Each task, on `jobs` threads: its pair file's hash, its manifest, every single-directory rule.
+  std::vector<std::optional<Failure>> failures(l.ids.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < l.ids.size();) {
+      try {
+        const fs::path pair = dir / "pairs" / (l.ids[i] + ".json");
+        if (sha256_hex(read_file(pair.string(), std::size_t{1} << 40)) != l.pair_sha256[i])
+          reject("/pairs/" + l.ids[i] + ".json", "is not the pair campaign.json names (SHA-256 differs)");
+        verify_task(dir / "tasks" / l.ids[i], pair, l.ids[i]);
+      } catch (const Failure& f) {
+        failures[i] = f;
+      } catch (const std::exception& e) {
+        failures[i] = Failure{2, "/tasks/" + l.ids[i], e.what()};
+      }
+    }
+  };
+  std::vector<std::thread> pool(std::min<std::size_t>(jobs, std::max<std::size_t>(l.ids.size(), 1)) - 1);
+  for (auto& t : pool) t = std::thread(work);
+  work();
+  for (auto& t : pool) t.join();
+  int code = 0;
+  for (const auto& f : failures)  // 2 over 4 over 3, as for single directories
+    if (f) code = code == 2 || report(*f) == 2 ? 2 : code == 4 || f->code == 4 ? 4 : 3;
+  if (code) return std::cout << shown(dir_text, 4096) << ": campaign not verified\n", code;
+  try {
+    if (!(parse_json(read_file((dir / "campaign-summary.json").string())) == expected_summary(dir, l)))
+      reject("/campaign-summary.json", "is not the summary its tasks' summary.json files give");
+  } catch (const Failure& f) {
+    return report(f);
+  }
+  std::cout << shown(dir_text, 4096) << ": campaign verified (" << l.ids.size() << " tasks, " << l.cells.size() << " cells)\n";
+  return 0;
+}
+
+}  // namespace chk
