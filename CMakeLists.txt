@@ -50,6 +50,20 @@ target_link_libraries(ttql INTERFACE ttql_app)
 
 add_executable(ttql-certify src/app/main.cpp)
 target_link_libraries(ttql-certify PRIVATE ttql)
+# Campaigns under mpirun/srun (docs/campaign.md): Open MPI and Boost.MPI where found (setup.sh
+# installs them); without them the build works and a campaign runs locally, and says so.
+option(TTQL_MPI "campaigns over MPI ranks where Open MPI and Boost.MPI are found" ON)
+set(TTQL_HAVE_MPI OFF)
+if(TTQL_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  find_package(Boost 1.74 QUIET COMPONENTS mpi serialization)
+  if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
+    set(TTQL_HAVE_MPI ON)
+    target_sources(ttql-certify PRIVATE src/campaign/campaign_mpi.cpp)
+    target_link_libraries(ttql-certify PRIVATE Boost::mpi Boost::serialization MPI::MPI_CXX)
+  endif()
+endif()
+message(STATUS "ttql-certify campaign over MPI: ${TTQL_HAVE_MPI}")
 
 add_executable(ttql-gen-pair examples/generator/gen_pair.cpp)
 target_link_libraries(ttql-gen-pair PRIVATE ttql)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs, from Debian 12's own archive, the packages ttql-certify needs.
 #   setup.sh            everything to build and run every test (Catch2, Coq, coq-interval,
-#                       gnuplot, Python, and Chromium for the report's browser test)
+#                       gnuplot, Python, Chromium for the report's browser test, and Open MPI
+#                       with Boost.MPI for campaigns under mpirun)
 #   setup.sh --minimal  only what building and running ttql-certify needs
 # Idempotent: packages already present are not touched, and apt is not called at all then.
 set -euo pipefail
@@ -15,6 +16,7 @@ full=(
   coq libcoq-interval time gnuplot-nox
   python3-numpy python3-scipy python3-setuptools python3-pip python3-venv
   chromium
+  openmpi-bin libopenmpi-dev libboost-mpi-dev
 )
 case ${1:-} in
   --minimal) packages=("${minimal[@]}") ;;

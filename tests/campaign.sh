@@ -70,6 +70,14 @@ sed 's/"1..3"/"1..4"/' demo.json > other.json
 [[ $? == 2 ]] && grep -q "is of another spec" other.err || fail "another spec was not refused: $(cat other.err)"
 [[ $(cd one && find . -type f | wc -l) == $(cd two && find . -type f | wc -l) ]] || fail "the refused run wrote files"
 
+# Options the main job refuses only when it runs (a --vi-width that is no rational): found on a
+# one-state probe before anything is written.
+echo '{"format": "ttql-campaign/1", "name": "bad", "generate": {"states": [3], "actions": [2]}, "options": ["--vi-width", "abc"]}' > bad.json
+"$tool" campaign bad.json --out bad 2> bad.err
+[[ $? == 2 ]] && grep -q "bad.json: at /options: the main job refuses them: ttql-certify: --vi-width must be a positive exact rational" bad.err ||
+  fail "a refused option was not named: $(cat bad.err)"
+[[ ! -e bad ]] || fail "a refused option left a directory"
+
 # The summary's tightness, re-derived with exact fractions from the task certificates.
 python3 - one <<'PY' || fail "the summary's tightness is not what the certificates give"
 import json, sys

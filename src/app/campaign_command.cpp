@@ -53,7 +53,7 @@ int campaign(CampaignArgs& a, std::ostream& out, std::ostream& err) {
   std::ostream* progress = a.output.quiet ? nullptr : &err;
   if (a.merge->parsed()) {
     std::vector<std::filesystem::path> dirs(a.merge_dirs.begin(), a.merge_dirs.end());
-    const int code = merge_campaigns(a.merge_out, dirs, progress, err);
+    const int code = merge_campaigns(a.merge_out, dirs, progress);
     out << "campaign: " << a.merge_out << "\n";
     return code;
   }
@@ -73,8 +73,18 @@ int campaign(CampaignArgs& a, std::ostream& out, std::ostream& err) {
   std::tie(run.shard, run.shards) = shard_option(a.shard);
   run.workers = a.jobs;
   run.progress = progress;
-  if (progress) err << "ttql-certify campaign: built without MPI: running locally on " << (a.jobs ? a.jobs : default_workers()) << " workers\n";
-  const int code = run_campaign(spec, run, err);
+  // Under mpirun or srun: the MPI engine, if this build has one; else rank 0 alone runs locally.
+  const int rank = launcher_rank();
+  const CampaignEngine* engine = campaign_engine();
+  if (rank >= 0 && engine) return engine->run(spec, run, out);
+  if (rank > 0) {
+    if (progress) err << "ttql-certify campaign: built without MPI: rank " << rank << " leaves the campaign to rank 0\n";
+    return kExitDecided;
+  }
+  if (progress)
+    err << "ttql-certify campaign: " << (engine ? "not started by mpirun or srun" : "built without MPI") << ": running locally on "
+        << (a.jobs ? a.jobs : default_workers()) << " workers\n";
+  const int code = run_campaign(spec, run);
   out << "campaign: " << run.out.string() << "\n";
   return code;
 }

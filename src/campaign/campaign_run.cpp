@@ -40,18 +40,23 @@ std::pair<bool, int> finish(const CampaignSpec& spec, const std::vector<std::str
   return {true, text.find("\"undecided\": [\n") != std::string::npos ? kExitUndecided : kExitDecided};
 }
 
+}  // namespace
+
 std::string seconds(std::chrono::steady_clock::time_point since) {
   char b[32];
   std::snprintf(b, sizeof b, "%.1f s", std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count());
   return b;
 }
 
-}  // namespace
-
-int run_campaign(const CampaignSpec& spec, const CampaignRun& run, std::ostream& err) {
-  const auto started = std::chrono::steady_clock::now();
+PreparedCampaign prepare_campaign(const CampaignSpec& spec, const CampaignRun& run) {
   check_campaign_directory(run.out, spec.sha256, task_ids(spec), run.spec_file);
-  std::vector<std::string> sha(spec.tasks.size());
+  // The options as the main job itself judges them, before anything is written.
+  if (std::string refused = probe_task_options(run.tool, spec.options); !refused.empty()) {
+    while (!refused.empty() && refused.back() == '\n') refused.pop_back();
+    throw InputError("/options", "the main job refuses them: " + refused);
+  }
+  PreparedCampaign p;
+  p.pair_sha256.resize(spec.tasks.size());
   std::vector<std::size_t> mine;
   for (const auto& t : spec.tasks)
     if (t.index % run.shards == run.shard) mine.push_back(t.index);
@@ -59,58 +64,80 @@ int run_campaign(const CampaignSpec& spec, const CampaignRun& run, std::ostream&
   std::vector<std::string> bytes(spec.tasks.size());
   parallel_for(spec.tasks.size(), default_workers(), [&](std::size_t i) {
     std::string b = task_pair_bytes(spec.tasks[i]);
-    sha[i] = sha256_hex(b);
+    p.pair_sha256[i] = sha256_hex(b);
     if (i % run.shards == run.shard) bytes[i] = std::move(b);
   });
   create_layout(run.out);
   const fs::path cj = run.out / kCampaignJsonName;
-  const std::string record = campaign_json_text(spec, sha);
+  const std::string record = campaign_json_text(spec, p.pair_sha256);
   if (fs::exists(cj) && read_file_limited(cj.string(), std::size_t{1} << 30) != record)
     throw UsageError(cj.string() + " lists other pairs than the spec now makes (a listed pair file changed?)");
   for (std::size_t i : mine) {
     write_file_atomically(run.out / "pairs" / (spec.tasks[i].id + ".json"), bytes[i]);
-    bytes[i].clear();
-    bytes[i].shrink_to_fit();
+    std::string().swap(bytes[i]);
   }
   write_file_atomically(cj, record);
-  std::vector<std::size_t> todo;
   for (std::size_t i : mine)
-    if (!task_directory_done(run.out / "tasks" / spec.tasks[i].id, sha[i])) todo.push_back(i);
-  const unsigned workers = run.workers ? run.workers : default_workers();
+    if (!task_directory_done(run.out / "tasks" / spec.tasks[i].id, p.pair_sha256[i])) p.todo.push_back(i);
+  p.in_shard = mine.size();
+  return p;
+}
+
+void say_plan(const CampaignSpec& spec, const CampaignRun& run, const PreparedCampaign& p, const std::string& where) {
   if (run.progress)
     *run.progress << "ttql-certify campaign: " << spec.name << ": " << spec.tasks.size() << " tasks"
-                  << (run.shards > 1 ? ", shard " + std::to_string(run.shard) + "/" + std::to_string(run.shards) + " has " + std::to_string(mine.size()) : "")
-                  << ", " << mine.size() - todo.size() << " done already, " << todo.size() << " to run on " << std::min<std::size_t>(workers, std::max<std::size_t>(todo.size(), 1))
-                  << " local workers\n";
-  std::mutex lock;
-  std::size_t finished = 0;
-  parallel_for(todo.size(), workers, [&](std::size_t k) {
-    const CampaignTask& t = spec.tasks[todo[k]];
-    const auto begun = std::chrono::steady_clock::now();
-    // tasks/ is the campaign's alone: a task directory that does not verify (a killed run's, an
-    // edited one) is replaced whole, not written beside.
-    std::error_code ec;
-    std::filesystem::remove_all(run.out / "tasks" / t.id, ec);
-    const TaskExit e = run_task_process(run.tool, run.out / "pairs" / (t.id + ".json"), run.out / "tasks" / t.id, spec.options);
-    std::lock_guard<std::mutex> g(lock);
-    ++finished;
-    if (e.code == kExitBadInput)
-      throw UsageError("task " + t.id + " was refused (exit 2):\n" + e.stderr_text);
-    if (e.code != kExitDecided && e.code != kExitViolated && e.code != kExitUndecided)
-      throw std::runtime_error("task " + t.id + " failed (exit " + std::to_string(e.code) + "):\n" + e.stderr_text);
-    if (run.progress)
-      *run.progress << "ttql-certify campaign: [" << finished << "/" << todo.size() << "] " << t.id << ": exit " << e.code << " in "
-                    << seconds(begun) << "\n";
-  });
-  const auto [complete, code] = finish(spec, sha, run.out);
+                  << (run.shards > 1 ? ", shard " + std::to_string(run.shard) + "/" + std::to_string(run.shards) + " has " + std::to_string(p.in_shard) : "")
+                  << ", " << p.in_shard - p.todo.size() << " done already, " << p.todo.size() << " to run on " << where << "\n";
+}
+
+TaskOutcome run_campaign_task(const CampaignSpec& spec, const CampaignRun& run, std::size_t index) {
+  const CampaignTask& t = spec.tasks.at(index);
+  const auto begun = std::chrono::steady_clock::now();
+  // tasks/ is the campaign's alone: a task directory that does not verify (a killed run's, an
+  // edited one) is replaced whole, not written beside.
+  std::error_code ec;
+  std::filesystem::remove_all(run.out / "tasks" / t.id, ec);
+  const TaskExit e = run_task_process(run.tool, run.out / "pairs" / (t.id + ".json"), run.out / "tasks" / t.id, spec.options);
+  TaskOutcome o{e.code, t.id + ": exit " + std::to_string(e.code) + " in " + seconds(begun)};
+  if (e.code == kExitBadInput) o.message = "task " + t.id + " was refused (exit 2):\n" + e.stderr_text;
+  else if (e.code != kExitDecided && e.code != kExitViolated && e.code != kExitUndecided)
+    o.message = "task " + t.id + " failed (exit " + std::to_string(e.code) + "):\n" + e.stderr_text;
+  return o;
+}
+
+bool task_failed(const TaskOutcome& o) { return o.code != kExitDecided && o.code != kExitViolated && o.code != kExitUndecided; }
+
+void raise_task_failure(const TaskOutcome& o) {
+  if (o.code == kExitBadInput) throw UsageError(o.message);
+  throw std::runtime_error(o.message);
+}
+
+int finish_campaign(const CampaignSpec& spec, const CampaignRun& run, const PreparedCampaign& p) {
+  const auto [complete, code] = finish(spec, p.pair_sha256, run.out);
   if (run.progress)
-    *run.progress << "ttql-certify campaign: " << (complete ? "every task done; wrote " + std::string(kCampaignSummaryName) : "this shard's tasks done; the summary is written once every shard is (ttql-certify campaign merge)")
-                  << " in " << seconds(started) << "\n";
-  (void)err;
+    *run.progress << "ttql-certify campaign: "
+                  << (complete ? "every task done; wrote " + std::string(kCampaignSummaryName)
+                               : "this shard's tasks done; the summary is written once every shard is (ttql-certify campaign merge)")
+                  << "\n";
   return code;
 }
 
-int merge_campaigns(const fs::path& out, const std::vector<fs::path>& dirs, std::ostream* progress, std::ostream& err) {
+int run_campaign(const CampaignSpec& spec, const CampaignRun& run) {
+  const PreparedCampaign p = prepare_campaign(spec, run);
+  const unsigned workers = run.workers ? run.workers : default_workers();
+  say_plan(spec, run, p, std::to_string(std::min<std::size_t>(workers, std::max<std::size_t>(p.todo.size(), 1))) + " local workers");
+  std::mutex lock;
+  std::size_t finished = 0;
+  parallel_for(p.todo.size(), workers, [&](std::size_t k) {
+    const TaskOutcome o = run_campaign_task(spec, run, p.todo[k]);
+    std::lock_guard<std::mutex> g(lock);
+    if (task_failed(o)) raise_task_failure(o);  // parallel_for hands out no further task
+    if (run.progress) *run.progress << "ttql-certify campaign: [" << ++finished << "/" << p.todo.size() << "] " << o.message << "\n";
+  });
+  return finish_campaign(spec, run, p);
+}
+
+int merge_campaigns(const fs::path& out, const std::vector<fs::path>& dirs, std::ostream* progress) {
   if (dirs.empty()) throw UsageError("give the campaign directories to merge");
   const CampaignRecord first = read_campaign_record(dirs.front());
   for (const auto& d : dirs)
@@ -151,7 +178,6 @@ int merge_campaigns(const fs::path& out, const std::vector<fs::path>& dirs, std:
   const auto [complete, code] = finish(spec, first.pair_sha256, out);
   if (progress)
     *progress << "ttql-certify campaign merge: copied " << copied << " tasks; " << (complete ? "every task done; wrote " + std::string(kCampaignSummaryName) : "some tasks are in none of the directories: no summary yet") << "\n";
-  (void)err;
   return complete ? code : kExitDecided;
 }
 

@@ -109,6 +109,20 @@ TaskExit run_task_process(const std::filesystem::path& tool, const std::filesyst
   return result;
 }
 
+std::string probe_task_options(const std::filesystem::path& tool, const std::vector<std::string>& options) {
+  const char* tmpdir = std::getenv("TMPDIR");
+  std::string dir = std::string(tmpdir && *tmpdir ? tmpdir : "/tmp") + "/ttql-campaign-probe-XXXXXX";
+  if (!::mkdtemp(dir.data())) return "";
+  const std::filesystem::path pair = std::filesystem::path(dir) / "probe.json";
+  std::ofstream(pair) << R"({"format": "ttql-mdp-pair/1", "name": "probe", )"
+                      << R"("source": {"gamma": 0.5, "reward": [[0]], "transition": [[[1]]]}, )"
+                      << R"("target": {"gamma": 0.5, "reward": [[1]], "transition": [[[1]]]}})";
+  const TaskExit e = run_task_process(tool, pair, std::filesystem::path(dir) / "out", options);
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  return e.code == 2 ? (e.stderr_text.empty() ? std::string("refused (exit 2)") : e.stderr_text) : "";
+}
+
 void write_file_atomically(const std::filesystem::path& path, const std::string& bytes) {
   std::string old;
   std::error_code ec;

@@ -25,6 +25,11 @@ struct TaskExit {
 TaskExit run_task_process(const std::filesystem::path& tool, const std::filesystem::path& pair, const std::filesystem::path& dir,
                           const std::vector<std::string>& options);
 
+// Runs the task command once on a one-state pair in a temporary directory outside the
+// campaign (and removes it): "" if the main job accepts `options` there, else its standard
+// error when it refused them (exit 2). Any other outcome is left to the tasks.
+std::string probe_task_options(const std::filesystem::path& tool, const std::vector<std::string>& options);
+
 // Writes `bytes` to `path` whole or not at all (a temporary ".tmp-" sibling, then rename),
 // unless `path` already holds exactly these bytes. Throws UsageError naming the path.
 void write_file_atomically(const std::filesystem::path& path, const std::string& bytes);
