@@ -39,6 +39,18 @@ echo ' ' >> one/tasks/n5-a2-g0.9-r-d0.05-s2/delta.json
 grep -q "11 done already, 1 to run" edit.err || fail "an edited task was not redone alone: $(cat edit.err)"
 diff -r one two > /dev/null || fail "after redoing an edited task the bytes differ"
 
+# What a run killed while writing leaves (a half-written campaign.json or pair file beside the
+# real one) is the campaign's: the next run accepts the directory and removes it.
+echo '{"half' > one/.tmp-campaign.json-99999
+echo '{"half' > one/pairs/.tmp-n5-a2-g0.9-r-d0.05-s1.json-99999
+"$tool" campaign demo.json --out one -q > /dev/null || fail "a killed run's temporary files were refused"
+diff -r one two > /dev/null || fail "a killed run's temporary files were not removed"
+# Two runs into one directory at once serialize on its lock: the same bytes.
+"$tool" campaign demo.json --out both -q > /dev/null &
+"$tool" campaign demo.json --out both -q > /dev/null || fail "the second of two concurrent runs: exit $?"
+wait $! || fail "the first of two concurrent runs failed"
+diff -r one both > /dev/null || fail "two concurrent runs into one directory differ from one run"
+
 # Shards 0/3, 1/3, 2/3, each in its own directory, merged: the same bytes.
 for i in 0 1 2; do
   "$tool" campaign demo.json --out "shard$i" --shard "$i/3" 2> "shard$i.err" || fail "shard $i: exit $?"

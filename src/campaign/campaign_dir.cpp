@@ -1,5 +1,11 @@
 #include "ttql/campaign/campaign_dir.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <ostream>
 #include <set>
 
 #include "ttql/campaign/campaign_summary.hpp"
@@ -82,12 +88,30 @@ void check_campaign_directory(const fs::path& dir, const std::string& spec_sha25
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     const bool file = fs::is_regular_file(e.symlink_status()), folder = fs::is_directory(e.symlink_status());
+    if (file && (name.rfind(std::string(".tmp-") + kCampaignJsonName + "-", 0) == 0 ||
+                 name.rfind(std::string(".tmp-") + kCampaignSummaryName + "-", 0) == 0)) {
+      fs::remove(e.path(), ec);  // a killed run's, half-written
+      continue;
+    }
     if (!((file && (name == kCampaignJsonName || name == kCampaignSummaryName)) || (folder && (name == "pairs" || name == "tasks"))))
       refuse(e.path(), "is not part of a campaign directory; remove it or use another --out");
   }
   const std::set<std::string> known(ids.begin(), ids.end());
   check_entries(dir / "pairs", known, ".json", false);
   check_entries(dir / "tasks", known, "", true);
+}
+
+CampaignLock::CampaignLock(const fs::path& dir, std::ostream* progress) {
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) refuse(dir, "cannot be opened to lock it");
+  if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+  if (progress) *progress << "ttql-certify campaign: " << dir.string() << ": another run writes it; waiting for it to end\n";
+  while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+  }
+}
+
+CampaignLock::~CampaignLock() {
+  if (fd_ >= 0) ::close(fd_);
 }
 
 CampaignRecord read_campaign_record(const fs::path& dir) {

@@ -9,6 +9,7 @@
 #include <boost/serialization/string.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <exception>
 #include <mutex>
 #include <optional>
@@ -70,8 +71,12 @@ int coordinate(const CampaignSpec& spec, const CampaignRun& run, mpi::communicat
     }
   });
   for (int active = world.size() - 1; active > 0;) {
+    // Open MPI's blocking receive spins: polled with a 1 ms sleep instead, so that the
+    // coordinator leaves its core to the tasks (and still serves 1000 asks a second).
+    boost::optional<mpi::status> asked;
+    while (!(asked = world.iprobe(mpi::any_source, kTagAsk))) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     Report r;
-    const mpi::status st = world.recv(mpi::any_source, kTagAsk, r);
+    const mpi::status st = world.recv(asked->source(), kTagAsk, r);
     if (r.index != kNoTask) record(r, st.source());
     const long i = take();
     world.send(st.source(), kTagTask, i);

@@ -67,6 +67,11 @@ PreparedCampaign prepare_campaign(const CampaignSpec& spec, const CampaignRun& r
     p.pair_sha256[i] = sha256_hex(b);
     if (i % run.shards == run.shard) bytes[i] = std::move(b);
   });
+  // Under the directory's lock, checked again: another run may have written it meanwhile.
+  std::error_code ec;
+  if (fs::create_directories(run.out, ec); ec) throw UsageError("cannot create " + run.out.string() + ": " + ec.message());
+  p.lock = std::make_shared<CampaignLock>(run.out, run.progress);
+  check_campaign_directory(run.out, spec.sha256, task_ids(spec), run.spec_file);
   create_layout(run.out);
   const fs::path cj = run.out / kCampaignJsonName;
   const std::string record = campaign_json_text(spec, p.pair_sha256);
@@ -146,6 +151,9 @@ int merge_campaigns(const fs::path& out, const std::vector<fs::path>& dirs, std:
   const CampaignSpec& spec = first.spec;
   check_campaign_directory(out, spec.sha256, task_ids(spec), "");
   std::error_code ec;
+  if (fs::create_directories(out, ec); ec) throw UsageError("cannot create " + out.string() + ": " + ec.message());
+  const CampaignLock lock(out, progress);
+  check_campaign_directory(out, spec.sha256, task_ids(spec), "");
   std::vector<std::size_t> copy;
   for (const auto& t : spec.tasks) {
     const fs::path mine = out / "tasks" / t.id;

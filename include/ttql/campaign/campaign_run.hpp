@@ -2,10 +2,12 @@
 #pragma once
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "ttql/campaign/campaign_dir.hpp"
 #include "ttql/campaign/campaign_spec.hpp"
 
 namespace ttql {
@@ -34,6 +36,7 @@ struct PreparedCampaign {
   std::vector<std::string> pair_sha256;  // per task
   std::vector<std::size_t> todo;         // the shard's tasks that are not done, in order
   std::size_t in_shard = 0;
+  std::shared_ptr<CampaignLock> lock;    // the directory's, held until the run ends
 };
 // The directory checked, the options tried on a one-state pair (InputError at /options if the
 // main job refuses them), the shard's pair files and campaign.json written, the tasks to do.
