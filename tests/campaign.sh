@@ -167,4 +167,16 @@ import json, hashlib; c = json.load(open('x/campaign.json')); c['spec'] = c['spe
 c['spec_sha256'] = hashlib.sha256(c['spec'].encode()).hexdigest(); open('x/campaign.json', 'w').write(json.dumps(c, indent=1) + '\n')"
 reject_case "the spec edited to fewer seeds" "REJECTED at /tasks"
 
+# The campaign's page: only of a campaign the checker verifies; the cells, the histogram, the
+# links to the extreme pairs (which exist).
+"$tool" campaign report one --out page.html > /dev/null 2> page.err || fail "campaign report: exit $?: $(cat page.err)"
+[[ $(grep -c '<tr><td>states=' page.html) == 4 ]] || fail "the page has not one row per cell"
+grep -q '<svg' page.html || fail "the page has no histogram"
+tightest=$(python3 -c "import json; print(json.load(open('one/campaign-summary.json'))['extremes']['tightest']['task'])")
+grep -q "tightest: .*href=\"one/tasks/$tightest/summary.json\"" page.html || fail "the page does not link the tightest pair"
+[[ -f one/tasks/$tightest/summary.json ]] || fail "the tightest pair's link leads nowhere"
+fresh; sed -i '0,/"holds": 3/s//"holds": 4/' x/campaign-summary.json
+"$tool" campaign report x --out refused.html > /dev/null 2> refused.err
+[[ $? == 2 && ! -e refused.html ]] && grep -q "is not a verified campaign" refused.err || fail "a page of an unverified campaign: $(cat refused.err)"
+
 exit $status

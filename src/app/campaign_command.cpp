@@ -5,9 +5,13 @@
 #include <sstream>
 
 #include "ttql/app/command_line.hpp"
+#include "ttql/campaign/campaign_dir.hpp"
+#include "ttql/campaign/campaign_report.hpp"
 #include "ttql/campaign/campaign_run.hpp"
 #include "ttql/core/json_reader.hpp"
 #include "ttql/core/parallel.hpp"
+#include "ttql/output/output_file.hpp"
+#include "ttql/report/checker_run.hpp"
 
 namespace ttql {
 namespace {
@@ -17,7 +21,9 @@ struct CampaignArgs {
   std::vector<std::string> merge_dirs;
   OutputOptions output;
   unsigned jobs = 0;
-  CLI::App* merge = nullptr;
+  CLI::App *merge = nullptr, *report = nullptr;
+  std::string report_dir, checker;
+  OutputOptions report_output;
 };
 
 // The spec's options as the main job parses them (a PAIR placeholder first): refused ones are
@@ -51,6 +57,20 @@ std::pair<std::size_t, std::size_t> shard_option(const std::string& text) {
 
 int campaign(CampaignArgs& a, std::ostream& out, std::ostream& err) {
   std::ostream* progress = a.output.quiet ? nullptr : &err;
+  if (a.report->parsed()) {
+    const CampaignRecord record = read_campaign_record(a.report_dir);
+    FileOutputRequest request;
+    request.path = a.report_output.out.empty() ? record.spec.name + "-campaign.html" : a.report_output.out;
+    request.force = a.report_output.force;
+    request.program = "ttql-certify campaign report";
+    request.own_mark = kCampaignReportMark;
+    check_output_file(request);
+    const std::filesystem::path checker = find_checker(a.checker, std::filesystem::read_symlink("/proc/self/exe"));
+    const std::string page = campaign_report_html(a.report_dir, checker, std::filesystem::absolute(request.path).parent_path());
+    write_output_file(request, page);
+    out << "report: " << request.path.string() << "\n";
+    return kExitDecided;
+  }
   if (a.merge->parsed()) {
     std::vector<std::filesystem::path> dirs(a.merge_dirs.begin(), a.merge_dirs.end());
     const int code = merge_campaigns(a.merge_out, dirs, progress);
@@ -109,6 +129,11 @@ Command add_campaign_command(CLI::App& root, std::ostream& out, std::ostream& er
   a->merge->add_option("OUT", a->merge_out, "the merged campaign directory")->required();
   a->merge->add_option("DIR", a->merge_dirs, "the campaign directories to merge")->required();
   a->merge->add_flag("-q,--quiet", a->output.quiet, "no progress on stderr");
+  a->report = app->add_subcommand("report", "the campaign's page: per-cell table, tightness histogram, extreme pairs (after ttql-check campaign verifies it)");
+  a->report->add_option("DIR", a->report_dir, "the campaign directory")->required();
+  a->report->add_option("--checker", a->checker, "the ttql-check to run (default: the one beside ttql-certify)");
+  add_output_options(*a->report, a->report_output, {.out = "the page (default ./<name>-campaign.html), written whole or not at all",
+                                                    .force = "replace a file this command did not write"});
   return Command{app, "ttql-certify campaign", [a, &out, &err] { return campaign(*a, out, err); }, [a] { return a->spec; }};
 }
 

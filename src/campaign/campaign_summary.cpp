@@ -83,6 +83,15 @@ Json verdict_counts(const std::map<std::string, long>& m) {
 
 }  // namespace
 
+std::vector<std::optional<TaskTightness>> task_tightness(const CampaignSpec& spec, const std::filesystem::path& dir) {
+  std::vector<std::optional<TaskTightness>> out;
+  for (const auto& t : spec.tasks) {
+    const TaskFacts f = read_task(dir / "tasks" / t.id / "summary.json", t.index);
+    out.push_back(f.tightness ? std::optional<TaskTightness>(TaskTightness{f.tightness->lo, f.tightness->hi}) : std::nullopt);
+  }
+  return out;
+}
+
 std::string campaign_summary_text(const CampaignSpec& spec, const std::filesystem::path& dir) {
   std::vector<TaskFacts> facts;
   for (const auto& t : spec.tasks) facts.push_back(read_task(dir / "tasks" / t.id / "summary.json", t.index));

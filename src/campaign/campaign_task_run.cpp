@@ -74,6 +74,11 @@ TaskExit run_task_process(const std::filesystem::path& tool, const std::filesyst
                           const std::vector<std::string>& options) {
   std::vector<std::string> args{tool.string(), pair.string(), "--out", dir.string(), "-q"};
   args.insert(args.end(), options.begin(), options.end());
+  return run_command(args, false);
+}
+
+TaskExit run_command(const std::vector<std::string>& command, bool keep_stdout) {
+  std::vector<std::string> args = command;
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -87,7 +92,9 @@ TaskExit run_task_process(const std::filesystem::path& tool, const std::filesyst
   }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  if (keep_stdout) posix_spawn_file_actions_adddup2(&actions, log_fd, 1);
+  else posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_adddup2(&actions, log_fd, 2);
   posix_spawn_file_actions_addclose(&actions, log_fd);
   pid_t pid = 0;

@@ -2,7 +2,11 @@
 // summary.json files alone, so that it is the same bytes whoever ran which task.
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "ttql/core/rational.hpp"
 
 #include "ttql/campaign/campaign_spec.hpp"
 
@@ -19,5 +23,11 @@ inline constexpr const char* kCampaignSummaryName = "campaign-summary.json";
 // task each comes from; a pair whose min rhs has lo 0 has no tightness. Then the extremes over
 // all cells. Throws InputError naming the file if a task's summary.json is unreadable.
 std::string campaign_summary_text(const CampaignSpec& spec, const std::filesystem::path& dir);
+
+// Each task's tightness enclosure as the summary computes it (nullopt: none), in task order.
+struct TaskTightness {
+  Rational lo, hi;
+};
+std::vector<std::optional<TaskTightness>> task_tightness(const CampaignSpec& spec, const std::filesystem::path& dir);
 
 }  // namespace ttql

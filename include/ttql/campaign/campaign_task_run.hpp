@@ -20,6 +20,10 @@ struct TaskExit {
   std::string stderr_text;
 };
 
+// Runs args[0] with args as its argv (posix_spawn; stdin and, unless keep_stdout, stdout from/to
+// /dev/null; stderr, and stdout if kept, captured through a temporary file) and waits for it.
+TaskExit run_command(const std::vector<std::string>& args, bool keep_stdout);
+
 // Runs `tool pair --out dir -q options...` as a child process (posix_spawn; stdout discarded,
 // stderr captured through a temporary file outside the campaign) and waits for it.
 TaskExit run_task_process(const std::filesystem::path& tool, const std::filesystem::path& pair, const std::filesystem::path& dir,
