@@ -120,9 +120,12 @@ Command add_campaign_command(CLI::App& root, std::ostream& out, std::ostream& er
       "into DIR/tasks/<id>/ with its pair file DIR/pairs/<id>.json, then writes DIR/campaign.json and\n"
       "DIR/campaign-summary.json. Rerunning it does only what is missing. --shard I/N does the tasks\n"
       "with index % N == I; 'campaign merge OUT DIR...' combines shards into the same bytes as one run.\n"
+      "Under mpirun or srun (a build with MPI) rank 0 hands the tasks out to the ranks. 'ttql-check\n"
+      "campaign DIR' verifies the directory as a whole; 'campaign report DIR' writes its page.\n"
       "docs/campaign.md describes the spec, the order of the tasks and the directory.");
   app->add_option("SPEC.json", a->spec, "the campaign spec (ttql-campaign/1)");
-  add_output_options(*app, a->output, {.out = "campaign directory (default ./<name>-campaign)", .quiet = "no progress on stderr"});
+  add_output_options(*app, a->output, {.out = "campaign directory (default ./<name>-campaign)", .quiet = "stdout names the directory only"});
+  app->remove_option(app->get_option("--force"));  // a campaign directory holds nothing but the campaign
   app->add_option("--shard", a->shard, "I/N: run only the tasks whose index is I modulo N (default 0/1)");
   app->add_option("--jobs", a->jobs, "tasks run at once (default: one per core)")->check(CLI::Range(1u, 4096u));
   a->merge = app->add_subcommand("merge", "combine campaign directories (shards) of one campaign into OUT");

@@ -60,13 +60,9 @@ PreparedCampaign prepare_campaign(const CampaignSpec& spec, const CampaignRun& r
   std::vector<std::size_t> mine;
   for (const auto& t : spec.tasks)
     if (t.index % run.shards == run.shard) mine.push_back(t.index);
-  // Every pair is made (campaign.json names each one's hash); only the shard's are written.
-  std::vector<std::string> bytes(spec.tasks.size());
-  parallel_for(spec.tasks.size(), default_workers(), [&](std::size_t i) {
-    std::string b = task_pair_bytes(spec.tasks[i]);
-    p.pair_sha256[i] = sha256_hex(b);
-    if (i % run.shards == run.shard) bytes[i] = std::move(b);
-  });
+  // Every pair is made (campaign.json names each one's hash) and dropped: memory holds one pair
+  // per thread, whatever the campaign's size. The shard's are made again to be written.
+  parallel_for(spec.tasks.size(), default_workers(), [&](std::size_t i) { p.pair_sha256[i] = sha256_hex(task_pair_bytes(spec.tasks[i])); });
   // Under the directory's lock, checked again: another run may have written it meanwhile.
   std::error_code ec;
   if (fs::create_directories(run.out, ec); ec) throw UsageError("cannot create " + run.out.string() + ": " + ec.message());
@@ -77,10 +73,16 @@ PreparedCampaign prepare_campaign(const CampaignSpec& spec, const CampaignRun& r
   const std::string record = campaign_json_text(spec, p.pair_sha256);
   if (fs::exists(cj) && read_file_limited(cj.string(), std::size_t{1} << 30) != record)
     throw UsageError(cj.string() + " lists other pairs than the spec now makes (a listed pair file changed?)");
-  for (std::size_t i : mine) {
-    write_file_atomically(run.out / "pairs" / (spec.tasks[i].id + ".json"), bytes[i]);
-    std::string().swap(bytes[i]);
-  }
+  parallel_for(mine.size(), default_workers(), [&](std::size_t k) {
+    const CampaignTask& t = spec.tasks[mine[k]];
+    const fs::path file = run.out / "pairs" / (t.id + ".json");
+    std::error_code e;
+    if (fs::is_regular_file(fs::symlink_status(file, e)) && sha256_hex(read_file_limited(file.string(), std::size_t{1} << 40)) == p.pair_sha256[t.index])
+      return;  // written by an earlier run
+    const std::string bytes = task_pair_bytes(t);
+    if (sha256_hex(bytes) != p.pair_sha256[t.index]) throw UsageError("the pair of task " + t.id + " changed while the campaign started");
+    write_file_atomically(file, bytes);
+  });
   write_file_atomically(cj, record);
   for (std::size_t i : mine)
     if (!task_directory_done(run.out / "tasks" / spec.tasks[i].id, p.pair_sha256[i])) p.todo.push_back(i);
