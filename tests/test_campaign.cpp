@@ -8,6 +8,9 @@
 #include "cli_support.hpp"
 #include "temp_dir.hpp"
 #include "ttql/campaign/campaign_spec.hpp"
+#include "ttql/campaign/campaign_summary.hpp"
+#include "ttql/campaign/campaign_task_run.hpp"
+#include "ttql/core/json_reader.hpp"
 #include "ttql/core/input_error.hpp"
 #include "ttql/core/sha256.hpp"
 #include "ttql/mdp/random_mdp.hpp"
@@ -150,4 +153,93 @@ TEST_CASE("campaign command: a refused spec or option is exit 2 and writes nothi
   CHECK(std::filesystem::directory_iterator(dir / "other")->path().filename() == "mine.txt");
   CHECK(test::run({"campaign", (dir / "s.json").string(), "--shard", "3/3"}).code == 2);
   CHECK_THAT(test::run({"campaign", (dir / "s.json").string(), "--shard", "x"}).err, Catch::Contains("--shard must be I/N"));
+}
+
+namespace {
+
+// A hand-made task summary.json: Delta's enclosure, the 6 induced chains' right-hand sides
+// (one each, the rest 10), the pair's own counts.
+std::string task_summary(const std::string& sha, const std::string& dlo, const std::string& dhi, const std::string& rhs_min,
+                         int violated) {
+  std::string instances = R"({"theorem": "delta", "params": {}, "verdict": "holds", "lhs": {"lo": ")" + dlo + R"(", "hi": ")" + dhi +
+                          R"("}, "rhs": {"lo": "0", "hi": "0"}})";
+  for (int k = 0; k < 6; ++k)
+    for (const char* norm : {"induced", "entrywise"})
+      instances += std::string(R"(, {"theorem": "prop1.chain", "params": {"order": "o", "norm": ")") + norm +
+                   R"("}, "verdict": "holds", "lhs": {"lo": "0", "hi": "0"}, "rhs": {"lo": ")" +
+                   (k == 3 && norm == std::string("induced") ? rhs_min : std::string(norm) == "entrywise" ? "1/100" : "10") + R"(", "hi": ")" +
+                   (k == 3 && norm == std::string("induced") ? rhs_min : std::string(norm) == "entrywise" ? "1/100" : "10") + R"("}})";
+  return R"({"input": {"sha256": ")" + sha + R"("}, "counts": {"holds": 13, "violated": )" + std::to_string(violated) +
+         R"(, "undecided": 0}, "counts_by_scope": {"pair": {"holds": 13, "violated": )" + std::to_string(violated) +
+         R"(, "undecided": 0}}, "instances": [)" + instances + "]}";
+}
+
+void write(const std::filesystem::path& p, const std::string& text) {
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+}  // namespace
+
+TEST_CASE("campaign summary: tightness, median and extremes from hand-made task summaries", "[campaign]") {
+  test::TempDir dir("campaign-summary");
+  const ttql::CampaignSpec spec = ttql::read_campaign_spec(
+      R"({"format": "ttql-campaign/1", "name": "s", "generate": {"states": [3], "actions": [1], "differ": ["r"], "seed": "1..5"}})", ".");
+  REQUIRE(spec.tasks.size() == 5);
+  // Tightness hi(Delta) / min lo(rhs): 1/2, 1/4 (Delta enclosed: [1/5, 1/4] over rhs 1), 3/4,
+  // none (rhs 0), 1. Sorted 1/4, 1/2, 3/4, 1: the lower median is 1/2.
+  write(dir / "tasks" / spec.tasks[0].id / "summary.json", task_summary("a", "1", "1", "2", 0));
+  write(dir / "tasks" / spec.tasks[1].id / "summary.json", task_summary("b", "1/5", "1/4", "1", 0));
+  write(dir / "tasks" / spec.tasks[2].id / "summary.json", task_summary("c", "3/2", "3/2", "2", 1));
+  write(dir / "tasks" / spec.tasks[3].id / "summary.json", task_summary("d", "0", "0", "0", 0));
+  write(dir / "tasks" / spec.tasks[4].id / "summary.json", task_summary("e", "2", "2", "2", 0));
+  const std::string text = ttql::campaign_summary_text(spec, dir);
+  const ttql::JsonValue s = ttql::read_json_strict(text);
+  const ttql::JsonValue& cell = s.find("cells")->items.at(0);
+  CHECK(cell.find("tasks")->text == "5");
+  CHECK(cell.find("pairs")->find("holds")->text == "4");
+  CHECK(cell.find("pairs")->find("violated")->text == "1");
+  CHECK(cell.find("counts")->find("holds")->text == "65");
+  CHECK(cell.find("results")->find("prop1.chain")->find("holds")->text == "60");
+  const ttql::JsonValue& t = *cell.find("prop1_tightness");
+  CHECK(t.find("pairs")->text == "4");
+  CHECK(t.find("min")->find("task")->text == spec.tasks[1].id);
+  CHECK(t.find("min")->find("lo")->text == "1/5");
+  CHECK(t.find("min")->find("hi")->text == "1/4");
+  CHECK(t.find("median")->find("task")->text == spec.tasks[0].id);
+  CHECK(t.find("median")->find("hi")->text == "1/2");
+  CHECK(t.find("max")->find("task")->text == spec.tasks[4].id);
+  CHECK(t.find("max")->find("hi")->text == "1");
+  const ttql::JsonValue& x = *s.find("extremes");
+  CHECK(x.find("tightest")->find("task")->text == spec.tasks[4].id);
+  CHECK(x.find("loosest")->find("task")->text == spec.tasks[1].id);
+  REQUIRE(x.find("violated")->items.size() == 1);
+  CHECK(x.find("violated")->items[0].text == spec.tasks[2].id);
+}
+
+TEST_CASE("campaign task: done only when its directory verifies against its manifest", "[campaign]") {
+  test::TempDir dir("campaign-done");
+  const std::string summary = R"({"input": {"sha256": "abc"}})", cert = "{}\n";
+  auto make = [&](const std::string& manifest_extra) {
+    std::filesystem::remove_all(dir / "t");
+    write(dir / "t" / "summary.json", summary);
+    write(dir / "t" / "delta.json", cert);
+    write(dir / "t" / "ttql-manifest.json", R"({"format": "ttql-manifest/1", "tool": "ttql-certify 0.1.0", "files": {"delta.json": ")" +
+                                                 ttql::sha256_hex(cert) + R"(", "summary.json": ")" + ttql::sha256_hex(summary) + "\"}" +
+                                                 manifest_extra + ", \"program\": \"ttql-certify\"}");
+  };
+  make("");
+  CHECK(ttql::task_directory_done(dir / "t", "abc"));
+  CHECK_FALSE(ttql::task_directory_done(dir / "t", "abd"));  // another pair's
+  write(dir / "t" / "extra.json", "{}");
+  CHECK_FALSE(ttql::task_directory_done(dir / "t", "abc"));  // a file the manifest does not list
+  make("");
+  write(dir / "t" / "delta.json", "{} \n");
+  CHECK_FALSE(ttql::task_directory_done(dir / "t", "abc"));  // a file changed since
+  make("");
+  std::filesystem::remove(dir / "t" / "delta.json");
+  CHECK_FALSE(ttql::task_directory_done(dir / "t", "abc"));  // a listed file missing
+  make(R"(, "pending": {})");
+  CHECK_FALSE(ttql::task_directory_done(dir / "t", "abc"));  // a write under way
+  CHECK_FALSE(ttql::task_directory_done(dir / "missing", "abc"));
 }
