@@ -273,6 +273,37 @@ TEST_CASE("a Theorem 1 audit of a ragged pair is re-simulated by ttql-check --re
   }
 }
 
+TEST_CASE("the corrected Theorem 1 of a ragged pair counts its 6 real (s, a) pairs, not the 9 padded ones") {
+  // The union bound runs over the entries learned; an alias is a copy of its state's last
+  // choice, not a further random entry (docs/input-format.md, "States with fewer choices").
+  test::TempDir dir("ragged-pairs");
+  write(dir / "ragged.json", kRagged);
+  const std::string pair = (dir / "ragged.json").string();
+  REQUIRE(test::run({"audit", pair, "--runs", "2", "--n", "1,3", "--out", (dir / "audit").string(), "-q"}).code == 0);
+  nlohmann::json audit = read_json(dir / "audit" / "thm1-audit.json");
+  CHECK(audit.at("params").at("pairs") == 6);
+  const std::string rerun = std::string(TTQL_CHECK_BINARY) + " '" + (dir / "audit").string() + "' --mdp '" + pair + "' --rerun > /dev/null 2>&1";
+  REQUIRE(std::system(rerun.c_str()) == 0);
+  audit["params"]["pairs"] = 9;
+  write(dir / "audit" / "thm1-audit.json", audit.dump(1) + "\n");
+  CHECK(std::system(rerun.c_str()) != 0);
+
+  const fs::path out = dir / "out";
+  REQUIRE(test::run({pair, "--out", out.string(), "--rates-n", "1..3", "-q"}).code != 2);
+  REQUIRE(test::checker_exit(out, pair) == 0);
+  int corrected = 0;
+  for (const auto& f : fs::directory_iterator(out)) {
+    if (f.path().filename().string().rfind("thm1-corrected", 0) != 0) continue;
+    nlohmann::json cert = read_json(f.path());
+    CHECK(cert.at("params").at("pairs") == 6);
+    cert["params"]["pairs"] = 9;
+    write(f.path(), cert.dump(1) + "\n");
+    ++corrected;
+  }
+  REQUIRE(corrected > 0);
+  CHECK(test::checker_exit(out, pair) != 0);
+}
+
 TEST_CASE("a PRISM model whose absorbing state has one choice imports as a ragged pair and certifies exactly") {
   // States 0 and 1 have two choices, state 2 (absorbing) one; state rewards r = (1, 2, 0) in
   // the source, (1, 2, 1) in the target; gamma 1/2. Source: V(2) = 0, V(1) = 2 + V(0)/2,

@@ -33,6 +33,13 @@ struct Mdp {
   // (docs/certificate-spec.md, "Ragged pairs"): no certified quantity changes, and the certificates' grids stay S x A.
   std::vector<std::uint32_t> k;
   std::size_t choices(std::size_t s) const { return k.empty() ? A : k[s]; }
+  // The real (s, a) pairs, sum of k[s]: the corrected Theorem 1's |S||A| (aliases are copies,
+  // not further random entries of the union bound).
+  std::uint64_t real_pairs() const {
+    std::uint64_t n = 0;
+    for (std::size_t s = 0; s < S; ++s) n += choices(s);
+    return n;
+  }
   // Read with normalize: the rows whose sum was not 1, and the largest |sum - 1| (rule 12).
   std::uint64_t rescaled_rows = 0;
   mpq_class largest_deviation;

@@ -310,9 +310,9 @@ void rerun_audit(const Node& doc, const PairFile& pair) {
   // The corrected bound's constants: |S||A| and the range gamma (r_max - r_min) / (1 - gamma).
   const auto [r_min, r_max] = min_max(target.r);
   const mpq_class range = target.gamma * (r_max - r_min) / (1 - target.gamma);
-  const std::uint64_t pairs = target.S * target.A;
+  const std::uint64_t pairs = target.real_pairs();
   if (std::stoull(at(params, "", "pairs").text) != pairs)
-    reject("/params/pairs", "the target has |S||A| = " + std::to_string(pairs));
+    reject("/params/pairs", "the target has |S||A| = " + std::to_string(pairs) + " real (s, a) pairs");
   if (rational(at(params, "", "range"), "") != range)
     reject("/params/range", "the target's gamma (r_max - r_min) / (1 - gamma) is " + range.get_str());
   // Rules and step sizes the producer has but this re-simulation does not repeat: the

@@ -440,8 +440,8 @@ void verify_rates_origin(const Node& doc, Context& ctx) {
   if (str_at(doc, "", "theorem") == "thm1" && str_at(params, "/params", "form") == "corrected") {
     const Mdp& target = ctx.pair.target;
     const auto [r_min, r_max] = min_max(target.r);
-    if (std::stoull(at(params, "/params", "pairs").text) != target.S * target.A)
-      reject("/params/pairs", "the target has |S||A| = " + std::to_string(target.S * target.A));
+    if (std::stoull(at(params, "/params", "pairs").text) != target.real_pairs())
+      reject("/params/pairs", "the target has |S||A| = " + std::to_string(target.real_pairs()) + " real (s, a) pairs");
     if (rational(at(params, "/params", "range"), "/params/range") != target.gamma * (r_max - r_min) / (1 - target.gamma))
       reject("/params/range", "not the target's gamma (r_max - r_min) / (1 - gamma)");
   }

@@ -188,7 +188,7 @@ Command add_audit_command(CLI::App& root, std::ostream& out, std::ostream& err) 
       "0 <= beta_i <= 1 (i < n) are counted, and those whose certified E_n exceeds each certified bound,\n"
       "with c_i = gamma beta_i of the run itself: printed  alpha_n E_1 + sqrt(ln(1/delta) S_n / 2), and\n"
       "corrected  alpha_n E_1 + range sqrt(ln(2|S||A|/delta) S_n / 2), range = gamma (r_max - r_min)/(1 - gamma).\n"
-      "Per row: the exact p-value P(Bin(runs, delta) >= violations); verdict 'violated' only if Holm's\n"
+      "Per row: the exact p-value P(Bin(m, delta) >= violations), m the runs counted; verdict 'violated' only if Holm's\n"
       "step-down at level alpha over the rows of that bound rejects; 'supported' if the upper confidence\n"
       "limit is at most delta; 'not-refuted' otherwise (no evidence against the bound, not evidence for it).\n"
       "Writes thm1-audit.json (seeds, R, n, delta: enough to re-run it).");

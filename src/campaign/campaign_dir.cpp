@@ -10,7 +10,7 @@
 
 #include "ttql/campaign/campaign_summary.hpp"
 #include "ttql/core/json_reader.hpp"
-#include "ttql/results/certificate.hpp"
+#include "ttql/documents/certificate.hpp"
 
 namespace ttql {
 namespace {

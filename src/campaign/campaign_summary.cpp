@@ -6,7 +6,7 @@
 
 #include "ttql/core/json_reader.hpp"
 #include "ttql/core/rational.hpp"
-#include "ttql/results/certificate.hpp"
+#include "ttql/documents/certificate.hpp"
 
 namespace ttql {
 namespace {

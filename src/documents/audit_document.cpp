@@ -114,7 +114,7 @@ std::string audit_table(const AuditResult& r) {
   o << r.config.runs << " runs, rule " << audit_rule_name(r.config.rule) << ", delta = " << to_rational_string(r.config.delta)
     << ", seed " << r.config.seed << "; corrected: |S||A| = " << r.pairs << ", range = " << to_rational_string(r.range) << ", "
     << std::fixed << std::setprecision(1) << r.seconds << " s\n"
-    << "k = violations; p-value = P(Bin(runs, delta) >= k); verdicts by Holm's step-down at level alpha = "
+    << "k = violations among the hyp.holds runs; p-value = P(Bin(hyp.holds, delta) >= k); verdicts by Holm's step-down at level alpha = "
     << to_rational_string(r.config.alpha) << " over the rows of each bound; UCL = one-sided upper confidence limit "
     << "(confidence 1 - alpha/2) of the violation probability. 'not-refuted': no evidence against the bound, which is "
     << "not evidence for it; 'supported': UCL <= delta.\n";

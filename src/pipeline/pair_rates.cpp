@@ -21,7 +21,7 @@ std::vector<PairRates> decide_pair_rates(const MdpPair& pair, const CubeMdp& tar
   const std::vector<std::uint64_t> ns = parse_n_range(options.rates_n);
   RatesOptions ro;
   ro.precision = options.rates_precision;
-  ro.pairs = pair.target.pairs();  // the corrected Theorem 1: |S||A| and the range of gamma max_a Q*
+  ro.pairs = pair.target.real_pairs();  // the corrected Theorem 1: |S||A| (real pairs) and the range of gamma max_a Q*
   const auto [r_min, r_max] = std::minmax_element(pair.target.reward.begin(), pair.target.reward.end());
   ro.range = pair.target.gamma * (*r_max - *r_min) / (1 - pair.target.gamma);
   std::vector<PairRates> out;

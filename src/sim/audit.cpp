@@ -96,7 +96,7 @@ AuditResult run_thm1_audit(const MdpPair& pair, const std::string& sha, const Au
   }
   const std::uint64_t N = cfg.ns.back();
   const Bounds gamma = outward_doubles(target.gamma);
-  result.pairs = target.pairs();
+  result.pairs = target.real_pairs();  // the union bound runs over the real entries: aliases are copies
   const auto [r_min, r_max] = std::minmax_element(target.reward.begin(), target.reward.end());
   result.range = target.gamma * (*r_max - *r_min) / (1 - target.gamma);
   const Bounds range = outward_doubles(result.range);

@@ -68,6 +68,5 @@ AuditResult run_thm1_audit(const MdpPair& pair, const std::string& input_sha256,
 // mnbe_safe keep the names "ttql" and "ttql-safe" they had when the format was fixed (both
 // are accepted by parse_rule); the other rules use rule_name.
 const char* audit_rule_name(TargetRule r);
-std::string audit_table(const AuditResult& r);
 
 }  // namespace ttql
