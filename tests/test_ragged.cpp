@@ -143,6 +143,19 @@ TEST_CASE("a ragged pair certifies to the hand-solved Q*, Delta and Proposition 
   CHECK(entrywise.at("terms").at("transition_distance") == "1/4");
   CHECK(test::checker_exit(dir / "out", (dir / "ragged.json").string()) == 0);
 
+  // summary.json says the pair is ragged, and the checker re-derives it: an edited count, or
+  // the member removed, is refused.
+  nlohmann::json summary = read_json(dir / "out/summary.json");
+  CHECK(summary.at("choices") == nlohmann::json{{"states_with_fewer", 2}, {"real_pairs", 6}, {"padded_pairs", 9}});
+  const std::string honest = test::slurp(dir / "out/summary.json");
+  summary["choices"]["real_pairs"] = 9;
+  write(dir / "out/summary.json", summary.dump(1) + "\n");
+  CHECK(test::checker_exit(dir / "out", (dir / "ragged.json").string()) != 0);
+  summary.erase("choices");
+  write(dir / "out/summary.json", summary.dump(1) + "\n");
+  CHECK(test::checker_exit(dir / "out", (dir / "ragged.json").string()) != 0);
+  write(dir / "out/summary.json", honest);
+
   // The same pair made rectangular by another rule (aliases copying choice 0) is another model:
   // its Q* differs at the alias (1, 2), and the directory is not a run on it.
   const std::string copies_first = R"({"format": "ttql-mdp-pair/1", "name": "ragged",

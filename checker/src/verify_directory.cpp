@@ -264,7 +264,7 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
         index(at(doc, "", "precision_bits"), "/precision_bits", kMaxN);  // informational
   } else {
     expect_keys(doc, "", {"format", "tool", "input", "assumptions", "counts", "counts_by_scope", "coverage", "instances", "rates"},
-                {"rates_n_evaluated", "skipped", "normalization"});
+                {"rates_n_evaluated", "skipped", "normalization", "choices"});
     for (std::size_t i = 0; i < array(at(doc, "", "instances"), "/instances").size(); ++i) {
       const std::string rp = child("/instances", i);
       const Node& row = at(doc, "", "instances").items[i];
@@ -325,6 +325,19 @@ void Checker::verify_summary(const fs::path& dir, const std::vector<std::string>
       reject(child(np, "largest_deviation"), "wrong: the largest |sum - 1| of the pair's rows is " + show(largest));
     if (rational(at(*nz, np, "tolerance"), child(np, "tolerance")) < largest)
       reject(child(np, "tolerance"), "below the largest |sum - 1| of a rescaled row");
+  }
+
+  // The choice sets, re-derived from the pair: present exactly when some state has fewer.
+  if (const Node* ch = find(doc, "choices"); (ch != nullptr) != !p.source.k.empty()) {
+    reject("/choices", ch ? "present, but every state of the pair has all its choices" : "missing: the pair is ragged");
+  } else if (ch) {
+    std::uint64_t fewer = 0;
+    for (std::size_t s = 0; s < p.source.S; ++s) fewer += p.source.choices(s) < p.source.A;
+    expect_keys(*ch, "/choices", {"states_with_fewer", "real_pairs", "padded_pairs"});
+    for (const auto& [key, value] : {std::pair{"states_with_fewer", fewer}, {"real_pairs", p.source.real_pairs()},
+                                     {"padded_pairs", std::uint64_t{p.source.S * p.source.A}}})
+      if (index(at(*ch, "/choices", key), child("/choices", key), kMaxN) != value)
+        reject(child("/choices", key), "wrong: the pair has " + std::to_string(value));
   }
 
   std::set<std::string> expected = pair_instances(p), skipped, explained;  // skipped: checks not made

@@ -63,6 +63,13 @@ PairDocuments pair_documents(const MdpPair& pair, const std::vector<Instance>& i
     extra["normalization"] = Json{{"rows_rescaled", pair.normalization.rows_rescaled},
                                   {"largest_deviation", to_rational_string(pair.normalization.largest_deviation)},
                                   {"tolerance", to_rational_string(pair.normalization.tolerance)}};
+  if (pair.source.ragged()) {  // states with fewer choices, padded by exact aliases
+    std::size_t fewer = 0;
+    for (std::size_t s = 0; s < pair.source.states; ++s) fewer += pair.source.choices(s) < pair.source.actions;
+    extra["choices"] = Json{{"states_with_fewer", fewer},
+                            {"real_pairs", pair.source.real_pairs()},
+                            {"padded_pairs", pair.source.pairs()}};
+  }
   Json summary = summary_json(header, out.certificates, extra);
   // The headline counts cover every decided instance, the rates rows included; by scope, the
   // pair's own instances apart from the paper's rates results (pair + paper = counts).
