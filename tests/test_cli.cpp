@@ -315,7 +315,8 @@ TEST_CASE("every subcommand answers --version, and a mistyped option or subcomma
   const test::TempDir dir("cli-typos");
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"--version"}, {"rates", "--version"}, {"import", "prism", "--version"}, {"import", "storm", "--version"},
-        {"import", "--version"}, {"report", "--version"}, {"coq", "--version"}, {"audit", "--version"}, {"experiment", "--version"}}) {
+        {"import", "--version"}, {"report", "--version"}, {"coq", "--version"}, {"audit", "--version"}, {"experiment", "--version"},
+        {"campaign", "--version"}}) {
     const Run v = run(args);
     INFO(args.front() << " ... " << args.back() << ": " << v.err);
     CHECK(v.code == 0);
@@ -329,6 +330,7 @@ TEST_CASE("every subcommand answers --version, and a mistyped option or subcomma
       {{"experiment", "--outt", "x"}, "--outt (did you mean --out?)"},
       {{"coq", "--outt", "x"}, "--outt (did you mean --out?)"},  // before "--out is required"
       {{"import", "prism", "--outt", "x"}, "--outt (did you mean --out?)"},
+      {{"import", "storm", "--outt", "x"}, "ttql-certify import storm: The following argument"},  // the alias as typed
       {{"import", "prism", "--sourse", "a.tra,a.srew"}, "--sourse (did you mean --source?)"},
       {{"import", "prizm"}, "(did you mean prism?)"},
       {{"rate"}, "rate: no such file (did you mean the subcommand rates?)"},

@@ -1,5 +1,6 @@
 #include "ttql/app/cli.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -83,7 +84,13 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     }
     std::string name = "ttql-certify";
     const CLI::App* parsed = &root;
-    for (const auto* sub = &root; !sub->get_subcommands().empty();) name += " " + (sub = parsed = sub->get_subcommands().front())->get_name();
+    // Each subcommand by the name it was given: an alias as typed ("import storm").
+    auto typed = [&](const CLI::App* sub) {
+      for (const std::string& alias : sub->get_aliases())
+        if (std::find(argv + 1, argv + argc, alias) != argv + argc) return alias;
+      return sub->get_name();
+    };
+    for (const auto* sub = &root; !sub->get_subcommands().empty();) name += " " + typed(sub = parsed = sub->get_subcommands().front());
     // CLI11's message quotes the value it refused (a 1 MB --precision, say): an excerpt of it.
     std::string what = e.what();
     // A mistyped option explains a missing required one ("--sourse"), and a mistyped
