@@ -27,7 +27,6 @@ struct OutwardModel {
   std::vector<std::uint64_t> p_inexact;    // bit k % 64 of word k / 64: stored value k is inexact
   long reward_scale = 0;
 
-  bool p_is_inexact(std::size_t k) const { return (p_inexact[k / 64] >> (k % 64)) & 1U; }
   double p_lo(std::size_t k) const { return probability_lower(upper.P.valuePtr(), p_inexact.data(), k); }
 };
 OutwardModel to_outward_model(const Mdp& m, long reward_scale = 0);
