@@ -199,6 +199,8 @@ add_test(NAME bench_bad_input
 add_test(NAME campaign_bytes_resume_shards
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign.sh $<TARGET_FILE:ttql-certify> $<TARGET_FILE:ttql-gen-pair>
           $<TARGET_FILE:ttql-check> ${PROJECT_SOURCE_DIR})
+add_test(NAME campaign_paths
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_paths.sh $<TARGET_FILE:ttql-certify> $<TARGET_FILE:ttql-check>)
 # Under mpirun -n 1, 2, 3: the same bytes; a killed rank and a resume (about 10 s). Skipped in
 # the everyday suite where mpirun is absent; the full suite fails then (mpirun_present).
 add_test(NAME campaign_mpi_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi.sh $<TARGET_FILE:ttql-certify> ${TTQL_HAVE_MPI})

@@ -151,6 +151,14 @@ TEST_CASE("campaign command: a refused spec or option is exit 2 and writes nothi
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("other: is not empty and holds no campaign.json: not a campaign directory"));
   CHECK(std::filesystem::directory_iterator(dir / "other")->path().filename() == "mine.txt");
+  // Inside another campaign (its resume would replace a task directory whole): refused, and
+  // nothing is created there (a merge: tests/campaign_paths.sh).
+  std::filesystem::create_directories(dir / "outer" / "tasks" / "t");
+  std::ofstream(dir / "outer" / "campaign.json") << "{}";
+  r = test::run({"campaign", (dir / "s.json").string(), "--out", (dir / "outer/tasks/t/sub").string()});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("is inside the campaign directory"));
+  CHECK_FALSE(std::filesystem::exists(dir / "outer/tasks/t/sub"));
   CHECK(test::run({"campaign", (dir / "s.json").string(), "--shard", "3/3"}).code == 2);
   CHECK_THAT(test::run({"campaign", (dir / "s.json").string(), "--shard", "x"}).err, Catch::Contains("--shard must be I/N"));
 }

@@ -72,6 +72,13 @@ void check_campaign_directory(const fs::path& dir, const std::string& spec_sha25
   std::error_code ec;
   const auto st = fs::symlink_status(dir, ec);
   if (fs::is_symlink(st)) refuse(dir, "is a link; give the directory itself");
+  // Not inside another campaign: its resume would replace a task directory whole, and with it
+  // whatever was written there.
+  for (fs::path p = fs::weakly_canonical(dir, ec).parent_path(); !p.empty(); p = p.parent_path()) {
+    if (fs::is_regular_file(fs::symlink_status(p / kCampaignJsonName, ec)))
+      refuse(dir, "is inside the campaign directory " + p.string() + "; give a directory outside it");
+    if (p == p.root_path()) break;
+  }
   if (!fs::exists(st)) return;
   if (!fs::is_directory(st)) refuse(dir, "is not a directory");
   if (!input.empty()) {

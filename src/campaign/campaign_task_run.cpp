@@ -1,6 +1,7 @@
 #include "ttql/campaign/campaign_task_run.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -72,7 +73,9 @@ bool task_directory_done(const std::filesystem::path& dir, const std::string& pa
 
 TaskExit run_task_process(const std::filesystem::path& tool, const std::filesystem::path& pair, const std::filesystem::path& dir,
                           const std::vector<std::string>& options) {
-  std::vector<std::string> args{tool.string(), pair.string(), "--out", dir.string(), "-q"};
+  // A path that starts with '-' (a campaign named "-rf", --out=-dd) would read as an option.
+  const std::string input = pair.string().starts_with('-') ? "./" + pair.string() : pair.string();
+  std::vector<std::string> args{tool.string(), input, "--out=" + dir.string(), "-q"};
   args.insert(args.end(), options.begin(), options.end());
   return run_command(args, false);
 }
@@ -106,7 +109,10 @@ TaskExit run_command(const std::vector<std::string>& command, bool keep_stdout) 
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
     result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if (WIFSIGNALED(status)) result.stderr_text = "killed by signal " + std::to_string(WTERMSIG(status)) + "\n";
+    if (WIFSIGNALED(status))
+      result.stderr_text = "killed by signal " + std::to_string(WTERMSIG(status)) +
+                           (WTERMSIG(status) == SIGKILL ? " (SIGKILL: out of memory, or killed from outside)" : "") +
+                           "; the tasks done are kept, and rerunning the same command redoes this one\n";
   } else {
     result.stderr_text = "cannot start " + args[0] + "\n";
   }
