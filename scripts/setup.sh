@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs, from Debian 12's own archive, the packages ttql-certify needs.
 #   setup.sh            everything to build and run every test (Catch2, Coq, coq-interval,
-#                       gnuplot, Python, Chromium for the report's browser test, and Open MPI
-#                       with Boost.MPI for campaigns under mpirun)
+#                       gnuplot, Python, Chromium for the report's browser test, Open MPI
+#                       with Boost.MPI for campaigns under mpirun, and Slurm with munge for
+#                       the campaign test under a single-node Slurm the test starts itself)
 #   setup.sh --minimal  only what building and running ttql-certify needs
 # Idempotent: packages already present are not touched, and apt is not called at all then.
 set -euo pipefail
@@ -17,6 +18,7 @@ full=(
   python3-numpy python3-scipy python3-setuptools python3-pip python3-venv
   chromium
   openmpi-bin libopenmpi-dev libboost-mpi-dev
+  slurm-wlm munge
 )
 case ${1:-} in
   --minimal) packages=("${minimal[@]}") ;;

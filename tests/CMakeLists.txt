@@ -205,3 +205,12 @@ add_test(NAME campaign_mpi_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campai
 set_tests_properties(campaign_mpi_ranks PROPERTIES SKIP_RETURN_CODE 77 LABELS mpi)
 add_test(NAME mpirun_present COMMAND bash -c "command -v mpirun >/dev/null || { echo 'mpirun not found: scripts/setup.sh installs openmpi-bin'; exit 1; }")
 set_tests_properties(mpirun_present PROPERTIES LABELS "mpi;slow")
+# Under a real single-node Slurm the test starts itself (munged, slurmctld, slurmd in a temp
+# directory, on free ports): a job array of shards merged, srun -n 1, and srun --mpi=pmix -n 2
+# give the bytes of a local run (about 20 s). Skipped where Slurm is absent or not root; the full
+# suite fails then (slurm_present).
+add_test(NAME campaign_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_slurm.sh $<TARGET_FILE:ttql-certify>
+         $<TARGET_FILE:ttql-check> ${TTQL_HAVE_MPI})
+set_tests_properties(campaign_slurm PROPERTIES SKIP_RETURN_CODE 77 LABELS "slurm;slow" TIMEOUT 300)
+add_test(NAME slurm_present COMMAND bash -c "for p in munged slurmctld slurmd sbatch srun; do command -v $p >/dev/null || { echo \"$p not found: scripts/setup.sh installs slurm-wlm and munge\"; exit 1; }; done")
+set_tests_properties(slurm_present PROPERTIES LABELS "slurm;slow")
