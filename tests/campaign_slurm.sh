@@ -44,7 +44,7 @@ logs() { for f in "$work"/log/*; do echo "== $f"; tail -n 15 "$f"; done; }
 # munge: a fresh key (in a private directory), its own socket (in a directory all may enter, as
 # munged requires); Slurm is told the socket (AuthInfo).
 chmod 755 "$work"
-mkdir -m 700 munge log state spool && mkdir -m 755 sock
+mkdir -m 700 munge log state spool tmp && mkdir -m 755 sock
 head -c 1024 /dev/urandom > munge/munge.key && chmod 400 munge/munge.key
 timeout 290 munged -F --key-file="$work/munge/munge.key" --socket="$work/sock/munge" --pid-file="$work/munge/pid" \
   --log-file="$work/log/munged.log" --seed-file="$work/munge/seed" 2> log/munged.err &
@@ -56,6 +56,11 @@ s = [socket.socket() for _ in range(2)]
 for x in s: x.bind(("127.0.0.1", 0))
 print(*(x.getsockname()[1] for x in s))')
 host=$(hostname -s)
+# Another such test at the same time (another build's suite) must not meet this one: PMIx's and
+# Open MPI's temporary names hold the job id, so the ids start at a random place, and the jobs'
+# temporary files go to this directory (TmpFS, TMPDIR).
+first_job=$((RANDOM * 1000 + 1000))
+export TMPDIR=$work/tmp
 cat > slurm.conf <<EOF
 ClusterName=ttqltest
 SlurmctldHost=$host(127.0.0.1)
@@ -68,6 +73,8 @@ CredType=cred/munge
 AuthInfo=socket=$work/sock/munge
 StateSaveLocation=$work/state
 SlurmdSpoolDir=$work/spool
+TmpFS=$work/tmp
+FirstJobId=$first_job
 SlurmctldPidFile=$work/slurmctld.pid
 SlurmdPidFile=$work/slurmd.pid
 SlurmctldLogFile=$work/log/slurmctld.log
