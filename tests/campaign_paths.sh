@@ -23,5 +23,9 @@ for out in ./-dd/tasks/x ./-dd/pairs/m; do
   if "$tool" campaign s.json --out "$out" -q >/dev/null 2>err; then fail "run into $out accepted"; fi
 done
 [[ $(find ./-dd -type f | sort | xargs sha256sum) == "$before" ]] || fail "./-dd changed"
+# srun -n N without an MPI plugin: every task but 0 leaves, writing nothing.
+SLURM_PROCID=1 "$tool" campaign s.json --out srun-task >/dev/null 2>err || fail "SLURM_PROCID=1: exit $?"
+grep -q "srun task 1 without an MPI rank" err || fail "SLURM_PROCID=1: $(head -c 300 err)"
+[[ ! -e srun-task ]] || fail "SLURM_PROCID=1 wrote srun-task"
 ((status == 0)) && echo "ok: dash names and outputs work; nested outputs are refused"
 exit $status

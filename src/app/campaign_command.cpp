@@ -101,6 +101,14 @@ int campaign(CampaignArgs& a, std::ostream& out, std::ostream& err) {
     if (progress) err << "ttql-certify campaign: built without MPI: rank " << rank << " leaves the campaign to rank 0\n";
     return kExitDecided;
   }
+  // srun -n N without an MPI plugin: N processes, none knowing the others; all but task 0 leave
+  // (else they would wait for each other on the directory's lock, with no speed-up).
+  if (const int task = slurm_task_rank(); rank < 0 && task > 0) {
+    if (progress)
+      err << "ttql-certify campaign: srun task " << task << " without an MPI rank (use srun --mpi=pmix): it leaves the "
+          << "campaign to task 0\n";
+    return kExitDecided;
+  }
   if (progress)
     err << "ttql-certify campaign: " << (engine ? "not started by mpirun or srun" : "built without MPI") << ": running locally on "
         << (a.jobs ? a.jobs : default_workers()) << " workers\n";

@@ -68,6 +68,9 @@ const CampaignEngine* campaign_engine();
 // The rank an MPI launcher (mpirun, srun) gave this process, from its environment
 // (OMPI_COMM_WORLD_RANK, PMIX_RANK, PMI_RANK), or -1 if none started it.
 int launcher_rank();
+// The task number srun gave this process (SLURM_PROCID), or -1: set also when srun starts
+// processes without an MPI plugin, which then have no launcher_rank.
+int slurm_task_rank();
 
 // Copies into `out` every task that one of `dirs` (campaign directories of one campaign, with
 // byte-equal campaign.json) holds done and `out` does not, then writes the summary if every
