@@ -167,6 +167,51 @@ import json, hashlib; c = json.load(open('x/campaign.json')); c['spec'] = c['spe
 c['spec_sha256'] = hashlib.sha256(c['spec'].encode()).hexdigest(); open('x/campaign.json', 'w').write(json.dumps(c, indent=1) + '\n')"
 reject_case "the spec edited to fewer seeds" "REJECTED at /tasks"
 
+# A pair file that is not the spec's: another seed's pair under the task's name, its task
+# re-certified, campaign.json re-hashed and the summary re-merged (every hash consistent):
+# rejected, since the checker regenerates each pair with ttql-gen-pair.
+fresh; python3 - "x/pairs/n5-a2-g0.9-P-d0.05-s1.json" "x/pairs/$t.json" "$t" <<'PY2'
+import json, sys
+d = json.load(open(sys.argv[1])); d["name"] = sys.argv[3]; open(sys.argv[2], "w").write(json.dumps(d))
+PY2
+rm -r "x/tasks/$t" x/campaign-summary.json
+"$tool" "x/pairs/$t.json" --out "x/tasks/$t" --no-rates -q > /dev/null
+python3 - x "$t" <<'PY2'
+import json, sys, hashlib
+d, t = sys.argv[1:]; c = json.load(open(f"{d}/campaign.json"))
+for e in c["tasks"]:
+    if e["id"] == t: e["pair_sha256"] = hashlib.sha256(open(f"{d}/pairs/{t}.json", "rb").read()).hexdigest()
+open(f"{d}/campaign.json", "w").write(json.dumps(c, indent=1, ensure_ascii=False) + "\n")
+PY2
+rm -rf forged; "$tool" campaign merge forged x -q > /dev/null 2>&1 || fail "merge of the forged pair: exit $?"
+rm -rf x; mv forged x
+reject_case "a pair that is not the generated one (all hashes fixed)" "REJECTED at /pairs/$t.json: is not the pair ttql-gen-pair generates"
+# Without ttql-gen-pair (neither beside the checker nor on PATH) a generated campaign is unchecked.
+mkdir -p lone/bin && cp "$check" lone/bin/ttql-check
+PATH=/usr/bin:/bin lone/bin/ttql-check campaign one > lone.out; rc=$?
+[[ $rc == 3 ]] && grep -qF "UNCHECKED at /: needs --gen-pair PATH" lone.out || fail "no ttql-gen-pair: not unchecked (exit $rc): $(cat lone.out)"
+PATH=/usr/bin:/bin lone/bin/ttql-check campaign one --gen-pair "$gen" > /dev/null || fail "--gen-pair PATH: exit $?"
+# A listed campaign's output names each pair file's SHA-256.
+"$check" campaign listed > listed.out
+grep -qF "pair $(sha256sum < omega-counterexample.json | cut -d' ' -f1)  pairs/omega-counterexample.json" listed.out || fail "no pair hash: $(cat listed.out)"
+# A FIFO in place of a task's manifest or of campaign.json is rejected at once, the place named.
+fresh; rm "x/tasks/$t/ttql-manifest.json"; mkfifo "x/tasks/$t/ttql-manifest.json"
+timeout 20 "$check" campaign x > reject.out; rc=$?
+[[ $rc == 4 ]] && grep -qF "REJECTED at /tasks/$t/ttql-manifest.json: is not a plain file" reject.out || fail "FIFO manifest (exit $rc): $(cat reject.out)"
+fresh; rm x/campaign.json; mkfifo x/campaign.json
+timeout 20 "$check" campaign x > reject.out; rc=$?
+[[ $rc == 4 ]] && grep -qF "REJECTED at /campaign.json: is not a plain file" reject.out || fail "FIFO campaign.json (exit $rc): $(cat reject.out)"
+# A cell whose pairs have no tightness (distance 0: M1 = M2, every right-hand side 0) has a null
+# prop1_tightness: it verifies.
+echo '{"format": "ttql-campaign/1", "name": "zero", "generate": {"states": [2], "actions": [1], "differ": ["r"], "distance": ["0", "0.05"]}, "options": ["--no-rates"]}' > zero.json
+"$tool" campaign zero.json --out zero -q > /dev/null || fail "zero: exit $?"
+"$check" campaign zero > zero.out || fail "a campaign with a null tightness: exit $? $(cat zero.out)"
+# The JSON number -0 is the value 0, so the producer's id says g0: it verifies.
+echo '{"format": "ttql-campaign/1", "name": "negz", "generate": {"states": [2], "actions": [1], "gamma": [-0], "differ": ["r"]}, "options": ["--no-rates"]}' > negz.json
+"$tool" campaign negz.json --out negz -q > /dev/null || fail "negz: exit $?"
+[[ -d negz/tasks/n2-a1-g0-r-d0.05-s1 ]] || fail "the -0 task is not named g0: $(ls negz/tasks)"
+"$check" campaign negz > negz.out || fail "a campaign with gamma -0: exit $? $(cat negz.out)"
+
 # The campaign's page: only of a campaign the checker verifies; the cells, the histogram, the
 # links to the extreme pairs (which exist).
 "$tool" campaign report one --out page.html > /dev/null 2> page.err || fail "campaign report: exit $?: $(cat page.err)"

@@ -13,6 +13,9 @@ struct Listing {
   std::string name, spec_sha256;
   std::vector<std::string> cells;                     // in the spec's order
   std::vector<std::string> ids, cell_of, pair_sha256;  // per task, in order
+  bool generated = false;                              // a `generate` spec (else listed pair files)
+  std::vector<std::vector<std::pair<std::string, std::string>>> params;  // per task: the spec's (key, text)
+  std::vector<std::string> options;                    // the spec's options, as written
 };
 
 // campaign-summary.json as it must be (docs/certificate-spec.md, "Campaigns"), built from

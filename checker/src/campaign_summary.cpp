@@ -85,7 +85,7 @@ Node expected_summary(const std::filesystem::path& dir, const Listing& l) {
     }
     std::vector<Member> by_result;
     for (const auto& [t, by] : results) by_result.push_back({t, verdicts(by)});
-    Node tight = text_node(Node::null, "");
+    Node tight = text_node(Node::null, "null");  // as parse_json gives a null
     if (!ts.empty()) {
       std::sort(ts.begin(), ts.end(), by_hi);
       tight = object_node({{"pairs", number_node(ts.size())}, {"min", tight_node(ts.front(), l)},
@@ -96,7 +96,7 @@ Node expected_summary(const std::filesystem::path& dir, const Listing& l) {
                                        {"counts", verdicts(counts)}, {"results", object_node(by_result)}, {"prop1_tightness", tight}}));
   }
   std::sort(all.begin(), all.end(), by_hi);
-  const Node none = text_node(Node::null, "");
+  const Node none = text_node(Node::null, "null");
   Node extremes = object_node({{"tightest", all.empty() ? none : tight_node(all.back(), l)},
                                {"loosest", all.empty() ? none : tight_node(all.front(), l)},
                                {"violated", violated}, {"undecided", undecided}});

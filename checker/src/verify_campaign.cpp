@@ -1,5 +1,12 @@
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -9,6 +16,8 @@
 #include "campaign.hpp"
 #include "campaign_listing.hpp"
 #include "checker.hpp"
+
+extern char** environ;
 
 namespace chk {
 namespace {
@@ -25,7 +34,8 @@ std::vector<std::string> list_texts(const Node& g, const char* key, const char* 
   const Node* list = find(g, key);
   if (!list) return {fallback};
   std::vector<std::string> out;
-  for (const Node& v : array(*list, child("/generate", key))) out.push_back(v.text);
+  // The producer reads a JSON integer as its value, so the number -0 is the text "0" there too.
+  for (const Node& v : array(*list, child("/generate", key))) out.push_back(v.kind == Node::number && v.text == "-0" ? "0" : v.text);
   if (out.empty()) reject(child("/generate", key), "an empty list makes no task");
   return out;
 }
@@ -92,10 +102,19 @@ void expect_entries(const fs::path& dir, const std::set<std::string>& want, bool
     if (!seen.count(w)) reject(where, "lacks " + shown(w) + ": a task of the spec is missing");
 }
 
+// Rejects unless `path` is a plain file (not a link, FIFO or device): checked before it is
+// opened, so a FIFO in its place cannot block the check.
+void plain_file(const fs::path& path, const std::string& where) {
+  struct stat st;
+  if (::lstat(path.c_str(), &st) != 0) reject(where, "is missing");
+  if (!S_ISREG(st.st_mode)) reject(where, "is not a plain file (a link, FIFO, directory or device)");
+}
+
 // A task directory: its manifest binds every file (and nothing else is there), then every
 // rule of the single-directory check with the task's pair.
 void verify_task(const fs::path& dir, const fs::path& pair, const std::string& id) {
   const std::string where = "/tasks/" + id;
+  plain_file(dir / "ttql-manifest.json", where + "/ttql-manifest.json");
   const Node m = parse_json(read_file((dir / "ttql-manifest.json").string()));
   std::set<std::string> listed{"ttql-manifest.json"};
   for (const Member& f : at(m, where + "/ttql-manifest.json", "files").members) {
@@ -110,10 +129,75 @@ void verify_task(const fs::path& dir, const fs::path& pair, const std::string& i
     if (!r.verified) throw Failure{r.code, where + "/" + fs::path(file).filename().string() + (r.pointer.empty() ? "" : " at " + r.pointer), r.reason};
 }
 
+// ttql-gen-pair as `--gen-pair` names it, else beside the checker's build directory
+// (build/checker/ttql-check -> build/ttql-gen-pair), beside the checker (an install's bin/),
+// else on PATH; "" if none is an executable file.
+std::string locate_gen_pair(const std::string& given) {
+  if (!given.empty()) return given;
+  auto executable = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+  };
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    for (const fs::path& p : {self.parent_path().parent_path() / "ttql-gen-pair", self.parent_path() / "ttql-gen-pair"})
+      if (executable(p)) return p.string();
+  const char* path = std::getenv("PATH");
+  for (std::string rest = path ? path : ""; !rest.empty();) {
+    const std::size_t colon = rest.find(':');
+    const std::string d = rest.substr(0, colon);
+    rest = colon == std::string::npos ? "" : rest.substr(colon + 1);
+    if (!d.empty() && executable(fs::path(d) / "ttql-gen-pair")) return (fs::path(d) / "ttql-gen-pair").string();
+  }
+  return "";
+}
+
+// The SHA-256 of the pair ttql-gen-pair writes for a generated task: the producer's own
+// generation of it (src/campaign/campaign_spec.cpp, write_random_pair with the task's settings
+// and the id as its name) is what ttql-gen-pair writes for these options (tests/campaign.sh).
+std::string generated_pair_sha256(const std::string& gen, const std::vector<std::pair<std::string, std::string>>& params, const std::string& id,
+                                  const std::string& where) {
+  std::vector<std::string> args{gen};
+  for (const auto& [key, value] : params)
+    if (key != "successors" || value != "0") args.push_back("--" + key + "=" + value);  // 0: dense rows, the default
+  args.push_back("--name=" + id);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const char* tmpdir = std::getenv("TMPDIR");
+  std::string temp = std::string(tmpdir && *tmpdir ? tmpdir : "/tmp") + "/ttql-check-gen-XXXXXX";
+  const int fd = ::mkstemp(temp.data());
+  if (fd < 0) unchecked("cannot create a temporary file for ttql-gen-pair's output");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, fd, 1);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addclose(&actions, fd);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, gen.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fd);
+  int status = 0;
+  if (rc == 0)
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  std::string bytes;
+  const bool ok = rc == 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (ok) bytes = read_file(temp, std::size_t{1} << 40);
+  ::unlink(temp.c_str());
+  if (rc != 0) unchecked("cannot run ttql-gen-pair " + shown(gen) + " (give it with --gen-pair PATH)");
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 2) reject(where, "has settings ttql-gen-pair refuses (exit 2): no pair of the spec");
+  if (!ok) unchecked("ttql-gen-pair " + shown(gen) + " failed on " + where);
+  return sha256_hex(bytes);
+}
+
 }  // namespace
 
 // campaign.json against the spec it embeds: the task list, in order, each task exactly once.
 Listing read_listing(const fs::path& dir) {
+  plain_file(dir / "campaign.json", "/campaign.json");
   const Node c = parse_json(read_file((dir / "campaign.json").string()));
   expect_keys(c, "", {"format", "name", "spec_sha256", "spec", "options", "summary", "tasks"});
   if (str_at(c, "", "format") != "ttql-campaign-dir/1") malformed("/format", "not ttql-campaign-dir/1");
@@ -149,12 +233,17 @@ Listing read_listing(const fs::path& dir) {
     l.ids.push_back(id);
     l.cell_of.push_back(tasks[i].cell);
     l.pair_sha256.push_back(str_at(t, p, "pair_sha256"));
+    l.params.push_back(tasks[i].params);
   }
+  l.generated = !find(spec, "pairs");
+  if (spec_options)
+    for (std::size_t i = 0; i < array(*spec_options, "/spec/options").size(); ++i) l.options.push_back(str(spec_options->items[i], child("/spec/options", i)));
   return l;
 }
 
 int campaign_main(int argc, char** argv) {
-  std::string dir_text;
+  static const char* kUsage = "usage: ttql-check campaign DIR [--jobs N] [--gen-pair PATH]\n";
+  std::string dir_text, gen_given;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -163,12 +252,14 @@ int campaign_main(int argc, char** argv) {
       if (n.empty() || n.size() > 4 || n.find_first_not_of("0123456789") != std::string::npos || std::stoul(n) == 0)
         return std::cerr << "ttql-check campaign: --jobs needs a whole number in [1, 9999]\n", 2;
       jobs = static_cast<unsigned>(std::stoul(n));
+    } else if (a == "--gen-pair" && i + 1 < argc && argv[i + 1][0] != '\0') {
+      gen_given = argv[++i];
     } else if (a.empty() || a[0] == '-' || !dir_text.empty())
-      return std::cerr << "usage: ttql-check campaign DIR [--jobs N]\n", 2;
+      return std::cerr << kUsage, 2;
     else
       dir_text = a;
   }
-  if (dir_text.empty()) return std::cerr << "usage: ttql-check campaign DIR [--jobs N]\n", 2;
+  if (dir_text.empty()) return std::cerr << kUsage, 2;
   const fs::path dir = dir_text;
   auto report = [&](const Failure& f) {
     std::cout << shown(dir_text, 4096) << ": " << (f.code == 4 ? "REJECTED" : f.code == 3 ? "UNCHECKED" : "MALFORMED") << " at "
@@ -191,7 +282,14 @@ int campaign_main(int argc, char** argv) {
   } catch (const Failure& f) {
     return report(f);
   }
-  // Each task, on `jobs` threads: its pair file's hash, its manifest, every single-directory rule.
+  // A generated family is the pairs ttql-gen-pair makes from the spec's settings: without it,
+  // the pair files are bound to nothing but campaign.json's hashes, so nothing is verified.
+  std::string gen;
+  if (l.generated && (gen = locate_gen_pair(gen_given)).empty())
+    return report(Failure{3, "/", "needs --gen-pair PATH (ttql-gen-pair, found neither beside the checker nor on PATH) to tie each pair "
+                                  "file to the pair the spec's settings generate"});
+  // Each task, on `jobs` threads: its pair file's hash (and, generated, ttql-gen-pair's bytes
+  // for its settings), its manifest, every single-directory rule.
   std::vector<std::optional<Failure>> failures(l.ids.size());
   std::atomic<std::size_t> next{0};
   auto work = [&] {
@@ -200,6 +298,8 @@ int campaign_main(int argc, char** argv) {
         const fs::path pair = dir / "pairs" / (l.ids[i] + ".json");
         if (sha256_hex(read_file(pair.string(), std::size_t{1} << 40)) != l.pair_sha256[i])
           reject("/pairs/" + l.ids[i] + ".json", "is not the pair campaign.json names (SHA-256 differs)");
+        if (l.generated && generated_pair_sha256(gen, l.params[i], l.ids[i], "/pairs/" + l.ids[i] + ".json") != l.pair_sha256[i])
+          reject("/pairs/" + l.ids[i] + ".json", "is not the pair ttql-gen-pair generates for the task's settings");
         verify_task(dir / "tasks" / l.ids[i], pair, l.ids[i]);
       } catch (const Failure& f) {
         failures[i] = f;
@@ -222,6 +322,9 @@ int campaign_main(int argc, char** argv) {
   } catch (const Failure& f) {
     return report(f);
   }
+  // Listed pairs are the family as copied: their hashes, for a reviewer to compare with the originals.
+  if (!l.generated)
+    for (std::size_t i = 0; i < l.ids.size(); ++i) std::cout << "pair " << l.pair_sha256[i] << "  pairs/" << l.ids[i] << ".json\n";
   std::cout << shown(dir_text, 4096) << ": campaign verified (" << l.ids.size() << " tasks, " << l.cells.size() << " cells)\n";
   return 0;
 }
