@@ -212,6 +212,42 @@ echo '{"format": "ttql-campaign/1", "name": "negz", "generate": {"states": [2], 
 [[ -d negz/tasks/n2-a1-g0-r-d0.05-s1 ]] || fail "the -0 task is not named g0: $(ls negz/tasks)"
 "$check" campaign negz > negz.out || fail "a campaign with gamma -0: exit $? $(cat negz.out)"
 
+# The spec's options are tied to the task directories: an edit of them (every hash fixed) is
+# rejected, an equal --rates-n grid written otherwise verifies, an option the checker cannot tie
+# leaves the campaign unchecked.
+opts='"--coq", "--normalize", "--mode", "exact", "--rates-precision", "100"'
+echo "{\"format\": \"ttql-campaign/1\", \"name\": \"opt\", \"generate\": {\"states\": [2], \"actions\": [1], \"differ\": [\"r\"]}, \"options\": [$opts]}" > opt.json
+"$tool" campaign opt.json --out opt -q > /dev/null || fail "opt: exit $?"
+"$check" campaign opt > opt.out || fail "a campaign with options: exit $? $(cat opt.out)"
+respec() {  # FROM TO OLD NEW: FROM's campaign with the spec's options OLD replaced by NEW, rehashed
+  rm -rf "$2" && cp -r "$1" "$2"
+  python3 - "$2" "$3" "$4" <<'PY2'
+import json, sys, hashlib
+d, old, new = sys.argv[1:]; c = json.load(open(f"{d}/campaign.json"))
+assert f'"options": [{old}]' in c["spec"], c["spec"]
+c["spec"] = c["spec"].replace(f'"options": [{old}]', f'"options": [{new}]')
+c["spec_sha256"] = hashlib.sha256(c["spec"].encode()).hexdigest(); c["options"] = json.loads(f"[{new}]")
+open(f"{d}/campaign.json", "w").write(json.dumps(c, indent=1, ensure_ascii=False) + "\n")
+s = json.load(open(f"{d}/campaign-summary.json")); s["spec_sha256"] = c["spec_sha256"]
+open(f"{d}/campaign-summary.json", "w").write(json.dumps(s, indent=1, ensure_ascii=False) + "\n")
+PY2
+}
+option_case() {  # NAME EXIT EXPECTED-TEXT (directory x)
+  "$check" campaign x > reject.out
+  local rc=$?
+  [[ $rc == "$2" ]] && grep -qF "$3" reject.out || fail "$1: not refused as expected (exit $rc): $(cat reject.out)"
+}
+respec one x '"--no-rates"' ''; option_case "--no-rates dropped" 4 "says rates were not evaluated, but the spec's options do not say --no-rates"
+respec opt x "$opts" '"--no-rates", '"$opts"; option_case "--no-rates added" 4 "has rates results, but the spec's options say --no-rates"
+respec opt x "$opts" '"--normalize", "--mode", "exact", "--rates-precision", "100"'; option_case "--coq dropped" 4 "holds Coq scripts, but the spec's options do not say --coq"
+respec opt x "$opts" '"--coq", "--mode", "exact", "--rates-precision", "100"'; option_case "--normalize dropped" 4 "/summary.json/input/normalized: is true, but"
+respec opt x "$opts" '"--coq", "--normalize", "--mode", "enclose", "--rates-precision", "100"'; option_case "--mode changed" 4 "qstar-source.json at /method: is not the spec's --mode enclose"
+respec opt x "$opts" '"--coq", "--normalize", "--mode", "exact", "--rates-precision=101"'; option_case "--rates-precision changed" 4 "at /precision_bits: is not the spec's --rates-precision"
+respec opt x "$opts" "$opts"', "--rates-n", "1,5"'; option_case "--rates-n added" 4 "rates_n_evaluated: is not the spec's --rates-n grid"
+respec opt x "$opts" "$opts"', "--rates-n", "1..50,51..100,1000,10000,100000,1000000"'
+"$check" campaign x > reject.out || fail "the default --rates-n grid written otherwise: exit $? $(cat reject.out)"
+respec opt x "$opts" "$opts"', "--precision", "300"'; option_case "an option the checker cannot tie" 3 "UNCHECKED at /: the spec's option --precision is one the checker cannot tie"
+
 # The campaign's page: only of a campaign the checker verifies; the cells, the histogram, the
 # links to the extreme pairs (which exist).
 "$tool" campaign report one --out page.html > /dev/null 2> page.err || fail "campaign report: exit $?: $(cat page.err)"

@@ -102,6 +102,105 @@ void expect_entries(const fs::path& dir, const std::set<std::string>& want, bool
     if (!seen.count(w)) reject(where, "lacks " + shown(w) + ": a task of the spec is missing");
 }
 
+// The spec's options that change what a task directory holds, each tied to the directories
+// (docs/campaign.md, "What the checker ties"); the rest change no byte of them.
+struct BoundOptions {
+  bool no_rates = false, coq = false, normalize = false;
+  std::string mode, rates_n = "1..100,1000,10000,100000,1000000", rates_precision = "128";
+};
+
+// The options as ttql-certify reads them ("--x v" or "--x=v"); unchecked() on any option the
+// checker cannot tie to the task directories, or one given twice.
+BoundOptions bind_options(const std::vector<std::string>& options) {
+  BoundOptions b;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < options.size(); ++i) {
+    std::string name = options[i], value;
+    const std::size_t eq = name.find('=');
+    const bool inline_value = name.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (inline_value) value = name.substr(eq + 1), name = name.substr(0, eq);
+    auto needs_value = [&] {
+      if (!inline_value) {
+        if (i + 1 == options.size()) unchecked("the spec's option " + shown(name) + " has no value");
+        value = options[++i];
+      }
+    };
+    const bool flag = name == "--no-rates" || name == "--coq" || name == "--normalize" || name == "-q" || name == "--quiet" || name == "--json" ||
+                      name == "--force";
+    if (flag && inline_value) unchecked("the spec's option " + shown(options[i]) + " is a flag given a value, which the checker does not tie to the tasks");
+    if (!seen.insert(name).second) unchecked("the spec gives the option " + shown(name) + " twice");
+    if (name == "--no-rates") b.no_rates = true;
+    else if (name == "--coq") b.coq = true;
+    else if (name == "--normalize") b.normalize = true;
+    else if (name == "--mode") needs_value(), b.mode = value;
+    else if (name == "--rates-n") needs_value(), b.rates_n = value;
+    else if (name == "--rates-precision") needs_value(), b.rates_precision = value;
+    else if (name == "--max-input-mib") needs_value();  // a limit: refuses a task, changes no byte
+    else if (flag || (name == "--fail-on-violation" && (!inline_value || value == "pair" || value == "all"))) {
+    }  // stdout, exit code or overwriting only
+    else
+      unchecked("the spec's option " + shown(options[i]) + " is one the checker cannot tie to the task directories, so the campaign is not verified");
+  }
+  return b;
+}
+
+// An n grid ("1..100,1000") as merged ranges, so equal grids compare equal however written;
+// empty if it is no grid.
+std::vector<std::pair<std::uint64_t, std::uint64_t>> grid(const std::string& text) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> r, merged;
+  for (std::size_t at = 0; at <= text.size();) {
+    std::size_t comma = text.find(',', at);
+    if (comma == std::string::npos) comma = text.size();
+    const std::string part = text.substr(at, comma - at);
+    const std::size_t dots = part.find("..");
+    const std::string a = part.substr(0, dots), b = dots == std::string::npos ? a : part.substr(dots + 2);
+    for (const std::string& x : {a, b})
+      if (x.empty() || x.size() > 18 || x.find_first_not_of("0123456789") != std::string::npos) return {};
+    r.emplace_back(std::stoull(a), std::stoull(b));
+    if (r.back().first > r.back().second) return {};
+    at = comma + 1;
+  }
+  std::sort(r.begin(), r.end());
+  for (const auto& x : r)
+    if (!merged.empty() && x.first <= merged.back().second + 1) merged.back().second = std::max(merged.back().second, x.second);
+    else merged.push_back(x);
+  return merged;
+}
+
+// A task directory made with the spec's options: rates and their grid and precision, Coq
+// scripts, normalization, the Q* method (each a rule of docs/campaign.md).
+void check_options(const fs::path& dir, const std::set<std::string>& files, const BoundOptions& b, const std::string& where) {
+  const Node s = parse_json(read_file((dir / "summary.json").string()));
+  const std::string p = where + "/summary.json";
+  const Node& coverage = at(s, p, "coverage");
+  bool skipped = false;
+  for (const Node& n : array(at(coverage, p + "/coverage", "not_evaluated"), p + "/coverage/not_evaluated"))
+    skipped = skipped || (n.kind == Node::string && n.text == "rates (--no-rates)");
+  const Node* grid_text = find(s, "rates_n_evaluated");
+  const bool rates_files = std::any_of(files.begin(), files.end(), [](const std::string& f) { return f.rfind("thm", 0) == 0 || f.rfind("corollary", 0) == 0; });
+  if (b.no_rates && (!skipped || grid_text || rates_files || !array(at(s, p, "rates"), p + "/rates").empty()))
+    reject(p, "has rates results, but the spec's options say --no-rates");
+  if (!b.no_rates) {
+    if (skipped || !grid_text) reject(p + "/coverage", "says rates were not evaluated, but the spec's options do not say --no-rates");
+    const auto want = grid(b.rates_n);
+    if (want.empty()) unchecked("the spec's --rates-n " + shown(b.rates_n) + " is no n grid the checker reads");
+    if (grid(str(*grid_text, p + "/rates_n_evaluated")) != want) reject(p + "/rates_n_evaluated", "is not the spec's --rates-n grid " + shown(b.rates_n));
+    for (const std::string& f : files)
+      if (f.rfind("thm", 0) == 0 || f.rfind("corollary", 0) == 0)
+        if (f.size() > 5 && f.substr(f.size() - 5) == ".json" && at(parse_json(read_file((dir / f).string())), where + "/" + f, "precision_bits").text != b.rates_precision)
+          reject(where + "/" + f + " at /precision_bits", "is not the spec's --rates-precision " + shown(b.rates_precision));
+  }
+  const bool coq_files = files.count("pair.v") || files.count("coq-report.txt");
+  if (b.coq && !files.count("pair.v")) reject(where, "lacks pair.v, but the spec's options say --coq");
+  if (!b.coq && coq_files) reject(where, "holds Coq scripts, but the spec's options do not say --coq");
+  if ((at(at(s, p, "input"), p + "/input", "normalized").text == "true") != b.normalize)
+    reject(p + "/input/normalized", b.normalize ? "is not true, but the spec's options say --normalize" : "is true, but the spec's options do not say --normalize");
+  if (b.mode == "exact" || b.mode == "enclose")
+    for (const char* q : {"qstar-source.json", "qstar-target.json"})
+      if (files.count(q) && str_at(parse_json(read_file((dir / q).string())), where + "/" + q, "method") != b.mode)
+        reject(where + "/" + q + " at /method", "is not the spec's --mode " + b.mode);
+}
+
 // Rejects unless `path` is a plain file (not a link, FIFO or device): checked before it is
 // opened, so a FIFO in its place cannot block the check.
 void plain_file(const fs::path& path, const std::string& where) {
@@ -112,7 +211,7 @@ void plain_file(const fs::path& path, const std::string& where) {
 
 // A task directory: its manifest binds every file (and nothing else is there), then every
 // rule of the single-directory check with the task's pair.
-void verify_task(const fs::path& dir, const fs::path& pair, const std::string& id) {
+void verify_task(const fs::path& dir, const fs::path& pair, const std::string& id, const BoundOptions& options) {
   const std::string where = "/tasks/" + id;
   plain_file(dir / "ttql-manifest.json", where + "/ttql-manifest.json");
   const Node m = parse_json(read_file((dir / "ttql-manifest.json").string()));
@@ -127,6 +226,7 @@ void verify_task(const fs::path& dir, const fs::path& pair, const std::string& i
   Checker checker({pair.string()}, false);
   for (const auto& [file, r] : checker.check_directory(dir))
     if (!r.verified) throw Failure{r.code, where + "/" + fs::path(file).filename().string() + (r.pointer.empty() ? "" : " at " + r.pointer), r.reason};
+  check_options(dir, listed, options, where);
 }
 
 // ttql-gen-pair as `--gen-pair` names it, else beside the checker's build directory
@@ -267,8 +367,10 @@ int campaign_main(int argc, char** argv) {
     return f.code;
   };
   Listing l;
+  BoundOptions options;
   try {
     l = read_listing(dir);
+    options = bind_options(l.options);
     // Every task exactly once: the directory holds these entries and nothing else.
     for (const auto& [name, folder] : std::vector<std::pair<const char*, bool>>{{"campaign.json", false}, {"campaign-summary.json", false}, {"pairs", true}, {"tasks", true}})
       if (!(folder ? fs::is_directory(fs::symlink_status(dir / name)) : fs::is_regular_file(fs::symlink_status(dir / name))))
@@ -300,7 +402,7 @@ int campaign_main(int argc, char** argv) {
           reject("/pairs/" + l.ids[i] + ".json", "is not the pair campaign.json names (SHA-256 differs)");
         if (l.generated && generated_pair_sha256(gen, l.params[i], l.ids[i], "/pairs/" + l.ids[i] + ".json") != l.pair_sha256[i])
           reject("/pairs/" + l.ids[i] + ".json", "is not the pair ttql-gen-pair generates for the task's settings");
-        verify_task(dir / "tasks" / l.ids[i], pair, l.ids[i]);
+        verify_task(dir / "tasks" / l.ids[i], pair, l.ids[i], options);
       } catch (const Failure& f) {
         failures[i] = f;
       } catch (const std::exception& e) {
