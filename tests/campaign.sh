@@ -167,6 +167,87 @@ import json, hashlib; c = json.load(open('x/campaign.json')); c['spec'] = c['spe
 c['spec_sha256'] = hashlib.sha256(c['spec'].encode()).hexdigest(); open('x/campaign.json', 'w').write(json.dumps(c, indent=1) + '\n')"
 reject_case "the spec edited to fewer seeds" "REJECTED at /tasks"
 
+# A pair file that is not the spec's: another seed's pair under the task's name, its task
+# re-certified, campaign.json re-hashed and the summary re-merged (every hash consistent):
+# rejected, since the checker regenerates each pair with ttql-gen-pair.
+fresh; python3 - "x/pairs/n5-a2-g0.9-P-d0.05-s1.json" "x/pairs/$t.json" "$t" <<'PY2'
+import json, sys
+d = json.load(open(sys.argv[1])); d["name"] = sys.argv[3]; open(sys.argv[2], "w").write(json.dumps(d))
+PY2
+rm -r "x/tasks/$t" x/campaign-summary.json
+"$tool" "x/pairs/$t.json" --out "x/tasks/$t" --no-rates -q > /dev/null
+python3 - x "$t" <<'PY2'
+import json, sys, hashlib
+d, t = sys.argv[1:]; c = json.load(open(f"{d}/campaign.json"))
+for e in c["tasks"]:
+    if e["id"] == t: e["pair_sha256"] = hashlib.sha256(open(f"{d}/pairs/{t}.json", "rb").read()).hexdigest()
+open(f"{d}/campaign.json", "w").write(json.dumps(c, indent=1, ensure_ascii=False) + "\n")
+PY2
+rm -rf forged; "$tool" campaign merge forged x -q > /dev/null 2>&1 || fail "merge of the forged pair: exit $?"
+rm -rf x; mv forged x
+reject_case "a pair that is not the generated one (all hashes fixed)" "REJECTED at /pairs/$t.json: is not the pair ttql-gen-pair generates"
+# Without ttql-gen-pair (neither beside the checker nor on PATH) a generated campaign is unchecked.
+mkdir -p lone/bin && cp "$check" lone/bin/ttql-check
+PATH=/usr/bin:/bin lone/bin/ttql-check campaign one > lone.out; rc=$?
+[[ $rc == 3 ]] && grep -qF "UNCHECKED at /: needs --gen-pair PATH" lone.out || fail "no ttql-gen-pair: not unchecked (exit $rc): $(cat lone.out)"
+PATH=/usr/bin:/bin lone/bin/ttql-check campaign one --gen-pair "$gen" > /dev/null || fail "--gen-pair PATH: exit $?"
+# A listed campaign's output names each pair file's SHA-256.
+"$check" campaign listed > listed.out
+grep -qF "pair $(sha256sum < omega-counterexample.json | cut -d' ' -f1)  pairs/omega-counterexample.json" listed.out || fail "no pair hash: $(cat listed.out)"
+# A FIFO in place of a task's manifest or of campaign.json is rejected at once, the place named.
+fresh; rm "x/tasks/$t/ttql-manifest.json"; mkfifo "x/tasks/$t/ttql-manifest.json"
+timeout 20 "$check" campaign x > reject.out; rc=$?
+[[ $rc == 4 ]] && grep -qF "REJECTED at /tasks/$t/ttql-manifest.json: is not a plain file" reject.out || fail "FIFO manifest (exit $rc): $(cat reject.out)"
+fresh; rm x/campaign.json; mkfifo x/campaign.json
+timeout 20 "$check" campaign x > reject.out; rc=$?
+[[ $rc == 4 ]] && grep -qF "REJECTED at /campaign.json: is not a plain file" reject.out || fail "FIFO campaign.json (exit $rc): $(cat reject.out)"
+# A cell whose pairs have no tightness (distance 0: M1 = M2, every right-hand side 0) has a null
+# prop1_tightness: it verifies.
+echo '{"format": "ttql-campaign/1", "name": "zero", "generate": {"states": [2], "actions": [1], "differ": ["r"], "distance": ["0", "0.05"]}, "options": ["--no-rates"]}' > zero.json
+"$tool" campaign zero.json --out zero -q > /dev/null || fail "zero: exit $?"
+"$check" campaign zero > zero.out || fail "a campaign with a null tightness: exit $? $(cat zero.out)"
+# The JSON number -0 is the value 0, so the producer's id says g0: it verifies.
+echo '{"format": "ttql-campaign/1", "name": "negz", "generate": {"states": [2], "actions": [1], "gamma": [-0], "differ": ["r"]}, "options": ["--no-rates"]}' > negz.json
+"$tool" campaign negz.json --out negz -q > /dev/null || fail "negz: exit $?"
+[[ -d negz/tasks/n2-a1-g0-r-d0.05-s1 ]] || fail "the -0 task is not named g0: $(ls negz/tasks)"
+"$check" campaign negz > negz.out || fail "a campaign with gamma -0: exit $? $(cat negz.out)"
+
+# The spec's options are tied to the task directories: an edit of them (every hash fixed) is
+# rejected, an equal --rates-n grid written otherwise verifies, an option the checker cannot tie
+# leaves the campaign unchecked.
+opts='"--coq", "--normalize", "--mode", "exact", "--rates-precision", "100"'
+echo "{\"format\": \"ttql-campaign/1\", \"name\": \"opt\", \"generate\": {\"states\": [2], \"actions\": [1], \"differ\": [\"r\"]}, \"options\": [$opts]}" > opt.json
+"$tool" campaign opt.json --out opt -q > /dev/null || fail "opt: exit $?"
+"$check" campaign opt > opt.out || fail "a campaign with options: exit $? $(cat opt.out)"
+respec() {  # FROM TO OLD NEW: FROM's campaign with the spec's options OLD replaced by NEW, rehashed
+  rm -rf "$2" && cp -r "$1" "$2"
+  python3 - "$2" "$3" "$4" <<'PY2'
+import json, sys, hashlib
+d, old, new = sys.argv[1:]; c = json.load(open(f"{d}/campaign.json"))
+assert f'"options": [{old}]' in c["spec"], c["spec"]
+c["spec"] = c["spec"].replace(f'"options": [{old}]', f'"options": [{new}]')
+c["spec_sha256"] = hashlib.sha256(c["spec"].encode()).hexdigest(); c["options"] = json.loads(f"[{new}]")
+open(f"{d}/campaign.json", "w").write(json.dumps(c, indent=1, ensure_ascii=False) + "\n")
+s = json.load(open(f"{d}/campaign-summary.json")); s["spec_sha256"] = c["spec_sha256"]
+open(f"{d}/campaign-summary.json", "w").write(json.dumps(s, indent=1, ensure_ascii=False) + "\n")
+PY2
+}
+option_case() {  # NAME EXIT EXPECTED-TEXT (directory x)
+  "$check" campaign x > reject.out
+  local rc=$?
+  [[ $rc == "$2" ]] && grep -qF "$3" reject.out || fail "$1: not refused as expected (exit $rc): $(cat reject.out)"
+}
+respec one x '"--no-rates"' ''; option_case "--no-rates dropped" 4 "says rates were not evaluated, but the spec's options do not say --no-rates"
+respec opt x "$opts" '"--no-rates", '"$opts"; option_case "--no-rates added" 4 "has rates results, but the spec's options say --no-rates"
+respec opt x "$opts" '"--normalize", "--mode", "exact", "--rates-precision", "100"'; option_case "--coq dropped" 4 "holds Coq scripts, but the spec's options do not say --coq"
+respec opt x "$opts" '"--coq", "--mode", "exact", "--rates-precision", "100"'; option_case "--normalize dropped" 4 "/summary.json/input/normalized: is true, but"
+respec opt x "$opts" '"--coq", "--normalize", "--mode", "enclose", "--rates-precision", "100"'; option_case "--mode changed" 4 "qstar-source.json at /method: is not the spec's --mode enclose"
+respec opt x "$opts" '"--coq", "--normalize", "--mode", "exact", "--rates-precision=101"'; option_case "--rates-precision changed" 4 "at /precision_bits: is not the spec's --rates-precision"
+respec opt x "$opts" "$opts"', "--rates-n", "1,5"'; option_case "--rates-n added" 4 "rates_n_evaluated: is not the spec's --rates-n grid"
+respec opt x "$opts" "$opts"', "--rates-n", "1..50,51..100,1000,10000,100000,1000000"'
+"$check" campaign x > reject.out || fail "the default --rates-n grid written otherwise: exit $? $(cat reject.out)"
+respec opt x "$opts" "$opts"', "--precision", "300"'; option_case "an option the checker cannot tie" 3 "UNCHECKED at /: the spec's option --precision is one the checker cannot tie"
+
 # The campaign's page: only of a campaign the checker verifies; the cells, the histogram, the
 # links to the extreme pairs (which exist).
 "$tool" campaign report one --out page.html > /dev/null 2> page.err || fail "campaign report: exit $?: $(cat page.err)"
