@@ -31,7 +31,9 @@ struct CampaignArgs {
 void check_task_options(const std::vector<std::string>& options) {
   CLI::App root{"", "ttql-certify"};
   std::ostringstream sink;
-  add_certify_command(root, sink, sink);
+  // Kept while parsing: the options write into the arguments it owns (freed, a --rates-n value
+  // was written into released memory).
+  const Command certify = add_certify_command(root, sink, sink);
   std::vector<std::string> args{"PAIR.json"};
   args.insert(args.end(), options.begin(), options.end());
   std::vector<std::string> reversed(args.rbegin(), args.rend());
